@@ -1,0 +1,67 @@
+# Helpers shared by every module's CMakeLists.txt.
+
+# errand_module(NAME SOURCES ... DEPENDS ...): the library errand_<NAME> with its public headers
+# under src/<NAME>/include/errand/<NAME>/.
+function(errand_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  if(ARG_SOURCES)
+    add_library(errand_${name} STATIC ${ARG_SOURCES})
+    target_include_directories(errand_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(errand_${name} PUBLIC ${ARG_DEPENDS})
+  else()
+    add_library(errand_${name} INTERFACE)
+    target_include_directories(errand_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(errand_${name} INTERFACE ${ARG_DEPENDS})
+  endif()
+  add_library(errand::${name} ALIAS errand_${name})
+endfunction()
+
+# errand_tests(NAME SOURCES ... DEPENDS ...): one GoogleTest program per module, every test
+# registered with CTest. Tests find shipped data through ERRAND_DATA and the source tree through
+# ERRAND_SOURCE_DIR.
+function(errand_tests name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(errand_${name}_tests ${ARG_SOURCES})
+  target_link_libraries(errand_${name}_tests PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(errand_${name}_tests PRIVATE
+    ERRAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ERRAND_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(errand_${name}_tests
+    PROPERTIES ENVIRONMENT "ERRAND_DATA=${PROJECT_SOURCE_DIR}/data"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# errand_fuzzer(NAME SOURCE DEPENDS ... CORPUS dir RUNS n): a libFuzzer target, built only with
+# ERRAND_FUZZ (clang), and run by CTest for a bounded number of iterations over its seed corpus.
+function(errand_fuzzer name)
+  cmake_parse_arguments(ARG "" "SOURCE;CORPUS;RUNS" "DEPENDS" ${ARGN})
+  if(NOT ERRAND_FUZZ)
+    return()
+  endif()
+  if(NOT ARG_RUNS)
+    set(ARG_RUNS 20000)
+  endif()
+  add_executable(fuzz_${name} ${ARG_SOURCE})
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPENDS})
+  target_compile_definitions(fuzz_${name} PRIVATE ERRAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set(corpus_args "")
+  if(ARG_CORPUS)
+    # Copy the seed corpus so libFuzzer's new inputs never land in the source tree.
+    set(work_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name}_corpus)
+    set(corpus_args ${work_corpus})
+    add_test(NAME fuzz_${name}
+      COMMAND sh -c "rm -rf '${work_corpus}' && mkdir -p '${work_corpus}' && cp -r '${ARG_CORPUS}'/. '${work_corpus}'/ && exec \"$0\" -runs=${ARG_RUNS} -max_len=65536 -timeout=10 '${work_corpus}'" $<TARGET_FILE:fuzz_${name}>)
+  else()
+    add_test(NAME fuzz_${name} COMMAND fuzz_${name} -runs=${ARG_RUNS} -max_len=65536 -timeout=10)
+  endif()
+  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz ENVIRONMENT "ERRAND_DATA=${PROJECT_SOURCE_DIR}/data")
+endfunction()
+
+# errand_benchmark(NAME SOURCES ... DEPENDS ...): a Google Benchmark program under bench/.
+function(errand_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(bench_${name} ${ARG_SOURCES})
+  target_link_libraries(bench_${name} PRIVATE ${ARG_DEPENDS} benchmark::benchmark)
+  target_compile_definitions(bench_${name} PRIVATE ERRAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
