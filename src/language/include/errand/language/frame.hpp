@@ -1,5 +1,5 @@
 #pragma once
-// Task frames: what a parsed command is, as ../docs/command-frames.md (the frames spec) defines
+// Task frames: what a parsed command is, as docs/command-frames.md (a copy of the frames spec) defines
 // it. The language module produces them; the planner verifies, completes and runs them. Frames say
 // only what the person asked: no inserted navigation, no chosen candidate objects.
 
