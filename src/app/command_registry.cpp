@@ -17,6 +17,15 @@ bool register_command(const char* name, CommandSetup setup) {
   return true;
 }
 
+CLI::App& subcommand_group(CLI::App& root, const std::string& name, const std::string& description) {
+  for (CLI::App* existing : root.get_subcommands({})) {
+    if (existing->get_name() == name) return *existing;
+  }
+  CLI::App* group = root.add_subcommand(name, description);
+  group->require_subcommand(1);
+  return *group;
+}
+
 void setup_all_commands(CLI::App& root, int& exit_code) {
   for (const auto& [name, setup] : registry()) setup(root, exit_code);
 }

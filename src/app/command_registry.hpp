@@ -12,6 +12,10 @@ namespace errand::app {
 using CommandSetup = void (*)(CLI::App& root, int& exit_code);
 
 bool register_command(const char* name, CommandSetup setup);
+
+// The subcommand group `name` (e.g. "world", "eval", "kb"), created on first use, so that
+// several command files can add subcommands to one group without knowing about each other.
+CLI::App& subcommand_group(CLI::App& root, const std::string& name, const std::string& description);
 void setup_all_commands(CLI::App& root, int& exit_code);
 
 }  // namespace errand::app
