@@ -48,6 +48,10 @@ foreach(module common knowledge world arena language tasks transport sim planner
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt")
     add_subdirectory(src/${module})
   endif()
+  # The DDS transport (Cyclone DDS, ROS 2 naming) is its own library beside the in-process one.
+  if(module STREQUAL "transport" AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/transport/dds/CMakeLists.txt")
+    add_subdirectory(src/transport/dds)
+  endif()
 endforeach()
 
 if(ERRAND_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
