@@ -1,0 +1,13 @@
+# errand_arena: RoboCup@Home arena data import and procedural homes.
+set(arena_sources robocup_files.cpp)
+set(arena_dependencies errand::common nlohmann_json::nlohmann_json yaml-cpp)
+foreach(module knowledge world)
+  if(TARGET errand_${module})
+    list(APPEND arena_dependencies errand::${module})
+  endif()
+endforeach()
+errand_module(arena SOURCES ${arena_sources} DEPENDS ${arena_dependencies})
+
+errand_tests(arena
+  SOURCES tests/robocup_files_test.cpp
+  DEPENDS errand::arena GTest::gmock)
