@@ -1,0 +1,156 @@
+#pragma once
+// The messages between errand's planner and the robot's skills (thesis 3.2.4): plain data only.
+// Every struct holds strings, integers, doubles, bools, enums and std::vectors of those or of other
+// message structs, so that a DDS transport can map each one-to-one to a ROS 2 IDL @final struct.
+// Nothing here has behaviour beyond small lookup helpers.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace errand::tasks {
+
+// The name of a kind of task ("navigate", "grab", ...). The set is open: a TaskRegistry maps
+// names to task implementations, and a skill server announces the names it serves.
+using TaskType = std::string;
+
+// Something a task type needs beyond the common fields of TaskInfo ("to", "on", "property",
+// "what", "info", "kind", "topic", "to_person_name", ...) or one output in TaskStatus::results
+// ("object_id", "count", "answer", ...). A key may repeat in results (several found objects).
+struct Parameter {
+  std::string key;
+  std::string value;
+  bool operator==(const Parameter&) const = default;
+};
+
+// A robot or person pose on the map: metres and radians.
+struct Pose {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;
+  bool operator==(const Pose&) const = default;
+};
+
+// A person by any of these fields; empty fields were not said. `me` is the operator.
+struct PersonDescription {
+  std::string name;
+  std::string gesture;           // "waving", "raising_left_arm", ...
+  std::string pose;              // "sitting", "standing", "lying"
+  std::string clothing_color;    // "white"
+  std::string clothing_garment;  // "coat"
+  std::string at;                // room or location where to look
+  bool me = false;
+  bool operator==(const PersonDescription&) const = default;
+
+  [[nodiscard]] bool empty() const {
+    return !me && name.empty() && gesture.empty() && pose.empty() && clothing_color.empty() &&
+           clothing_garment.empty() && at.empty();
+  }
+};
+
+// What a task is about (thesis 3.2.3: a location, a target object or person, some text).
+struct TaskInfo {
+  TaskType type;
+  std::string location;  // room, location or "me"; which role it plays depends on the type
+  std::string object;    // an object's name or id
+  std::string category;  // a knowledge-base category, when no single object is meant
+  PersonDescription person;
+  std::string text;
+  std::vector<Parameter> parameters;
+  bool operator==(const TaskInfo&) const = default;
+};
+
+// Planner -> skills. request_id is chosen by the sender and echoed in every TaskStatus that
+// concerns the request; 0 in StopTask means "whatever request that task is working on".
+struct StartTask {
+  std::uint64_t request_id = 0;
+  TaskInfo info;
+  bool operator==(const StartTask&) const = default;
+};
+
+struct StopTask {
+  std::uint64_t request_id = 0;
+  TaskType type;
+  bool operator==(const StopTask&) const = default;
+};
+
+// Starts the task again with the parameters of its last StartTask. A non-zero request_id
+// becomes the request id of the new run.
+struct RestartTask {
+  std::uint64_t request_id = 0;
+  TaskType type;
+  bool operator==(const RestartTask&) const = default;
+};
+
+// Asks for a TaskStatus; an empty type makes every served task answer, even when idle.
+struct CheckTaskStatus {
+  TaskType type;
+  bool operator==(const CheckTaskStatus&) const = default;
+};
+
+// The outcome of the latest request of a task.
+enum class Status { NOT_STARTED, RUNNING, ERROR, SUCCESS };
+
+// Where the task's state machine is (thesis 3.2.5).
+enum class State { READY, PERFORMING_TASK, ERROR, CLEANING_UP, FINISHED };
+
+// Skills -> planner.
+struct TaskStatus {
+  std::uint64_t request_id = 0;
+  TaskType type;
+  Status status = Status::NOT_STARTED;
+  State state = State::READY;
+  std::string info;    // a sentence for a person: what happened
+  std::string reason;  // machine-readable code when status is ERROR (see reason:: below)
+  double progress = 0.0;  // 0..1
+  std::vector<Parameter> results;
+  Pose robot_pose;
+  std::string holding;  // id of the object in the robot's hand, empty when the hand is empty
+  double stamp = 0.0;   // time of the skill side's clock when the status was made, seconds
+  bool operator==(const TaskStatus&) const = default;
+};
+
+// The four requests as one value, for transports and servers that carry them in order. Each
+// alternative is still its own message (its own topic on DDS).
+using TaskRequest = std::variant<StartTask, StopTask, RestartTask, CheckTaskStatus>;
+
+// The type a request is addressed to ("" for a CheckTaskStatus asking every task).
+[[nodiscard]] const TaskType& request_type(const TaskRequest& request);
+
+// Reason codes every errand skill side uses. The set is open; these are the agreed ones.
+namespace reason {
+inline constexpr std::string_view timeout = "timeout";            // no outcome within the timeout
+inline constexpr std::string_view stopped = "stopped";            // a StopTask ended the run
+inline constexpr std::string_view unknown_task = "unknown_task";  // no skill serves this type
+inline constexpr std::string_view bad_request = "bad_request";    // a field the type needs is missing or wrong
+inline constexpr std::string_view busy = "busy";                  // the task is already running another request
+inline constexpr std::string_view unreachable = "unreachable";    // no path to the target
+inline constexpr std::string_view not_found = "not_found";        // the object, person or place is not there
+inline constexpr std::string_view grasp_failed = "grasp_failed";  // the grasp did not hold the object
+inline constexpr std::string_view hand_full = "hand_full";        // grab while already holding something
+inline constexpr std::string_view hand_empty = "hand_empty";      // place/deliver with nothing held
+inline constexpr std::string_view not_placeable = "not_placeable";  // the target cannot hold objects
+inline constexpr std::string_view person_lost = "person_lost";    // follow/guide lost the person
+inline constexpr std::string_view no_answer = "no_answer";        // nothing heard or no known answer
+inline constexpr std::string_view nothing_to_restart = "nothing_to_restart";
+inline constexpr std::string_view internal_error = "internal_error";  // a skill threw unexpectedly
+}  // namespace reason
+
+[[nodiscard]] std::string_view to_string(Status status);
+[[nodiscard]] std::string_view to_string(State state);
+
+// The value of the first parameter with this key, or nullptr.
+[[nodiscard]] const std::string* find_parameter(const std::vector<Parameter>& parameters,
+                                                std::string_view key);
+// The value of the first parameter with this key, or `fallback`.
+[[nodiscard]] std::string parameter_or(const std::vector<Parameter>& parameters,
+                                       std::string_view key, std::string_view fallback = "");
+// Every value with this key, in order.
+[[nodiscard]] std::vector<std::string> all_parameters(const std::vector<Parameter>& parameters,
+                                                      std::string_view key);
+// Replaces the first parameter with this key, or appends one.
+void set_parameter(std::vector<Parameter>& parameters, std::string_view key, std::string value);
+
+}  // namespace errand::tasks
