@@ -27,17 +27,17 @@ enum class EntityKind { room, door, location, object, person };
 // A reference to one entity of the world.
 struct EntityRef {
   EntityKind kind = EntityKind::room;
-  std::string id;
+  std::string id{};
 
   friend bool operator==(const EntityRef&, const EntityRef&) = default;
 };
 
 struct Room {
-  std::string id;
-  std::string name;
-  std::vector<std::string> synonyms;
+  std::string id{};
+  std::string name{};
+  std::vector<std::string> synonyms{};
   std::string category = "room";  // e.g. "room", "corridor"
-  Polygon outline;
+  Polygon outline{};
 
   friend bool operator==(const Room&, const Room&) = default;
 };
@@ -45,13 +45,13 @@ struct Room {
 // A doorway between two rooms. `passage` is one point or a segment (two points) on the shared
 // boundary of the two rooms.
 struct Door {
-  std::string id;
-  std::string name;
-  std::vector<std::string> synonyms;
+  std::string id{};
+  std::string name{};
+  std::vector<std::string> synonyms{};
   std::string category = "door";
-  std::string room_a;
-  std::string room_b;
-  std::vector<Point2> passage;
+  std::string room_a{};
+  std::string room_b{};
+  std::vector<Point2> passage{};
   bool open = true;
 
   [[nodiscard]] Point2 midpoint() const;
@@ -68,14 +68,14 @@ enum class Relation { on, in };
 // location declares it stands in; it may be empty for the doors of the home, which stand on the
 // outer wall.
 struct Location {
-  std::string id;
-  std::string name;
-  std::vector<std::string> synonyms;
-  std::string category;
-  std::string room;
-  Polygon footprint;
+  std::string id{};
+  std::string name{};
+  std::vector<std::string> synonyms{};
+  std::string category{};
+  std::string room{};
+  Polygon footprint{};
   bool placeable = false;           // whether objects may be put on it (the "(p)" of RoboCup lists)
-  std::vector<Relation> volumes;    // which volumes hold objects: on top of it, inside it
+  std::vector<Relation> volumes{};    // which volumes hold objects: on top of it, inside it
 
   [[nodiscard]] bool has_volume(Relation relation) const;
   friend bool operator==(const Location&, const Location&) = default;
@@ -96,56 +96,56 @@ struct Size3 {
 // Where an object is: on or in a location (`location` set), or lying at a position of the map
 // (`location` empty, `position` set). An object on a location may also carry its position.
 struct ObjectPlacement {
-  std::string location;
+  std::string location{};
   Relation relation = Relation::on;
-  std::optional<Point2> position;
+  std::optional<Point2> position{};
 
   friend bool operator==(const ObjectPlacement&, const ObjectPlacement&) = default;
 };
 
 struct Object {
-  std::string id;
-  std::string name;
-  std::vector<std::string> synonyms;
-  std::string category;
-  std::optional<Size3> size;
-  std::optional<double> weight;  // kilograms
-  ObjectPlacement placement;
+  std::string id{};
+  std::string name{};
+  std::vector<std::string> synonyms{};
+  std::string category{};
+  std::optional<Size3> size{};
+  std::optional<double> weight{};  // kilograms
+  ObjectPlacement placement{};
 
   friend bool operator==(const Object&, const Object&) = default;
 };
 
 struct Clothing {
-  std::string color;
-  std::string garment;
+  std::string color{};
+  std::string garment{};
 
   friend bool operator==(const Clothing&, const Clothing&) = default;
 };
 
 struct Person {
-  std::string id;
-  std::string name;  // the person's name, e.g. "Jane"
-  std::vector<std::string> synonyms;
+  std::string id{};
+  std::string name{};  // the person's name, e.g. "Jane"
+  std::vector<std::string> synonyms{};
   std::string category = "person";
-  std::string pose;     // knowledge-base pose name, e.g. "sitting"; empty when unknown
-  std::string gesture;  // knowledge-base gesture name, e.g. "waving"; empty when none
-  std::vector<Clothing> clothing;
-  Pose2D position;
-  std::string location;  // the location they are at, e.g. "sofa"; empty when none
+  std::string pose{};     // knowledge-base pose name, e.g. "sitting"; empty when unknown
+  std::string gesture{};  // knowledge-base gesture name, e.g. "waving"; empty when none
+  std::vector<Clothing> clothing{};
+  Pose2D position{};
+  std::string location{};  // the location they are at, e.g. "sofa"; empty when none
   // What they answer when asked: question or topic -> answer.
-  std::map<std::string, std::string> answers;
+  std::map<std::string, std::string> answers{};
 
   friend bool operator==(const Person&, const Person&) = default;
 };
 
 // All semantic layers of one world, as they are written in semantic.yaml.
 struct SemanticMap {
-  std::string name;  // the world's display name, e.g. the arena's
-  std::vector<Room> rooms;
-  std::vector<Door> doors;
-  std::vector<Location> locations;
-  std::vector<Object> objects;
-  std::vector<Person> people;
+  std::string name{};  // the world's display name, e.g. the arena's
+  std::vector<Room> rooms{};
+  std::vector<Door> doors{};
+  std::vector<Location> locations{};
+  std::vector<Object> objects{};
+  std::vector<Person> people{};
 
   friend bool operator==(const SemanticMap&, const SemanticMap&) = default;
 };

@@ -28,8 +28,8 @@ struct Pose2D {
 using Polygon = std::vector<Point2>;
 
 struct Box2 {
-  Point2 min;
-  Point2 max;
+  Point2 min{};
+  Point2 max{};
 };
 
 [[nodiscard]] double distance(Point2 a, Point2 b);

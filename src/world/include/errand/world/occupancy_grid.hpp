@@ -25,12 +25,12 @@ enum class MapMode { trinary, scale, raw };
 
 // The contents of a Nav2 map.yaml.
 struct MapMetadata {
-  std::string image;  // as written in the file: relative to the yaml file's folder, or absolute
+  std::string image{};  // as written in the file: relative to the yaml file's folder, or absolute
   double resolution = 0.05;  // metres per cell
-  Pose2D origin;             // pose of the lower-left cell's corner in the map frame
+  Pose2D origin{};             // pose of the lower-left cell's corner in the map frame
   bool negate = false;
   double occupied_thresh = 0.65;
-  double free_thresh = 0.25;
+  double free_thresh = 0.196;  // ROS 1 map_saver's value: 205 (unknown) stays unknown
   MapMode mode = MapMode::trinary;
 };
 
@@ -93,10 +93,10 @@ class OccupancyGrid {
   std::size_t width_ = 0;
   std::size_t height_ = 0;
   double resolution_ = 0.05;
-  Pose2D origin_;
+  Pose2D origin_{};
   double occupied_thresh_ = 0.65;
-  double free_thresh_ = 0.25;
-  std::vector<std::int8_t> cells_;
+  double free_thresh_ = 0.196;
+  std::vector<std::int8_t> cells_{};
 };
 
 // A decoded image: 8- or 16-bit samples, 1 (gray), 2 (gray+alpha), 3 (RGB) or 4 (RGBA)
@@ -106,7 +106,7 @@ struct Image {
   std::size_t height = 0;
   int channels = 1;
   unsigned max_value = 255;  // largest sample value: 255, 65535, or a PGM's maxval
-  std::vector<std::uint16_t> samples;  // width * height * channels, row-major from the top
+  std::vector<std::uint16_t> samples{};  // width * height * channels, row-major from the top
 };
 
 // Decoders for the map images errand reads; `file` names the input in LoadErrors.

@@ -29,19 +29,19 @@ namespace errand::world {
 
 // Which entities a query selects. Empty fields do not filter.
 struct Selector {
-  std::optional<EntityKind> kind;
+  std::optional<EntityKind> kind{};
   // Category name; entities of any descendant category match too (with a knowledge base).
-  std::string category;
+  std::string category{};
   // Room id: entities standing in that room (locations by footprint or declaration, objects
   // through their location or position, people by position, doors joining it).
-  std::string room;
+  std::string room{};
   // Location id: objects on or in that location, people at it.
-  std::string location;
-  std::optional<Relation> relation;  // with `location`: only on, or only in
+  std::string location{};
+  std::optional<Relation> relation{};  // with `location`: only on, or only in
 };
 
 struct NearestResult {
-  EntityRef entity;
+  EntityRef entity{};
   double distance = 0.0;  // metres from the query point to the entity (0 inside a footprint)
 };
 
@@ -52,14 +52,14 @@ struct RoomPathOptions {
 // Rooms from start to goal through doors; doors[i] joins rooms[i] and rooms[i + 1]. length is
 // the walk from the start room's interior point through each door's midpoint to the goal's.
 struct RoomPath {
-  std::vector<std::string> rooms;
-  std::vector<std::string> doors;
+  std::vector<std::string> rooms{};
+  std::vector<std::string> doors{};
   double length = 0.0;
 };
 
 struct RoomLink {
-  std::string door;
-  std::string room;  // the room on the other side
+  std::string door{};
+  std::string room{};  // the room on the other side
   bool open = true;
 };
 
@@ -67,27 +67,27 @@ struct RoomLink {
 class UpdateRequest {
  public:
   struct Remove {
-    std::string id;
+    std::string id{};
   };
   struct MoveObject {
-    std::string id;
-    ObjectPlacement placement;
+    std::string id{};
+    ObjectPlacement placement{};
   };
   struct MovePerson {
-    std::string id;
-    Pose2D position;
-    std::string location;
+    std::string id{};
+    Pose2D position{};
+    std::string location{};
   };
   struct SetDoorOpen {
-    std::string id;
+    std::string id{};
     bool open = true;
   };
   struct SetGrid {
-    OccupancyGrid grid;
+    OccupancyGrid grid{};
   };
   // add: the id must be new. put: adds, or replaces the entity with that id (same kind).
   struct Add {
-    std::variant<Room, Door, Location, Object, Person> entity;
+    std::variant<Room, Door, Location, Object, Person> entity{};
     bool replace = false;
   };
   using Change = std::variant<Add, Remove, MoveObject, MovePerson, SetDoorOpen, SetGrid>;
@@ -112,7 +112,7 @@ class UpdateRequest {
   [[nodiscard]] bool empty() const { return changes_.empty(); }
 
  private:
-  std::vector<Change> changes_;
+  std::vector<Change> changes_{};
 };
 
 struct UpdateResult {
@@ -213,13 +213,13 @@ class World {
   struct Index;
   void rebuild_index();
 
-  SemanticMap map_;
-  OccupancyGrid grid_;
-  std::shared_ptr<const knowledge::KnowledgeBase> knowledge_;
+  SemanticMap map_{};
+  OccupancyGrid grid_{};
+  std::shared_ptr<const knowledge::KnowledgeBase> knowledge_{};
   std::uint64_t revision_ = 0;
   std::uint64_t grid_revision_ = 0;
-  std::unordered_map<std::string, std::uint64_t> entity_revisions_;
-  std::unique_ptr<Index> index_;
+  std::unordered_map<std::string, std::uint64_t> entity_revisions_{};
+  std::unique_ptr<Index> index_{};
 };
 
 // Validation of layers without building a World (the knowledge base may be null: categories

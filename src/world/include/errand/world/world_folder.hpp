@@ -19,8 +19,8 @@ inline constexpr const char* semantic_file_name = "semantic.yaml";
 inline constexpr const char* knowledge_file_name = "knowledge.yaml";
 
 struct LoadedWorld {
-  std::shared_ptr<const knowledge::KnowledgeBase> knowledge;  // default + the folder's knowledge.yaml
-  World world;                                                // already linked to `knowledge`
+  std::shared_ptr<const knowledge::KnowledgeBase> knowledge{};  // default + the folder's knowledge.yaml
+  World world{};                                                // already linked to `knowledge`
 };
 
 // Loads a world folder. Files that do not parse throw LoadError (file, line, reason); what the
