@@ -208,6 +208,11 @@ KnowledgeBase KnowledgeBase::build(std::vector<CategorySpec> specs) {
   for (CategoryId id = 0; id < n; ++id) {
     for (const auto& synonym : specs[id].synonyms) add_word(synonym, id);
   }
+  // Plurals of synonyms ("cupboard" -> "cupboards") come last, so they never shadow a word a
+  // category declared.
+  for (CategoryId id = 0; id < n; ++id) {
+    for (const auto& synonym : specs[id].synonyms) add_word(plural_of(normalize_name(synonym)), id);
+  }
 
   auto order = topological_order(specs, index->parents, index->children);
   index->depths.assign(n, 0);

@@ -31,6 +31,14 @@ PropertyValue plain_scalar_value(const std::string& text) {
   return text;
 }
 
+// One key: value of a mapping. A missing value has no position of its own (yaml-cpp marks it
+// where the next token starts), so errors about it point at the key.
+struct Entry {
+  std::string key;
+  YAML::Node key_node;
+  YAML::Node value;
+};
+
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
@@ -39,9 +47,9 @@ class Reader {
     std::vector<CategorySpec> specs;
     if (!root.IsDefined() || root.IsNull()) return specs;  // an empty file declares nothing
     if (!root.IsMap()) fail(root, "expected a mapping with a 'categories' list at the top");
-    for (const auto& [key, value] : entries(root, {"version", "categories"})) {
+    for (const auto& [key, key_node, value] : entries(root, {"version", "categories"})) {
       if (key == "version") {
-        if (scalar(value, "version") != "1") fail(value, "unsupported knowledge format version (errand reads 1)");
+        if (scalar(value, "version", key_node) != "1") fail(value, "unsupported knowledge format version (errand reads 1)");
       } else if (!value.IsNull()) {
         if (!value.IsSequence()) fail(value, "'categories' must be a list of categories");
         for (const auto& item : value) specs.push_back(read_category(item));
@@ -62,9 +70,8 @@ class Reader {
   }
 
   // The entries of a mapping as (key, value), rejecting unknown and repeated keys.
-  std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& map,
-                                                          std::initializer_list<std::string_view> known) const {
-    std::vector<std::pair<std::string, YAML::Node>> found;
+  std::vector<Entry> entries(const YAML::Node& map, std::initializer_list<std::string_view> known) const {
+    std::vector<Entry> found;
     std::set<std::string> seen;
     for (const auto& entry : map) {
       std::string key = scalar(entry.first, "key");
@@ -74,11 +81,15 @@ class Reader {
         fail(entry.first, "unknown key '" + key + "' (expected one of: " + list + ")");
       }
       if (!seen.insert(key).second) fail(entry.first, "key '" + key + "' is given twice");
-      found.emplace_back(key, entry.second);
+      found.push_back({key, entry.first, entry.second});
     }
     return found;
   }
 
+  std::string scalar(const YAML::Node& node, const std::string& what, const YAML::Node& owner) const {
+    if (node.IsNull()) fail(owner, what + " has no value");
+    return scalar(node, what);
+  }
   std::string scalar(const YAML::Node& node, const std::string& what) const {
     if (node.IsNull()) fail(node, what + " has no value");
     if (!node.IsScalar()) fail(node, what + " must be a single word or phrase, not a list or mapping");
@@ -106,21 +117,23 @@ class Reader {
     CategorySpec spec;
     spec.where = where(node);
     bool named = false;
-    for (const auto& [key, value] : entries(node, {"name", "singular", "plural", "synonyms", "parents", "properties"})) {
+    for (const auto& [key, key_node, value] :
+         entries(node, {"name", "singular", "plural", "synonyms", "parents", "properties"})) {
       if (key == "name") {
-        spec.name = scalar(value, "name");
+        spec.name = scalar(value, "name", key_node);
         named = true;
       } else if (key == "singular") {
-        spec.singular = scalar(value, "singular");
+        spec.singular = scalar(value, "singular", key_node);
       } else if (key == "plural") {
-        spec.plural = scalar(value, "plural");
+        spec.plural = scalar(value, "plural", key_node);
       } else if (key == "synonyms") {
         spec.synonyms = unique(strings(value, "synonyms"));
       } else if (key == "parents") {
         spec.parents = unique(strings(value, "parents"));
       } else if (!value.IsNull()) {
         if (!value.IsMap()) fail(value, "'properties' must be a mapping of key: value");
-        for (const auto& [pkey, pvalue] : entries_any(value)) {
+        for (const auto& [pkey, pkey_node, pvalue] : entries_any(value)) {
+          if (pvalue.IsNull()) fail(pkey_node, "property '" + pkey + "' has no value");
           spec.properties.emplace(pkey, property_value(pvalue, pkey));
         }
       }
@@ -129,13 +142,13 @@ class Reader {
     return spec;
   }
 
-  std::vector<std::pair<std::string, YAML::Node>> entries_any(const YAML::Node& map) const {
-    std::vector<std::pair<std::string, YAML::Node>> found;
+  std::vector<Entry> entries_any(const YAML::Node& map) const {
+    std::vector<Entry> found;
     std::set<std::string> seen;
     for (const auto& entry : map) {
       std::string key = scalar(entry.first, "property key");
       if (!seen.insert(key).second) fail(entry.first, "property '" + key + "' is given twice");
-      found.emplace_back(key, entry.second);
+      found.push_back({key, entry.first, entry.second});
     }
     return found;
   }

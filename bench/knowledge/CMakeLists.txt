@@ -1,0 +1,3 @@
+errand_benchmark(knowledge
+  SOURCES knowledge_bench.cpp
+  DEPENDS errand::knowledge)
