@@ -1,0 +1,613 @@
+#include "errand/sim/body.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "errand/common/text.hpp"
+
+namespace errand::sim {
+namespace {
+
+constexpr const char* operator_id = "operator";
+
+std::optional<double> number(const std::vector<tasks::Parameter>& parameters, std::string_view key) {
+  const std::string* text = tasks::find_parameter(parameters, key);
+  if (!text) return std::nullopt;
+  try {
+    std::size_t used = 0;
+    double value = std::stod(*text, &used);
+    if (used != text->size() || !std::isfinite(value)) return std::nullopt;
+    return value;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+double segment_distance(world::Point2 a, world::Point2 b, world::Point2 p) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double length2 = dx * dx + dy * dy;
+  double t = length2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / length2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return world::distance(p, {a.x + dx * t, a.y + dy * t});
+}
+
+double path_length_of(const std::vector<world::Point2>& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += world::distance(path[i - 1], path[i]);
+  return length;
+}
+
+// Moves `position` along `path` from waypoint `next` by up to `budget` metres; returns the
+// metres moved. `next` ends at path.size() when the end is reached.
+double move_along(world::Point2& position, const std::vector<world::Point2>& path, std::size_t& next,
+                  double budget, double* heading) {
+  double moved = 0.0;
+  while (next < path.size() && budget > 1e-12) {
+    world::Point2 target = path[next];
+    double gap = world::distance(position, target);
+    if (gap > 1e-9 && heading) *heading = std::atan2(target.y - position.y, target.x - position.x);
+    if (gap <= budget) {
+      position = target;
+      budget -= gap;
+      moved += gap;
+      ++next;
+    } else {
+      position.x += (target.x - position.x) * budget / gap;
+      position.y += (target.y - position.y) * budget / gap;
+      moved += budget;
+      budget = 0.0;
+    }
+  }
+  return moved;
+}
+
+}  // namespace
+
+const char* to_string(ArmState state) {
+  switch (state) {
+    case ArmState::home: return "home";
+    case ArmState::moving: return "moving";
+    case ArmState::extended: return "extended";
+  }
+  return "?";
+}
+
+RobotBody::RobotBody(world::World& ground_truth, SimConfig config, FaultConfig faults, std::uint64_t seed)
+    : world_(ground_truth), config_(std::move(config)), faults_(std::move(faults)), random_(seed) {}
+
+// --- Clock ---------------------------------------------------------------------------------
+
+void RobotBody::advance(double now) {
+  const double dt = now - now_;
+  if (dt <= 0.0) return;
+  now_ = now;
+  advance_base(dt);
+  advance_people(dt);
+}
+
+void RobotBody::advance_base(double dt) {
+  if (path_.empty()) return;
+  world::Point2 position = pose_.position();
+  double heading = pose_.yaw;
+  travelled_ += move_along(position, path_, next_waypoint_, config_.robot_speed * dt, &heading);
+  pose_ = {position.x, position.y, heading};
+  if (next_waypoint_ >= path_.size()) {
+    path_.clear();
+    arrived_ = true;
+    carry_held_object();
+  }
+  if (!escorted_.empty() && world_.person(escorted_)) {
+    // The escorted person walks a step behind the robot, and beside it once it stops.
+    world::Point2 behind{pose_.x - std::cos(pose_.yaw) * 0.7, pose_.y - std::sin(pose_.yaw) * 0.7};
+    if (arrived_) behind = free_point_near(pose_.position(), 1.0, room_id()).value_or(behind);
+    move_person(escorted_, behind);
+  }
+}
+
+void RobotBody::advance_people(double dt) {
+  if (walks_.empty()) return;
+  world::UpdateRequest request;
+  for (auto it = walks_.begin(); it != walks_.end();) {
+    const world::Person* person = world_.person(it->first);
+    if (!person) {
+      it = walks_.erase(it);
+      continue;
+    }
+    world::Point2 position = person->position.position();
+    double heading = person->position.yaw;
+    move_along(position, it->second.path, it->second.next, config_.person_speed * dt, &heading);
+    request.move_person(it->first, {position.x, position.y, heading}, "");
+    it = it->second.next >= it->second.path.size() ? walks_.erase(it) : std::next(it);
+  }
+  apply(request);
+  for (const auto& [object, person] : held_by_person_) {
+    if (auto where = world_.position_of(person)) {
+      world::UpdateRequest carry;
+      carry.move_object(object, {"", world::Relation::on, *where});
+      apply(carry);
+    }
+  }
+}
+
+void RobotBody::apply(const world::UpdateRequest& request) {
+  if (!request.empty()) (void)world_.apply(request);
+}
+
+// --- Base ----------------------------------------------------------------------------------
+
+void RobotBody::set_pose(const world::Pose2D& pose) {
+  pose_ = pose;
+  start_position_ = pose.position();
+  stop_base();
+}
+
+std::string RobotBody::room_id() const {
+  const world::Room* room = world_.room_at(pose_.position());
+  return room ? room->id : std::string();
+}
+
+world::Point2 RobotBody::operator_position() const {
+  if (const world::Person* person = world_.person(operator_id)) return person->position.position();
+  return start_position_;
+}
+
+void RobotBody::stop_base() {
+  path_.clear();
+  next_waypoint_ = 0;
+  carry_held_object();
+}
+
+// The planning grid changes with the map and with doors opening or closing, not with people
+// or objects moving, so it is rebuilt only then.
+const GridPlanner& RobotBody::planner() {
+  std::uint64_t key = world_.grid_revision() * 1000003u;
+  for (const auto& door : world_.semantic().doors) {
+    key = key * 31u + (door.open ? 1u : 2u);
+  }
+  if (key == planner_revision_) return planner_;
+  planner_ = GridPlanner(world_.grid(), config_.robot_radius);
+  for (const auto& door : world_.semantic().doors) {
+    if (door.open || door.passage.empty()) continue;
+    world::Point2 a = door.passage.front();
+    world::Point2 b = door.passage.back();
+    if (door.passage.size() < 2 || world::distance(a, b) < 1e-6) {
+      // One point: block a door-wide gap along the wall the two rooms share there.
+      world::Point2 middle = door.midpoint();
+      double angle = 0.0;
+      double best = 1e18;
+      if (const world::Room* room = world_.room(door.room_a)) {
+        const auto& outline = room->outline;
+        for (std::size_t i = 0; i < outline.size(); ++i) {
+          world::Point2 p = outline[i], q = outline[(i + 1) % outline.size()];
+          double gap = segment_distance(p, q, middle);
+          if (gap < best) {
+            best = gap;
+            angle = std::atan2(q.y - p.y, q.x - p.x);
+          }
+        }
+      }
+      const double half = config_.door_width / 2.0;
+      a = {middle.x - std::cos(angle) * half, middle.y - std::sin(angle) * half};
+      b = {middle.x + std::cos(angle) * half, middle.y + std::sin(angle) * half};
+    }
+    planner_.block_segment(a, b);
+  }
+  planner_revision_ = key;
+  return planner_;
+}
+
+std::optional<world::Point2> RobotBody::free_point_near(world::Point2 point, double max_distance,
+                                                        const std::string& room_id) {
+  const GridPlanner& grid = planner();
+  if (grid.empty()) return point;
+  const world::Room* room = room_id.empty() ? nullptr : world_.room(room_id);
+  auto found = grid.nearest_traversable_if(point, max_distance, [&](world::Point2 candidate) {
+    return !room || world::covers(room->outline, candidate);
+  });
+  return found;
+}
+
+std::optional<world::Point2> RobotBody::free_point_in_room(const world::Room& room) {
+  world::Point2 inside = world::interior_point(room.outline);
+  world::Box2 box = world::bounding_box(room.outline);
+  double extent = world::distance(box.min, box.max);
+  return free_point_near(inside, extent, room.id);
+}
+
+std::optional<world::Point2> RobotBody::free_point_before(const world::Location& location) {
+  const GridPlanner& grid = planner();
+  world::Point2 centre = location.footprint.empty() ? world_.position_of(location.id).value_or(world::Point2{})
+                                                    : world::centroid(location.footprint);
+  if (grid.empty()) return centre;
+  double extent = config_.approach_distance;
+  if (!location.footprint.empty()) {
+    world::Box2 box = world::bounding_box(location.footprint);
+    extent += world::distance(box.min, box.max);
+  }
+  auto near_enough = [&](world::Point2 candidate) {
+    return location.footprint.empty() ? world::distance(candidate, centre) <= config_.approach_distance
+                                      : world::distance_to_area(location.footprint, candidate) <= config_.approach_distance;
+  };
+  const world::Room* room = world_.room_of(location.id);
+  if (room) {
+    auto inside = grid.nearest_traversable_if(centre, extent, [&](world::Point2 candidate) {
+      return near_enough(candidate) && world::covers(room->outline, candidate);
+    });
+    if (inside) return inside;
+  }
+  return grid.nearest_traversable_if(centre, extent, near_enough);
+}
+
+std::string RobotBody::place_id(std::string_view word) const {
+  if (word.empty()) return {};
+  if (world_.room(word) || world_.location(word) || world_.door(word)) return std::string(word);
+  for (auto kind : {world::EntityKind::room, world::EntityKind::location, world::EntityKind::door}) {
+    if (auto found = world_.find(word, kind)) return found->id;
+  }
+  return {};
+}
+
+const world::Person* RobotBody::find_person(const tasks::PersonDescription& description) const {
+  if (description.me) return world_.person(operator_id);
+  for (const auto& person : world_.semantic().people) {
+    if (person_matches(person, description)) return &person;
+  }
+  return nullptr;
+}
+
+std::optional<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& info, Refusal& why) {
+  auto x = number(info.parameters, "x");
+  auto y = number(info.parameters, "y");
+  if (x && y) return NavigationGoal{{*x, *y}, "", "the pose (" + std::to_string(*x) + ", " + std::to_string(*y) + ")"};
+  const std::string& word = info.location;
+  if (word.empty() && !info.person.empty()) {
+    if (info.person.me && !world_.person(operator_id)) return NavigationGoal{operator_position(), "", "you"};
+    const world::Person* person = find_person(info.person);
+    if (!person) {
+      why = {std::string(tasks::reason::not_found), "there is nobody like that in this home"};
+      return std::nullopt;
+    }
+    auto spot = free_point_near(person->position.position(), config_.reach, "");
+    if (!spot) {
+      why = {std::string(tasks::reason::unreachable), "there is no free space next to " + person->name};
+      return std::nullopt;
+    }
+    return NavigationGoal{*spot, person->id, person->name.empty() ? person->id : person->name};
+  }
+  if (word.empty()) {
+    why = {std::string(tasks::reason::bad_request), "no place to go was given"};
+    return std::nullopt;
+  }
+  if (same_name(word, "me")) {
+    return NavigationGoal{free_point_near(operator_position(), config_.reach, "").value_or(operator_position()), "", "you"};
+  }
+  const std::string id = place_id(word);
+  std::optional<world::Point2> point;
+  std::string description = "the " + (id.empty() ? std::string(word) : world_.name_of(id));
+  if (const world::Room* room = world_.room(id)) {
+    point = free_point_in_room(*room);
+  } else if (const world::Location* location = world_.location(id)) {
+    point = free_point_before(*location);
+  } else if (const world::Door* door = world_.door(id)) {
+    point = free_point_near(door->midpoint(), config_.approach_distance, "");
+  } else if (auto person = world_.find(word, world::EntityKind::person)) {
+    const world::Person* found = world_.person(person->id);
+    point = free_point_near(found->position.position(), config_.reach, "");
+    description = found->name;
+    if (point) return NavigationGoal{*point, found->id, description};
+  } else {
+    why = {std::string(tasks::reason::not_found), "there is no place called '" + word + "' in this home"};
+    return std::nullopt;
+  }
+  if (!point) {
+    why = {std::string(tasks::reason::unreachable), "there is no free space to stand at " + description};
+    return std::nullopt;
+  }
+  return NavigationGoal{*point, id, description};
+}
+
+std::optional<std::vector<world::Point2>> RobotBody::plan(world::Point2 from, world::Point2 to) {
+  const GridPlanner& grid = planner();
+  if (!grid.empty()) return grid.plan(from, to);
+  // A world without a map: walk from room to room through the doors' midpoints.
+  const world::Room* start = world_.room_at(from);
+  const world::Room* goal = world_.room_at(to);
+  std::vector<world::Point2> path{from};
+  if (start && goal && start != goal) {
+    auto rooms = world_.room_path(start->id, goal->id);
+    if (!rooms) return std::nullopt;
+    for (const auto& door_id : rooms->doors) path.push_back(world_.door(door_id)->midpoint());
+  }
+  path.push_back(to);
+  return path;
+}
+
+bool RobotBody::drive_to(const NavigationGoal& goal, Refusal& why, bool with_faults) {
+  stop_base();
+  arrived_ = false;
+  travelled_ = 0.0;
+  path_length_ = 0.0;
+  for (const auto& target : faults_.unreachable_targets) {
+    if (!with_faults) break;
+    if (!goal.target_id.empty() && (target == goal.target_id || same_name(target, world_.name_of(goal.target_id)))) {
+      why = {std::string(tasks::reason::unreachable), goal.description + " cannot be reached"};
+      return false;
+    }
+  }
+  if (with_faults && chance(faults_.unreachable_rate)) {
+    why = {std::string(tasks::reason::unreachable), "the way to " + goal.description + " is blocked"};
+    return false;
+  }
+  auto path = plan(pose_.position(), goal.point);
+  if (!path) {
+    why = {std::string(tasks::reason::unreachable), "there is no way to " + goal.description};
+    return false;
+  }
+  path_length_ = path_length_of(*path);
+  if (path_length_ <= config_.goal_tolerance) {
+    arrived_ = true;
+    return true;
+  }
+  path_ = std::move(*path);
+  next_waypoint_ = 1;
+  return true;
+}
+
+// --- Arm -----------------------------------------------------------------------------------
+
+void RobotBody::carry_held_object() {
+  if (held_.empty()) return;
+  world::UpdateRequest request;
+  request.move_object(held_, {"", world::Relation::on, pose_.position()});
+  apply(request);
+}
+
+void RobotBody::hold(const std::string& object_id) {
+  held_ = object_id;
+  held_by_person_.erase(object_id);
+  carry_held_object();
+}
+
+void RobotBody::put_held(const std::string& location_id, world::Relation relation) {
+  if (held_.empty()) return;
+  std::optional<world::Point2> where;
+  if (location_id.empty()) where = pose_.position();  // on the floor where the robot stands
+  if (const world::Location* location = world_.location(location_id); location && !location->footprint.empty()) {
+    where = world::interior_point(location->footprint);
+  }
+  world::UpdateRequest request;
+  request.move_object(held_, {location_id, relation, where});
+  apply(request);
+  held_.clear();
+}
+
+void RobotBody::hand_held_to(const std::string& person_id) {
+  if (held_.empty()) return;
+  world::Point2 where = pose_.position();
+  if (auto position = world_.position_of(person_id)) where = *position;
+  world::UpdateRequest request;
+  request.move_object(held_, {"", world::Relation::on, where});
+  apply(request);
+  held_by_person_[held_] = person_id;
+  held_.clear();
+}
+
+std::string RobotBody::holder_of(std::string_view object_id) const {
+  if (!held_.empty() && held_ == object_id) return "robot";
+  auto found = held_by_person_.find(std::string(object_id));
+  return found != held_by_person_.end() ? found->second : std::string();
+}
+
+// --- Perception ----------------------------------------------------------------------------
+
+std::vector<const world::Object*> RobotBody::look_at_objects(const std::string& location_id) {
+  std::vector<const world::Object*> candidates;
+  if (!location_id.empty() && world_.location(location_id)) {
+    candidates = world_.objects({.location = location_id});
+  } else {
+    std::string room = location_id.empty() ? room_id() : location_id;
+    if (!room.empty()) candidates = world_.objects({.room = room});
+  }
+  std::vector<const world::Object*> seen;
+  for (const world::Object* object : candidates) {
+    if (!holder_of(object->id).empty()) continue;
+    if (chance(faults_.perception_miss_rate)) continue;
+    seen.push_back(object);
+  }
+  return seen;
+}
+
+std::vector<const world::Person*> RobotBody::look_at_people(const std::string& place) {
+  std::vector<const world::Person*> candidates;
+  if (const world::Location* location = world_.location(place)) {
+    for (const auto& person : world_.semantic().people) {
+      if (person.location == location->id ||
+          (!location->footprint.empty() &&
+           world::distance_to_area(location->footprint, person.position.position()) <= config_.reach)) {
+        candidates.push_back(&person);
+      }
+    }
+  } else {
+    std::string room = place.empty() ? room_id() : place;
+    if (!room.empty()) candidates = world_.people({.room = room});
+  }
+  std::vector<const world::Person*> seen;
+  for (const world::Person* person : candidates) {
+    if (person->id == operator_id) continue;
+    if (chance(faults_.perception_miss_rate)) continue;
+    seen.push_back(person);
+  }
+  return seen;
+}
+
+bool RobotBody::object_matches(const world::Object& object, std::string_view name, std::string_view category) const {
+  if (!name.empty()) {
+    bool named = object.id == name || same_name(object.name, name) || same_name(learned_name(object.id), name) ||
+                 std::any_of(object.synonyms.begin(), object.synonyms.end(),
+                             [&](const std::string& synonym) { return same_name(synonym, name); });
+    if (!named) return false;
+  }
+  if (!category.empty() && !world_.category_matches(normalize_name(object.category), normalize_name(category)) &&
+      !same_name(object.category, category)) {
+    return false;
+  }
+  return true;
+}
+
+bool RobotBody::person_matches(const world::Person& person, const tasks::PersonDescription& d) const {
+  auto term = [&](const std::string& have, const std::string& want) {
+    return want.empty() || same_name(have, want) ||
+           (!have.empty() && world_.category_matches(normalize_name(have), normalize_name(want)));
+  };
+  if (d.me) return person.id == operator_id || same_name(person.name, operator_id);
+  if (!d.name.empty() && !same_name(person.name, d.name) && person.id != d.name &&
+      !same_name(learned_name(person.id), d.name)) {
+    return false;
+  }
+  if (!term(person.gesture, d.gesture) || !term(person.pose, d.pose)) return false;
+  if (!d.clothing_color.empty() || !d.clothing_garment.empty()) {
+    bool dressed = std::any_of(person.clothing.begin(), person.clothing.end(), [&](const world::Clothing& c) {
+      return term(c.color, d.clothing_color) && term(c.garment, d.clothing_garment);
+    });
+    if (!dressed) return false;
+  }
+  if (!d.at.empty()) {
+    const std::string place = place_id(d.at);
+    if (place.empty()) return false;
+    if (const world::Location* location = world_.location(place)) {
+      bool near = person.location == place ||
+                  (!location->footprint.empty() &&
+                   world::distance_to_area(location->footprint, person.position.position()) <= config_.reach);
+      if (!near) return false;
+    } else {
+      const world::Room* room = world_.room_of(person.id);
+      if (!room || room->id != place) return false;
+    }
+  }
+  return true;
+}
+
+const world::Object* RobotBody::recognise_object(const std::vector<const world::Object*>& seen,
+                                                 std::string_view name, std::string_view category) {
+  const world::Object* match = nullptr;
+  std::vector<const world::Object*> others;
+  for (const world::Object* object : seen) {
+    if (object_matches(*object, name, category)) {
+      if (!match) match = object;
+    } else {
+      others.push_back(object);
+    }
+  }
+  if (match && !others.empty() && chance(faults_.misclassification_rate)) return others[pick(others.size())];
+  return match;
+}
+
+bool RobotBody::can_inspect(const std::string& place) const {
+  if (place.empty()) return true;
+  if (world_.room(place)) return room_id() == place;
+  if (const world::Location* location = world_.location(place)) {
+    if (location->footprint.empty()) {
+      auto where = world_.position_of(place);
+      return where && world::distance(*where, pose_.position()) <= config_.reach;
+    }
+    return world::distance_to_area(location->footprint, pose_.position()) <= config_.reach;
+  }
+  return false;
+}
+
+double RobotBody::distance_to_person(const world::Person& person) const {
+  return world::distance(person.position.position(), pose_.position());
+}
+
+// --- People --------------------------------------------------------------------------------
+
+bool RobotBody::walk_person_to(const std::string& person_id, world::Point2 goal, Refusal& why) {
+  const world::Person* person = world_.person(person_id);
+  if (!person) {
+    why = {std::string(tasks::reason::not_found), "that person is not here"};
+    return false;
+  }
+  auto path = plan(person->position.position(), goal);
+  if (!path) {
+    why = {std::string(tasks::reason::unreachable), person->name + " cannot get there"};
+    return false;
+  }
+  walks_[person_id] = Walk{std::move(*path), 1};
+  return true;
+}
+
+void RobotBody::stop_people() {
+  walks_.clear();
+  escorted_.clear();
+}
+
+bool RobotBody::person_walking(const std::string& person_id) const { return walks_.count(person_id) > 0; }
+
+void RobotBody::move_person(const std::string& person_id, world::Point2 position) {
+  const world::Person* person = world_.person(person_id);
+  if (!person) return;
+  world::UpdateRequest request;
+  request.move_person(person_id, {position.x, position.y, person->position.yaw}, "");
+  apply(request);
+}
+
+// --- Speech --------------------------------------------------------------------------------
+
+void RobotBody::say(const std::string& text) {
+  SpeechLine line{now_, text};
+  speech_log_.push_back(line);
+  if (speech_output_) speech_output_(line);
+}
+
+double RobotBody::speech_duration(const std::string& text) const {
+  return std::max(0.5, static_cast<double>(split_words(text).size()) / config_.words_per_second);
+}
+
+void RobotBody::script_answers(const std::vector<std::string>& answers) {
+  scripted_.insert(scripted_.end(), answers.begin(), answers.end());
+}
+
+std::optional<std::string> RobotBody::next_heard() {
+  if (!scripted_.empty()) {
+    std::string heard = scripted_.front();
+    scripted_.pop_front();
+    return heard;
+  }
+  if (config_script_next_ < config_.hear_script.size()) return config_.hear_script[config_script_next_++];
+  return std::nullopt;
+}
+
+std::string RobotBody::learned_name(const std::string& entity_id) const {
+  auto found = learned_.find(entity_id);
+  return found != learned_.end() ? found->second : std::string();
+}
+
+// --- Chance --------------------------------------------------------------------------------
+
+// Uniform in [0, 1) from the top 53 bits: the same numbers on every standard library, unlike
+// std::uniform_real_distribution.
+double RobotBody::uniform() { return static_cast<double>(random_() >> 11) * 0x1.0p-53; }
+
+bool RobotBody::chance(double probability) {
+  if (probability <= 0.0) return false;
+  return uniform() < probability;
+}
+
+std::size_t RobotBody::pick(std::size_t count) {
+  if (count <= 1) return 0;
+  return static_cast<std::size_t>(uniform() * static_cast<double>(count)) % count;
+}
+
+bool RobotBody::freezes(const std::string& task_type) {
+  if (std::find(faults_.frozen_tasks.begin(), faults_.frozen_tasks.end(), task_type) != faults_.frozen_tasks.end()) {
+    return true;
+  }
+  return chance(faults_.freeze_rate);
+}
+
+void RobotBody::decorate(tasks::TaskStatus& status) const {
+  status.robot_pose = {pose_.x, pose_.y, pose_.yaw};
+  status.holding = held_;
+}
+
+}  // namespace errand::sim

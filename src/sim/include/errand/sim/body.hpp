@@ -1,0 +1,193 @@
+#pragma once
+// The simulated robot's body and the world it acts on: the ground truth (the sim's own copy of
+// the World, which may differ from the planner's map), the base with its path, the arm and what
+// it holds, perception with seeded faults, speech out and scripted speech in, and the people who
+// walk when followed or guided. Sim tasks (src/sim/tasks/) drive it; SimulatedRobot owns it.
+//
+// Everything random draws from one generator seeded by the caller, in the order the tasks ask,
+// so a run with the same seed, world, config and messages is the same run.
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <optional>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "errand/sim/config.hpp"
+#include "errand/sim/grid_planner.hpp"
+#include "errand/tasks/messages.hpp"
+#include "errand/world/world.hpp"
+
+namespace errand::sim {
+
+struct SpeechLine {
+  double time = 0.0;  // simulated seconds
+  std::string text;
+};
+
+enum class ArmState { home, moving, extended };
+[[nodiscard]] const char* to_string(ArmState state);
+
+// A place the base can drive to, and what it stands for.
+struct NavigationGoal {
+  world::Point2 point;
+  std::string target_id;    // room, location or person id; empty for a bare pose or the operator
+  std::string description;  // for messages: "the kitchen", "Jane"
+};
+
+// Why something could not be done: a reason code of tasks::reason and a sentence.
+struct Refusal {
+  std::string reason;
+  std::string info;
+};
+
+class RobotBody {
+ public:
+  RobotBody(world::World& ground_truth, SimConfig config, FaultConfig faults, std::uint64_t seed);
+
+  // --- Clock and updates ----------------------------------------------------------------
+  // Moves the base along its path and walking people along theirs, up to `now`.
+  void advance(double now);
+  [[nodiscard]] double now() const { return now_; }
+
+  // --- Base -----------------------------------------------------------------------------
+  [[nodiscard]] const world::Pose2D& pose() const { return pose_; }
+  void set_pose(const world::Pose2D& pose);
+  [[nodiscard]] std::string room_id() const;  // empty outside every room
+  // Where a target is: a room, a location, a person (by id, name or description), "me", or a
+  // pose given as parameters x, y. Fails with not_found or unreachable.
+  [[nodiscard]] std::optional<NavigationGoal> resolve_goal(const tasks::TaskInfo& info, Refusal& why);
+  // Plans a path to the goal and starts driving; fails with "unreachable" (no path, a closed
+  // door in the way, or the fault config when `with_faults`).
+  [[nodiscard]] bool drive_to(const NavigationGoal& goal, Refusal& why, bool with_faults = true);
+  [[nodiscard]] bool driving() const { return !path_.empty(); }
+  [[nodiscard]] bool arrived() const { return arrived_; }
+  [[nodiscard]] double path_length() const { return path_length_; }
+  [[nodiscard]] double travelled() const { return travelled_; }
+  void stop_base();
+  // The operator ("me"): a person called "operator" in the world, else where the robot started.
+  [[nodiscard]] world::Point2 operator_position() const;
+
+  // --- Arm ------------------------------------------------------------------------------
+  [[nodiscard]] ArmState arm() const { return arm_; }
+  void set_arm(ArmState state) { arm_ = state; }
+  [[nodiscard]] const std::string& held_object() const { return held_; }
+  // Takes the object into the hand (the world's placement follows the robot from then on).
+  void hold(const std::string& object_id);
+  // Puts the held object on or in a location.
+  void put_held(const std::string& location_id, world::Relation relation);
+  // Hands the held object to a person, who holds it from then on.
+  void hand_held_to(const std::string& person_id);
+  // Who holds an object: "robot", a person's id, or empty when it stands somewhere.
+  [[nodiscard]] std::string holder_of(std::string_view object_id) const;
+
+  // --- Perception -----------------------------------------------------------------------
+  // The objects the robot sees: those on the location (when given) or in the robot's room,
+  // each missed with the fault config's miss rate. Held objects are not in view.
+  [[nodiscard]] std::vector<const world::Object*> look_at_objects(const std::string& location_id);
+  [[nodiscard]] std::vector<const world::Person*> look_at_people(const std::string& room_or_location_id);
+  // Does the object match a name-or-id and/or a category (with the knowledge base)?
+  [[nodiscard]] bool object_matches(const world::Object& object, std::string_view name, std::string_view category) const;
+  [[nodiscard]] bool person_matches(const world::Person& person, const tasks::PersonDescription& description) const;
+  // The first match among what is seen; with the misclassification rate, another object seen
+  // is taken for it instead (the wrong object recognised).
+  [[nodiscard]] const world::Object* recognise_object(const std::vector<const world::Object*>& seen,
+                                                      std::string_view name, std::string_view category);
+  // Resolves a room or location word (id or name) to its id; empty when unknown.
+  [[nodiscard]] std::string place_id(std::string_view word) const;
+  // Is the robot where it can see or reach `place_id` (in that room, or within reach of that
+  // location's footprint)? Empty place: anywhere.
+  [[nodiscard]] bool can_inspect(const std::string& place_id) const;
+  [[nodiscard]] double distance_to_person(const world::Person& person) const;
+
+  // --- People ---------------------------------------------------------------------------
+  // Makes the person walk along a path at the people speed (follow) or stay at the robot's
+  // side (guide: they follow the robot).
+  [[nodiscard]] bool walk_person_to(const std::string& person_id, world::Point2 goal, Refusal& why);
+  void escort(const std::string& person_id) { escorted_ = person_id; }
+  void stop_people();
+  [[nodiscard]] bool person_walking(const std::string& person_id) const;
+  void move_person(const std::string& person_id, world::Point2 position);
+  [[nodiscard]] const std::string& escorted() const { return escorted_; }
+
+  // --- Speech ---------------------------------------------------------------------------
+  void say(const std::string& text);
+  [[nodiscard]] double speech_duration(const std::string& text) const;
+  [[nodiscard]] const std::vector<SpeechLine>& speech_log() const { return speech_log_; }
+  void set_speech_output(std::function<void(const SpeechLine&)> output) { speech_output_ = std::move(output); }
+  // What hear takes next: answers set by the caller first, then the config's hear_script.
+  void script_answers(const std::vector<std::string>& answers);
+  [[nodiscard]] std::optional<std::string> next_heard();
+
+  // --- Memory ---------------------------------------------------------------------------
+  void remember(const std::string& entity_id, const std::string& name) { learned_[entity_id] = name; }
+  [[nodiscard]] std::string learned_name(const std::string& entity_id) const;
+
+  // --- Faults and chance ----------------------------------------------------------------
+  [[nodiscard]] bool chance(double probability);  // one draw; false for probability <= 0
+  [[nodiscard]] std::size_t pick(std::size_t count);
+  [[nodiscard]] bool freezes(const std::string& task_type);
+
+  [[nodiscard]] world::World& world() { return world_; }
+  [[nodiscard]] const world::World& world() const { return world_; }
+  [[nodiscard]] const SimConfig& config() const { return config_; }
+  [[nodiscard]] const FaultConfig& faults() const { return faults_; }
+  void set_faults(FaultConfig faults) { faults_ = std::move(faults); }
+
+  // Fills robot_pose and holding into a status.
+  void decorate(tasks::TaskStatus& status) const;
+
+ private:
+  struct Walk {
+    std::vector<world::Point2> path;
+    std::size_t next = 0;
+  };
+  const GridPlanner& planner();
+  [[nodiscard]] std::optional<std::vector<world::Point2>> plan(world::Point2 from, world::Point2 to);
+  [[nodiscard]] std::optional<world::Point2> free_point_near(world::Point2 point, double max_distance,
+                                                             const std::string& room_id);
+  [[nodiscard]] std::optional<world::Point2> free_point_in_room(const world::Room& room);
+  [[nodiscard]] std::optional<world::Point2> free_point_before(const world::Location& location);
+  [[nodiscard]] const world::Person* find_person(const tasks::PersonDescription& description) const;
+  void advance_base(double dt);
+  void advance_people(double dt);
+  void carry_held_object();
+  void apply(const world::UpdateRequest& request);
+  [[nodiscard]] double uniform();
+
+  world::World& world_;
+  SimConfig config_;
+  FaultConfig faults_;
+  std::mt19937_64 random_;
+  double now_ = 0.0;
+
+  world::Pose2D pose_{};
+  world::Point2 start_position_{};
+  std::vector<world::Point2> path_;
+  std::size_t next_waypoint_ = 0;
+  double path_length_ = 0.0;
+  double travelled_ = 0.0;
+  bool arrived_ = false;
+
+  ArmState arm_ = ArmState::home;
+  std::string held_;
+  std::map<std::string, std::string> held_by_person_;  // object id -> person id
+
+  std::map<std::string, Walk> walks_;  // person id -> their walk
+  std::string escorted_;
+
+  std::vector<SpeechLine> speech_log_;
+  std::function<void(const SpeechLine&)> speech_output_;
+  std::deque<std::string> scripted_;
+  std::size_t config_script_next_ = 0;
+  std::map<std::string, std::string> learned_;
+
+  GridPlanner planner_;
+  std::uint64_t planner_revision_ = ~std::uint64_t{0};
+};
+
+}  // namespace errand::sim

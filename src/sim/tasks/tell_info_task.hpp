@@ -1,0 +1,47 @@
+#pragma once
+// tell_info: finds the person described by `person` (the "about" of the frame; at
+// `person.at` or `location`) and tells their name, pose or gesture (parameter "info"). The
+// robot asks a person their name, so names are always known. The recipient (parameters
+// to_person_*, or "me") is where the planner takes the robot before or after; the sentence is
+// said here. Results: person_id, info, value, said.
+
+#include "tasks/find_person_task.hpp"
+
+namespace errand::sim {
+
+class TellInfoTask : public PersonLookingTask {
+ public:
+  using PersonLookingTask::PersonLookingTask;
+
+ protected:
+  void begin(const tasks::TaskInfo& info, double now) override {
+    what_ = normalize_name(parameter("info"));
+    if (what_ != "name" && what_ != "pose" && what_ != "gesture") {
+      return fail(tasks::reason::bad_request, "I can tell a name, a pose or a gesture, not '" + what_ + "'");
+    }
+    if (start_looking(info, now)) set_info("looking at the person");
+  }
+
+  void step(double now) override {
+    set_progress(action_progress(now));
+    if (busy(now)) return;
+    const world::Person* person = look(info().person);
+    if (!person) return;
+    std::string value = what_ == "name" ? person->name : what_ == "pose" ? person->pose : person->gesture;
+    std::string sentence;
+    if (what_ == "name") sentence = "The person's name is " + value + ".";
+    else if (value.empty()) sentence = "The person is not making any " + what_ + ".";
+    else sentence = "The person is " + normalize_name(value) + ".";
+    body().say(sentence);
+    set_result("person_id", person->id);
+    set_result("info", what_);
+    set_result("value", value);
+    set_result("said", sentence);
+    succeed(sentence);
+  }
+
+ private:
+  std::string what_;
+};
+
+}  // namespace errand::sim

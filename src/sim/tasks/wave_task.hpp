@@ -1,0 +1,28 @@
+#pragma once
+// wave: raises the arm and waves (parameter "times", default 3, one second each), then the
+// cleanup brings the arm home. Refused with a full hand. The worked example of
+// docs/adding-a-task.md.
+
+#include "errand/sim/sim_task.hpp"
+
+namespace errand::sim {
+
+class WaveTask : public SimTask {
+ public:
+  using SimTask::SimTask;
+
+ protected:
+  void begin(const tasks::TaskInfo&, double now) override {
+    if (!body().held_object().empty()) return fail(tasks::reason::hand_full, "I cannot wave while holding something");
+    const int times = std::atoi(parameter("times", "3").c_str());
+    if (times < 1 || times > 20) return fail(tasks::reason::bad_request, "times must be 1 to 20");
+    body().set_arm(ArmState::extended);
+    busy_for(times * 1.0, now);
+  }
+  void step(double now) override {
+    set_progress(action_progress(now));
+    if (!busy(now)) succeed("I waved");
+  }
+};
+
+}  // namespace errand::sim
