@@ -6,3 +6,14 @@ errand_module(world
   DEPENDS errand::common errand::knowledge yaml-cpp Boost::boost PNG::PNG)
 # Boost 1.74's Geometry includes headers that Boost itself has deprecated.
 target_compile_definitions(errand_world PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
+
+errand_tests(world
+  SOURCES
+    tests/geometry_test.cpp
+    tests/occupancy_grid_test.cpp
+    tests/semantic_file_test.cpp
+    tests/queries_test.cpp
+    tests/validation_test.cpp
+    tests/updates_test.cpp
+    tests/world_folder_test.cpp
+  DEPENDS errand::world)

@@ -1,0 +1,125 @@
+#include <gtest/gtest.h>
+
+#include "errand/world/semantic_file.hpp"
+#include "test_support.hpp"
+
+namespace errand::world {
+namespace {
+
+const char* const example = R"(version: 1
+name: tiny flat
+rooms:
+  - id: kitchen
+    synonyms: [cookery]
+    outline: [[0, 0], [4, 0], [4, 3], [0, 3]]
+  - id: hall
+    name: entrance hall
+    category: entrance_hall
+    outline: [[4, 0], [6, 0], [6, 3], [4, 3]]
+doors:
+  - id: kitchen_door
+    rooms: [kitchen, hall]
+    passage: [4, 1.5]
+    open: false
+locations:
+  - id: counter
+    category: counter
+    room: kitchen
+    footprint: [[0, 0], [2, 0], [2, 0.6], [0, 0.6]]
+    placeable: true
+    volumes: [on]
+objects:
+  - id: cup
+    category: cup
+    size: [0.08, 0.08, 0.1]
+    weight: 0.2
+    on: counter
+  - id: ball
+    category: toy
+    at: [1, 2]
+people:
+  - id: ann
+    name: Ann
+    pose: standing
+    gesture: waving
+    clothing:
+      - {color: red, garment: t shirt}
+    position: [3, 2]
+    answers:
+      what is your name: Ann
+)";
+
+TEST(SemanticFile, ReadsEveryLayer) {
+  SemanticMap map = parse_semantic_yaml(example, "semantic.yaml");
+  EXPECT_EQ(map.name, "tiny flat");
+  ASSERT_EQ(map.rooms.size(), 2u);
+  EXPECT_EQ(map.rooms[0].name, "kitchen");  // defaults to the id
+  EXPECT_EQ(map.rooms[0].category, "room");
+  EXPECT_EQ(map.rooms[0].synonyms, (std::vector<std::string>{"cookery"}));
+  EXPECT_EQ(map.rooms[1].name, "entrance hall");
+  EXPECT_EQ(map.rooms[0].outline.size(), 4u);
+  ASSERT_EQ(map.doors.size(), 1u);
+  EXPECT_EQ(map.doors[0].passage, (std::vector<Point2>{{4, 1.5}}));
+  EXPECT_FALSE(map.doors[0].open);
+  ASSERT_EQ(map.locations.size(), 1u);
+  EXPECT_TRUE(map.locations[0].placeable);
+  EXPECT_EQ(map.locations[0].volumes, (std::vector<Relation>{Relation::on}));
+  ASSERT_EQ(map.objects.size(), 2u);
+  EXPECT_EQ(map.objects[0].placement.location, "counter");
+  EXPECT_EQ(map.objects[0].placement.relation, Relation::on);
+  EXPECT_DOUBLE_EQ(*map.objects[0].weight, 0.2);
+  EXPECT_EQ(map.objects[1].placement.position, (Point2{1, 2}));
+  EXPECT_FALSE(map.objects[1].size);
+  ASSERT_EQ(map.people.size(), 1u);
+  EXPECT_EQ(map.people[0].clothing, (std::vector<Clothing>{{"red", "t shirt"}}));
+  EXPECT_EQ(map.people[0].position, (Pose2D{3, 2, 0}));
+  EXPECT_EQ(map.people[0].answers.at("what is your name"), "Ann");
+}
+
+TEST(SemanticFile, WritingAndReadingGivesTheSameMap) {
+  SemanticMap map = testing::test_home();
+  map.rooms[0].outline[0] = {0.1, -1e-7};  // numbers that need every digit
+  map.people[0].answers["null"] = "~";      // words YAML would read as nothing
+  std::string text = to_semantic_yaml(map);
+  EXPECT_EQ(parse_semantic_yaml(text, "round.yaml"), map);
+  SemanticMap example_map = parse_semantic_yaml(example, "semantic.yaml");
+  EXPECT_EQ(parse_semantic_yaml(to_semantic_yaml(example_map), "again.yaml"), example_map);
+}
+
+TEST(SemanticFile, AnEmptyFileIsAnEmptyWorld) {
+  EXPECT_EQ(parse_semantic_yaml("", "empty.yaml"), SemanticMap{});
+  EXPECT_EQ(parse_semantic_yaml("# nothing yet\n", "empty.yaml"), SemanticMap{});
+}
+
+std::size_t error_line(const std::string& text) {
+  try {
+    (void)parse_semantic_yaml(text, "semantic.yaml");
+  } catch (const LoadError& error) {
+    EXPECT_EQ(error.where().file, "semantic.yaml");
+    return error.where().line;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return 0;
+}
+
+TEST(SemanticFile, ShapeErrorsNameTheLine) {
+  EXPECT_EQ(error_line("rooms:\n  - id: a\n    outline: [[0, 0], [1]]\n"), 3u);
+  EXPECT_EQ(error_line("rooms:\n  - name: a\n    outline: []\n"), 2u);                  // no id
+  EXPECT_EQ(error_line("rooms:\n  - id: a\n    outlin: [[0, 0]]\n"), 3u);               // typo
+  EXPECT_EQ(error_line("objects:\n  - id: a\n    on: t\n    at: [1, 2]\n"), 2u);         // two places
+  EXPECT_EQ(error_line("objects:\n  - id: a\n    category: b\n"), 2u);                   // no place
+  EXPECT_EQ(error_line("objects:\n  - id: a\n    at: [1, 2]\n    weight: heavy\n"), 4u);
+  EXPECT_EQ(error_line("locations:\n  - id: a\n    volumes: [under]\n"), 3u);
+  EXPECT_EQ(error_line("doors:\n  - id: d\n    rooms: [a]\n    passage: [1, 1]\n"), 3u);
+  EXPECT_EQ(error_line("people:\n  - id: p\n    position: [1]\n"), 3u);
+  EXPECT_EQ(error_line("people:\n  - id: p\n    position: [1, 2]\n    answers: [x]\n"), 4u);
+  EXPECT_EQ(error_line("rooms: 3\n"), 1u);
+  EXPECT_EQ(error_line("version: 2\n"), 1u);
+  EXPECT_EQ(error_line("rooms:\n  - id: [a, b]\n"), 2u);
+  EXPECT_GT(error_line("rooms: [\n"), 0u);                                                // syntax
+  EXPECT_GT(error_line("- just\n- a list\n"), 0u);
+  EXPECT_EQ(error_line("rooms:\n  - id: a\n    outline: [[0, .nan], [1, 1], [0, 1]]\n"), 3u);
+}
+
+}  // namespace
+}  // namespace errand::world
