@@ -50,12 +50,12 @@ struct SimConfig {
 
 struct FaultConfig {
   double unreachable_rate = 0.0;            // chance a navigation reports "unreachable"
-  std::vector<std::string> unreachable_targets;  // ids or names that are never reachable
+  std::vector<std::string> unreachable_targets{};  // ids or names that are never reachable
   double grasp_failure_rate = 0.0;          // chance a grasp reports "grasp_failed"
   double perception_miss_rate = 0.0;        // chance each thing in view is not seen
   double misclassification_rate = 0.0;     // chance a wrong object is taken for the one sought
   double freeze_rate = 0.0;                 // chance a run never reports (the planner's timeout ends it)
-  std::vector<std::string> frozen_tasks;    // task types whose every run freezes
+  std::vector<std::string> frozen_tasks{};  // task types whose every run freezes
 };
 
 // How questions are compared: normalize_name without punctuation ("What is X?" = "what is x").
