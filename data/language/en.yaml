@@ -1,0 +1,200 @@
+# errand's English language file: the words of commands that are not names of things in a world.
+# Names of rooms, locations, objects, categories, people and person attributes come from the
+# world and the knowledge base. Phrases are lower case; apostrophes are dropped ("i'd" -> "id").
+# A phrase may appear under several keys: the parser decides by the words around it (the verb
+# "take" is grab with an object and guide with a person). See docs/language.md.
+
+# Verb classes. The parser knows what each class means; add words to a class freely.
+verbs:
+  navigate: [go, navigate, move, drive, walk, head, proceed, travel, "make your way", "get yourself",
+             going, "head over", "go over", "come"]
+  find: [find, locate, "look for", "search for", "seek", "spot", "look around for", "search the room for",
+         "try to find", finding, locating, "look out for", "find out where", detect, "check for"]
+  meet: [meet, "meet with", "go meet", "meet up with", meeting]
+  grab: [take, grab, grasp, grip, get, fetch, "pick up", collect, retrieve, obtain, "pick", taking,
+         grabbing, fetching, getting, "get hold of", "take hold of"]
+  bring: [bring, deliver, give, hand, carry, serve, "hand over", "pass", bringing, delivering,
+          giving, "bring over", "bring back", return]
+  want: ["i want", "i need", "i would like", "id like", "i wish to have", "i would love"]
+  place: [put, place, set, release, drop, leave, "put down", "set down", store, placing, putting,
+          "put away"]
+  greet: [greet, salute, "say hello to", "say hi to", "introduce yourself to", "introduce yourself",
+          "present yourself to", "present yourself", "wave to", "wave at", "greeting"]
+  follow: [follow, "go after", "walk behind", "walk after", trail, following, "come after", "tail"]
+  guide: [guide, escort, lead, take, bring, accompany, "show the way", guiding, escorting, leading,
+          taking, accompanying, conduct, usher, walk]
+  talk: [say, tell, speak, talk, state, inform, report, "let know", announce, telling, saying, share]
+  answer: [answer, "respond to", "reply to", respond, reply, answering, "solve"]
+  count: [count, counting]
+  hear: [hear, listen, "listen to", "wait for"]
+  stop: [stop, abort, halt, cancel, "stop everything"]
+  continue: [continue, resume, "go on", "carry on", "keep going"]
+
+# Tasks whose frame is just the task and one person or object: add a task here to get
+# {"task": <task>, "person": ...} or {"task": <task>, "object": ...} with no code change.
+simple_tasks:
+  learn: [learn, memorize, memorise, remember, "get to know", "learn the face of"]
+  recognize: [recognize, recognise, identify, "find out who"]
+
+prepositions:
+  to: [to, into, towards, toward, "over to", "up to", "to go to", "all the way to", until, till]
+  from: [from, "out of", "off", "away from", "off of"]
+  on: [on, onto, upon, "on top of", "over"]
+  at: [at, in, inside, near, by, beside, "next to", within, "close to", around, "located at",
+       "located in", "standing at", "standing by", "sitting at", "over at", "in the area of", "close by"]
+  of: [of]
+  with: [with]
+  for: [for]
+
+pronouns:
+  it: [it, "that one", "this one"]
+  person: [them, him, her, they, "that person", "this person", "the same person"]
+  me: [me, myself, "to me", "us", "the operator", "the user"]
+  here: [here, "in front of you", "in front of the robot", "right here"]
+  there: [there, "that place", "that spot", "over there"]
+  self: [yourself, you]
+
+words:
+  article: [the, a, an, some, any, one, these, those, my, another, "a single", "an available",
+            every, each, all]
+  filler: [please, kindly, now, quickly, "right now", robot, "hey robot", "ok robot", "okay robot", hey,
+           "could you", "can you", "would you", "will you", "could you please", "can you please",
+           "would you please", "would you kindly", "i would like you to", "id like you to",
+           "i want you to", "i need you to", "would you mind", "be so kind as to", "go ahead and",
+           just, "first", "first of all", "start by", "begin by", "to start", "once there", "when you get there",
+           "once you are there", "when there", "there are", "there is", "are there", "is there",
+           "what", "which", "what is", "whats", "which is",
+           "make sure to", "make sure you", "try to", "i", "go and",
+           "exactly", "currently", "located",
+           "actually", "immediately",
+           "again", "pls", "thanks", "thank you", "it is", "its", "available", "up"]
+  connective: [and, then, "and then", "after that", afterwards, afterward, next, finally, "once done",
+               "when done", "after which", "once you have done that", "when you are done", "lastly",
+               also, plus, "followed by", "and after that", "then please", "once finished",
+               "subsequently", "once youve done that", "after this", "and finally", "and also"]
+  person_noun: [person, someone, somebody, man, woman, guy, lady, individual, human, guest, visitor,
+                anyone, anybody, whoever, "the one", "people", persons, men, women, guests,
+                individuals, humans, visitors, folks, "everyone", "everybody", "ones", "kid",
+                "child", "boy", "girl", "gentleman"]
+  person_plural: [people, persons, men, women, guests, individuals, humans, visitors, folks, everyone,
+                  everybody, ones]
+  object_noun: [object, objects, thing, things, item, items, something, anything, stuff]
+  wearing: [wearing, "dressed in", wears, "who wears", "that wears", "clad in", "who has on",
+            "that has on", "sporting", "having on", "who is wearing", "wear"]
+  relative: [who, that, which, whos, thats, "who is", "that is", is, are, "who are", "that are",
+             "somewhere", "while", "being"]
+  count: ["how many", "the number of", "number of", "how much", "the amount of", "count of"]
+  condition: [if, "in case", "should", "when", "whenever", "unless"]
+  negation: [cannot, cant, "can not", "are unable to", "fail to", "dont", "do not", "couldnt", "could not",
+             not, "are not able to", "arent able to", "unable to", "fails to", "doesnt", "does not",
+             "no", "wont", "is not", "isnt", "there is no", "theres no"]
+  otherwise: [otherwise, "or else", "if not", else, instead, "if that fails", "if you cant",
+              "if you cannot", "failing that", "if it fails", "if this fails", "if that is not possible",
+              "if it is not possible", "if not possible", "alternatively", "if you can not"]
+  number: [two, three, four, five, six, seven, eight, nine, ten, "1", "2", "3", "4", "5"]
+  # Never taken for a misheard name: ordinary words that happen to be close to one.
+  known_words: [waiting, being, bottle, please, carefully, politely, nearby, near, there, where, when,
+                while, kind, room, spot, area, place, table, cool, look, book, good, food, moving, making,
+                taking, waking, calling, sitting, saying, telling, having, holding, hiding, liking,
+                person, persons, arm, arms, hand, hands, left, right, up, down, raised, lifted, raising,
+                lifting, pointing, waving, standing, lying, laying, seated, sat, sit, stand, lie, after,
+                before, what, which, whom, whose, there, their, his, her, its, your, our, time, today,
+                tomorrow, day, date, week, month, team, name, names, country, affiliation, about,
+                something, joke, hello, hi, goodbye, bye, lisa, next, task, yes, no, okay, alright,
+                sure, thanks, thank, you, yourself, let, lets, know, want, need, like, would, could,
+                should, shall, will, must, may, might, can, cant, cannot, also, every, each, all, both,
+                either, neither, other, others, another, same, different, front, back, behind,
+                beside, inside, outside, top, bottom, side, them, they, those, these, this, that]
+
+properties:
+  biggest: [biggest, "the biggest"]
+  largest: [largest]
+  smallest: [smallest, tiniest, littlest]
+  heaviest: [heaviest]
+  lightest: [lightest]
+  thinnest: [thinnest, slimmest, skinniest, narrowest]
+
+info:
+  name: [name, "name of", called]
+  pose: [pose, posture, "body pose", position]
+  gesture: [gesture, "hand gesture"]
+
+answer_kinds:
+  question: [question, questions, "question of", "inquiry"]
+  quiz: [quiz, quizzes, "quiz question", riddle, trivia]
+
+# Extra ways to say knowledge-base attributes (the knowledge base lists the usual ones).
+# "their" in a phrase also matches "his", "her", "the" and nothing.
+attribute_phrases:
+  gesture:
+    waving: [waving, "waving their hand", "waving their hands", "who waves", "waves", "waving at me",
+             "waving hello", "that waves", "with a waving hand"]
+    raising_left_arm: ["raising their left arm", "raising their left hand", "with their left arm up",
+                       "with their left arm raised", "with their left hand up", "with their left hand raised",
+                       "left arm raised", "left arm up", "left hand up", "left hand raised",
+                       "lifting their left arm", "holding up their left arm", "holding their left arm up",
+                       "who raises their left arm", "that raises their left arm", "raises their left arm",
+                       "with a raised left arm", "with raised left arm", "with their left arm in the air"]
+    raising_right_arm: ["raising their right arm", "raising their right hand", "with their right arm up",
+                        "with their right arm raised", "with their right hand up", "with their right hand raised",
+                        "right arm raised", "right arm up", "right hand up", "right hand raised",
+                        "lifting their right arm", "holding up their right arm", "holding their right arm up",
+                        "who raises their right arm", "that raises their right arm", "raises their right arm",
+                        "with a raised right arm", "with raised right arm", "with their right arm in the air"]
+    pointing_left: ["pointing to the left", "pointing left", "pointing leftward", "pointing leftwards",
+                    "who points left", "points to the left", "points left", "pointing towards the left",
+                    "pointing at the left", "pointing to their left"]
+    pointing_right: ["pointing to the right", "pointing right", "pointing rightward", "pointing rightwards",
+                     "who points right", "points to the right", "points right", "pointing towards the right",
+                     "pointing at the right", "pointing to their right"]
+  pose:
+    sitting: [sitting, seated, "sitting down", "who sits", "sits", "sat down", "taking a seat"]
+    standing: [standing, "standing up", "who stands", "stands", "on their feet", upright]
+    lying: [lying, "lying down", laying, "laying down", "who lies", "lies", "lying on the floor",
+            "reclining"]
+  topic:
+    self_introduction: ["something about yourself", "about yourself", "who you are", "your introduction",
+                        "a few words about yourself", "introduce yourself", "your self introduction",
+                        "a bit about yourself", "something about you"]
+    time: ["the time", time, "what time it is", "the current time", "what the time is", "the hour",
+           "whats the time", "what time is it"]
+    date_today: ["what day is today", "what day it is today", "todays date", "the date today",
+                 "the date of today", "the date", "what day it is", "what today is", "the current date",
+                 "today", "what the date is", "whats the date", "what is the date", "what date it is"]
+    date_tomorrow: ["what day is tomorrow", "what day it is tomorrow", "tomorrows date", "the date tomorrow",
+                    "the date of tomorrow", "what tomorrow is", "tomorrow", "what day tomorrow is",
+                    "what date it will be tomorrow", "what day it will be tomorrow"]
+    team_name: ["your teams name", "the name of your team", "your team name", "the team name",
+                "what your team is called", "your team s name", "the teams name"]
+    team_country: ["your teams country", "the country of your team", "your team country",
+                   "where your team is from", "which country your team is from", "the teams country",
+                   "what country your team is from", "your teams home country"]
+    team_affiliation: ["your teams affiliation", "the affiliation of your team", "your team affiliation",
+                       "your affiliation", "the teams affiliation", "what your team is affiliated with",
+                       "which institution your team belongs to", "your teams institution"]
+    weekday: ["the day of the week", "what day of the week it is", "the weekday", "which day of the week it is",
+              "what day of the week is it", "the current weekday", "day of the week", "what weekday it is"]
+    day_of_month: ["the day of the month", "what day of the month it is", "which day of the month it is",
+                   "day of the month", "the date of the month", "what day of the month is it"]
+
+# What the robot asks back when a slot is missing; {thing} is the object, person or place known.
+questions:
+  navigate.to: "Where should I go?"
+  find.target: "What should I look for?"
+  grab.object: "What should I take?"
+  bring.object: "What should I bring?"
+  place.object: "What should I put down?"
+  place.on: "Where should I put {thing}?"
+  greet.person: "Whom should I greet?"
+  follow.person: "Whom should I follow?"
+  guide.person: "Whom should I guide?"
+  guide.to: "Where should I guide {thing}?"
+  talk.content: "What should I say?"
+  answer.kind: "Should I answer a question or a quiz?"
+  count.what: "What should I count?"
+  count.at: "Where should I count {thing}?"
+  describe.at: "Where should I look?"
+  tell_info.about: "Whom should I tell about?"
+  task.person_or_object: "Whom or what do you mean?"
+  hear.text: "What should I listen for?"
+  none: "What should I do?"

@@ -1,0 +1,216 @@
+// `errand parse` and `errand eval parse`: commands to task frames, and the parser's accuracy on
+// a corpus of commands with expected frames (docs/language.md).
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "command_registry.hpp"
+#include "errand/common/error.hpp"
+#include "errand/language/json.hpp"
+#include "errand/language/language_file.hpp"
+#include "errand/language/parser.hpp"
+#include "errand/language/world_vocabulary.hpp"
+
+namespace {
+
+using errand::language::Parser;
+
+struct ParseOptions {
+  std::string world;
+  std::string language;
+  std::string text;
+  bool json = false;
+  std::vector<std::string> jsonl;
+  std::string corpus;
+};
+
+std::unique_ptr<Parser> make_parser(const ParseOptions& options) {
+  auto world = options.world.empty() ? errand::language::default_world_dir() : std::filesystem::path(options.world);
+  auto language = options.language.empty() ? errand::language::default_language_file() : std::filesystem::path(options.language);
+  return std::make_unique<Parser>(errand::language::vocabulary_for_world(world), errand::language::load_language_file(language));
+}
+
+void add_world_options(CLI::App* command, ParseOptions& options) {
+  command->add_option("--world", options.world, "World folder (default: data/worlds/incheon2026) or a vocabulary YAML file");
+  command->add_option("--language", options.language, "Language file (default: data/language/en.yaml)");
+}
+
+// Reads JSON lines with a "text" field, writes one result per line in order; other fields of the
+// input (such as "id") are copied. A malformed line gets an error result naming its line.
+int parse_jsonl(const Parser& parser, const std::string& in_path, const std::string& out_path) {
+  std::ifstream in(in_path, std::ios::binary);
+  if (!in) {
+    std::fprintf(stderr, "error: cannot read %s\n", in_path.c_str());
+    return 2;
+  }
+  std::FILE* out = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "wb");
+  if (out == nullptr) {
+    std::fprintf(stderr, "error: cannot write %s\n", out_path.c_str());
+    return 2;
+  }
+  std::string line;
+  std::size_t number = 0;
+  bool all_ok = true;
+  std::string buffer;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    nlohmann::ordered_json record;
+    auto input = nlohmann::ordered_json::parse(line, nullptr, false);
+    if (input.is_discarded() || !input.is_object() || !input.contains("text") || !input["text"].is_string()) {
+      record["line"] = number;
+      record["ok"] = false;
+      record["steps"] = nlohmann::ordered_json::array();
+      record["error"] = input.is_discarded() ? in_path + ":" + std::to_string(number) + ": not valid JSON"
+                                             : in_path + ":" + std::to_string(number) + ": no \"text\" field with a string";
+      all_ok = false;
+    } else {
+      auto result = parser.parse(input["text"].get<std::string>());
+      all_ok = all_ok && result.ok;
+      auto parsed = errand::language::to_json(result);
+      for (auto& [key, value] : input.items())
+        if (key != "text" && !parsed.contains(key)) record[key] = value;
+      for (auto& [key, value] : parsed.items()) record[key] = value;
+    }
+    buffer += record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    buffer += '\n';
+    if (buffer.size() > (1 << 16)) {
+      std::fwrite(buffer.data(), 1, buffer.size(), out);
+      buffer.clear();
+    }
+  }
+  std::fwrite(buffer.data(), 1, buffer.size(), out);
+  if (out != stdout) std::fclose(out);
+  return all_ok ? 0 : 1;
+}
+
+int evaluate(const Parser& parser, const std::string& corpus_path, bool json) {
+  std::ifstream in(corpus_path, std::ios::binary);
+  if (!in) {
+    std::fprintf(stderr, "error: cannot read %s\n", corpus_path.c_str());
+    return 2;
+  }
+  struct Tally {
+    std::size_t total = 0, passed = 0;
+  };
+  std::map<std::string, Tally> by_type;
+  nlohmann::ordered_json failures = nlohmann::ordered_json::array();
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    auto input = nlohmann::json::parse(line, nullptr, false);
+    if (input.is_discarded() || !input.is_object() || !input.contains("text") || !input["text"].is_string() ||
+        !input.contains("expected")) {
+      std::fprintf(stderr, "error: %s:%zu: a corpus line needs \"text\" and \"expected\"\n", corpus_path.c_str(), number);
+      return 2;
+    }
+    std::string type = input.value("type", std::string("(none)"));
+    auto result = parser.parse(input["text"].get<std::string>());
+    auto got = errand::language::to_json(result);
+    std::string why;
+    bool expect_ok = input.value("ok", true);
+    bool pass = expect_ok ? (result.ok && errand::language::json_matches(input["expected"], got["steps"], &why))
+                          : !result.ok;
+    if (!pass && why.empty()) why = expect_ok ? "not understood: " + result.error : "expected not to be understood";
+    auto& tally = by_type[type];
+    ++tally.total;
+    if (pass) {
+      ++tally.passed;
+    } else {
+      failures.push_back({{"id", input.value("id", std::to_string(number))}, {"type", type}, {"text", input["text"]},
+                          {"expected", input["expected"]}, {"got", got["steps"]}, {"why", why}});
+    }
+  }
+  std::size_t total = 0, passed = 0;
+  for (const auto& [type, tally] : by_type) {
+    total += tally.total;
+    passed += tally.passed;
+  }
+  if (json) {
+    nlohmann::ordered_json report;
+    report["corpus"] = corpus_path;
+    report["total"] = total;
+    report["passed"] = passed;
+    report["accuracy"] = total == 0 ? 0.0 : static_cast<double>(passed) / static_cast<double>(total);
+    auto& types = report["types"] = nlohmann::ordered_json::object();
+    for (const auto& [type, tally] : by_type)
+      types[type] = {{"total", tally.total}, {"passed", tally.passed},
+                     {"accuracy", static_cast<double>(tally.passed) / static_cast<double>(tally.total)}};
+    report["failures"] = failures;
+    std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+  } else {
+    std::printf("%-32s %7s %7s %9s\n", "type", "passed", "total", "accuracy");
+    for (const auto& [type, tally] : by_type)
+      std::printf("%-32s %7zu %7zu %8.1f%%\n", type.c_str(), tally.passed, tally.total,
+                  100.0 * static_cast<double>(tally.passed) / static_cast<double>(tally.total));
+    std::printf("%-32s %7zu %7zu %8.1f%%\n", "all", passed, total,
+                total == 0 ? 0.0 : 100.0 * static_cast<double>(passed) / static_cast<double>(total));
+    for (const auto& failure : failures) {
+      std::printf("\nFAIL %s [%s] %s\n  expected: %s\n  got:      %s\n  why:      %s\n",
+                  failure["id"].get<std::string>().c_str(), failure["type"].get<std::string>().c_str(),
+                  failure["text"].get<std::string>().c_str(), failure["expected"].dump().c_str(),
+                  failure["got"].dump().c_str(), failure["why"].get<std::string>().c_str());
+    }
+  }
+  return passed == total ? 0 : 1;
+}
+
+template <typename Body>
+void guarded(int& exit_code, Body body) {
+  try {
+    exit_code = body();
+  } catch (const errand::LoadError& error) {
+    std::fprintf(stderr, "error: %s: %s\n", error.where().to_string().c_str(), error.reason().c_str());
+    exit_code = 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "error: %s\n", error.what());
+    exit_code = 2;
+  }
+}
+
+void setup(CLI::App& root, int& exit_code) {
+  auto options = std::make_shared<ParseOptions>();
+  auto* parse = root.add_subcommand("parse", "Parse a command into task frames");
+  add_world_options(parse, *options);
+  parse->add_option("text", options->text, "The command");
+  parse->add_flag("--json", options->json, "Print the frames as the command-frames spec's JSON");
+  parse->add_option("--jsonl", options->jsonl, "IN OUT: parse every JSON line of IN (field \"text\"), write results to OUT ('-': standard output)")
+      ->expected(2);
+  parse->callback([options, &exit_code] {
+    guarded(exit_code, [&] {
+      if (options->jsonl.empty() && options->text.empty()) {
+        std::fprintf(stderr, "error: give a command, or --jsonl IN OUT\n");
+        return 2;
+      }
+      auto parser = make_parser(*options);
+      if (!options->jsonl.empty()) return parse_jsonl(*parser, options->jsonl[0], options->jsonl[1]);
+      auto result = parser->parse(options->text);
+      if (options->json) {
+        std::printf("%s\n", errand::language::to_json(result).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+      } else {
+        std::printf("%s", errand::language::to_text(result).c_str());
+      }
+      return result.ok ? 0 : 1;
+    });
+  });
+
+  auto& eval = errand::app::subcommand_group(root, "eval", "Measure errand against corpora and scenarios");
+  auto* eval_parse = eval.add_subcommand("parse", "Parse a corpus (JSON lines with text and expected) and report accuracy per type");
+  add_world_options(eval_parse, *options);
+  eval_parse->add_option("--corpus", options->corpus, "Corpus file (JSON lines)")->required();
+  eval_parse->add_flag("--json", options->json, "Print the report as JSON");
+  eval_parse->callback([options, &exit_code] {
+    guarded(exit_code, [&] { return evaluate(*make_parser(*options), options->corpus, options->json); });
+  });
+}
+
+}  // namespace
+
+ERRAND_COMMAND(parse, setup);

@@ -1,0 +1,28 @@
+# errand_language: from a command string to task frames, grounded in the loaded world.
+set(language_sources
+  src/vocabulary.cpp
+  src/language_file.cpp
+  src/lexicon.cpp
+  src/parser.cpp
+  src/json.cpp
+  src/world_vocabulary_files.cpp)
+set(language_dependencies errand::common yaml-cpp nlohmann_json::nlohmann_json)
+# vocabulary_from_world needs the world and knowledge modules; it is built once they exist.
+if(TARGET errand_world AND TARGET errand_knowledge AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/world_vocabulary.cpp)
+  list(APPEND language_sources src/world_vocabulary.cpp)
+  list(APPEND language_dependencies errand::world errand::knowledge)
+  set(ERRAND_LANGUAGE_HAS_WORLD ON)
+endif()
+errand_module(language SOURCES ${language_sources} DEPENDS ${language_dependencies})
+if(ERRAND_LANGUAGE_HAS_WORLD)
+  target_compile_definitions(errand_language PUBLIC ERRAND_LANGUAGE_HAS_WORLD=1)
+endif()
+
+# A tool that maps a GPSR corpus onto another arena's entities (see docs/language.md).
+add_executable(errand_map_corpus tools/map_corpus.cpp)
+target_link_libraries(errand_map_corpus PRIVATE errand::language)
+
+file(GLOB language_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
+if(language_test_sources)
+  errand_tests(language SOURCES ${language_test_sources} DEPENDS errand::language)
+endif()

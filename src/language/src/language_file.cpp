@@ -1,0 +1,112 @@
+#include "errand/language/language_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+
+#include "errand/common/data_dir.hpp"
+#include "errand/common/error.hpp"
+#include "errand/common/text.hpp"
+
+namespace errand::language {
+namespace {
+
+[[noreturn]] void fail(const std::filesystem::path& file, const YAML::Node& node, const std::string& why) {
+  SourceLocation where{file.string(), 0, 0};
+  if (node.IsDefined() && node.Mark().line >= 0) {
+    where.line = static_cast<std::size_t>(node.Mark().line) + 1;
+    where.column = static_cast<std::size_t>(node.Mark().column) + 1;
+  }
+  throw LoadError(where, why);
+}
+
+std::vector<std::string> phrases(const std::filesystem::path& file, const YAML::Node& node, const std::string& what) {
+  std::vector<std::string> out;
+  if (node.IsScalar()) {
+    auto phrase = normalize_name(node.Scalar());
+    if (!phrase.empty()) out.push_back(phrase);
+    return out;
+  }
+  if (!node.IsSequence()) fail(file, node, what + " must be a list of phrases");
+  for (const auto& item : node) {
+    if (!item.IsScalar()) fail(file, item, what + " must be a list of phrases");
+    auto phrase = normalize_name(item.Scalar());
+    if (!phrase.empty()) out.push_back(phrase);
+  }
+  return out;
+}
+
+std::map<std::string, std::vector<std::string>> phrase_map(const std::filesystem::path& file, const YAML::Node& node,
+                                                           const std::string& what, const std::vector<std::string>& keys) {
+  std::map<std::string, std::vector<std::string>> out;
+  if (!node.IsDefined() || node.IsNull()) return out;
+  if (!node.IsMap()) fail(file, node, what + " must be a map");
+  for (const auto& item : node) {
+    const auto& key = item.first.Scalar();
+    if (!keys.empty() && std::find(keys.begin(), keys.end(), key) == keys.end())
+      fail(file, item.first, "unknown key '" + key + "' in " + what);
+    auto& list = out[key];
+    auto more = phrases(file, item.second, what + "." + key);
+    list.insert(list.end(), more.begin(), more.end());
+  }
+  return out;
+}
+
+}  // namespace
+
+LanguageFile load_language_file(const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw LoadError({file.string(), 0, 0}, "cannot read the language file");
+  } catch (const YAML::Exception& error) {
+    throw LoadError({file.string(), static_cast<std::size_t>(error.mark.line + 1), static_cast<std::size_t>(error.mark.column + 1)},
+                    error.msg);
+  }
+  if (!root.IsMap()) fail(file, root, "a language file must be a map");
+  LanguageFile language;
+  static const std::vector<std::string> verb_classes{"navigate", "find", "meet", "grab", "bring", "want", "place", "greet",
+                                                     "follow", "guide", "talk", "answer", "count", "hear", "stop", "continue"};
+  static const std::vector<std::string> roles{"to", "from", "on", "at", "of", "with", "for"};
+  static const std::vector<std::string> pronouns{"it", "person", "me", "here", "there", "self"};
+  static const std::vector<std::string> word_roles{"article", "filler", "connective", "person_noun", "person_plural", "object_noun",
+                                                   "wearing", "relative", "count", "condition", "negation", "otherwise",
+                                                   "number", "known_words"};
+  static const std::vector<std::string> infos{"name", "pose", "gesture"};
+  static const std::vector<std::string> kinds{"question", "quiz"};
+  for (const auto& item : root) {
+    const auto& key = item.first.Scalar();
+    const auto& node = item.second;
+    if (key == "verbs") language.verbs = phrase_map(file, node, key, verb_classes);
+    else if (key == "simple_tasks") language.simple_tasks = phrase_map(file, node, key, {});
+    else if (key == "prepositions") language.prepositions = phrase_map(file, node, key, roles);
+    else if (key == "pronouns") language.pronouns = phrase_map(file, node, key, pronouns);
+    else if (key == "words") language.words = phrase_map(file, node, key, word_roles);
+    else if (key == "properties") language.properties = phrase_map(file, node, key, {});
+    else if (key == "info") language.info = phrase_map(file, node, key, infos);
+    else if (key == "answer_kinds") language.answer_kinds = phrase_map(file, node, key, kinds);
+    else if (key == "attribute_phrases") {
+      if (!node.IsMap()) fail(file, node, "attribute_phrases must be a map");
+      for (const auto& kind : node) {
+        const auto& name = kind.first.Scalar();
+        if (name != "gesture" && name != "pose" && name != "topic" && name != "color")
+          fail(file, kind.first, "unknown attribute kind '" + name + "'");
+        language.attribute_phrases[name] = phrase_map(file, kind.second, "attribute_phrases." + name, {});
+      }
+    } else if (key == "questions") {
+      if (!node.IsMap()) fail(file, node, "questions must be a map");
+      for (const auto& question : node) {
+        if (!question.second.IsScalar()) fail(file, question.second, "a question must be a text");
+        language.questions[question.first.Scalar()] = question.second.Scalar();
+      }
+    } else {
+      fail(file, item.first, "unknown section '" + key + "'");
+    }
+  }
+  return language;
+}
+
+std::filesystem::path default_language_file() { return data_dir() / "language" / "en.yaml"; }
+
+}  // namespace errand::language

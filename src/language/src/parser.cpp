@@ -1,0 +1,1136 @@
+// errand's command parser. A command goes through four stages, each linear in its length:
+//  1. words: tokenize, correct misheard words against the lexicon (bounded number of attempts);
+//  2. items: longest-match segmentation over the lexicon trie, every phrase with all meanings;
+//  3. clauses: split on connectives, sentence punctuation and on a second verb;
+//  4. frames: each clause's verb class plus the kinds of its arguments (person, object, place,
+//     topic, ...) chooses the task; prepositions choose the slots; pronouns resolve against the
+//     steps already built. Conditions ("if you cannot find X, ...") fill Frame::otherwise.
+#include "errand/language/parser.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include "errand/common/text.hpp"
+
+namespace errand::language {
+namespace {
+
+enum class Role { none, to, from, on, at, of, with, for_ };
+
+Role role_of(const std::string& value) {
+  if (value == "to") return Role::to;
+  if (value == "from") return Role::from;
+  if (value == "on") return Role::on;
+  if (value == "at") return Role::at;
+  if (value == "of") return Role::of;
+  if (value == "with") return Role::with;
+  if (value == "for") return Role::for_;
+  return Role::none;
+}
+
+struct Item {
+  std::size_t begin = 0, end = 0;  // word span
+  const std::vector<Meaning>* meanings = nullptr;
+  std::string surface;
+  bool comma = false;     // "," or ":"
+  bool full_stop = false; // ".", "!", "?", ";"
+
+  [[nodiscard]] const Meaning* get(WordKind kind) const {
+    if (meanings == nullptr) return nullptr;
+    for (const auto& meaning : *meanings)
+      if (meaning.kind == kind) return &meaning;
+    return nullptr;
+  }
+  [[nodiscard]] bool has(WordKind kind) const { return get(kind) != nullptr; }
+  [[nodiscard]] bool unknown() const { return meanings == nullptr && !comma && !full_stop; }
+  [[nodiscard]] bool boundary() const { return comma || full_stop; }
+  [[nodiscard]] bool is_place() const { return has(WordKind::room) || has(WordKind::location); }
+  [[nodiscard]] bool is_thing() const {
+    return has(WordKind::object) || has(WordKind::category) || has(WordKind::object_noun);
+  }
+  // Words that only hold a sentence together: skipped wherever they stand.
+  [[nodiscard]] bool is_glue() const {
+    return has(WordKind::article) || has(WordKind::filler) || has(WordKind::relative) || has(WordKind::number);
+  }
+};
+
+enum class ArgKind { person, thing, place, it, me, here, there, self, topic, info, property, count, answer_kind };
+
+struct Arg {
+  Role role = Role::none;
+  ArgKind kind = ArgKind::thing;
+  std::size_t first_item = 0;
+  PersonRef person;        // person (pronoun "them": filled on resolution)
+  bool person_pronoun = false;
+  bool plural = false;
+  std::string object;      // thing
+  std::string category;    // thing
+  Place place;             // place
+  std::string value;       // topic id, info, property, answer kind
+  const Item* item = nullptr;
+};
+
+struct Clause {
+  const Item* verb = nullptr;
+  std::vector<std::string> verb_classes;  // from the verb's meanings, in lexicon order
+  std::string simple_task;
+  std::vector<Arg> args;
+  std::vector<std::string> unknown;
+  std::size_t first = 0, last = 0;  // items after the verb: [first, last)
+  bool condition = false;
+  bool negated = false;
+  bool otherwise = false;
+  bool ends_sentence = false;
+};
+
+struct Context {
+  std::string object, category;   // latest object step
+  bool object_grabbed = false;    // the latest object step holds it (grab), so "bring it" needs no grab
+  std::optional<PersonRef> person;
+  Place place;
+};
+
+PersonRef operator_ref() {
+  PersonRef me;
+  me.me = true;
+  return me;
+}
+
+PersonRef identity(const PersonRef& person) {
+  PersonRef out = person;
+  out.at.clear();
+  return out;
+}
+
+bool has_identity(const PersonRef& person) {
+  return person.me || !person.name.empty() || !person.gesture.empty() || !person.pose.empty() || person.clothing;
+}
+
+class ClauseBuilder;
+
+class Run {
+ public:
+  Run(const Lexicon& lexicon, std::string_view text) : lexicon_(lexicon) { result_.text = std::string(text); }
+
+  ParseResult parse();
+
+ private:
+  friend class ClauseBuilder;
+  void make_items(const std::vector<std::string>& words);
+  std::vector<Clause> make_clauses();
+  std::size_t parse_args(Clause& clause, std::size_t i, std::size_t end);
+  std::size_t parse_person(std::size_t i, std::size_t end, PersonRef& person, bool& plural);
+  std::size_t parse_place_after(std::size_t i, std::size_t end, Place& place) const;
+  bool looks_like_clothing(std::size_t i, std::size_t end) const;
+  std::size_t parse_clothing(std::size_t i, std::size_t end, PersonRef& person) const;
+  std::size_t skip_glue(std::size_t i, std::size_t end) const {
+    while (i < end && items_[i].is_glue() && !items_[i].is_place() && !items_[i].is_thing() &&
+           !items_[i].has(WordKind::person_noun))
+      ++i;
+    return i;
+  }
+  void missing(const Clause& clause, const std::string& slot, const std::string& what, const std::string& thing = "");
+
+  const Lexicon& lexicon_;
+  ParseResult result_;
+  std::vector<Item> items_;
+  std::vector<std::string> words_;
+  bool failed_ = false;
+};
+
+void Run::make_items(const std::vector<std::string>& words) {
+  std::vector<int> ids;
+  ids.reserve(words.size());
+  words_ = words;
+  int attempts = 0;
+  for (auto& word : words_) {
+    int id = (word == "," || word == ".") ? -1 : lexicon_.word_id(word);
+    if (id < 0 && word != "," && word != "." && attempts < 32) {
+      ++attempts;
+      if (auto fix = lexicon_.correct(word)) {
+        result_.corrections.push_back({word, fix->word, fix->confidence});
+        result_.confidence = std::min(result_.confidence, fix->confidence);
+        word = fix->word;
+        id = lexicon_.word_id(word);
+      }
+    }
+    ids.push_back(id);
+  }
+  for (std::size_t pos = 0; pos < words_.size();) {
+    Item item;
+    item.begin = pos;
+    if (words_[pos] == "," || words_[pos] == ".") {
+      item.comma = words_[pos] == ",";
+      item.full_stop = !item.comma;
+      item.end = pos + 1;
+    } else {
+      auto match = lexicon_.longest_match(ids, pos);
+      item.end = pos + static_cast<std::size_t>(std::max(match.length, 1));
+      item.meanings = match.meanings;
+    }
+    for (std::size_t i = item.begin; i < item.end; ++i) {
+      if (!item.surface.empty()) item.surface += ' ';
+      item.surface += words_[i];
+    }
+    pos = item.end;
+    items_.push_back(std::move(item));
+  }
+}
+
+std::size_t Run::parse_place_after(std::size_t i, std::size_t end, Place& place) const {
+  i = skip_glue(i, end);
+  if (i < end && items_[i].is_place()) {
+    const auto* meaning = items_[i].get(WordKind::location);
+    if (meaning == nullptr) meaning = items_[i].get(WordKind::room);
+    place = meaning->value;
+    ++i;
+    // "the table in the kitchen": the location says where; its room adds nothing.
+    std::size_t j = i;
+    if (j < end && items_[j].has(WordKind::preposition) && items_[j].get(WordKind::preposition)->value == "at") {
+      j = skip_glue(j + 1, end);
+      if (j < end && items_[j].has(WordKind::room) && !items_[j].has(WordKind::person_name)) i = j + 1;
+    }
+    return i;
+  }
+  if (i < end && items_[i].has(WordKind::pronoun)) {
+    const auto& value = items_[i].get(WordKind::pronoun)->value;
+    if (value == "here") {
+      place = "here";
+      return i + 1;
+    }
+    if (value == "there") {
+      place = "there";
+      return i + 1;
+    }
+  }
+  return std::string::npos;
+}
+
+bool Run::looks_like_clothing(std::size_t i, std::size_t end) const {
+  i = skip_glue(i, end);
+  if (i >= end) return false;
+  const auto& item = items_[i];
+  if (item.has(WordKind::color) || item.has(WordKind::garment)) return true;
+  const auto* object = item.get(WordKind::object);
+  return object != nullptr && !object->clothing_garment.empty();
+}
+
+std::size_t Run::parse_clothing(std::size_t i, std::size_t end, PersonRef& person) const {
+  i = skip_glue(i, end);
+  Clothing clothing;
+  if (i < end) {
+    const auto* object = items_[i].get(WordKind::object);
+    if (object != nullptr && !object->clothing_garment.empty() && !items_[i].has(WordKind::color)) {
+      person.clothing = Clothing{object->clothing_color, object->clothing_garment};
+      return i + 1;
+    }
+  }
+  if (i < end && items_[i].has(WordKind::color)) {
+    clothing.color = items_[i].get(WordKind::color)->value;
+    ++i;
+  }
+  if (i < end && items_[i].has(WordKind::garment)) {
+    clothing.garment = items_[i].get(WordKind::garment)->value;
+    ++i;
+  }
+  if (!clothing.color.empty() || !clothing.garment.empty()) person.clothing = clothing;
+  return i;
+}
+
+// A person: [pose/gesture adjectives] (name | person noun) [gesture, pose, clothing, place]...
+// or a pronoun with the same modifiers. Returns the item after it.
+std::size_t Run::parse_person(std::size_t i, std::size_t end, PersonRef& person, bool& plural) {
+  bool head = false;
+  while (i < end) {
+    const auto& item = items_[i];
+    if (!head && item.has(WordKind::person_name)) {
+      person.name = item.get(WordKind::person_name)->value;
+      head = true;
+      ++i;
+    } else if (!head && item.has(WordKind::person_noun)) {
+      plural = item.get(WordKind::person_noun)->plural;
+      head = true;
+      ++i;
+    } else if (item.has(WordKind::gesture) && person.gesture.empty()) {
+      person.gesture = item.get(WordKind::gesture)->value;
+      ++i;
+    } else if (item.has(WordKind::pose) && person.pose.empty()) {
+      person.pose = item.get(WordKind::pose)->value;
+      ++i;
+    } else if (item.has(WordKind::wearing)) {
+      i = parse_clothing(i + 1, end, person);
+    } else if (item.has(WordKind::preposition)) {
+      const auto& role = item.get(WordKind::preposition)->value;
+      if ((role == "at" || role == "with") && looks_like_clothing(i + 1, end)) {
+        i = parse_clothing(i + 1, end, person);
+        continue;
+      }
+      if (role != "at" || !person.at.empty()) break;
+      Place place;
+      auto next = parse_place_after(i + 1, end, place);
+      if (next == std::string::npos) break;
+      person.at = place;
+      i = next;
+    } else if (item.has(WordKind::pronoun) && item.get(WordKind::pronoun)->value == "here" && person.at.empty()) {
+      person.at = "here";  // "the person in front of you"
+      ++i;
+    } else if (item.is_glue() && !item.is_place() && !item.is_thing() && !item.has(WordKind::topic) &&
+               !item.has(WordKind::verb)) {
+      // "who is", "the": keep going only if a modifier follows.
+      std::size_t j = i + 1;
+      while (j < end && items_[j].is_glue()) ++j;
+      if (j >= end) break;
+      const auto& next = items_[j];
+      bool modifier = next.has(WordKind::gesture) || next.has(WordKind::pose) || next.has(WordKind::wearing) ||
+                      (!head && (next.has(WordKind::person_noun) || next.has(WordKind::person_name)));
+      if (!modifier) break;
+      i = j;
+    } else {
+      break;
+    }
+  }
+  return i;
+}
+
+// Arguments of one clause, between its verb and its end.
+std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
+  Role role = Role::none;
+  auto verb_is = [&](const char* name) {
+    return std::find(clause.verb_classes.begin(), clause.verb_classes.end(), name) != clause.verb_classes.end();
+  };
+  auto push = [&](Arg arg, std::size_t at) {
+    arg.role = role;
+    arg.first_item = at;
+    arg.item = &items_[at];
+    clause.args.push_back(std::move(arg));
+    role = Role::none;
+  };
+  bool have_person = false;
+  while (i < end) {
+    const auto& item = items_[i];
+    if (item.unknown()) {
+      clause.unknown.push_back(item.surface);
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::negation)) {
+      clause.negated = true;
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::topic) && (item.end - item.begin > 1 || verb_is("talk") || !item.is_thing())) {
+      Arg arg;
+      arg.kind = ArgKind::topic;
+      arg.value = item.get(WordKind::topic)->value;
+      push(arg, i);
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::count)) {
+      Arg arg;
+      arg.kind = ArgKind::count;
+      push(arg, i);
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::property)) {
+      Arg arg;
+      arg.kind = ArgKind::property;
+      arg.value = item.get(WordKind::property)->value;
+      push(arg, i);
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::info) && !item.has(WordKind::verb)) {
+      Arg arg;
+      arg.kind = ArgKind::info;
+      arg.value = item.get(WordKind::info)->value;
+      push(arg, i);
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::answer_kind)) {
+      Arg arg;
+      arg.kind = ArgKind::answer_kind;
+      arg.value = item.get(WordKind::answer_kind)->value;
+      push(arg, i);
+      ++i;
+      continue;
+    }
+    // A word that is a name and a place: the preposition and the verb decide.
+    bool name_is_place = false;
+    if (item.has(WordKind::person_name) && item.is_place()) {
+      name_is_place = role == Role::from || role == Role::on || role == Role::at ||
+                      (role == Role::to && (verb_is("navigate") || (have_person && (verb_is("guide") || verb_is("follow"))))) ||
+                      (role == Role::none && verb_is("navigate") && clause.verb_classes.size() == 1);
+    }
+    bool starts_person = (item.has(WordKind::person_name) && !name_is_place) || item.has(WordKind::person_noun) ||
+                         ((item.has(WordKind::gesture) || item.has(WordKind::pose)) && !item.is_thing());
+    if (starts_person) {
+      Arg arg;
+      arg.kind = ArgKind::person;
+      std::size_t at = i;
+      i = parse_person(i, end, arg.person, arg.plural);
+      if (i == at) ++i;
+      have_person = true;
+      push(arg, at);
+      continue;
+    }
+    if (item.is_thing()) {
+      Arg arg;
+      arg.kind = ArgKind::thing;
+      if (const auto* object = item.get(WordKind::object)) {
+        arg.object = object->value;
+        arg.category = object->category;
+      } else if (const auto* category = item.get(WordKind::category)) {
+        arg.category = category->value;
+        arg.plural = category->plural;
+      } else {
+        arg.plural = item.get(WordKind::object_noun)->value.back() == 's';
+      }
+      push(arg, i);
+      arg.category.clear();
+      ++i;
+      if (!clause.args.back().object.empty()) clause.args.back().category.clear();
+      continue;
+    }
+    if (item.is_place()) {
+      Arg arg;
+      arg.kind = ArgKind::place;
+      std::size_t at = i;
+      i = parse_place_after(i, end, arg.place);
+      push(arg, at);
+      continue;
+    }
+    if (item.has(WordKind::pronoun)) {
+      const auto& value = item.get(WordKind::pronoun)->value;
+      Arg arg;
+      std::size_t at = i;
+      ++i;
+      if (value == "it") {
+        arg.kind = ArgKind::it;
+      } else if (value == "person") {
+        arg.kind = ArgKind::person;
+        arg.person_pronoun = true;
+        i = parse_person(i, end, arg.person, arg.plural);
+        have_person = true;
+      } else if (value == "me") {
+        arg.kind = ArgKind::me;
+        if (item.surface.rfind("to ", 0) == 0) role = Role::to;
+      } else if (value == "here") {
+        arg.kind = ArgKind::here;
+      } else if (value == "there") {
+        arg.kind = ArgKind::there;
+      } else {
+        arg.kind = ArgKind::self;
+      }
+      push(arg, at);
+      continue;
+    }
+    if (item.has(WordKind::preposition)) {
+      role = role_of(item.get(WordKind::preposition)->value);
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::color) || item.has(WordKind::garment)) {
+      // "the one in red" without a person word: still a person described by clothes.
+      Arg arg;
+      arg.kind = ArgKind::person;
+      std::size_t at = i;
+      i = parse_clothing(i, end, arg.person);
+      i = parse_person(i, end, arg.person, arg.plural);
+      have_person = true;
+      push(arg, at);
+      continue;
+    }
+    ++i;  // glue, connectives inside a clause, verbs past the first
+  }
+  return i;
+}
+
+std::vector<Clause> Run::make_clauses() {
+  std::vector<Clause> clauses;
+  std::size_t i = 0;
+  const std::size_t n = items_.size();
+  while (i < n) {
+    // Skip boundaries and connectives between clauses.
+    while (i < n && (items_[i].boundary() || (items_[i].has(WordKind::connective) && !items_[i].has(WordKind::verb)))) ++i;
+    if (i >= n) break;
+    Clause clause;
+    // Clause start: conditions, "otherwise", glue, then the verb.
+    std::size_t j = i;
+    for (; j < n; ++j) {
+      const auto& item = items_[j];
+      if (item.boundary()) break;
+      if (item.has(WordKind::otherwise)) { clause.otherwise = true; continue; }
+      if (item.has(WordKind::condition) && !item.has(WordKind::verb)) { clause.condition = true; continue; }
+      if (item.has(WordKind::negation)) { clause.negated = true; continue; }
+      if (item.has(WordKind::pronoun) && item.get(WordKind::pronoun)->value == "self" && !item.has(WordKind::verb)) continue;
+      if ((item.has(WordKind::filler) || item.has(WordKind::relative)) && !item.has(WordKind::verb) && !item.is_place() &&
+          !item.is_thing() && !item.has(WordKind::topic) && !item.has(WordKind::count))
+        continue;
+      break;
+    }
+    if (j < n && (items_[j].has(WordKind::verb) || items_[j].has(WordKind::simple_task))) {
+      clause.verb = &items_[j];
+      for (const auto& meaning : *items_[j].meanings) {
+        if (meaning.kind == WordKind::verb) clause.verb_classes.push_back(meaning.value);
+        if (meaning.kind == WordKind::simple_task) clause.simple_task = meaning.value;
+      }
+      ++j;
+    }
+    // The clause ends at a boundary, a connective, or a second verb (an unmarked new clause).
+    std::size_t end = j;
+    while (end < n) {
+      const auto& item = items_[end];
+      if (item.boundary()) break;
+      if (item.has(WordKind::connective) && !item.has(WordKind::verb)) break;
+      if (item.has(WordKind::otherwise) || (item.has(WordKind::condition) && !item.has(WordKind::verb))) break;
+      bool after_glue = end > j && (items_[end - 1].has(WordKind::article) || items_[end - 1].has(WordKind::preposition));
+      if ((item.has(WordKind::verb) || item.has(WordKind::simple_task)) && !after_glue && !item.has(WordKind::topic) &&
+          !item.has(WordKind::person_name) && !item.is_thing() && !item.is_place() && clause.verb != nullptr) {
+        break;
+      }
+      ++end;
+    }
+    clause.first = j;
+    clause.last = end;
+    parse_args(clause, j, end);
+    clause.ends_sentence = end >= n || items_[end].full_stop;
+    if (end < n && items_[end].comma) {
+      // A comma ends a sentence's condition part too: "if you cannot find it, bring a cup".
+    }
+    clauses.push_back(std::move(clause));
+    i = end;
+  }
+  return clauses;
+}
+
+void Run::missing(const Clause& clause, const std::string& slot, const std::string& what, const std::string& thing) {
+  failed_ = true;
+  std::string error;
+  if (!clause.unknown.empty()) {
+    error = "unknown " + what + " '" + clause.unknown.front() + "'";
+  } else {
+    std::string said;
+    for (std::size_t i = clause.verb != nullptr ? static_cast<std::size_t>(clause.verb - items_.data()) : clause.first;
+         i < clause.last; ++i) {
+      if (!said.empty()) said += ' ';
+      said += items_[i].surface;
+    }
+    error = "missing " + what + " in '" + said + "'";
+  }
+  if (result_.error.empty()) result_.error = error;
+  else result_.error += "; " + error;
+  if (result_.question.empty()) result_.question = lexicon_.question(slot, thing);
+}
+
+// Builds the frames of one clause.
+class ClauseBuilder {
+ public:
+  ClauseBuilder(Run& run, const Clause& clause, Context& context, std::vector<Frame>& out)
+      : run_(run), clause_(clause), context_(context), out_(out) {}
+
+  void build();
+
+ private:
+  [[nodiscard]] bool verb_is(const char* name) const {
+    return std::find(clause_.verb_classes.begin(), clause_.verb_classes.end(), name) != clause_.verb_classes.end();
+  }
+  const Arg* find(ArgKind kind, std::initializer_list<Role> roles = {}) const {
+    for (const auto& arg : clause_.args) {
+      if (arg.kind != kind) continue;
+      if (roles.size() == 0 || std::find(roles.begin(), roles.end(), arg.role) != roles.end()) return &arg;
+    }
+    return nullptr;
+  }
+  const Arg* thing() const {
+    for (const auto& arg : clause_.args)
+      if (arg.kind == ArgKind::thing || arg.kind == ArgKind::it) return &arg;
+    return nullptr;
+  }
+  // The person a clause is about (not "me").
+  const Arg* person(std::initializer_list<Role> roles = {}) const { return find(ArgKind::person, roles); }
+  Place place(std::initializer_list<Role> roles) const {
+    for (const auto& arg : clause_.args) {
+      if (roles.size() != 0 && std::find(roles.begin(), roles.end(), arg.role) == roles.end()) continue;
+      if (arg.kind == ArgKind::place) return arg.place;
+      if (arg.kind == ArgKind::here) return "here";
+      if (arg.kind == ArgKind::there) return context_.place.empty() ? "there" : context_.place;
+    }
+    return {};
+  }
+  PersonRef resolve(const Arg& arg) {
+    PersonRef person = arg.person;
+    if (arg.person_pronoun) {
+      if (context_.person) {
+        Place at = person.at;
+        person = identity(*context_.person);
+        if (!at.empty()) person.at = at;
+      }
+    }
+    if (person.at == "there" && !context_.place.empty()) person.at = context_.place;
+    return person;
+  }
+  // The object or category a thing argument names; "it" is the latest object step's.
+  bool resolve_thing(const Arg& arg, Frame& frame) {
+    if (arg.kind == ArgKind::it) {
+      if (context_.object.empty() && context_.category.empty()) return false;
+      frame.object = context_.object;
+      frame.category = context_.category;
+      return true;
+    }
+    frame.object = arg.object;
+    frame.category = arg.category;
+    return !frame.object.empty() || !frame.category.empty();
+  }
+  void emit(Frame frame) {
+    if (!frame.object.empty() || !frame.category.empty()) {
+      context_.object = frame.object;
+      context_.category = frame.category;
+      context_.object_grabbed = frame.task == "grab";
+    }
+    auto note_person = [&](const std::optional<PersonRef>& person) {
+      if (person && !person->me && has_identity(*person)) context_.person = *person;
+      else if (person && !person->me && !person->at.empty()) context_.person = *person;
+    };
+    note_person(frame.person);
+    note_person(frame.to_person);
+    note_person(frame.about);
+    for (const Place* place : {&frame.to, &frame.at, &frame.from, &frame.on})
+      if (!place->empty() && *place != "me" && *place != "here") context_.place = *place;
+    if (frame.person && !frame.person->at.empty()) context_.place = frame.person->at;
+    out_.push_back(std::move(frame));
+  }
+  void missing(const std::string& slot, const std::string& what, const std::string& thing = "") {
+    run_.missing(clause_, slot, what, thing);
+  }
+
+  void navigate();
+  void find_target(bool people_only);
+  void fetch(bool delivers);
+  void put();
+  void person_task(const char* task);
+  void guide();
+  void inform();
+  void answer();
+  void count();
+  void describe();
+  void tell_info();
+  void simple_task();
+  void hear();
+  // Grab of a newly named object (or of "it" when it was only found), then deliver to a recipient.
+  void grab_then(const Arg& thing_arg, const Place& from, bool deliver, std::optional<PersonRef> to_person, Place to_place);
+  std::string said_text(std::size_t first, std::size_t last) const;
+
+  Run& run_;
+  const Clause& clause_;
+  Context& context_;
+  std::vector<Frame>& out_;
+};
+
+std::string ClauseBuilder::said_text(std::size_t first, std::size_t last) const {
+  std::string text;
+  for (std::size_t i = first; i < last; ++i) {
+    if (run_.items_[i].boundary()) continue;
+    if (!text.empty()) text += ' ';
+    text += run_.items_[i].surface;
+  }
+  return text;
+}
+
+void ClauseBuilder::navigate() {
+  Place to = place({});
+  if (to.empty() && find(ArgKind::me)) to = "me";
+  if (!to.empty()) {
+    Frame frame;
+    frame.task = "navigate";
+    frame.to = to;
+    emit(std::move(frame));
+    return;
+  }
+  if (const auto* who = person()) {  // "go to Jane": find her
+    Frame frame;
+    frame.task = "find_person";
+    frame.person = run_.failed_ ? who->person : resolve(*who);
+    emit(std::move(frame));
+    return;
+  }
+  missing("navigate.to", "place");
+}
+
+void ClauseBuilder::find_target(bool people_only) {
+  const Arg* who = person();
+  const Arg* what = people_only ? nullptr : thing();
+  if (who != nullptr && (what == nullptr || who->first_item < what->first_item)) {
+    Frame frame;
+    frame.task = "find_person";
+    PersonRef target = resolve(*who);
+    if (target.at.empty()) target.at = place({Role::at, Role::on, Role::none, Role::to});
+    frame.person = target;
+    emit(std::move(frame));
+    return;
+  }
+  if (what != nullptr) {
+    Frame frame;
+    frame.task = "find_object";
+    if (!resolve_thing(*what, frame)) {
+      missing("find.target", "object");
+      return;
+    }
+    frame.at = place({Role::at, Role::on, Role::none, Role::from});
+    emit(std::move(frame));
+    return;
+  }
+  missing(people_only ? "greet.person" : "find.target", people_only ? "person" : "object or person");
+}
+
+void ClauseBuilder::grab_then(const Arg& thing_arg, const Place& from, bool deliver, std::optional<PersonRef> to_person,
+                              Place to_place) {
+  Frame grab;
+  grab.task = "grab";
+  if (!resolve_thing(thing_arg, grab)) {
+    missing(deliver ? "bring.object" : "grab.object", "object");
+    return;
+  }
+  bool already_held = thing_arg.kind == ArgKind::it && context_.object_grabbed;
+  std::string object = grab.object, category = grab.category;
+  if (!already_held || !deliver) {
+    grab.from = from;
+    emit(grab);
+  }
+  if (!deliver) return;
+  Frame frame;
+  frame.task = "deliver";
+  frame.object = object;
+  frame.category = category;
+  if (to_person) frame.to_person = to_person;
+  else frame.to = to_place;
+  emit(std::move(frame));
+}
+
+void ClauseBuilder::fetch(bool delivers) {
+  const Arg* what = thing();
+  const Arg* who = person();
+  const Arg* me = find(ArgKind::me);
+  bool generic = what != nullptr && what->kind == ArgKind::thing && what->object.empty() && what->category.empty();
+  if (what == nullptr || generic) {
+    // "take Jane to the kitchen", "bring them to the exit": a person argument makes it guiding.
+    if (who != nullptr && (verb_is("guide") || delivers)) {
+      guide();
+      return;
+    }
+    Place to = place({Role::to});
+    if (!to.empty() && !generic) {  // "get to the kitchen"
+      Frame frame;
+      frame.task = "navigate";
+      frame.to = to;
+      emit(std::move(frame));
+      return;
+    }
+    missing(delivers ? "bring.object" : "grab.object", "object");
+    return;
+  }
+  Place from = place({Role::from, Role::at, Role::on});
+  std::optional<PersonRef> to_person;
+  Place to_place;
+  if (who != nullptr && who->role != Role::of) to_person = resolve(*who);
+  else if (me != nullptr) to_person = operator_ref();
+  Place destination = place({Role::to});
+  if (!to_person && !destination.empty()) to_place = destination;
+  bool deliver = delivers || to_person.has_value() || !to_place.empty();
+  if (deliver && !to_person && to_place.empty()) to_person = operator_ref();  // "bring the cup"
+  grab_then(*what, from, deliver, to_person, to_place);
+}
+
+void ClauseBuilder::put() {
+  const Arg* what = thing();
+  if (what == nullptr) {
+    missing("place.object", "object");
+    return;
+  }
+  Frame frame;
+  frame.task = "place";
+  if (!resolve_thing(*what, frame)) {
+    missing("place.object", "object");
+    return;
+  }
+  Place on = place({Role::on, Role::at, Role::to, Role::none});
+  if (on.empty()) {
+    missing("place.on", "place", frame.object.empty() ? "the " + frame.category : "the " + frame.object);
+    return;
+  }
+  if (what->kind == ArgKind::thing) {  // "put the cup on the table": take it first
+    Frame grab;
+    grab.task = "grab";
+    grab.object = frame.object;
+    grab.category = frame.category;
+    grab.from = place({Role::from});
+    emit(std::move(grab));
+  }
+  frame.on = on;
+  emit(std::move(frame));
+}
+
+void ClauseBuilder::person_task(const char* task) {
+  const Arg* who = person();
+  if (who == nullptr) {
+    if (std::string(task) == "greet" && clause_.verb != nullptr && clause_.verb->has(WordKind::topic)) {
+      Frame frame;  // "introduce yourself"
+      frame.task = "talk";
+      frame.topic = clause_.verb->get(WordKind::topic)->value;
+      emit(std::move(frame));
+      return;
+    }
+    if (std::string(task) == "follow" && find(ArgKind::me)) {
+      Frame frame;
+      frame.task = task;
+      frame.person = operator_ref();
+      emit(std::move(frame));
+      return;
+    }
+    missing(std::string(task) + ".person", "person");
+    return;
+  }
+  Frame frame;
+  frame.task = task;
+  PersonRef target = resolve(*who);
+  if (std::string(task) == "follow") {
+    frame.from = place({Role::from});
+    frame.to = place({Role::to});
+    if (target.at.empty()) target.at = place({Role::at});
+  } else if (target.at.empty()) {
+    target.at = place({Role::at, Role::none});
+  }
+  frame.person = target;
+  emit(std::move(frame));
+}
+
+void ClauseBuilder::guide() {
+  const Arg* who = person();
+  if (who == nullptr) {
+    missing("guide.person", "person");
+    return;
+  }
+  Frame frame;
+  frame.task = "guide";
+  frame.person = resolve(*who);
+  frame.from = place({Role::from});
+  frame.to = place({Role::to, Role::none});
+  if (frame.to.empty() && find(ArgKind::me)) frame.to = "me";
+  if (frame.to.empty()) {
+    missing("guide.to", "place", "them");
+    return;
+  }
+  emit(std::move(frame));
+}
+
+void ClauseBuilder::count() {
+  Frame frame;
+  frame.task = "count";
+  const Arg* who = person();
+  const Arg* what = thing();
+  if (who != nullptr && (what == nullptr || who->first_item < what->first_item)) {
+    frame.what = "persons";
+    PersonRef filter = resolve(*who);
+    frame.at = filter.at;
+    filter.at.clear();
+    if (!filter.empty()) frame.person = filter;
+  } else if (what != nullptr) {
+    frame.what = "objects";
+    resolve_thing(*what, frame);
+  } else {
+    missing("count.what", "what to count");
+    return;
+  }
+  if (frame.at.empty()) frame.at = place({Role::at, Role::on, Role::none});
+  if (frame.at.empty()) {
+    missing("count.at", "place", frame.what == "persons" ? "the people" : "them");
+    return;
+  }
+  emit(std::move(frame));
+}
+
+
+void ClauseBuilder::describe() {
+  Frame frame;
+  frame.task = "describe";
+  frame.property = find(ArgKind::property)->value;
+  if (const Arg* what = thing(); what != nullptr && what->kind == ArgKind::thing) {
+    frame.category = what->category;
+    if (frame.category.empty()) frame.object = what->object;
+  }
+  frame.at = place({Role::at, Role::on, Role::none, Role::from});
+  if (frame.at.empty()) {
+    missing("describe.at", "place");
+    return;
+  }
+  emit(std::move(frame));
+}
+
+void ClauseBuilder::tell_info() {
+  Frame frame;
+  frame.task = "tell_info";
+  const Arg* info = find(ArgKind::info);
+  frame.info = info->value;
+  const Arg* about = nullptr;
+  const Arg* to = nullptr;
+  for (const auto& arg : clause_.args) {
+    if (arg.kind != ArgKind::person) continue;
+    bool after_info = arg.first_item > info->first_item;
+    if (arg.role == Role::to || arg.role == Role::for_) to = to != nullptr ? to : &arg;
+    else if (about == nullptr && (arg.role == Role::of || after_info)) about = &arg;
+    else if (to == nullptr && !after_info) to = &arg;  // "tell Jane the name of ..."
+    else if (about == nullptr) about = &arg;
+  }
+  if (about == nullptr) {
+    missing("tell_info.about", "person");
+    return;
+  }
+  frame.about = resolve(*about);
+  if (to != nullptr) frame.to_person = resolve(*to);
+  else frame.to_person = operator_ref();
+  emit(std::move(frame));
+}
+
+void ClauseBuilder::answer() {
+  Frame frame;
+  frame.task = "answer";
+  const Arg* kind = find(ArgKind::answer_kind);
+  frame.kind = kind != nullptr ? kind->value : "question";
+  if (const Arg* who = person()) {
+    PersonRef target = resolve(*who);
+    if (target.at.empty()) target.at = place({Role::at});
+    frame.person = target;
+  } else if (kind == nullptr) {
+    missing("answer.kind", "question or quiz");
+    return;
+  }
+  emit(std::move(frame));
+}
+
+// say / tell / no verb: talking, or telling a count, a property or a person's information.
+void ClauseBuilder::inform() {
+  if (find(ArgKind::count) != nullptr) return count();
+  if (find(ArgKind::property) != nullptr) return describe();
+  if (find(ArgKind::info) != nullptr) return tell_info();
+  Frame frame;
+  frame.task = "talk";
+  std::size_t text_end = clause_.last;
+  if (const Arg* topic = find(ArgKind::topic)) {
+    frame.topic = topic->value;
+  }
+  const Arg* to = nullptr;
+  for (const auto& arg : clause_.args)
+    if (arg.kind == ArgKind::person && (arg.role == Role::to || arg.role == Role::none)) {
+      to = &arg;
+      break;
+    }
+  if (to != nullptr) {
+    frame.to_person = resolve(*to);
+    if (to->role == Role::to && to->first_item > clause_.first) text_end = std::min(text_end, to->first_item - 1);
+  } else if (const Arg* me = find(ArgKind::me); me != nullptr && (frame.topic.empty() || me->role != Role::none || true)) {
+    frame.to_person = operator_ref();
+    if (me->role == Role::to) text_end = std::min(text_end, me->first_item);
+  }
+  if (frame.topic.empty()) {
+    if (clause_.verb == nullptr) {
+      missing("none", "task");
+      return;
+    }
+    std::size_t first = clause_.first;
+    if (frame.to_person && frame.to_person->me && first < clause_.last && run_.items_[first].has(WordKind::pronoun) &&
+        run_.items_[first].get(WordKind::pronoun)->value == "me")
+      ++first;  // "tell me hello": the text starts after "me"
+    frame.text = said_text(first, text_end);
+    if (frame.text.empty()) {
+      missing("talk.content", "what to say");
+      return;
+    }
+  }
+  emit(std::move(frame));
+}
+
+void ClauseBuilder::simple_task() {
+  Frame frame;
+  frame.task = clause_.simple_task;
+  const Arg* who = person();
+  const Arg* what = thing();
+  if (who != nullptr && (what == nullptr || who->first_item < what->first_item)) {
+    PersonRef target = resolve(*who);
+    if (target.at.empty()) target.at = place({Role::at});
+    frame.person = target;
+  } else if (what != nullptr) {
+    resolve_thing(*what, frame);
+  } else if (find(ArgKind::me)) {
+    frame.person = operator_ref();
+  } else if (!clause_.unknown.empty() && clause_.unknown.size() <= 2) {
+    // "learn Alyssa": a person errand does not know yet, named by the words after the verb.
+    PersonRef target;
+    for (const auto& word : clause_.unknown) target.name += (target.name.empty() ? "" : " ") + word;
+    frame.person = target;
+    run_.result_.confidence = std::min(run_.result_.confidence, 0.5);
+  } else {
+    missing("task.person_or_object", "person or object");
+    return;
+  }
+  emit(std::move(frame));
+}
+
+void ClauseBuilder::hear() {
+  Frame frame;
+  frame.task = "hear";
+  frame.text = said_text(clause_.first, clause_.last);
+  emit(std::move(frame));
+}
+
+void ClauseBuilder::build() {
+  if (!clause_.simple_task.empty() && clause_.verb_classes.empty()) return simple_task();
+  if (clause_.verb_classes.empty()) {
+    // No verb: a question ("how many drinks are on the shelf?") or the previous verb's arguments.
+    if (find(ArgKind::count) || find(ArgKind::property) || find(ArgKind::info) || find(ArgKind::topic)) return inform();
+    if (clause_.args.empty()) {
+      if (!clause_.unknown.empty()) missing("none", "task");
+      return;
+    }
+    missing("none", "task");
+    return;
+  }
+  const std::string& first = clause_.verb_classes.front();
+  bool has_person = person() != nullptr;
+  const Arg* what = thing();
+  bool has_thing = what != nullptr && !(what->kind == ArgKind::thing && what->object.empty() && what->category.empty() &&
+                                        !verb_is("count"));
+  if (first == "navigate") return navigate();
+  if (first == "find") return find_target(false);
+  if (first == "meet") return find_target(true);
+  if (first == "grab") {
+    if (has_person && !has_thing && verb_is("guide")) return guide();
+    return fetch(false);
+  }
+  if (first == "bring" || first == "want") return fetch(true);
+  if (first == "place") return put();
+  if (first == "greet") return person_task("greet");
+  if (first == "follow") return person_task("follow");
+  if (first == "guide") {
+    if (!has_person && has_thing && verb_is("grab")) return fetch(false);
+    return guide();
+  }
+  if (first == "talk") return inform();
+  if (first == "answer") return answer();
+  if (first == "count") return count();
+  if (first == "hear") return hear();
+  if (first == "stop" || first == "continue") {
+    Frame frame;
+    frame.task = first;
+    emit(std::move(frame));
+    return;
+  }
+  missing("none", "task");
+}
+
+bool same_target(const Frame& a, const Frame& b) {
+  if (!a.object.empty() || !a.category.empty()) return a.object == b.object && a.category == b.category;
+  if (a.person && b.person) return identity(*a.person) == identity(*b.person);
+  return false;
+}
+
+ParseResult Run::parse() {
+  auto words = tokenize(result_.text);
+  std::size_t real_words = 0;
+  for (const auto& word : words) real_words += (word != "," && word != ".") ? 1 : 0;
+  if (real_words == 0) {
+    result_.ok = false;
+    result_.error = "empty command";
+    result_.question = lexicon_.question("none");
+    return std::move(result_);
+  }
+  if (real_words > Parser::max_words) {
+    result_.ok = false;
+    result_.error = "command too long: " + std::to_string(real_words) + " words (at most " +
+                    std::to_string(Parser::max_words) + ")";
+    return std::move(result_);
+  }
+  make_items(words);
+  auto clauses = make_clauses();
+  Context context;
+  std::vector<Frame>& steps = result_.steps;
+  for (std::size_t c = 0; c < clauses.size(); ++c) {
+    const Clause& clause = clauses[c];
+    for (const auto& word : clause.unknown) result_.unknown_words.push_back(word);
+    // A bare "go" before another clause ("go and find the cup") adds nothing.
+    if (clause.verb != nullptr && clause.args.empty() && clause.verb_classes.size() == 1 &&
+        clause.verb_classes.front() == "navigate" && c + 1 < clauses.size() && clause.unknown.empty())
+      continue;
+    bool alternative = clause.otherwise || (clause.condition && clause.negated);
+    if (!alternative) {
+      ClauseBuilder(*this, clause, context, steps).build();
+      continue;
+    }
+    // A condition or alternative: "if you cannot find the cup, bring a glass", "..., otherwise ...".
+    Frame* anchor = nullptr;
+    std::size_t next = c;
+    if (clause.condition && clause.negated && clause.verb != nullptr) {
+      std::vector<Frame> tried;
+      Context probe = context;
+      ClauseBuilder(*this, clause, probe, tried).build();
+      for (auto& step : steps)
+        if (!tried.empty() && same_target(tried.back(), step)) {
+          anchor = &step;
+          break;
+        }
+      if (anchor == nullptr && !tried.empty()) {
+        for (auto& frame : tried) steps.push_back(std::move(frame));
+        context = probe;
+        anchor = &steps.back();
+      }
+      ++next;
+    } else if (!steps.empty()) {
+      anchor = &steps.back();
+      if (clause.verb == nullptr && clause.args.empty()) ++next;  // "otherwise," on its own
+    }
+    std::vector<Frame> otherwise;
+    Context branch = context;
+    bool stop = clause.ends_sentence && next > c;
+    for (; next < clauses.size() && !stop; ++next) {
+      Clause alt = clauses[next];
+      if (next == c && alt.otherwise) alt.otherwise = false;
+      alt.condition = false;
+      ClauseBuilder(*this, alt, branch, otherwise).build();
+      for (const auto& word : alt.unknown)
+        if (next != c) result_.unknown_words.push_back(word);
+      stop = alt.ends_sentence;
+    }
+    if (anchor != nullptr) {
+      for (auto& frame : otherwise) anchor->otherwise.push_back(std::move(frame));
+    } else {
+      for (auto& frame : otherwise) steps.push_back(std::move(frame));
+    }
+    c = next - 1;
+  }
+  if (steps.empty() && !failed_) {
+    failed_ = true;
+    if (!result_.unknown_words.empty()) {
+      result_.error = "did not understand";
+      for (std::size_t i = 0; i < result_.unknown_words.size() && i < 8; ++i)
+        result_.error += (i == 0 ? " '" : ", '") + result_.unknown_words[i] + "'";
+    } else {
+      result_.error = "no task in the command";
+    }
+    result_.question = lexicon_.question("none");
+  }
+  result_.ok = !failed_;
+  if (!result_.unknown_words.empty()) result_.confidence = std::min(result_.confidence, 0.8);
+  return std::move(result_);
+}
+
+}  // namespace
+
+Parser::Parser(const Vocabulary& vocabulary, const LanguageFile& language)
+    : lexicon_(std::make_shared<Lexicon>(vocabulary, language)) {}
+
+Parser::Parser(std::shared_ptr<const Lexicon> lexicon) : lexicon_(std::move(lexicon)) {}
+
+ParseResult Parser::parse(std::string_view text) const { return Run(*lexicon_, text).parse(); }
+
+}  // namespace errand::language
