@@ -5,7 +5,7 @@
 
 #include <filesystem>
 #include <random>
-#include <set>
+#include <algorithm>
 
 #include "errand/knowledge/knowledge_base.hpp"
 #include "errand/knowledge/wordnet.hpp"
@@ -16,10 +16,14 @@ using errand::knowledge::CategoryId;
 using errand::knowledge::CategorySpec;
 using errand::knowledge::KnowledgeBase;
 
-// A bushy hierarchy like a real one: each category's primary parent is one of the recent
-// categories (depth grows slowly), 5 % get one or two extra parents anywhere earlier, and
-// every tenth carries a property.
-std::vector<CategorySpec> generated_specs(std::size_t size) {
+// A random recursive DAG, the usual model of a large taxonomy: each category's primary parent
+// is a uniformly chosen earlier category (depth grows like ln n, about 12 on average here, as
+// in WordNet), 5 % of the categories get one or two extra parents anywhere earlier, every
+// seventh has a synonym and every tenth a property.
+// With window > 0 the primary parent is one of the window most recent categories instead: a
+// deliberately unrealistic, very deep hierarchy (mean depth in the thousands) that shows the
+// cost of the interval index when DAG links cross long chains.
+std::vector<CategorySpec> generated_specs(std::size_t size, std::size_t window = 0) {
   std::mt19937 random(42);
   std::vector<CategorySpec> specs(size);
   for (std::size_t i = 0; i < size; ++i) {
@@ -28,10 +32,12 @@ std::vector<CategorySpec> generated_specs(std::size_t size) {
     if (i % 7 == 0) spec.synonyms = {"word " + std::to_string(i)};
     if (i % 10 == 0) spec.properties["weight"] = static_cast<std::int64_t>(i);
     if (i == 0) continue;
-    std::size_t window = std::min<std::size_t>(i, 50);
-    std::set<std::size_t> parents{i - 1 - random() % window};
+    std::vector<std::size_t> parents{window == 0 ? random() % i : i - 1 - random() % std::min(i, window)};
     if (random() % 100 < 5) {
-      for (std::size_t extra = 1 + random() % 2; extra > 0; --extra) parents.insert(random() % i);
+      for (std::size_t extra = 1 + random() % 2; extra > 0; --extra) {
+        auto p = random() % i;
+        if (std::find(parents.begin(), parents.end(), p) == parents.end()) parents.push_back(p);
+      }
     }
     for (auto p : parents) spec.parents.push_back("category_" + std::to_string(p));
   }
@@ -85,10 +91,30 @@ void run_is_a(benchmark::State& state, const KnowledgeBase& kb) {
   }
   state.counters["true_share"] = static_cast<double>(yes) / static_cast<double>(state.iterations());
   state.counters["categories"] = static_cast<double>(kb.size());
+  state.counters["extra_intervals"] = static_cast<double>(kb.index_stats().extra_intervals);
+  double depth = 0;
+  for (CategoryId id = 0; id < kb.size(); ++id) depth += static_cast<double>(kb.depth(id));
+  state.counters["mean_depth"] = depth / static_cast<double>(kb.size());
 }
 
 void BM_IsA_Generated100k(benchmark::State& state) { run_is_a(state, generated_kb()); }
 BENCHMARK(BM_IsA_Generated100k);
+
+void BM_IsA_DeepGenerated100k(benchmark::State& state) {
+  static const auto kb = KnowledgeBase::from_specs(generated_specs(100000, 50));
+  run_is_a(state, kb);
+}
+BENCHMARK(BM_IsA_DeepGenerated100k);
+
+void BM_Load_DeepGenerated100k_FromSpecs(benchmark::State& state) {
+  static const auto deep = generated_specs(100000, 50);
+  for (auto _ : state) {
+    auto specs = deep;
+    auto kb = KnowledgeBase::from_specs(std::move(specs));
+    benchmark::DoNotOptimize(kb.size());
+  }
+}
+BENCHMARK(BM_Load_DeepGenerated100k_FromSpecs)->Unit(benchmark::kMillisecond);
 
 void BM_Load_Generated100k_FromSpecs(benchmark::State& state) {
   for (auto _ : state) {

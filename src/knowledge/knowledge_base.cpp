@@ -179,40 +179,56 @@ KnowledgeBase KnowledgeBase::build(std::vector<CategorySpec> specs) {
   // coincide with a name ("glass" -> "glasses"); the name then wins in find().
   index->singulars.resize(n);
   index->plurals.resize(n);
-  auto claim = [&](CategoryId id, const std::string& word, bool declared, const char* what) {
-    auto normalized = normalize_name(word);
+  // Each category's words, normalized once: singular, plural, synonyms, plurals of synonyms.
+  struct Words {
+    std::string singular, plural;
+    std::vector<std::string> synonyms, synonym_plurals;
+  };
+  std::vector<Words> words(n);
+  std::size_t word_count = 0;
+  auto check_not_a_name = [&](CategoryId id, const std::string& normalized, const std::string& word, const char* what) {
     auto named = index->names.find(normalized);
-    if (declared && named != index->names.end() && named->second != id) {
+    if (named != index->names.end() && named->second != id) {
       fail(specs[id], std::string(what) + " '" + word + "' is the name of another category (declared at " +
                           location_of(specs[named->second]) + ")");
     }
-    return normalized;
   };
   for (CategoryId id = 0; id < n; ++id) {
     const auto& spec = specs[id];
+    auto& w = words[id];
     index->singulars[id] = spec.singular.empty() ? normalize_name(spec.name) : spec.singular;
-    index->plurals[id] = spec.plural.empty() ? plural_of(normalize_name(index->singulars[id])) : spec.plural;
-    claim(id, index->singulars[id], !spec.singular.empty(), "singular");
-    claim(id, index->plurals[id], !spec.plural.empty(), "plural");
-    for (const auto& synonym : spec.synonyms) claim(id, synonym, true, "synonym");
+    w.singular = normalize_name(index->singulars[id]);
+    index->plurals[id] = spec.plural.empty() ? plural_of(w.singular) : spec.plural;
+    w.plural = spec.plural.empty() ? index->plurals[id] : normalize_name(spec.plural);
+    if (!spec.singular.empty()) check_not_a_name(id, w.singular, spec.singular, "singular");
+    if (!spec.plural.empty()) check_not_a_name(id, w.plural, spec.plural, "plural");
+    for (const auto& synonym : spec.synonyms) {
+      w.synonyms.push_back(normalize_name(synonym));
+      check_not_a_name(id, w.synonyms.back(), synonym, "synonym");
+      w.synonym_plurals.push_back(plural_of(w.synonyms.back()));
+    }
+    word_count += 3 + 2 * spec.synonyms.size();
   }
-  auto add_word = [&](const std::string& word, CategoryId id) {
-    auto& ids = index->words[normalize_name(word)];
+  index->words.reserve(word_count);
+  auto add_word = [&](const std::string& normalized, CategoryId id) {
+    auto& ids = index->words[normalized];
     if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
   };
-  for (CategoryId id = 0; id < n; ++id) add_word(specs[id].name, id);
+  // In priority order, so that each word's list is already in find() order.
+  for (const auto& [name, id] : index->names) add_word(name, id);
   for (CategoryId id = 0; id < n; ++id) {
-    add_word(index->singulars[id], id);
-    add_word(index->plurals[id], id);
+    add_word(words[id].singular, id);
+    add_word(words[id].plural, id);
   }
   for (CategoryId id = 0; id < n; ++id) {
-    for (const auto& synonym : specs[id].synonyms) add_word(synonym, id);
+    for (const auto& synonym : words[id].synonyms) add_word(synonym, id);
   }
   // Plurals of synonyms ("cupboard" -> "cupboards") come last, so they never shadow a word a
   // category declared.
   for (CategoryId id = 0; id < n; ++id) {
-    for (const auto& synonym : specs[id].synonyms) add_word(plural_of(normalize_name(synonym)), id);
+    for (const auto& plural : words[id].synonym_plurals) add_word(plural, id);
   }
+  words.clear();
 
   auto order = topological_order(specs, index->parents, index->children);
   index->depths.assign(n, 0);
@@ -531,6 +547,10 @@ std::vector<std::string> KnowledgeBase::usual_places(CategoryId id) const {
   if (value == nullptr) return {};
   if (const auto* places = std::get_if<std::vector<std::string>>(value)) return *places;
   return {};
+}
+
+KnowledgeBase::IndexStats KnowledgeBase::index_stats() const {
+  return {index_->extra_intervals.size(), index_->words.size()};
 }
 
 std::vector<CategorySpec> KnowledgeBase::specs() const { return index_->specs; }

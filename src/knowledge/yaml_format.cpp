@@ -1,10 +1,13 @@
 // Reading and writing errand's knowledge YAML (docs/knowledge-format.md).
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <set>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "errand/common/atomic_file.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
@@ -31,94 +34,180 @@ PropertyValue plain_scalar_value(const std::string& text) {
   return text;
 }
 
+// The document as a flat tree, built from yaml-cpp's parser events. This is about twice as fast
+// as YAML::Load for large files (no shared node graph to build and free), keeps every node's
+// position, and turns an alias into a second reference to the anchored node instead of a copy.
+class Document : public YAML::EventHandler {
+ public:
+  enum class Kind : std::uint8_t { null, scalar, sequence, map };
+  struct Node {
+    Kind kind = Kind::null;
+    YAML::Mark mark;
+    std::string tag;
+    std::string text;                 // scalars
+    std::vector<std::uint32_t> items; // sequences; maps as key, value, key, value, ...
+  };
+  static constexpr std::uint32_t none = 0xffffffffu;
+
+  [[nodiscard]] const Node& at(std::uint32_t id) const { return nodes_[id]; }
+  [[nodiscard]] std::uint32_t root() const { return root_; }
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { add(Kind::null, mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    auto found = anchors_.find(anchor);
+    if (found == anchors_.end()) throw YAML::ParserException(mark, "unknown alias");
+    attach(found->second);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor, const std::string& value) override {
+    auto id = add(Kind::scalar, mark, anchor);
+    nodes_[id].tag = tag;
+    nodes_[id].text = value;
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open_.push_back(add(Kind::sequence, mark, anchor));
+    nodes_[open_.back()].tag = tag;
+  }
+  void OnSequenceEnd() override { open_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open_.push_back(add(Kind::map, mark, anchor));
+    nodes_[open_.back()].tag = tag;
+  }
+  void OnMapEnd() override { open_.pop_back(); }
+
+ private:
+  std::uint32_t add(Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor) {
+    auto id = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back(Node{kind, mark, {}, {}, {}});
+    if (anchor != YAML::NullAnchor) anchors_[anchor] = id;
+    attach(id);
+    return id;
+  }
+  void attach(std::uint32_t id) {
+    if (!open_.empty()) {
+      nodes_[open_.back()].items.push_back(id);
+    } else if (root_ == none) {
+      root_ = id;
+    }
+  }
+
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> open_;
+  std::unordered_map<YAML::anchor_t, std::uint32_t> anchors_;
+  std::uint32_t root_ = none;
+};
+
+using Kind = Document::Kind;
+using NodeId = std::uint32_t;
+
 // One key: value of a mapping. A missing value has no position of its own (yaml-cpp marks it
 // where the next token starts), so errors about it point at the key.
 struct Entry {
   std::string key;
-  YAML::Node key_node;
-  YAML::Node value;
+  NodeId key_node;
+  NodeId value;
 };
 
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  // text_budget: how many strings the reader may take out of the document. Aliases let a small
+  // file repeat one long list many times; the budget (the file's size) stops that from
+  // exhausting memory, since without aliases no file holds more strings than bytes.
+  Reader(const Document& document, std::string file, std::size_t text_budget)
+      : doc_(document), file_(std::move(file)), budget_(text_budget) {}
 
-  std::vector<CategorySpec> read_document(const YAML::Node& root) const {
+  std::vector<CategorySpec> read_document() {
     std::vector<CategorySpec> specs;
-    if (!root.IsDefined() || root.IsNull()) return specs;  // an empty file declares nothing
-    if (!root.IsMap()) fail(root, "expected a mapping with a 'categories' list at the top");
+    NodeId root = doc_.root();
+    if (root == Document::none || node(root).kind == Kind::null) return specs;  // an empty file declares nothing
+    if (node(root).kind != Kind::map) fail(root, "expected a mapping with a 'categories' list at the top");
     for (const auto& [key, key_node, value] : entries(root, {"version", "categories"})) {
       if (key == "version") {
         if (scalar(value, "version", key_node) != "1") fail(value, "unsupported knowledge format version (errand reads 1)");
-      } else if (!value.IsNull()) {
-        if (!value.IsSequence()) fail(value, "'categories' must be a list of categories");
-        for (const auto& item : value) specs.push_back(read_category(item));
+      } else if (node(value).kind != Kind::null) {
+        if (node(value).kind != Kind::sequence) fail(value, "'categories' must be a list of categories");
+        specs.reserve(node(value).items.size());
+        for (NodeId item : node(value).items) specs.push_back(read_category(item));
       }
     }
     return specs;
   }
 
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& reason) const {
-    throw LoadError(where(at), reason);
-  }
-
  private:
-  SourceLocation where(const YAML::Node& node) const {
-    auto mark = node.Mark();
+  const Document::Node& node(NodeId id) const { return doc_.at(id); }
+
+  [[noreturn]] void fail(NodeId at, const std::string& reason) const { throw LoadError(where(at), reason); }
+
+  SourceLocation where(NodeId id) const {
+    const auto& mark = node(id).mark;
     if (mark.is_null()) return {file_};
     return {file_, static_cast<std::size_t>(mark.line) + 1, static_cast<std::size_t>(mark.column) + 1};
   }
 
-  // The entries of a mapping as (key, value), rejecting unknown and repeated keys.
-  std::vector<Entry> entries(const YAML::Node& map, std::initializer_list<std::string_view> known) const {
+  const std::string& take(NodeId id) {
+    if (budget_ == 0) fail(id, "aliases repeat more text than the file holds; write the repeated parts out");
+    --budget_;
+    return node(id).text;
+  }
+
+  // The entries of a mapping, rejecting unknown (when known is not empty) and repeated keys.
+  std::vector<Entry> entries(NodeId map, std::initializer_list<std::string_view> known, const char* what = "key") {
     std::vector<Entry> found;
-    std::set<std::string> seen;
-    for (const auto& entry : map) {
-      std::string key = scalar(entry.first, "key");
-      if (std::find(known.begin(), known.end(), key) == known.end()) {
+    std::unordered_set<std::string> seen;  // only for large mappings; small ones are searched
+    const auto& items = node(map).items;
+    for (std::size_t i = 0; i + 1 < items.size(); i += 2) {
+      std::string key = scalar(items[i], what);
+      if (known.size() > 0 && std::find(known.begin(), known.end(), key) == known.end()) {
         std::string list;
         for (auto k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-        fail(entry.first, "unknown key '" + key + "' (expected one of: " + list + ")");
+        fail(items[i], "unknown key '" + key + "' (expected one of: " + list + ")");
       }
-      if (!seen.insert(key).second) fail(entry.first, "key '" + key + "' is given twice");
-      found.push_back({key, entry.first, entry.second});
+      bool repeated = items.size() <= 16 ? std::any_of(found.begin(), found.end(), [&](const Entry& e) { return e.key == key; })
+                                         : !seen.insert(key).second;
+      if (repeated) fail(items[i], std::string(known.size() > 0 ? "key" : "property") + " '" + key + "' is given twice");
+      found.push_back({key, items[i], items[i + 1]});
     }
     return found;
   }
 
-  std::string scalar(const YAML::Node& node, const std::string& what, const YAML::Node& owner) const {
-    if (node.IsNull()) fail(owner, what + " has no value");
-    return scalar(node, what);
+  std::string scalar(NodeId id, const std::string& what, NodeId owner) {
+    if (node(id).kind == Kind::null) fail(owner, what + " has no value");
+    return scalar(id, what);
   }
-  std::string scalar(const YAML::Node& node, const std::string& what) const {
-    if (node.IsNull()) fail(node, what + " has no value");
-    if (!node.IsScalar()) fail(node, what + " must be a single word or phrase, not a list or mapping");
-    return node.Scalar();
+  std::string scalar(NodeId id, const std::string& what) {
+    if (node(id).kind == Kind::null) fail(id, what + " has no value");
+    if (node(id).kind != Kind::scalar) fail(id, what + " must be a single word or phrase, not a list or mapping");
+    return take(id);
   }
 
   // A list of strings; a single scalar counts as a list of one.
-  std::vector<std::string> strings(const YAML::Node& node, const std::string& what) const {
+  std::vector<std::string> strings(NodeId id, const std::string& what) {
     std::vector<std::string> list;
-    if (node.IsNull()) return list;
-    if (node.IsScalar()) {
-      list.push_back(node.Scalar());
+    const auto& n = node(id);
+    if (n.kind == Kind::null) return list;
+    if (n.kind == Kind::scalar) {
+      list.push_back(take(id));
       return list;
     }
-    if (!node.IsSequence()) fail(node, what + " must be a list of strings");
-    for (const auto& item : node) {
-      if (!item.IsScalar()) fail(item.IsNull() ? node : item, what + " must be a list of strings");
-      list.push_back(item.Scalar());
+    if (n.kind != Kind::sequence) fail(id, what + " must be a list of strings");
+    list.reserve(n.items.size());
+    for (NodeId item : n.items) {
+      if (node(item).kind != Kind::scalar) fail(node(item).kind == Kind::null ? id : item, what + " must be a list of strings");
+      list.push_back(take(item));
     }
     return list;
   }
 
-  CategorySpec read_category(const YAML::Node& node) const {
-    if (!node.IsMap()) fail(node, "a category must be a mapping with at least a 'name'");
+  CategorySpec read_category(NodeId id) {
+    if (node(id).kind != Kind::map) fail(id, "a category must be a mapping with at least a 'name'");
     CategorySpec spec;
-    spec.where = where(node);
+    spec.where = where(id);
     bool named = false;
     for (const auto& [key, key_node, value] :
-         entries(node, {"name", "singular", "plural", "synonyms", "parents", "properties"})) {
+         entries(id, {"name", "singular", "plural", "synonyms", "parents", "properties"})) {
       if (key == "name") {
         spec.name = scalar(value, "name", key_node);
         named = true;
@@ -130,57 +219,49 @@ class Reader {
         spec.synonyms = unique(strings(value, "synonyms"));
       } else if (key == "parents") {
         spec.parents = unique(strings(value, "parents"));
-      } else if (!value.IsNull()) {
-        if (!value.IsMap()) fail(value, "'properties' must be a mapping of key: value");
-        for (const auto& [pkey, pkey_node, pvalue] : entries_any(value)) {
-          if (pvalue.IsNull()) fail(pkey_node, "property '" + pkey + "' has no value");
+      } else if (node(value).kind != Kind::null) {
+        if (node(value).kind != Kind::map) fail(value, "'properties' must be a mapping of key: value");
+        for (const auto& [pkey, pkey_node, pvalue] : entries(value, {}, "property key")) {
+          if (node(pvalue).kind == Kind::null) fail(pkey_node, "property '" + pkey + "' has no value");
           spec.properties.emplace(pkey, property_value(pvalue, pkey));
         }
       }
     }
-    if (!named) fail(node, "category without a 'name'");
+    if (!named) fail(id, "category without a 'name'");
     return spec;
-  }
-
-  std::vector<Entry> entries_any(const YAML::Node& map) const {
-    std::vector<Entry> found;
-    std::set<std::string> seen;
-    for (const auto& entry : map) {
-      std::string key = scalar(entry.first, "property key");
-      if (!seen.insert(key).second) fail(entry.first, "property '" + key + "' is given twice");
-      found.push_back({key, entry.first, entry.second});
-    }
-    return found;
   }
 
   static std::vector<std::string> unique(std::vector<std::string> words) {
     std::vector<std::string> kept;
+    kept.reserve(words.size());
     for (auto& word : words) {
       if (std::find(kept.begin(), kept.end(), word) == kept.end()) kept.push_back(std::move(word));
     }
     return kept;
   }
 
-  PropertyValue property_value(const YAML::Node& node, const std::string& key) const {
-    if (node.IsNull()) fail(node, "property '" + key + "' has no value");
-    if (node.IsSequence()) return strings(node, "property '" + key + "'");
-    if (!node.IsScalar()) fail(node, "property '" + key + "' must be a bool, number, string or list of strings");
-    const std::string& tag = node.Tag();
-    if (tag == "!" || tag == "tag:yaml.org,2002:str") return node.Scalar();
-    if (tag != "?" && !tag.empty()) fail(node, "property '" + key + "' has an unsupported tag '" + tag + "'");
-    return plain_scalar_value(node.Scalar());
+  PropertyValue property_value(NodeId id, const std::string& key) {
+    const auto& n = node(id);
+    if (n.kind == Kind::sequence) return strings(id, "property '" + key + "'");
+    if (n.kind != Kind::scalar) fail(id, "property '" + key + "' must be a bool, number, string or list of strings");
+    if (n.tag == "!" || n.tag == "tag:yaml.org,2002:str") return take(id);
+    if (n.tag != "?" && !n.tag.empty()) fail(id, "property '" + key + "' has an unsupported tag '" + n.tag + "'");
+    return plain_scalar_value(take(id));
   }
 
+  const Document& doc_;
   std::string file_;
+  std::size_t budget_;
 };
 
 }  // namespace
 
 std::vector<CategorySpec> parse_knowledge_yaml(std::string_view yaml, std::string_view file_name) {
-  Reader reader{std::string(file_name)};
-  YAML::Node root;
+  Document document;
   try {
-    root = YAML::Load(std::string(yaml));
+    std::istringstream in{std::string(yaml)};
+    YAML::Parser parser(in);
+    parser.HandleNextDocument(document);
   } catch (const YAML::Exception& error) {
     SourceLocation where{std::string(file_name)};
     if (!error.mark.is_null()) {
@@ -189,12 +270,7 @@ std::vector<CategorySpec> parse_knowledge_yaml(std::string_view yaml, std::strin
     }
     throw LoadError(where, "not valid YAML: " + error.msg);
   }
-  try {
-    return reader.read_document(root);
-  } catch (const YAML::Exception& error) {
-    // yaml-cpp reports conversion problems this way; keep the file name.
-    throw LoadError({std::string(file_name)}, "unreadable YAML: " + error.msg);
-  }
+  return Reader(document, std::string(file_name), yaml.size() + 64).read_document();
 }
 
 std::vector<CategorySpec> read_knowledge_file(const std::filesystem::path& file) {

@@ -131,6 +131,15 @@ class KnowledgeBase {
   // "Where is X usually": the inherited usual_places property (room and location names).
   [[nodiscard]] std::vector<std::string> usual_places(CategoryId id) const;
 
+  // Size of the lookup structures, for benchmarks and `errand kb check`: how many intervals
+  // beyond one per category the is_a index needed for the DAG's extra parent links, and how
+  // many distinct words find() knows.
+  struct IndexStats {
+    std::size_t extra_intervals = 0;
+    std::size_t words = 0;
+  };
+  [[nodiscard]] IndexStats index_stats() const;
+
   // The declarations this knowledge base was built from, in order; to_yaml(specs()) loads back
   // into an identical knowledge base.
   [[nodiscard]] std::vector<CategorySpec> specs() const;
