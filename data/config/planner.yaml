@@ -1,0 +1,23 @@
+# How errand's planner monitors and recovers the tasks it runs (see docs/planner.md).
+# Times are in seconds of robot time (simulated time in `errand run`).
+
+# Restarts of a failed step (RestartTask) before the planner moves on or tries an alternative.
+max_retries: 2
+# Seconds between CheckTaskStatus messages while a step runs.
+status_check_period: 1.0
+# Seconds without any TaskStatus for the running step before the planner stops waiting for it.
+watchdog_timeout: 10.0
+# Planner-side limit on one step, whatever the skill reports; per task type below.
+step_timeout: 600.0
+step_timeouts:
+  navigate: 300.0
+  follow: 900.0
+  guide: 900.0
+# Seconds to wait for a stopped task to report that it is ready again.
+stop_timeout: 5.0
+# The name a person learned without a name gets.
+default_learn_name: operator
+# How many rooms a person search visits at most, nearest first.
+max_search_rooms: 8
+# How many candidate objects a category grab tries at most.
+max_candidates: 6

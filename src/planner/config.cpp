@@ -1,0 +1,100 @@
+#include "errand/planner/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include "errand/common/atomic_file.hpp"
+#include "errand/common/data_dir.hpp"
+#include "errand/common/error.hpp"
+
+namespace errand::planner {
+
+double PlannerConfig::timeout_for(const std::string& type) const {
+  auto found = step_timeouts.find(type);
+  return found == step_timeouts.end() ? step_timeout : found->second;
+}
+
+namespace {
+
+SourceLocation where(const std::string& source, const YAML::Node& node) {
+  auto mark = node.Mark();
+  return {source, mark.line < 0 ? 0 : static_cast<std::size_t>(mark.line) + 1,
+          mark.column < 0 ? 0 : static_cast<std::size_t>(mark.column) + 1};
+}
+
+template <typename T>
+T read_scalar(const std::string& source, const YAML::Node& node, const std::string& key) {
+  if (!node.IsScalar()) throw LoadError(where(source, node), "'" + key + "' must be a single value");
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    throw LoadError(where(source, node), "'" + key + "' has a value of the wrong type: '" + node.Scalar() + "'");
+  }
+}
+
+double read_seconds(const std::string& source, const YAML::Node& node, const std::string& key) {
+  auto value = read_scalar<double>(source, node, key);
+  if (!(value > 0.0) || value > 1e7) throw LoadError(where(source, node), "'" + key + "' must be a positive number of seconds");
+  return value;
+}
+
+int read_count(const std::string& source, const YAML::Node& node, const std::string& key, int low) {
+  auto value = read_scalar<int>(source, node, key);
+  if (value < low || value > 1000) {
+    throw LoadError(where(source, node), "'" + key + "' must be a whole number from " + std::to_string(low) + " to 1000");
+  }
+  return value;
+}
+
+}  // namespace
+
+PlannerConfig parse_planner_config(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    throw LoadError({source, static_cast<std::size_t>(error.mark.line + 1), static_cast<std::size_t>(error.mark.column + 1)},
+                    error.msg);
+  }
+  PlannerConfig config;
+  if (root.IsNull()) return config;
+  if (!root.IsMap()) throw LoadError(where(source, root), "the planner config must be a map of keys");
+  for (const auto& entry : root) {
+    if (!entry.first.IsScalar()) throw LoadError(where(source, entry.first), "keys must be plain names");
+    const auto key = entry.first.Scalar();
+    const auto& value = entry.second;
+    if (key == "max_retries") config.max_retries = read_count(source, value, key, 0);
+    else if (key == "status_check_period") config.status_check_period = read_seconds(source, value, key);
+    else if (key == "watchdog_timeout") config.watchdog_timeout = read_seconds(source, value, key);
+    else if (key == "step_timeout") config.step_timeout = read_seconds(source, value, key);
+    else if (key == "stop_timeout") config.stop_timeout = read_seconds(source, value, key);
+    else if (key == "default_learn_name") config.default_learn_name = read_scalar<std::string>(source, value, key);
+    else if (key == "max_search_rooms") config.max_search_rooms = read_count(source, value, key, 1);
+    else if (key == "max_candidates") config.max_candidates = read_count(source, value, key, 1);
+    else if (key == "step_timeouts") {
+      if (value.IsNull()) continue;
+      if (!value.IsMap()) throw LoadError(where(source, value), "'step_timeouts' must map task types to seconds");
+      for (const auto& per_type : value) {
+        if (!per_type.first.IsScalar()) throw LoadError(where(source, per_type.first), "task types must be plain names");
+        config.step_timeouts[per_type.first.Scalar()] =
+            read_seconds(source, per_type.second, "step_timeouts." + per_type.first.Scalar());
+      }
+    } else {
+      throw LoadError(where(source, entry.first), "unknown key '" + key + "'");
+    }
+  }
+  if (config.default_learn_name.empty()) throw LoadError({source, 0, 0}, "'default_learn_name' must not be empty");
+  return config;
+}
+
+PlannerConfig load_planner_config(const std::filesystem::path& file) {
+  return parse_planner_config(read_file(file), file.string());
+}
+
+PlannerConfig default_planner_config() {
+  auto file = data_dir() / "config" / "planner.yaml";
+  std::error_code error;
+  if (!std::filesystem::exists(file, error)) return {};
+  return load_planner_config(file);
+}
+
+}  // namespace errand::planner

@@ -1,0 +1,129 @@
+// Plans, steps and people in words a person understands, for the plan printout and the report.
+
+#include <algorithm>
+
+#include "errand/common/text.hpp"
+#include "errand/planner/plan.hpp"
+
+namespace errand::planner {
+
+namespace {
+
+std::string readable(std::string_view text) {
+  std::string out(text);
+  std::replace(out.begin(), out.end(), '_', ' ');
+  return out;
+}
+
+std::string the(const std::string& thing) { return "the " + thing; }
+
+std::string thing_of(const std::string& object, const std::string& category) {
+  if (!object.empty()) return the(object);
+  if (!category.empty()) return "a " + category;
+  return "an object";
+}
+
+std::string place_phrase(const std::string& preposition, const std::string& place) {
+  if (place.empty()) return "";
+  if (same_name(place, "me")) return " " + preposition + " me";
+  return " " + preposition + " the " + place;
+}
+
+}  // namespace
+
+std::string describe_person(const tasks::PersonDescription& person) {
+  if (person.me) return "you";
+  if (!person.name.empty()) {
+    std::string name = person.name;
+    name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
+    return name;
+  }
+  std::string text = "the";
+  if (!person.pose.empty()) text += " " + readable(person.pose);
+  if (!person.gesture.empty() && person.gesture != "waving") text += " person " + readable(person.gesture);
+  else if (!person.gesture.empty()) text += " waving person";
+  else text += " person";
+  if (!person.clothing_garment.empty()) {
+    text += " wearing a";
+    if (!person.clothing_color.empty()) text += " " + person.clothing_color;
+    text += " " + person.clothing_garment;
+  }
+  return text;
+}
+
+std::string describe_step(const tasks::TaskInfo& info) {
+  const auto& type = info.type;
+  auto person = describe_person(info.person);
+  auto param = [&](std::string_view key) { return tasks::parameter_or(info.parameters, key); };
+  if (type == "navigate") return "go to the " + info.location;
+  if (type == "find_object") return "look for " + thing_of(info.object, info.category) + place_phrase("on", info.location);
+  if (type == "grab") return "take " + thing_of(info.object, info.category) + place_phrase("from", info.location);
+  if (type == "place") return "put " + thing_of(info.object, info.category) + place_phrase("on", info.location);
+  if (type == "deliver") {
+    if (!info.location.empty()) return "deliver " + thing_of(info.object, info.category) + place_phrase("to", info.location);
+    return "hand " + thing_of(info.object, info.category) + " to " + (info.person.me ? std::string("you") : person);
+  }
+  if (type == "find_person") return "look for " + (info.person.me ? std::string("you") : person) + place_phrase("at", info.location);
+  if (type == "greet") return "greet " + person;
+  if (type == "answer") return "answer " + (param("kind").empty() ? std::string("a question") : "a " + param("kind")) + " of " + person;
+  if (type == "follow") return "follow " + person + (info.location.empty() ? std::string() : place_phrase("to", info.location));
+  if (type == "guide") return "guide " + person + place_phrase("to", info.location);
+  if (type == "talk") {
+    if (!param("report").empty()) return "tell " + (info.person.me ? std::string("you") : person) + " what the " + readable(param("report")) + " found";
+    std::string what = !info.text.empty() ? "'" + info.text + "'" : readable(param("topic"));
+    return "say " + what + (info.person.empty() ? std::string() : " to " + person);
+  }
+  if (type == "count") {
+    std::string what = !info.category.empty() ? info.category + "s" : (param("what") == "persons" ? std::string("people") : std::string("objects"));
+    if (param("what") == "persons") what = (info.person.empty() ? std::string("people") : describe_person(info.person) + "s");
+    return "count the " + what + place_phrase("at", info.location);
+  }
+  if (type == "describe") {
+    return "find the " + param("property") + " " + (info.category.empty() ? std::string("object") : info.category) + place_phrase("on", info.location);
+  }
+  if (type == "learn") return "learn " + (!info.object.empty() ? the(info.object) : person);
+  if (type == "recognize") return "recognize " + (!info.object.empty() ? the(info.object) : (info.person.empty() ? std::string("the person in front of me") : person));
+  if (type == "hear") return "listen for '" + info.text + "'";
+  return readable(type) + (info.location.empty() ? std::string() : place_phrase("at", info.location));
+}
+
+std::string describe_frame(const language::Frame& frame) {
+  auto person_of = [](const std::optional<language::PersonRef>& ref) {
+    if (!ref) return std::string("someone");
+    auto description = describe_person(to_person_description(*ref));
+    if (!ref->at.empty() && !ref->me) description += " at the " + ref->at;
+    return description;
+  };
+  const auto& task = frame.task;
+  auto thing = thing_of(frame.object, frame.category);
+  if (task == "navigate") return "go to " + (same_name(frame.to, "me") ? std::string("you") : the(frame.to));
+  if (task == "find_object") return "find " + thing + place_phrase("in", frame.at);
+  if (task == "grab") return "take " + thing + place_phrase("from", frame.from);
+  if (task == "place") return "put " + thing + place_phrase("on", frame.on);
+  if (task == "deliver") {
+    if (frame.to_person) return "bring " + thing + " to " + person_of(frame.to_person);
+    return "bring " + thing + place_phrase("to", frame.to);
+  }
+  if (task == "find_person") return "find " + person_of(frame.person);
+  if (task == "greet") return "greet " + person_of(frame.person);
+  if (task == "follow") return "follow " + person_of(frame.person) + place_phrase("from", frame.from) + place_phrase("to", frame.to);
+  if (task == "guide") return "guide " + person_of(frame.person) + place_phrase("from", frame.from) + place_phrase("to", frame.to);
+  if (task == "talk") {
+    std::string what = !frame.text.empty() ? "'" + frame.text + "'" : readable(frame.topic);
+    return "tell " + what + (frame.to_person ? " to " + person_of(frame.to_person) : std::string());
+  }
+  if (task == "answer") return "answer " + (frame.kind.empty() ? std::string("a question") : "a " + frame.kind) + (frame.person ? " of " + person_of(frame.person) : std::string());
+  if (task == "count") {
+    std::string what = frame.what == "persons" ? (frame.person ? describe_person(to_person_description(*frame.person)) + "s" : std::string("people"))
+                                               : (frame.category.empty() ? std::string("objects") : frame.category + "s");
+    return "count the " + what + place_phrase("at", frame.at);
+  }
+  if (task == "describe") return "tell the " + frame.property + " " + (frame.category.empty() ? std::string("object") : frame.category) + place_phrase("on", frame.at);
+  if (task == "tell_info") return "tell the " + frame.info + " of " + person_of(frame.about) + " to " + person_of(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
+  if (task == "learn") return "learn " + (!frame.object.empty() ? the(frame.object) : person_of(frame.person));
+  if (task == "recognize") return "recognize " + (!frame.object.empty() ? the(frame.object) : person_of(frame.person));
+  if (task == "hear") return "listen for '" + frame.text + "'";
+  return readable(task);
+}
+
+}  // namespace errand::planner

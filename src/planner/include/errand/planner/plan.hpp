@@ -1,0 +1,105 @@
+#pragma once
+// A plan: the frames of a command verified and completed against the robot's map and knowledge
+// (thesis 3.2.7) into task requests, with navigation inserted where a task needs the robot
+// somewhere, candidates for categories, and what to do when a step fails.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "errand/language/frame.hpp"
+#include "errand/planner/config.hpp"
+#include "errand/planner/map_view.hpp"
+#include "errand/tasks/messages.hpp"
+
+namespace errand::planner {
+
+// Where the robot's hands and wheels are believed to be, before a plan or a step.
+struct RobotBelief {
+  std::string room;      // the room it stands in; empty when unknown
+  std::string location;  // the location it last drove to and has not left; empty when none
+  std::string holding;   // the object in its hand; empty when the hand is empty
+};
+
+// Why a step is in the plan.
+enum class StepOrigin {
+  command,     // one of the person's frames
+  inserted,    // navigation or a person search the planner added (thesis: "completed")
+  recovery,    // added while running, to recover from a failure
+  alternative  // from a frame's `otherwise`
+};
+
+[[nodiscard]] const char* to_string(StepOrigin origin);
+
+struct PlanStep {
+  int id = -1;  // unique within one run: plan steps 0..n-1, steps added while running after them
+  tasks::TaskInfo info;
+  StepOrigin origin = StepOrigin::command;
+  std::size_t frame = 0;  // index of the command frame it serves
+  std::string note;       // why it is there or why it was changed, for a person
+  // Skipped before it runs (e.g. talk without text): the reason code and sentence.
+  std::string skip_reason;
+  std::string skip_message;
+  // Other objects to try when this grab/find_object finds nothing (thesis: the next candidate).
+  std::vector<ObjectCandidate> candidates;
+  // Rooms to search next when this find_person finds nobody, nearest first.
+  std::vector<std::string> search_rooms;
+  // The step takes the object and place an earlier find_object found ("grab it").
+  bool uses_found_object = false;
+  // The step says what the latest observation found (count, describe, tell_info): its text is
+  // made at run time from that step's results.
+  bool reports_observation = false;
+};
+
+// What a frame was asked to do, kept for the report.
+struct FrameSummary {
+  std::string task;
+  std::string said;  // the frame in words: "grab a plate from the tv stand"
+  std::vector<language::Frame> otherwise;
+};
+
+struct Plan {
+  std::vector<PlanStep> steps;
+  std::vector<FrameSummary> frames;
+  // Problems found while verifying that make the whole plan impossible (missing task types).
+  std::vector<std::string> refusals;
+  [[nodiscard]] bool refused() const { return !refusals.empty(); }
+};
+
+// What the planner knows when it plans: the robot, where the operator ("me") is, and which task
+// types the skill side serves (empty: not known, nothing is refused).
+struct PlanContext {
+  RobotBelief robot;
+  std::string operator_place;  // a room or location name where the operator waits
+  std::vector<tasks::TaskType> served_types;
+};
+
+// Verifies and completes frames into a plan. Never throws on bad frames: a frame that cannot be
+// planned becomes a skipped step whose reason says why.
+[[nodiscard]] Plan build_plan(const std::vector<language::Frame>& frames, const MapView& map,
+                              const PlanContext& context, const PlannerConfig& config = {});
+
+// What planning one frame after another keeps track of.
+struct PlanningState {
+  RobotBelief robot;
+  std::optional<tasks::PersonDescription> person_at_hand;  // the person the robot is with
+  std::string last_searched;  // what the latest find_object looked for ("grasp it" takes it)
+};
+
+// The steps for one frame given what the robot is believed to be doing; used by build_plan and
+// while running (alternatives). `state` is updated to after the steps.
+[[nodiscard]] std::vector<PlanStep> plan_frame(const language::Frame& frame, std::size_t frame_index,
+                                               const MapView& map, const PlanContext& context,
+                                               const PlannerConfig& config, PlanningState& state);
+
+// The frame in words, for plans and reports ("bring the plate to Robin in the bedroom").
+[[nodiscard]] std::string describe_frame(const language::Frame& frame);
+// A step in words ("grab the plate from the tv stand").
+[[nodiscard]] std::string describe_step(const tasks::TaskInfo& info);
+[[nodiscard]] tasks::PersonDescription to_person_description(const language::PersonRef& person);
+// The operator ("me").
+[[nodiscard]] language::PersonRef operator_person();
+[[nodiscard]] std::string describe_person(const tasks::PersonDescription& person);
+
+}  // namespace errand::planner

@@ -1,0 +1,169 @@
+#pragma once
+// The task planner (thesis 3.2.7, the TaskPlannerModule): runs a verified plan step by step
+// through the transport, monitors every step with CheckTaskStatus and its own watchdog,
+// recovers from failures (retry, next candidate, search elsewhere, alternatives), obeys STOP and
+// CONTINUE at any moment and ends with a report. It is stepped, never threaded: call step(now)
+// on the planner's clock; it never blocks.
+//
+//   TaskPlanner planner(endpoint, map, config);
+//   planner.set_event_sink([](const PlannerEvent& e) { std::puts(to_text_line(e).c_str()); });
+//   planner.start(frames, context, clock.now());
+//   while (!planner.finished()) { skills.step(now); planner.step(now); }
+//   planner.report().to_text();
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "errand/language/frame.hpp"
+#include "errand/planner/config.hpp"
+#include "errand/planner/events.hpp"
+#include "errand/planner/map_view.hpp"
+#include "errand/planner/plan.hpp"
+#include "errand/planner/report.hpp"
+#include "errand/transport/transport.hpp"
+
+namespace errand::planner {
+
+enum class Interrupt {
+  stop,          // abort the whole sequence
+  continue_task  // end the running task (e.g. following) and go on with the next
+};
+
+class TaskPlanner {
+ public:
+  // endpoint and map must outlive the planner.
+  TaskPlanner(transport::PlannerEndpoint& endpoint, const MapView& map, PlannerConfig config = {});
+
+  void set_event_sink(EventSink sink) { sink_ = std::move(sink); }
+
+  // Starts a command: first asks every task for its status (CheckTaskStatus with an empty type)
+  // to learn where the robot is, what it holds and which types are served; once the first
+  // answer arrives (or the watchdog expires) verifies and completes the frames into a plan and
+  // runs it. The robot belief in `context` is what is assumed until the skill side says more.
+  void start(const std::vector<language::Frame>& frames, const PlanContext& context, double now);
+
+  // Advances the planner to `now`: reads statuses, starts, retries or stops steps.
+  void step(double now);
+
+  // STOP or CONTINUE, at any moment. The running task gets a StopTask and the planner waits for
+  // it to report that it stopped (or the stop timeout) before it goes on or ends.
+  void interrupt(Interrupt kind, double now);
+
+  [[nodiscard]] bool finished() const { return phase_ == Phase::finished; }
+  [[nodiscard]] bool running() const { return phase_ != Phase::idle && phase_ != Phase::finished; }
+  // The plan as verified (empty until planned).
+  [[nodiscard]] const Plan& plan() const { return plan_; }
+  // Complete once finished(); while running, what has happened so far.
+  [[nodiscard]] const Report& report() const { return report_; }
+  // Every event since start, in order.
+  [[nodiscard]] const std::vector<PlannerEvent>& events() const { return events_; }
+  // The task types the skill side serves, as learned from announcements and statuses.
+  [[nodiscard]] const std::vector<tasks::TaskType>& served_types() const { return served_types_; }
+  [[nodiscard]] const RobotBelief& belief() const { return belief_; }
+  // Whether events are also kept in events() (on by default; benchmarks turn it off).
+  void keep_events(bool keep) { keep_events_ = keep; }
+
+ private:
+  enum class Phase { idle, discovering, running, stopping, finished };
+  enum class AfterStop { abort, next, retry, fail };
+
+  struct Running {
+    PlanStep step;
+    std::size_t record = 0;  // index into report_.steps
+    std::uint64_t request_id = 0;
+    int attempts = 0;
+    double started = 0.0;     // of the current attempt
+    double last_heard = 0.0;  // latest status for this request
+    double next_check = 0.0;
+    double last_progress = -1.0;
+    std::string last_info;
+  };
+
+  struct FrameState {
+    bool failed = false;
+    bool alternative_used = false;
+    bool skipped = false;
+    bool ended_by_continue = false;
+    bool stopped = false;
+    std::string reason;
+    std::string message;
+    std::string first_failure;  // the message of the failure that led to the alternative
+  };
+
+  void emit(EventKind kind, double now, const PlanStep* step, std::string message, std::string reason = {},
+            double progress = 0.0);
+  void learn_types(double now);
+  void make_plan(double now);
+  void take_statuses(double now);
+  void observe_robot(const tasks::TaskStatus& status);
+  void handle_status(const tasks::TaskStatus& status, double now);
+  void check_watchdogs(double now);
+  void begin_next(double now);
+  // Runtime verification just before a step starts: false when the step was skipped or failed.
+  bool ready_to_start(PlanStep& step, double now);
+  void send_start(PlanStep step, double now);
+  void succeed(const tasks::TaskStatus& status, double now);
+  void fail_attempt(const std::string& reason, const std::string& message, double now);
+  void fail_step(const std::string& reason, const std::string& message, double now);
+  bool try_next_candidate(double now);
+  bool try_search_elsewhere(double now);
+  void start_alternative(std::size_t frame, double now);
+  void drop_rest_of_frame(std::size_t frame);
+  void request_stop(AfterStop after, std::string reason, std::string message, double now);
+  void finish_stop(double now);
+  void finish(double now);
+  std::size_t add_record(const PlanStep& step, double now);
+  void close_record(std::size_t record, Outcome outcome, std::string reason, std::string message, double now);
+  [[nodiscard]] std::string observation_text(const PlanStep& step) const;
+  [[nodiscard]] int next_id() { return next_step_id_++; }
+
+  transport::PlannerEndpoint& endpoint_;
+  const MapView& map_;
+  PlannerConfig config_;
+  EventSink sink_;
+  bool keep_events_ = true;
+
+  Phase phase_ = Phase::idle;
+  std::vector<language::Frame> frames_;
+  PlanContext context_;
+  Plan plan_;
+  Report report_;
+  std::vector<PlannerEvent> events_;
+  std::vector<tasks::TaskType> served_types_;
+  double discovery_deadline_ = 0.0;
+  bool heard_anything_ = false;
+
+  std::deque<PlanStep> agenda_;
+  std::optional<Running> current_;
+  std::vector<FrameState> frame_states_;
+  std::uint64_t next_request_id_ = 1;
+  int next_step_id_ = 0;
+
+  // Stopping: which request, what to do after, until when to wait.
+  AfterStop after_stop_ = AfterStop::abort;
+  std::uint64_t stopping_request_ = 0;
+  tasks::TaskType stopping_type_;
+  double stop_deadline_ = 0.0;
+  std::string stop_reason_;
+  std::string stop_message_;
+  bool stop_requested_by_user_ = false;
+
+  // What the robot reports about itself, and what earlier steps found.
+  RobotBelief belief_;
+  bool pose_known_ = false;
+  double robot_x_ = 0.0;
+  double robot_y_ = 0.0;
+  std::string found_object_;
+  std::string found_location_;
+  std::optional<tasks::PersonDescription> found_person_;
+  std::vector<tasks::PersonDescription> people_not_found_;
+  std::string observation_type_;
+  tasks::TaskInfo observation_info_;
+  std::vector<tasks::Parameter> observation_results_;
+  bool observation_ok_ = false;
+};
+
+}  // namespace errand::planner

@@ -1,0 +1,555 @@
+// Verifying and completing frames into a plan (thesis 3.2.7, "Verifying the information
+// received"), extended with person search, category candidates and the operator's place.
+
+#include <algorithm>
+#include <set>
+
+#include "errand/common/text.hpp"
+#include "errand/planner/plan.hpp"
+
+namespace errand::planner {
+
+const char* to_string(StepOrigin origin) {
+  switch (origin) {
+    case StepOrigin::command: return "command";
+    case StepOrigin::inserted: return "inserted";
+    case StepOrigin::recovery: return "recovery";
+    case StepOrigin::alternative: return "alternative";
+  }
+  return "command";
+}
+
+tasks::PersonDescription to_person_description(const language::PersonRef& person) {
+  tasks::PersonDescription description;
+  description.me = person.me;
+  description.name = person.name;
+  description.gesture = person.gesture;
+  description.pose = person.pose;
+  if (person.clothing) {
+    description.clothing_color = person.clothing->color;
+    description.clothing_garment = person.clothing->garment;
+  }
+  description.at = person.at;
+  return description;
+}
+
+language::PersonRef operator_person() {
+  language::PersonRef person;
+  person.me = true;
+  return person;
+}
+
+namespace {
+
+using tasks::PersonDescription;
+using tasks::TaskInfo;
+
+std::string with_article(const std::string& thing) { return thing.empty() ? std::string("something") : "the " + thing; }
+
+std::string readable(std::string_view text) {
+  std::string out(text);
+  std::replace(out.begin(), out.end(), '_', ' ');
+  return out;
+}
+
+// True when two descriptions name the same person: every identifying field one of them says
+// agrees with the other (where to look is not identifying).
+bool same_person(const PersonDescription& a, const PersonDescription& b) {
+  if (a.me || b.me) return a.me == b.me;
+  auto agree = [](const std::string& x, const std::string& y) { return x.empty() || y.empty() || same_name(x, y); };
+  bool a_identifies = !a.name.empty() || !a.gesture.empty() || !a.pose.empty() || !a.clothing_garment.empty();
+  bool b_identifies = !b.name.empty() || !b.gesture.empty() || !b.pose.empty() || !b.clothing_garment.empty();
+  if (!a_identifies || !b_identifies) return false;
+  return agree(a.name, b.name) && agree(a.gesture, b.gesture) && agree(a.pose, b.pose) &&
+         agree(a.clothing_color, b.clothing_color) && agree(a.clothing_garment, b.clothing_garment);
+}
+
+// Builds the steps of one frame. Keeps the belief of where the robot will be up to date.
+class FramePlanner {
+ public:
+  FramePlanner(std::size_t frame_index, const MapView& map, const PlanContext& context, const PlannerConfig& config,
+               PlanningState& state)
+      : frame_(frame_index), map_(map), context_(context), config_(config), state_(state), belief_(state.robot),
+        person_at_hand_(state.person_at_hand) {}
+
+  std::vector<PlanStep> plan(const language::Frame& frame) {
+    const auto& task = frame.task;
+    if (task == "navigate") plan_navigate(frame);
+    else if (task == "find_object") plan_find_object(frame);
+    else if (task == "grab") plan_grab(frame);
+    else if (task == "place") plan_place(frame);
+    else if (task == "deliver") plan_deliver(frame);
+    else if (task == "find_person") plan_find_person(frame);
+    else if (task == "greet" || task == "answer") plan_with_person(frame);
+    else if (task == "follow" || task == "guide") plan_follow_or_guide(frame);
+    else if (task == "talk") plan_talk(frame);
+    else if (task == "count" || task == "describe") plan_observation(frame);
+    else if (task == "tell_info") plan_tell_info(frame);
+    else if (task == "learn") plan_learn(frame);
+    else if (task == "recognize") plan_recognize(frame);
+    else if (task == "hear") plan_hear(frame);
+    else if (task == "stop" || task == "continue") {
+      skip(task, "interruption_in_command",
+           "'" + task + "' interrupts a running command; said inside a command it has nothing to interrupt");
+    } else {
+      // An open set of task types: a type the planner has no rules for is passed on as it is.
+      TaskInfo info;
+      info.type = task;
+      info.object = frame.object;
+      info.category = frame.category;
+      if (frame.person) info.person = to_person_description(*frame.person);
+      info.text = frame.text;
+      push(std::move(info), StepOrigin::command, "");
+    }
+    return std::move(steps_);
+  }
+
+ private:
+  PlanStep& push(TaskInfo info, StepOrigin origin, std::string note) {
+    PlanStep step;
+    step.info = std::move(info);
+    step.origin = origin;
+    step.frame = frame_;
+    step.note = std::move(note);
+    steps_.push_back(std::move(step));
+    return steps_.back();
+  }
+
+  void skip(const std::string& type, std::string reason, std::string message) {
+    TaskInfo info;
+    info.type = type;
+    auto& step = push(std::move(info), StepOrigin::command, "");
+    step.skip_reason = std::move(reason);
+    step.skip_message = std::move(message);
+  }
+
+  // Places are passed on by name; "me" stays "me" (the skill side knows where the operator is).
+  std::string resolve_place_name(const std::string& name) const { return name; }
+
+  // Drives to `place_name` unless the robot is already there. Returns false (and adds a skipped
+  // step) when the map has no such place. "me" is the operator: the skill side knows where they
+  // wait, the planner only which room that is.
+  bool go_to(const std::string& place_name, const std::string& why, const std::string& frame_task) {
+    if (same_name(place_name, "me")) {
+      if (same_name(belief_.location, "me")) return true;
+      TaskInfo info;
+      info.type = "navigate";
+      info.location = "me";
+      push(std::move(info), StepOrigin::inserted, why);
+      belief_.location = "me";
+      if (auto place = map_.place(context_.operator_place)) belief_.room = place->room;
+      return true;
+    }
+    const auto& target = place_name;
+    if (target.empty()) return true;  // nowhere said, nowhere known: act where the robot is
+    auto place = map_.place(target);
+    if (!place) {
+      skip(frame_task, "unknown_place", "I do not know where the " + target + " is");
+      return false;
+    }
+    if (!belief_.location.empty() && same_name(belief_.location, place->name)) return true;
+    if (place->kind == PlaceKind::room && !belief_.room.empty() && same_name(belief_.room, place->name)) return true;
+    TaskInfo info;
+    info.type = "navigate";
+    info.location = place->name;
+    push(std::move(info), StepOrigin::inserted, why);
+    arrive(*place);
+    return true;
+  }
+
+  void arrive(const PlaceInfo& place) {
+    belief_.room = place.room;
+    belief_.location = place.kind == PlaceKind::room ? std::string{} : place.name;
+  }
+
+  void plan_navigate(const language::Frame& frame) {
+    auto target = resolve_place_name(frame.to);
+    if (target.empty()) {
+      skip("navigate", "no_destination", "I was not told where to go");
+      return;
+    }
+    if (same_name(target, "me")) {
+      TaskInfo info;
+      info.type = "navigate";
+      info.location = "me";
+      push(std::move(info), StepOrigin::command, "");
+      belief_.location = "me";
+      if (auto place = map_.place(context_.operator_place)) belief_.room = place->room;
+      return;
+    }
+    auto place = map_.place(target);
+    if (!place) {
+      skip("navigate", "unknown_place", "I do not know where the " + target + " is");
+      return;
+    }
+    TaskInfo info;
+    info.type = "navigate";
+    info.location = place->name;
+    push(std::move(info), StepOrigin::command, "");
+    arrive(*place);
+  }
+
+  std::vector<ObjectCandidate> candidates_for(const language::Frame& frame, const std::string& near) const {
+    const auto& wanted = frame.object.empty() ? frame.category : frame.object;
+    if (wanted.empty()) return {};
+    auto candidates = map_.object_candidates(wanted, resolve_place_name(near));
+    if (candidates.size() > static_cast<std::size_t>(config_.max_candidates)) {
+      candidates.resize(static_cast<std::size_t>(config_.max_candidates));
+    }
+    return candidates;
+  }
+
+  // find_object and a grab without a find before it: drive to the best candidate, try there,
+  // keep the others for recovery.
+  void plan_object_search(const language::Frame& frame, const std::string& type, const std::string& near) {
+    TaskInfo info;
+    info.type = type;
+    info.object = frame.object;
+    info.category = frame.category;
+    auto candidates = candidates_for(frame, near);
+    std::string look_at = resolve_place_name(near);
+    std::string note;
+    if (!candidates.empty()) {
+      const auto& best = candidates.front();
+      auto place = map_.place(best.location);
+      auto near_place = look_at.empty() ? std::nullopt : map_.place(look_at);
+      // A room said ("in the kitchen") is searched at its most likely location; a location said
+      // is where to look.
+      if (look_at.empty() || (near_place && near_place->kind == PlaceKind::room)) look_at = best.location;
+      if (!best.object.empty() && frame.object.empty()) note = "most likely: the " + best.object + ", " + best.reason;
+      else note = best.reason;
+      (void)place;
+    } else if (look_at.empty()) {
+      note = "I know no place for " + with_article(frame.object.empty() ? frame.category : frame.object) +
+             "; I look where I am";
+    }
+    if (!look_at.empty() && !go_to(look_at, "the " + readable(type) + " needs the robot at the " + look_at, type)) return;
+    info.location = look_at.empty() ? belief_.location : look_at;
+    auto& step = push(std::move(info), StepOrigin::command, note);
+    for (auto& candidate : candidates) {
+      if (same_name(candidate.location, step.info.location) &&
+          (candidate.object.empty() || frame.object.empty() || same_name(candidate.object, frame.object))) {
+        continue;  // the place this step tries first
+      }
+      step.candidates.push_back(std::move(candidate));
+    }
+  }
+
+  void plan_find_object(const language::Frame& frame) {
+    plan_object_search(frame, "find_object", frame.at);
+    state_.last_searched = frame.object.empty() ? frame.category : frame.object;
+  }
+
+  void plan_grab(const language::Frame& frame) {
+    if (found_earlier(frame) && frame.from.empty()) {
+      // "find a drink ... grasp it": take what the find found, where it found it.
+      TaskInfo info;
+      info.type = "grab";
+      info.object = frame.object;
+      info.category = frame.category;
+      info.location = belief_.location;
+      auto& step = push(std::move(info), StepOrigin::command, "takes what the search found");
+      step.uses_found_object = true;
+    } else if (frame.object.empty() && frame.category.empty()) {
+      TaskInfo info;
+      info.type = "grab";
+      info.location = belief_.location;
+      push(std::move(info), StepOrigin::command, "no object named: I take the object in front of me");
+    } else {
+      plan_object_search(frame, "grab", frame.from);
+    }
+    belief_.holding = frame.object.empty() ? frame.category : frame.object;
+  }
+
+  bool found_earlier(const language::Frame& frame) const {
+    auto wanted = frame.object.empty() ? frame.category : frame.object;
+    return !wanted.empty() && !state_.last_searched.empty() && same_name(state_.last_searched, wanted);
+  }
+
+  void plan_place(const language::Frame& frame) {
+    if (frame.on.empty()) {
+      skip("place", "no_destination", "I was not told where to put " + with_article(frame.object.empty() ? frame.category : frame.object));
+      return;
+    }
+    if (!go_to(frame.on, "the place needs the robot at the " + frame.on, "place")) return;
+    TaskInfo info;
+    info.type = "place";
+    info.object = frame.object;
+    info.category = frame.category;
+    info.location = resolve_place_name(frame.on);
+    push(std::move(info), StepOrigin::command, "");
+    belief_.holding.clear();
+  }
+
+  // Drives to where the person should be and looks for them, unless they are the one the robot
+  // is with already. Returns the description to address them by.
+  PersonDescription meet(const language::PersonRef& ref, const std::string& for_task, const std::string& from = "") {
+    auto person = to_person_description(ref);
+    if (person.me) {
+      go_to("me", "the " + readable(for_task) + " is for the operator", for_task);
+      return person;
+    }
+    std::string where = !from.empty() ? from : person.at;
+    bool with_them = person_at_hand_ && same_person(*person_at_hand_, person) &&
+                     (where.empty() || same_name(where, person_at_hand_->at) ||
+                      (!belief_.location.empty() && same_name(where, belief_.location)) ||
+                      (!belief_.room.empty() && same_name(where, belief_.room)));
+    if (with_them) return *person_at_hand_;
+    std::string note;
+    if (where.empty() && !person.name.empty()) {
+      if (auto seen = map_.person_place(person.name)) {
+        where = *seen;
+        note = person.name + " was last seen at the " + where;
+      }
+    }
+    if (!where.empty() && !go_to(where, "looking for " + describe_person(person) + " at the " + where, for_task)) {
+      return person;
+    }
+    TaskInfo info;
+    info.type = "find_person";
+    info.person = person;
+    info.person.at = where.empty() ? belief_.location : where;
+    info.location = where.empty() ? (belief_.location.empty() ? belief_.room : belief_.location) : where;
+    auto& step = push(std::move(info), for_task == "find_person" ? StepOrigin::command : StepOrigin::inserted,
+                      note.empty() ? "the " + readable(for_task) + " needs " + describe_person(person) : note);
+    auto start_room = belief_.room;
+    if (auto place = map_.place(step.info.location)) start_room = place->room;
+    for (auto& room : map_.rooms_nearest_first(start_room)) {
+      if (same_name(room, start_room) && !start_room.empty()) continue;
+      if (step.search_rooms.size() >= static_cast<std::size_t>(config_.max_search_rooms)) break;
+      step.search_rooms.push_back(std::move(room));
+    }
+    person_at_hand_ = step.info.person;
+    return step.info.person;
+  }
+
+  void plan_find_person(const language::Frame& frame) {
+    if (!frame.person || frame.person->empty()) {
+      skip("find_person", "no_person", "I was not told whom to look for");
+      return;
+    }
+    // "meet Simone at the fridge then locate them in the kitchen": a new place means a new search
+    // even for the person already met.
+    if (person_at_hand_ && !frame.person->at.empty()) person_at_hand_.reset();
+    if (person_at_hand_ && same_person(*person_at_hand_, to_person_description(*frame.person))) person_at_hand_.reset();
+    meet(*frame.person, "find_person");
+  }
+
+  void plan_with_person(const language::Frame& frame) {
+    TaskInfo info;
+    info.type = frame.task;
+    if (frame.person && !frame.person->empty()) {
+      info.person = meet(*frame.person, frame.task);
+    } else if (person_at_hand_) {
+      info.person = *person_at_hand_;
+    } else {
+      info.person = meet(operator_person(), frame.task);
+    }
+    if (!frame.kind.empty()) tasks::set_parameter(info.parameters, "kind", frame.kind);
+    push(std::move(info), StepOrigin::command, "");
+  }
+
+  void plan_follow_or_guide(const language::Frame& frame) {
+    TaskInfo info;
+    info.type = frame.task;
+    if (frame.person && !frame.person->empty()) {
+      info.person = meet(*frame.person, frame.task, frame.from);
+    } else if (person_at_hand_) {
+      info.person = *person_at_hand_;
+    } else {
+      if (!frame.from.empty() && !go_to(frame.from, "the " + frame.task + " starts at the " + frame.from, frame.task)) return;
+      info.person.me = true;  // "follow me" / the person in front of the robot
+    }
+    if (!frame.from.empty()) tasks::set_parameter(info.parameters, "from", resolve_place_name(frame.from));
+    auto to = resolve_place_name(frame.to);
+    if (frame.task == "guide" && to.empty()) {
+      skip("guide", "no_destination", "I was not told where to take " + describe_person(info.person));
+      return;
+    }
+    if (same_name(to, "me")) {
+      info.location = "me";
+      push(std::move(info), StepOrigin::command, "");
+      belief_.location = "me";
+    } else if (!to.empty()) {
+      auto place = map_.place(to);
+      if (!place) {
+        skip(frame.task, "unknown_place", "I do not know where the " + to + " is");
+        return;
+      }
+      info.location = place->name;
+      push(std::move(info), StepOrigin::command, "");
+      arrive(*place);
+    } else {
+      push(std::move(info), StepOrigin::command, "until told to continue or the person stops");
+      belief_ = RobotBelief{"", "", belief_.holding};  // wherever the person leads
+    }
+    if (person_at_hand_) person_at_hand_->at = belief_.location.empty() ? belief_.room : belief_.location;
+  }
+
+  void plan_deliver(const language::Frame& frame) {
+    TaskInfo info;
+    info.type = "deliver";
+    info.object = frame.object;
+    info.category = frame.category;
+    if (frame.to_person) {
+      info.person = meet(*frame.to_person, "deliver");
+    } else if (!frame.to.empty()) {
+      if (!go_to(frame.to, "the delivery goes to the " + frame.to, "deliver")) return;
+      info.location = resolve_place_name(frame.to);
+    } else if (person_at_hand_) {
+      info.person = *person_at_hand_;
+    } else {
+      info.person = meet(operator_person(), "deliver");
+    }
+    push(std::move(info), StepOrigin::command, "");
+    belief_.holding.clear();
+  }
+
+  void plan_talk(const language::Frame& frame) {
+    if (frame.text.empty() && frame.topic.empty()) {
+      skip("talk", "no_text", "I was not told what to say");
+      return;
+    }
+    TaskInfo info;
+    info.type = "talk";
+    info.text = frame.text;
+    if (!frame.topic.empty()) tasks::set_parameter(info.parameters, "topic", frame.topic);
+    if (frame.to_person) info.person = meet(*frame.to_person, "talk");
+    push(std::move(info), StepOrigin::command, "");
+  }
+
+  // count and describe: look at the place, then tell the operator what was seen.
+  void plan_observation(const language::Frame& frame) {
+    if (!frame.at.empty() && !go_to(frame.at, "the " + frame.task + " looks at the " + frame.at, frame.task)) return;
+    TaskInfo info;
+    info.type = frame.task;
+    info.category = frame.category;
+    info.location = frame.at.empty() ? (belief_.location.empty() ? belief_.room : belief_.location) : resolve_place_name(frame.at);
+    if (frame.person) info.person = to_person_description(*frame.person);
+    if (!frame.what.empty()) tasks::set_parameter(info.parameters, "what", frame.what);
+    if (!frame.property.empty()) tasks::set_parameter(info.parameters, "property", frame.property);
+    push(std::move(info), StepOrigin::command, "");
+    report_to(operator_person(), frame.task);
+  }
+
+  // tell_info: observe the person it is about, then tell the one it is for.
+  void plan_tell_info(const language::Frame& frame) {
+    if (!frame.about || frame.about->empty()) {
+      skip("tell_info", "no_person", "I was not told whom to tell about");
+      return;
+    }
+    if (frame.info.empty()) {
+      skip("tell_info", "no_info", "I was not told what to tell about " + describe_person(to_person_description(*frame.about)));
+      return;
+    }
+    person_at_hand_.reset();
+    auto about = meet(*frame.about, "tell_info");
+    if (!steps_.empty() && steps_.back().info.type == "find_person") {
+      tasks::set_parameter(steps_.back().info.parameters, "observe", frame.info);
+    }
+    (void)about;
+    auto recipient = frame.to_person ? *frame.to_person : operator_person();
+    person_at_hand_.reset();
+    report_to(recipient, "tell_info", frame.info);
+  }
+
+  void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key = "") {
+    TaskInfo info;
+    info.type = "talk";
+    info.person = meet(recipient, "talk");
+    tasks::set_parameter(info.parameters, "report", what);
+    if (!info_key.empty()) tasks::set_parameter(info.parameters, "info", info_key);
+    auto& step = push(std::move(info), StepOrigin::inserted, "tells what the " + readable(what) + " found");
+    step.reports_observation = true;
+  }
+
+  void plan_learn(const language::Frame& frame) {
+    TaskInfo info;
+    info.type = "learn";
+    info.object = frame.object;
+    std::string note;
+    if (frame.object.empty()) {
+      if (frame.person) info.person = to_person_description(*frame.person);
+      if (info.person.name.empty()) {
+        info.person.name = config_.default_learn_name;
+        note = "no name given: learned as '" + config_.default_learn_name + "'";
+      }
+    }
+    push(std::move(info), StepOrigin::command, note);
+  }
+
+  void plan_recognize(const language::Frame& frame) {
+    TaskInfo info;
+    info.type = "recognize";
+    info.object = frame.object;
+    if (frame.person) info.person = to_person_description(*frame.person);
+    push(std::move(info), StepOrigin::command, "");
+  }
+
+  void plan_hear(const language::Frame& frame) {
+    if (frame.text.empty()) {
+      skip("hear", "no_expected_answer", "I was not told what answer to listen for");
+      return;
+    }
+    TaskInfo info;
+    info.type = "hear";
+    info.text = frame.text;
+    push(std::move(info), StepOrigin::command, "");
+  }
+
+ private:
+  std::size_t frame_;
+  const MapView& map_;
+  const PlanContext& context_;
+  const PlannerConfig& config_;
+  PlanningState& state_;
+  RobotBelief& belief_;
+  std::optional<PersonDescription>& person_at_hand_;
+  std::vector<PlanStep> steps_;
+};
+
+}  // namespace
+
+std::vector<PlanStep> plan_frame(const language::Frame& frame, std::size_t frame_index, const MapView& map,
+                                 const PlanContext& context, const PlannerConfig& config, PlanningState& state) {
+  FramePlanner planner(frame_index, map, context, config, state);
+  auto steps = planner.plan(frame);
+  // "grasp it" refers to the latest find; any other step in between ends that reference.
+  if (frame.task != "find_object" && frame.task != "grab") state.last_searched.clear();
+  return steps;
+}
+
+Plan build_plan(const std::vector<language::Frame>& frames, const MapView& map, const PlanContext& context,
+                const PlannerConfig& config) {
+  Plan plan;
+  PlanningState state;
+  state.robot = context.robot;
+  for (std::size_t index = 0; index < frames.size(); ++index) {
+    const auto& frame = frames[index];
+    plan.frames.push_back({frame.task, describe_frame(frame), frame.otherwise});
+    auto steps = plan_frame(frame, index, map, context, config, state);
+    for (auto& step : steps) {
+      step.id = static_cast<int>(plan.steps.size());
+      plan.steps.push_back(std::move(step));
+    }
+  }
+  // The planner refuses up front what the skill side cannot do at all (thesis 3.2.8: the set of
+  // tasks grows; a robot need not serve them all).
+  if (!context.served_types.empty()) {
+    std::set<std::string> missing;
+    auto check = [&](const std::string& type) {
+      if (std::find(context.served_types.begin(), context.served_types.end(), type) == context.served_types.end()) {
+        missing.insert(type);
+      }
+    };
+    for (const auto& step : plan.steps) {
+      if (step.skip_reason.empty()) check(step.info.type);
+    }
+    for (const auto& type : missing) {
+      plan.refusals.push_back("this robot cannot " + readable(type) + ": no skill serves the task type '" + type + "'");
+    }
+  }
+  return plan;
+}
+
+}  // namespace errand::planner

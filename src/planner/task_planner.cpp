@@ -1,0 +1,732 @@
+// Running a plan (thesis 3.2.7: "Monitoring the execution of tasks", "Error handling").
+
+#include "errand/planner/task_planner.hpp"
+
+#include <algorithm>
+
+#include "errand/common/text.hpp"
+
+namespace errand::planner {
+
+namespace {
+
+using tasks::Parameter;
+using tasks::PersonDescription;
+using tasks::Status;
+using tasks::TaskInfo;
+using tasks::TaskStatus;
+
+
+bool identifies(const PersonDescription& p) {
+  return p.me || !p.name.empty() || !p.gesture.empty() || !p.pose.empty() || !p.clothing_garment.empty();
+}
+
+bool same_person(const PersonDescription& a, const PersonDescription& b) {
+  if (a.me || b.me) return a.me == b.me;
+  if (!identifies(a) || !identifies(b)) return false;
+  auto agree = [](const std::string& x, const std::string& y) { return x.empty() || y.empty() || same_name(x, y); };
+  return agree(a.name, b.name) && agree(a.gesture, b.gesture) && agree(a.pose, b.pose) &&
+         agree(a.clothing_color, b.clothing_color) && agree(a.clothing_garment, b.clothing_garment);
+}
+
+bool involves_person(const TaskInfo& info) {
+  return (info.type == "greet" || info.type == "answer" || info.type == "follow" || info.type == "guide" ||
+          info.type == "deliver" || info.type == "talk") &&
+         identifies(info.person) && !info.person.me;
+}
+
+// Failures a retry cannot mend.
+bool hopeless(std::string_view reason) {
+  return reason == tasks::reason::unknown_task || reason == tasks::reason::bad_request ||
+         reason == tasks::reason::hand_full || reason == tasks::reason::hand_empty ||
+         reason == tasks::reason::not_placeable;
+}
+
+std::string first_of(const std::vector<Parameter>& results, std::initializer_list<std::string_view> keys) {
+  for (auto key : keys) {
+    if (const auto* value = tasks::find_parameter(results, key); value != nullptr && !value->empty()) return *value;
+  }
+  return {};
+}
+
+std::string readable(std::string_view text) {
+  std::string out(text);
+  std::replace(out.begin(), out.end(), '_', ' ');
+  return out;
+}
+
+std::string place_words(const std::string& place) { return place.empty() ? std::string("here") : "at the " + place; }
+
+}  // namespace
+
+TaskPlanner::TaskPlanner(transport::PlannerEndpoint& endpoint, const MapView& map, PlannerConfig config)
+    : endpoint_(endpoint), map_(map), config_(std::move(config)) {}
+
+void TaskPlanner::emit(EventKind kind, double now, const PlanStep* step, std::string message, std::string reason,
+                       double progress) {
+  if (!keep_events_ && !sink_) return;
+  PlannerEvent event{now, kind, step ? step->id : -1, step ? step->info.type : std::string{}, std::move(message),
+                     std::move(reason), progress};
+  if (sink_) sink_(event);
+  if (keep_events_) events_.push_back(std::move(event));
+}
+
+void TaskPlanner::start(const std::vector<language::Frame>& frames, const PlanContext& context, double now) {
+  frames_ = frames;
+  context_ = context;
+  belief_ = context.robot;
+  plan_ = {};
+  report_ = {};
+  report_.started = now;
+  events_.clear();
+  agenda_.clear();
+  current_.reset();
+  frame_states_.assign(frames.size(), {});
+  next_step_id_ = 0;
+  found_person_.reset();
+  people_not_found_.clear();
+  found_object_.clear();
+  found_location_.clear();
+  observation_ok_ = false;
+  learn_types(now);
+  // Ask every task for its status first (thesis: CheckTaskStatus): the answers say where the
+  // robot stands, what it holds and which types are served. Planning waits for the first
+  // answer, or the watchdog; then a skill side that never answered refuses nothing.
+  endpoint_.send(tasks::CheckTaskStatus{});
+  discovery_deadline_ = now + config_.watchdog_timeout;
+  heard_anything_ = false;
+  phase_ = Phase::discovering;
+  emit(EventKind::decision, now, nullptr, "asking the robot where it is and which tasks it can do", "discover");
+}
+
+void TaskPlanner::learn_types(double /*now*/) {
+  for (auto& type : endpoint_.served_types()) {
+    if (std::find(served_types_.begin(), served_types_.end(), type) == served_types_.end()) served_types_.push_back(type);
+  }
+}
+
+void TaskPlanner::make_plan(double now) {
+  auto context = context_;
+  context.robot = belief_;
+  if (context.served_types.empty()) context.served_types = served_types_;
+  plan_ = build_plan(frames_, map_, context, config_);
+  next_step_id_ = static_cast<int>(plan_.steps.size());
+  for (const auto& step : plan_.steps) {
+    std::string message = describe_step(step.info);
+    if (!step.note.empty()) message += " — " + step.note;
+    if (!step.skip_reason.empty()) message = "skip: " + step.skip_message;
+    emit(EventKind::plan, now, &step, std::move(message), to_string(step.origin));
+  }
+  for (std::size_t i = 0; i < plan_.frames.size(); ++i) {
+    report_.frames.push_back({plan_.frames[i].task, plan_.frames[i].said, Outcome::not_started, "", ""});
+  }
+  if (plan_.refused()) {
+    report_.refused = true;
+    report_.refusals = plan_.refusals;
+    for (const auto& refusal : plan_.refusals) emit(EventKind::decision, now, nullptr, "I refuse the plan: " + refusal, "missing_task_type");
+    for (auto& frame : report_.frames) {
+      frame.reason = "missing_task_type";
+      frame.message = "not started: the plan needs a task this robot cannot do";
+    }
+    finish(now);
+    return;
+  }
+  agenda_.assign(plan_.steps.begin(), plan_.steps.end());
+  phase_ = Phase::running;
+  begin_next(now);
+}
+
+void TaskPlanner::step(double now) {
+  if (phase_ == Phase::idle || phase_ == Phase::finished) {
+    // Statuses still arrive (late answers); read them so the queue never grows.
+    for (const auto& status : endpoint_.receive()) observe_robot(status);
+    return;
+  }
+  take_statuses(now);
+  if (phase_ == Phase::discovering) {
+    learn_types(now);
+    if (heard_anything_ || now >= discovery_deadline_) make_plan(now);
+    return;
+  }
+  check_watchdogs(now);
+}
+
+void TaskPlanner::observe_robot(const TaskStatus& status) {
+  if (status.type.empty()) return;
+  heard_anything_ = true;
+  if (status.reason != tasks::reason::unknown_task &&
+      std::find(served_types_.begin(), served_types_.end(), status.type) == served_types_.end()) {
+    served_types_.push_back(status.type);
+  }
+  pose_known_ = true;
+  robot_x_ = status.robot_pose.x;
+  robot_y_ = status.robot_pose.y;
+  if (auto room = map_.room_at(robot_x_, robot_y_)) belief_.room = *room;
+  belief_.holding = status.holding;
+}
+
+void TaskPlanner::take_statuses(double now) {
+  for (const auto& status : endpoint_.receive()) {
+    observe_robot(status);
+    if (phase_ == Phase::finished) continue;
+    handle_status(status, now);
+  }
+}
+
+void TaskPlanner::handle_status(const TaskStatus& status, double now) {
+  if (phase_ == Phase::stopping) {
+    bool ours = status.type == stopping_type_ &&
+                (status.request_id == stopping_request_ || status.request_id == 0 || stopping_request_ == 0);
+    if (ours && status.state != tasks::State::PERFORMING_TASK && status.state != tasks::State::CLEANING_UP) finish_stop(now);
+    return;
+  }
+  if (!current_ || phase_ != Phase::running) return;
+  auto& running = *current_;
+  if (status.type != running.step.info.type || status.request_id != running.request_id) return;
+  running.last_heard = now;
+  switch (status.status) {
+    case Status::SUCCESS:
+      succeed(status, now);
+      return;
+    case Status::ERROR:
+      if (!status.info.empty()) emit(EventKind::status, now, &running.step, status.info, status.reason);
+      fail_attempt(status.reason.empty() ? std::string(tasks::reason::internal_error) : status.reason,
+                   status.info.empty() ? "the " + readable(status.type) + " task failed" : status.info, now);
+      return;
+    case Status::RUNNING:
+    case Status::NOT_STARTED:
+      if (status.progress >= running.last_progress + 0.25 || (status.progress >= 1.0 && running.last_progress < 1.0) ||
+          (!status.info.empty() && status.info != running.last_info)) {
+        running.last_progress = status.progress;
+        running.last_info = status.info;
+        emit(EventKind::progress, now, &running.step, status.info.empty() ? "working" : status.info, "", status.progress);
+      }
+      return;
+  }
+}
+
+void TaskPlanner::check_watchdogs(double now) {
+  if (phase_ == Phase::stopping) {
+    if (now >= stop_deadline_) {
+      emit(EventKind::decision, now, current_ ? &current_->step : nullptr,
+           "the task did not confirm that it stopped; going on anyway", "stop_unconfirmed");
+      finish_stop(now);
+    }
+    return;
+  }
+  if (phase_ != Phase::running || !current_) return;
+  auto& running = *current_;
+  const auto& type = running.step.info.type;
+  if (now - running.started > config_.timeout_for(type)) {
+    request_stop(AfterStop::fail, std::string(tasks::reason::timeout),
+                 "the " + readable(type) + " took longer than " + std::to_string(static_cast<int>(config_.timeout_for(type))) + " s",
+                 now);
+    return;
+  }
+  if (now - running.last_heard > config_.watchdog_timeout) {
+    request_stop(AfterStop::fail, "no_status",
+                 "the " + readable(type) + " skill stopped answering for " +
+                     std::to_string(static_cast<int>(config_.watchdog_timeout)) + " s",
+                 now);
+    return;
+  }
+  if (now >= running.next_check) {
+    endpoint_.send(tasks::CheckTaskStatus{type});
+    running.next_check = now + config_.status_check_period;
+  }
+}
+
+std::size_t TaskPlanner::add_record(const PlanStep& step, double now) {
+  StepReport record;
+  record.id = step.id;
+  record.info = step.info;
+  record.origin = to_string(step.origin);
+  record.frame = step.frame;
+  record.started = now;
+  report_.steps.push_back(std::move(record));
+  return report_.steps.size() - 1;
+}
+
+void TaskPlanner::close_record(std::size_t record, Outcome outcome, std::string reason, std::string message, double now) {
+  auto& step = report_.steps[record];
+  step.outcome = outcome;
+  step.reason = std::move(reason);
+  step.message = std::move(message);
+  step.ended = now;
+}
+
+void TaskPlanner::begin_next(double now) {
+  while (phase_ == Phase::running && !current_) {
+    if (agenda_.empty()) {
+      finish(now);
+      return;
+    }
+    PlanStep step = std::move(agenda_.front());
+    agenda_.pop_front();
+    if (!ready_to_start(step, now)) continue;
+    send_start(std::move(step), now);
+  }
+}
+
+bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
+  auto& frame = frame_states_[step.frame];
+  auto skip = [&](const std::string& reason, const std::string& message, bool frame_skipped) {
+    auto record = add_record(step, now);
+    emit(EventKind::decision, now, &step, "skip " + describe_step(step.info) + ": " + message, reason);
+    close_record(record, Outcome::skipped, reason, message, now);
+    if (frame_skipped && step.origin == StepOrigin::command) {
+      frame.skipped = true;
+      frame.reason = reason;
+      frame.message = message;
+    }
+    return false;
+  };
+  auto refuse = [&](const std::string& reason, const std::string& message) {
+    auto record = add_record(step, now);
+    emit(EventKind::decision, now, &step, "not doing " + describe_step(step.info) + ": " + message, reason);
+    emit(EventKind::step_failed, now, &step, message, reason);
+    close_record(record, Outcome::failed, reason, message, now);
+    frame.failed = true;
+    frame.reason = reason;
+    frame.message = message;
+    drop_rest_of_frame(step.frame);
+    start_alternative(step.frame, now);
+    return false;
+  };
+
+  if (!step.skip_reason.empty()) return skip(step.skip_reason, step.skip_message, true);
+  auto& info = step.info;
+  if (info.type == "navigate") {
+    auto place = map_.place(info.location);
+    bool there = !belief_.location.empty() && same_name(belief_.location, info.location);
+    if (!there && place && place->kind == PlaceKind::room && pose_known_) {
+      auto room = map_.room_at(robot_x_, robot_y_);
+      there = room && same_name(*room, place->name);
+    }
+    if (there) return skip("already_there", "I am already " + place_words(info.location), false);
+    return true;
+  }
+  if (info.type == "grab") {
+    if (step.uses_found_object && !found_object_.empty()) {
+      info.object = found_object_;
+      if (!found_location_.empty()) info.location = found_location_;
+    }
+    if (!belief_.holding.empty()) {
+      auto wanted = info.object.empty() ? info.category : info.object;
+      if (!wanted.empty() && same_name(belief_.holding, wanted)) {
+        return skip("already_holding", "I already hold the " + belief_.holding, false);
+      }
+      return refuse(std::string(tasks::reason::hand_full),
+                    "my hand is full with the " + belief_.holding + ", so I cannot take a second object");
+    }
+    return true;
+  }
+  if (info.type == "place" || info.type == "deliver") {
+    if (belief_.holding.empty()) {
+      // Thesis 3.2.7: after a failed grab the robot still drives, but skips the arm motion.
+      return refuse(std::string(tasks::reason::hand_empty),
+                    "I hold nothing, so I went " + (info.location.empty() ? std::string("there") : "to the " + info.location) +
+                        " without " + (info.type == "place" ? "putting" : "handing") + " anything");
+    }
+    if (info.object.empty()) info.object = belief_.holding;
+  }
+  if (involves_person(info) || info.type == "find_person") {
+    // A person searched everywhere without success is not searched again for each later step.
+    for (const auto& missing : people_not_found_) {
+      if (same_person(missing, info.person) && !(found_person_ && same_person(*found_person_, info.person))) {
+        if (info.type == "find_person" && !info.person.at.empty() && !same_name(info.person.at, missing.at)) break;
+        return refuse(std::string(tasks::reason::not_found), "I could not find " + describe_person(info.person));
+      }
+    }
+  }
+  if (step.reports_observation) {
+    if (!observation_ok_) {
+      return refuse("nothing_observed", "I have nothing to tell: the " + readable(tasks::parameter_or(info.parameters, "report")) + " did not succeed");
+    }
+    info.text = observation_text(step);
+  }
+  return true;
+}
+
+void TaskPlanner::send_start(PlanStep step, double now) {
+  Running running;
+  running.record = add_record(step, now);
+  running.request_id = next_request_id_++;
+  running.attempts = 1;
+  running.started = now;
+  running.last_heard = now;
+  running.next_check = now + config_.status_check_period;
+  running.step = std::move(step);
+  report_.steps[running.record].attempts = 1;
+  endpoint_.send(tasks::StartTask{running.request_id, running.step.info});
+  auto message = describe_step(running.step.info);
+  if (!running.step.note.empty() && running.step.origin != StepOrigin::command) message += " — " + running.step.note;
+  current_ = std::move(running);
+  emit(EventKind::step_started, now, &current_->step, std::move(message));
+}
+
+void TaskPlanner::succeed(const TaskStatus& status, double now) {
+  auto running = std::move(*current_);
+  current_.reset();
+  const auto& info = running.step.info;
+  const auto& type = info.type;
+  auto message = status.info.empty() ? "done: " + describe_step(info) : status.info;
+  if (type == "navigate" || ((type == "guide" || type == "follow") && !info.location.empty())) {
+    auto place = map_.place(info.location);
+    if (same_name(info.location, "me")) belief_.location = "me";
+    else belief_.location = place && place->kind != PlaceKind::room ? place->name : std::string{};
+    if (place && !place->room.empty() && !pose_known_) belief_.room = place->room;
+  } else if (type == "follow") {
+    belief_.location.clear();
+  }
+  if (type == "find_object") {
+    found_object_ = first_of(status.results, {"object", "object_name", "object_id"});
+    found_location_ = first_of(status.results, {"location", "location_name", "where"});
+    if (found_location_.empty()) found_location_ = info.location;
+  }
+  if (type == "grab") {
+    found_object_.clear();
+    found_location_.clear();
+  }
+  if (type == "find_person") {
+    found_person_ = info.person;
+    auto name = first_of(status.results, {"name", "person_name"});
+    if (!name.empty() && found_person_->name.empty()) found_person_->name = name;
+  }
+  if (type == "count" || type == "describe" || (type == "find_person" && tasks::find_parameter(info.parameters, "observe"))) {
+    observation_type_ = type;
+    observation_info_ = info;
+    observation_results_ = status.results;
+    observation_ok_ = true;
+  }
+  auto& record = report_.steps[running.record];
+  record.results = status.results;
+  close_record(running.record, Outcome::done, "", message, now);
+  emit(EventKind::step_done, now, &running.step, message);
+  begin_next(now);
+}
+
+void TaskPlanner::fail_attempt(const std::string& reason, const std::string& message, double now) {
+  auto& running = *current_;
+  const auto& type = running.step.info.type;
+  if (reason == tasks::reason::not_found || reason == "wrong_object") {
+    if ((type == "grab" || type == "find_object") && try_next_candidate(now)) return;
+    if (type == "find_person" && try_search_elsewhere(now)) return;
+  }
+  if (!hopeless(reason) && running.attempts <= config_.max_retries) {
+    ++running.attempts;
+    running.request_id = next_request_id_++;
+    running.started = now;
+    running.last_heard = now;
+    running.next_check = now + config_.status_check_period;
+    running.last_progress = -1.0;
+    report_.steps[running.record].attempts = running.attempts;
+    emit(EventKind::decision, now, &running.step,
+         "retry " + std::to_string(running.attempts - 1) + " of " + std::to_string(config_.max_retries) + ": " + message, reason);
+    endpoint_.send(tasks::RestartTask{running.request_id, type});
+    emit(EventKind::step_started, now, &running.step, "again: " + describe_step(running.step.info));
+    return;
+  }
+  fail_step(reason, message, now);
+}
+
+bool TaskPlanner::try_next_candidate(double now) {
+  auto& running = *current_;
+  if (running.step.candidates.empty()) return false;
+  auto candidate = running.step.candidates.front();
+  PlanStep retry = running.step;
+  retry.id = next_id();
+  retry.origin = StepOrigin::recovery;
+  retry.candidates.erase(retry.candidates.begin());
+  retry.uses_found_object = false;
+  if (!candidate.object.empty()) retry.info.object = candidate.object;
+  retry.info.location = candidate.location;
+  retry.note = candidate.reason;
+  std::vector<PlanStep> inserted;
+  if (!same_name(candidate.location, belief_.location)) {
+    PlanStep drive;
+    drive.id = next_id();
+    drive.info.type = "navigate";
+    drive.info.location = candidate.location;
+    drive.origin = StepOrigin::recovery;
+    drive.frame = running.step.frame;
+    drive.note = "to try the next candidate";
+    inserted.push_back(std::move(drive));
+  }
+  inserted.push_back(std::move(retry));
+  std::string what = !candidate.object.empty() ? "the " + candidate.object
+                     : !running.step.info.category.empty() ? "a " + running.step.info.category
+                                                           : std::string("an object");
+  emit(EventKind::decision, now, &running.step,
+       "not found; next candidate: " + what + " on the " + candidate.location + " (" + candidate.reason + ")", "next_candidate");
+  close_record(running.record, Outcome::failed, std::string(tasks::reason::not_found), "not found; trying the next candidate", now);
+  current_.reset();
+  agenda_.insert(agenda_.begin(), inserted.begin(), inserted.end());
+  begin_next(now);
+  return true;
+}
+
+bool TaskPlanner::try_search_elsewhere(double now) {
+  auto& running = *current_;
+  if (running.step.search_rooms.empty()) return false;
+  auto room = running.step.search_rooms.front();
+  PlanStep retry = running.step;
+  retry.id = next_id();
+  retry.origin = StepOrigin::recovery;
+  retry.search_rooms.erase(retry.search_rooms.begin());
+  retry.info.location = room;
+  retry.info.person.at = room;
+  retry.note = "searching room by room, nearest first";
+  PlanStep drive;
+  drive.id = next_id();
+  drive.info.type = "navigate";
+  drive.info.location = room;
+  drive.origin = StepOrigin::recovery;
+  drive.frame = running.step.frame;
+  drive.note = "to look for " + describe_person(running.step.info.person) + " there";
+  emit(EventKind::decision, now, &running.step,
+       describe_person(running.step.info.person) + " is not " + place_words(running.step.info.location) + "; searching the " + room,
+       "search_elsewhere");
+  close_record(running.record, Outcome::failed, std::string(tasks::reason::not_found), "not there; searching elsewhere", now);
+  current_.reset();
+  agenda_.push_front(std::move(retry));
+  agenda_.push_front(std::move(drive));
+  begin_next(now);
+  return true;
+}
+
+void TaskPlanner::fail_step(const std::string& reason, const std::string& message, double now) {
+  auto running = std::move(*current_);
+  current_.reset();
+  close_record(running.record, Outcome::failed, reason, message, now);
+  emit(EventKind::step_failed, now, &running.step, message, reason);
+  if (running.step.info.type == "find_person") {
+    people_not_found_.push_back(running.step.info.person);
+    if (found_person_ && same_person(*found_person_, running.step.info.person)) found_person_.reset();
+  }
+  if (running.step.info.type == "count" || running.step.info.type == "describe" ||
+      tasks::find_parameter(running.step.info.parameters, "observe")) {
+    observation_ok_ = false;
+  }
+  auto& frame = frame_states_[running.step.frame];
+  frame.failed = true;
+  frame.reason = reason;
+  frame.message = message;
+  // The rest of this frame made sense only after this step; later frames still run (thesis: the
+  // robot goes on with the rest of the command in a reasonable way).
+  drop_rest_of_frame(running.step.frame);
+  start_alternative(running.step.frame, now);
+  begin_next(now);
+}
+
+void TaskPlanner::drop_rest_of_frame(std::size_t frame) {
+  std::deque<PlanStep> kept;
+  for (auto& step : agenda_) {
+    if (step.frame == frame) {
+      auto record = add_record(step, report_.ended);
+      close_record(record, Outcome::not_started, "earlier_step_failed", "not started: an earlier step of it failed", report_.ended);
+    } else {
+      kept.push_back(std::move(step));
+    }
+  }
+  agenda_ = std::move(kept);
+}
+
+void TaskPlanner::start_alternative(std::size_t frame_index, double now) {
+  if (frame_index >= plan_.frames.size()) return;
+  auto& frame = frame_states_[frame_index];
+  const auto& alternatives = plan_.frames[frame_index].otherwise;
+  if (alternatives.empty() || frame.alternative_used) return;
+  frame.alternative_used = true;
+  frame.first_failure = frame.message;
+  frame.failed = false;
+  PlanningState state;
+  state.robot = belief_;
+  state.person_at_hand = found_person_;
+  auto context = context_;
+  context.robot = belief_;
+  std::vector<PlanStep> steps;
+  for (const auto& alternative : alternatives) {
+    for (auto& step : plan_frame(alternative, frame_index, map_, context, config_, state)) {
+      step.id = next_id();
+      step.origin = StepOrigin::alternative;
+      steps.push_back(std::move(step));
+    }
+  }
+  std::string said;
+  for (const auto& alternative : alternatives) said += (said.empty() ? "" : ", then ") + describe_frame(alternative);
+  emit(EventKind::decision, now, nullptr, "that failed, so I do the alternative instead: " + said, "alternative");
+  agenda_.insert(agenda_.begin(), steps.begin(), steps.end());
+}
+
+void TaskPlanner::interrupt(Interrupt kind, double now) {
+  const char* name = kind == Interrupt::stop ? "STOP" : "CONTINUE";
+  if (phase_ == Phase::idle || phase_ == Phase::finished) {
+    emit(EventKind::interrupt, now, nullptr, std::string(name) + " ignored: nothing is running", "nothing_running");
+    return;
+  }
+  emit(EventKind::interrupt, now, current_ ? &current_->step : nullptr,
+       kind == Interrupt::stop ? "STOP: aborting the command" : "CONTINUE: ending the current task", kind == Interrupt::stop ? "stop" : "continue");
+  if (phase_ == Phase::discovering) {
+    if (kind == Interrupt::stop) {
+      report_.stopped = true;
+      finish(now);
+    }
+    return;
+  }
+  if (phase_ == Phase::stopping) {
+    // A STOP while a stop is under way turns it into an abort; a CONTINUE changes nothing.
+    if (kind == Interrupt::stop) {
+      after_stop_ = AfterStop::abort;
+      stop_requested_by_user_ = true;
+    }
+    return;
+  }
+  if (!current_) {
+    if (kind == Interrupt::stop) {
+      report_.stopped = true;
+      finish(now);
+    }
+    return;
+  }
+  request_stop(kind == Interrupt::stop ? AfterStop::abort : AfterStop::next,
+               kind == Interrupt::stop ? "stop" : "continue", kind == Interrupt::stop ? "stopped by STOP" : "ended by CONTINUE", now);
+  stop_requested_by_user_ = true;
+}
+
+void TaskPlanner::request_stop(AfterStop after, std::string reason, std::string message, double now) {
+  auto& running = *current_;
+  after_stop_ = after;
+  stop_requested_by_user_ = false;
+  stopping_request_ = running.request_id;
+  stopping_type_ = running.step.info.type;
+  stop_deadline_ = now + config_.stop_timeout;
+  stop_reason_ = std::move(reason);
+  stop_message_ = std::move(message);
+  phase_ = Phase::stopping;
+  if (after == AfterStop::fail) emit(EventKind::decision, now, &running.step, stop_message_ + "; stopping it", stop_reason_);
+  endpoint_.send(tasks::StopTask{running.request_id, stopping_type_});
+}
+
+void TaskPlanner::finish_stop(double now) {
+  phase_ = Phase::running;
+  if (!current_) {
+    finish(now);
+    return;
+  }
+  switch (after_stop_) {
+    case AfterStop::abort: {
+      auto running = std::move(*current_);
+      current_.reset();
+      close_record(running.record, Outcome::stopped, "stopped", "stopped by STOP", now);
+      frame_states_[running.step.frame].stopped = true;
+      emit(EventKind::step_failed, now, &running.step, "stopped; the robot is ready again", "stopped");
+      for (auto& step : agenda_) {
+        auto record = add_record(step, now);
+        close_record(record, Outcome::not_started, "stopped", "not started: STOP", now);
+      }
+      agenda_.clear();
+      report_.stopped = true;
+      finish(now);
+      return;
+    }
+    case AfterStop::next: {
+      auto running = std::move(*current_);
+      current_.reset();
+      close_record(running.record, Outcome::ended, "continue", "ended by CONTINUE", now);
+      if (running.step.origin == StepOrigin::command) frame_states_[running.step.frame].ended_by_continue = true;
+      emit(EventKind::step_done, now, &running.step, "ended by CONTINUE; going on", "continue");
+      if (running.step.info.type == "follow") belief_.location.clear();
+      begin_next(now);
+      return;
+    }
+    case AfterStop::retry:
+    case AfterStop::fail:
+      fail_attempt(stop_reason_, stop_message_, now);
+      return;
+  }
+}
+
+std::string TaskPlanner::observation_text(const PlanStep& step) const {
+  const auto& results = observation_results_;
+  const auto& seen = observation_info_;
+  auto where = seen.location.empty() ? std::string("here") : "on the " + seen.location;
+  if (observation_type_ == "count") {
+    auto count = first_of(results, {"count", "number"});
+    if (count.empty()) count = "no";
+    bool persons = tasks::parameter_or(seen.parameters, "what") == "persons";
+    std::string what = persons ? (identifies(seen.person) ? describe_person(seen.person) : std::string("person"))
+                               : (seen.category.empty() ? std::string("object") : seen.category);
+    if (what.rfind("the ", 0) == 0) what = what.substr(4);
+    auto place = persons ? "in the " + seen.location : where;
+    return "There " + std::string(count == "1" ? "is " : "are ") + count + " " + what + (count == "1" ? "" : "s") + " " + place;
+  }
+  if (observation_type_ == "describe") {
+    auto object = first_of(results, {"object", "object_name", "answer", "description"});
+    auto property = tasks::parameter_or(seen.parameters, "property");
+    if (object.empty()) return "I could not tell which is the " + property + " " + (seen.category.empty() ? "object" : seen.category);
+    return "The " + property + " " + (seen.category.empty() ? std::string("object") : seen.category) + " " + where + " is the " + object;
+  }
+  // tell_info: what the person observed looked like.
+  auto key = tasks::parameter_or(step.info.parameters, "info", tasks::parameter_or(seen.parameters, "observe"));
+  auto value = first_of(results, {key, "person_" + key});
+  auto who = "The person " + place_words(seen.location);
+  if (value.empty()) return who + ": I could not tell their " + key;
+  if (key == "name") return who + " is called " + value;
+  if (key == "pose") return who + " is " + readable(value);
+  if (key == "gesture") return who + " is " + readable(value);
+  return who + ": " + key + " " + readable(value);
+}
+
+void TaskPlanner::finish(double now) {
+  phase_ = Phase::finished;
+  report_.ended = now;
+  bool all_done = !report_.refused && !report_.stopped;
+  for (std::size_t i = 0; i < report_.frames.size() && i < frame_states_.size(); ++i) {
+    auto& frame = report_.frames[i];
+    const auto& state = frame_states_[i];
+    if (report_.refused) {
+      frame.outcome = Outcome::not_started;
+    } else if (state.stopped) {
+      frame.outcome = Outcome::stopped;
+      frame.reason = "stopped";
+      frame.message = "stopped by STOP";
+    } else if (state.failed) {
+      frame.outcome = Outcome::failed;
+      frame.reason = state.reason;
+      frame.message = state.alternative_used ? state.first_failure + "; the alternative failed too: " + state.message : state.message;
+    } else if (state.alternative_used) {
+      frame.outcome = Outcome::done_otherwise;
+      frame.reason = "alternative";
+      frame.message = state.first_failure + ", so I did the alternative";
+    } else if (state.skipped) {
+      frame.outcome = Outcome::skipped;
+      frame.reason = state.reason;
+      frame.message = state.message;
+    } else if (report_.stopped) {
+      // A STOP: frames whose steps all ran before it are done, the others never started.
+      bool any = false;
+      bool all = true;
+      for (const auto& step : report_.steps) {
+        if (step.frame != i) continue;
+        any = true;
+        if (step.outcome != Outcome::done && step.outcome != Outcome::skipped && step.outcome != Outcome::ended) all = false;
+      }
+      frame.outcome = any && all ? Outcome::done : Outcome::not_started;
+      frame.reason = any && all ? "" : "stopped";
+      frame.message = any && all ? "done" : "not started: STOP";
+    } else if (state.ended_by_continue) {
+      frame.outcome = Outcome::ended;
+      frame.reason = "continue";
+      frame.message = "ended by CONTINUE";
+    } else {
+      frame.outcome = Outcome::done;
+      frame.message = "done";
+    }
+    if (!counts_as_done(frame.outcome)) all_done = false;
+  }
+  report_.carried_out = all_done && !report_.frames.empty();
+  emit(EventKind::report, now, nullptr, report_.to_text(), report_.carried_out ? "carried_out" : "not_carried_out");
+}
+
+}  // namespace errand::planner

@@ -1,0 +1,270 @@
+// Running plans against a scripted skill side: monitoring, every recovery, alternatives, reports.
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "errand/planner/task_planner.hpp"
+#include "fake_robot.hpp"
+
+namespace errand::planner {
+namespace {
+
+using language::Frame;
+using language::PersonRef;
+using namespace testing;
+
+struct Fixture {
+  FakeMap map;
+  FakeSkills skills{map};
+  PlannerConfig config;
+  std::unique_ptr<TaskPlanner> planner;
+
+  Fixture() {
+    config.max_retries = 2;
+    config.watchdog_timeout = 5.0;
+    skills.set_robot(7, 2);  // in the kitchen
+  }
+
+  const Report& run_frames(const std::vector<Frame>& frames) {
+    planner = std::make_unique<TaskPlanner>(skills, map, config);
+    PlanContext context;
+    context.operator_place = "living room";
+    planner->start(frames, context, 0.0);
+    run(skills, *planner);
+    return planner->report();
+  }
+
+  [[nodiscard]] bool has_decision(const std::string& reason) const {
+    for (const auto& event : planner->events()) {
+      if (event.kind == EventKind::decision && event.reason == reason) return true;
+    }
+    return false;
+  }
+};
+
+Frame bring_plate_to_me_1() { return Frame{.task = "grab", .object = "plate", .from = "tv stand"}; }
+Frame bring_plate_to_me_2() { return Frame{.task = "deliver", .object = "plate", .to_person = PersonRef{.me = true}}; }
+
+TEST(Execution, CarriesOutACommandAndReportsIt) {
+  Fixture f;
+  const auto& report = f.run_frames({bring_plate_to_me_1(), bring_plate_to_me_2()});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_EQ(f.skills.started_types(), (std::vector<std::string>{"navigate", "grab", "navigate", "deliver"}));
+  EXPECT_TRUE(f.skills.holding.empty());
+  EXPECT_NE(report.to_text().find("I did everything you asked"), std::string::npos);
+  EXPECT_NE(report.to_json().find("\"carried_out\":true"), std::string::npos);
+}
+
+TEST(Execution, LogsEveryKindOfEvent) {
+  Fixture f;
+  f.run_frames({bring_plate_to_me_1()});
+  std::set<EventKind> kinds;
+  for (const auto& event : f.planner->events()) kinds.insert(event.kind);
+  EXPECT_TRUE(kinds.count(EventKind::plan));
+  EXPECT_TRUE(kinds.count(EventKind::step_started));
+  EXPECT_TRUE(kinds.count(EventKind::step_done));
+  EXPECT_TRUE(kinds.count(EventKind::report));
+  EXPECT_EQ(f.planner->events().back().kind, EventKind::report);
+  for (const auto& event : f.planner->events()) {
+    if (event.kind == EventKind::decision) {
+      EXPECT_FALSE(event.reason.empty()) << event.message;
+    }
+  }
+}
+
+TEST(Execution, SkipsNavigationWhenAlreadyInTheRoom) {
+  Fixture f;
+  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "kitchen"}});
+  EXPECT_TRUE(report.carried_out);
+  EXPECT_TRUE(f.skills.starts().empty());
+  EXPECT_TRUE(f.has_decision("already_there"));
+}
+
+TEST(Execution, RetriesATimeoutUpToTheConfiguredCountThenGoesOn) {
+  Fixture f;
+  f.skills.script("navigate", {fail("timeout"), fail("timeout"), fail("timeout")});
+  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}, Frame{.task = "talk", .text = "hello"}});
+  EXPECT_FALSE(report.carried_out);
+  EXPECT_EQ(f.skills.count<tasks::RestartTask>(), 2);
+  ASSERT_EQ(report.frames.size(), 2u);
+  EXPECT_EQ(report.frames[0].outcome, Outcome::failed);
+  EXPECT_EQ(report.frames[0].reason, "timeout");
+  EXPECT_EQ(report.frames[1].outcome, Outcome::done);  // the robot goes on with the rest
+}
+
+TEST(Execution, ARetryThatSucceedsCarriesTheCommandOut) {
+  Fixture f;
+  f.skills.script("navigate", {fail("unreachable"), succeed()});
+  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_EQ(f.skills.count<tasks::RestartTask>(), 1);
+}
+
+TEST(Execution, AFrozenSkillTripsTheWatchdogAndNeverHangsThePlanner) {
+  Fixture f;
+  f.skills.script("navigate", {freeze(), freeze(), freeze()});
+  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}, Frame{.task = "talk", .text = "hi"}});
+  ASSERT_TRUE(f.planner->finished());
+  EXPECT_EQ(report.frames[0].outcome, Outcome::failed);
+  EXPECT_EQ(report.frames[0].reason, "no_status");
+  EXPECT_GE(f.skills.count<tasks::StopTask>(), 1);
+  EXPECT_EQ(report.frames[1].outcome, Outcome::done);
+  EXPECT_LT(report.ended, 200.0);
+}
+
+TEST(Execution, APlannerSideStepTimeoutStopsASkillThatRunsForever) {
+  Fixture f;
+  f.config.step_timeouts["guide"] = 30.0;
+  f.config.max_retries = 0;
+  f.skills.script("guide", {run_until_stopped()});
+  const auto& report = f.run_frames({Frame{.task = "guide", .person = PersonRef{.me = true}, .to = "bedroom"}});
+  EXPECT_EQ(report.frames[0].outcome, Outcome::failed);
+  EXPECT_EQ(report.frames[0].reason, "timeout");
+  EXPECT_TRUE(f.skills.idle());
+}
+
+TEST(Execution, TriesTheNextCandidateWhenTheObjectIsNotThere) {
+  Fixture f;
+  f.skills.script("grab", {fail("not_found")});
+  const auto& report = f.run_frames({Frame{.task = "grab", .category = "drink"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_TRUE(f.has_decision("next_candidate"));
+  auto starts = f.skills.starts();
+  ASSERT_GE(starts.size(), 2u);
+  EXPECT_EQ(starts.back().info.type, "grab");
+  EXPECT_EQ(starts.back().info.object, "juice");
+  EXPECT_EQ(starts.back().info.location, "counter");
+  EXPECT_EQ(f.skills.holding, "juice");
+}
+
+TEST(Execution, AWrongObjectAlsoMovesToTheNextCandidate) {
+  Fixture f;
+  f.skills.script("grab", {fail("wrong_object")});
+  const auto& report = f.run_frames({Frame{.task = "grab", .category = "drink"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_TRUE(f.has_decision("next_candidate"));
+}
+
+TEST(Execution, SearchesAPersonRoomByRoomNearestFirst) {
+  Fixture f;
+  f.skills.script("find_person", {fail("not_found"), fail("not_found")});
+  const auto& report = f.run_frames({Frame{.task = "greet", .person = PersonRef{.name = "alex", .at = "kitchen"}}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  std::vector<std::string> searched;
+  for (const auto& start : f.skills.starts()) {
+    if (start.info.type == "find_person") searched.push_back(start.info.location);
+  }
+  EXPECT_EQ(searched, (std::vector<std::string>{"kitchen", "living room", "bedroom"}));
+  EXPECT_TRUE(f.has_decision("search_elsewhere"));
+}
+
+TEST(Execution, APersonNotFoundAnywhereFailsWithAClearReport) {
+  Fixture f;
+  f.skills.script("find_person", std::vector<Behaviour>(20, fail("not_found")));
+  const auto& report = f.run_frames({Frame{.task = "greet", .person = PersonRef{.name = "alex", .at = "kitchen"}},
+                                     Frame{.task = "follow", .person = PersonRef{.name = "alex"}}});
+  EXPECT_FALSE(report.carried_out);
+  EXPECT_EQ(report.frames[0].outcome, Outcome::failed);
+  EXPECT_EQ(report.frames[1].outcome, Outcome::failed);
+  EXPECT_EQ(report.frames[1].reason, "not_found");
+  // The follow does not search every room a second time.
+  int searches = 0;
+  for (const auto& type : f.skills.started_types()) searches += type == "find_person";
+  EXPECT_LE(searches, 4 + f.config.max_retries + 1);
+  EXPECT_NE(report.to_text().find("failed"), std::string::npos);
+}
+
+TEST(Execution, AFailedGrabStillDrivesButSkipsTheArmMotion) {
+  Fixture f;
+  f.skills.script("grab", std::vector<Behaviour>(10, fail("grasp_failed")));
+  const auto& report = f.run_frames({bring_plate_to_me_1(), bring_plate_to_me_2()});
+  EXPECT_FALSE(report.carried_out);
+  auto types = f.skills.started_types();
+  EXPECT_EQ(std::count(types.begin(), types.end(), "deliver"), 0);
+  EXPECT_EQ(types.back(), "navigate");  // still drove to the operator
+  EXPECT_EQ(report.frames[1].reason, "hand_empty");
+}
+
+TEST(Execution, RefusesASecondGrabWithAFullHand) {
+  Fixture f;
+  const auto& report = f.run_frames({Frame{.task = "grab", .object = "plate", .from = "tv stand"},
+                                     Frame{.task = "grab", .object = "cola", .from = "cabinet"}});
+  EXPECT_EQ(report.frames[0].outcome, Outcome::done);
+  EXPECT_EQ(report.frames[1].outcome, Outcome::failed);
+  EXPECT_EQ(report.frames[1].reason, "hand_full");
+  EXPECT_EQ(f.skills.holding, "plate");
+}
+
+TEST(Execution, UnknownTaskIsNotRetried) {
+  Fixture f;
+  f.skills.script("learn", {fail("unknown_task")});
+  const auto& report = f.run_frames({Frame{.task = "learn", .person = PersonRef{.name = "sam"}}});
+  EXPECT_EQ(report.frames[0].outcome, Outcome::failed);
+  EXPECT_EQ(f.skills.count<tasks::RestartTask>(), 0);
+}
+
+TEST(Execution, RefusesAPlanThatNeedsAMissingTaskType) {
+  Fixture f;
+  f.skills.remove_type("guide");
+  const auto& report = f.run_frames({Frame{.task = "guide", .person = PersonRef{.me = true}, .to = "bedroom"}});
+  EXPECT_TRUE(report.refused);
+  EXPECT_FALSE(report.carried_out);
+  EXPECT_TRUE(f.skills.starts().empty());
+  EXPECT_NE(report.to_text().find("guide"), std::string::npos);
+}
+
+TEST(Execution, RunsTheAlternativeWhenAStepFails) {
+  Fixture f;
+  f.skills.script("find_object", std::vector<Behaviour>(10, fail("not_found")));
+  Frame find_cup{.task = "find_object", .object = "plate", .at = "tv stand"};
+  find_cup.otherwise = {Frame{.task = "talk", .text = "I could not find the plate"}};
+  const auto& report = f.run_frames({find_cup});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_EQ(report.frames[0].outcome, Outcome::done_otherwise);
+  EXPECT_TRUE(f.has_decision("alternative"));
+  EXPECT_EQ(f.skills.started_types().back(), "talk");
+}
+
+TEST(Execution, ReportsCountsInWords) {
+  Fixture f;
+  f.skills.script("count", {succeed(1.0, {{"count", "3"}})});
+  const auto& report = f.run_frames({Frame{.task = "count", .category = "drink", .at = "counter", .what = "objects"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  auto starts = f.skills.starts();
+  EXPECT_EQ(starts.back().info.type, "talk");
+  EXPECT_EQ(starts.back().info.text, "There are 3 drinks on the counter");
+}
+
+TEST(Execution, AFailedObservationHasNothingToTell) {
+  Fixture f;
+  f.skills.script("describe", std::vector<Behaviour>(5, fail("not_found")));
+  const auto& report =
+      f.run_frames({Frame{.task = "describe", .category = "drink", .at = "counter", .property = "biggest"}});
+  EXPECT_FALSE(report.carried_out);
+  for (const auto& type : f.skills.started_types()) EXPECT_NE(type, "talk");
+}
+
+TEST(Execution, DiscoversTheServedTypesWhenNothingWasAnnounced) {
+  // A skill side that announces nothing answers CheckTaskStatus only: the planner asks, waits
+  // for the watchdog at most, and plans without refusing anything.
+  Fixture f;
+  struct Silent final : transport::PlannerEndpoint {
+    explicit Silent(FakeSkills& inner) : inner_(inner) {}
+    void send(const tasks::TaskRequest& r) override { inner_.send(r); }
+    std::vector<tasks::TaskStatus> receive() override { return inner_.receive(); }
+    std::vector<tasks::TaskType> served_types() const override { return {}; }
+    FakeSkills& inner_;
+  } silent(f.skills);
+  f.skills.answers_everyone = false;
+  TaskPlanner planner(silent, f.map, f.config);
+  PlanContext context;
+  planner.start({Frame{.task = "talk", .text = "hello"}}, context, 0.0);
+  EXPECT_FALSE(planner.finished());
+  EXPECT_EQ(f.skills.count<tasks::CheckTaskStatus>(), 1);
+  run(f.skills, planner);
+  EXPECT_TRUE(planner.report().carried_out) << planner.report().to_text();
+}
+
+}  // namespace
+}  // namespace errand::planner

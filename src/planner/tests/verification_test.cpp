@@ -1,0 +1,165 @@
+// Verifying and completing frames into plans (thesis 3.2.7), against a fake map.
+
+#include <gtest/gtest.h>
+
+#include "errand/planner/plan.hpp"
+#include "fake_robot.hpp"
+
+namespace errand::planner {
+namespace {
+
+using language::Frame;
+using language::PersonRef;
+using testing::FakeMap;
+
+PlanContext context_in(const std::string& room, const std::string& location = "") {
+  PlanContext context;
+  context.robot.room = room;
+  context.robot.location = location;
+  context.operator_place = "living room";
+  return context;
+}
+
+std::vector<std::string> types_of(const Plan& plan) {
+  std::vector<std::string> types;
+  for (const auto& step : plan.steps) types.push_back(step.info.type);
+  return types;
+}
+
+TEST(Verification, InsertsNavigationBeforeAGrabAndADeliveryToMe) {
+  FakeMap map;
+  Frame grab{.task = "grab", .object = "plate", .from = "tv stand"};
+  Frame deliver{.task = "deliver", .object = "plate", .to_person = PersonRef{.me = true}};
+  auto plan = build_plan({grab, deliver}, map, context_in("kitchen"));
+  EXPECT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "grab", "navigate", "deliver"}));
+  EXPECT_EQ(plan.steps[0].info.location, "tv stand");
+  EXPECT_EQ(plan.steps[0].origin, StepOrigin::inserted);
+  EXPECT_EQ(plan.steps[1].info.location, "tv stand");
+  EXPECT_EQ(plan.steps[2].info.location, "me");  // the skill side knows where the operator waits
+  EXPECT_TRUE(plan.steps[3].info.person.me);
+}
+
+TEST(Verification, NoNavigationWhenTheRobotIsAlreadyInTheRoom) {
+  FakeMap map;
+  Frame find{.task = "find_person", .person = PersonRef{.name = "robin", .at = "bedroom"}};
+  auto plan = build_plan({find}, map, context_in("bedroom"));
+  EXPECT_EQ(types_of(plan), (std::vector<std::string>{"find_person"}));
+  auto elsewhere = build_plan({find}, map, context_in("kitchen"));
+  EXPECT_EQ(types_of(elsewhere), (std::vector<std::string>{"navigate", "find_person"}));
+}
+
+TEST(Verification, ACategoryExpandsToCandidatesRankedByWhereTheyAre) {
+  FakeMap map;
+  Frame grab{.task = "grab", .category = "drink"};
+  auto plan = build_plan({grab}, map, context_in("living room"));
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "grab"}));
+  const auto& step = plan.steps[1];
+  EXPECT_EQ(step.info.category, "drink");
+  EXPECT_EQ(step.info.location, "cabinet");  // where the map saw the cola
+  ASSERT_FALSE(step.candidates.empty());
+  EXPECT_EQ(step.candidates.front().object, "juice");
+  EXPECT_EQ(step.candidates.front().location, "counter");
+}
+
+TEST(Verification, AMissingLocationIsFilledFromKnowledge) {
+  FakeMap map;
+  map.objects_.clear();  // the map has seen no drink: go where drinks are usually kept
+  Frame grab{.task = "grab", .category = "drink"};
+  auto plan = build_plan({grab}, map, context_in("living room"));
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "grab"}));
+  EXPECT_EQ(plan.steps[0].info.location, "counter");
+  ASSERT_EQ(plan.steps[1].candidates.size(), 1u);
+  EXPECT_EQ(plan.steps[1].candidates[0].location, "cabinet");
+}
+
+TEST(Verification, GrabItTakesWhatTheSearchFound) {
+  FakeMap map;
+  Frame find{.task = "find_object", .category = "drink", .at = "kitchen"};
+  Frame grab{.task = "grab", .category = "drink"};
+  auto plan = build_plan({find, grab}, map, context_in("living room"));
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "find_object", "grab"}));
+  EXPECT_TRUE(plan.steps[2].uses_found_object);
+}
+
+TEST(Verification, TalkWithoutTextIsSkippedWithAReason) {
+  FakeMap map;
+  auto plan = build_plan({Frame{.task = "talk"}}, map, context_in("kitchen"));
+  ASSERT_EQ(plan.steps.size(), 1u);
+  EXPECT_EQ(plan.steps[0].skip_reason, "no_text");
+  EXPECT_FALSE(plan.steps[0].skip_message.empty());
+}
+
+TEST(Verification, LearningWithoutANameGetsTheDefaultName) {
+  FakeMap map;
+  PlannerConfig config;
+  config.default_learn_name = "guest";
+  auto plan = build_plan({Frame{.task = "learn", .person = PersonRef{}}}, map, context_in("kitchen"), config);
+  ASSERT_EQ(plan.steps.size(), 1u);
+  EXPECT_EQ(plan.steps[0].info.person.name, "guest");
+}
+
+TEST(Verification, HearWithoutAnExpectedAnswerIsSkipped) {
+  FakeMap map;
+  auto plan = build_plan({Frame{.task = "hear"}}, map, context_in("kitchen"));
+  EXPECT_EQ(plan.steps[0].skip_reason, "no_expected_answer");
+}
+
+TEST(Verification, APersonSearchKnowsTheRoomsNearestFirst) {
+  FakeMap map;
+  Frame greet{.task = "greet", .person = PersonRef{.name = "alex", .at = "kitchen"}};
+  auto plan = build_plan({greet}, map, context_in("living room"));
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "find_person", "greet"}));
+  EXPECT_EQ(plan.steps[1].search_rooms, (std::vector<std::string>{"living room", "bedroom", "office"}));
+}
+
+TEST(Verification, APersonWithoutAPlaceIsLookedForWhereTheMapSawThem) {
+  FakeMap map;
+  Frame greet{.task = "greet", .person = PersonRef{.name = "jane"}};
+  auto plan = build_plan({greet}, map, context_in("kitchen"));
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "find_person", "greet"}));
+  EXPECT_EQ(plan.steps[0].info.location, "sofa");
+}
+
+TEST(Verification, FollowingThePersonJustFoundNeedsNoNewSearch) {
+  FakeMap map;
+  Frame find{.task = "find_person", .person = PersonRef{.gesture = "waving", .at = "bedroom"}};
+  Frame follow{.task = "follow", .person = PersonRef{.gesture = "waving"}, .to = "kitchen"};
+  auto plan = build_plan({find, follow}, map, context_in("kitchen"));
+  EXPECT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "find_person", "follow"}));
+}
+
+TEST(Verification, CountingTellsTheOperatorAfterwards) {
+  FakeMap map;
+  Frame count{.task = "count", .category = "drink", .at = "counter", .what = "objects"};
+  auto plan = build_plan({count}, map, context_in("living room"));
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "count", "navigate", "talk"}));
+  EXPECT_TRUE(plan.steps[3].reports_observation);
+  EXPECT_TRUE(plan.steps[3].info.person.me);
+}
+
+TEST(Verification, UnknownPlacesAreSkippedWithAReason) {
+  FakeMap map;
+  auto plan = build_plan({Frame{.task = "navigate", .to = "garage"}}, map, context_in("kitchen"));
+  ASSERT_EQ(plan.steps.size(), 1u);
+  EXPECT_EQ(plan.steps[0].skip_reason, "unknown_place");
+  EXPECT_NE(plan.steps[0].skip_message.find("garage"), std::string::npos);
+}
+
+TEST(Verification, AMissingTaskTypeRefusesThePlan) {
+  FakeMap map;
+  auto context = context_in("kitchen");
+  context.served_types = {"navigate", "grab"};
+  auto plan = build_plan({Frame{.task = "greet", .person = PersonRef{.me = true}}}, map, context);
+  ASSERT_TRUE(plan.refused());
+  EXPECT_NE(plan.refusals[0].find("'greet'"), std::string::npos);
+}
+
+TEST(Verification, StepsAreNumberedInPlanOrder) {
+  FakeMap map;
+  Frame grab{.task = "grab", .object = "plate", .from = "tv stand"};
+  auto plan = build_plan({grab}, map, context_in("kitchen"));
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) EXPECT_EQ(plan.steps[i].id, static_cast<int>(i));
+}
+
+}  // namespace
+}  // namespace errand::planner
