@@ -21,6 +21,7 @@
 #include "errand/common/data_dir.hpp"
 #include "errand/common/text.hpp"
 #include "errand/knowledge/inflection.hpp"
+#include "utf8.hpp"
 
 namespace errand::knowledge {
 
@@ -68,7 +69,27 @@ struct KnowledgeBase::Index {
 namespace {
 
 
+// Every text of the spec, for checks that apply to all of them.
+template <typename Visit>
+void for_each_text(const CategorySpec& spec, Visit visit) {
+  visit(spec.name);
+  visit(spec.singular);
+  visit(spec.plural);
+  for (const auto& word : spec.synonyms) visit(word);
+  for (const auto& word : spec.parents) visit(word);
+  for (const auto& [key, value] : spec.properties) {
+    visit(key);
+    if (const auto* text = std::get_if<std::string>(&value)) visit(*text);
+    if (const auto* list = std::get_if<std::vector<std::string>>(&value)) {
+      for (const auto& item : *list) visit(item);
+    }
+  }
+}
+
 void validate_spec(const CategorySpec& spec) {
+  for_each_text(spec, [&](const std::string& text) {
+    if (!detail::is_valid_utf8(text)) throw LoadError(spec.where, "a category's text is not valid UTF-8");
+  });
   if (normalize_name(spec.name).empty()) {
     throw LoadError(spec.where, "a category needs a non-empty name");
   }

@@ -11,6 +11,7 @@
 
 #include "errand/common/atomic_file.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
+#include "utf8.hpp"
 
 namespace errand::knowledge {
 
@@ -257,6 +258,13 @@ class Reader {
 }  // namespace
 
 std::vector<CategorySpec> parse_knowledge_yaml(std::string_view yaml, std::string_view file_name) {
+  if (auto bad = detail::first_invalid_utf8(yaml); bad != yaml.size()) {
+    auto before = yaml.substr(0, bad);
+    auto line = static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n')) + 1;
+    auto line_start = before.rfind('\n');
+    auto column = bad - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1;
+    throw LoadError({std::string(file_name), line, column}, "not valid UTF-8 (knowledge files are UTF-8 text)");
+  }
   Document document;
   try {
     std::istringstream in{std::string(yaml)};

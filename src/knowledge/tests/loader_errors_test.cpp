@@ -130,6 +130,18 @@ TEST(KnowledgeLoaderErrors, SpecErrorsPointAtTheSpecsLocation) {
   EXPECT_NE(nan.reason().find("not a finite number"), std::string::npos);
 }
 
+TEST(KnowledgeLoaderErrors, TextMustBeUtf8) {
+  auto error = error_of("categories:\n  - name: caf\xc3\xa9\n  - name: ove\xff\xffr\n");
+  EXPECT_EQ(error.where().line, 3u);
+  EXPECT_EQ(error.where().column, 14u);
+  EXPECT_NE(error.reason().find("UTF-8"), std::string::npos);
+  auto overlong = error_of("categories:\n  - name: \xc0\xafx\n");
+  EXPECT_EQ(overlong.where().line, 2u);
+  auto from_specs = load_error([] { (void)KnowledgeBase::from_specs({testing::spec("bad\xed\xa0\x80")}); });
+  EXPECT_NE(from_specs.reason().find("UTF-8"), std::string::npos);
+  EXPECT_EQ(KnowledgeBase::load_from_string("categories:\n  - name: \xe2\x82\xac\xf0\x9f\x8d\xb5\n", "ok.yaml").size(), 1u);
+}
+
 TEST(KnowledgeLoaderErrors, EmptyDocumentsDeclareNothing) {
   EXPECT_EQ(KnowledgeBase::load_from_string("", "empty.yaml").size(), 0u);
   EXPECT_EQ(KnowledgeBase::load_from_string("# nothing yet\n", "empty.yaml").size(), 0u);

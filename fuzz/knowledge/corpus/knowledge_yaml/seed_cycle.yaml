@@ -1,0 +1,5 @@
+categories:
+  - name: a
+    parents: [c]
+  - name: c
+    parents: [a]
