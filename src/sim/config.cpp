@@ -20,7 +20,23 @@ SourceLocation where(const std::string& file, const YAML::Node& node) {
           mark.column >= 0 ? static_cast<std::size_t>(mark.column) + 1 : 0};
 }
 
+// yaml-cpp parses flow collections recursively; a few thousand nested brackets overflow the
+// stack. No errand config nests deeper than a handful of levels, so deeper input is refused.
+void refuse_deep_nesting(std::string_view text, const std::string& file) {
+  int depth = 0;
+  std::size_t line = 1;
+  for (char c : text) {
+    if (c == '\n') ++line;
+    if (c == '[' || c == '{') {
+      if (++depth > 32) throw LoadError({file, line, 0}, "brackets nested too deeply");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 YAML::Node parse(std::string_view text, const std::string& file) {
+  refuse_deep_nesting(text, file);
   try {
     YAML::Node root = YAML::Load(std::string(text));
     if (!root.IsNull() && !root.IsMap()) throw LoadError(where(file, root), "expected a map of settings");

@@ -17,6 +17,21 @@ SourceLocation where(const std::string& file, const YAML::Node& node) {
           mark.column >= 0 ? static_cast<std::size_t>(mark.column) + 1 : 0};
 }
 
+// yaml-cpp parses flow collections recursively; a few thousand nested brackets overflow the
+// stack. No errand config nests deeper than a handful of levels, so deeper input is refused.
+void refuse_deep_nesting(std::string_view text, const std::string& file) {
+  int depth = 0;
+  std::size_t line = 1;
+  for (char c : text) {
+    if (c == '\n') ++line;
+    if (c == '[' || c == '{') {
+      if (++depth > 32) throw LoadError({file, line, 0}, "brackets nested too deeply");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 double seconds(const std::string& file, const YAML::Node& node, const std::string& what) {
   double value = 0.0;
   if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value) ||
@@ -34,6 +49,7 @@ double TaskConfig::timeout_for(std::string_view type) const {
 }
 
 TaskConfig parse_task_config(std::string_view yaml_text, const std::string& file_name) {
+  refuse_deep_nesting(yaml_text, file_name);
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml_text));

@@ -1,0 +1,3 @@
+timeouts:
+  navigate: 1e400
+  hear: .nan
