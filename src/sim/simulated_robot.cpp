@@ -1,5 +1,6 @@
 #include "errand/sim/simulated_robot.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "errand/common/data_dir.hpp"
@@ -42,12 +43,26 @@ SimulatedRobot::SimulatedRobot(world::World world, SimOptions options)
   if (options.robot_speed && *options.robot_speed > 0.0) options.config.robot_speed = *options.robot_speed;
   body_ = std::make_unique<RobotBody>(*world_, options.config, options.faults, options.seed);
   body_->set_pose(options.start_pose ? *options.start_pose : default_start(*body_));
+  if (options.add_operator && !world_->person("operator")) add_operator();
   register_sim_tasks(registry_, *body_);
   server_ = std::make_unique<tasks::SkillServer>(registry_, options.tasks);
   server_->set_status_decorator([body = body_.get()](tasks::TaskStatus& status) { body->decorate(status); });
 }
 
 SimulatedRobot::~SimulatedRobot() = default;
+
+void SimulatedRobot::add_operator() {
+  const world::Pose2D start = body_->pose();
+  world::Point2 ahead{start.x + std::cos(start.yaw), start.y + std::sin(start.yaw)};
+  const world::Room* room = world_->room_at(start.position());
+  auto spot = body_->free_point_near(ahead, 2.0, room ? room->id : "").value_or(start.position());
+  world::Person me;
+  me.id = "operator";
+  me.name = "operator";
+  me.pose = "standing";
+  me.position = {spot.x, spot.y, start.yaw + 3.141592653589793};
+  (void)world_->apply(world::UpdateRequest().add(std::move(me)));
+}
 
 void SimulatedRobot::connect(transport::Transport& transport) {
   endpoint_ = transport.skill_endpoint();

@@ -13,6 +13,11 @@ namespace errand::sim {
 // Shared by the person tasks: the nearest person in view that matches, or nullptr.
 inline const world::Person* nearest_matching_person(RobotBody& body, const std::string& place,
                                                     const tasks::PersonDescription& description) {
+  if (description.me) {
+    // The operator is not among the people perception reports; they are known to be "me".
+    const world::Person* me = body.world().person("operator");
+    return me && body.distance_to_person(*me) <= 3.0 * body.config().reach ? me : nullptr;
+  }
   const world::Person* best = nullptr;
   for (const world::Person* person : body.look_at_people(place)) {
     if (!body.person_matches(*person, detail::without_place(description))) continue;

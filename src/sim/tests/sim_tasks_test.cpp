@@ -240,7 +240,8 @@ TEST(Deliver, ToMeAndToAPlace) {
   deliver.person.me = true;
   ASSERT_EQ(h.run(deliver).status, Status::SUCCESS);
   EXPECT_EQ(h.robot.holder_of("coke"), "operator");
-  EXPECT_LE(world::distance(h.robot.robot_pose().position(), {3.5, 2.5}), h.robot.body().config().reach);
+  EXPECT_LE(world::distance(h.robot.robot_pose().position(), h.robot.body().operator_position()),
+            h.robot.body().config().reach);
 
   ASSERT_EQ(h.run(grab).status, Status::ERROR);  // the operator has it now: not on the table
   grab.object = "milk";
@@ -330,6 +331,16 @@ TEST(Follow, WithoutDestinationRunsUntilStopped) {
   EXPECT_EQ(status.state, tasks::State::READY);
   EXPECT_FALSE(h.robot.base_moving());
   EXPECT_FALSE(h.robot.body().person_walking("jane"));
+}
+
+TEST(Follow, FollowMeFollowsTheOperator) {
+  Harness h;
+  auto follow = with(task("follow"), "to", "bedroom");
+  follow.person.me = true;
+  auto status = h.run(follow);
+  ASSERT_EQ(status.status, Status::SUCCESS) << status.info;
+  EXPECT_EQ(h.robot.ground_truth().room_of("operator")->id, "bedroom");
+  EXPECT_EQ(h.room(), "bedroom");
 }
 
 TEST(Follow, NobodyToFollow) {

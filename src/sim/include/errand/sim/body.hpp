@@ -69,8 +69,12 @@ class RobotBody {
   [[nodiscard]] double path_length() const { return path_length_; }
   [[nodiscard]] double travelled() const { return travelled_; }
   void stop_base();
-  // The operator ("me"): a person called "operator" in the world, else where the robot started.
+  // The operator ("me"): the person with id "operator" in the world, else where the robot started.
   [[nodiscard]] world::Point2 operator_position() const;
+  // The traversable point nearest to `point` within `max_distance` (inside the room when given);
+  // the point itself in a world without a grid.
+  [[nodiscard]] std::optional<world::Point2> free_point_near(world::Point2 point, double max_distance,
+                                                             const std::string& room_id);
 
   // --- Arm ------------------------------------------------------------------------------
   [[nodiscard]] ArmState arm() const { return arm_; }
@@ -148,8 +152,6 @@ class RobotBody {
   };
   const GridPlanner& planner();
   [[nodiscard]] std::optional<std::vector<world::Point2>> plan(world::Point2 from, world::Point2 to);
-  [[nodiscard]] std::optional<world::Point2> free_point_near(world::Point2 point, double max_distance,
-                                                             const std::string& room_id);
   [[nodiscard]] std::optional<world::Point2> free_point_in_room(const world::Room& room);
   [[nodiscard]] std::optional<world::Point2> free_point_before(const world::Location& location);
   [[nodiscard]] const world::Person* find_person(const tasks::PersonDescription& description) const;

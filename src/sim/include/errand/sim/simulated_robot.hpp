@@ -35,6 +35,9 @@ struct SimOptions {
   tasks::TaskConfig tasks{}; // per-type timeouts, data/config/tasks.yaml
   std::optional<double> robot_speed{};         // overrides config.robot_speed
   std::optional<world::Pose2D> start_pose{};   // default: a free spot in the first room
+  // Puts the operator ("me": the person who gives the commands) into the ground truth as the
+  // person "operator", a metre in front of the start pose, unless the world has one already.
+  bool add_operator = true;
 };
 
 // sim.yaml and tasks.yaml from data_dir(), faults by name ("none", "default") or path.
@@ -84,6 +87,8 @@ class SimulatedRobot {
   [[nodiscard]] double now() const { return body_->now(); }
 
  private:
+  void add_operator();
+
   std::unique_ptr<world::World> world_;
   std::unique_ptr<RobotBody> body_;
   tasks::TaskRegistry registry_;
