@@ -55,7 +55,7 @@ pronouns:
   self: [yourself, you]
 
 words:
-  article: [the, a, an, some, any, one, these, those, my, another, "a single", "an available",
+  article: [the, a, an, some, any, one, these, those, my, their, his, your, another, "a single", "an available",
             every, each, all]
   filler: [please, kindly, now, quickly, "right now", robot, "hey robot", "ok robot", "okay robot", hey,
            "could you", "can you", "would you", "will you", "could you please", "can you please",
@@ -67,7 +67,7 @@ words:
            "make sure to", "make sure you", "try to", "i", "go and",
            "exactly", "currently", "located",
            "actually", "immediately",
-           "again", "pls", "thanks", "thank you", "it is", "its", "available", "up"]
+           "again", "back", "pls", "thanks", "thank you", "it is", "its", "available", "up"]
   connective: [and, then, "and then", "after that", afterwards, afterward, next, finally, "once done",
                "when done", "after which", "once you have done that", "when you are done", "lastly",
                also, plus, "followed by", "and after that", "then please", "once finished",
@@ -81,7 +81,8 @@ words:
   object_noun: [object, objects, thing, things, item, items, something, anything, stuff]
   wearing: [wearing, "dressed in", wears, "who wears", "that wears", "clad in", "who has on",
             "that has on", "sporting", "having on", "who is wearing", "wear"]
-  relative: [who, that, which, whos, thats, "who is", "that is", is, are, "who are", "that are",
+  relative: [who, that, which, whos, thats, "who is", "that is", is, are, "who are", "that are", "who has",
+             "that has", "who have", has, have, having,
              "somewhere", "while", "being"]
   count: ["how many", "the number of", "number of", "how much", "the amount of", "count of"]
   condition: [if, "in case", "should", "when", "whenever", "unless"]
@@ -134,13 +135,15 @@ attribute_phrases:
                        "left arm raised", "left arm up", "left hand up", "left hand raised",
                        "lifting their left arm", "holding up their left arm", "holding their left arm up",
                        "who raises their left arm", "that raises their left arm", "raises their left arm",
-                       "with a raised left arm", "with raised left arm", "with their left arm in the air"]
+                       "with a raised left arm", "with raised left arm", "with their left arm in the air", "their left arm raised", "their left arm up", "their left hand up",
+                       "their left hand raised"]
     raising_right_arm: ["raising their right arm", "raising their right hand", "with their right arm up",
                         "with their right arm raised", "with their right hand up", "with their right hand raised",
                         "right arm raised", "right arm up", "right hand up", "right hand raised",
                         "lifting their right arm", "holding up their right arm", "holding their right arm up",
                         "who raises their right arm", "that raises their right arm", "raises their right arm",
-                        "with a raised right arm", "with raised right arm", "with their right arm in the air"]
+                        "with a raised right arm", "with raised right arm", "with their right arm in the air", "their right arm raised", "their right arm up", "their right hand up",
+                        "their right hand raised"]
     pointing_left: ["pointing to the left", "pointing left", "pointing leftward", "pointing leftwards",
                     "who points left", "points to the left", "points left", "pointing towards the left",
                     "pointing at the left", "pointing to their left"]

@@ -81,6 +81,7 @@ struct Clause {
   bool negated = false;
   bool otherwise = false;
   bool ends_sentence = false;
+  mutable bool words_are_text = false;  // set when the clause's words are what to say or hear
 };
 
 struct Context {
@@ -118,6 +119,7 @@ class Run {
   friend class ClauseBuilder;
   void make_items(const std::vector<std::string>& words);
   std::vector<Clause> make_clauses();
+  bool connective_ends_clause(std::size_t i) const;
   std::size_t parse_args(Clause& clause, std::size_t i, std::size_t end);
   std::size_t parse_person(std::size_t i, std::size_t end, PersonRef& person, bool& plural);
   std::size_t parse_place_after(std::size_t i, std::size_t end, Place& place) const;
@@ -271,6 +273,11 @@ std::size_t Run::parse_person(std::size_t i, std::size_t end, PersonRef& person,
       if (next == std::string::npos) break;
       person.at = place;
       i = next;
+    } else if (head && item.is_place() && person.at.empty() && !item.has(WordKind::person_name)) {
+      // "give it robin bedroom": a place right after a person, with its preposition dropped.
+      Place place;
+      i = parse_place_after(i, end, place);
+      person.at = place;
     } else if (item.has(WordKind::pronoun) && item.get(WordKind::pronoun)->value == "here" && person.at.empty()) {
       person.at = "here";  // "the person in front of you"
       ++i;
@@ -281,7 +288,9 @@ std::size_t Run::parse_person(std::size_t i, std::size_t end, PersonRef& person,
       while (j < end && items_[j].is_glue()) ++j;
       if (j >= end) break;
       const auto& next = items_[j];
-      bool modifier = next.has(WordKind::gesture) || next.has(WordKind::pose) || next.has(WordKind::wearing) ||
+      bool located = next.has(WordKind::preposition) && next.get(WordKind::preposition)->value == "at" &&
+                     person.at.empty() && j + 1 < end;
+      bool modifier = next.has(WordKind::gesture) || next.has(WordKind::pose) || next.has(WordKind::wearing) || located ||
                       (!head && (next.has(WordKind::person_noun) || next.has(WordKind::person_name)));
       if (!modifier) break;
       i = j;
@@ -448,6 +457,23 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
   return i;
 }
 
+// "and", "then", "next" join clauses, but "hear next task" is one: a connective ends a clause
+// only when what follows it starts one (a verb, a condition, the end of a sentence).
+bool Run::connective_ends_clause(std::size_t i) const {
+  for (std::size_t j = i + 1; j < items_.size(); ++j) {
+    const auto& item = items_[j];
+    if (item.boundary()) return true;
+    if (item.has(WordKind::verb) || item.has(WordKind::simple_task) || item.has(WordKind::condition) ||
+        item.has(WordKind::otherwise) || item.has(WordKind::count))
+      return true;
+    if (item.has(WordKind::connective) || item.has(WordKind::filler) ||
+        (item.has(WordKind::pronoun) && item.get(WordKind::pronoun)->value == "self") || item.has(WordKind::relative))
+      continue;
+    return item.has(WordKind::info) || item.has(WordKind::property);
+  }
+  return true;
+}
+
 std::vector<Clause> Run::make_clauses() {
   std::vector<Clause> clauses;
   std::size_t i = 0;
@@ -462,7 +488,17 @@ std::vector<Clause> Run::make_clauses() {
     for (; j < n; ++j) {
       const auto& item = items_[j];
       if (item.boundary()) break;
-      if (item.has(WordKind::otherwise)) { clause.otherwise = true; continue; }
+      if (item.has(WordKind::otherwise)) {
+        // "if you cannot find it, ..." is a condition; "..., if you cannot, ..." an alternative.
+        bool verb_follows = j + 1 < n && (items_[j + 1].has(WordKind::verb) || items_[j + 1].has(WordKind::simple_task));
+        if (verb_follows && item.surface.rfind("if ", 0) == 0) {
+          clause.condition = true;
+          clause.negated = true;
+        } else {
+          clause.otherwise = true;
+        }
+        continue;
+      }
       if (item.has(WordKind::condition) && !item.has(WordKind::verb)) { clause.condition = true; continue; }
       if (item.has(WordKind::negation)) { clause.negated = true; continue; }
       if (item.has(WordKind::pronoun) && item.get(WordKind::pronoun)->value == "self" && !item.has(WordKind::verb)) continue;
@@ -484,10 +520,10 @@ std::vector<Clause> Run::make_clauses() {
     while (end < n) {
       const auto& item = items_[end];
       if (item.boundary()) break;
-      if (item.has(WordKind::connective) && !item.has(WordKind::verb)) break;
+      if (item.has(WordKind::connective) && !item.has(WordKind::verb) && connective_ends_clause(end)) break;
       if (item.has(WordKind::otherwise) || (item.has(WordKind::condition) && !item.has(WordKind::verb))) break;
       bool after_glue = end > j && (items_[end - 1].has(WordKind::article) || items_[end - 1].has(WordKind::preposition));
-      if ((item.has(WordKind::verb) || item.has(WordKind::simple_task)) && !after_glue && !item.has(WordKind::topic) &&
+      if ((item.has(WordKind::verb) || item.has(WordKind::simple_task)) && !after_glue &&
           !item.has(WordKind::person_name) && !item.is_thing() && !item.is_place() && clause.verb != nullptr) {
         break;
       }
@@ -732,6 +768,14 @@ void ClauseBuilder::fetch(bool delivers) {
     return;
   }
   Place from = place({Role::from, Role::at, Role::on});
+  // "take plate tv stand": a place said right after the object, its preposition dropped.
+  if (from.empty() && !delivers) {
+    for (const auto& arg : clause_.args)
+      if (arg.role == Role::none && arg.kind == ArgKind::place && arg.first_item > what->first_item) {
+        from = arg.place;
+        break;
+      }
+  }
   std::optional<PersonRef> to_person;
   Place to_place;
   if (who != nullptr && who->role != Role::of) to_person = resolve(*who);
@@ -818,6 +862,10 @@ void ClauseBuilder::guide() {
   frame.from = place({Role::from});
   frame.to = place({Role::to, Role::none});
   if (frame.to.empty() && find(ArgKind::me)) frame.to = "me";
+  if (frame.to.empty() && frame.person && !frame.person->at.empty() && who->role == Role::none) {
+    frame.to = frame.person->at;  // "guide jane kitchen": the only place said is the destination
+    frame.person->at.clear();
+  }
   if (frame.to.empty()) {
     missing("guide.to", "place", "them");
     return;
@@ -913,7 +961,10 @@ void ClauseBuilder::answer() {
 void ClauseBuilder::inform() {
   if (find(ArgKind::count) != nullptr) return count();
   if (find(ArgKind::property) != nullptr) return describe();
-  if (find(ArgKind::info) != nullptr) return tell_info();
+  if (const Arg* info = find(ArgKind::info); info != nullptr) {
+    for (const auto& arg : clause_.args)
+      if (arg.kind == ArgKind::person && (arg.role == Role::of || arg.first_item > info->first_item)) return tell_info();
+  }
   Frame frame;
   frame.task = "talk";
   std::size_t text_end = clause_.last;
@@ -943,6 +994,7 @@ void ClauseBuilder::inform() {
         run_.items_[first].get(WordKind::pronoun)->value == "me")
       ++first;  // "tell me hello": the text starts after "me"
     frame.text = said_text(first, text_end);
+    clause_.words_are_text = true;
     if (frame.text.empty()) {
       missing("talk.content", "what to say");
       return;
@@ -981,6 +1033,7 @@ void ClauseBuilder::hear() {
   Frame frame;
   frame.task = "hear";
   frame.text = said_text(clause_.first, clause_.last);
+  clause_.words_are_text = true;
   emit(std::move(frame));
 }
 
@@ -1057,7 +1110,6 @@ ParseResult Run::parse() {
   std::vector<Frame>& steps = result_.steps;
   for (std::size_t c = 0; c < clauses.size(); ++c) {
     const Clause& clause = clauses[c];
-    for (const auto& word : clause.unknown) result_.unknown_words.push_back(word);
     // A bare "go" before another clause ("go and find the cup") adds nothing.
     if (clause.verb != nullptr && clause.args.empty() && clause.verb_classes.size() == 1 &&
         clause.verb_classes.front() == "navigate" && c + 1 < clauses.size() && clause.unknown.empty())
@@ -1065,6 +1117,8 @@ ParseResult Run::parse() {
     bool alternative = clause.otherwise || (clause.condition && clause.negated);
     if (!alternative) {
       ClauseBuilder(*this, clause, context, steps).build();
+      if (!clause.words_are_text)
+        for (const auto& word : clause.unknown) result_.unknown_words.push_back(word);
       continue;
     }
     // A condition or alternative: "if you cannot find the cup, bring a glass", "..., otherwise ...".
@@ -1097,8 +1151,8 @@ ParseResult Run::parse() {
       if (next == c && alt.otherwise) alt.otherwise = false;
       alt.condition = false;
       ClauseBuilder(*this, alt, branch, otherwise).build();
-      for (const auto& word : alt.unknown)
-        if (next != c) result_.unknown_words.push_back(word);
+      if (!alt.words_are_text)
+        for (const auto& word : alt.unknown) result_.unknown_words.push_back(word);
       stop = alt.ends_sentence;
     }
     if (anchor != nullptr) {

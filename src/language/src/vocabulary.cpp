@@ -18,6 +18,7 @@ namespace {
 }
 
 std::string scalar(const std::filesystem::path& file, const YAML::Node& node, const std::string& what) {
+  if (!node.IsDefined()) throw LoadError({file.string(), 0, 0}, what + " is missing");
   if (!node.IsScalar() || normalize_name(node.Scalar()).empty()) fail(file, node, what + " must be a non-empty text");
   return normalize_name(node.Scalar());
 }
@@ -31,11 +32,17 @@ std::vector<std::string> strings(const std::filesystem::path& file, const YAML::
   return out;
 }
 
+// A required key of a map entry; a missing one is reported at the entry's line.
+std::string field(const std::filesystem::path& file, const YAML::Node& map, const char* key, const std::string& what) {
+  if (!map[key].IsDefined()) fail(file, map, what + " needs '" + key + "'");
+  return scalar(file, map[key], what + " " + key);
+}
+
 // `- name` or `- {name: ..., synonyms: [...]}`
 NamedEntry named(const std::filesystem::path& file, const YAML::Node& node, const std::string& what) {
   if (node.IsScalar()) return {scalar(file, node, what), {}};
   if (!node.IsMap()) fail(file, node, what + " must be a name or a map with 'name'");
-  return {scalar(file, node["name"], what + " name"), strings(file, node["synonyms"], what + " synonyms")};
+  return {field(file, node, "name", what), strings(file, node["synonyms"], what + " synonyms")};
 }
 
 std::vector<AttributeEntry> attributes(const std::filesystem::path& file, const YAML::Node& node, const std::string& what) {
@@ -57,7 +64,7 @@ std::vector<CountableEntry> countables(const std::filesystem::path& file, const 
   if (!node.IsSequence()) fail(file, node, what + " must be a list");
   for (const auto& item : node) {
     if (!item.IsMap()) fail(file, item, what + " must be maps with 'singular'");
-    CountableEntry entry{scalar(file, item["singular"], what + " singular"), strings(file, item["plurals"], what + " plurals"),
+    CountableEntry entry{field(file, item, "singular", what), strings(file, item["plurals"], what + " plurals"),
                          strings(file, item["synonyms"], what + " synonyms")};
     if (entry.plurals.empty()) entry.plurals.push_back(english_plural(entry.singular));
     out.push_back(std::move(entry));
@@ -104,7 +111,7 @@ Vocabulary load_vocabulary(const std::filesystem::path& file) {
   }
   for (const auto& node : sequence_or_empty(file, root["objects"], "objects")) {
     if (!node.IsMap()) fail(file, node, "an object must be a map with 'name' and 'category'");
-    vocabulary.objects.push_back({scalar(file, node["name"], "object name"), scalar(file, node["category"], "object category"),
+    vocabulary.objects.push_back({field(file, node, "name", "an object"), field(file, node, "category", "an object"),
                                   strings(file, node["synonyms"], "object synonyms")});
   }
   vocabulary.categories = countables(file, root["categories"], "categories");

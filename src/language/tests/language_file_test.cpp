@@ -1,0 +1,78 @@
+// Loading the language file and vocabularies: bad files say which file and line.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "errand/common/error.hpp"
+#include "test_support.hpp"
+
+namespace errand::language::testing {
+namespace {
+
+std::filesystem::path write_temp(const std::string& name, const std::string& content) {
+  auto path = std::filesystem::temp_directory_path() / ("errand_language_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(path) << content;
+  return path;
+}
+
+TEST(LanguageFile, ShippedFileLoads) {
+  auto language = load_language_file(source_dir() / "data" / "language" / "en.yaml");
+  EXPECT_FALSE(language.verbs.at("navigate").empty());
+  EXPECT_FALSE(language.prepositions.at("to").empty());
+}
+
+TEST(LanguageFile, UnknownVerbClassNamesFileAndLine) {
+  auto path = write_temp("bad.yaml", "verbs:\n  navigate: [go]\n  fly: [soar]\n");
+  try {
+    (void)load_language_file(path);
+    FAIL() << "expected a LoadError";
+  } catch (const LoadError& error) {
+    EXPECT_EQ(error.where().line, 3u);
+    EXPECT_NE(error.reason().find("fly"), std::string::npos);
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(LanguageFile, BrokenYamlIsALoadError) {
+  auto path = write_temp("broken.yaml", "verbs: [unclosed\n");
+  EXPECT_THROW((void)load_language_file(path), LoadError);
+  std::filesystem::remove(path);
+  EXPECT_THROW((void)load_language_file("/no/such/file.yaml"), LoadError);
+}
+
+TEST(LanguageFile, NewVerbWordsNeedNoCode) {
+  auto language = load_language_file(source_dir() / "data" / "language" / "en.yaml");
+  language.verbs["navigate"].push_back("zoom");
+  language.simple_tasks["push"] = {"push", "shove"};
+  Parser parser(load_vocabulary(corpora() / "vocabularies" / "thesis.yaml"), language);
+  EXPECT_EQ(mismatch(parser, "zoom to the kitchen", R"([{"task":"navigate","to":"kitchen"}])"), "");
+  EXPECT_EQ(mismatch(parser, "shove the juice", R"([{"task":"push","object":"juice"}])"), "");
+}
+
+TEST(Vocabulary, BadEntryNamesFileAndLine) {
+  auto path = write_temp("vocabulary.yaml", "rooms: [kitchen]\nobjects:\n  - {name: cup}\n");
+  try {
+    (void)load_vocabulary(path);
+    FAIL() << "expected a LoadError";
+  } catch (const LoadError& error) {
+    EXPECT_EQ(error.where().line, 3u);
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Vocabulary, PluralsDefaultToEnglish) {
+  EXPECT_EQ(english_plural("cleaning supply"), "cleaning supplies");
+  EXPECT_EQ(english_plural("dish"), "dishes");
+  EXPECT_EQ(english_plural("toy"), "toys");
+}
+
+TEST(Lexicon, TokenizerAndPhoneticKey) {
+  EXPECT_EQ(tokenize("Team's T-shirt, ok."), (std::vector<std::string>{"teams", "t", "shirt", ",", "ok", "."}));
+  EXPECT_EQ(soundex("robert"), "R163");
+  EXPECT_EQ(soundex("rupert"), "R163");
+  EXPECT_EQ(edit_distance("kitten", "sitting", 5), 3);
+  EXPECT_EQ(edit_distance("kitten", "sitting", 1), 2);
+}
+
+}  // namespace
+}  // namespace errand::language::testing
