@@ -428,7 +428,8 @@ ArenaSource load_arena_source(const std::filesystem::path& folder,
   auto objects_path = arena_file(folder, "objects", "objects.md");
   source.people = parse_names(read_file(names_path), names_path.string());
   source.rooms = parse_room_names(read_file(rooms_path), rooms_path.string());
-  source.classes = parse_objects(read_file(objects_path), objects_path.string());
+  source.objects_file = objects_path.string();
+  source.classes = parse_objects(read_file(objects_path), source.objects_file);
   source.locations_file = locations_path.string();
   source.locations = parse_locations(read_file(locations_path), source.locations_file, source.classes);
   if (!rooms_file) return source;

@@ -90,6 +90,7 @@ struct ArenaSource {
   std::vector<RoomPlacement> room_placements;  // empty without a rooms file
   std::string locations_file;                  // the paths as reported in errors
   std::string rooms_file;
+  std::string objects_file;
 };
 
 // Reads names/names.md, maps/room_names.md, maps/location_names.md and objects/objects.md under
