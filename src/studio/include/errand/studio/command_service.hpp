@@ -1,0 +1,45 @@
+#pragma once
+// What the studio needs from errand's language, planner and simulator to take a command from the
+// page: parse it into frames, and run it on the simulated robot while reporting what happens. The
+// server only sees this interface, so its HTTP layer is tested on its own and the robot side can
+// be swapped (the simulated home today, a real robot's transport later).
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "errand/world/world.hpp"
+
+namespace errand::studio {
+
+// One event of a run as the page receives it over server-sent events: `type` is the SSE event
+// name ("plan", "step_started", "progress", "decision", "robot", "report", ...), `data` its body.
+struct RunEvent {
+  std::string type;
+  nlohmann::json data;
+};
+
+using RunEmitter = std::function<void(RunEvent)>;
+
+class CommandService {
+ public:
+  virtual ~CommandService() = default;
+
+  // The parse result of the command against the world's vocabulary, as language::to_json.
+  [[nodiscard]] virtual nlohmann::json parse(const std::string& text, const world::World& world) const = 0;
+
+  // Parses, plans and carries out the command on a simulated robot in a copy of `world`,
+  // emitting events as they happen, and returns the final report's JSON. Returns early when
+  // `cancelled` becomes true. Throws on failures that are not the command's fault.
+  virtual nlohmann::json run(const std::string& text, const world::World& world, const RunEmitter& emit,
+                             const std::atomic<bool>& cancelled) const = 0;
+};
+
+// errand's own command service: its parser, its planner and the simulated home. `speed` is how
+// many times faster than real time the simulation runs (0: as fast as possible). Returns nullptr
+// when errand was built without the planner and simulator.
+[[nodiscard]] std::unique_ptr<CommandService> make_simulated_command_service(double speed);
+
+}  // namespace errand::studio

@@ -1,0 +1,612 @@
+#include "errand/studio/studio_server.hpp"
+
+#include <arpa/inet.h>
+#include <httplib.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <thread>
+#include <utility>
+
+#include "errand/common/atomic_file.hpp"
+#include "errand/common/error.hpp"
+#include "errand/knowledge/knowledge_base.hpp"
+#include "errand/studio/map_image.hpp"
+#include "errand/studio/static_files.hpp"
+#include "errand/studio/world_json.hpp"
+#include "errand/world/world_folder.hpp"
+
+namespace errand::studio {
+
+namespace {
+
+using nlohmann::json;
+using namespace std::chrono_literals;
+
+// Deeper JSON than any world needs: refusing it early keeps hostile bodies cheap.
+constexpr int max_json_depth = 32;
+// Longest command text accepted by /api/parse and /api/runs.
+constexpr std::size_t max_command_length = 2000;
+// Finished runs kept for late followers; older ones are forgotten.
+constexpr std::size_t kept_runs = 16;
+
+// An HTTP error with a message for the caller; handlers throw it, the exception handler answers.
+struct HttpError : std::runtime_error {
+  HttpError(int code, const std::string& text, json details = json::object())
+      : std::runtime_error(text), status(code), message(text), extra(std::move(details)) {}
+  int status;
+  std::string message;
+  json extra;
+};
+
+void send_json(httplib::Response& res, int status, const json& body) {
+  res.status = status;
+  res.set_content(body.dump(), "application/json");
+}
+
+void send_error(httplib::Response& res, int status, const std::string& message, json extra = json::object()) {
+  extra["error"] = message;
+  send_json(res, status, extra);
+}
+
+// Parses a request body as JSON, with the depth limit; throws HttpError 400.
+json parse_body(const httplib::Request& req) {
+  if (req.body.empty()) throw HttpError{400, "the request body is empty; expected a JSON object"};
+  json::parser_callback_t limit_depth = [](int depth, json::parse_event_t /*event*/, json& /*parsed*/) {
+    if (depth > max_json_depth) {
+      throw JsonShapeError("", "nested deeper than " + std::to_string(max_json_depth) + " levels");
+    }
+    return true;
+  };
+  try {
+    return json::parse(req.body, limit_depth);
+  } catch (const json::parse_error& error) {
+    throw HttpError{400, std::string("malformed JSON: ") + error.what()};
+  } catch (const JsonShapeError& error) {
+    throw HttpError{400, error.what()};
+  }
+}
+
+// The "text" of a {"text": "..."} body, checked.
+std::string command_text(const json& body) {
+  if (!body.is_object()) throw HttpError{400, "expected an object {\"text\": \"...\"}"};
+  for (const auto& item : body.items()) {
+    if (item.key() != "text") throw HttpError{400, item.key() + ": unknown field"};
+  }
+  if (!body.contains("text") || !body["text"].is_string()) throw HttpError{400, "text: expected a string"};
+  std::string text = body["text"].get<std::string>();
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw HttpError{400, "text: the command is empty"};
+  if (text.size() > max_command_length) {
+    throw HttpError{400, "text: longer than " + std::to_string(max_command_length) + " characters"};
+  }
+  return text;
+}
+
+// Compares without leaking, through timing, how much of the token was right.
+bool same_secret(const std::string& given, const std::string& expected) {
+  unsigned char difference = given.size() == expected.size() ? 0 : 1;
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    difference |= static_cast<unsigned char>(given[i] ^ expected[i % expected.size()]);
+  }
+  return difference == 0;
+}
+
+// The host part of a Host header: "127.0.0.1:8080" -> "127.0.0.1", "[::1]:80" -> "::1".
+std::string host_of(const std::string& header) {
+  if (!header.empty() && header.front() == '[') {
+    auto close = header.find(']');
+    return close == std::string::npos ? header : header.substr(1, close - 1);
+  }
+  return header.substr(0, header.find(':'));
+}
+
+// One command being carried out, or carried out already: the events it emitted so far, which
+// any number of followers read from the start or from where they left off.
+struct Run {
+  std::string id;
+  std::string text;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<json> events;  // {"id", "type", "data"}
+  bool finished = false;
+  std::string status = "running";  // running, finished, failed, cancelled
+  std::atomic<bool> cancel{false};
+  std::thread worker;
+
+  void emit(RunEvent event) {
+    {
+      std::lock_guard lock(mutex);
+      events.push_back({{"id", events.size()}, {"type", std::move(event.type)}, {"data", std::move(event.data)}});
+    }
+    changed.notify_all();
+  }
+
+  void finish(std::string final_status) {
+    {
+      std::lock_guard lock(mutex);
+      status = std::move(final_status);
+      finished = true;
+    }
+    changed.notify_all();
+  }
+
+  json summary() {
+    std::lock_guard lock(mutex);
+    return {{"id", id}, {"text", text}, {"status", status}, {"events", events.size()},
+            {"events_url", "/api/runs/" + id + "/events"}};
+  }
+};
+
+std::string sse_frame(const json& event) {
+  return "id: " + std::to_string(event["id"].get<std::size_t>()) + "\nevent: " + event["type"].get<std::string>() +
+         "\ndata: " + event["data"].dump() + "\n\n";
+}
+
+}  // namespace
+
+bool is_loopback_host(const std::string& host) {
+  if (host == "localhost" || host == "::1" || host == "[::1]") return true;
+  in_addr address{};
+  if (inet_pton(AF_INET, host.c_str(), &address) == 1) {
+    return (ntohl(address.s_addr) >> 24) == 127;
+  }
+  return false;
+}
+
+struct StudioServer::Impl {
+  StudioOptions options;
+  std::unique_ptr<CommandService> commands;
+  httplib::Server http;
+  int bound_port = -1;
+
+  std::mutex world_mutex;  // guards loaded and revision
+  world::LoadedWorld loaded;
+  std::uint64_t revision = 1;
+
+  std::mutex runs_mutex;  // guards runs, run_order, next_run and streams
+  std::map<std::string, std::shared_ptr<Run>> runs;
+  std::deque<std::string> run_order;
+  std::uint64_t next_run = 1;
+  std::size_t streams = 0;
+  std::atomic<bool> stopping{false};
+
+  Impl(StudioOptions opts, std::unique_ptr<CommandService> service)
+      : options(std::move(opts)), commands(std::move(service)), loaded(world::load_world(options.world_dir)) {
+    configure();
+  }
+
+  ~Impl() {
+    stop();
+    std::vector<std::shared_ptr<Run>> all;
+    {
+      std::lock_guard lock(runs_mutex);
+      for (auto& [id, run] : runs) all.push_back(run);
+    }
+    for (auto& run : all) {
+      run->cancel = true;
+      if (run->worker.joinable()) run->worker.join();
+    }
+  }
+
+  void stop() {
+    stopping = true;
+    {
+      std::lock_guard lock(runs_mutex);
+      for (auto& [id, run] : runs) run->changed.notify_all();
+    }
+    http.stop();
+  }
+
+  // ---- Routing -------------------------------------------------------------------------------
+
+  void configure() {
+    const std::size_t threads = options.threads;
+    http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+    http.set_payload_max_length(options.max_body_bytes);
+    http.set_keep_alive_timeout(2);
+    http.set_read_timeout(10);
+    http.set_write_timeout(10);
+
+    http.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      return check_request(req, res);
+    });
+    http.set_error_handler([this](const httplib::Request& req, httplib::Response& res) { describe_error(req, res); });
+    http.set_exception_handler([](const httplib::Request& /*req*/, httplib::Response& res, std::exception_ptr error) {
+      answer_exception(res, error);
+    });
+
+    http.Get("/api/status", [this](const httplib::Request&, httplib::Response& res) { get_status(res); });
+    http.Get("/api/world", [this](const httplib::Request&, httplib::Response& res) { get_world(res); });
+    http.Put("/api/world", [this](const httplib::Request& req, httplib::Response& res) { put_world(req, res); });
+    http.Post("/api/world/validate",
+              [this](const httplib::Request& req, httplib::Response& res) { validate_world(req, res); });
+    http.Get("/api/map", [this](const httplib::Request&, httplib::Response& res) { get_map(res); });
+    http.Get("/api/map.png", [this](const httplib::Request&, httplib::Response& res) { get_map_image(res); });
+    http.Get("/api/categories", [this](const httplib::Request&, httplib::Response& res) { get_categories(res); });
+    http.Post("/api/parse", [this](const httplib::Request& req, httplib::Response& res) { parse_command(req, res); });
+    http.Post("/api/runs", [this](const httplib::Request& req, httplib::Response& res) { start_run(req, res); });
+    http.Get(R"(/api/runs/([A-Za-z0-9_-]+))",
+             [this](const httplib::Request& req, httplib::Response& res) { get_run(req, res); });
+    http.Post(R"(/api/runs/([A-Za-z0-9_-]+)/cancel)",
+              [this](const httplib::Request& req, httplib::Response& res) { cancel_run(req, res); });
+    http.Get(R"(/api/runs/([A-Za-z0-9_-]+)/events)",
+             [this](const httplib::Request& req, httplib::Response& res) { follow_run(req, res); });
+    http.Get(R"(/api/.*)", [](const httplib::Request& req, httplib::Response& res) {
+      send_error(res, 404, "no such API route: " + req.path);
+    });
+    http.Get(R"(/.*)", [this](const httplib::Request& req, httplib::Response& res) { get_static(req, res); });
+  }
+
+  // Authentication, the Host header and the body's type, before any route runs.
+  httplib::Server::HandlerResponse check_request(const httplib::Request& req, httplib::Response& res) {
+    using Result = httplib::Server::HandlerResponse;
+    const bool api = req.path.rfind("/api/", 0) == 0 || req.path == "/api";
+    // Without a token the loopback address is the only protection, and a web page elsewhere
+    // could reach it through DNS rebinding: only requests that name a loopback host pass.
+    if (options.token.empty() && !is_loopback_host(host_of(req.get_header_value("Host")))) {
+      send_error(res, 403, "the studio only answers requests addressed to this machine (Host header: \"" +
+                               req.get_header_value("Host") + "\")");
+      return Result::Handled;
+    }
+    if (!api) return Result::Unhandled;
+    if (!options.token.empty()) {
+      const std::string header = req.get_header_value("Authorization");
+      const std::string prefix = "Bearer ";
+      if (header.rfind(prefix, 0) != 0 || !same_secret(header.substr(prefix.size()), options.token)) {
+        res.set_header("WWW-Authenticate", "Bearer");
+        send_error(res, 401, header.empty() ? "this studio needs a token: send \"Authorization: Bearer <token>\""
+                                            : "the token is wrong");
+        return Result::Handled;
+      }
+    }
+    if (req.method == "PUT" || req.method == "POST") {
+      // Also stops cross-site form posts: a JSON content type cannot be sent without CORS.
+      // The body is not read yet here: judge by the headers.
+      const std::string type = req.get_header_value("Content-Type");
+      const std::string length = req.get_header_value("Content-Length");
+      const bool has_body = req.has_header("Transfer-Encoding") || (!length.empty() && length != "0");
+      if ((has_body || !type.empty()) && type.rfind("application/json", 0) != 0) {
+        send_error(res, 415, "send the body as application/json (got \"" + type + "\")");
+        return Result::Handled;
+      }
+    }
+    return Result::Unhandled;
+  }
+
+  void describe_error(const httplib::Request& req, httplib::Response& res) const {
+    if (!res.body.empty()) return;
+    if (res.status == 413) {
+      send_error(res, 413, "the request body is larger than the limit of " + std::to_string(options.max_body_bytes) +
+                               " bytes");
+    } else if (res.status == 404) {
+      send_error(res, 404, "not found: " + req.path);
+    } else if (res.status == 405) {
+      send_error(res, 405, req.method + " is not allowed on " + req.path);
+    } else {
+      send_error(res, res.status, "the request failed with HTTP status " + std::to_string(res.status));
+    }
+  }
+
+  static void answer_exception(httplib::Response& res, const std::exception_ptr& error) {
+    try {
+      std::rethrow_exception(error);
+    } catch (const HttpError& http_error) {
+      send_error(res, http_error.status, http_error.message, http_error.extra);
+    } catch (const JsonShapeError& shape) {
+      send_error(res, 400, shape.what(), {{"path", shape.path()}});
+    } catch (const LoadError& load) {
+      send_error(res, 400, load.what());
+    } catch (const std::exception& other) {
+      send_error(res, 500, std::string("internal error: ") + other.what());
+    } catch (...) {
+      send_error(res, 500, "internal error");
+    }
+  }
+
+  // ---- World ---------------------------------------------------------------------------------
+
+  void get_status(httplib::Response& res) {
+    std::lock_guard lock(world_mutex);
+    send_json(res, 200,
+              {{"world", loaded.world.semantic().name},
+               {"revision", revision},
+               {"commands", commands != nullptr},
+               {"auth", !options.token.empty()}});
+  }
+
+  json world_body_locked() const {
+    json body = to_json(loaded.world.semantic());
+    body["revision"] = revision;
+    body["diagnostics"] = to_json(world::validate(loaded.world.semantic(), loaded.knowledge.get()));
+    return body;
+  }
+
+  void get_world(httplib::Response& res) {
+    std::lock_guard lock(world_mutex);
+    send_json(res, 200, world_body_locked());
+  }
+
+  static std::uint64_t base_revision(const json& body) {
+    if (!body.is_object()) throw HttpError{400, "expected an object with \"revision\" and the semantic layers"};
+    if (!body.contains("revision")) {
+      throw HttpError{400, "revision: missing; send the revision the edit started from (GET /api/world)"};
+    }
+    const json& value = body["revision"];
+    if (!value.is_number_unsigned()) throw HttpError{400, "revision: expected a whole number"};
+    return value.get<std::uint64_t>();
+  }
+
+  // Replaces the semantic layers when the edit started from the current revision and the result
+  // has no validation errors; writes semantic.yaml atomically before answering.
+  void put_world(const httplib::Request& req, httplib::Response& res) {
+    json body = parse_body(req);
+    std::uint64_t from = base_revision(body);
+    world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics"});
+    std::lock_guard lock(world_mutex);
+    if (from != revision) {
+      throw HttpError{409,
+                      "the world was saved by someone else since you loaded it (your revision " + std::to_string(from) +
+                          ", now " + std::to_string(revision) + "); reload to see their changes, then edit again",
+                      {{"revision", revision}}};
+    }
+    auto diagnostics = world::validate(map, loaded.knowledge.get());
+    if (has_errors(diagnostics)) {
+      throw HttpError{422, "not saved: the world has errors; each one names its entity",
+                      {{"diagnostics", to_json(diagnostics)}, {"revision", revision}}};
+    }
+    world::World updated(std::move(map), loaded.world.grid(), loaded.knowledge);
+    world::save_world(options.world_dir, updated);
+    loaded.world = std::move(updated);
+    ++revision;
+    send_json(res, 200, {{"revision", revision}, {"diagnostics", to_json(diagnostics)}});
+  }
+
+  void validate_world(const httplib::Request& req, httplib::Response& res) {
+    json body = parse_body(req);
+    world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics"});
+    std::lock_guard lock(world_mutex);
+    send_json(res, 200, {{"diagnostics", to_json(world::validate(map, loaded.knowledge.get()))}});
+  }
+
+  void get_map(httplib::Response& res) {
+    std::lock_guard lock(world_mutex);
+    const auto& grid = loaded.world.grid();
+    send_json(res, 200,
+              {{"width", grid.width()},
+               {"height", grid.height()},
+               {"resolution", grid.resolution()},
+               {"origin", {{"x", grid.origin().x}, {"y", grid.origin().y}, {"yaw", grid.origin().yaw}}},
+               {"image", "/api/map.png"}});
+  }
+
+  void get_map_image(httplib::Response& res) {
+    std::string png;
+    {
+      std::lock_guard lock(world_mutex);
+      png = render_map_png(loaded.world.grid());
+    }
+    res.set_header("Cache-Control", "no-cache");
+    res.set_content(png, "image/png");
+  }
+
+  void get_categories(httplib::Response& res) {
+    std::lock_guard lock(world_mutex);
+    json list = json::array();
+    if (loaded.knowledge) {
+      const auto& kb = *loaded.knowledge;
+      for (knowledge::CategoryId id = 0; id < kb.size(); ++id) {
+        json ancestors = json::array();
+        for (auto ancestor : kb.ancestors(id)) ancestors.push_back(kb.name(ancestor));
+        list.push_back({{"name", kb.name(id)}, {"singular", kb.singular(id)}, {"ancestors", ancestors}});
+      }
+    }
+    send_json(res, 200, {{"categories", list}});
+  }
+
+  // ---- Commands ------------------------------------------------------------------------------
+
+  void require_commands() const {
+    if (!commands) throw HttpError{503, "this errand was built without the planner and simulator: commands cannot run"};
+  }
+
+  void parse_command(const httplib::Request& req, httplib::Response& res) {
+    std::string text = command_text(parse_body(req));
+    require_commands();
+    world::World snapshot = world_snapshot();
+    send_json(res, 200, commands->parse(text, snapshot));
+  }
+
+  world::World world_snapshot() {
+    std::lock_guard lock(world_mutex);
+    return loaded.world;
+  }
+
+  // The robot is one: a second command while one runs is refused rather than queued, so the page
+  // never shows a robot doing two things.
+  void start_run(const httplib::Request& req, httplib::Response& res) {
+    std::string text = command_text(parse_body(req));
+    require_commands();
+    auto run = std::make_shared<Run>();
+    run->text = text;
+    {
+      std::lock_guard lock(runs_mutex);
+      if (stopping) throw HttpError{503, "the studio is shutting down"};
+      for (auto& [id, other] : runs) {
+        std::lock_guard run_lock(other->mutex);
+        if (!other->finished) {
+          throw HttpError{409, "the robot is still carrying out run " + id + " (\"" + other->text + "\")",
+                          {{"run", id}}};
+        }
+      }
+      run->id = "run-" + std::to_string(next_run++);
+      runs[run->id] = run;
+      run_order.push_back(run->id);
+      forget_old_runs_locked();
+    }
+    world::World snapshot = world_snapshot();
+    run->worker = std::thread([this, run, snapshot = std::move(snapshot)] { carry_out(*run, snapshot); });
+    send_json(res, 202, run->summary());
+  }
+
+  void carry_out(Run& run, const world::World& snapshot) {
+    try {
+      json report = commands->run(run.text, snapshot, [&run](RunEvent event) { run.emit(std::move(event)); },
+                                  run.cancel);
+      const bool cancelled = run.cancel.load();
+      run.emit({"end", {{"status", cancelled ? "cancelled" : "finished"}, {"report", report}}});
+      run.finish(cancelled ? "cancelled" : "finished");
+    } catch (const std::exception& error) {
+      run.emit({"end", {{"status", "failed"}, {"error", error.what()}}});
+      run.finish("failed");
+    }
+  }
+
+  void forget_old_runs_locked() {
+    while (run_order.size() > kept_runs) {
+      auto oldest = runs.find(run_order.front());
+      bool finished = false;
+      {
+        std::lock_guard lock(oldest->second->mutex);
+        finished = oldest->second->finished;
+      }
+      if (!finished) break;
+      if (oldest->second->worker.joinable()) oldest->second->worker.join();
+      runs.erase(oldest);
+      run_order.pop_front();
+    }
+  }
+
+  std::shared_ptr<Run> find_run(const std::string& id) {
+    std::lock_guard lock(runs_mutex);
+    auto found = runs.find(id);
+    if (found == runs.end()) throw HttpError{404, "no run with id \"" + id + "\""};
+    return found->second;
+  }
+
+  void get_run(const httplib::Request& req, httplib::Response& res) {
+    auto run = find_run(req.matches[1]);
+    json body = run->summary();
+    std::lock_guard lock(run->mutex);
+    body["log"] = run->events;
+    send_json(res, 200, body);
+  }
+
+  void cancel_run(const httplib::Request& req, httplib::Response& res) {
+    auto run = find_run(req.matches[1]);
+    run->cancel = true;
+    send_json(res, 202, run->summary());
+  }
+
+  // Server-sent events: every event of the run from the start (or after Last-Event-ID), then the
+  // new ones as they come, until the run ends or the studio stops.
+  void follow_run(const httplib::Request& req, httplib::Response& res) {
+    auto run = find_run(req.matches[1]);
+    auto next = std::make_shared<std::size_t>(0);
+    if (req.has_header("Last-Event-ID")) {
+      const std::string last = req.get_header_value("Last-Event-ID");
+      try {
+        *next = static_cast<std::size_t>(std::stoull(last)) + 1;
+      } catch (const std::exception&) {
+        throw HttpError{400, "Last-Event-ID: expected an event number, got \"" + last + "\""};
+      }
+    }
+    {
+      std::lock_guard lock(runs_mutex);
+      if (streams >= options.max_event_streams) {
+        throw HttpError{503, "too many live event streams (" + std::to_string(streams) + "); close one"};
+      }
+      ++streams;
+    }
+    res.set_header("Cache-Control", "no-cache");
+    res.set_header("X-Accel-Buffering", "no");
+    auto idle = std::make_shared<int>(0);
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [this, run, next, idle](std::size_t /*offset*/, httplib::DataSink& sink) {
+          std::vector<json> fresh;
+          bool finished = false;
+          {
+            std::unique_lock lock(run->mutex);
+            run->changed.wait_for(lock, 200ms, [&] { return *next < run->events.size() || run->finished || stopping; });
+            for (; *next < run->events.size(); ++*next) fresh.push_back(run->events[*next]);
+            finished = run->finished;
+          }
+          for (const auto& event : fresh) {
+            std::string frame = sse_frame(event);
+            if (!sink.write(frame.data(), frame.size())) return false;
+          }
+          if (fresh.empty() && ++*idle >= 50) {  // a comment every ~10 s keeps proxies from timing out
+            *idle = 0;
+            static const std::string keep_alive = ": still running\n\n";
+            if (!sink.write(keep_alive.data(), keep_alive.size())) return false;
+          }
+          if ((finished && fresh.empty()) || stopping) sink.done();
+          return true;
+        },
+        [this](bool /*success*/) {
+          std::lock_guard lock(runs_mutex);
+          --streams;
+        });
+  }
+
+  // ---- The page ------------------------------------------------------------------------------
+
+  void get_static(const httplib::Request& req, httplib::Response& res) const {
+    if (options.static_dir.empty()) {
+      send_error(res, 404, "this studio serves no page (no front end folder); the API is under /api/");
+      return;
+    }
+    auto file = resolve_static_file(options.static_dir, req.path);
+    if (!file) {
+      send_error(res, 404, "not found: " + req.path);
+      return;
+    }
+    res.set_header("Cache-Control", "no-cache");
+    res.set_header("X-Content-Type-Options", "nosniff");
+    res.set_content(errand::read_file(*file), content_type_for(*file));
+  }
+};
+
+StudioServer::StudioServer(StudioOptions options, std::unique_ptr<CommandService> commands)
+    : impl_(std::make_unique<Impl>(std::move(options), std::move(commands))) {}
+
+StudioServer::~StudioServer() = default;
+
+int StudioServer::bind() {
+  const auto& options = impl_->options;
+  if (!is_loopback_host(options.host) && options.token.empty()) {
+    throw StudioError("refusing to listen on " + options.host +
+                      " without a token: anyone on the network could change the world; pass --token or set "
+                      "ERRAND_TOKEN, or listen on 127.0.0.1");
+  }
+  if (options.port < 0 || options.port > 65535) {
+    throw StudioError("port " + std::to_string(options.port) + " is not between 0 and 65535");
+  }
+  const std::string host = options.host == "localhost" ? "127.0.0.1" : options.host;
+  if (options.port == 0) {
+    impl_->bound_port = impl_->http.bind_to_any_port(host);
+  } else if (impl_->http.bind_to_port(host, options.port)) {
+    impl_->bound_port = options.port;
+  }
+  if (impl_->bound_port <= 0) {
+    impl_->bound_port = -1;
+    throw StudioError("cannot listen on " + options.host + ":" + std::to_string(options.port) +
+                      " (in use, or not an address of this machine)");
+  }
+  return impl_->bound_port;
+}
+
+void StudioServer::run() {
+  if (impl_->bound_port < 0) throw StudioError("bind() the studio before run()");
+  if (impl_->stopping) return;
+  impl_->http.listen_after_bind();
+}
+
+void StudioServer::stop() { impl_->stop(); }
+
+int StudioServer::port() const { return impl_->bound_port; }
+
+}  // namespace errand::studio

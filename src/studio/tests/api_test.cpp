@@ -1,0 +1,388 @@
+// The studio's JSON API over real HTTP: a server started in-process on an ephemeral loopback port.
+#include <gtest/gtest.h>
+#include <httplib.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "errand/studio/world_json.hpp"
+#include "studio_fixture.hpp"
+
+namespace errand::studio {
+namespace {
+
+using nlohmann::json;
+using testing::RunningStudio;
+
+StudioOptions options_for(const std::filesystem::path& world_dir) {
+  StudioOptions options;
+  options.world_dir = world_dir;
+  options.port = 0;
+  options.max_body_bytes = 64 * 1024;
+  return options;
+}
+
+json body_of(const httplib::Result& result) {
+  EXPECT_TRUE(result) << "no response";
+  if (!result) return json();
+  return json::parse(result->body);
+}
+
+httplib::Result put_world(httplib::Client& client, const json& body) {
+  return client.Put("/api/world", body.dump(), "application/json");
+}
+
+class StudioApi : public ::testing::Test {
+ protected:
+  std::filesystem::path world_dir = testing::write_small_world("api");
+};
+
+TEST_F(StudioApi, ServesTheSemanticLayersWithTheirRevision) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  auto result = client.Get("/api/world");
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->status, 200);
+  EXPECT_EQ(result->get_header_value("Content-Type"), "application/json");
+  json world = body_of(result);
+  EXPECT_EQ(world["revision"], 1);
+  EXPECT_EQ(world["name"], "test home");
+  ASSERT_EQ(world["rooms"].size(), 2u);
+  EXPECT_EQ(world["rooms"][0]["id"], "kitchen");
+  EXPECT_EQ(world["rooms"][0]["outline"][1], (json{{"x", 5.0}, {"y", 0.0}}));
+  EXPECT_EQ(world["objects"][0]["placement"]["location"], "table");
+  EXPECT_TRUE(world["diagnostics"].is_array());
+}
+
+TEST_F(StudioApi, SavedWorldIsWhatAReloadAndTheFolderShow) {
+  json edited;
+  {
+    RunningStudio studio(options_for(world_dir));
+    auto client = studio.client();
+    edited = body_of(client.Get("/api/world"));
+    edited["rooms"].push_back({{"id", "hallway"},
+                               {"name", "hallway"},
+                               {"category", edited["rooms"][0]["category"]},
+                               {"outline", json::array({{{"x", 0}, {"y", 8}}, {{"x", 10}, {"y", 8}},
+                                                        {{"x", 10}, {"y", 10}}, {{"x", 0}, {"y", 10}}})}});
+    edited["people"][0]["position"] = {{"x", 8.5}, {"y", 2.25}, {"yaw", 1.5}};
+    auto saved = put_world(client, edited);
+    ASSERT_TRUE(saved);
+    ASSERT_EQ(saved->status, 200) << saved->body;
+    EXPECT_EQ(body_of(saved)["revision"], 2);
+
+    json reloaded = body_of(client.Get("/api/world"));
+    EXPECT_EQ(reloaded["revision"], 2);
+    EXPECT_EQ(semantic_map_from_json(reloaded, {"revision", "diagnostics"}),
+              semantic_map_from_json(edited, {"revision", "diagnostics"}));
+  }
+  // A new studio on the same folder (a restarted server) shows exactly what was saved.
+  auto from_disk = world::load_world(world_dir);
+  EXPECT_EQ(from_disk.world.semantic(), semantic_map_from_json(edited, {"revision", "diagnostics"}));
+  RunningStudio restarted(options_for(world_dir));
+  auto client = restarted.client();
+  json again = body_of(client.Get("/api/world"));
+  EXPECT_EQ(again["rooms"].size(), 3u);
+  EXPECT_EQ(again["rooms"][2]["id"], "hallway");
+  EXPECT_EQ(again["people"][0]["position"]["x"], 8.5);
+}
+
+TEST_F(StudioApi, StaleSaveIsRefusedAndLosesNothing) {
+  RunningStudio studio(options_for(world_dir));
+  auto first_tab = studio.client();
+  auto second_tab = studio.client();
+  json first = body_of(first_tab.Get("/api/world"));
+  json second = body_of(second_tab.Get("/api/world"));
+
+  first["rooms"][0]["name"] = "cooking area";
+  ASSERT_EQ(put_world(first_tab, first)->status, 200);
+
+  second["rooms"][1]["name"] = "lounge";
+  auto refused = put_world(second_tab, second);
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 409);
+  json answer = body_of(refused);
+  EXPECT_EQ(answer["revision"], 2);
+  EXPECT_NE(answer["error"].get<std::string>().find("reload"), std::string::npos);
+
+  json now = body_of(first_tab.Get("/api/world"));
+  EXPECT_EQ(now["rooms"][0]["name"], "cooking area");  // the first save is kept
+  EXPECT_EQ(now["rooms"][1]["name"], "living room");   // the stale one changed nothing
+  EXPECT_EQ(world::load_world(world_dir).world.semantic().rooms[1].name, "living room");
+}
+
+TEST_F(StudioApi, SaveWithValidationErrorsIsRefusedWithTheEntityNamed) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  json world = body_of(client.Get("/api/world"));
+  world["objects"][0]["placement"]["location"] = "no_such_table";
+  auto refused = put_world(client, world);
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 422);
+  json answer = body_of(refused);
+  bool names_the_cup = false;
+  for (const auto& diagnostic : answer["diagnostics"]) {
+    if (diagnostic["entity"] == "cup" && diagnostic["severity"] == "error") names_the_cup = true;
+  }
+  EXPECT_TRUE(names_the_cup) << answer.dump(2);
+  EXPECT_EQ(body_of(client.Get("/api/world"))["revision"], 1);
+}
+
+TEST_F(StudioApi, ValidateReportsWithoutSaving) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  json world = body_of(client.Get("/api/world"));
+  world["doors"][0]["room_b"] = "attic";
+  auto result = client.Post("/api/world/validate", world.dump(), "application/json");
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->status, 200);
+  bool names_the_door = false;
+  json answer = body_of(result);
+  for (const auto& diagnostic : answer["diagnostics"]) {
+    if (diagnostic["entity"] == "kitchen_door") names_the_door = true;
+  }
+  EXPECT_TRUE(names_the_door) << result->body;
+  EXPECT_EQ(body_of(client.Get("/api/world"))["doors"][0]["room_b"], "living_room");
+}
+
+TEST_F(StudioApi, MalformedBodiesGetA400ThatSaysWhere) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  auto not_json = client.Put("/api/world", "{\"revision\": 1, \"rooms\": [", "application/json");
+  ASSERT_TRUE(not_json);
+  EXPECT_EQ(not_json->status, 400);
+  EXPECT_NE(body_of(not_json)["error"].get<std::string>().find("malformed JSON"), std::string::npos);
+
+  json wrong_type = body_of(client.Get("/api/world"));
+  wrong_type["rooms"][1]["outline"][2]["x"] = "ten";
+  auto typed = put_world(client, wrong_type);
+  ASSERT_TRUE(typed);
+  EXPECT_EQ(typed->status, 400);
+  EXPECT_EQ(body_of(typed)["path"], "rooms[1].outline[2].x");
+
+  json no_revision = body_of(client.Get("/api/world"));
+  no_revision.erase("revision");
+  auto unversioned = put_world(client, no_revision);
+  EXPECT_EQ(unversioned->status, 400);
+  EXPECT_NE(body_of(unversioned)["error"].get<std::string>().find("revision"), std::string::npos);
+
+  auto array_body = client.Put("/api/world", "[1, 2, 3]", "application/json");
+  EXPECT_EQ(array_body->status, 400);
+  auto deep = client.Put("/api/world", std::string(200, '[') + std::string(200, ']'), "application/json");
+  EXPECT_EQ(deep->status, 400);
+  auto text_body = client.Put("/api/world", "revision=1", "text/plain");
+  EXPECT_EQ(text_body->status, 415);
+  auto empty = client.Post("/api/parse", "", "application/json");
+  EXPECT_EQ(empty->status, 400);
+
+  json unknown_field = body_of(client.Get("/api/world"));
+  unknown_field["rooms"][0]["colour"] = "red";
+  auto unknown = put_world(client, unknown_field);
+  EXPECT_EQ(unknown->status, 400);
+  EXPECT_EQ(body_of(unknown)["path"], "rooms[0].colour");
+  EXPECT_EQ(body_of(client.Get("/api/world"))["revision"], 1);
+}
+
+TEST_F(StudioApi, BodiesOverTheLimitGet413) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  std::string huge = "{\"revision\": 1, \"name\": \"" + std::string(100 * 1024, 'x') + "\"}";
+  auto result = client.Put("/api/world", huge, "application/json");
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->status, 413);
+  EXPECT_NE(body_of(result)["error"].get<std::string>().find("limit"), std::string::npos);
+  EXPECT_EQ(body_of(client.Get("/api/world"))["name"], "test home");
+}
+
+TEST_F(StudioApi, UnknownRoutesAndRunsAre404) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  EXPECT_EQ(client.Get("/api/nothing")->status, 404);
+  auto run = client.Get("/api/runs/run-999");
+  EXPECT_EQ(run->status, 404);
+  EXPECT_NE(body_of(run)["error"].get<std::string>().find("run-999"), std::string::npos);
+  EXPECT_EQ(client.Get("/api/runs/run-999/events")->status, 404);
+  EXPECT_EQ(client.Delete("/api/world")->status, 404);
+}
+
+TEST_F(StudioApi, TokenIsRequiredOnEveryApiRequest) {
+  auto options = options_for(world_dir);
+  options.token = "s3cret-token";
+  RunningStudio studio(options);
+  auto anonymous = studio.client();
+  auto refused = anonymous.Get("/api/world");
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 401);
+  EXPECT_EQ(refused->get_header_value("WWW-Authenticate"), "Bearer");
+  EXPECT_EQ(anonymous.Put("/api/world", "{}", "application/json")->status, 401);
+  EXPECT_EQ(anonymous.Get("/api/map.png")->status, 401);
+
+  auto wrong = studio.client("s3cret-tokeN");
+  EXPECT_EQ(wrong.Get("/api/world")->status, 401);
+  auto shorter = studio.client("s3cret");
+  EXPECT_EQ(shorter.Get("/api/world")->status, 401);
+
+  auto allowed = studio.client("s3cret-token");
+  EXPECT_EQ(allowed.Get("/api/world")->status, 200);
+}
+
+TEST_F(StudioApi, NonLoopbackAddressWithoutTokenIsRefusedAtStart) {
+  auto options = options_for(world_dir);
+  options.host = "0.0.0.0";
+  StudioServer server(options, nullptr);
+  try {
+    (void)server.bind();
+    FAIL() << "bound to 0.0.0.0 without a token";
+  } catch (const StudioError& error) {
+    EXPECT_NE(std::string(error.what()).find("token"), std::string::npos);
+  }
+  EXPECT_TRUE(is_loopback_host("127.0.0.1"));
+  EXPECT_TRUE(is_loopback_host("127.1.2.3"));
+  EXPECT_TRUE(is_loopback_host("localhost"));
+  EXPECT_TRUE(is_loopback_host("::1"));
+  EXPECT_FALSE(is_loopback_host("0.0.0.0"));
+  EXPECT_FALSE(is_loopback_host("192.168.1.5"));
+  EXPECT_FALSE(is_loopback_host("::"));
+}
+
+TEST_F(StudioApi, RequestsForAnotherHostNameAreRefusedWithoutToken) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  httplib::Headers rebinding = {{"Host", "attacker.example:8080"}};
+  auto result = client.Get("/api/world", rebinding);
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->status, 403);
+}
+
+TEST_F(StudioApi, ServesTheMapImageAndItsPlacement) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  json map = body_of(client.Get("/api/map"));
+  EXPECT_EQ(map["width"], 200);
+  EXPECT_EQ(map["height"], 160);
+  EXPECT_DOUBLE_EQ(map["resolution"].get<double>(), 0.05);
+  auto image = client.Get("/api/map.png");
+  ASSERT_TRUE(image);
+  EXPECT_EQ(image->status, 200);
+  EXPECT_EQ(image->get_header_value("Content-Type"), "image/png");
+  EXPECT_EQ(image->body.substr(1, 3), "PNG");
+}
+
+TEST_F(StudioApi, ListsTheKnowledgeCategoriesWithTheirAncestors) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  json categories = body_of(client.Get("/api/categories"))["categories"];
+  ASSERT_TRUE(categories.is_array());
+  for (const auto& category : categories) {
+    EXPECT_TRUE(category["name"].is_string());
+    EXPECT_TRUE(category["ancestors"].is_array());
+  }
+}
+
+TEST_F(StudioApi, CommandRoutesSay503WithoutARobot) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  auto parse = client.Post("/api/parse", R"({"text": "go to the kitchen"})", "application/json");
+  EXPECT_EQ(parse->status, 503);
+  auto run = client.Post("/api/runs", R"({"text": "go to the kitchen"})", "application/json");
+  EXPECT_EQ(run->status, 503);
+  EXPECT_EQ(client.Post("/api/runs", R"({"text": ""})", "application/json")->status, 400);
+}
+
+// A robot whose run the test controls: it emits two events, then waits until released.
+class ScriptedCommands : public CommandService {
+ public:
+  json parse(const std::string& text, const world::World& world) const override {
+    return {{"text", text}, {"ok", true}, {"rooms", world.semantic().rooms.size()}};
+  }
+  json run(const std::string& text, const world::World& /*world*/, const RunEmitter& emit,
+           const std::atomic<bool>& cancelled) const override {
+    emit({"plan", {{"steps", json::array({{{"task", "navigate"}, {"to", text}}})}}});
+    emit({"robot", {{"x", 1.0}, {"y", 2.0}, {"yaw", 0.0}}});
+    std::unique_lock lock(mutex_);
+    released_.wait_for(lock, std::chrono::seconds(20), [&] { return release_ || cancelled.load(); });
+    emit({"report", {{"done", 1}}});
+    return {{"ok", true}};
+  }
+  void release() const {
+    {
+      std::lock_guard lock(mutex_);
+      release_ = true;
+    }
+    released_.notify_all();
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::condition_variable released_;
+  mutable bool release_ = false;
+};
+
+TEST_F(StudioApi, RunStreamsItsEventsAndRefusesASecondCommandMeanwhile) {
+  auto commands = std::make_unique<ScriptedCommands>();
+  const ScriptedCommands* robot = commands.get();
+  RunningStudio studio(options_for(world_dir), std::move(commands));
+  auto client = studio.client();
+
+  auto parsed = client.Post("/api/parse", R"({"text": "go to the kitchen"})", "application/json");
+  ASSERT_EQ(parsed->status, 200);
+  EXPECT_EQ(body_of(parsed)["rooms"], 2);
+  EXPECT_EQ(client.Post("/api/parse", R"({"text": 42})", "application/json")->status, 400);
+  EXPECT_EQ(client.Post("/api/parse", R"({"text": "   "})", "application/json")->status, 400);
+
+  auto started = client.Post("/api/runs", R"({"text": "kitchen"})", "application/json");
+  ASSERT_EQ(started->status, 202) << started->body;
+  std::string id = body_of(started)["id"];
+  auto busy = client.Post("/api/runs", R"({"text": "living room"})", "application/json");
+  EXPECT_EQ(busy->status, 409);
+  EXPECT_NE(body_of(busy)["error"].get<std::string>().find(id), std::string::npos);
+
+  std::string stream;
+  auto follower = studio.client();
+  std::thread release_after_two_events([&] {
+    // Wait until the stream has shown the events so far, then let the run finish.
+    for (int i = 0; i < 200; ++i) {
+      if (body_of(studio.client().Get("/api/runs/" + id))["events"] >= 2) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    robot->release();
+  });
+  auto followed = follower.Get(("/api/runs/" + id + "/events").c_str(), [&](const char* data, size_t length) {
+    stream.append(data, length);
+    return true;
+  });
+  release_after_two_events.join();
+  ASSERT_TRUE(followed);
+  EXPECT_EQ(followed->status, 200);
+  EXPECT_EQ(followed->get_header_value("Content-Type"), "text/event-stream");
+  EXPECT_NE(stream.find("id: 0\nevent: plan\ndata: "), std::string::npos) << stream;
+  EXPECT_NE(stream.find("event: robot"), std::string::npos);
+  EXPECT_NE(stream.find("event: report"), std::string::npos);
+  EXPECT_NE(stream.find("event: end\ndata: {\"report\":{\"ok\":true},\"status\":\"finished\"}"), std::string::npos)
+      << stream;
+  EXPECT_LT(stream.find("event: plan"), stream.find("event: end"));
+
+  // A late follower resumes after the last event it saw.
+  std::string resumed;
+  auto late = studio.client();
+  auto tail = late.Get(("/api/runs/" + id + "/events").c_str(), httplib::Headers{{"Last-Event-ID", "2"}},
+                       [&](const char* data, size_t length) {
+                         resumed.append(data, length);
+                         return true;
+                       });
+  ASSERT_TRUE(tail);
+  EXPECT_EQ(resumed.find("event: plan"), std::string::npos);
+  EXPECT_NE(resumed.find("event: end"), std::string::npos);
+
+  json finished = body_of(client.Get("/api/runs/" + id));
+  EXPECT_EQ(finished["status"], "finished");
+  EXPECT_EQ(finished["log"].size(), 4u);
+  EXPECT_EQ(client.Post("/api/runs", R"({"text": "living room"})", "application/json")->status, 202);
+  robot->release();
+}
+
+}  // namespace
+}  // namespace errand::studio

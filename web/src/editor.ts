@@ -1,0 +1,127 @@
+// The page's working copy of the semantic layers: edits, undo, and which entity is selected.
+// Edits change only this copy; saving sends it with the revision it was loaded at.
+import type { Diagnostic, Kind, Layers, Selection, WorldBody } from './types';
+import { layerOf } from './types';
+
+export type Tool = 'select' | 'room' | 'location' | 'object' | 'person';
+
+const undoLimit = 200;
+
+export class Editor {
+  layers: Layers = { name: '', rooms: [], doors: [], locations: [], objects: [], people: [] };
+  revision = 0;
+  dirty = false;
+  diagnostics: Diagnostic[] = [];
+  selection: Selection | null = null;
+  tool: Tool = 'select';
+  private undoStack: string[] = [];
+  private redoStack: string[] = [];
+  private listeners: (() => void)[] = [];
+  private editListeners: (() => void)[] = [];
+
+  // Called after every change of any kind (selection, tool, edits) to redraw.
+  onChange(listener: () => void): void { this.listeners.push(listener); }
+  // Called after edits of the layers only (to validate them).
+  onEdit(listener: () => void): void { this.editListeners.push(listener); }
+
+  changed(): void { for (const listener of this.listeners) listener(); }
+
+  load(body: WorldBody): void {
+    const { revision, diagnostics, ...layers } = body;
+    this.layers = layers;
+    this.revision = revision;
+    this.diagnostics = diagnostics;
+    this.dirty = false;
+    this.undoStack = [];
+    this.redoStack = [];
+    if (this.selection && !this.find(this.selection)) this.selection = null;
+    this.changed();
+  }
+
+  // Marks the start of one undoable edit; call before changing this.layers.
+  checkpoint(): void {
+    this.undoStack.push(JSON.stringify(this.layers));
+    if (this.undoStack.length > undoLimit) this.undoStack.shift();
+    this.redoStack = [];
+  }
+
+  // Signals that this.layers changed after a checkpoint().
+  edited(): void {
+    this.dirty = true;
+    for (const listener of this.editListeners) listener();
+    this.changed();
+  }
+
+  edit(change: (layers: Layers) => void): void {
+    this.checkpoint();
+    change(this.layers);
+    this.edited();
+  }
+
+  get canUndo(): boolean { return this.undoStack.length > 0; }
+  get canRedo(): boolean { return this.redoStack.length > 0; }
+
+  undo(): void {
+    const previous = this.undoStack.pop();
+    if (previous === undefined) return;
+    this.redoStack.push(JSON.stringify(this.layers));
+    this.restore(previous);
+  }
+
+  redo(): void {
+    const next = this.redoStack.pop();
+    if (next === undefined) return;
+    this.undoStack.push(JSON.stringify(this.layers));
+    this.restore(next);
+  }
+
+  private restore(text: string): void {
+    this.layers = JSON.parse(text);
+    if (this.selection && !this.find(this.selection)) this.selection = null;
+    this.edited();
+  }
+
+  select(selection: Selection | null): void {
+    this.selection = selection;
+    this.changed();
+  }
+
+  setTool(tool: Tool): void {
+    this.tool = tool;
+    this.changed();
+  }
+
+  find(selection: Selection): any | undefined {
+    return layerOf(this.layers, selection.kind).find((entity) => entity.id === selection.id);
+  }
+
+  // An id not used by any entity of any kind: "room_1", "room_2", ...
+  newId(prefix: string): string {
+    const used = new Set<string>();
+    for (const kind of ['room', 'door', 'location', 'object', 'person'] as Kind[]) {
+      for (const entity of layerOf(this.layers, kind)) used.add(entity.id);
+    }
+    for (let n = 1; ; n++) {
+      const id = `${prefix}_${n}`;
+      if (!used.has(id)) return id;
+    }
+  }
+
+  remove(selection: Selection): void {
+    this.edit((layers) => {
+      const list = layerOf(layers, selection.kind);
+      const index = list.findIndex((entity) => entity.id === selection.id);
+      if (index >= 0) list.splice(index, 1);
+    });
+    if (this.selection?.id === selection.id) this.select(null);
+  }
+
+  diagnosticsOf(id: string): Diagnostic[] {
+    return this.diagnostics.filter((diagnostic) => diagnostic.entity === id);
+  }
+
+  // The layers as PUT /api/world takes them.
+  body(): Layers & { revision: number } {
+    return { revision: this.revision, ...this.layers };
+  }
+}

@@ -1,0 +1,257 @@
+// errand studio: annotate a world's semantic map and watch the robot carry out commands.
+import { ApiError, fetchImage, request } from './api';
+import { CommandPanel } from './commands';
+import { Editor, type Tool } from './editor';
+import { Inspector } from './inspector';
+import { Interaction } from './interaction';
+import type { Category, Diagnostic, Kind, MapInfo, Selection, WorldBody } from './types';
+import { kinds } from './types';
+import { MapView, type LayerName, type Scene } from './view';
+
+function byId<T extends HTMLElement>(id: string): T {
+  const node = document.getElementById(id);
+  if (!node) throw new Error(`the page has no #${id}`);
+  return node as T;
+}
+
+const editor = new Editor();
+const view = new MapView(byId<HTMLCanvasElement>('map'));
+const inspector = new Inspector(byId('inspector'), editor);
+const visible: Record<LayerName, boolean> = { map: true, room: true, door: true, location: true, object: true, person: true, labels: true };
+const banner = byId('banner');
+const saveButton = byId<HTMLButtonElement>('save');
+const undoButton = byId<HTMLButtonElement>('undo');
+const redoButton = byId<HTMLButtonElement>('redo');
+const revisionLabel = byId('revision');
+const problems = byId('problems');
+const coordinates = byId('coordinates');
+
+const commands = new CommandPanel(byId('commands'), () => requestDraw(), () => {
+  const names = new Map<string, string>();
+  for (const object of editor.layers.objects) names.set(object.id, object.name || object.id);
+  return names;
+});
+
+function scene(): Scene {
+  const severities = new Map<string, 'error' | 'warning'>();
+  for (const diagnostic of editor.diagnostics) {
+    if (!diagnostic.entity) continue;
+    if (diagnostic.severity === 'error' || !severities.has(diagnostic.entity)) severities.set(diagnostic.entity, diagnostic.severity);
+  }
+  return {
+    layers: editor.layers,
+    visible,
+    selection: editor.selection,
+    hover: interaction.hover,
+    problems: severities,
+    draft: interaction.draft,
+    cursor: interaction.cursor,
+    robot: commands.robot,
+    highlight: commands.highlight,
+  };
+}
+
+const interaction = new Interaction(view, editor, scene, () => requestDraw(), (text) => { coordinates.textContent = text; });
+
+let drawPending = false;
+function requestDraw(): void {
+  if (drawPending) return;
+  drawPending = true;
+  requestAnimationFrame(() => {
+    drawPending = false;
+    view.draw(scene());
+  });
+}
+
+function showBanner(text: string, kind: 'error' | 'warning' | 'ok' | 'none', actions: [string, () => void][] = []): void {
+  banner.replaceChildren();
+  banner.dataset.kind = kind;
+  if (kind === 'none') return;
+  banner.append(document.createElement('span'));
+  (banner.firstChild as HTMLElement).textContent = text;
+  for (const [label, action] of actions) {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.textContent = label;
+    button.addEventListener('click', action);
+    banner.append(button);
+  }
+}
+
+function kindOf(id: string): Kind | null {
+  for (const kind of kinds) {
+    const list = kind === 'room' ? editor.layers.rooms : kind === 'door' ? editor.layers.doors : kind === 'location'
+      ? editor.layers.locations : kind === 'object' ? editor.layers.objects : editor.layers.people;
+    if (list.some((entity) => entity.id === id)) return kind;
+  }
+  return null;
+}
+
+function renderProblems(): void {
+  problems.replaceChildren();
+  const count = (severity: string) => editor.diagnostics.filter((d) => d.severity === severity).length;
+  byId('problem-count').textContent = editor.diagnostics.length === 0 ? 'none' : `${count('error')} errors, ${count('warning')} warnings`;
+  for (const diagnostic of editor.diagnostics) {
+    const item = document.createElement('li');
+    item.className = diagnostic.severity;
+    const entity = document.createElement('code');
+    entity.textContent = diagnostic.entity || '(world)';
+    item.append(entity, ` ${diagnostic.message}`);
+    const kind = diagnostic.entity ? kindOf(diagnostic.entity) : null;
+    if (kind) {
+      item.classList.add('clickable');
+      item.addEventListener('click', () => { interaction.focus({ kind, id: diagnostic.entity }); });
+    }
+    problems.append(item);
+  }
+}
+
+function renderToolbar(): void {
+  for (const button of document.querySelectorAll<HTMLButtonElement>('[data-tool]')) {
+    button.setAttribute('aria-pressed', String(button.dataset.tool === editor.tool));
+  }
+  undoButton.disabled = !editor.canUndo;
+  redoButton.disabled = !editor.canRedo;
+  saveButton.disabled = !editor.dirty;
+  saveButton.textContent = editor.dirty ? 'Save' : 'Saved';
+  revisionLabel.textContent = `revision ${editor.revision}${editor.dirty ? ' · unsaved changes' : ''}`;
+  document.body.dataset.dirty = String(editor.dirty);
+  view.canvas.style.cursor = editor.tool === 'select' ? 'grab' : 'crosshair';
+}
+
+editor.onChange(() => {
+  renderToolbar();
+  inspector.render();
+  renderProblems();
+  requestDraw();
+});
+
+// Validation runs on the server (the world library's rules) a moment after the last edit.
+let validateTimer = 0;
+let validateGeneration = 0;
+editor.onEdit(() => {
+  window.clearTimeout(validateTimer);
+  validateTimer = window.setTimeout(async () => {
+    const generation = ++validateGeneration;
+    try {
+      const answer = await request<{ diagnostics: Diagnostic[] }>('POST', '/api/world/validate', editor.body());
+      if (generation !== validateGeneration) return;
+      editor.diagnostics = answer.diagnostics;
+      editor.changed();
+    } catch (error) {
+      showBanner(`Cannot check the world: ${(error as Error).message}`, 'error');
+    }
+  }, 250);
+});
+
+async function loadWorld(fit: boolean): Promise<void> {
+  const body = await request<WorldBody>('GET', '/api/world');
+  editor.load(body);
+  byId('world-name').textContent = body.name || 'world';
+  document.title = `${body.name || 'world'} · errand studio`;
+  if (fit) view.fit(editor.layers);
+  requestDraw();
+}
+
+async function save(): Promise<void> {
+  saveButton.disabled = true;
+  try {
+    const answer = await request<{ revision: number; diagnostics: Diagnostic[] }>('PUT', '/api/world', editor.body());
+    editor.revision = answer.revision;
+    editor.diagnostics = answer.diagnostics;
+    editor.dirty = false;
+    showBanner(`Saved as revision ${answer.revision}.`, 'ok');
+    window.setTimeout(() => { if (banner.dataset.kind === 'ok') showBanner('', 'none'); }, 2500);
+    editor.changed();
+  } catch (error) {
+    if (error instanceof ApiError && error.status === 409) {
+      showBanner(`Not saved: ${error.message}. Your edits are still here.`, 'warning', [
+        ['Reload (discard my edits)', () => void loadWorld(false).then(() => showBanner('', 'none'))],
+      ]);
+    } else if (error instanceof ApiError && error.status === 422) {
+      editor.diagnostics = (error.body.diagnostics as Diagnostic[]) ?? editor.diagnostics;
+      showBanner(`Not saved: ${error.message}. See the problems list.`, 'error');
+    } else {
+      showBanner(`Not saved: ${(error as Error).message}`, 'error');
+    }
+    editor.changed();
+  }
+}
+
+async function loadMap(): Promise<void> {
+  const info = await request<MapInfo>('GET', '/api/map');
+  const image = info.width > 0 ? await fetchImage(info.image) : null;
+  view.setMap(info, image);
+}
+
+function wireControls(): void {
+  for (const button of document.querySelectorAll<HTMLButtonElement>('[data-tool]')) {
+    button.addEventListener('click', () => {
+      interaction.cancelDraft();
+      editor.setTool(button.dataset.tool as Tool);
+    });
+  }
+  for (const toggle of document.querySelectorAll<HTMLInputElement>('[data-layer]')) {
+    toggle.checked = visible[toggle.dataset.layer as LayerName];
+    toggle.addEventListener('change', () => {
+      visible[toggle.dataset.layer as LayerName] = toggle.checked;
+      requestDraw();
+    });
+  }
+  saveButton.addEventListener('click', () => void save());
+  undoButton.addEventListener('click', () => editor.undo());
+  redoButton.addEventListener('click', () => editor.redo());
+  byId('reload').addEventListener('click', () => {
+    if (editor.dirty && !window.confirm('Discard your unsaved edits and load the saved world?')) return;
+    void loadWorld(false).then(() => showBanner('', 'none'));
+  });
+  byId('zoom-in').addEventListener('click', () => { view.zoomAt(centerOfCanvas(), 1.25); requestDraw(); });
+  byId('zoom-out').addEventListener('click', () => { view.zoomAt(centerOfCanvas(), 0.8); requestDraw(); });
+  byId('zoom-fit').addEventListener('click', () => { view.fit(editor.layers); requestDraw(); });
+  window.addEventListener('keydown', (event) => {
+    if ((event.ctrlKey || event.metaKey) && event.key.toLowerCase() === 's') {
+      event.preventDefault();
+      if (editor.dirty) void save();
+    }
+  });
+  window.addEventListener('beforeunload', (event) => {
+    if (editor.dirty) event.preventDefault();
+  });
+  new ResizeObserver(() => { view.resize(); requestDraw(); }).observe(view.canvas);
+}
+
+function centerOfCanvas() {
+  const rect = view.canvas.getBoundingClientRect();
+  return { x: rect.width / 2, y: rect.height / 2 };
+}
+
+async function start(): Promise<void> {
+  wireControls();
+  view.resize();
+  try {
+    const [categories] = await Promise.all([
+      request<{ categories: Category[] }>('GET', '/api/categories'),
+      loadMap(),
+    ]);
+    inspector.setCategories(categories.categories);
+    await loadWorld(true);
+    const status = await request<{ commands: boolean }>('GET', '/api/status');
+    if (!status.commands) {
+      byId<HTMLButtonElement>('run-command').disabled = true;
+      byId<HTMLButtonElement>('parse-command').disabled = true;
+      byId('run-status').textContent = 'This errand was built without the planner and simulator: commands cannot run.';
+    }
+    document.body.dataset.ready = 'true';
+  } catch (error) {
+    showBanner(`Cannot load the studio: ${(error as Error).message}`, 'error');
+  }
+}
+
+export function selectEntity(selection: Selection): void {
+  interaction.focus(selection);
+}
+
+// For the browser tests and the developer console: the page's state, read-only by convention.
+(window as unknown as { studio: unknown }).studio = { editor, view, interaction, commands };
+
+void start();
