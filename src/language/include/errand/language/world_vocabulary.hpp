@@ -18,3 +18,19 @@ namespace errand::language {
 [[nodiscard]] std::filesystem::path default_world_dir();
 
 }  // namespace errand::language
+
+#ifdef ERRAND_LANGUAGE_HAS_WORLD
+#include "errand/knowledge/knowledge_base.hpp"
+#include "errand/world/world.hpp"
+
+namespace errand::language {
+
+// The vocabulary of a loaded world: its rooms, locations (doors too), objects and people with
+// their names and synonyms; the categories of its objects with the knowledge base's singular,
+// plural and synonyms; and the knowledge base's gestures, poses, colours, garments and talk
+// topics (descendants of "gesture", "pose", "color", "garment", "talk_topic") with their phrases.
+// The only place that knows about World and KnowledgeBase.
+[[nodiscard]] Vocabulary vocabulary_from_world(const world::World& world, const knowledge::KnowledgeBase& knowledge);
+
+}  // namespace errand::language
+#endif
