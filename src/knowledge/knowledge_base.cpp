@@ -574,6 +574,11 @@ KnowledgeBase::IndexStats KnowledgeBase::index_stats() const {
   return {index_->extra_intervals.size(), index_->words.size()};
 }
 
+const CategorySpec& KnowledgeBase::spec(CategoryId id) const {
+  check_id(id, size());
+  return index_->specs[id];
+}
+
 std::vector<CategorySpec> KnowledgeBase::specs() const { return index_->specs; }
 
 }  // namespace errand::knowledge

@@ -126,6 +126,8 @@ TEST(KnowledgeQueries, FindByNameSingularPluralAndSynonymNormalized) {
   EXPECT_EQ(kb.plural(id), "trash bins");
   EXPECT_EQ(kb.name(id), "trash_bin");
   EXPECT_EQ(kb.synonyms(id), (std::vector<std::string>{"garbage can", "waste-basket"}));
+  EXPECT_EQ(kb.spec(id), bin);
+  EXPECT_TRUE(kb.spec(id).plural.empty());  // derived, not declared
   EXPECT_FALSE(kb.find("garbage").has_value());
   EXPECT_FALSE(kb.find("").has_value());
 }

@@ -140,6 +140,8 @@ class KnowledgeBase {
   };
   [[nodiscard]] IndexStats index_stats() const;
 
+  // One category's declaration as given (empty singular/plural when derived).
+  [[nodiscard]] const CategorySpec& spec(CategoryId id) const;
   // The declarations this knowledge base was built from, in order; to_yaml(specs()) loads back
   // into an identical knowledge base.
   [[nodiscard]] std::vector<CategorySpec> specs() const;
