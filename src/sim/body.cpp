@@ -247,6 +247,11 @@ std::string RobotBody::place_id(std::string_view word) const {
   return {};
 }
 
+const world::Object* RobotBody::find_object_named(std::string_view word) const {
+  auto found = world_.find(word, world::EntityKind::object);
+  return found ? world_.object(found->id) : nullptr;
+}
+
 const world::Person* RobotBody::find_person(const tasks::PersonDescription& description) const {
   if (description.me) return world_.person(operator_id);
   for (const auto& person : world_.semantic().people) {
@@ -290,6 +295,17 @@ std::optional<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& inf
     point = free_point_before(*location);
   } else if (const world::Door* door = world_.door(id)) {
     point = free_point_near(door->midpoint(), config_.approach_distance, "");
+  } else if (const world::Object* object = world_.object(word) ? world_.object(word) : find_object_named(word)) {
+    // An object: go to where it stands (its location's approach, else next to it).
+    if (const world::Location* location = world_.location(object->placement.location)) {
+      point = free_point_before(*location);
+      if (point) return NavigationGoal{*point, location->id, "the " + location->name};
+      description = "the " + location->name;
+    } else {
+      auto where = world_.position_of(object->id);
+      if (where) point = free_point_near(*where, config_.reach, "");
+      description = "the " + object->name;
+    }
   } else if (auto person = world_.find(word, world::EntityKind::person)) {
     const world::Person* found = world_.person(person->id);
     point = free_point_near(found->position.position(), config_.reach, "");

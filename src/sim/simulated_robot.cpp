@@ -20,6 +20,11 @@ world::Pose2D default_start(RobotBody& body) {
   return {point.x, point.y, 0.0};
 }
 
+world::World with_knowledge(world::World world, std::shared_ptr<const knowledge::KnowledgeBase> knowledge) {
+  if (knowledge) world.set_knowledge(std::move(knowledge));
+  return world;
+}
+
 }  // namespace
 
 SimOptions default_sim_options(std::string_view faults) {
@@ -48,6 +53,10 @@ SimulatedRobot::SimulatedRobot(world::World world, SimOptions options)
   server_ = std::make_unique<tasks::SkillServer>(registry_, options.tasks);
   server_->set_status_decorator([body = body_.get()](tasks::TaskStatus& status) { body->decorate(status); });
 }
+
+SimulatedRobot::SimulatedRobot(world::World world, std::shared_ptr<const knowledge::KnowledgeBase> knowledge,
+                               SimOptions options)
+    : SimulatedRobot(with_knowledge(std::move(world), std::move(knowledge)), std::move(options)) {}
 
 SimulatedRobot::~SimulatedRobot() = default;
 

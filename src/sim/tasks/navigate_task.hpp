@@ -1,6 +1,7 @@
 #pragma once
-// navigate: drives to a room, a location, a person, the operator ("me") or a pose (parameters
-// x, y). Results: room, x, y where it stopped.
+// navigate: drives to a room, a location, a door, a person, an object (to where it stands),
+// the operator ("me") or a pose (parameters x, y); succeeds at once when the robot is already
+// in that room or within reach of that location. Results: room, x, y where it stopped.
 
 #include "errand/sim/sim_task.hpp"
 #include "tasks/common.hpp"
@@ -15,7 +16,17 @@ class NavigateTask : public SimTask {
   void begin(const tasks::TaskInfo& info, double) override {
     Refusal why;
     auto goal = body().resolve_goal(info, why);
-    if (!goal || !body().drive_to(*goal, why)) return refuse(why);
+    if (!goal) return refuse(why);
+    // Rooms are areas, not points (thesis 3.2.3): a robot already in the room, or already
+    // within reach of the location, is there.
+    const bool room = body().world().room(goal->target_id) != nullptr;
+    const bool location = body().world().location(goal->target_id) != nullptr;
+    if ((room && body().room_id() == goal->target_id) || (location && body().can_inspect(goal->target_id))) {
+      body().stop_base();
+      set_result("room", body().room_id());
+      return succeed("I am already at " + goal->description);
+    }
+    if (!body().drive_to(*goal, why)) return refuse(why);
     destination_ = goal->description;
     set_info("going to " + destination_);
   }

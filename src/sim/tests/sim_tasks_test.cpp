@@ -64,6 +64,29 @@ TEST(Navigate, ToAPersonAndToAPose) {
   EXPECT_NEAR(h.robot.robot_pose().y, 6.0, 0.01);
 }
 
+TEST(Navigate, AlreadyInTheRoomOrAtTheLocationIsThereAtOnce) {
+  Harness h;
+  const auto start = h.robot.robot_pose();
+  auto info = task("navigate");
+  info.location = "kitchen";
+  auto status = h.run(info);
+  EXPECT_EQ(status.status, Status::SUCCESS);
+  EXPECT_EQ(h.robot.robot_pose(), start);
+  h.go("table");
+  const auto at_table = h.robot.robot_pose();
+  info.location = "table";
+  EXPECT_EQ(h.run(info).status, Status::SUCCESS);
+  EXPECT_EQ(h.robot.robot_pose(), at_table);
+}
+
+TEST(Navigate, ToAnObjectGoesWhereItStands) {
+  Harness h;
+  auto info = task("navigate");
+  info.location = "sponge";
+  ASSERT_EQ(h.run(info).status, Status::SUCCESS);
+  EXPECT_TRUE(h.robot.body().can_inspect("cabinet"));
+}
+
 TEST(Navigate, UnknownPlaceIsNotFoundAndMissingTargetIsABadRequest) {
   Harness h;
   auto info = task("navigate");

@@ -58,8 +58,9 @@ class RobotBody {
   [[nodiscard]] const world::Pose2D& pose() const { return pose_; }
   void set_pose(const world::Pose2D& pose);
   [[nodiscard]] std::string room_id() const;  // empty outside every room
-  // Where a target is: a room, a location, a person (by id, name or description), "me", or a
-  // pose given as parameters x, y. Fails with not_found or unreachable.
+  // Where a target is: a room, a location, a door, an object (where it stands), a person (by
+  // id, name or description), "me", or a pose given as parameters x, y. Fails with not_found
+  // or unreachable.
   [[nodiscard]] std::optional<NavigationGoal> resolve_goal(const tasks::TaskInfo& info, Refusal& why);
   // Plans a path to the goal and starts driving; fails with "unreachable" (no path, a closed
   // door in the way, or the fault config when `with_faults`).
@@ -155,6 +156,7 @@ class RobotBody {
   [[nodiscard]] std::optional<world::Point2> free_point_in_room(const world::Room& room);
   [[nodiscard]] std::optional<world::Point2> free_point_before(const world::Location& location);
   [[nodiscard]] const world::Person* find_person(const tasks::PersonDescription& description) const;
+  [[nodiscard]] const world::Object* find_object_named(std::string_view word) const;
   void advance_base(double dt);
   void advance_people(double dt);
   void carry_held_object();

@@ -53,6 +53,8 @@ class SimulatedRobot {
  public:
   // The world is copied: it becomes the ground truth.
   explicit SimulatedRobot(world::World world, SimOptions options = {});
+  // The same, with the knowledge base categories are matched against (the world's own when null).
+  SimulatedRobot(world::World world, std::shared_ptr<const knowledge::KnowledgeBase> knowledge, SimOptions options = {});
   ~SimulatedRobot();
   SimulatedRobot(const SimulatedRobot&) = delete;
   SimulatedRobot& operator=(const SimulatedRobot&) = delete;
