@@ -202,9 +202,17 @@ std::optional<world::Point2> RobotBody::free_point_near(world::Point2 point, dou
   if (grid.empty()) return point;
   const world::Room* room = room_id.empty() ? nullptr : world_.room(room_id);
   auto found = grid.nearest_traversable_if(point, max_distance, [&](world::Point2 candidate) {
-    return !room || world::covers(room->outline, candidate);
+    return (!room || world::covers(room->outline, candidate)) && reachable(candidate);
   });
   return found;
+}
+
+// A spot within reach of the person, in their room: the nearest free cell could be behind the
+// wall of the next room.
+std::optional<world::Point2> RobotBody::free_point_near_person(const world::Person& person) {
+  const world::Room* room = world_.room_of(person.id);
+  auto spot = free_point_near(person.position.position(), config_.reach, room ? room->id : "");
+  return spot ? spot : free_point_near(person.position.position(), config_.reach, "");
 }
 
 std::optional<world::Point2> RobotBody::free_point_in_room(const world::Room& room) {
@@ -231,11 +239,12 @@ std::optional<world::Point2> RobotBody::free_point_before(const world::Location&
   const world::Room* room = world_.room_of(location.id);
   if (room) {
     auto inside = grid.nearest_traversable_if(centre, extent, [&](world::Point2 candidate) {
-      return near_enough(candidate) && world::covers(room->outline, candidate);
+      return near_enough(candidate) && world::covers(room->outline, candidate) && reachable(candidate);
     });
     if (inside) return inside;
   }
-  return grid.nearest_traversable_if(centre, extent, near_enough);
+  return grid.nearest_traversable_if(centre, extent,
+                                     [&](world::Point2 candidate) { return near_enough(candidate) && reachable(candidate); });
 }
 
 std::string RobotBody::place_id(std::string_view word) const {
@@ -260,7 +269,17 @@ const world::Person* RobotBody::find_person(const tasks::PersonDescription& desc
   return nullptr;
 }
 
+bool RobotBody::reachable(world::Point2 point) const { return !reachable_ || reachable_->contains(point); }
+
 std::optional<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& info, Refusal& why) {
+  // Goals are chosen among the cells the robot can get to from where it stands now.
+  if (!planner().empty()) reachable_ = planner().reachable_from(pose_.position());
+  auto goal = resolve_goal_point(info, why);
+  reachable_.reset();
+  return goal;
+}
+
+std::optional<NavigationGoal> RobotBody::resolve_goal_point(const tasks::TaskInfo& info, Refusal& why) {
   auto x = number(info.parameters, "x");
   auto y = number(info.parameters, "y");
   if (x && y) return NavigationGoal{{*x, *y}, "", "the pose (" + std::to_string(*x) + ", " + std::to_string(*y) + ")"};
@@ -272,9 +291,9 @@ std::optional<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& inf
       why = {std::string(tasks::reason::not_found), "there is nobody like that in this home"};
       return std::nullopt;
     }
-    auto spot = free_point_near(person->position.position(), config_.reach, "");
+    auto spot = free_point_near_person(*person);
     if (!spot) {
-      why = {std::string(tasks::reason::unreachable), "there is no free space next to " + person->name};
+      why = {std::string(tasks::reason::unreachable), "I cannot get next to " + person->name + " from here"};
       return std::nullopt;
     }
     return NavigationGoal{*spot, person->id, person->name.empty() ? person->id : person->name};
@@ -308,7 +327,7 @@ std::optional<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& inf
     }
   } else if (auto person = world_.find(word, world::EntityKind::person)) {
     const world::Person* found = world_.person(person->id);
-    point = free_point_near(found->position.position(), config_.reach, "");
+    point = free_point_near_person(*found);
     description = found->name;
     if (point) return NavigationGoal{*point, found->id, description};
   } else {
@@ -316,7 +335,7 @@ std::optional<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& inf
     return std::nullopt;
   }
   if (!point) {
-    why = {std::string(tasks::reason::unreachable), "there is no free space to stand at " + description};
+    why = {std::string(tasks::reason::unreachable), "I cannot get to " + description + " from here"};
     return std::nullopt;
   }
   return NavigationGoal{*point, id, description};

@@ -220,4 +220,51 @@ std::optional<std::vector<world::Point2>> GridPlanner::plan(world::Point2 start,
   return path;
 }
 
+bool Reachability::contains(world::Point2 point) const {
+  if (cells_.empty()) return false;
+  const double fx = (point.x - origin_.x) / resolution_;
+  const double fy = (point.y - origin_.y) / resolution_;
+  if (!(fx >= 0.0) || !(fy >= 0.0) || fx >= static_cast<double>(width_) || fy >= static_cast<double>(height_)) {
+    return false;
+  }
+  return cells_[static_cast<std::size_t>(fy) * width_ + static_cast<std::size_t>(fx)] != 0;
+}
+
+Reachability GridPlanner::reachable_from(world::Point2 start) const {
+  Reachability reach;
+  reach.width_ = width_;
+  reach.height_ = height_;
+  reach.resolution_ = resolution_;
+  reach.origin_ = origin_;
+  reach.cells_.assign(blocked_.size(), 0);
+  auto start_cell = cell_of(start);
+  if (start_cell && blocked_[*start_cell]) {
+    auto way_out = nearest_traversable(start, (inflation_cells_ + 2) * resolution_);
+    start_cell = way_out ? cell_of(*way_out) : std::nullopt;
+  }
+  if (!start_cell) return reach;
+  std::deque<std::size_t> queue{*start_cell};
+  reach.cells_[*start_cell] = 1;
+  while (!queue.empty()) {
+    std::size_t cell = queue.front();
+    queue.pop_front();
+    const long x = static_cast<long>(cell % width_);
+    const long y = static_cast<long>(cell / width_);
+    for (const auto& n : neighbours) {
+      long nx = x + n.dx, ny = y + n.dy;
+      if (nx < 0 || ny < 0 || nx >= static_cast<long>(width_) || ny >= static_cast<long>(height_)) continue;
+      std::size_t next = static_cast<std::size_t>(ny) * width_ + static_cast<std::size_t>(nx);
+      if (blocked_[next] || reach.cells_[next]) continue;
+      if (n.dx != 0 && n.dy != 0) {
+        std::size_t side_a = static_cast<std::size_t>(y) * width_ + static_cast<std::size_t>(nx);
+        std::size_t side_b = static_cast<std::size_t>(ny) * width_ + static_cast<std::size_t>(x);
+        if (blocked_[side_a] || blocked_[side_b]) continue;
+      }
+      reach.cells_[next] = 1;
+      queue.push_back(next);
+    }
+  }
+  return reach;
+}
+
 }  // namespace errand::sim

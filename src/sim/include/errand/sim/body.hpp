@@ -152,7 +152,10 @@ class RobotBody {
     std::size_t next = 0;
   };
   const GridPlanner& planner();
+  [[nodiscard]] std::optional<NavigationGoal> resolve_goal_point(const tasks::TaskInfo& info, Refusal& why);
+  [[nodiscard]] bool reachable(world::Point2 point) const;
   [[nodiscard]] std::optional<std::vector<world::Point2>> plan(world::Point2 from, world::Point2 to);
+  [[nodiscard]] std::optional<world::Point2> free_point_near_person(const world::Person& person);
   [[nodiscard]] std::optional<world::Point2> free_point_in_room(const world::Room& room);
   [[nodiscard]] std::optional<world::Point2> free_point_before(const world::Location& location);
   [[nodiscard]] const world::Person* find_person(const tasks::PersonDescription& description) const;
@@ -191,6 +194,7 @@ class RobotBody {
   std::map<std::string, std::string> learned_;
 
   GridPlanner planner_;
+  std::optional<Reachability> reachable_;  // while resolve_goal runs: where the robot can get to
   std::uint64_t planner_revision_ = ~std::uint64_t{0};
 };
 

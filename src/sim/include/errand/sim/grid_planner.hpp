@@ -14,6 +14,21 @@
 
 namespace errand::sim {
 
+// The cells a robot can drive to from one start: goals are chosen among these, so that "the
+// free spot nearest the sofa" is not a pocket walled in by furniture.
+class Reachability {
+ public:
+  [[nodiscard]] bool contains(world::Point2 point) const;
+
+ private:
+  friend class GridPlanner;
+  std::size_t width_ = 0;
+  std::size_t height_ = 0;
+  double resolution_ = 0.05;
+  world::Point2 origin_{};
+  std::vector<std::uint8_t> cells_;
+};
+
 class GridPlanner {
  public:
   GridPlanner() = default;
@@ -38,6 +53,8 @@ class GridPlanner {
   // path exists. The start may lie in an inflated cell (a robot that stopped close to a wall
   // can still leave); the goal must be traversable.
   [[nodiscard]] std::optional<std::vector<world::Point2>> plan(world::Point2 start, world::Point2 goal) const;
+  // Every traversable cell connected to the start (8-connected, as plan() moves).
+  [[nodiscard]] Reachability reachable_from(world::Point2 start) const;
 
   [[nodiscard]] std::size_t width() const { return width_; }
   [[nodiscard]] std::size_t height() const { return height_; }
