@@ -308,7 +308,12 @@ std::string to_map_yaml(const MapMetadata& metadata) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap;
-  out << YAML::Key << "image" << YAML::Value << metadata.image;
+  // Words YAML reads as "nothing" are quoted so that the image name survives.
+  bool plain = !(metadata.image.empty() || metadata.image == "~" || metadata.image == "null" ||
+                 metadata.image == "Null" || metadata.image == "NULL");
+  out << YAML::Key << "image" << YAML::Value;
+  if (plain) out << metadata.image;
+  else out << YAML::DoubleQuoted << metadata.image;
   out << YAML::Key << "mode" << YAML::Value << to_string(metadata.mode);
   out << YAML::Key << "resolution" << YAML::Value << metadata.resolution;
   out << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginSeq << metadata.origin.x

@@ -115,6 +115,7 @@ void World::rebuild_index() {
   for (std::size_t i = 0; i < map_.rooms.size(); ++i) {
     const Polygon& outline = map_.rooms[i].outline;
     if (outline.size() >= 3) boxes.emplace_back(detail::to_boost(bounding_box(outline)), i);
+    index->room_shapes.push_back(detail::to_boost(outline));
     index->room_interior.push_back(place_of(outline));
   }
   index->room_tree = decltype(index->room_tree)(boxes.begin(), boxes.end());  // packed build
@@ -229,7 +230,7 @@ std::vector<const Room*> World::rooms_at(Point2 point) const {
   if (!std::isfinite(point.x) || !std::isfinite(point.y)) return result;
   for (auto it = index_->room_tree.qbegin(bgi::intersects(detail::to_boost(point))); it != index_->room_tree.qend(); ++it) {
     const Room& candidate = map_.rooms[it->second];
-    if (covers(candidate.outline, point)) result.push_back(&candidate);
+    if (boost::geometry::covered_by(detail::to_boost(point), index_->room_shapes[it->second])) result.push_back(&candidate);
   }
   std::sort(result.begin(), result.end(), [](const Room* a, const Room* b) { return a->id < b->id; });
   return result;
@@ -240,7 +241,10 @@ const Room* World::room_at(Point2 point) const {
   if (!std::isfinite(point.x) || !std::isfinite(point.y)) return best;
   for (auto it = index_->room_tree.qbegin(bgi::intersects(detail::to_boost(point))); it != index_->room_tree.qend(); ++it) {
     const Room& candidate = map_.rooms[it->second];
-    if ((best == nullptr || candidate.id < best->id) && covers(candidate.outline, point)) best = &candidate;
+    if ((best == nullptr || candidate.id < best->id) &&
+        boost::geometry::covered_by(detail::to_boost(point), index_->room_shapes[it->second])) {
+      best = &candidate;
+    }
   }
   return best;
 }

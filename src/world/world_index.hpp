@@ -17,6 +17,7 @@ namespace errand::world {
 struct World::Index {
   using RoomEntry = std::pair<detail::BoostBox, std::size_t>;  // bounding box, index in rooms
   boost::geometry::index::rtree<RoomEntry, boost::geometry::index::rstar<16>> room_tree;
+  std::vector<detail::BoostPolygon> room_shapes;  // per room, converted once for covered_by
   std::vector<Point2> room_interior;      // per room, where position_of() puts it
   std::vector<Point2> location_interior;  // per location
   std::unordered_map<std::string, std::pair<EntityKind, std::size_t>> by_id;

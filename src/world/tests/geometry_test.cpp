@@ -8,7 +8,7 @@ namespace {
 const Polygon square{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
 const Polygon l_shape{{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 4}, {0, 4}};
 
-TEST(Geometry, AreaAndCentroidIgnoreVertexOrder) {
+TEST(WorldGeometry, AreaAndCentroidIgnoreVertexOrder) {
   Polygon clockwise(square.rbegin(), square.rend());
   EXPECT_DOUBLE_EQ(area(square), 4.0);
   EXPECT_DOUBLE_EQ(area(clockwise), 4.0);
@@ -16,7 +16,7 @@ TEST(Geometry, AreaAndCentroidIgnoreVertexOrder) {
   EXPECT_EQ(centroid(clockwise), (Point2{1, 1}));
 }
 
-TEST(Geometry, CoversIncludesTheBoundary) {
+TEST(WorldGeometry, CoversIncludesTheBoundary) {
   EXPECT_TRUE(covers(square, {1, 1}));
   EXPECT_TRUE(covers(square, {0, 1}));
   EXPECT_TRUE(covers(square, {2, 2}));
@@ -25,7 +25,7 @@ TEST(Geometry, CoversIncludesTheBoundary) {
   EXPECT_TRUE(covers(l_shape, {1, 2}));
 }
 
-TEST(Geometry, InteriorPointOfANonConvexPolygonIsInside) {
+TEST(WorldGeometry, InteriorPointOfANonConvexPolygonIsInside) {
   Polygon c_shape{{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}};
   Point2 inside = interior_point(c_shape);
   EXPECT_TRUE(covers(c_shape, inside));
@@ -33,7 +33,7 @@ TEST(Geometry, InteriorPointOfANonConvexPolygonIsInside) {
   EXPECT_TRUE(covers(l_shape, interior_point(l_shape)));
 }
 
-TEST(Geometry, SimplePolygonsAndSelfIntersections) {
+TEST(WorldGeometry, SimplePolygonsAndSelfIntersections) {
   EXPECT_TRUE(is_simple(square));
   EXPECT_TRUE(is_simple(l_shape));
   EXPECT_FALSE(is_simple(Polygon{{0, 0}, {2, 2}, {2, 0}, {0, 2}}));  // a bow tie
@@ -41,7 +41,7 @@ TEST(Geometry, SimplePolygonsAndSelfIntersections) {
   EXPECT_FALSE(is_simple(Polygon{{0, 0}, {1, 1}, {2, 2}}));           // no area
 }
 
-TEST(Geometry, TouchingIsNotOverlapping) {
+TEST(WorldGeometry, TouchingIsNotOverlapping) {
   Polygon right{{2, 0}, {4, 0}, {4, 2}, {2, 2}};
   Polygon corner{{2, 2}, {3, 2}, {3, 3}, {2, 3}};
   Polygon across{{1, 1}, {3, 1}, {3, 3}, {1, 3}};
@@ -52,7 +52,7 @@ TEST(Geometry, TouchingIsNotOverlapping) {
   EXPECT_TRUE(interiors_overlap(square, inner));  // containment overlaps too
 }
 
-TEST(Geometry, Distances) {
+TEST(WorldGeometry, Distances) {
   EXPECT_DOUBLE_EQ(distance_to_boundary(square, {1, 1}), 1.0);
   EXPECT_DOUBLE_EQ(distance_to_area(square, {1, 1}), 0.0);
   EXPECT_DOUBLE_EQ(distance_to_area(square, {5, 2}), 3.0);

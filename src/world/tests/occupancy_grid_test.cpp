@@ -49,7 +49,7 @@ std::filesystem::path scratch(const std::string& name) {
   return folder;
 }
 
-TEST(MapImage, TrinaryReadsLikeNav2AndFlipsRows) {
+TEST(WorldMapImage, TrinaryReadsLikeNav2AndFlipsRows) {
   OccupancyGrid grid = grid_from_image(decode_pgm(ascii_pgm, "test.pgm"), metadata());
   ASSERT_EQ(grid.width(), 3u);
   ASSERT_EQ(grid.height(), 2u);
@@ -62,14 +62,14 @@ TEST(MapImage, TrinaryReadsLikeNav2AndFlipsRows) {
   EXPECT_EQ(grid.value({2, 0}), occupied_cell);
 }
 
-TEST(MapImage, NegateSwapsBlackAndWhite) {
+TEST(WorldMapImage, NegateSwapsBlackAndWhite) {
   OccupancyGrid grid = grid_from_image(decode_pgm(ascii_pgm, "test.pgm"), metadata(MapMode::trinary, true));
   EXPECT_EQ(grid.value({0, 1}), free_cell);
   EXPECT_EQ(grid.value({1, 1}), occupied_cell);
   EXPECT_EQ(grid.value({0, 0}), occupied_cell);
 }
 
-TEST(MapImage, ThresholdsAreStrictAsInNav2) {
+TEST(WorldMapImage, ThresholdsAreStrictAsInNav2) {
   // Nav2's default free_thresh 0.25 reads 205 (occupancy 0.196) as free.
   OccupancyGrid grid = grid_from_image(decode_pgm(ascii_pgm, "test.pgm"), metadata(MapMode::trinary, false, 0.25));
   EXPECT_EQ(grid.value({2, 1}), free_cell);
@@ -78,7 +78,7 @@ TEST(MapImage, ThresholdsAreStrictAsInNav2) {
   EXPECT_EQ(grid.value({1, 0}), occupied_cell);
 }
 
-TEST(MapImage, ScaleModeMapsBetweenTheThresholds) {
+TEST(WorldMapImage, ScaleModeMapsBetweenTheThresholds) {
   std::string pgm = "P2 2 1 255 128 0";
   OccupancyGrid grid = grid_from_image(decode_pgm(pgm, "scale.pgm"), metadata(MapMode::scale, false, 0.2, 0.8));
   double occupancy = 1.0 - 128.0 / 255.0;
@@ -86,7 +86,7 @@ TEST(MapImage, ScaleModeMapsBetweenTheThresholds) {
   EXPECT_EQ(grid.value({1, 0}), occupied_cell);
 }
 
-TEST(MapImage, ScaleModeTreatsTransparentPixelsAsUnknown) {
+TEST(WorldMapImage, ScaleModeTreatsTransparentPixelsAsUnknown) {
   const unsigned char gray_alpha[] = {255, 255, 255, 254, 0, 0};
   Image image = decode_png(png_bytes(3, 1, PNG_FORMAT_GA, gray_alpha), "scale.png");
   ASSERT_EQ(image.channels, 2);
@@ -96,7 +96,7 @@ TEST(MapImage, ScaleModeTreatsTransparentPixelsAsUnknown) {
   EXPECT_EQ(grid.value({2, 0}), unknown_cell);
 }
 
-TEST(MapImage, TrinaryAveragesAlphaWithTheColours) {
+TEST(WorldMapImage, TrinaryAveragesAlphaWithTheColours) {
   // (0, opaque): (0+0+0+255)/4 = 0.25 -> occupancy 0.75, occupied.
   // (255, transparent): (255*3+0)/4 = 0.75 -> occupancy 0.25, unknown with free_thresh 0.196.
   const unsigned char gray_alpha[] = {0, 255, 255, 0, 255, 255};
@@ -106,7 +106,7 @@ TEST(MapImage, TrinaryAveragesAlphaWithTheColours) {
   EXPECT_EQ(grid.value({2, 0}), free_cell);
 }
 
-TEST(MapImage, ColourPixelsAverageTheirChannels) {
+TEST(WorldMapImage, ColourPixelsAverageTheirChannels) {
   const unsigned char rgb[] = {255, 0, 0, 255, 255, 0, 255, 255, 255};
   Image image = decode_png(png_bytes(3, 1, PNG_FORMAT_RGB, rgb), "rgb.png");
   ASSERT_EQ(image.channels, 3);
@@ -116,7 +116,7 @@ TEST(MapImage, ColourPixelsAverageTheirChannels) {
   EXPECT_EQ(grid.value({2, 0}), free_cell);
 }
 
-TEST(MapImage, RawModeCopiesValues) {
+TEST(WorldMapImage, RawModeCopiesValues) {
   std::string pgm = "P2 4 1 255 0 42 100 101";
   OccupancyGrid grid = grid_from_image(decode_pgm(pgm, "raw.pgm"), metadata(MapMode::raw));
   EXPECT_EQ(grid.value({0, 0}), 0);
@@ -125,7 +125,7 @@ TEST(MapImage, RawModeCopiesValues) {
   EXPECT_EQ(grid.value({3, 0}), unknown_cell);
 }
 
-TEST(MapImage, SixteenBitImages) {
+TEST(WorldMapImage, SixteenBitImages) {
   std::string p5 = "P5 2 1 1000\n";
   p5 += std::string("\x03\xe8\x00\x00", 4);  // 1000 (white), 0 (black), big-endian
   OccupancyGrid grid = grid_from_image(decode_pgm(p5, "deep.pgm"), metadata());
@@ -140,7 +140,7 @@ TEST(MapImage, SixteenBitImages) {
   EXPECT_EQ(grid.value({1, 0}), occupied_cell);
 }
 
-TEST(MapImage, BinaryAndAsciiPgmAgree) {
+TEST(WorldMapImage, BinaryAndAsciiPgmAgree) {
   std::string p5 = "P5\n3 2\n255\n";
   const unsigned char samples[] = {0, 254, 205, 255, 100, 0};
   p5.append(reinterpret_cast<const char*>(samples), sizeof samples);
@@ -148,7 +148,7 @@ TEST(MapImage, BinaryAndAsciiPgmAgree) {
             grid_from_image(decode_pgm(ascii_pgm, "a.pgm"), metadata()));
 }
 
-TEST(MapImage, BadImagesAreLoadErrors) {
+TEST(WorldMapImage, BadImagesAreLoadErrors) {
   EXPECT_THROW((void)decode_pgm("P6 1 1 255 x", "x.pgm"), LoadError);
   EXPECT_THROW((void)decode_pgm("P5 4 4 255\n\x01", "short.pgm"), LoadError);
   EXPECT_THROW((void)decode_pgm("P2 2 1 255 1", "short.pgm"), LoadError);
@@ -166,7 +166,7 @@ TEST(MapImage, BadImagesAreLoadErrors) {
   }
 }
 
-TEST(MapYaml, ReadsEveryField) {
+TEST(WorldMapYaml, ReadsEveryField) {
   MapMetadata m = parse_map_yaml(
       "image: maps/home.png\nresolution: 0.05\norigin: [-1.5, 2.0, 0.1]\nnegate: 1\n"
       "occupied_thresh: 0.7\nfree_thresh: 0.2\nmode: scale\n",
@@ -183,7 +183,7 @@ TEST(MapYaml, ReadsEveryField) {
             MapMode::trinary);  // mode defaults to trinary, as in Nav2
 }
 
-TEST(MapYaml, ErrorsNameFileAndLine) {
+TEST(WorldMapYaml, ErrorsNameFileAndLine) {
   auto line_of = [](const std::string& text) {
     try {
       (void)parse_map_yaml(text, "bad.yaml");
@@ -204,7 +204,7 @@ TEST(MapYaml, ErrorsNameFileAndLine) {
   EXPECT_GT(line_of("image: a.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n"), 0u);
 }
 
-TEST(OccupancyGrid, ConvertsBetweenWorldAndCells) {
+TEST(WorldOccupancyGrid, ConvertsBetweenWorldAndCells) {
   OccupancyGrid grid(4, 3, 0.5, {-1, 2, 0});
   EXPECT_EQ(grid.world_to_cell({-1, 2}), (CellIndex{0, 0}));
   EXPECT_EQ(grid.world_to_cell({0.9, 3.4}), (CellIndex{3, 2}));
@@ -222,7 +222,7 @@ TEST(OccupancyGrid, ConvertsBetweenWorldAndCells) {
   EXPECT_NEAR(back.y, 2.5, 1e-9);
 }
 
-TEST(SaveMap, WritesWhatNav2MapSaverWrites) {
+TEST(WorldSaveMap, WritesWhatNav2MapSaverWrites) {
   OccupancyGrid grid(3, 2, 0.05, {1, 2, 0});
   grid.set_state({0, 0}, CellState::free);
   grid.set_state({1, 0}, CellState::occupied);
@@ -252,7 +252,7 @@ TEST(SaveMap, WritesWhatNav2MapSaverWrites) {
   std::filesystem::remove_all(folder);
 }
 
-TEST(SaveMap, UnknownStaysUnknownWithNav2DefaultThresholds) {
+TEST(WorldSaveMap, UnknownStaysUnknownWithNav2DefaultThresholds) {
   OccupancyGrid grid(2, 1, 0.1);
   grid.set_thresholds(0.25, 0.65);
   grid.set_state({0, 0}, CellState::unknown);
@@ -265,7 +265,7 @@ TEST(SaveMap, UnknownStaysUnknownWithNav2DefaultThresholds) {
   std::filesystem::remove_all(folder);
 }
 
-TEST(SaveMap, RawAndScaleModesRoundTrip) {
+TEST(WorldSaveMap, RawAndScaleModesRoundTrip) {
   OccupancyGrid grid(4, 1, 0.1);
   grid.set_value({0, 0}, 0);
   grid.set_value({1, 0}, 37);
@@ -282,7 +282,7 @@ TEST(SaveMap, RawAndScaleModesRoundTrip) {
   std::filesystem::remove_all(folder);
 }
 
-TEST(LoadMap, ImagePathIsRelativeToTheYaml) {
+TEST(WorldLoadMap, ImagePathIsRelativeToTheYaml) {
   auto folder = scratch("relative");
   std::filesystem::create_directories(folder / "images");
   write_file_atomically(folder / "images" / "home.pgm", ascii_pgm);

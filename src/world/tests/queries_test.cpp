@@ -14,28 +14,28 @@ std::string room_id_at(const World& world, Point2 p) {
   return room == nullptr ? "" : room->id;
 }
 
-TEST(RoomAt, FindsTheRoomContainingAnInteriorPoint) {
+TEST(WorldRoomAt, FindsTheRoomContainingAnInteriorPoint) {
   World world = testing::test_world();
   EXPECT_EQ(room_id_at(world, {2, 2}), "living_room");
   EXPECT_EQ(room_id_at(world, {7, 2}), "kitchen");
   EXPECT_EQ(room_id_at(world, {7, 5}), "hallway");
 }
 
-TEST(RoomAt, HandlesNonConvexRooms) {
+TEST(WorldRoomAt, HandlesNonConvexRooms) {
   World world = testing::test_world();
   EXPECT_EQ(room_id_at(world, {1, 7}), "bedroom");   // the upper arm of the L
   EXPECT_EQ(room_id_at(world, {4, 5}), "bedroom");   // the lower arm
   EXPECT_EQ(room_id_at(world, {4, 7}), "");          // the notch of the L is outside
 }
 
-TEST(RoomAt, PointsOutsideEveryRoomHaveNoRoom) {
+TEST(WorldRoomAt, PointsOutsideEveryRoomHaveNoRoom) {
   World world = testing::test_world();
   EXPECT_EQ(world.room_at({-1, 2}), nullptr);
   EXPECT_EQ(world.room_at({10, 10}), nullptr);
   EXPECT_EQ(world.room_at({std::nan(""), 1}), nullptr);
 }
 
-TEST(RoomAt, EdgesAndVerticesBelongToTheRoom) {
+TEST(WorldRoomAt, EdgesAndVerticesBelongToTheRoom) {
   World world = testing::test_world();
   EXPECT_EQ(room_id_at(world, {0, 2}), "living_room");  // outer wall
   EXPECT_EQ(room_id_at(world, {0, 0}), "living_room");  // outer corner
@@ -45,7 +45,7 @@ TEST(RoomAt, EdgesAndVerticesBelongToTheRoom) {
   EXPECT_EQ(room_id_at(world, {2, 6}), "bedroom");      // reflex vertex
 }
 
-TEST(RoomAt, SharedWallsGoToTheLowestRoomId) {
+TEST(WorldRoomAt, SharedWallsGoToTheLowestRoomId) {
   World world = testing::test_world();
   // x = 5 between living_room and kitchen: "kitchen" < "living_room".
   EXPECT_EQ(room_id_at(world, {5, 2}), "kitchen");
@@ -59,7 +59,7 @@ TEST(RoomAt, SharedWallsGoToTheLowestRoomId) {
   EXPECT_EQ(room_id_at(world, {5, 4}), "bedroom");
 }
 
-TEST(FindByName, ResolvesIdsNamesAndSynonymsNormalized) {
+TEST(WorldFindByName, ResolvesIdsNamesAndSynonymsNormalized) {
   World world = testing::test_world();
   EXPECT_EQ(world.find("living_room")->id, "living_room");
   EXPECT_EQ(world.find("Living Room")->id, "living_room");
@@ -71,7 +71,7 @@ TEST(FindByName, ResolvesIdsNamesAndSynonymsNormalized) {
   EXPECT_FALSE(world.find("kitchen", EntityKind::location));
 }
 
-TEST(FindByName, ReturnsEveryEntityThatUsesAName) {
+TEST(WorldFindByName, ReturnsEveryEntityThatUsesAName) {
   SemanticMap map = testing::test_home();
   map.objects.push_back({.id = "cola_2", .name = "cola", .category = "cola", .placement = {"sofa", Relation::on, {}}});
   World world(map, {}, testing::test_knowledge());
@@ -81,7 +81,7 @@ TEST(FindByName, ReturnsEveryEntityThatUsesAName) {
   EXPECT_EQ(all[1].id, "cola_2");
 }
 
-TEST(Select, FindsObjectsOfACategoryWithItsDescendants) {
+TEST(WorldSelect, FindsObjectsOfACategoryWithItsDescendants) {
   World world = testing::test_world();
   auto drinks = world.objects({.category = "drink"});
   ASSERT_EQ(drinks.size(), 2u);
@@ -91,7 +91,7 @@ TEST(Select, FindsObjectsOfACategoryWithItsDescendants) {
   EXPECT_TRUE(world.objects({.category = "fabric", .room = "kitchen"}).empty());
 }
 
-TEST(Select, FiltersByRoomThroughLocationsAndPositions) {
+TEST(WorldSelect, FiltersByRoomThroughLocationsAndPositions) {
   World world = testing::test_world();
   auto kitchen = world.objects({.room = "kitchen"});
   ASSERT_EQ(kitchen.size(), 2u);
@@ -103,7 +103,7 @@ TEST(Select, FiltersByRoomThroughLocationsAndPositions) {
   EXPECT_EQ(people[0]->id, "bob");
 }
 
-TEST(Select, FiltersByLocationAndVolume) {
+TEST(WorldSelect, FiltersByLocationAndVolume) {
   World world = testing::test_world();
   EXPECT_EQ(world.objects({.location = "cabinet"}).size(), 1u);
   EXPECT_EQ(world.objects({.location = "cabinet", .relation = Relation::in}).size(), 0u);
@@ -113,7 +113,7 @@ TEST(Select, FiltersByLocationAndVolume) {
   EXPECT_EQ(at_sofa[0]->name, "Jane");
 }
 
-TEST(Select, FindsLocationsByCategoryAncestor) {
+TEST(WorldSelect, FindsLocationsByCategoryAncestor) {
   World world = testing::test_world();
   auto furniture = world.locations({.category = "furniture", .room = "kitchen"});
   std::vector<std::string> ids;
@@ -123,7 +123,7 @@ TEST(Select, FindsLocationsByCategoryAncestor) {
   EXPECT_EQ(rooms.size(), 4u);  // corridor is a room
 }
 
-TEST(Nearest, FindsTheClosestEntityOfACategory) {
+TEST(WorldNearest, FindsTheClosestEntityOfACategory) {
   World world = testing::test_world();
   auto nearest = world.nearest({8.5, 2}, {.category = "drink"});
   ASSERT_TRUE(nearest);
@@ -137,7 +137,7 @@ TEST(Nearest, FindsTheClosestEntityOfACategory) {
   EXPECT_FALSE(world.nearest({0, 0}, {.category = "unicorn"}));
 }
 
-TEST(Positions, EveryEntityHasAPlaceAndARoom) {
+TEST(WorldPositions, EveryEntityHasAPlaceAndARoom) {
   World world = testing::test_world();
   EXPECT_EQ(world.room_of("cola_1")->id, "kitchen");
   EXPECT_EQ(world.room_of("towel_1")->id, "living_room");
@@ -152,7 +152,7 @@ TEST(Positions, EveryEntityHasAPlaceAndARoom) {
   EXPECT_FALSE(world.position_of("nothing"));
 }
 
-TEST(RoomGraph, ListsDoorsOutOfARoom) {
+TEST(WorldRoomGraph, ListsDoorsOutOfARoom) {
   World world = testing::test_world();
   auto links = world.room_links("hallway");
   ASSERT_EQ(links.size(), 2u);
@@ -162,7 +162,7 @@ TEST(RoomGraph, ListsDoorsOutOfARoom) {
   EXPECT_EQ(links[1].room, "kitchen");
 }
 
-TEST(RoomGraph, PathAvoidsClosedDoorsUnlessAsked) {
+TEST(WorldRoomGraph, PathAvoidsClosedDoorsUnlessAsked) {
   World world = testing::test_world();
   auto path = world.room_path("bedroom", "hallway");
   ASSERT_TRUE(path);
@@ -174,7 +174,7 @@ TEST(RoomGraph, PathAvoidsClosedDoorsUnlessAsked) {
   EXPECT_LT(direct->length, path->length);
 }
 
-TEST(RoomGraph, PathToItselfAndUnreachableRooms) {
+TEST(WorldRoomGraph, PathToItselfAndUnreachableRooms) {
   SemanticMap map = testing::test_home();
   map.rooms.push_back({.id = "attic", .name = "attic", .outline = {{20, 20}, {22, 20}, {22, 22}, {20, 22}}});
   World world(map, {}, testing::test_knowledge());
@@ -186,7 +186,7 @@ TEST(RoomGraph, PathToItselfAndUnreachableRooms) {
   EXPECT_FALSE(world.room_path("kitchen", "nowhere"));
 }
 
-TEST(FreeSpace, ReadsTheGridUnderAPose) {
+TEST(WorldFreeSpace, ReadsTheGridUnderAPose) {
   OccupancyGrid grid(10, 10, 0.5, {0, 0, 0}, free_cell);
   grid.set_state({4, 4}, CellState::occupied);  // covers [2, 2.5) x [2, 2.5)
   grid.set_state({0, 9}, CellState::unknown);

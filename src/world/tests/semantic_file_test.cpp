@@ -49,7 +49,7 @@ people:
       what is your name: Ann
 )";
 
-TEST(SemanticFile, ReadsEveryLayer) {
+TEST(WorldSemanticFile, ReadsEveryLayer) {
   SemanticMap map = parse_semantic_yaml(example, "semantic.yaml");
   EXPECT_EQ(map.name, "tiny flat");
   ASSERT_EQ(map.rooms.size(), 2u);
@@ -76,7 +76,7 @@ TEST(SemanticFile, ReadsEveryLayer) {
   EXPECT_EQ(map.people[0].answers.at("what is your name"), "Ann");
 }
 
-TEST(SemanticFile, WritingAndReadingGivesTheSameMap) {
+TEST(WorldSemanticFile, WritingAndReadingGivesTheSameMap) {
   SemanticMap map = testing::test_home();
   map.rooms[0].outline[0] = {0.1, -1e-7};  // numbers that need every digit
   map.people[0].answers["null"] = "~";      // words YAML would read as nothing
@@ -86,7 +86,7 @@ TEST(SemanticFile, WritingAndReadingGivesTheSameMap) {
   EXPECT_EQ(parse_semantic_yaml(to_semantic_yaml(example_map), "again.yaml"), example_map);
 }
 
-TEST(SemanticFile, AnEmptyFileIsAnEmptyWorld) {
+TEST(WorldSemanticFile, AnEmptyFileIsAnEmptyWorld) {
   EXPECT_EQ(parse_semantic_yaml("", "empty.yaml"), SemanticMap{});
   EXPECT_EQ(parse_semantic_yaml("# nothing yet\n", "empty.yaml"), SemanticMap{});
 }
@@ -102,7 +102,7 @@ std::size_t error_line(const std::string& text) {
   return 0;
 }
 
-TEST(SemanticFile, ShapeErrorsNameTheLine) {
+TEST(WorldSemanticFile, ShapeErrorsNameTheLine) {
   EXPECT_EQ(error_line("rooms:\n  - id: a\n    outline: [[0, 0], [1]]\n"), 3u);
   EXPECT_EQ(error_line("rooms:\n  - name: a\n    outline: []\n"), 2u);                  // no id
   EXPECT_EQ(error_line("rooms:\n  - id: a\n    outlin: [[0, 0]]\n"), 3u);               // typo

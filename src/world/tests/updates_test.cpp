@@ -9,7 +9,7 @@
 namespace errand::world {
 namespace {
 
-TEST(Updates, AddMoveAndRemoveInOneBatch) {
+TEST(WorldUpdates, AddMoveAndRemoveInOneBatch) {
   World world = testing::test_world();
   EXPECT_EQ(world.revision(), 0u);
   UpdateRequest request;
@@ -33,7 +33,7 @@ TEST(Updates, AddMoveAndRemoveInOneBatch) {
   EXPECT_EQ(world.objects({.room = "living_room"}).size(), 1u);
 }
 
-TEST(Updates, ABatchWithOneBadChangeChangesNothing) {
+TEST(WorldUpdates, ABatchWithOneBadChangeChangesNothing) {
   World world = testing::test_world();
   SemanticMap before = world.semantic();
   UpdateRequest request;
@@ -47,7 +47,7 @@ TEST(Updates, ABatchWithOneBadChangeChangesNothing) {
   EXPECT_EQ(world.revision(), 0u);
 }
 
-TEST(Updates, RefusesDuplicatesDanglingReferencesAndBadPlacements) {
+TEST(WorldUpdates, RefusesDuplicatesDanglingReferencesAndBadPlacements) {
   World world = testing::test_world();
   auto refused = [&](UpdateRequest request, const std::string& code) {
     UpdateResult result = world.apply(request);
@@ -67,7 +67,7 @@ TEST(Updates, RefusesDuplicatesDanglingReferencesAndBadPlacements) {
   EXPECT_TRUE(world.apply(UpdateRequest().remove("cola_1").remove("cabinet")).applied);
 }
 
-TEST(Updates, KeepsTheRoomIndexInSync) {
+TEST(WorldUpdates, KeepsTheRoomIndexInSync) {
   World world = testing::test_world();
   Room garden{.id = "garden", .name = "garden", .outline = {{9, 0}, {12, 0}, {12, 4}, {9, 4}}};
   ASSERT_TRUE(world.apply(UpdateRequest().add(garden)).applied);
@@ -80,7 +80,7 @@ TEST(Updates, KeepsTheRoomIndexInSync) {
   EXPECT_EQ(world.revision(), 3u);
 }
 
-TEST(Updates, ReplacesTheGrid) {
+TEST(WorldUpdates, ReplacesTheGrid) {
   World world = testing::test_world();
   EXPECT_FALSE(world.is_free(Point2{1, 1}));
   ASSERT_TRUE(world.apply(UpdateRequest().set_grid(OccupancyGrid(20, 20, 0.5, {}, free_cell))).applied);
@@ -88,7 +88,7 @@ TEST(Updates, ReplacesTheGrid) {
   EXPECT_EQ(world.grid_revision(), 1u);
 }
 
-TEST(Updates, CopiesAreIndependent) {
+TEST(WorldUpdates, CopiesAreIndependent) {
   World world = testing::test_world();
   World copy = world;
   ASSERT_TRUE(world.apply(UpdateRequest().remove("towel_1")).applied);

@@ -19,7 +19,7 @@ bool has(const std::vector<Diagnostic>& found, const std::string& entity, const 
   });
 }
 
-TEST(Validation, TheTestHomeHasNoErrors) {
+TEST(WorldValidation, TheTestHomeHasNoErrors) {
   auto found = diagnostics(testing::test_home());
   for (const Diagnostic& d : found) {
     EXPECT_NE(d.severity, Severity::error) << d.entity << " " << d.code << ": " << d.message;
@@ -27,7 +27,7 @@ TEST(Validation, TheTestHomeHasNoErrors) {
   EXPECT_FALSE(has_errors(found));
 }
 
-TEST(Validation, OverlappingRoomsAreErrorsButSharedWallsAreNot) {
+TEST(WorldValidation, OverlappingRoomsAreErrorsButSharedWallsAreNot) {
   SemanticMap map = testing::test_home();
   map.rooms.push_back({.id = "closet", .name = "closet", .outline = {{8, 3}, {10, 3}, {10, 5}, {8, 5}}});
   auto found = diagnostics(map);
@@ -36,7 +36,7 @@ TEST(Validation, OverlappingRoomsAreErrorsButSharedWallsAreNot) {
   EXPECT_FALSE(has(found, "bedroom", "room_overlap"));
 }
 
-TEST(Validation, BadRoomPolygons) {
+TEST(WorldValidation, BadRoomPolygons) {
   SemanticMap map = testing::test_home();
   map.rooms.push_back({.id = "bowtie", .name = "bowtie", .outline = {{20, 20}, {24, 22}, {24, 20}, {20, 21}}});
   map.rooms.push_back({.id = "line", .name = "line", .outline = {{30, 30}, {31, 31}}});
@@ -45,7 +45,7 @@ TEST(Validation, BadRoomPolygons) {
   EXPECT_TRUE(has(found, "line", "room_invalid_polygon"));
 }
 
-TEST(Validation, LocationsOutsideRoomsExceptDoorsOfTheHome) {
+TEST(WorldValidation, LocationsOutsideRoomsExceptDoorsOfTheHome) {
   SemanticMap map = testing::test_home();
   map.locations.push_back({.id = "shed", .name = "shed", .category = "cabinet", .footprint = {{-3, -3}, {-2, -3}, {-2, -2}}});
   auto found = diagnostics(map);
@@ -53,7 +53,7 @@ TEST(Validation, LocationsOutsideRoomsExceptDoorsOfTheHome) {
   EXPECT_FALSE(has(found, "entrance", "location_outside_rooms"));
 }
 
-TEST(Validation, DoorsMustLieOnTheWallsOfBothRooms) {
+TEST(WorldValidation, DoorsMustLieOnTheWallsOfBothRooms) {
   SemanticMap map = testing::test_home();
   map.doors[0].passage = {{4, 1}, {4, 2}};  // inside the living room, a metre from the kitchen wall
   map.doors[1].passage = {{1, 4.1}};        // within the tolerance
@@ -66,7 +66,7 @@ TEST(Validation, DoorsMustLieOnTheWallsOfBothRooms) {
   EXPECT_TRUE(has(found, "door_nowhere", "unknown_reference"));
 }
 
-TEST(Validation, UnknownCategoriesAndAttributes) {
+TEST(WorldValidation, UnknownCategoriesAndAttributes) {
   SemanticMap map = testing::test_home();
   map.objects[0].category = "unicorn";
   map.people[0].gesture = "juggling";
@@ -77,7 +77,7 @@ TEST(Validation, UnknownCategoriesAndAttributes) {
   EXPECT_FALSE(has(World(map).validate(), "cola_1", "unknown_category"));
 }
 
-TEST(Validation, ObjectsOnlyWhereLocationsTakeThem) {
+TEST(WorldValidation, ObjectsOnlyWhereLocationsTakeThem) {
   SemanticMap map = testing::test_home();
   map.objects[0].placement = {"refrigerator", Relation::on, std::nullopt};  // takes objects only inside
   map.objects[1].placement = {"sofa", Relation::in, std::nullopt};
@@ -90,7 +90,7 @@ TEST(Validation, ObjectsOnlyWhereLocationsTakeThem) {
   EXPECT_TRUE(has(found, "ghost", "object_without_place"));
 }
 
-TEST(Validation, ReferencesAndDuplicates) {
+TEST(WorldValidation, ReferencesAndDuplicates) {
   SemanticMap map = testing::test_home();
   map.locations[0].room = "garage";
   map.people[0].location = "armchair";
@@ -101,7 +101,7 @@ TEST(Validation, ReferencesAndDuplicates) {
   EXPECT_TRUE(has(found, "kitchen", "duplicate_id"));
 }
 
-TEST(Validation, Warnings) {
+TEST(WorldValidation, Warnings) {
   SemanticMap map = testing::test_home();
   map.locations[2].room = "kitchen";  // the sofa stands in the living room
   map.objects[0].size.reset();
@@ -116,7 +116,7 @@ TEST(Validation, Warnings) {
   EXPECT_FALSE(has_errors(found));
 }
 
-TEST(Validation, DiagnosticsAreSortedByEntity) {
+TEST(WorldValidation, DiagnosticsAreSortedByEntity) {
   SemanticMap map = testing::test_home();
   map.objects[0].category = "unicorn";
   map.locations[0].room = "garage";
