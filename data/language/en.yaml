@@ -10,7 +10,7 @@ verbs:
              going, "head over", "go over", "come"]
   find: [find, locate, "look for", "search for", "seek", "spot", "look around for", "search the room for",
          "try to find", finding, locating, "look out for", "find out where", detect, "check for"]
-  meet: [meet, "meet with", "go meet", "meet up with", meeting]
+  meet: [meet, "meet with", "go meet", "meet up with", meeting, approach, "go up to", "walk up to", "come up to"]
   grab: [take, grab, grasp, grip, get, fetch, "pick up", collect, retrieve, obtain, "pick", taking,
          grabbing, fetching, getting, "get hold of", "take hold of"]
   bring: [bring, deliver, give, hand, carry, serve, "hand over", "pass", bringing, delivering,
@@ -23,7 +23,7 @@ verbs:
   follow: [follow, "go after", "walk behind", "walk after", trail, following, "come after", "tail"]
   guide: [guide, escort, lead, take, bring, accompany, "show the way", guiding, escorting, leading,
           taking, accompanying, conduct, usher, walk]
-  talk: [say, tell, speak, talk, state, inform, report, "let know", announce, telling, saying, share]
+  talk: [say, tell, speak, talk, state, inform, report, "let know", announce, telling, saying, share, "find out"]
   answer: [answer, "respond to", "reply to", respond, reply, answering, "solve"]
   count: [count, counting]
   hear: [hear, listen, "listen to", "wait for"]
@@ -85,7 +85,8 @@ words:
              "that has", "who have", has, have, having,
              "somewhere", "while", "being"]
   count: ["how many", "the number of", "number of", "how much", "the amount of", "count of"]
-  condition: [if, "in case", "should", "when", "whenever", "unless"]
+  condition: [if, "in case", "should", "when", "whenever", "unless", once, "as soon as", "after you", "when you",
+              "once you", "after you have", "once you have", "when you have"]
   negation: [cannot, cant, "can not", "are unable to", "fail to", "dont", "do not", "couldnt", "could not",
              not, "are not able to", "arent able to", "unable to", "fails to", "doesnt", "does not",
              "no", "wont", "is not", "isnt", "there is no", "theres no"]

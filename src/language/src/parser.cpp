@@ -120,6 +120,7 @@ class Run {
   void make_items(const std::vector<std::string>& words);
   std::vector<Clause> make_clauses();
   bool connective_ends_clause(std::size_t i) const;
+  bool continues_person(std::size_t i) const;
   std::size_t parse_args(Clause& clause, std::size_t i, std::size_t end);
   std::size_t parse_person(std::size_t i, std::size_t end, PersonRef& person, bool& plural);
   std::size_t parse_place_after(std::size_t i, std::size_t end, Place& place) const;
@@ -144,6 +145,18 @@ void Run::make_items(const std::vector<std::string>& words) {
   std::vector<int> ids;
   ids.reserve(words.size());
   words_ = words;
+  // A name heard as two words ("bell pepper" for "bellpepper", "dish washer"): join them when
+  // the joined word is known and a part is not.
+  for (std::size_t i = 0; i + 1 < words_.size(); ++i) {
+    if (words_[i] == "," || words_[i] == "." || words_[i + 1] == "," || words_[i + 1] == ".") continue;
+    if (lexicon_.word_id(words_[i]) >= 0 && lexicon_.word_id(words_[i + 1]) >= 0) continue;
+    auto joined = words_[i] + words_[i + 1];
+    if (joined.size() > 40 || lexicon_.word_id(joined) < 0 || !lexicon_.correctable(joined)) continue;
+    result_.corrections.push_back({words_[i] + " " + words_[i + 1], joined, 0.9});
+    result_.confidence = std::min(result_.confidence, 0.9);
+    words_[i] = joined;
+    words_.erase(words_.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+  }
   int attempts = 0;
   for (auto& word : words_) {
     int id = (word == "," || word == ".") ? -1 : lexicon_.word_id(word);
@@ -281,11 +294,11 @@ std::size_t Run::parse_person(std::size_t i, std::size_t end, PersonRef& person,
     } else if (item.has(WordKind::pronoun) && item.get(WordKind::pronoun)->value == "here" && person.at.empty()) {
       person.at = "here";  // "the person in front of you"
       ++i;
-    } else if (item.is_glue() && !item.is_place() && !item.is_thing() && !item.has(WordKind::topic) &&
+    } else if ((item.comma || item.is_glue()) && !item.is_place() && !item.is_thing() && !item.has(WordKind::topic) &&
                !item.has(WordKind::verb)) {
       // "who is", "the": keep going only if a modifier follows.
       std::size_t j = i + 1;
-      while (j < end && items_[j].is_glue()) ++j;
+      while (j < end && (items_[j].is_glue() || items_[j].comma)) ++j;
       if (j >= end) break;
       const auto& next = items_[j];
       bool located = next.has(WordKind::preposition) && next.get(WordKind::preposition)->value == "at" &&
@@ -397,8 +410,15 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       } else {
         arg.plural = item.get(WordKind::object_noun)->value.back() == 's';
       }
+      if (!clause.args.empty() && clause.args.back().kind == ArgKind::thing && clause.args.back().object.empty() &&
+          clause.args.back().category.empty() && (!arg.category.empty() || !arg.object.empty())) {
+        clause.args.back().object = arg.object;  // "something to drink", "a food item"
+        clause.args.back().category = arg.object.empty() ? arg.category : "";
+        role = Role::none;
+        ++i;
+        continue;
+      }
       push(arg, i);
-      arg.category.clear();
       ++i;
       if (!clause.args.back().object.empty()) clause.args.back().category.clear();
       continue;
@@ -455,6 +475,14 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
     ++i;  // glue, connectives inside a clause, verbs past the first
   }
   return i;
+}
+
+// After a comma: words that go on describing the person before it ("..., who is sitting").
+bool Run::continues_person(std::size_t i) const {
+  const auto& item = items_[i];
+  if (item.has(WordKind::verb) || item.has(WordKind::simple_task)) return false;
+  return item.has(WordKind::relative) || item.has(WordKind::wearing) || item.has(WordKind::gesture) ||
+         item.has(WordKind::pose);
 }
 
 // "and", "then", "next" join clauses, but "hear next task" is one: a connective ends a clause
@@ -519,6 +547,10 @@ std::vector<Clause> Run::make_clauses() {
     std::size_t end = j;
     while (end < n) {
       const auto& item = items_[end];
+      if (item.comma && end + 1 < n && continues_person(end + 1)) {
+        ++end;  // "give it to Robin, who is in the bedroom"
+        continue;
+      }
       if (item.boundary()) break;
       if (item.has(WordKind::connective) && !item.has(WordKind::verb) && connective_ends_clause(end)) break;
       if (item.has(WordKind::otherwise) || (item.has(WordKind::condition) && !item.has(WordKind::verb))) break;
@@ -561,6 +593,14 @@ void Run::missing(const Clause& clause, const std::string& slot, const std::stri
   if (result_.question.empty()) result_.question = lexicon_.question(slot, thing);
 }
 
+// A pronoun the speaker left out ("take cup, give Michael").
+Arg implicit(ArgKind kind) {
+  Arg arg;
+  arg.kind = kind;
+  arg.person_pronoun = kind == ArgKind::person;
+  return arg;
+}
+
 // Builds the frames of one clause.
 class ClauseBuilder {
  public:
@@ -583,10 +623,27 @@ class ClauseBuilder {
   const Arg* thing() const {
     for (const auto& arg : clause_.args)
       if (arg.kind == ArgKind::thing || arg.kind == ArgKind::it) return &arg;
+    // "grab the drinks and bring them to me": "them" is the object when no person was named.
+    if (!context_.person && (!context_.object.empty() || !context_.category.empty()))
+      for (const auto& arg : clause_.args)
+        if (arg.kind == ArgKind::person && arg.person_pronoun) return &implicit_it_;
     return nullptr;
   }
-  // The person a clause is about (not "me").
-  const Arg* person(std::initializer_list<Role> roles = {}) const { return find(ArgKind::person, roles); }
+  // The latest object, for a verb said without its object ("take cup, give Michael").
+  const Arg* implicit_thing() const {
+    if (context_.object.empty() && context_.category.empty()) return nullptr;
+    return &implicit_it_;
+  }
+  // The person a clause is about (not "me"); a person verb said without one means the latest.
+  const Arg* person(std::initializer_list<Role> roles = {}) const {
+    const Arg* arg = find(ArgKind::person, roles);
+    if (arg != nullptr && arg->person_pronoun && !context_.person && thing() == &implicit_it_) return nullptr;
+    return arg;
+  }
+  const Arg* implicit_person() const {
+    if (!context_.person) return nullptr;
+    return &implicit_them_;
+  }
   Place place(std::initializer_list<Role> roles) const {
     for (const auto& arg : clause_.args) {
       if (roles.size() != 0 && std::find(roles.begin(), roles.end(), arg.role) == roles.end()) continue;
@@ -603,6 +660,9 @@ class ClauseBuilder {
         Place at = person.at;
         person = identity(*context_.person);
         if (!at.empty()) person.at = at;
+      } else if (person.empty()) {
+        missing("task.person_or_object", "person ('" + (arg.item != nullptr ? arg.item->surface : std::string("them")) +
+                                             "' refers to no one)");
       }
     }
     if (person.at == "there" && !context_.place.empty()) person.at = context_.place;
@@ -663,6 +723,8 @@ class ClauseBuilder {
   const Clause& clause_;
   Context& context_;
   std::vector<Frame>& out_;
+  Arg implicit_it_ = implicit(ArgKind::it);
+  Arg implicit_them_ = implicit(ArgKind::person);
 };
 
 std::string ClauseBuilder::said_text(std::size_t first, std::size_t last) const {
@@ -750,6 +812,9 @@ void ClauseBuilder::fetch(bool delivers) {
   const Arg* who = person();
   const Arg* me = find(ArgKind::me);
   bool generic = what != nullptr && what->kind == ArgKind::thing && what->object.empty() && what->category.empty();
+  if (what == nullptr && !generic && delivers && (who != nullptr || me != nullptr) && place({Role::to}).empty()) {
+    what = implicit_thing();  // "take cup, give Michael": give it
+  }
   if (what == nullptr || generic) {
     // "take Jane to the kitchen", "bring them to the exit": a person argument makes it guiding.
     if (who != nullptr && (verb_is("guide") || delivers)) {
@@ -789,6 +854,7 @@ void ClauseBuilder::fetch(bool delivers) {
 
 void ClauseBuilder::put() {
   const Arg* what = thing();
+  if (what == nullptr && !place({Role::on, Role::at, Role::to, Role::none}).empty()) what = implicit_thing();
   if (what == nullptr) {
     missing("place.object", "object");
     return;
@@ -833,8 +899,11 @@ void ClauseBuilder::person_task(const char* task) {
       emit(std::move(frame));
       return;
     }
-    missing(std::string(task) + ".person", "person");
-    return;
+    who = implicit_person();
+    if (who == nullptr) {
+      missing(std::string(task) + ".person", "person");
+      return;
+    }
   }
   Frame frame;
   frame.task = task;
@@ -852,6 +921,7 @@ void ClauseBuilder::person_task(const char* task) {
 
 void ClauseBuilder::guide() {
   const Arg* who = person();
+  if (who == nullptr) who = implicit_person();
   if (who == nullptr) {
     missing("guide.person", "person");
     return;
@@ -964,6 +1034,17 @@ void ClauseBuilder::inform() {
   if (const Arg* info = find(ArgKind::info); info != nullptr) {
     for (const auto& arg : clause_.args)
       if (arg.kind == ArgKind::person && (arg.role == Role::of || arg.first_item > info->first_item)) return tell_info();
+  }
+  if (find(ArgKind::it) != nullptr && find(ArgKind::topic) == nullptr && !out_.empty()) {
+    // "find out the name of the person at the shelf and tell it to the person at the sink"
+    Frame& told = out_.back();
+    bool informed = told.task == "tell_info" || told.task == "count" || told.task == "describe";
+    const Arg* to = person({Role::to, Role::none});
+    if (informed && to != nullptr) {
+      told.to_person = resolve(*to);
+      return;
+    }
+    if (informed && find(ArgKind::me) != nullptr) return;
   }
   Frame frame;
   frame.task = "talk";
@@ -1107,14 +1188,50 @@ ParseResult Run::parse() {
   make_items(words);
   auto clauses = make_clauses();
   Context context;
+  auto only_places_or_people = [](const Clause& clause) {
+    if (clause.args.empty() || !clause.unknown.empty()) return false;
+    return std::all_of(clause.args.begin(), clause.args.end(),
+                       [](const Arg& arg) {
+                         return arg.kind == ArgKind::place || arg.kind == ArgKind::here || arg.kind == ArgKind::there;
+                       });
+  };
+  auto repeats_last_step = [this](const Clause& clause, const Context& context, const std::vector<Frame>& steps) {
+    if (steps.empty()) return false;
+    std::vector<Frame> probe;
+    Context copy = context;
+    bool was_failed = failed_;
+    auto error = result_.error;
+    auto question = result_.question;
+    ClauseBuilder(*this, clause, copy, probe).build();
+    failed_ = was_failed;
+    result_.error = error;
+    result_.question = question;
+    return probe.size() == 1 && probe.front().task == steps.back().task && same_target(probe.front(), steps.back());
+  };
+  auto says_nothing_more = [](const Clause& clause, const std::vector<Frame>& steps) {
+    if (steps.empty() || clause.verb_classes.empty() || clause.verb_classes.front() != "talk") return false;
+    const auto& last = steps.back().task;
+    bool informed = last == "tell_info" || last == "count" || last == "describe" || last == "talk";
+    bool only_me = std::all_of(clause.args.begin(), clause.args.end(), [](const Arg& arg) { return arg.kind == ArgKind::me; });
+    return informed && only_me && clause.unknown.empty();
+  };
   std::vector<Frame>& steps = result_.steps;
   for (std::size_t c = 0; c < clauses.size(); ++c) {
-    const Clause& clause = clauses[c];
+    Clause& clause = clauses[c];
     // A bare "go" before another clause ("go and find the cup") adds nothing.
     if (clause.verb != nullptr && clause.args.empty() && clause.verb_classes.size() == 1 &&
         clause.verb_classes.front() == "navigate" && c + 1 < clauses.size() && clause.unknown.empty())
       continue;
     bool alternative = clause.otherwise || (clause.condition && clause.negated);
+    if (clause.verb == nullptr && clause.simple_task.empty() && !alternative && c + 1 < clauses.size() &&
+        only_places_or_people(clause)) {
+      // "From the tv stand, follow Morgan to the kitchen": these arguments belong to the next clause.
+      auto& next = clauses[c + 1];
+      next.args.insert(next.args.begin(), clause.args.begin(), clause.args.end());
+      continue;
+    }
+    if (!alternative && clause.condition && repeats_last_step(clause, context, steps)) continue;  // "once you find it"
+    if (!alternative && says_nothing_more(clause, steps)) continue;  // "what is the pose of ...? tell me"
     if (!alternative) {
       ClauseBuilder(*this, clause, context, steps).build();
       if (!clause.words_are_text)

@@ -5,6 +5,7 @@
 // but close to one that is (edit distance, Soundex key) are corrected with a confidence.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -81,6 +82,11 @@ class Lexicon {
   // close enough to be a mishearing of it.
   [[nodiscard]] std::optional<WordCorrection> correct(std::string_view word) const;
 
+  // True for a word of a name, attribute or verb (what corrections may produce).
+  [[nodiscard]] bool correctable(std::string_view word) const {
+    int id = word_id(word);
+    return id >= 0 && fuzzy_marked_[static_cast<std::size_t>(id)];
+  }
   [[nodiscard]] const std::string& word(int id) const { return words_[static_cast<std::size_t>(id)]; }
   [[nodiscard]] std::string question(const std::string& slot, const std::string& thing = "") const;
   [[nodiscard]] std::size_t phrase_count() const { return phrase_count_; }
