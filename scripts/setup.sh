@@ -8,7 +8,7 @@ packages=(
   cmake g++ ninja-build pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
-  libcpp-httplib-dev libpng-dev wordnet-base
+  libcpp-httplib-dev libpng-dev wordnet-base cyclonedds-dev cyclonedds-tools
   clang libclang-rt-14-dev
 )
 missing=()
