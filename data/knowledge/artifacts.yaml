@@ -232,13 +232,13 @@ categories:
       usual_places: [entrance hall, bedroom]
   - name: lamp
     parents: [other_furniture]
-    synonyms: [floor lamp, standing lamp, light]
+    synonyms: [floor lamp, standing lamp, table lamp]
   - name: plant
     parents: [other_furniture]
     synonyms: [potted plant, houseplant, flower pot]
   - name: television
     parents: [other_furniture, appliance]
-    synonyms: [tv, tv set, tele]
+    synonyms: [tv, tv set, telly]
     properties:
       usual_places: [living room]
   - name: bathtub

@@ -6,7 +6,7 @@ version: 1
 categories:
   - name: person
     plural: people
-    synonyms: [human, human being, individual, persons, somebody, someone, guest, visitor, operator, user]
+    synonyms: [human, human being, individual, persons, somebody, someone, guest, visitor]
     properties:
       graspable: false
       can_talk: true
@@ -76,7 +76,7 @@ categories:
 
   # Garments (command-frames values); people say them in the singular and the plural
   - name: garment
-    synonyms: [clothing, clothes, piece of clothing, item of clothing, apparel, outfit, wear]
+    synonyms: [clothing, clothes, piece of clothing, item of clothing, apparel, outfit]
     properties:
       worn_by_people: true
   - name: t_shirt
@@ -89,7 +89,7 @@ categories:
     synonyms: [dress shirt, button down shirt, polo shirt, polo]
   - name: blouse
     parents: [garment]
-    synonyms: [top]
+    synonyms: [ladies shirt]
   - name: sweater
     parents: [garment]
     synonyms: [jumper, jumpers, pullover, pullovers, sweatshirt, sweatshirts, jersey, cardigan, hoodie, hoodies]
