@@ -1,6 +1,15 @@
 # errand_transport_dds: the task messages over Eclipse Cyclone DDS (ROS 2's middleware), with
 # ROS 2's topic and type naming. The IDL under idl/ is compiled to C by idlc at build time.
 find_package(CycloneDDS REQUIRED)
+# The generated C is compiled by the C compiler of the C++ compiler's family, so sanitizer and
+# fuzzer builds (clang++) instrument it with the same runtime.
+if(NOT CMAKE_C_COMPILER AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  get_filename_component(errand_cxx_dir ${CMAKE_CXX_COMPILER} DIRECTORY)
+  find_program(errand_clang_c NAMES clang-${CMAKE_CXX_COMPILER_VERSION_MAJOR} clang HINTS ${errand_cxx_dir})
+  if(errand_clang_c)
+    set(CMAKE_C_COMPILER ${errand_clang_c})
+  endif()
+endif()
 enable_language(C)
 
 set(errand_idl_dir ${PROJECT_SOURCE_DIR}/idl)

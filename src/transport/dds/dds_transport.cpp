@@ -191,7 +191,8 @@ struct DdsPlannerEndpoint::Impl {
                                 check_writer.handle()}) {
       matched.push_back(matched_reader_participants(writer));
     }
-    for (auto& [handle, server] : servers) {
+    for (auto& entry : servers) {
+      Server& server = entry.second;  // not a structured binding: clang 14 cannot capture those
       if (!server.info.alive || server.info.ready || !server.participant) continue;
       server.info.ready = std::all_of(matched.begin(), matched.end(), [&](const auto& participants) {
         return std::any_of(participants.begin(), participants.end(),

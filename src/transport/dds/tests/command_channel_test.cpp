@@ -14,7 +14,7 @@ using testing::eventually;
 DdsOptions options_for(std::uint32_t domain, std::string ros_namespace, std::string name) {
   DdsOptions options;
   options.domain = domain;
-  options.ros_namespace = std::move(ros_namespace);
+  options.ros_namespace = testing::unique_namespace(ros_namespace);
   options.name = std::move(name);
   return options;
 }
@@ -73,7 +73,7 @@ TEST(CommandChannel, PlainTextCommandsGetAnIdFromThePlanner) {
   DdsTransport sender_process(options_for(51, "robot1", "sender"));
   CommandServer server(planner_process);
   // What `ros2 topic pub /robot1/command std_msgs/msg/String "data: ..."` sends.
-  Writer<StringMessage> ros2_publisher(sender_process.participant(), "rt/robot1/command",
+  Writer<StringMessage> ros2_publisher(sender_process.participant(), ros_topic_name(testing::unique_namespace("robot1"), "command"),
                                        Qos().reliable().keep_last(7).volatile_durability());
   ASSERT_TRUE(eventually([&] { return ros2_publisher.matched_readers() > 0; }));
   ros2_publisher.write({"say hello"});

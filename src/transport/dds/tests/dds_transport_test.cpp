@@ -19,7 +19,7 @@ using testing::eventually;
 DdsOptions options_for(std::uint32_t domain, std::string ros_namespace, double lease = 3.0) {
   DdsOptions options;
   options.domain = domain;
-  options.ros_namespace = std::move(ros_namespace);
+  options.ros_namespace = testing::unique_namespace(ros_namespace);
   options.liveliness_lease = lease;
   options.heartbeat_period = lease / 10;
   return options;

@@ -120,7 +120,8 @@ TEST(WireOverDds, EveryMessageRoundTripsBetweenParticipants) {
   Entity sender = make_participant(41);
   Entity receiver = make_participant(41);
   // transient_local: the sample written before discovery completes still reaches the reader.
-  auto round_trip = [&](const auto& message, const std::string& topic) {
+  auto round_trip = [&](const auto& message, const std::string& name) {
+    std::string topic = ros_topic_name(testing::unique_namespace("test"), name);
     using Message = std::decay_t<decltype(message)>;
     Qos qos = Qos().reliable().keep_all().transient_local();
     Reader<Message> reader(receiver.get(), topic, qos);
@@ -134,14 +135,14 @@ TEST(WireOverDds, EveryMessageRoundTripsBetweenParticipants) {
     EXPECT_EQ(received.size(), 1u) << topic;
     return received.empty() ? Message{} : received.front();
   };
-  EXPECT_EQ(round_trip(StartTask{42, full_info()}, "rt/test/start_task"), (StartTask{42, full_info()}));
-  EXPECT_EQ(round_trip(StopTask{7, "navigate"}, "rt/test/stop_task"), (StopTask{7, "navigate"}));
-  EXPECT_EQ(round_trip(RestartTask{8, "grab"}, "rt/test/restart_task"), (RestartTask{8, "grab"}));
-  EXPECT_EQ(round_trip(CheckTaskStatus{"say"}, "rt/test/check_task_status"), CheckTaskStatus{"say"});
-  EXPECT_EQ(round_trip(full_status(), "rt/test/task_status"), full_status());
+  EXPECT_EQ(round_trip(StartTask{42, full_info()}, "start_task"), (StartTask{42, full_info()}));
+  EXPECT_EQ(round_trip(StopTask{7, "navigate"}, "stop_task"), (StopTask{7, "navigate"}));
+  EXPECT_EQ(round_trip(RestartTask{8, "grab"}, "restart_task"), (RestartTask{8, "grab"}));
+  EXPECT_EQ(round_trip(CheckTaskStatus{"say"}, "check_task_status"), CheckTaskStatus{"say"});
+  EXPECT_EQ(round_trip(full_status(), "task_status"), full_status());
   ServedTasks served{"host/12/sim", {"navigate", "grab"}, 3.5};
-  EXPECT_EQ(round_trip(served, "rt/test/served_tasks"), served);
-  EXPECT_EQ(round_trip(StringMessage{"go to the kitchen"}, "rt/test/command"), StringMessage{"go to the kitchen"});
+  EXPECT_EQ(round_trip(served, "served_tasks"), served);
+  EXPECT_EQ(round_trip(StringMessage{"go to the kitchen"}, "command"), StringMessage{"go to the kitchen"});
 }
 
 }  // namespace
