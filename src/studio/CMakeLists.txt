@@ -54,6 +54,8 @@ else()
 endif()
 target_compile_definitions(errand_studio PUBLIC ERRAND_STUDIO_WEB_DIR="${studio_web_output}")
 
-errand_tests(studio
-  SOURCES tests/world_json_test.cpp tests/static_files_test.cpp tests/map_image_test.cpp tests/api_test.cpp
-  DEPENDS errand::studio PkgConfig::CPP_HTTPLIB)
+set(studio_tests tests/world_json_test.cpp tests/static_files_test.cpp tests/map_image_test.cpp tests/api_test.cpp)
+if(studio_has_commands)
+  list(APPEND studio_tests tests/simulated_commands_test.cpp)
+endif()
+errand_tests(studio SOURCES ${studio_tests} DEPENDS errand::studio PkgConfig::CPP_HTTPLIB)

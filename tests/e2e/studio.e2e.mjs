@@ -78,6 +78,37 @@ async function worldFromServer(page) {
 const tests = [];
 const test = (name, body) => tests.push({ name, body });
 
+// First, on the world as shipped: its picture is the README's screenshot.
+test('runs a command and watches the robot finish it', async () => {
+  const page = await openStudio();
+  if (await page.isDisabled('#run-command')) throw new Error('commands are not available in this build');
+  const command = await page.evaluate(() => {
+    const { layers } = window.studio.editor;
+    const location = layers.locations.find((l) => l.placeable && layers.objects.some((o) => o.placement.location === l.id));
+    const object = location && layers.objects.find((o) => o.placement.location === location.id);
+    if (object) return `go to the ${location.name}, take the ${object.name} and bring it to me`;
+    return `go to the ${layers.rooms[layers.rooms.length - 1].name}`;
+  });
+  await page.fill('#command-text', command);
+  await page.click('#parse-command');
+  await page.waitForSelector('#frames .frame-list li');
+  await page.click('#run-command');
+  await page.waitForSelector('#plan li', { timeout: 20000 });
+  await page.waitForFunction(() => window.studio.commands.robot !== null, null, { timeout: 30000 });
+  await page.waitForFunction(() => ['finished', 'failed', 'cancelled'].includes(document.body.dataset.run), null, { timeout: 120000 });
+  assert.equal(await page.evaluate(() => document.body.dataset.run), 'finished', await page.textContent('#run-status'));
+  assert.ok(await page.locator('#event-log li').count() > 2, 'events were shown');
+  assert.ok(await page.locator('#plan li[data-state="done"]').count() > 0, 'steps were marked done');
+  if (screenshot) {
+    mkdirSync(dirname(screenshot), { recursive: true });
+    await page.evaluate(() => { window.studio.editor.select(null); window.studio.view.fit(window.studio.editor.layers); });
+    await page.waitForTimeout(200);
+    await page.screenshot({ path: screenshot });
+    console.log(`studio e2e: wrote ${screenshot}`);
+  }
+  await page.close();
+});
+
 test('draws a room, names it, saves, and a reload shows it', async () => {
   const page = await openStudio();
   const before = await page.evaluate(() => window.studio.editor.revision);
@@ -209,36 +240,6 @@ test('two tabs: a stale save is refused with a clear message and loses nothing',
   assert.equal(await second.evaluate(() => window.studio.editor.layers.rooms[0].name), 'first tab name');
   await first.close();
   await second.close();
-});
-
-test('runs a command and watches the robot finish it', async () => {
-  const page = await openStudio();
-  if (await page.isDisabled('#run-command')) throw new Error('commands are not available in this build');
-  const command = await page.evaluate(() => {
-    const { layers } = window.studio.editor;
-    const location = layers.locations.find((l) => l.placeable && layers.objects.some((o) => o.placement.location === l.id));
-    const object = location && layers.objects.find((o) => o.placement.location === location.id);
-    if (object) return `go to the ${location.name}, take the ${object.name} and bring it to me`;
-    return `go to the ${layers.rooms[layers.rooms.length - 1].name}`;
-  });
-  await page.fill('#command-text', command);
-  await page.click('#parse-command');
-  await page.waitForSelector('#frames .frame-list li');
-  await page.click('#run-command');
-  await page.waitForSelector('#plan li', { timeout: 20000 });
-  await page.waitForFunction(() => window.studio.commands.robot !== null, null, { timeout: 30000 });
-  await page.waitForFunction(() => ['finished', 'failed', 'cancelled'].includes(document.body.dataset.run), null, { timeout: 120000 });
-  assert.equal(await page.evaluate(() => document.body.dataset.run), 'finished', await page.textContent('#run-status'));
-  assert.ok(await page.locator('#event-log li').count() > 2, 'events were shown');
-  assert.ok(await page.locator('#plan li[data-state="done"]').count() > 0, 'steps were marked done');
-  if (screenshot) {
-    mkdirSync(dirname(screenshot), { recursive: true });
-    await page.evaluate(() => { window.studio.editor.select(null); window.studio.view.fit(window.studio.editor.layers); });
-    await page.waitForTimeout(200);
-    await page.screenshot({ path: screenshot });
-    console.log(`studio e2e: wrote ${screenshot}`);
-  }
-  await page.close();
 });
 
 test('the page raised no script errors', async () => {

@@ -116,8 +116,32 @@ export class Editor {
     if (this.selection?.id === selection.id) this.select(null);
   }
 
+  // The findings about an entity: those filed under its id, and those that name it in quotes
+  // (a finding about a pair, "rooms 'a' and 'b' overlap", is filed under one of them only).
   diagnosticsOf(id: string): Diagnostic[] {
-    return this.diagnostics.filter((diagnostic) => diagnostic.entity === id);
+    return this.diagnostics.filter((diagnostic) => diagnostic.entity === id || diagnostic.message.includes(`'${id}'`));
+  }
+
+  // Entity id -> the worst finding that concerns it.
+  severities(): Map<string, 'error' | 'warning'> {
+    const worst = new Map<string, 'error' | 'warning'>();
+    const note = (id: string, severity: 'error' | 'warning') => {
+      if (severity === 'error' || !worst.has(id)) worst.set(id, severity);
+    };
+    for (const diagnostic of this.diagnostics) {
+      if (diagnostic.entity) note(diagnostic.entity, diagnostic.severity);
+      for (const match of diagnostic.message.matchAll(/'([^']+)'/g)) {
+        if (this.kindOf(match[1])) note(match[1], diagnostic.severity);
+      }
+    }
+    return worst;
+  }
+
+  kindOf(id: string): Kind | null {
+    for (const kind of ['room', 'door', 'location', 'object', 'person'] as Kind[]) {
+      if (layerOf(this.layers, kind).some((entity) => entity.id === id)) return kind;
+    }
+    return null;
   }
 
   // The layers as PUT /api/world takes them.

@@ -4,8 +4,7 @@ import { CommandPanel } from './commands';
 import { Editor, type Tool } from './editor';
 import { Inspector } from './inspector';
 import { Interaction } from './interaction';
-import type { Category, Diagnostic, Kind, MapInfo, Selection, WorldBody } from './types';
-import { kinds } from './types';
+import type { Category, Diagnostic, MapInfo, Selection, WorldBody } from './types';
 import { MapView, type LayerName, type Scene } from './view';
 
 function byId<T extends HTMLElement>(id: string): T {
@@ -33,11 +32,7 @@ const commands = new CommandPanel(byId('commands'), () => requestDraw(), () => {
 });
 
 function scene(): Scene {
-  const severities = new Map<string, 'error' | 'warning'>();
-  for (const diagnostic of editor.diagnostics) {
-    if (!diagnostic.entity) continue;
-    if (diagnostic.severity === 'error' || !severities.has(diagnostic.entity)) severities.set(diagnostic.entity, diagnostic.severity);
-  }
+  const severities = editor.severities();
   return {
     layers: editor.layers,
     visible,
@@ -78,15 +73,6 @@ function showBanner(text: string, kind: 'error' | 'warning' | 'ok' | 'none', act
   }
 }
 
-function kindOf(id: string): Kind | null {
-  for (const kind of kinds) {
-    const list = kind === 'room' ? editor.layers.rooms : kind === 'door' ? editor.layers.doors : kind === 'location'
-      ? editor.layers.locations : kind === 'object' ? editor.layers.objects : editor.layers.people;
-    if (list.some((entity) => entity.id === id)) return kind;
-  }
-  return null;
-}
-
 function renderProblems(): void {
   problems.replaceChildren();
   const count = (severity: string) => editor.diagnostics.filter((d) => d.severity === severity).length;
@@ -97,7 +83,7 @@ function renderProblems(): void {
     const entity = document.createElement('code');
     entity.textContent = diagnostic.entity || '(world)';
     item.append(entity, ` ${diagnostic.message}`);
-    const kind = diagnostic.entity ? kindOf(diagnostic.entity) : null;
+    const kind = diagnostic.entity ? editor.kindOf(diagnostic.entity) : null;
     if (kind) {
       item.classList.add('clickable');
       item.addEventListener('click', () => { interaction.focus({ kind, id: diagnostic.entity }); });

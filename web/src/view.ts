@@ -119,6 +119,7 @@ export class MapView {
     if (scene.visible.door) for (const door of layers.doors) this.drawDoor(scene, door.id, door.passage, door.open);
     if (scene.visible.object) for (const object of layers.objects) this.drawObject(scene, object.id, objectPoint(layers, object));
     if (scene.visible.person) for (const person of layers.people) this.drawPerson(scene, person.id, person.position);
+    this.placed = [];
     if (scene.robot) this.drawRobot(scene.robot);
     if (scene.visible.labels) this.drawLabels(scene);
     if (scene.draft) this.drawDraft(scene.draft, scene.cursor);
@@ -303,6 +304,10 @@ export class MapView {
     this.label(robot.holding ? `robot · holding ${robot.holding}` : 'robot', { x: s.x, y: s.y + r + 10 }, '#1d4ed8', 'bold 12px');
   }
 
+  // Boxes of the labels drawn so far in this frame: a label that would cover one is left out,
+  // so crowded shelves stay readable (zoom in to see every name).
+  private placed: { x0: number; y0: number; x1: number; y1: number }[] = [];
+
   private label(text: string, at: Point, color: string, font = '12px', background = 'rgba(255, 255, 255, 0.82)'): void {
     if (!text) return;
     const c = this.context;
@@ -310,6 +315,9 @@ export class MapView {
     c.textAlign = 'center';
     c.textBaseline = 'middle';
     const width = c.measureText(text).width;
+    const box = { x0: at.x - width / 2 - 3, y0: at.y - 8, x1: at.x + width / 2 + 3, y1: at.y + 8 };
+    if (this.placed.some((b) => b.x0 < box.x1 && box.x0 < b.x1 && b.y0 < box.y1 && box.y0 < b.y1)) return;
+    this.placed.push(box);
     c.fillStyle = background;
     c.fillRect(at.x - width / 2 - 3, at.y - 8, width + 6, 16);
     c.fillStyle = color;

@@ -1,0 +1,60 @@
+// The studio's command service on errand's real parser, planner and simulated robot, with the
+// shipped Incheon world.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <vector>
+
+#include "errand/common/data_dir.hpp"
+#include "errand/studio/command_service.hpp"
+#include "errand/world/world_folder.hpp"
+
+namespace errand::studio {
+namespace {
+
+world::World shipped_world() { return world::load_world(data_dir() / "worlds" / "incheon2026").world; }
+
+TEST(SimulatedCommands, ParsesAgainstTheWorldsVocabulary) {
+  auto service = make_simulated_command_service(0.0);
+  ASSERT_NE(service, nullptr);
+  auto result = service->parse("go to the kitchen", shipped_world());
+  EXPECT_EQ(result["ok"], true) << result.dump();
+  ASSERT_EQ(result["steps"].size(), 1u);
+  EXPECT_EQ(result["steps"][0]["task"], "navigate");
+}
+
+TEST(SimulatedCommands, RunReportsThePlanTheRobotAndTheEnd) {
+  auto service = make_simulated_command_service(0.0);
+  std::vector<RunEvent> events;
+  std::atomic<bool> cancelled{false};
+  auto report = service->run("go to the living room", shipped_world(),
+                             [&](RunEvent event) { events.push_back(std::move(event)); }, cancelled);
+  EXPECT_EQ(report["carried_out"], true) << report.dump(2);
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.front().type, "parse");
+  auto count = [&](const std::string& type) {
+    return std::count_if(events.begin(), events.end(), [&](const RunEvent& e) { return e.type == type; });
+  };
+  EXPECT_GE(count("plan"), 1);
+  EXPECT_GE(count("step_started"), 1);
+  EXPECT_GE(count("robot"), 2);
+  // The last robot event stands in the living room.
+  auto last_robot = std::find_if(events.rbegin(), events.rend(), [](const RunEvent& e) { return e.type == "robot"; });
+  EXPECT_EQ(last_robot->data["room"], "living_room");
+}
+
+TEST(SimulatedCommands, NotUnderstoodCommandEndsWithItsReason) {
+  auto service = make_simulated_command_service(0.0);
+  std::vector<RunEvent> events;
+  std::atomic<bool> cancelled{false};
+  auto report = service->run("xyzzy plugh", shipped_world(), [&](RunEvent event) { events.push_back(std::move(event)); },
+                             cancelled);
+  EXPECT_EQ(report["carried_out"], false);
+  EXPECT_NE(report["message"].get<std::string>().find("did not understand"), std::string::npos);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].data["ok"], false);
+}
+
+}  // namespace
+}  // namespace errand::studio
