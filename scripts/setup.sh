@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libcpp-httplib-dev libpng-dev wordnet-base cyclonedds-dev cyclonedds-tools
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev chromium
 )
 missing=()
 for package in "${packages[@]}"; do
