@@ -206,25 +206,38 @@ class FramePlanner {
     info.type = type;
     info.object = frame.object;
     info.category = frame.category;
-    auto candidates = candidates_for(frame, near);
     std::string look_at = resolve_place_name(near);
+    auto near_place = look_at.empty() ? std::nullopt : map_.place(look_at);
+    if (near_place && near_place->kind == PlaceKind::room) {
+      // "in the kitchen": look over the whole room; a grab then takes it where it was seen.
+      if (!go_to(look_at, "the search covers the " + look_at, type)) return;
+      info.type = "find_object";
+      info.location = near_place->name;
+      push(std::move(info), type == "find_object" ? StepOrigin::command : StepOrigin::inserted,
+           "looking over the whole " + near_place->name);
+      if (type == "grab") {
+        TaskInfo grab;
+        grab.type = "grab";
+        grab.object = frame.object;
+        grab.category = frame.category;
+        auto& step = push(std::move(grab), StepOrigin::command, "takes what the search found");
+        step.uses_found_object = true;
+      }
+      return;
+    }
+    auto candidates = candidates_for(frame, near);
     std::string note;
     if (!candidates.empty()) {
       const auto& best = candidates.front();
-      auto place = map_.place(best.location);
-      auto near_place = look_at.empty() ? std::nullopt : map_.place(look_at);
-      // A room said ("in the kitchen") is searched at its most likely location; a location said
-      // is where to look.
-      if (look_at.empty() || (near_place && near_place->kind == PlaceKind::room)) look_at = best.location;
+      if (look_at.empty()) look_at = best.location;
       if (!best.object.empty() && frame.object.empty()) note = "most likely: the " + best.object + ", " + best.reason;
       else note = best.reason;
-      (void)place;
     } else if (look_at.empty()) {
       note = "I know no place for " + with_article(frame.object.empty() ? frame.category : frame.object) +
              "; I look where I am";
     }
     if (!look_at.empty() && !go_to(look_at, "the " + readable(type) + " needs the robot at the " + look_at, type)) return;
-    info.location = look_at.empty() ? belief_.location : look_at;
+    info.location = look_at.empty() ? (belief_.location.empty() ? belief_.room : belief_.location) : look_at;
     auto& step = push(std::move(info), StepOrigin::command, note);
     for (auto& candidate : candidates) {
       if (same_name(candidate.location, step.info.location) &&
@@ -368,6 +381,7 @@ class FramePlanner {
     }
     if (same_name(to, "me")) {
       info.location = "me";
+      tasks::set_parameter(info.parameters, "to", "me");
       push(std::move(info), StepOrigin::command, "");
       belief_.location = "me";
     } else if (!to.empty()) {
@@ -377,6 +391,7 @@ class FramePlanner {
         return;
       }
       info.location = place->name;
+      tasks::set_parameter(info.parameters, "to", place->name);
       push(std::move(info), StepOrigin::command, "");
       arrive(*place);
     } else {
@@ -432,7 +447,8 @@ class FramePlanner {
     report_to(operator_person(), frame.task);
   }
 
-  // tell_info: observe the person it is about, then tell the one it is for.
+  // tell_info: look at the person it is about (the tell_info task finds them and learns the
+  // name, pose or gesture), then tell the one it is for.
   void plan_tell_info(const language::Frame& frame) {
     if (!frame.about || frame.about->empty()) {
       skip("tell_info", "no_person", "I was not told whom to tell about");
@@ -442,14 +458,19 @@ class FramePlanner {
       skip("tell_info", "no_info", "I was not told what to tell about " + describe_person(to_person_description(*frame.about)));
       return;
     }
+    auto about = to_person_description(*frame.about);
+    std::string where = about.at;
+    if (where.empty() && !about.name.empty()) where = map_.person_place(about.name).value_or("");
+    if (!where.empty() && !go_to(where, "the person to tell about is at the " + where, "tell_info")) return;
+    TaskInfo info;
+    info.type = "tell_info";
+    info.person = about;
+    info.person.at = where;
+    info.location = where.empty() ? (belief_.location.empty() ? belief_.room : belief_.location) : where;
+    tasks::set_parameter(info.parameters, "info", frame.info);
+    push(std::move(info), StepOrigin::command, "");
     person_at_hand_.reset();
-    auto about = meet(*frame.about, "tell_info");
-    if (!steps_.empty() && steps_.back().info.type == "find_person") {
-      tasks::set_parameter(steps_.back().info.parameters, "observe", frame.info);
-    }
-    (void)about;
     auto recipient = frame.to_person ? *frame.to_person : operator_person();
-    person_at_hand_.reset();
     report_to(recipient, "tell_info", frame.info);
   }
 

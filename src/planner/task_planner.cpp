@@ -310,6 +310,22 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
     if (step.uses_found_object && !found_object_.empty()) {
       info.object = found_object_;
       if (!found_location_.empty()) info.location = found_location_;
+      step.uses_found_object = false;
+      if (!found_location_.empty() && !same_name(found_location_, belief_.location)) {
+        // Seen from afar (over a room): drive to where it stands before reaching for it.
+        PlanStep drive;
+        drive.id = next_id();
+        drive.info.type = "navigate";
+        drive.info.location = found_location_;
+        drive.origin = StepOrigin::inserted;
+        drive.frame = step.frame;
+        drive.note = "the " + found_name_ + " was seen on the " + found_location_;
+        emit(EventKind::decision, now, &step, "the " + found_name_ + " is on the " + found_location_ + "; driving there first",
+             "drive_to_found_object");
+        agenda_.push_front(std::move(step));
+        agenda_.push_front(std::move(drive));
+        return false;
+      }
     }
     if (!belief_.holding.empty()) {
       auto wanted = info.object.empty() ? info.category : info.object;
@@ -329,6 +345,9 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
                         " without " + (info.type == "place" ? "putting" : "handing") + " anything");
     }
     if (info.object.empty()) info.object = belief_.holding;
+  }
+  if (involves_person(info) && found_person_ && same_person(*found_person_, info.person) && !found_person_->at.empty()) {
+    info.person.at = found_person_->at;  // where the search actually found them
   }
   if (involves_person(info) || info.type == "find_person") {
     // A person searched everywhere without success is not searched again for each later step.
@@ -352,12 +371,12 @@ void TaskPlanner::send_start(PlanStep step, double now) {
   Running running;
   running.record = add_record(step, now);
   running.request_id = next_request_id_++;
-  running.attempts = 1;
+  running.attempts = 1 + step.prior_attempts;
   running.started = now;
   running.last_heard = now;
   running.next_check = now + config_.status_check_period;
   running.step = std::move(step);
-  report_.steps[running.record].attempts = 1;
+  report_.steps[running.record].attempts = running.attempts;
   endpoint_.send(tasks::StartTask{running.request_id, running.step.info});
   auto message = describe_step(running.step.info);
   if (!running.step.note.empty() && running.step.origin != StepOrigin::command) message += " — " + running.step.note;
@@ -380,8 +399,10 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
     belief_.location.clear();
   }
   if (type == "find_object") {
-    found_object_ = first_of(status.results, {"object", "object_name", "object_id"});
+    found_object_ = first_of(status.results, {"object_id", "object", "object_name"});
+    found_name_ = first_of(status.results, {"object_name", "object", "object_id"});
     found_location_ = first_of(status.results, {"location", "location_name", "where"});
+    if (auto place = map_.place(found_location_)) found_location_ = place->name;
     if (found_location_.empty()) found_location_ = info.location;
   }
   if (type == "grab") {
@@ -393,7 +414,7 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
     auto name = first_of(status.results, {"name", "person_name"});
     if (!name.empty() && found_person_->name.empty()) found_person_->name = name;
   }
-  if (type == "count" || type == "describe" || (type == "find_person" && tasks::find_parameter(info.parameters, "observe"))) {
+  if (type == "count" || type == "describe" || type == "tell_info") {
     observation_type_ = type;
     observation_info_ = info;
     observation_results_ = status.results;
@@ -412,6 +433,30 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
   if (reason == tasks::reason::not_found || reason == "wrong_object") {
     if ((type == "grab" || type == "find_object") && try_next_candidate(now)) return;
     if (type == "find_person" && try_search_elsewhere(now)) return;
+  }
+  if (reason == "out_of_reach" && running.attempts <= config_.max_retries && !running.step.info.location.empty() &&
+      map_.place(running.step.info.location)) {
+    // Not close enough to see or reach: drive there, then try again.
+    const int drive_id = next_id();
+    PlanStep again = running.step;
+    again.id = next_id();
+    again.origin = StepOrigin::recovery;
+    again.prior_attempts = running.attempts;
+    PlanStep drive;
+    drive.id = drive_id;
+    drive.info.type = "navigate";
+    drive.info.location = running.step.info.location;
+    drive.origin = StepOrigin::recovery;
+    drive.frame = running.step.frame;
+    drive.note = "to get within reach";
+    emit(EventKind::decision, now, &running.step, message + "; driving closer and trying again", "drive_closer");
+    close_record(running.record, Outcome::failed, reason, message, now);
+    belief_.location.clear();
+    current_.reset();
+    agenda_.push_front(std::move(again));
+    agenda_.push_front(std::move(drive));
+    begin_next(now);
+    return;
   }
   if (!hopeless(reason) && running.attempts <= config_.max_retries) {
     ++running.attempts;
@@ -434,6 +479,8 @@ bool TaskPlanner::try_next_candidate(double now) {
   auto& running = *current_;
   if (running.step.candidates.empty()) return false;
   auto candidate = running.step.candidates.front();
+  const bool drive_first = !same_name(candidate.location, belief_.location);
+  const int drive_id = drive_first ? next_id() : -1;
   PlanStep retry = running.step;
   retry.id = next_id();
   retry.origin = StepOrigin::recovery;
@@ -443,9 +490,9 @@ bool TaskPlanner::try_next_candidate(double now) {
   retry.info.location = candidate.location;
   retry.note = candidate.reason;
   std::vector<PlanStep> inserted;
-  if (!same_name(candidate.location, belief_.location)) {
+  if (drive_first) {
     PlanStep drive;
-    drive.id = next_id();
+    drive.id = drive_id;
     drive.info.type = "navigate";
     drive.info.location = candidate.location;
     drive.origin = StepOrigin::recovery;
@@ -470,6 +517,7 @@ bool TaskPlanner::try_search_elsewhere(double now) {
   auto& running = *current_;
   if (running.step.search_rooms.empty()) return false;
   auto room = running.step.search_rooms.front();
+  const int drive_id = next_id();
   PlanStep retry = running.step;
   retry.id = next_id();
   retry.origin = StepOrigin::recovery;
@@ -478,7 +526,7 @@ bool TaskPlanner::try_search_elsewhere(double now) {
   retry.info.person.at = room;
   retry.note = "searching room by room, nearest first";
   PlanStep drive;
-  drive.id = next_id();
+  drive.id = drive_id;
   drive.info.type = "navigate";
   drive.info.location = room;
   drive.origin = StepOrigin::recovery;
@@ -504,8 +552,7 @@ void TaskPlanner::fail_step(const std::string& reason, const std::string& messag
     people_not_found_.push_back(running.step.info.person);
     if (found_person_ && same_person(*found_person_, running.step.info.person)) found_person_.reset();
   }
-  if (running.step.info.type == "count" || running.step.info.type == "describe" ||
-      tasks::find_parameter(running.step.info.parameters, "observe")) {
+  if (running.step.info.type == "count" || running.step.info.type == "describe" || running.step.info.type == "tell_info") {
     observation_ok_ = false;
   }
   auto& frame = frame_states_[running.step.frame];
@@ -668,8 +715,8 @@ std::string TaskPlanner::observation_text(const PlanStep& step) const {
     return "The " + property + " " + (seen.category.empty() ? std::string("object") : seen.category) + " " + where + " is the " + object;
   }
   // tell_info: what the person observed looked like.
-  auto key = tasks::parameter_or(step.info.parameters, "info", tasks::parameter_or(seen.parameters, "observe"));
-  auto value = first_of(results, {key, "person_" + key});
+  auto key = tasks::parameter_or(step.info.parameters, "info", tasks::parameter_or(seen.parameters, "info"));
+  auto value = first_of(results, {"value", key, "person_" + key});
   auto who = "The person " + place_words(seen.location);
   if (value.empty()) return who + ": I could not tell their " + key;
   if (key == "name") return who + " is called " + value;

@@ -50,6 +50,9 @@ struct PlanStep {
   // The step says what the latest observation found (count, describe, tell_info): its text is
   // made at run time from that step's results.
   bool reports_observation = false;
+  // Attempts already spent on this step before it was re-queued (e.g. after driving closer), so
+  // that recovery never loops.
+  int prior_attempts = 0;
 };
 
 // What a frame was asked to do, kept for the report.

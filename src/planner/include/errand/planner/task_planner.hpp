@@ -156,7 +156,8 @@ class TaskPlanner {
   bool pose_known_ = false;
   double robot_x_ = 0.0;
   double robot_y_ = 0.0;
-  std::string found_object_;
+  std::string found_object_;  // id (or name) of what the latest find_object found
+  std::string found_name_;
   std::string found_location_;
   std::optional<tasks::PersonDescription> found_person_;
   std::vector<tasks::PersonDescription> people_not_found_;

@@ -1,0 +1,276 @@
+// `errand run`: parse a command, plan it against the robot's map, carry it out on the simulated
+// robot and report (docs/planner.md).
+//
+//   errand run "bring me a drink from the kitchen"
+//   errand run --world data/worlds/incheon2026 --faults default --seed 3 "Follow Morgan from the tv stand to the kitchen"
+//   errand run --interrupt continue@40 "follow me"
+//   errand run --json "Take a plate from the tv stand and deliver it to Robin in the bedroom"
+//
+// The planner and the simulated robot meet only here (and in `errand eval run`): the planner
+// talks task messages through the in-process transport, never to the simulator itself.
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "command_registry.hpp"
+#include "errand/common/data_dir.hpp"
+#include "errand/common/error.hpp"
+#include "errand/common/text.hpp"
+#include "errand/language/json.hpp"
+#include "errand/language/language_file.hpp"
+#include "errand/language/parser.hpp"
+#include "errand/language/world_vocabulary.hpp"
+#include "errand/planner/config.hpp"
+#include "errand/planner/task_planner.hpp"
+#include "errand/planner/world_map_view.hpp"
+#include "errand/sim/simulated_robot.hpp"
+#include "errand/tasks/runner.hpp"
+#include "errand/transport/in_process.hpp"
+#include "errand/world/world_folder.hpp"
+
+namespace errand::app {
+
+// One command carried out in a fresh simulation; shared with `errand eval run` (eval_run.cpp).
+struct SimulationRequest {
+  const world::World* map = nullptr;  // the planner's map (its belief)
+  std::shared_ptr<const knowledge::KnowledgeBase> knowledge;
+  world::World ground_truth;  // the simulator's world (a referee may have changed it)
+  sim::SimOptions sim;
+  planner::PlannerConfig planner;
+  double speed = 0.0;          // 0: as fast as possible
+  double time_limit = 1800.0;  // simulated seconds before the run is stopped
+  // Interrupts at simulated times, in order.
+  std::vector<std::pair<double, planner::Interrupt>> interrupts;
+  // Say CONTINUE when a follow without destination has arrived with its person (what the
+  // operator would say), so an open-ended follow ends.
+  bool auto_continue = true;
+  planner::EventSink sink;
+  std::function<void(sim::SimulatedRobot&)> on_speech_setup;
+};
+
+struct SimulationResult {
+  planner::Report report;
+  double sim_time = 0.0;
+  bool time_limit_reached = false;
+  std::vector<sim::SpeechLine> speech;
+  std::string held_object;
+  world::Pose2D robot_pose;
+  std::unique_ptr<sim::SimulatedRobot> robot;  // kept for referees: ground truth after the run
+};
+
+SimulationResult run_in_simulation(SimulationRequest request, const std::vector<language::Frame>& frames) {
+  SimulationResult result;
+  result.robot = std::make_unique<sim::SimulatedRobot>(std::move(request.ground_truth), request.sim);
+  auto& robot = *result.robot;
+  if (request.on_speech_setup) request.on_speech_setup(robot);
+  transport::InProcessTransport transport;
+  robot.connect(transport);
+  auto endpoint = transport.planner_endpoint();
+  planner::WorldMapView view(*request.map, request.knowledge);
+  planner::TaskPlanner task_planner(*endpoint, view, request.planner);
+  if (request.sink) task_planner.set_event_sink(request.sink);
+
+  planner::PlanContext context;
+  auto start = robot.robot_pose();
+  if (auto room = view.room_at(start.x, start.y)) {
+    context.robot.room = *room;
+    context.operator_place = *room;  // the operator gives the command where the robot starts
+  }
+  tasks::RunOptions options;
+  options.speed = request.speed;
+  options.time_limit = request.time_limit;
+  tasks::Runner runner(options);
+  std::size_t next_interrupt = 0;
+  bool continue_sent_for_follow = false;
+  runner.add([&](double now) { robot.update(now); });
+  runner.add([&](double now) {
+    task_planner.step(now);
+    while (next_interrupt < request.interrupts.size() && request.interrupts[next_interrupt].first <= now) {
+      task_planner.interrupt(request.interrupts[next_interrupt].second, now);
+      ++next_interrupt;
+    }
+    if (request.auto_continue && task_planner.running()) {
+      // The follow task reports the room once it stands with the person who stopped walking.
+      auto status = robot.server().status_of("follow");
+      bool arrived = status.state == tasks::State::PERFORMING_TASK && tasks::find_parameter(status.results, "room") &&
+                     tasks::parameter_or(status.results, "room") != "";
+      if (arrived && !continue_sent_for_follow) {
+        continue_sent_for_follow = true;
+        task_planner.interrupt(planner::Interrupt::continue_task, now);
+      }
+      if (status.state != tasks::State::PERFORMING_TASK) continue_sent_for_follow = false;
+    }
+  });
+  task_planner.start(frames, context, 0.0);
+  auto outcome = runner.run_until([&] { return task_planner.finished(); });
+  if (!outcome.done) {
+    // Out of time: stop cleanly, as an operator would, and let the stop be confirmed.
+    result.time_limit_reached = true;
+    task_planner.interrupt(planner::Interrupt::stop, runner.clock().now());
+    for (int i = 0; i < 200 && !task_planner.finished(); ++i) runner.tick();
+  }
+  result.report = task_planner.report();
+  result.sim_time = runner.clock().now();
+  result.speech = robot.speech_log();
+  result.held_object = robot.held_object();
+  result.robot_pose = robot.robot_pose();
+  return result;
+}
+
+// "stop@12.5" / "continue@40" -> (time, interrupt); throws CLI::ValidationError otherwise.
+std::pair<double, planner::Interrupt> parse_interrupt(const std::string& word) {
+  auto at = word.find('@');
+  if (at == std::string::npos) throw CLI::ValidationError("--interrupt", "expected stop@SECONDS or continue@SECONDS, got '" + word + "'");
+  auto kind = to_lower(word.substr(0, at));
+  double time = 0.0;
+  try {
+    std::size_t used = 0;
+    time = std::stod(word.substr(at + 1), &used);
+    if (used != word.size() - at - 1 || time < 0) throw std::invalid_argument("time");
+  } catch (const std::exception&) {
+    throw CLI::ValidationError("--interrupt", "'" + word + "': the time must be a number of seconds");
+  }
+  if (kind == "stop") return {time, planner::Interrupt::stop};
+  if (kind == "continue") return {time, planner::Interrupt::continue_task};
+  throw CLI::ValidationError("--interrupt", "'" + word + "': expected stop or continue before '@'");
+}
+
+std::filesystem::path default_world_folder() { return data_dir() / "worlds" / "incheon2026"; }
+
+planner::PlannerConfig planner_config_from(const std::string& file) {
+  return file.empty() ? planner::default_planner_config() : planner::load_planner_config(file);
+}
+
+}  // namespace errand::app
+
+namespace {
+
+using errand::app::SimulationRequest;
+using Json = nlohmann::ordered_json;
+
+struct RunOptions {
+  std::string world;
+  std::uint64_t seed = 1;
+  std::string faults = "none";
+  double speed = 0.0;
+  bool json = false;
+  std::vector<std::string> interrupts;
+  std::string config;
+  double time_limit = 1800.0;
+  std::string command;
+};
+
+RunOptions& options() {
+  static RunOptions shared;
+  return shared;
+}
+
+int run_command(const RunOptions& o) {
+  auto folder = o.world.empty() ? errand::app::default_world_folder() : std::filesystem::path(o.world);
+  auto loaded = errand::world::load_world(folder);
+  errand::language::Parser parser(errand::language::vocabulary_for_world(folder),
+                                  errand::language::load_language_file(errand::language::default_language_file()));
+  auto parsed = parser.parse(o.command);
+  std::vector<std::pair<double, errand::planner::Interrupt>> interrupts;
+  for (const auto& word : o.interrupts) interrupts.push_back(errand::app::parse_interrupt(word));
+  std::stable_sort(interrupts.begin(), interrupts.end(), [](auto& a, auto& b) { return a.first < b.first; });
+
+  if (!parsed.ok) {
+    if (o.json) {
+      Json line = {{"event", "not_understood"}, {"text", o.command}, {"error", parsed.error}};
+      if (!parsed.question.empty()) line["question"] = parsed.question;
+      std::printf("%s\n", line.dump().c_str());
+    } else {
+      std::printf("I did not understand: %s\n", parsed.error.c_str());
+      if (!parsed.question.empty()) std::printf("%s\n", parsed.question.c_str());
+    }
+    return 2;
+  }
+  if (!o.json) {
+    std::printf("Command: %s\nUnderstood:\n%s\n", o.command.c_str(), errand::language::to_text(parsed).c_str());
+    for (const auto& correction : parsed.corrections) {
+      std::printf("  (took '%s' for '%s')\n", correction.heard.c_str(), correction.taken_for.c_str());
+    }
+  }
+
+  SimulationRequest request;
+  request.map = &loaded.world;
+  request.knowledge = loaded.knowledge;
+  request.ground_truth = loaded.world;
+  request.sim = errand::sim::default_sim_options(o.faults);
+  request.sim.seed = o.seed;
+  request.planner = errand::app::planner_config_from(o.config);
+  request.speed = o.speed;
+  request.time_limit = o.time_limit;
+  request.interrupts = interrupts;
+  bool printed_plan_header = false;
+  bool printed_run_header = false;
+  request.sink = [&](const errand::planner::PlannerEvent& event) {
+    if (o.json) {
+      std::printf("%s\n", errand::planner::to_json_line(event).c_str());
+      return;
+    }
+    if (event.kind == errand::planner::EventKind::plan) {
+      if (!printed_plan_header) std::printf("Plan:\n");
+      printed_plan_header = true;
+      std::printf("  %2d. %s%s\n", event.step + 1, event.message.c_str(),
+                  event.reason == "command" ? "" : (" [" + event.reason + "]").c_str());
+      return;
+    }
+    if (event.kind == errand::planner::EventKind::report) {
+      std::printf("Report:\n%s\n", event.message.c_str());
+      return;
+    }
+    if (!printed_run_header && printed_plan_header) std::printf("Running:\n");
+    printed_run_header = printed_plan_header;
+    std::printf("%s\n", errand::planner::to_text_line(event).c_str());
+    std::fflush(stdout);
+  };
+  if (!o.json) {
+    request.on_speech_setup = [](errand::sim::SimulatedRobot& robot) {
+      robot.set_speech_output([](const errand::sim::SpeechLine& line) {
+        std::printf("[%7.1f s] robot says: \"%s\"\n", line.time, line.text.c_str());
+      });
+    };
+  }
+  auto result = errand::app::run_in_simulation(std::move(request), parsed.steps);
+  if (o.json) {
+    Json final_state;
+    final_state["event"] = "final";
+    final_state["carried_out"] = result.report.carried_out;
+    final_state["sim_time"] = result.sim_time;
+    final_state["time_limit_reached"] = result.time_limit_reached;
+    final_state["robot"] = {{"x", result.robot_pose.x}, {"y", result.robot_pose.y}, {"yaw", result.robot_pose.yaw},
+                            {"holding", result.held_object}};
+    Json said = Json::array();
+    for (const auto& line : result.speech) said.push_back({{"time", line.time}, {"text", line.text}});
+    final_state["said"] = said;
+    final_state["report"] = Json::parse(result.report.to_json());
+    std::printf("%s\n", final_state.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
+  } else if (result.time_limit_reached) {
+    std::printf("(stopped after %.0f s of simulated time: the time limit)\n", result.sim_time);
+  }
+  return result.report.carried_out ? 0 : 1;
+}
+
+void setup(CLI::App& root, int& exit_code) {
+  auto& o = options();
+  auto* command = root.add_subcommand("run", "Carry out a command on the simulated robot and report what happened");
+  command->add_option("command", o.command, "What the robot should do, in words")->required();
+  command->add_option("--world", o.world, "World folder (default: data/worlds/incheon2026)");
+  command->add_option("--seed", o.seed, "Seed of the simulation's chance (faults, choices)");
+  command->add_option("--faults", o.faults, "none, default, or a fault file")->default_val("none");
+  command->add_option("--speed", o.speed, "Simulated time runs F times real time (0: as fast as possible)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_flag("--json", o.json, "Write the event log as JSON lines, then the final state");
+  command->add_option("--interrupt", o.interrupts, "stop@SECONDS or continue@SECONDS (simulated time); repeatable");
+  command->add_option("--config", o.config, "Planner config file (default: data/config/planner.yaml)");
+  command->add_option("--time-limit", o.time_limit, "Simulated seconds after which the run is stopped")
+      ->check(CLI::PositiveNumber);
+  command->callback([&exit_code] { exit_code = run_command(options()); });
+}
+
+}  // namespace
+
+ERRAND_COMMAND(run, setup);
