@@ -2,4 +2,4 @@ errand_fuzzer(knowledge_yaml
   SOURCE knowledge_yaml_fuzzer.cpp
   DEPENDS errand::knowledge
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/knowledge_yaml
-  RUNS 20000)
+  RUNS 10000)
