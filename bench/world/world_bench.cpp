@@ -1,7 +1,8 @@
 // Speed of the semantic map's questions and files:
 //   - the room containing a point on a generated 10 000-room world, through the R-tree of room
 //     boxes and Boost.Geometry covered_by, against a linear even-odd scan over every room polygon
-//     (the thesis's algorithm 1); the ratio of the two is printed at the end of the run;
+//     (the thesis's algorithm 1), both a full scan that answers what room_at answers (lowest id
+//     on shared walls) and one that stops at the first hit; the ratios are printed at the end;
 //   - validating that world (room overlaps through the R-tree);
 //   - applying an update batch;
 //   - loading a small world folder, and data/worlds/incheon2026 when it is there.
@@ -95,7 +96,27 @@ void BM_RoomAtRTree(benchmark::State& state) {
 }
 BENCHMARK(BM_RoomAtRTree);
 
+// The same question as room_at: every room is tested, and the lowest id among the rooms that
+// hold the point wins.
 void BM_RoomAtLinearEvenOdd(benchmark::State& state) {
+  const auto& rooms = big_world().semantic().rooms;
+  const auto& points = query_points();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Point2 p = points[i++ & 4095];
+    const Room* found = nullptr;
+    for (const Room& room : rooms) {
+      if ((found == nullptr || room.id < found->id) && even_odd_inside(room.outline, p)) found = &room;
+    }
+    benchmark::DoNotOptimize(found);
+  }
+  state.counters["rooms"] = static_cast<double>(rooms.size());
+}
+BENCHMARK(BM_RoomAtLinearEvenOdd);
+
+// A scan that stops at the first room holding the point (no rule for shared walls): on average
+// it tests half of the rooms.
+void BM_RoomAtLinearEvenOddFirstHit(benchmark::State& state) {
   const auto& rooms = big_world().semantic().rooms;
   const auto& points = query_points();
   std::size_t i = 0;
@@ -112,7 +133,7 @@ void BM_RoomAtLinearEvenOdd(benchmark::State& state) {
   }
   state.counters["rooms"] = static_cast<double>(rooms.size());
 }
-BENCHMARK(BM_RoomAtLinearEvenOdd);
+BENCHMARK(BM_RoomAtLinearEvenOddFirstHit);
 
 void BM_Validate10000Rooms(benchmark::State& state) {
   const World& world = big_world();
@@ -178,16 +199,19 @@ void BM_LoadIncheonWorld(benchmark::State& state) {
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) times_[run.benchmark_name()] = run.GetAdjustedRealTime();
+    for (const Run& run : runs) times_[run.benchmark_name()] = run.GetAdjustedCPUTime();  // CPU time: steadier on a shared machine
     ConsoleReporter::ReportRuns(runs);
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
     auto tree = times_.find("BM_RoomAtRTree");
-    auto scan = times_.find("BM_RoomAtLinearEvenOdd");
-    if (tree != times_.end() && scan != times_.end() && tree->second > 0.0) {
-      std::printf("room_at on %zu rooms: R-tree %.3g ns, linear even-odd scan %.3g ns, speed-up %.0fx (goal: at least 100x)\n",
-                  big_world().semantic().rooms.size(), tree->second, scan->second, scan->second / tree->second);
+    if (tree == times_.end() || !(tree->second > 0.0)) return;
+    for (const char* scan_name : {"BM_RoomAtLinearEvenOdd", "BM_RoomAtLinearEvenOddFirstHit"}) {
+      auto scan = times_.find(scan_name);
+      if (scan == times_.end()) continue;
+      std::printf("room_at on %zu rooms: R-tree %.3g ns CPU, %s %.3g ns CPU: speed-up %.0fx (goal: at least 100x)\n",
+                  big_world().semantic().rooms.size(), tree->second, scan_name, scan->second,
+                  scan->second / tree->second);
     }
   }
 

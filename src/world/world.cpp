@@ -7,6 +7,8 @@
 #include <queue>
 #include <set>
 
+#include <boost/iterator/function_output_iterator.hpp>
+
 #include "errand/common/text.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
 #include "world_index.hpp"
@@ -225,13 +227,24 @@ std::optional<EntityRef> World::find(std::string_view word, std::optional<Entity
 
 // --- Space --------------------------------------------------------------------------------
 
+namespace {
+
+// Calls visit(index of room) for every room whose bounding box holds the point. query() with an
+// output iterator avoids the type-erased qbegin() iterators, several times slower here.
+template <typename Tree, typename Visit>
+void for_room_boxes_at(const Tree& tree, Point2 point, Visit visit) {
+  tree.query(boost::geometry::index::intersects(detail::to_boost(point)),
+             boost::make_function_output_iterator([&](const auto& entry) { visit(entry.second); }));
+}
+
+}  // namespace
+
 std::vector<const Room*> World::rooms_at(Point2 point) const {
   std::vector<const Room*> result;
   if (!std::isfinite(point.x) || !std::isfinite(point.y)) return result;
-  for (auto it = index_->room_tree.qbegin(bgi::intersects(detail::to_boost(point))); it != index_->room_tree.qend(); ++it) {
-    const Room& candidate = map_.rooms[it->second];
-    if (boost::geometry::covered_by(detail::to_boost(point), index_->room_shapes[it->second])) result.push_back(&candidate);
-  }
+  for_room_boxes_at(index_->room_tree, point, [&](std::size_t i) {
+    if (boost::geometry::covered_by(detail::to_boost(point), index_->room_shapes[i])) result.push_back(&map_.rooms[i]);
+  });
   std::sort(result.begin(), result.end(), [](const Room* a, const Room* b) { return a->id < b->id; });
   return result;
 }
@@ -239,13 +252,13 @@ std::vector<const Room*> World::rooms_at(Point2 point) const {
 const Room* World::room_at(Point2 point) const {
   const Room* best = nullptr;
   if (!std::isfinite(point.x) || !std::isfinite(point.y)) return best;
-  for (auto it = index_->room_tree.qbegin(bgi::intersects(detail::to_boost(point))); it != index_->room_tree.qend(); ++it) {
-    const Room& candidate = map_.rooms[it->second];
+  for_room_boxes_at(index_->room_tree, point, [&](std::size_t i) {
+    const Room& candidate = map_.rooms[i];
     if ((best == nullptr || candidate.id < best->id) &&
-        boost::geometry::covered_by(detail::to_boost(point), index_->room_shapes[it->second])) {
+        boost::geometry::covered_by(detail::to_boost(point), index_->room_shapes[i])) {
       best = &candidate;
     }
-  }
+  });
   return best;
 }
 
