@@ -10,6 +10,15 @@ version: 1
 # where things stand.
 home_door_names: [entrance, exit, front door, back door, main door, main entrance, garden door, way out]
 
+# What people look like (knowledge-base names; names it does not know are left out with a note).
+# Listed here rather than taken from the whole knowledge base so that adding a category there
+# does not reshuffle the people of every shipped world.
+people:
+  poses: [sitting, standing, lying]
+  gestures: [waving, raising_left_arm, raising_right_arm, pointing_left, pointing_right]
+  garments: [t shirt, shirt, blouse, sweater, coat, jacket]
+  colors: [black, white, gray, red, orange, yellow, green, blue, purple, pink, brown]
+
 # Objects: bounding box in metres (length >= width, height free) and weight in kilograms.
 objects:
   grippable_object: {length: [0.06, 0.20], width: [0.04, 0.12], height: [0.03, 0.20], weight: [0.05, 0.90]}

@@ -251,7 +251,8 @@ void add_doors(FloorPlan& plan, double door_width, double extra_door_chance, Ran
     const WallSegment& wall = walls.front();
     double length = wall.length();
     double margin = std::min(0.6, std::max(0.0, (length - door_width) / 2));
-    double start = random.uniform(margin, std::max(margin, length - margin - door_width));
+    // Centimetres, so that the files errand writes stay readable.
+    double start = std::round(random.uniform(margin, std::max(margin, length - margin - door_width)) * 100) / 100;
     Point2 direction{(wall.to.x - wall.from.x) / length, (wall.to.y - wall.from.y) / length};
     WallSegment passage{{wall.from.x + direction.x * start, wall.from.y + direction.y * start},
                         {wall.from.x + direction.x * (start + door_width), wall.from.y + direction.y * (start + door_width)}};
@@ -357,7 +358,8 @@ std::vector<std::optional<Polygon>> place_along_walls(const Polygon& room_outlin
                                    [&](const Box2& other) { return boxes_overlap(inflated(other, options.clearance), box); });
         if (blocked) continue;
         taken.push_back(box);
-        placed[i] = box_polygon(box);
+        auto millimetres = [](double v) { return std::round(v * 1000) / 1000; };
+        placed[i] = box_polygon({{millimetres(box.min.x), millimetres(box.min.y)}, {millimetres(box.max.x), millimetres(box.max.y)}});
         break;
       }
     }

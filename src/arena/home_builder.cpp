@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 #include <stdexcept>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "errand/arena/home_grid.hpp"
@@ -175,6 +176,8 @@ std::vector<std::string> leaf_categories(const knowledge::KnowledgeBase& knowled
 
 Point2 box_centre(const Box2& box) { return {(box.min.x + box.max.x) / 2, (box.min.y + box.max.y) / 2}; }
 
+double millimetres(double value) { return std::round(value * 1000) / 1000; }
+
 // Objects on a location: spread along its longer side.
 std::vector<Point2> spots_on(const Polygon& footprint, std::size_t count) {
   Box2 box = world::bounding_box(footprint);
@@ -184,7 +187,8 @@ std::vector<Point2> spots_on(const Polygon& footprint, std::size_t count) {
   std::vector<Point2> spots;
   for (std::size_t k = 0; k < count; ++k) {
     double offset = -span / 2 + span * (static_cast<double>(k) + 0.5) / static_cast<double>(count);
-    spots.push_back(along_x ? Point2{centre.x + offset, centre.y} : Point2{centre.x, centre.y + offset});
+    Point2 spot = along_x ? Point2{centre.x + offset, centre.y} : Point2{centre.x, centre.y + offset};
+    spots.push_back({millimetres(spot.x), millimetres(spot.y)});
   }
   return spots;
 }
@@ -307,7 +311,7 @@ class HomeAssembler {
   }
 
   // Placeable locations where objects of the category usually go, else every placeable one.
-  std::vector<std::size_t> candidates_for(const std::string& category) {
+  const std::vector<std::size_t>& candidates_for(const std::string& category) {
     auto cached = candidates_.find(category);
     if (cached != candidates_.end()) return cached->second;
     std::vector<std::size_t> preferred;
@@ -319,8 +323,7 @@ class HomeAssembler {
       }
     }
     if (preferred.empty()) preferred = placeable_;
-    candidates_[category] = preferred;
-    return preferred;
+    return candidates_[category] = std::move(preferred);
   }
 
   void add_objects() {
@@ -329,8 +332,8 @@ class HomeAssembler {
     }
     Random random(options_.seed ^ 0x6f626a656374ULL);
     std::vector<std::vector<std::size_t>> on_location(home_.map.locations.size());
-    std::map<std::string, std::set<std::int64_t>> weights_taken;  // grams, per category
-    std::map<std::string, std::set<std::int64_t>> volumes_taken;  // cubic millimetres, per category
+    std::map<std::string, TieCounts> weights_taken;  // grams, per category
+    std::map<std::string, TieCounts> volumes_taken;  // cubic millimetres, per category
     for (const auto& recipe : recipe_.objects) {
       world::Object object;
       object.id = ids_.make(recipe.name);
@@ -338,12 +341,12 @@ class HomeAssembler {
       object.category = recipe.category;
       if (auto properties = properties_.object_properties(recipe.category, knowledge_)) {
         auto [size, weight] = size_and_weight_for(recipe.name, *properties);
-        make_unique(weight, 0.001, weights_taken[recipe.category]);
-        make_unique_volume(size, volumes_taken[recipe.category]);
+        break_weight_tie(weight, weights_taken[recipe.category]);
+        break_volume_tie(size, volumes_taken[recipe.category]);
         object.size = size;
         object.weight = weight;
       }
-      auto candidates = candidates_for(recipe.category);
+      const auto& candidates = candidates_for(recipe.category);
       if (candidates.empty()) {
         // A home without placeable furniture: the object lies in the middle of the first room.
         object.placement.position = world::interior_point(home_.map.rooms.front().outline);
@@ -366,25 +369,28 @@ class HomeAssembler {
     }
   }
 
-  static void make_unique(double& value, double unit, std::set<std::int64_t>& taken) {
-    auto key = static_cast<std::int64_t>(std::llround(value / unit));
-    while (taken.count(key) != 0) ++key;
-    taken.insert(key);
-    value = static_cast<double>(key) * unit;
+  // Two objects of one category never weigh the same, nor have the same volume, so that "the
+  // heaviest drink" has one answer: an equal value gets a few micro-units more, one per earlier
+  // object with that value (constant time, so homes of 100 000 objects stay quick).
+  using TieCounts = std::unordered_map<std::int64_t, std::int64_t>;
+  static void break_weight_tie(double& weight, TieCounts& counts) {
+    auto& earlier = counts[std::llround(weight * 1000)];
+    weight = std::round((weight + static_cast<double>(earlier) * 1e-6) * 1e6) / 1e6;
+    ++earlier;
   }
-
-  static void make_unique_volume(world::Size3& size, std::set<std::int64_t>& taken) {
-    auto key = [&] { return static_cast<std::int64_t>(std::llround(size.volume() * 1e9)); };
-    while (taken.count(key()) != 0) size.height = std::round((size.height + 0.001) * 1000) / 1000;
-    taken.insert(key());
+  static void break_volume_tie(world::Size3& size, TieCounts& counts) {
+    auto& earlier = counts[std::llround(size.volume() * 1e9)];
+    size.height = std::round((size.height + static_cast<double>(earlier) * 1e-6) * 1e6) / 1e6;
+    ++earlier;
   }
 
   void add_people() {
     if (recipe_.people.empty()) return;
-    auto poses = leaf_categories(knowledge_, "pose", false);
-    auto gestures = leaf_categories(knowledge_, "gesture", false);
-    auto garments = leaf_categories(knowledge_, "garment", true);
-    auto colors = leaf_categories(knowledge_, "color", false);
+    const auto& looks_table = properties_.people;
+    auto poses = looks(looks_table.poses, "pose", false);
+    auto gestures = looks(looks_table.gestures, "gesture", false);
+    auto garments = looks(looks_table.garments, "garment", true);
+    auto colors = looks(looks_table.colors, "color", false);
     if (poses.empty() || gestures.empty() || garments.empty() || colors.empty()) {
       note("people_without_looks", recipe_.name,
            "the knowledge base lists no poses, gestures, garments or colours; people get none");
@@ -414,6 +420,23 @@ class HomeAssembler {
     }
   }
 
+  // The listed names the knowledge base knows below `root` (as it names them), else all its
+  // leaf categories there.
+  std::vector<std::string> looks(const std::vector<std::string>& listed, std::string_view root, bool singular) {
+    if (listed.empty()) return leaf_categories(knowledge_, root, singular);
+    std::vector<std::string> names;
+    auto root_id = knowledge_.find_by_name(root);
+    for (const auto& word : listed) {
+      auto id = knowledge_.find(word);
+      if (!id || !root_id || !knowledge_.is_a(*id, *root_id)) {
+        note("unknown_look", word, "'" + word + "' is no " + std::string(root) + " of the knowledge base; left out");
+        continue;
+      }
+      names.push_back(singular ? knowledge_.singular(*id) : knowledge_.name(*id));
+    }
+    return names;
+  }
+
   // A free spot in the room for the person, next to one of its pieces of furniture when it has
   // some; false when the room has no free spot at all.
   bool stand_in_room(world::Person& person, std::size_t room, Random& random) {
@@ -426,9 +449,10 @@ class HomeAssembler {
     const double step = std::max(0.25, home_.grid.resolution());
     std::optional<Point2> best;
     double best_distance = 0;
-    for (double y = box.min.y + step / 2; y < box.max.y; y += step) {
-      for (double x = box.min.x + step / 2; x < box.max.x; x += step) {
-        Point2 spot{x, y};
+    for (std::size_t row = 0; box.min.y + (static_cast<double>(row) + 0.5) * step < box.max.y; ++row) {
+      for (std::size_t column = 0; box.min.x + (static_cast<double>(column) + 0.5) * step < box.max.x; ++column) {
+        Point2 spot{millimetres(box.min.x + (static_cast<double>(column) + 0.5) * step),
+                    millimetres(box.min.y + (static_cast<double>(row) + 0.5) * step)};
         double distance = target ? world::distance_to_area(home_.map.locations[*target].footprint, spot)
                                  : world::distance(spot, goal);
         if (best && distance >= best_distance) continue;

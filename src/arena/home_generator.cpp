@@ -65,8 +65,9 @@ double rounded(double value) { return std::round(value * 10) / 10; }
 
 }  // namespace
 
-GeneratorVocabulary parse_generator_vocabulary(std::string_view yaml, const std::string& file,
-                                               const knowledge::KnowledgeBase& knowledge) {
+namespace {
+GeneratorVocabulary read_vocabulary(std::string_view yaml, const std::string& file,
+                                    const knowledge::KnowledgeBase& knowledge) {
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml));
@@ -126,6 +127,18 @@ GeneratorVocabulary parse_generator_vocabulary(std::string_view yaml, const std:
     vocabulary.object_categories.push_back(std::move(kind));
   }
   return vocabulary;
+}
+
+}  // namespace
+
+GeneratorVocabulary parse_generator_vocabulary(std::string_view yaml, const std::string& file,
+                                               const knowledge::KnowledgeBase& knowledge) {
+  try {
+    return read_vocabulary(yaml, file, knowledge);
+  } catch (const YAML::Exception& error) {
+    throw LoadError(SourceLocation{file, error.mark.line >= 0 ? static_cast<std::size_t>(error.mark.line) + 1 : 0, 0},
+                    error.msg);
+  }
 }
 
 GeneratorVocabulary default_generator_vocabulary(const knowledge::KnowledgeBase& knowledge) {

@@ -71,7 +71,8 @@ double pick(std::string_view name, std::string_view property, const Range& range
 
 }  // namespace
 
-PropertyTable parse_property_table(std::string_view yaml, const std::string& file) {
+namespace {
+PropertyTable read_property_table(std::string_view yaml, const std::string& file) {
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml));
@@ -86,6 +87,22 @@ PropertyTable parse_property_table(std::string_view yaml, const std::string& fil
       if (!name.IsScalar()) fail(file, name, "home_door_names must be a list of names");
       table.home_door_names.push_back(name.Scalar());
     }
+  }
+  if (const auto people = root["people"]; people.IsDefined()) {
+    if (!people.IsMap()) fail(file, people, "people must map poses, gestures, garments and colors to lists");
+    auto list = [&](const char* key, std::vector<std::string>& out) {
+      const auto node = people[key];
+      if (!node.IsDefined()) return;
+      if (!node.IsSequence()) fail(file, node, std::string("people.") + key + " must be a list of names");
+      for (const auto& item : node) {
+        if (!item.IsScalar()) fail(file, item, std::string("people.") + key + " must be a list of names");
+        out.push_back(item.Scalar());
+      }
+    };
+    list("poses", table.people.poses);
+    list("gestures", table.people.gestures);
+    list("garments", table.people.garments);
+    list("colors", table.people.colors);
   }
   if (const auto objects = root["objects"]; objects.IsDefined()) {
     if (!objects.IsMap()) fail(file, objects, "objects must map categories to sizes and weights");
@@ -112,6 +129,18 @@ PropertyTable parse_property_table(std::string_view yaml, const std::string& fil
     }
   }
   return table;
+}
+
+}  // namespace
+
+PropertyTable parse_property_table(std::string_view yaml, const std::string& file) {
+  try {
+    return read_property_table(yaml, file);
+  } catch (const YAML::Exception& error) {
+    // A value of the wrong shape deep inside (a list where a name belongs).
+    throw LoadError(SourceLocation{file, error.mark.line >= 0 ? static_cast<std::size_t>(error.mark.line) + 1 : 0, 0},
+                    error.msg);
+  }
 }
 
 PropertyTable load_property_table(const std::filesystem::path& file) {

@@ -23,19 +23,19 @@ doors:
     name: door between bedroom and kitchen
     category: doorway
     rooms: [bedroom, kitchen]
-    passage: [[4, 1.5707295269496866], [4, 2.4707295269496865]]
+    passage: [[4, 1.57], [4, 2.47]]
     open: true
   - id: door_kitchen_living_room
     name: door between kitchen and living room
     category: doorway
     rooms: [kitchen, living_room]
-    passage: [[6.200411540748162, 5.5], [5.300411540748161, 5.5]]
+    passage: [[6.2, 5.5], [5.3, 5.5]]
     open: true
   - id: door_laundry_living_room
     name: door between laundry and living room
     category: doorway
     rooms: [laundry, living_room]
-    passage: [[4, 6.665799036670316], [4, 7.565799036670316]]
+    passage: [[4, 6.67], [4, 7.57]]
     open: true
 locations:
   - id: bed
@@ -70,7 +70,7 @@ locations:
     name: refrigerator
     category: refrigerator
     room: kitchen
-    footprint: [[8.7, 0.1], [9.4, 0.1], [9.4, 0.7999999999999999], [8.7, 0.7999999999999999]]
+    footprint: [[8.7, 0.1], [9.4, 0.1], [9.4, 0.8], [8.7, 0.8]]
     placeable: false
     volumes: [in]
   - id: counter
@@ -91,7 +91,7 @@ locations:
     name: cooking table
     category: table
     room: kitchen
-    footprint: [[5.6000000000000005, 0.1], [6.800000000000001, 0.1], [6.800000000000001, 0.7999999999999999], [5.6000000000000005, 0.7999999999999999]]
+    footprint: [[5.6, 0.1], [6.8, 0.1], [6.8, 0.8], [5.6, 0.8]]
     placeable: true
     volumes: [on]
   - id: dishwasher
@@ -105,14 +105,14 @@ locations:
     name: kitchen trash bin
     category: trash_bin
     room: kitchen
-    footprint: [[6.699999999999999, 5], [7.1, 5], [7.1, 5.4], [6.699999999999999, 5.4]]
+    footprint: [[6.7, 5], [7.1, 5], [7.1, 5.4], [6.7, 5.4]]
     placeable: false
     volumes: [in]
   - id: dinner_table
     name: dinner table
     category: dining_table
     room: kitchen
-    footprint: [[8.5, 2.400000000000001], [9.4, 2.400000000000001], [9.4, 4.000000000000001], [8.5, 4.000000000000001]]
+    footprint: [[8.5, 2.4], [9.4, 2.4], [9.4, 4], [8.5, 4]]
     placeable: true
     volumes: [on]
   - id: laundry_table
@@ -147,7 +147,7 @@ locations:
     name: tv stand
     category: tv_stand
     room: living_room
-    footprint: [[6.500000000000001, 5.6], [7.9, 5.6], [7.9, 6.05], [6.500000000000001, 6.05]]
+    footprint: [[6.4, 5.6], [7.8, 5.6], [7.8, 6.05], [6.4, 6.05]]
     placeable: true
     volumes: [on]
   - id: sofa
@@ -183,35 +183,35 @@ objects:
     size: [0.382, 0.232, 0.079]
     weight: 0.247
     on: laundry_table
-    position: [0.268, 5.949999999999999]
+    position: [0.268, 5.95]
   - id: grey_shirt
     name: grey shirt
     category: fabric
     size: [0.444, 0.202, 0.077]
     weight: 0.355
     on: laundry_table
-    position: [0.48400000000000004, 5.949999999999999]
+    position: [0.484, 5.95]
   - id: blue_shirt
     name: blue shirt
     category: fabric
     size: [0.41600000000000004, 0.28800000000000003, 0.06]
     weight: 0.435
     on: laundry_table
-    position: [0.7000000000000001, 5.949999999999999]
+    position: [0.7, 5.95]
   - id: black_shirt
     name: black shirt
     category: fabric
-    size: [0.302, 0.258, 0.051000000000000004]
+    size: [0.302, 0.258, 0.051]
     weight: 0.305
     on: laundry_table
-    position: [0.916, 5.949999999999999]
+    position: [0.916, 5.95]
   - id: hand_towel
     name: hand towel
     category: fabric
     size: [0.41500000000000004, 0.253, 0.079]
     weight: 0.422
     on: laundry_table
-    position: [1.1320000000000001, 5.949999999999999]
+    position: [1.132, 5.95]
   - id: rubiks_cube
     name: rubiks cube
     category: toy
@@ -239,63 +239,63 @@ objects:
     size: [0.082, 0.066, 0.077]
     weight: 0.185
     on: dinner_table
-    position: [8.95, 2.600000000000001]
+    position: [8.95, 2.6]
   - id: peach
     name: peach
     category: fruit
     size: [0.11800000000000001, 0.074, 0.056]
     weight: 0.123
     on: dinner_table
-    position: [8.95, 2.840000000000001]
+    position: [8.95, 2.84]
   - id: mangostane
     name: mangostane
     category: fruit
-    size: [0.079, 0.068, 0.07200000000000001]
+    size: [0.079, 0.068, 0.072]
     weight: 0.294
     on: dinner_table
-    position: [8.95, 3.080000000000001]
+    position: [8.95, 3.08]
   - id: lemon
     name: lemon
     category: fruit
     size: [0.114, 0.06, 0.081]
     weight: 0.083
     on: dinner_table
-    position: [8.95, 3.320000000000001]
+    position: [8.95, 3.32]
   - id: yellow_bellpepper
     name: yellow bellpepper
     category: fruit
     size: [0.097, 0.088, 0.066]
     weight: 0.186
     on: dinner_table
-    position: [8.95, 3.560000000000001]
+    position: [8.95, 3.56]
   - id: red_bellpepper
     name: red bellpepper
     category: fruit
     size: [0.111, 0.053, 0.053]
     weight: 0.076
     on: dinner_table
-    position: [8.95, 3.800000000000001]
+    position: [8.95, 3.8]
   - id: instant_noodles
     name: instant noodles
     category: food
     size: [0.135, 0.07100000000000001, 0.188]
     weight: 0.747
     on: coffee_table
-    position: [8.675, 8.600000000000001]
+    position: [8.675, 8.6]
   - id: cornflakes
     name: cornflakes
     category: food
     size: [0.179, 0.082, 0.107]
-    weight: 0.34600000000000003
+    weight: 0.346
     on: coffee_table
-    position: [9.125, 8.600000000000001]
+    position: [9.125, 8.6]
   - id: coke
     name: coke
     category: drink
     size: [0.082, 0.065, 0.306]
     weight: 1.427
     on: cabinet
-    position: [4.239999999999999, 0.35]
+    position: [4.24, 0.35]
   - id: red_bull
     name: red bull
     category: drink
@@ -316,7 +316,7 @@ objects:
     size: [0.08700000000000001, 0.085, 0.184]
     weight: 0.671
     on: cabinet
-    position: [4.779999999999999, 0.35]
+    position: [4.78, 0.35]
   - id: pepsi
     name: pepsi
     category: drink
@@ -330,70 +330,70 @@ objects:
     size: [0.171, 0.041, 0.155]
     weight: 0.786
     on: cooking_table
-    position: [5.840000000000001, 0.44999999999999996]
+    position: [5.84, 0.45]
   - id: sponge
     name: sponge
     category: cleaning_supply
     size: [0.056, 0.048, 0.202]
     weight: 0.368
     on: cooking_table
-    position: [6.200000000000001, 0.44999999999999996]
+    position: [6.2, 0.45]
   - id: toothpaste
     name: toothpaste
     category: cleaning_supply
     size: [0.105, 0.08600000000000001, 0.032]
     weight: 0.658
     on: cooking_table
-    position: [6.560000000000001, 0.44999999999999996]
+    position: [6.56, 0.45]
   - id: cup
     name: cup
     category: dish
     size: [0.23800000000000002, 0.231, 0.091]
-    weight: 0.23900000000000002
+    weight: 0.239
     in: dishwasher
-    position: [9.100000000000001, 1.375]
+    position: [9.1, 1.375]
   - id: spoon
     name: spoon
     category: dish
     size: [0.1, 0.07, 0.094]
     weight: 0.093
     in: dishwasher
-    position: [9.100000000000001, 1.465]
+    position: [9.1, 1.465]
   - id: plate
     name: plate
     category: dish
-    size: [0.22, 0.177, 0.08700000000000001]
+    size: [0.22, 0.177, 0.087]
     weight: 0.254
     in: dishwasher
-    position: [9.100000000000001, 1.5550000000000002]
+    position: [9.1, 1.555]
   - id: knife
     name: knife
     category: dish
     size: [0.203, 0.17300000000000001, 0.02]
     weight: 0.17
     in: dishwasher
-    position: [9.100000000000001, 1.645]
+    position: [9.1, 1.645]
   - id: fork
     name: fork
     category: dish
-    size: [0.27, 0.112, 0.051000000000000004]
+    size: [0.27, 0.112, 0.051]
     weight: 0.376
     in: dishwasher
-    position: [9.100000000000001, 1.735]
+    position: [9.1, 1.735]
   - id: bowl
     name: bowl
     category: dish
     size: [0.224, 0.185, 0.038]
     weight: 0.452
     in: dishwasher
-    position: [9.100000000000001, 1.8250000000000002]
+    position: [9.1, 1.825]
 people:
   - id: adel
     name: Adel
     category: person
     pose: standing
     clothing:
-      - {color: black, garment: blouse}
+      - {color: pink, garment: blouse}
     position: [2.875, 5.125, 0.032]
     at: coat_rack
   - id: angel
@@ -402,8 +402,8 @@ people:
     pose: lying
     gesture: pointing_right
     clothing:
-      - {color: yellow, garment: jacket}
-    position: [7.125, 0.375, 3.061]
+      - {color: purple, garment: jacket}
+    position: [5.625, 1.125, -0.865]
     at: cooking_table
   - id: axel
     name: Axel
@@ -411,7 +411,7 @@ people:
     pose: lying
     gesture: raising_right_arm
     clothing:
-      - {color: yellow, garment: shirt}
+      - {color: gray, garment: shirt}
     position: [2.875, 5.625, 0.363]
     at: washing_machine
   - id: charlie
@@ -420,15 +420,15 @@ people:
     pose: lying
     gesture: pointing_right
     clothing:
-      - {color: gold, garment: jacket}
-    position: [8.125, 6.375, 0.266]
+      - {color: red, garment: jacket}
+    position: [8.125, 5.875, 0.721]
     at: sofa
   - id: jane
     name: Jane
     category: person
     pose: sitting
     clothing:
-      - {color: brown, garment: sweater}
+      - {color: pink, garment: sweater}
     position: [0.375, 1.875, -0.977]
     at: bed
   - id: jules
@@ -437,8 +437,8 @@ people:
     pose: lying
     gesture: waving
     clothing:
-      - {color: green, garment: shirt}
-    position: [5.625, 1.125, -0.865]
+      - {color: blue, garment: shirt}
+    position: [6.625, 1.125, -2.133]
     at: cooking_table
   - id: morgan
     name: Morgan
@@ -446,7 +446,7 @@ people:
     pose: standing
     gesture: pointing_left
     clothing:
-      - {color: white, garment: trousers}
+      - {color: yellow, garment: blouse}
     position: [3.125, 8.125, 1.125]
     at: shelf
   - id: paris
@@ -455,8 +455,8 @@ people:
     pose: sitting
     gesture: pointing_right
     clothing:
-      - {color: beige, garment: blouse}
-    position: [8.125, 7.375, -0.754]
+      - {color: blue, garment: blouse}
+    position: [8.125, 6.875, -0.322]
     at: sofa
   - id: robin
     name: Robin
@@ -464,7 +464,7 @@ people:
     pose: standing
     gesture: raising_left_arm
     clothing:
-      - {color: gray, garment: skirt}
+      - {color: blue, garment: shirt}
     position: [1.375, 1.875, -1.821]
     at: bed
   - id: simone
@@ -473,6 +473,6 @@ people:
     pose: standing
     gesture: pointing_right
     clothing:
-      - {color: brown, garment: coat}
+      - {color: gray, garment: coat}
     position: [6.375, 5.125, 0.142]
     at: kitchen_trash_bin

@@ -31,31 +31,31 @@ doors:
     name: door between reception and therapy room
     category: doorway
     rooms: [reception, therapy_room]
-    passage: [[2.5716657403330228, 3.5], [1.6716657403330224, 3.5]]
+    passage: [[2.5700000000000003, 3.5], [1.67, 3.5]]
     open: true
   - id: door_dining_hall_lounge
     name: door between dining hall and lounge
     category: doorway
     rooms: [dining_hall, lounge]
-    passage: [[8, 0.8338489847967714], [8, 1.7338489847967713]]
+    passage: [[8, 0.83], [8, 1.73]]
     open: true
   - id: door_lounge_staff_room
     name: door between lounge and staff room
     category: doorway
     rooms: [lounge, staff_room]
-    passage: [[10.173864183582939, 3.5], [9.273864183582939, 3.5]]
+    passage: [[10.17, 3.5], [9.27, 3.5]]
     open: true
   - id: door_therapy_room_pharmacy
     name: door between therapy room and pharmacy
     category: doorway
     rooms: [therapy_room, pharmacy]
-    passage: [[4, 5.24149081671534], [4, 6.14149081671534]]
+    passage: [[4, 5.24], [4, 6.140000000000001]]
     open: true
   - id: door_pharmacy_staff_room
     name: door between pharmacy and staff room
     category: doorway
     rooms: [pharmacy, staff_room]
-    passage: [[8, 5.054386962732824], [8, 5.954386962732824]]
+    passage: [[8, 5.05], [8, 5.95]]
     open: true
 locations:
   - id: reception_desk
@@ -97,7 +97,7 @@ locations:
     name: tea trolley
     category: surface_artifact
     room: dining_hall
-    footprint: [[4.799999999999999, 2.8], [5.799999999999999, 2.8], [5.799999999999999, 3.4], [4.799999999999999, 3.4]]
+    footprint: [[4.8, 2.8], [5.8, 2.8], [5.8, 3.4], [4.8, 3.4]]
     placeable: true
     volumes: [on]
   - id: dining_hall_trash_bin
@@ -196,68 +196,68 @@ objects:
     size: [0.108, 0.067, 0.041]
     weight: 0.19
     on: pill_cabinet
-    position: [4.239999999999999, 3.8499999999999996]
+    position: [4.24, 3.85]
   - id: cough_syrup
     name: cough syrup
     category: medicine
     size: [0.073, 0.042, 0.13]
     weight: 0.088
     on: pill_cabinet
-    position: [4.42, 3.8499999999999996]
+    position: [4.42, 3.85]
   - id: vitamin_box
     name: vitamin box
     category: medicine
     size: [0.077, 0.062, 0.131]
     weight: 0.217
     on: pill_cabinet
-    position: [4.6, 3.8499999999999996]
+    position: [4.6, 3.85]
   - id: eye_drops
     name: eye drops
     category: medicine
     size: [0.08600000000000001, 0.067, 0.098]
     weight: 0.108
     on: pill_cabinet
-    position: [4.779999999999999, 3.8499999999999996]
+    position: [4.78, 3.85]
   - id: bandage_roll
     name: bandage roll
     category: medicine
     size: [0.098, 0.035, 0.148]
     weight: 0.139
     on: pill_cabinet
-    position: [4.96, 3.8499999999999996]
+    position: [4.96, 3.85]
   - id: orange_juice
     name: orange juice
     category: beverage
     size: [0.074, 0.073, 0.261]
     weight: 1.158
     on: dining_table
-    position: [6.499999999999999, 2.95]
+    position: [6.5, 2.95]
   - id: green_tea
     name: green tea
     category: beverage
     size: [0.097, 0.082, 0.27]
     weight: 1.476
     on: dining_table
-    position: [6.739999999999999, 2.95]
+    position: [6.74, 2.95]
   - id: water_bottle
     name: water bottle
     category: beverage
     size: [0.099, 0.079, 0.232]
     weight: 1.123
     on: dining_table
-    position: [6.9799999999999995, 2.95]
+    position: [6.98, 2.95]
   - id: soda_can
     name: soda can
     category: beverage
-    size: [0.073, 0.064, 0.23900000000000002]
+    size: [0.073, 0.064, 0.239]
     weight: 1.302
     on: dining_table
     position: [7.22, 2.95]
   - id: hot_cocoa
     name: hot cocoa
     category: beverage
-    size: [0.096, 0.082, 0.20400000000000001]
-    weight: 0.47600000000000003
+    size: [0.096, 0.082, 0.204]
+    weight: 0.476
     on: dining_table
     position: [7.46, 2.95]
   - id: pudding_cup
@@ -266,12 +266,12 @@ objects:
     size: [0.19, 0.125, 0.096]
     weight: 0.244
     on: serving_counter
-    position: [4.351999999999999, 0.425]
+    position: [4.352, 0.425]
   - id: brownie
     name: brownie
     category: dessert
-    size: [0.186, 0.116, 0.059000000000000004]
-    weight: 0.41500000000000004
+    size: [0.186, 0.116, 0.059]
+    weight: 0.415
     on: serving_counter
     position: [4.676, 0.425]
   - id: cheesecake
@@ -294,49 +294,49 @@ objects:
     size: [0.224, 0.188, 0.048]
     weight: 0.759
     on: bookcase
-    position: [11.725000000000001, 0.26250000000000007]
+    position: [11.725, 0.263]
   - id: novel
     name: novel
     category: book
     size: [0.278, 0.121, 0.039]
     weight: 1.228
     on: bookcase
-    position: [11.725000000000001, 0.4875000000000001]
+    position: [11.725, 0.488]
   - id: photo_album
     name: photo album
     category: book
-    size: [0.199, 0.197, 0.018000000000000002]
+    size: [0.199, 0.197, 0.018]
     weight: 0.795
     on: bookcase
-    position: [11.725000000000001, 0.7125000000000001]
+    position: [11.725, 0.713]
   - id: atlas
     name: atlas
     category: book
     size: [0.266, 0.217, 0.054]
     weight: 0.907
     on: bookcase
-    position: [11.725000000000001, 0.9375]
+    position: [11.725, 0.938]
   - id: pillowcase
     name: pillowcase
     category: linen
     size: [0.43, 0.372, 0.09]
     weight: 0.535
     on: massage_table
-    position: [0.29500000000000004, 3.95]
+    position: [0.295, 3.95]
   - id: bath_towel
     name: bath towel
     category: linen
     size: [0.539, 0.315, 0.047]
-    weight: 0.28800000000000003
+    weight: 0.288
     on: massage_table
-    position: [0.5650000000000001, 3.95]
+    position: [0.565, 3.95]
   - id: blanket
     name: blanket
     category: linen
     size: [0.503, 0.398, 0.106]
     weight: 0.274
     on: massage_table
-    position: [0.8350000000000001, 3.95]
+    position: [0.835, 3.95]
   - id: napkin
     name: napkin
     category: linen
@@ -350,7 +350,7 @@ objects:
     size: [0.101, 0.07, 0.039]
     weight: 0.246
     on: staff_locker
-    position: [10.525, 3.9000000000000004]
+    position: [10.525, 3.9]
   - id: ballpoint_pen
     name: ballpoint pen
     category: stationery
@@ -364,19 +364,19 @@ objects:
     size: [0.14300000000000002, 0.058, 0.039]
     weight: 0.067
     on: staff_locker
-    position: [10.675, 3.9000000000000004]
+    position: [10.675, 3.9]
   - id: stapler
     name: stapler
     category: stationery
     size: [0.069, 0.063, 0.049]
     weight: 0.061
     on: serving_counter
-    position: [5.648000000000001, 0.425]
+    position: [5.648, 0.425]
   - id: sticky_notes
     name: sticky notes
     category: stationery
     size: [0.132, 0.073, 0.011]
-    weight: 0.23800000000000002
+    weight: 0.238
     on: pharmacy_counter
     position: [7, 6.575]
   - id: hand_soap
@@ -385,28 +385,28 @@ objects:
     size: [0.149, 0.021, 0.058]
     weight: 0.358
     on: staff_locker
-    position: [10.825000000000001, 3.9000000000000004]
+    position: [10.825, 3.9]
   - id: shampoo
     name: shampoo
     category: toiletry
     size: [0.177, 0.036000000000000004, 0.22]
     weight: 0.049
     on: staff_locker
-    position: [10.975, 3.9000000000000004]
+    position: [10.975, 3.9]
   - id: hairbrush
     name: hairbrush
     category: toiletry
     size: [0.07200000000000001, 0.059000000000000004, 0.215]
     weight: 0.441
     on: staff_locker
-    position: [11.125, 3.9000000000000004]
+    position: [11.125, 3.9]
   - id: lip_balm
     name: lip balm
     category: toiletry
     size: [0.153, 0.062, 0.209]
-    weight: 0.20400000000000001
+    weight: 0.204
     on: staff_locker
-    position: [11.275, 3.9000000000000004]
+    position: [11.275, 3.9]
   - id: playing_cards
     name: playing cards
     category: game
@@ -427,14 +427,14 @@ objects:
     size: [0.263, 0.256, 0.058]
     weight: 0.685
     on: card_table
-    position: [8.45, 2.9349999999999996]
+    position: [8.45, 2.935]
   - id: dominoes
     name: dominoes
     category: game
     size: [0.384, 0.164, 0.039]
     weight: 0.589
     on: card_table
-    position: [8.45, 3.2049999999999996]
+    position: [8.45, 3.205]
 people:
   - id: beatrice
     name: Beatrice
@@ -442,7 +442,7 @@ people:
     pose: lying
     gesture: pointing_right
     clothing:
-      - {color: beige, garment: jacket}
+      - {color: white, garment: jacket}
     position: [3.125, 0.375, 0.658]
     at: waiting_bench
   - id: cedric
@@ -451,7 +451,7 @@ people:
     pose: sitting
     gesture: raising_left_arm
     clothing:
-      - {color: orange, garment: sweater}
+      - {color: yellow, garment: sweater}
     position: [6.375, 2.125, 0.85]
     at: dining_table
   - id: dolores
@@ -460,7 +460,7 @@ people:
     pose: standing
     gesture: waving
     clothing:
-      - {color: gray, garment: hat}
+      - {color: green, garment: coat}
     position: [11.125, 0.375, 0.359]
     at: bookcase
   - id: emeka
@@ -469,7 +469,7 @@ people:
     pose: lying
     gesture: waving
     clothing:
-      - {color: green, garment: jacket}
+      - {color: orange, garment: jacket}
     position: [2.875, 3.625, 0.58]
     at: exercise_mat
   - id: farida
@@ -478,7 +478,7 @@ people:
     pose: standing
     gesture: pointing_right
     clothing:
-      - {color: black, garment: sweater}
+      - {color: purple, garment: sweater}
     position: [6.125, 5.875, 0.675]
     at: pharmacy_counter
   - id: gustavo
@@ -487,7 +487,7 @@ people:
     pose: sitting
     gesture: pointing_left
     clothing:
-      - {color: black, garment: sweater}
+      - {color: brown, garment: sweater}
     position: [10.875, 4.875, 0.254]
     at: staff_fridge
   - id: hiroshi
@@ -495,7 +495,7 @@ people:
     category: person
     pose: lying
     clothing:
-      - {color: green, garment: jacket}
+      - {color: purple, garment: jacket}
     position: [1.625, 0.375, 3.088]
     at: reception_desk
   - id: ingrid
@@ -503,15 +503,15 @@ people:
     category: person
     pose: lying
     clothing:
-      - {color: gray, garment: hat}
-    position: [4.375, 2.875, 0.239]
+      - {color: white, garment: coat}
+    position: [4.875, 2.375, 1.041]
     at: tea_trolley
   - id: kwame
     name: Kwame
     category: person
     pose: sitting
     clothing:
-      - {color: pink, garment: shorts}
+      - {color: brown, garment: sweater}
     position: [11.125, 1.375, -0.912]
     at: bookcase
   - id: lucia
@@ -520,6 +520,6 @@ people:
     pose: standing
     gesture: waving
     clothing:
-      - {color: red, garment: t shirt}
+      - {color: blue, garment: t shirt}
     position: [1.625, 3.625, 2.804]
     at: massage_table

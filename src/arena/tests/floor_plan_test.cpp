@@ -160,10 +160,11 @@ TEST(Furnishing, LShapedRoomsKeepPiecesOutOfTheNotch) {
 
 TEST(HomeGrid, HugeHomesGetCoarserCells) {
   EXPECT_DOUBLE_EQ(resolution_for({{0, 0}, {10, 12}}), 0.05);
-  EXPECT_DOUBLE_EQ(resolution_for({{0, 0}, {150, 100}}), 0.1);
-  EXPECT_DOUBLE_EQ(resolution_for({{0, 0}, {450, 430}}), 0.25);
-  double coarse = resolution_for({{0, 0}, {5000, 10}});
-  EXPECT_LE(5002 / coarse, 2000.0);
+  EXPECT_DOUBLE_EQ(resolution_for({{0, 0}, {150, 100}}, 2000), 0.1);
+  EXPECT_DOUBLE_EQ(resolution_for({{0, 0}, {450, 430}}, 2000), 0.25);
+  EXPECT_DOUBLE_EQ(resolution_for({{0, 0}, {450, 430}}), 0.2);
+  double coarse = resolution_for({{0, 0}, {50000, 10}});
+  EXPECT_LE(50002 / coarse, 4000.0);
   EXPECT_GE(wall_thickness_for(0.25), 0.25);
 }
 

@@ -1,8 +1,10 @@
 // The worlds shipped in data/worlds/ are what the importer makes of data/arenas/ today: each is
 // imported again into a temporary folder and compared file by file. When this fails after a
-// change to the importer, regenerate them (docs/arena-import.md, "Shipped worlds").
+// change to the importer, regenerate them (docs/arena-import.md, "Shipped worlds"), for example
+// by running this test with ERRAND_UPDATE_SHIPPED_WORLDS=1, which rewrites them instead.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "errand/arena/robocup_import.hpp"
@@ -18,6 +20,10 @@ void expect_in_sync(const std::string& arena) {
   auto source = data / "arenas" / arena;
   auto shipped = data / "worlds" / arena;
   auto fresh = std::filesystem::temp_directory_path() / ("errand_arena_sync_" + arena + "_" + std::to_string(::getpid()));
+  if (const char* update = std::getenv("ERRAND_UPDATE_SHIPPED_WORLDS"); update != nullptr && std::string(update) == "1") {
+    std::filesystem::remove_all(shipped);
+    write_home_world(shipped, import_robocup(source, source / "location_rooms.json"));
+  }
   std::filesystem::remove_all(fresh);
   write_home_world(fresh, import_robocup(source, source / "location_rooms.json"));
   for (const char* file : {"map.yaml", "map.pgm", "semantic.yaml", "knowledge.yaml"}) {

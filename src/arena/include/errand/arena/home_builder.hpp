@@ -63,7 +63,7 @@ struct LayoutOptions {
   // that does not fit is left out (and reported in notes only when `report_dropped`).
   bool grow_rooms_to_fit = false;
   bool report_dropped = false;
-  std::size_t max_grid_cells = 2000;  // the grid's longer side; coarser cells for bigger homes
+  std::size_t max_grid_cells = 4000;  // the grid's longer side; coarser cells for bigger homes
 };
 
 struct BuiltHome {

@@ -21,7 +21,7 @@ struct HomeGridOptions {
 
 // The coarsest of 5 cm, 10 cm, 20 cm, 25 cm, 50 cm, 1 m ... that keeps the grid within
 // `max_cells` cells on its longer side, so that huge homes keep a grid of sane size.
-[[nodiscard]] double resolution_for(const world::Box2& bounds, std::size_t max_cells = 2000);
+[[nodiscard]] double resolution_for(const world::Box2& bounds, std::size_t max_cells = 4000);
 
 // The walls are as thick as a cell, and at least 10 cm.
 [[nodiscard]] double wall_thickness_for(double resolution);

@@ -32,8 +32,19 @@ struct FurnitureFootprint {
   double depth = 0.5;   // away from the wall
 };
 
+// What people in imported and generated homes look like: each list is drawn from in order of a
+// hash of the person's name. Knowledge-base names; empty lists mean every leaf category under
+// pose, gesture, garment and color in the knowledge base.
+struct PersonLooks {
+  std::vector<std::string> poses;
+  std::vector<std::string> gestures;
+  std::vector<std::string> garments;
+  std::vector<std::string> colors;
+};
+
 struct PropertyTable {
   std::vector<std::string> home_door_names;
+  PersonLooks people;
   std::map<std::string, ObjectProperties> objects;     // by normalized category key
   std::map<std::string, FurnitureFootprint> furniture;  // by normalized category key
 

@@ -1,0 +1,5 @@
+rooms:
+  - {name: kitchen, category: kitchen, furniture: [{name: sink, placeable: true}]}
+object_categories:
+  - {name: cup, objects: [mug]}
+people: [Ann]
