@@ -393,6 +393,13 @@ class PlannerProcess {
 
   void start_next(double now) {
     if (queue_.empty()) return;
+    // A skill server that just started may not be discovered yet: a command waits for one a
+    // few seconds before it is turned down.
+    if (endpoint_->served_types().empty()) {
+      if (!waiting_for_servers_) waiting_for_servers_ = std::chrono::steady_clock::now();
+      if (std::chrono::steady_clock::now() - *waiting_for_servers_ < std::chrono::seconds(5)) return;
+    }
+    waiting_for_servers_.reset();
     current_ = queue_.front();
     queue_.pop_front();
     auto parsed = parser_.parse(current_->text);
@@ -468,6 +475,7 @@ class PlannerProcess {
   std::set<std::uint64_t> abandoned_;
   std::size_t alive_servers_ = 0;
   std::string robot_room_;
+  std::optional<std::chrono::steady_clock::time_point> waiting_for_servers_;
 };
 
 int run_planner(const PlannerOptions& options) {
