@@ -12,7 +12,7 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 ./tests/e2e/run.sh build
 
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
-  -DCMAKE_CXX_COMPILER=clang++ -DERRAND_SANITIZE=ON -DERRAND_FUZZ=ON -DERRAND_BENCH=OFF
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DERRAND_SANITIZE=ON -DERRAND_FUZZ=ON -DERRAND_BENCH=OFF
 cmake --build build-sanitize -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j"$jobs"
