@@ -81,7 +81,8 @@ class RobotBody {
   [[nodiscard]] ArmState arm() const { return arm_; }
   void set_arm(ArmState state) { arm_ = state; }
   [[nodiscard]] const std::string& held_object() const { return held_; }
-  // Takes the object into the hand (the world's placement follows the robot from then on).
+  // Takes the object into the hand; its placement in the world is the robot's position, updated
+  // whenever the base stops (holder_of() says who holds it at any moment).
   void hold(const std::string& object_id);
   // Puts the held object on or in a location.
   void put_held(const std::string& location_id, world::Relation relation);
