@@ -187,6 +187,7 @@ class FramePlanner {
     info.location = place->name;
     push(std::move(info), StepOrigin::command, "");
     arrive(*place);
+    state_.moved_by_command = true;
   }
 
   std::vector<ObjectCandidate> candidates_for(const language::Frame& frame, const std::string& near) const {
@@ -227,7 +228,21 @@ class FramePlanner {
     }
     auto candidates = candidates_for(frame, near);
     std::string note;
-    if (!candidates.empty()) {
+    if (look_at.empty() && type == "find_object" && (!belief_.location.empty() || !belief_.room.empty()) &&
+        !same_name(belief_.location, "me") && state_.moved_by_command) {
+      // "go to the shelf then find a toy": look where the command took the robot first.
+      look_at = belief_.location.empty() ? belief_.room : belief_.location;
+      note = "looking where I was sent first";
+      auto here = map_.place(look_at);
+      if (here && here->kind == PlaceKind::room) {
+        if (!go_to(look_at, "", type)) return;
+        info.location = look_at;
+        auto& step = push(std::move(info), StepOrigin::command, "looking over the whole " + look_at);
+        step.candidates = std::move(candidates);
+        return;
+      }
+    }
+    if (!candidates.empty() && note.empty()) {
       const auto& best = candidates.front();
       if (look_at.empty()) look_at = best.location;
       if (!best.object.empty() && frame.object.empty()) note = "most likely: the " + best.object + ", " + best.reason;

@@ -88,6 +88,11 @@ struct Check {
   std::string place_id;     // room or location
   std::string said;         // words a line the robot said must contain
   std::string description;  // for the reason when it fails
+  // Any object of this name (or category) counts, and any person fitting `person`: a referee
+  // accepts the plate that is there, not only the one they put.
+  std::string object_name = {};
+  std::string object_category = {};
+  std::optional<PersonRef> person = {};
 };
 
 // Sets the ground truth up so that what a command names is there, and writes down what a
@@ -130,24 +135,37 @@ class Referee {
         if (id.empty()) return "no object '" + (frame.object.empty() ? frame.category : frame.object) + "' can be put there";
         it_ = id;
       }
-      if (task == "grab") holding_ = it_;
+      if (task == "grab") {
+        holding_ = it_;
+        holding_frame_ = frame;
+      }
       if (const auto* object = truth_.object(it_)) current_place_ = truth_.name_of(object->placement.location);
     } else if (task == "place") {
-      if (!holding_.empty()) checks_.push_back({Check::Kind::object_on_place, holding_, "", place_id(frame.on), "",
-                                                "the " + truth_.name_of(holding_) + " on the " + frame.on});
+      if (!holding_.empty()) {
+        auto check = object_check(Check::Kind::object_on_place, holding_);
+        check.place_id = place_id(frame.on);
+        check.description = "the " + truth_.name_of(holding_) + " on the " + frame.on;
+        checks_.push_back(check);
+      }
       holding_.clear();
       current_place_ = frame.on;
     } else if (task == "deliver") {
       if (holding_.empty()) return {};
+      auto check = object_check(Check::Kind::object_with_person, holding_);
       if (frame.to_person && frame.to_person->me) {
-        checks_.push_back({Check::Kind::object_with_person, holding_, "operator", "", "", "the " + truth_.name_of(holding_) + " handed to the operator"});
+        check.person_id = "operator";
+        check.description = "the " + truth_.name_of(holding_) + " handed to the operator";
       } else if (frame.to_person) {
-        auto id = ensure_person(*frame.to_person);
-        checks_.push_back({Check::Kind::object_with_person, holding_, id, "", "", "the " + truth_.name_of(holding_) + " handed to " + describe(*frame.to_person)});
+        check.person_id = ensure_person(*frame.to_person);
+        check.person = *frame.to_person;
+        check.description = "the " + truth_.name_of(holding_) + " handed to " + describe(*frame.to_person);
       } else {
-        checks_.push_back({Check::Kind::object_on_place, holding_, "", place_id(frame.to), "", "the " + truth_.name_of(holding_) + " at the " + frame.to});
+        check.kind = Check::Kind::object_on_place;
+        check.place_id = place_id(frame.to);
+        check.description = "the " + truth_.name_of(holding_) + " at the " + frame.to;
         current_place_ = frame.to;
       }
+      checks_.push_back(check);
       holding_.clear();
     } else if (task == "find_person" || task == "greet" || task == "answer" || task == "follow" || task == "guide") {
       if (frame.person && !frame.person->me && !frame.person->empty()) {
@@ -170,6 +188,17 @@ class Referee {
       return set_up_tell_info(frame);
     }
     return {};
+  }
+
+  Check object_check(Check::Kind kind, const std::string& id) const {
+    Check check;
+    check.kind = kind;
+    check.object_id = id;
+    if (const auto* object = truth_.object(id)) {
+      check.object_name = holding_frame_.object.empty() ? std::string{} : object->name;
+      check.object_category = holding_frame_.object.empty() ? holding_frame_.category : std::string{};
+    }
+    return check;
   }
 
   bool matches_it(const Frame& frame) const {
@@ -450,8 +479,8 @@ class Referee {
       (void)truth_.apply(update);
       person = truth_.person(about);
     }
-    if (frame.to_person && !frame.to_person->me) ensure_person(*frame.to_person);
     std::string value = frame.info == "name" ? person->name : frame.info == "pose" ? person->pose : person->gesture;
+    if (frame.to_person && !frame.to_person->me) ensure_person(*frame.to_person);  // invalidates `person`
     checks_.push_back({Check::Kind::said, "", "", "", "the person", "the " + frame.info + " (" + value + ")"});
     checks_.back().said = readable(value);
     return {};
@@ -465,6 +494,7 @@ class Referee {
   std::string current_place_;
   std::string it_;
   std::string holding_;
+  Frame holding_frame_;
   int added_ = 0;
 };
 
@@ -493,22 +523,69 @@ struct CommandOutcome {
   double sim_time = 0.0;
 };
 
+// Did the robot take this object in its hand during the run (a grab step reported it)?
+bool moved(const errand::app::SimulationResult& result, const std::string& object_id) {
+  for (const auto& step : result.report.steps) {
+    if (step.info.type != "grab") continue;
+    for (const auto& item : step.results) {
+      if (item.key == "object_id" && item.value == object_id) return true;
+    }
+  }
+  return false;
+}
+
+// Does the person fit the description (where they are aside)?
+bool fits(const Person& person, const PersonRef& description) {
+  auto same = [](const std::string& want, const std::string& have) { return want.empty() || same_name(want, have); };
+  bool clothing = !description.clothing;
+  if (description.clothing) {
+    for (const auto& worn : person.clothing) {
+      clothing |= same(description.clothing->color, worn.color) && same(description.clothing->garment, worn.garment);
+    }
+  }
+  return same(description.name, person.name) && same(description.pose, person.pose) &&
+         same(description.gesture, person.gesture) && clothing;
+}
+
 // Did the run leave the world as the checks say?
 std::string first_failed_check(const std::vector<Check>& checks, errand::app::SimulationResult& result) {
   const auto& truth = result.robot->ground_truth();
   for (const auto& check : checks) {
     switch (check.kind) {
       case Check::Kind::object_with_person: {
-        auto holder = result.robot->holder_of(check.object_id);
-        if (holder != check.person_id) return "expected " + check.description + ", but " + (holder.empty() ? std::string("nobody") : holder) + " holds it";
+        bool handed = false;
+        std::string holder = result.robot->holder_of(check.object_id);
+        for (const auto& object : truth.semantic().objects) {
+          bool same_object = object.id == check.object_id ||
+                             (!check.object_name.empty() && same_name(object.name, check.object_name)) ||
+                             (!check.object_category.empty() && truth.category_matches(object.category, check.object_category));
+          if (!same_object) continue;
+          auto who = result.robot->holder_of(object.id);
+          if (who.empty() || who == "robot") continue;
+          if (who == check.person_id) handed = true;
+          if (check.person && check.person_id != "operator") {
+            if (const auto* person = truth.person(who); person != nullptr && fits(*person, *check.person)) handed = true;
+          }
+        }
+        if (!handed) return "expected " + check.description + ", but " + (holder.empty() ? std::string("nobody") : holder) + " holds it";
         break;
       }
       case Check::Kind::object_on_place: {
-        const auto* object = truth.object(check.object_id);
-        bool there = object != nullptr && result.robot->holder_of(check.object_id).empty() &&
-                     (object->placement.location == check.place_id ||
-                      (truth.room(check.place_id) != nullptr && truth.room_of(check.object_id) != nullptr &&
-                       truth.room_of(check.object_id)->id == check.place_id));
+        bool there = false;
+        for (const auto& object : truth.semantic().objects) {
+          bool same_object = object.id == check.object_id ||
+                             (!check.object_name.empty() && same_name(object.name, check.object_name)) ||
+                             (!check.object_category.empty() && truth.category_matches(object.category, check.object_category));
+          if (!same_object || !result.robot->holder_of(object.id).empty()) continue;
+          // Only an object that moved counts: one that stood there already proves nothing.
+          if (object.id != check.object_id && !object.id.empty() && object.placement.location == check.place_id &&
+              !moved(result, object.id)) {
+            continue;
+          }
+          const auto* room = truth.room_of(object.id);
+          there |= object.placement.location == check.place_id ||
+                   (truth.room(check.place_id) != nullptr && room != nullptr && room->id == check.place_id);
+        }
         if (!there) return "expected " + check.description;
         break;
       }

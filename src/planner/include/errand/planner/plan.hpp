@@ -88,6 +88,7 @@ struct PlanningState {
   RobotBelief robot;
   std::optional<tasks::PersonDescription> person_at_hand;  // the person the robot is with
   std::string last_searched;  // what the latest find_object looked for ("grasp it" takes it)
+  bool moved_by_command = false;  // a navigate frame chose where the robot stands
 };
 
 // The steps for one frame given what the robot is believed to be doing; used by build_plan and
