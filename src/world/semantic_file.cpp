@@ -1,5 +1,6 @@
 #include "errand/world/semantic_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -159,7 +160,7 @@ Person read_person(const YAML::Node& node, const std::string& file) {
     if (!answers.IsMap()) fail(answers, file, "'answers' must map questions to answers");
     for (const auto& entry : answers) {
       if (!entry.first.IsScalar() || !entry.second.IsScalar()) fail(entry.first, file, "an answer must be a question: answer pair");
-      person.answers[entry.first.Scalar()] = entry.second.Scalar();
+      person.answers[fields.scalar(entry.first, "answers")] = fields.scalar(entry.second, "answers");
     }
   }
   return person;
@@ -209,9 +210,17 @@ std::string number_text(double value) {
   return std::string(buffer, result.ptr);
 }
 
+// Words YAML would read as nothing, and text whose edges or control characters a plain scalar
+// would lose, are written double-quoted.
 bool needs_quotes(const std::string& text) {
   static const std::set<std::string> special = {"", "~", "null", "Null", "NULL"};
-  return special.count(text) > 0;
+  if (special.count(text) > 0) return true;
+  auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  if (blank(text.front()) || blank(text.back())) return true;
+  return std::any_of(text.begin(), text.end(), [](char c) {
+    auto byte = static_cast<unsigned char>(c);
+    return byte < 0x20 || byte == 0x7f;
+  });
 }
 
 YAML::Emitter& text(YAML::Emitter& out, const std::string& value) {

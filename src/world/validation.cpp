@@ -165,7 +165,7 @@ void check_locations(const World& world, Findings& findings) {
     if (!location.room.empty() && world.room(location.room) == nullptr) {
       findings.error(location.id, "unknown_reference", "location '" + location.id + "' is in unknown room '" + location.room + "'");
     }
-    Point2 at = *world.position_of(location.id);
+    Point2 at = footprint.size() >= 3 ? interior_point(footprint) : centroid(footprint);
     std::vector<const Room*> under = world.rooms_at(at);
     if (under.empty()) {
       if (!is_door_of_home(world, location)) {

@@ -382,7 +382,9 @@ std::vector<const Location*> World::locations(const Selector& selector) const {
   Selector only = selector;
   only.kind = EntityKind::location;
   std::vector<const Location*> result;
-  for (const EntityRef& ref : select(only)) result.push_back(location(ref.id));
+  for (const EntityRef& ref : select(only)) {
+    if (const auto* found = location(ref.id)) result.push_back(found);  // duplicate ids resolve to the first
+  }
   return result;
 }
 
@@ -390,7 +392,9 @@ std::vector<const Object*> World::objects(const Selector& selector) const {
   Selector only = selector;
   only.kind = EntityKind::object;
   std::vector<const Object*> result;
-  for (const EntityRef& ref : select(only)) result.push_back(object(ref.id));
+  for (const EntityRef& ref : select(only)) {
+    if (const auto* found = object(ref.id)) result.push_back(found);  // duplicate ids resolve to the first
+  }
   return result;
 }
 
@@ -398,7 +402,9 @@ std::vector<const Person*> World::people(const Selector& selector) const {
   Selector only = selector;
   only.kind = EntityKind::person;
   std::vector<const Person*> result;
-  for (const EntityRef& ref : select(only)) result.push_back(person(ref.id));
+  for (const EntityRef& ref : select(only)) {
+    if (const auto* found = person(ref.id)) result.push_back(found);  // duplicate ids resolve to the first
+  }
   return result;
 }
 
@@ -414,6 +420,7 @@ std::optional<NearestResult> World::nearest(Point2 point, const Selector& select
   std::optional<NearestResult> best;
   for (EntityRef& ref : select(selector)) {
     double d = std::numeric_limits<double>::infinity();
+    if (kind_of(ref.id) != ref.kind) continue;  // a duplicate id: only the first entity is reachable
     switch (ref.kind) {
       case EntityKind::room: d = distance_to_area(room(ref.id)->outline, point); break;
       case EntityKind::location: {
@@ -442,14 +449,23 @@ std::optional<NearestResult> World::nearest(Point2 point, const Selector& select
 
 // --- Topology -----------------------------------------------------------------------------
 
-std::vector<RoomLink> World::room_links(std::string_view room_id) const {
+namespace {
+
+// Doors joining the room to another, in id order.
+std::vector<const Door*> doors_of(const SemanticMap& map, std::string_view room_id) {
   std::vector<const Door*> doors;
-  for (const Door& d : map_.doors) {
+  for (const Door& d : map.doors) {
     if (d.room_a != d.room_b && (d.room_a == room_id || d.room_b == room_id)) doors.push_back(&d);
   }
   std::sort(doors.begin(), doors.end(), [](const Door* a, const Door* b) { return a->id < b->id; });
+  return doors;
+}
+
+}  // namespace
+
+std::vector<RoomLink> World::room_links(std::string_view room_id) const {
   std::vector<RoomLink> links;
-  for (const Door* d : doors) links.push_back({d->id, d->room_a == room_id ? d->room_b : d->room_a, d->open});
+  for (const Door* d : doors_of(map_, room_id)) links.push_back({d->id, d->room_a == room_id ? d->room_b : d->room_a, d->open});
   return links;
 }
 
@@ -479,15 +495,16 @@ std::optional<RoomPath> World::room_path(std::string_view from_room, std::string
     if (!done.insert(here).second) continue;
     if (here == goal->id) break;
     Point2 from = reached[here].at;
-    for (const RoomLink& link : room_links(here)) {
-      if (!link.open && !options.through_closed_doors) continue;
-      if (room(link.room) == nullptr || done.count(link.room) > 0) continue;
-      Point2 through = door(link.door)->midpoint();
+    for (const Door* link : doors_of(map_, here)) {
+      const std::string& other = link->room_a == here ? link->room_b : link->room_a;
+      if (!link->open && !options.through_closed_doors) continue;
+      if (room(other) == nullptr || done.count(other) > 0) continue;
+      Point2 through = link->midpoint();
       double next_cost = cost + distance(from, through);
-      Reached& next = reached[link.room];
+      Reached& next = reached[other];
       if (next_cost < next.cost) {
-        next = {next_cost, through, here, link.door};
-        frontier.push({next_cost, link.room});
+        next = {next_cost, through, here, link->id};
+        frontier.push({next_cost, other});
       }
     }
   }

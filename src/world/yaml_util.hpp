@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -28,8 +29,31 @@ inline SourceLocation where(const YAML::Node& node, const std::string& file) { r
   throw LoadError(where(node, file), reason);
 }
 
+// YAML files are UTF-8; other bytes would be changed to U+FFFD when errand writes the file
+// back, so they are refused where they are.
+inline void require_utf8(std::string_view text, const std::string& file) {
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    auto byte = static_cast<unsigned char>(text[i]);
+    std::size_t length = byte < 0x80 ? 1 : (byte >> 5) == 0x6 ? 2 : (byte >> 4) == 0xE ? 3 : (byte >> 3) == 0x1E ? 4 : 0;
+    bool valid = length > 0 && i + length <= text.size();
+    std::uint32_t code = length == 1 ? byte : length == 2 ? byte & 0x1F : length == 3 ? byte & 0x0F : byte & 0x07;
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      auto next = static_cast<unsigned char>(text[i + k]);
+      valid = (next & 0xC0) == 0x80;
+      code = (code << 6) | (next & 0x3F);
+    }
+    static constexpr std::uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    valid = valid && code >= smallest[length] && code <= 0x10FFFF && !(code >= 0xD800 && code <= 0xDFFF);
+    if (!valid) throw LoadError({file, line, 0}, "the file is not valid UTF-8");
+    if (byte == '\n') ++line;
+    i += length;
+  }
+}
+
 // Parses one document; syntax errors become LoadErrors.
 inline YAML::Node parse_document(std::string_view text, const std::string& file) {
+  require_utf8(text, file);
   try {
     return YAML::Load(std::string(text));
   } catch (const YAML::Exception& error) {
@@ -105,7 +129,15 @@ class Fields {
 
   [[nodiscard]] std::string scalar(const YAML::Node& value, const char* key) const {
     if (!value.IsScalar()) fail(value, file_, "'" + std::string(key) + "' of " + what_ + " must be a single value");
-    return value.Scalar();
+    const std::string& text = value.Scalar();
+    // Control characters (say, from "\0" escapes) have no place in names and would not survive.
+    for (char c : text) {
+      auto byte = static_cast<unsigned char>(c);
+      if ((byte < 0x20 && c != '\t' && c != '\n' && c != '\r') || byte == 0x7f) {
+        fail(value, file_, "'" + std::string(key) + "' of " + what_ + " contains a control character");
+      }
+    }
+    return text;
   }
 
   // Rejects keys the format does not know, so that typos do not pass silently.

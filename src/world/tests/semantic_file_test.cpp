@@ -117,6 +117,7 @@ TEST(WorldSemanticFile, ShapeErrorsNameTheLine) {
   EXPECT_EQ(error_line("version: 2\n"), 1u);
   EXPECT_EQ(error_line("rooms:\n  - id: [a, b]\n"), 2u);
   EXPECT_GT(error_line("rooms: [\n"), 0u);                                                // syntax
+  EXPECT_EQ(error_line("name: flat\nrooms:\n  - id: caf\xc3\n"), 3u);                       // not UTF-8
   EXPECT_GT(error_line("- just\n- a list\n"), 0u);
   EXPECT_EQ(error_line("rooms:\n  - id: a\n    outline: [[0, .nan], [1, 1], [0, 1]]\n"), 3u);
 }

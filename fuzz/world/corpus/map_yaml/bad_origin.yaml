@@ -1,0 +1,3 @@
+image: a.pgm
+resolution: 1
+origin: [0, 0]

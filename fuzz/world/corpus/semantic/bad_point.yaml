@@ -1,0 +1,3 @@
+rooms:
+  - id: a
+    outline: [[0, 0], [1]]
