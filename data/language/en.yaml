@@ -95,7 +95,7 @@ words:
               "if it is not possible", "if not possible", "alternatively", "if you can not"]
   number: [two, three, four, five, six, seven, eight, nine, ten, "1", "2", "3", "4", "5"]
   # Never taken for a misheard name: ordinary words that happen to be close to one.
-  known_words: [waiting, being, bottle, please, carefully, politely, nearby, near, there, where, when,
+  known_words: [waiting, being, living, lounge, dining, kitchen, bring, give, bottle, please, carefully, politely, nearby, near, there, where, when,
                 while, kind, room, spot, area, place, table, cool, look, book, good, food, moving, making,
                 taking, waking, calling, sitting, saying, telling, having, holding, hiding, liking,
                 person, persons, arm, arms, hand, hands, left, right, up, down, raised, lifted, raising,

@@ -120,8 +120,25 @@ bool starts_with_vowel(const std::string& word) { return !word.empty() && std::s
 
 // Replaces entity mentions in a command by longest match over the source phrases; keeps the
 // text's other words as they were, and fixes "a"/"an" before a replaced word.
+// Punctuation becomes words of its own, so that "bedroom?" is found; it is glued back after.
+std::vector<std::string> words_and_marks(const std::string& text) {
+  std::vector<std::string> words;
+  for (const auto& piece : errand::split_words(text)) {
+    std::size_t begin = 0, end = piece.size();
+    while (begin < end && std::ispunct(static_cast<unsigned char>(piece[begin])) != 0) words.push_back(piece.substr(begin++, 1));
+    std::vector<std::string> trailing;
+    while (end > begin && std::ispunct(static_cast<unsigned char>(piece[end - 1])) != 0 && piece[end - 1] != '\'')
+      trailing.insert(trailing.begin(), piece.substr(--end, 1));
+    if (end > begin) words.push_back(piece.substr(begin, end - begin));
+    words.insert(words.end(), trailing.begin(), trailing.end());
+  }
+  return words;
+}
+
+bool is_mark(const std::string& word) { return word.size() == 1 && std::ispunct(static_cast<unsigned char>(word[0])) != 0; }
+
 std::string map_text(const std::string& text, const Mapping& mapping, const std::set<std::string>& values, std::size_t longest) {
-  auto words = errand::split_words(text);
+  auto words = words_and_marks(text);
   std::vector<std::string> out;
   for (std::size_t i = 0; i < words.size();) {
     bool replaced = false;
@@ -143,7 +160,7 @@ std::string map_text(const std::string& text, const Mapping& mapping, const std:
     if (!replaced) out.push_back(words[i++]);
   }
   std::string joined;
-  for (const auto& word : out) joined += (joined.empty() ? "" : " ") + word;
+  for (const auto& word : out) joined += (joined.empty() || is_mark(word) ? "" : " ") + word;
   return joined;
 }
 
