@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(errand VERSION 0.1.0 LANGUAGES CXX)
+project(errand VERSION 0.1.0 LANGUAGES C CXX)
 
 # errand: turn what a person says into tasks a service robot carries out.
 # One library per module under src/<module>/; a module depends only on modules below it:
