@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "command_registry.hpp"
+#include "simulation_run.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
@@ -27,36 +28,6 @@
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/world/world_folder.hpp"
 
-namespace errand::app {
-
-// Defined in run.cpp: one command in a fresh simulation.
-struct SimulationRequest {
-  const world::World* map = nullptr;
-  std::shared_ptr<const knowledge::KnowledgeBase> knowledge;
-  world::World ground_truth;
-  sim::SimOptions sim;
-  planner::PlannerConfig planner;
-  double speed = 0.0;
-  double time_limit = 1800.0;
-  std::vector<std::pair<double, planner::Interrupt>> interrupts;
-  bool auto_continue = true;
-  planner::EventSink sink;
-  std::function<void(sim::SimulatedRobot&)> on_speech_setup;
-};
-struct SimulationResult {
-  planner::Report report;
-  double sim_time = 0.0;
-  bool time_limit_reached = false;
-  std::vector<sim::SpeechLine> speech;
-  std::string held_object;
-  world::Pose2D robot_pose;
-  std::unique_ptr<sim::SimulatedRobot> robot;
-};
-SimulationResult run_in_simulation(SimulationRequest request, const std::vector<language::Frame>& frames);
-std::filesystem::path default_world_folder();
-planner::PlannerConfig planner_config_from(const std::string& file);
-
-}  // namespace errand::app
 
 namespace {
 

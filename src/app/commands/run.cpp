@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "command_registry.hpp"
+#include "simulation_run.hpp"
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
@@ -30,34 +31,6 @@
 #include "errand/world/world_folder.hpp"
 
 namespace errand::app {
-
-// One command carried out in a fresh simulation; shared with `errand eval run` (eval_run.cpp).
-struct SimulationRequest {
-  const world::World* map = nullptr;  // the planner's map (its belief)
-  std::shared_ptr<const knowledge::KnowledgeBase> knowledge;
-  world::World ground_truth;  // the simulator's world (a referee may have changed it)
-  sim::SimOptions sim;
-  planner::PlannerConfig planner;
-  double speed = 0.0;          // 0: as fast as possible
-  double time_limit = 1800.0;  // simulated seconds before the run is stopped
-  // Interrupts at simulated times, in order.
-  std::vector<std::pair<double, planner::Interrupt>> interrupts;
-  // Say CONTINUE when a follow without destination has arrived with its person (what the
-  // operator would say), so an open-ended follow ends.
-  bool auto_continue = true;
-  planner::EventSink sink;
-  std::function<void(sim::SimulatedRobot&)> on_speech_setup;
-};
-
-struct SimulationResult {
-  planner::Report report;
-  double sim_time = 0.0;
-  bool time_limit_reached = false;
-  std::vector<sim::SpeechLine> speech;
-  std::string held_object;
-  world::Pose2D robot_pose;
-  std::unique_ptr<sim::SimulatedRobot> robot;  // kept for referees: ground truth after the run
-};
 
 SimulationResult run_in_simulation(SimulationRequest request, const std::vector<language::Frame>& frames) {
   SimulationResult result;
