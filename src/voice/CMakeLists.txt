@@ -2,7 +2,17 @@
 # spoken answers out (espeak-ng), with the audio plumbing between them: WAV files, noise, the
 # capture device and the voice activity detection that cuts one utterance per command.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(POCKETSPHINX REQUIRED IMPORTED_TARGET pocketsphinx sphinxbase)
+pkg_check_modules(POCKETSPHINX REQUIRED pocketsphinx sphinxbase)
+# Debian 12's sphinxbase.pc names /usr/include/sphinxbase, which the package does not ship (its
+# headers are under the multiarch folder), so an imported target would fail to generate: keep only
+# the include folders that exist.
+add_library(errand_pocketsphinx INTERFACE)
+foreach(folder ${POCKETSPHINX_INCLUDE_DIRS})
+  if(EXISTS "${folder}")
+    target_include_directories(errand_pocketsphinx SYSTEM INTERFACE "${folder}")
+  endif()
+endforeach()
+target_link_libraries(errand_pocketsphinx INTERFACE ${POCKETSPHINX_LINK_LIBRARIES})
 pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
 pkg_check_modules(ALSA REQUIRED IMPORTED_TARGET alsa)
 pkg_check_modules(SOX REQUIRED IMPORTED_TARGET sox)
@@ -12,7 +22,7 @@ file(GLOB voice_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(voice_sources)
   errand_module(voice SOURCES ${voice_sources}
     DEPENDS errand::common errand::language nlohmann_json::nlohmann_json
-            PkgConfig::POCKETSPHINX PkgConfig::ESPEAK_NG PkgConfig::ALSA PkgConfig::SOX)
+            errand_pocketsphinx PkgConfig::ESPEAK_NG PkgConfig::ALSA PkgConfig::SOX)
   # Where Debian's packages put the acoustic model and espeak-ng's data; errand looks there
   # unless ERRAND_SPEECH_MODEL says otherwise.
   pkg_get_variable(POCKETSPHINX_MODEL_DIR pocketsphinx modeldir)
