@@ -5,6 +5,7 @@
 //   errand run --world data/worlds/incheon2026 --faults default --seed 3 "Follow Morgan from the tv stand to the kitchen"
 //   errand run --interrupt continue@40 "follow me"
 //   errand run --json "Take a plate from the tv stand and deliver it to Robin in the bedroom"
+//   errand run --speak-to said.wav --voice en-gb "tell me the time"   (docs/speech.md)
 //
 // The planner and the simulated robot meet only here (and in `errand eval run`): the planner
 // talks task messages through the in-process transport, never to the simulator itself.
@@ -28,6 +29,7 @@
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/tasks/runner.hpp"
 #include "errand/transport/in_process.hpp"
+#include "errand/voice/speaker.hpp"
 #include "errand/world/world_folder.hpp"
 
 namespace errand::app {
@@ -132,6 +134,12 @@ struct RunOptions {
   std::string config;
   double time_limit = 1800.0;
   std::string command;
+  // Speaking (docs/speech.md): to the sound device and/or appended to a WAV file.
+  bool speak = false;
+  std::string speak_to;
+  std::string voice = "en-us";
+  int speak_rate = 175;
+  std::string sound_device;
 };
 
 RunOptions& options() {
@@ -139,7 +147,32 @@ RunOptions& options() {
   return shared;
 }
 
+// The robot's voice when --speak or --speak-to asks for one; the device is opened and the voice
+// checked before anything runs, so a missing sound card is one clear error at the start.
+std::unique_ptr<errand::voice::Speaker> make_speaker(const RunOptions& o) {
+  if (!o.speak && o.speak_to.empty()) return nullptr;
+  errand::voice::SpeakerSettings settings;
+  settings.voice = {o.voice, o.speak_rate, settings.voice.pitch};
+  auto speaker = std::make_unique<errand::voice::Speaker>(settings);
+  speaker->check_voice();
+  if (o.speak) speaker->play_on(o.sound_device.empty() ? errand::voice::default_sound_device() : o.sound_device);
+  if (!o.speak_to.empty()) speaker->append_to(o.speak_to);
+  return speaker;
+}
+
+// Says a line; a sound device that fails halfway through a run stops the speaking, not the run.
+void speak_line(std::unique_ptr<errand::voice::Speaker>& speaker, const std::string& text) {
+  if (!speaker) return;
+  try {
+    speaker->say(text);
+  } catch (const errand::voice::AudioDeviceError& error) {
+    std::fprintf(stderr, "errand: speaking stopped: %s\n", error.what());
+    speaker.reset();
+  }
+}
+
 int run_command(const RunOptions& o) {
+  auto speaker = make_speaker(o);
   auto folder = o.world.empty() ? errand::app::default_world_folder() : std::filesystem::path(o.world);
   auto loaded = errand::world::load_world(folder);
   errand::language::Parser parser(errand::language::vocabulary_for_world(folder),
@@ -158,6 +191,7 @@ int run_command(const RunOptions& o) {
       std::printf("I did not understand: %s\n", parsed.error.c_str());
       if (!parsed.question.empty()) std::printf("%s\n", parsed.question.c_str());
     }
+    speak_line(speaker, parsed.question.empty() ? "I did not understand: " + parsed.error : parsed.question);
     return 2;
   }
   if (!o.json) {
@@ -200,10 +234,12 @@ int run_command(const RunOptions& o) {
     std::printf("%s\n", errand::planner::to_text_line(event).c_str());
     std::fflush(stdout);
   };
-  if (!o.json) {
-    request.on_speech_setup = [](errand::sim::SimulatedRobot& robot) {
-      robot.set_speech_output([](const errand::sim::SpeechLine& line) {
-        std::printf("[%7.1f s] robot says: \"%s\"\n", line.time, line.text.c_str());
+  if (!o.json || speaker) {
+    request.on_speech_setup = [&o, &speaker](errand::sim::SimulatedRobot& robot) {
+      robot.set_speech_output([&o, &speaker](const errand::sim::SpeechLine& line) {
+        if (!o.json) std::printf("[%7.1f s] robot says: \"%s\"\n", line.time, line.text.c_str());
+        if (!o.json) std::fflush(stdout);  // the line is on screen while it is being spoken
+        speak_line(speaker, line.text);
       });
     };
   }
@@ -241,6 +277,14 @@ void setup(CLI::App& root, int& exit_code) {
   command->add_option("--config", o.config, "Planner config file (default: data/config/planner.yaml)");
   command->add_option("--time-limit", o.time_limit, "Simulated seconds after which the run is stopped")
       ->check(CLI::PositiveNumber);
+  command->add_flag("--speak", o.speak, "Say the robot's lines on the sound device (espeak-ng, ALSA)");
+  command->add_option("--speak-to", o.speak_to, "Write every line the robot says, in order, to this WAV file");
+  command->add_option("--voice", o.voice, "espeak-ng voice for --speak/--speak-to, e.g. en-us, en-gb, en-gb+f3")
+      ->default_val("en-us");
+  command->add_option("--speak-rate", o.speak_rate, "Speaking speed in words per minute (80 to 450)")
+      ->default_val(175)
+      ->check(CLI::Range(80, 450));
+  command->add_option("--sound-device", o.sound_device, "ALSA device for --speak (default: $ERRAND_SOUND_DEVICE or 'default')");
   command->callback([&exit_code] { exit_code = run_command(options()); });
 }
 

@@ -145,6 +145,13 @@ Audio Synthesizer::synthesize(std::string_view text, const VoiceSettings& settin
   return resample(native, recognition_sample_rate);
 }
 
+void Synthesizer::check(const VoiceSettings& settings) {
+  check_settings(settings);
+  const std::lock_guard lock(espeak_mutex());
+  initialise_espeak();
+  select_voice(settings.voice);
+}
+
 std::vector<std::string> Synthesizer::english_voices() {
   const std::lock_guard lock(espeak_mutex());
   initialise_espeak();

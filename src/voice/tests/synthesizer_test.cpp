@@ -62,6 +62,8 @@ TEST(Synthesizer, UnknownVoiceAndBadSettingsAreClearErrors) {
   }
   EXPECT_THROW((void)synthesizer.synthesize("hello", {"en-us", 20, 50}), std::invalid_argument);
   EXPECT_THROW((void)synthesizer.synthesize("hello", {"en-us", 175, 101}), std::invalid_argument);
+  EXPECT_THROW(synthesizer.check({"klingon-xx", 175, 50}), SpeechError);
+  EXPECT_NO_THROW(synthesizer.check({"en-gb-x-rp", 175, 50}));
   // A failed call leaves the synthesizer usable.
   EXPECT_GT(synthesizer.synthesize("hello", {}).seconds(), 0.2);
 }

@@ -53,6 +53,9 @@ class Speaker {
   // empty WAV now (one run, one file); otherwise lines go after what the file already holds.
   void append_to(std::filesystem::path wav_file, bool start_fresh = true);
 
+  // Throws SpeechError / std::invalid_argument now for voice settings say() would refuse.
+  void check_voice() { synthesizer_.check(settings_.voice); }
+
   [[nodiscard]] bool has_outputs() const { return device_ != nullptr || !wav_file_.empty(); }
 
   // Synthesises the line and sends it to every output; blank text says nothing. Returns the

@@ -37,6 +37,10 @@ class Synthesizer {
   [[nodiscard]] Audio synthesize(std::string_view text, const VoiceSettings& settings);
   [[nodiscard]] Audio synthesize(std::string_view text) { return synthesize(text, VoiceSettings{}); }
 
+  // Throws what synthesize would for these settings (unknown voice, speed or pitch out of range)
+  // without speaking, so a command line can refuse a bad --voice before it starts.
+  void check(const VoiceSettings& settings);
+
   // espeak-ng's English voices by the name synthesize accepts ("en-us", "en-gb", ...), sorted.
   [[nodiscard]] static std::vector<std::string> english_voices();
 };
