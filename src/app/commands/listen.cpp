@@ -1,0 +1,398 @@
+// `errand listen` and `errand eval listen`: spoken commands to task frames with the world's
+// command grammar (docs/voice.md), and the recogniser's accuracy on a corpus spoken by espeak-ng.
+//
+//   errand listen --world data/worlds/incheon2026 command.wav
+//   errand listen --world data/worlds/incheon2026 --jsonl recordings.jsonl heard.jsonl
+//   errand eval listen --corpus data/corpora/gpsr-incheon2026-dev.jsonl --voice en-us --noise -45
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "command_registry.hpp"
+#include "errand/common/data_dir.hpp"
+#include "errand/common/error.hpp"
+#include "errand/language/json.hpp"
+#include "errand/language/language_file.hpp"
+#include "errand/language/lexicon.hpp"
+#include "errand/language/world_vocabulary.hpp"
+#include "errand/voice/audio.hpp"
+#include "errand/voice/listener.hpp"
+#include "errand/voice/synthesizer.hpp"
+
+namespace {
+
+using errand::voice::Listener;
+using errand::voice::Understanding;
+using Json = nlohmann::ordered_json;
+
+struct ListenOptions {
+  std::string world;
+  std::string language;
+  std::string rewordings;
+  std::string file;
+  bool json = false;
+  std::vector<std::string> jsonl;
+  // eval
+  std::string corpus;
+  std::vector<std::string> voices;
+  int speed = 175;
+  double noise = 0.0;
+  bool noisy = false;
+  std::uint64_t seed = 1;
+  std::size_t limit = 0;
+  bool show_failures = false;
+  std::vector<std::string> decoder;
+  std::size_t phrases_per_list = errand::voice::GrammarOptions{}.phrases_per_list;
+};
+
+std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
+  auto world = options.world.empty() ? errand::language::default_world_dir() : std::filesystem::path(options.world);
+  auto language = options.language.empty() ? errand::language::default_language_file() : std::filesystem::path(options.language);
+  errand::voice::ListenerOptions listener_options;
+  listener_options.rewordings = options.rewordings.empty() ? errand::data_dir() / "corpora" / "rewordings.jsonl"
+                                                           : std::filesystem::path(options.rewordings);
+  if (options.rewordings == "none") listener_options.rewordings.clear();
+  listener_options.grammar.phrases_per_list = options.phrases_per_list;
+  for (const auto& setting : options.decoder) {
+    auto equals = setting.find('=');
+    if (equals == std::string::npos || setting.front() != '-')
+      throw std::invalid_argument("--decoder takes -FLAG=VALUE, got '" + setting + "'");
+    listener_options.recognizer.decoder_settings[setting.substr(0, equals)] = setting.substr(equals + 1);
+  }
+  return std::make_unique<Listener>(errand::language::vocabulary_for_world(world),
+                                    errand::language::load_language_file(language), listener_options);
+}
+
+const char* heard_by(errand::voice::HeardBy by) {
+  switch (by) {
+    case errand::voice::HeardBy::grammar: return "grammar";
+    case errand::voice::HeardBy::language_model: return "language_model";
+    case errand::voice::HeardBy::nothing: break;
+  }
+  return "nothing";
+}
+
+Json to_json(const Understanding& understanding) {
+  Json record;
+  record["heard"] = understanding.hearing.text;
+  auto& words = record["words"] = Json::array();
+  for (const auto& w : understanding.hearing.words)
+    words.push_back({{"word", w.word}, {"confidence", std::round(w.confidence * 1000) / 1000},
+                     {"start", std::round(w.start * 100) / 100}, {"end", std::round(w.end * 100) / 100}});
+  record["heard_by"] = heard_by(understanding.hearing.by);
+  record["ask_back"] = {{"reason", errand::voice::to_string(understanding.ask_back.reason)},
+                        {"question", understanding.ask_back.question}};
+  const Json parsed = errand::language::to_json(understanding.parse);
+  for (const auto& [key, value] : parsed.items())
+    if (key != "text") record[key] = value;
+  return record;
+}
+
+void print_text(const Understanding& understanding) {
+  std::printf("heard:");
+  if (understanding.hearing.words.empty()) std::printf(" (nothing)");
+  for (const auto& w : understanding.hearing.words) std::printf(" %s(%.2f)", w.word.c_str(), w.confidence);
+  std::printf("\n");
+  if (understanding.ask_back.needed()) std::printf("ask back: %s\n", understanding.ask_back.question.c_str());
+  if (!understanding.hearing.words.empty()) std::printf("%s", errand::language::to_text(understanding.parse).c_str());
+}
+
+int exit_code_of(const Understanding& understanding) {
+  return understanding.parse.ok && !understanding.ask_back.needed() ? 0 : 1;
+}
+
+int listen_file(Listener& listener, const ListenOptions& options) {
+  auto audio = errand::voice::read_wav(options.file);
+  auto understanding = listener.listen(audio);
+  if (options.json) {
+    Json record;
+    record["file"] = options.file;
+    const Json heard = to_json(understanding);
+    for (const auto& [key, value] : heard.items()) record[key] = value;
+    std::printf("%s\n", record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+  } else {
+    print_text(understanding);
+  }
+  return exit_code_of(understanding);
+}
+
+// JSON lines with a "wav" field (relative to IN's folder) to one result line each; other fields
+// are copied. A line that cannot be read, or whose WAV cannot, gets an error result naming it.
+int listen_jsonl(Listener& listener, const std::string& in_path, const std::string& out_path) {
+  std::ifstream in(in_path, std::ios::binary);
+  if (!in) {
+    std::fprintf(stderr, "error: cannot read %s\n", in_path.c_str());
+    return 2;
+  }
+  std::FILE* out = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "wb");
+  if (out == nullptr) {
+    std::fprintf(stderr, "error: cannot write %s\n", out_path.c_str());
+    return 2;
+  }
+  auto folder = std::filesystem::path(in_path).parent_path();
+  std::string line;
+  std::size_t number = 0;
+  bool all_ok = true;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    Json record;
+    auto input = Json::parse(line, nullptr, false);
+    std::string where = in_path + ":" + std::to_string(number);
+    if (input.is_discarded() || !input.is_object() || !input.contains("wav") || !input["wav"].is_string()) {
+      record["line"] = number;
+      record["ok"] = false;
+      record["error"] = where + (input.is_discarded() ? ": not valid JSON" : ": no \"wav\" field with a string");
+      all_ok = false;
+    } else {
+      for (auto& [key, value] : input.items()) record[key] = value;
+      try {
+        auto wav = std::filesystem::path(input["wav"].get<std::string>());
+        auto understanding = listener.listen(errand::voice::read_wav(wav.is_absolute() ? wav : folder / wav));
+        const Json heard = to_json(understanding);
+        for (const auto& [key, value] : heard.items()) record[key] = value;
+        all_ok = all_ok && exit_code_of(understanding) == 0;
+      } catch (const errand::LoadError& error) {
+        record["ok"] = false;
+        record["error"] = where + ": " + error.where().to_string() + ": " + error.reason();
+        all_ok = false;
+      }
+    }
+    auto text = record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+    std::fwrite(text.data(), 1, text.size(), out);
+  }
+  if (out != stdout) std::fclose(out);
+  return all_ok ? 0 : 1;
+}
+
+// Word error rate's numerator: word-level edit distance.
+std::size_t word_errors(const std::vector<std::string>& reference, const std::vector<std::string>& heard) {
+  std::vector<std::size_t> row(heard.size() + 1), next(heard.size() + 1);
+  for (std::size_t j = 0; j <= heard.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= reference.size(); ++i) {
+    next[0] = i;
+    for (std::size_t j = 1; j <= heard.size(); ++j)
+      next[j] = std::min({row[j] + 1, next[j - 1] + 1, row[j - 1] + (reference[i - 1] == heard[j - 1] ? 0 : 1)});
+    std::swap(row, next);
+  }
+  return row[heard.size()];
+}
+
+std::vector<std::string> spoken_words(const std::string& text) {
+  std::vector<std::string> words;
+  for (auto& token : errand::language::tokenize(text))
+    if (token != ",") words.push_back(token);
+  return words;
+}
+
+struct Tally {
+  std::size_t commands = 0, frames_right = 0, empty = 0, ask_backs = 0, wrong_acted = 0, by_fallback = 0;
+  std::size_t reference_words = 0, word_errors = 0;
+  double audio_seconds = 0, cpu_seconds = 0;
+};
+
+Json tally_json(const Tally& t) {
+  auto ratio = [](double a, double b) { return b == 0 ? 0.0 : a / b; };
+  return {{"commands", t.commands},
+          {"frames_right", t.frames_right},
+          {"frame_accuracy", ratio(static_cast<double>(t.frames_right), static_cast<double>(t.commands))},
+          {"word_error_rate", ratio(static_cast<double>(t.word_errors), static_cast<double>(t.reference_words))},
+          {"empty_results", t.empty},
+          {"ask_backs", t.ask_backs},
+          {"acted_on_wrong_frames", t.wrong_acted},
+          {"heard_by_fallback", t.by_fallback},
+          {"audio_seconds", t.audio_seconds},
+          {"real_time_factor", ratio(t.cpu_seconds, t.audio_seconds)}};
+}
+
+int evaluate(Listener& listener, const ListenOptions& options) {
+  std::ifstream in(options.corpus, std::ios::binary);
+  if (!in) {
+    std::fprintf(stderr, "error: cannot read %s\n", options.corpus.c_str());
+    return 2;
+  }
+  struct Command {
+    std::string id, text;
+    nlohmann::json expected;
+  };
+  std::vector<Command> commands;
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    auto input = nlohmann::json::parse(line, nullptr, false);
+    if (input.is_discarded() || !input.is_object() || !input.contains("text") || !input["text"].is_string() ||
+        !input.contains("expected")) {
+      std::fprintf(stderr, "error: %s:%zu: a corpus line needs \"text\" and \"expected\"\n", options.corpus.c_str(), number);
+      return 2;
+    }
+    commands.push_back({input.value("id", std::to_string(number)), input["text"].get<std::string>(), input["expected"]});
+  }
+  // A fixed sample for a seed: the same commands on every run and machine.
+  if (options.limit > 0 && options.limit < commands.size()) {
+    std::mt19937_64 random(options.seed);
+    for (std::size_t i = commands.size() - 1; i > 0; --i) std::swap(commands[i], commands[random() % (i + 1)]);
+    commands.resize(options.limit);
+  }
+  auto voices = options.voices.empty() ? std::vector<std::string>{"en-us"} : options.voices;
+  errand::voice::Synthesizer synthesizer;
+  std::map<std::string, Tally> by_voice;
+  Json failures = Json::array();
+  for (const auto& voice : voices) {
+    auto& tally = by_voice[voice];
+    errand::voice::VoiceSettings settings;
+    settings.voice = voice;
+    settings.words_per_minute = options.speed;
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      const auto& command = commands[i];
+      auto audio = synthesizer.synthesize(command.text, settings);
+      if (options.noisy) audio = errand::voice::add_noise(audio, options.noise, options.seed * 1000003 + i);
+      auto understanding = listener.listen(audio);
+      auto got = errand::language::to_json(understanding.parse);
+      std::string why;
+      bool right = understanding.parse.ok && errand::language::json_matches(command.expected, got["steps"], &why);
+      auto reference = spoken_words(command.text);
+      std::vector<std::string> heard;
+      for (const auto& w : understanding.hearing.words) heard.push_back(w.word);
+      ++tally.commands;
+      tally.frames_right += right ? 1 : 0;
+      tally.empty += understanding.hearing.empty() ? 1 : 0;
+      tally.ask_backs += understanding.ask_back.needed() ? 1 : 0;
+      tally.wrong_acted += !right && !understanding.ask_back.needed() ? 1 : 0;
+      tally.by_fallback += understanding.hearing.by == errand::voice::HeardBy::language_model ? 1 : 0;
+      tally.reference_words += reference.size();
+      tally.word_errors += word_errors(reference, heard);
+      tally.audio_seconds += understanding.hearing.audio_seconds;
+      tally.cpu_seconds += understanding.hearing.cpu_seconds;
+      if (!right)
+        failures.push_back({{"id", command.id}, {"voice", voice}, {"text", command.text}, {"heard", understanding.hearing.text},
+                            {"heard_by", heard_by(understanding.hearing.by)},
+                            {"ask_back", understanding.ask_back.question}, {"why", why.empty() ? understanding.parse.error : why}});
+    }
+  }
+  Tally all;
+  for (const auto& [_, t] : by_voice) {
+    all.commands += t.commands;
+    all.frames_right += t.frames_right;
+    all.empty += t.empty;
+    all.ask_backs += t.ask_backs;
+    all.wrong_acted += t.wrong_acted;
+    all.by_fallback += t.by_fallback;
+    all.reference_words += t.reference_words;
+    all.word_errors += t.word_errors;
+    all.audio_seconds += t.audio_seconds;
+    all.cpu_seconds += t.cpu_seconds;
+  }
+  if (options.json) {
+    Json report;
+    report["corpus"] = options.corpus;
+    report["speed"] = options.speed;
+    if (options.noisy) report["noise_db"] = options.noise;
+    report["seed"] = options.seed;
+    auto& per_voice = report["voices"] = Json::object();
+    for (const auto& [voice, t] : by_voice) per_voice[voice] = tally_json(t);
+    report["all"] = tally_json(all);
+    report["failures"] = failures;
+    std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+  } else {
+    std::printf("%-18s %8s %8s %7s %6s %6s %6s %6s %6s\n", "voice", "commands", "frames", "WER", "empty", "ask", "wrong",
+                "lm", "RTF");
+    auto row = [](const std::string& name, const Tally& t) {
+      std::printf("%-18s %8zu %7.1f%% %6.1f%% %6zu %6zu %6zu %6zu %6.3f\n", name.c_str(), t.commands,
+                  t.commands == 0 ? 0.0 : 100.0 * static_cast<double>(t.frames_right) / static_cast<double>(t.commands),
+                  t.reference_words == 0 ? 0.0 : 100.0 * static_cast<double>(t.word_errors) / static_cast<double>(t.reference_words),
+                  t.empty, t.ask_backs, t.wrong_acted, t.by_fallback, t.audio_seconds == 0 ? 0.0 : t.cpu_seconds / t.audio_seconds);
+    };
+    for (const auto& [voice, t] : by_voice) row(voice, t);
+    if (by_voice.size() > 1) row("all", all);
+    if (options.show_failures)
+      for (const auto& failure : failures)
+        std::printf("\nFAIL %s [%s] %s\n  heard: %s (%s)\n  ask:   %s\n  why:   %s\n", failure["id"].get<std::string>().c_str(),
+                    failure["voice"].get<std::string>().c_str(), failure["text"].get<std::string>().c_str(),
+                    failure["heard"].get<std::string>().c_str(), failure["heard_by"].get<std::string>().c_str(),
+                    failure["ask_back"].get<std::string>().c_str(), failure["why"].get<std::string>().c_str());
+  }
+  return 0;
+}
+
+template <typename Body>
+void guarded(int& exit_code, Body body) {
+  try {
+    exit_code = body();
+  } catch (const errand::LoadError& error) {
+    std::fprintf(stderr, "error: %s: %s\n", error.where().to_string().c_str(), error.reason().c_str());
+    exit_code = 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "error: %s\n", error.what());
+    exit_code = 2;
+  }
+}
+
+void add_world_options(CLI::App* command, ListenOptions& options) {
+  command->add_option("--world", options.world, "World folder (default: data/worlds/incheon2026) or a vocabulary YAML file");
+  command->add_option("--language", options.language, "Language file (default: data/language/en.yaml)");
+  command->add_option("--rewordings", options.rewordings,
+                      "Reworded commands (JSON lines, field \"text\") for the fallback n-gram model (default: "
+                      "data/corpora/rewordings.jsonl; 'none' for none)");
+  command->add_option("--phrases-per-list", options.phrases_per_list,
+                      "Listen for the first N phrases of each language-file list (verbs, articles, ...); 0: all");
+  command->add_option("--decoder", options.decoder, "pocketsphinx setting over errand's own, as -FLAG=VALUE (e.g. -beam=1e-40)");
+}
+
+int listen_device() {
+  std::fprintf(stderr, "error: listening on a capture device is not available in this build; give a WAV file\n");
+  return 1;
+}
+
+void setup(CLI::App& root, int& exit_code) {
+  auto options = std::make_shared<ListenOptions>();
+  auto* listen = root.add_subcommand("listen", "Recognise a spoken command (WAV file or the capture device) and parse it");
+  add_world_options(listen, *options);
+  listen->add_option("file", options->file, "WAV file with one command (none: the default capture device)");
+  listen->add_flag("--json", options->json, "Print what was heard and the frames as JSON");
+  listen->add_option("--jsonl", options->jsonl, "IN OUT: every JSON line of IN with a \"wav\" field (relative to IN's folder) to OUT ('-': standard output)")
+      ->expected(2);
+  listen->callback([options, &exit_code] {
+    guarded(exit_code, [&] {
+      if (options->file.empty() && options->jsonl.empty()) return listen_device();
+      if (!options->file.empty() && !std::filesystem::exists(options->file)) {
+        std::fprintf(stderr, "error: %s: no such file\n", options->file.c_str());
+        return 2;
+      }
+      auto listener = make_listener(*options);
+      if (!options->jsonl.empty()) return listen_jsonl(*listener, options->jsonl[0], options->jsonl[1]);
+      return listen_file(*listener, *options);
+    });
+  });
+
+  auto& eval = errand::app::subcommand_group(root, "eval", "Measure errand against corpora and scenarios");
+  auto* eval_listen = eval.add_subcommand("listen", "Speak a corpus with espeak-ng, recognise and parse it, report accuracy per voice");
+  add_world_options(eval_listen, *options);
+  eval_listen->add_option("--corpus", options->corpus, "Corpus file (JSON lines with text and expected)")->required();
+  eval_listen->add_option("--voice", options->voices, "espeak-ng voice(s), e.g. en-us en-gb en-us+f3 (default en-us)");
+  eval_listen->add_option("--speed", options->speed, "Words per minute (default 175)")->check(CLI::Range(80, 450));
+  eval_listen->add_option("--noise", options->noise, "White noise floor in dBFS, e.g. -45 (default: none)")
+      ->check(CLI::Range(-120.0, 0.0))
+      ->each([options](const std::string&) { options->noisy = true; });
+  eval_listen->add_option("--seed", options->seed, "Seed of the noise and of the --limit sample (default 1)");
+  eval_listen->add_option("--limit", options->limit, "Evaluate a fixed sample of this many commands (default: all)");
+  eval_listen->add_flag("--failures", options->show_failures, "List the commands whose frames were wrong");
+  eval_listen->add_flag("--json", options->json, "Print the report as JSON");
+  eval_listen->callback([options, &exit_code] {
+    guarded(exit_code, [&] {
+      auto listener = make_listener(*options);
+      return evaluate(*listener, *options);
+    });
+  });
+}
+
+}  // namespace
+
+ERRAND_COMMAND(listen, setup);

@@ -1,0 +1,84 @@
+#pragma once
+// Parsing what a speech recogniser heard: the words plus how sure the recogniser is of each.
+// A world name (room, location, object, category, person name, attribute) heard with a
+// confidence below the threshold is treated like a misheard word: it is reported in
+// ParseResult::corrections (heard and taken_for the same word, with the recogniser's confidence)
+// and lowers ParseResult::confidence, so that whoever acts on the frames can ask back ("Did you
+// say the sponge?") instead of acting on a guess. Header-only so that it adds nothing to the
+// language library's build.
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "errand/language/parser.hpp"
+
+namespace errand::language {
+
+struct ConfidentWord {
+  std::string word;
+  double confidence = 1.0;  // 0..1
+};
+
+// True for the meanings a world gives names to (what a mishearing would swap for another).
+[[nodiscard]] inline bool is_world_name(WordKind kind) {
+  switch (kind) {
+    case WordKind::room:
+    case WordKind::location:
+    case WordKind::object:
+    case WordKind::category:
+    case WordKind::person_name:
+    case WordKind::gesture:
+    case WordKind::pose:
+    case WordKind::color:
+    case WordKind::garment:
+    case WordKind::topic:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Parses the heard words as a command. A name phrase's confidence is that of its least sure
+// word; phrases below `threshold` become corrections as described above. Words the lexicon
+// does not know are left to the parser's own misheard-word handling.
+[[nodiscard]] inline ParseResult parse_heard(const Parser& parser, const std::vector<ConfidentWord>& heard,
+                                             double threshold = 0.5) {
+  std::string text;
+  for (const auto& w : heard) text += (text.empty() ? "" : " ") + w.word;
+  ParseResult result = parser.parse(text);
+  const Lexicon& lexicon = parser.lexicon();
+  std::vector<int> ids;
+  ids.reserve(heard.size());
+  for (const auto& w : heard) ids.push_back(lexicon.word_id(w.word));
+  for (std::size_t pos = 0; pos < heard.size();) {
+    if (ids[pos] < 0) {
+      ++pos;
+      continue;
+    }
+    auto match = lexicon.longest_match(ids, pos);
+    if (match.length <= 0 || match.meanings == nullptr) {
+      ++pos;
+      continue;
+    }
+    auto end = pos + static_cast<std::size_t>(match.length);
+    bool names = std::any_of(match.meanings->begin(), match.meanings->end(),
+                             [](const Meaning& m) { return is_world_name(m.kind); });
+    if (names) {
+      double least = 1.0;
+      std::string phrase;
+      for (std::size_t i = pos; i < end; ++i) {
+        least = std::min(least, heard[i].confidence);
+        phrase += (phrase.empty() ? "" : " ") + heard[i].word;
+      }
+      if (least < threshold) {
+        result.corrections.push_back(Correction{phrase, phrase, least});
+        result.confidence = std::min(result.confidence, least);
+      }
+    }
+    pos = end;
+  }
+  return result;
+}
+
+}  // namespace errand::language

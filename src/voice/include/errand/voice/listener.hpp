@@ -1,0 +1,80 @@
+#pragma once
+// Hearing feeds understanding: a Listener recognises an utterance with the command grammar of a
+// world, parses the words with their confidences (language::parse_heard) and decides whether the
+// robot may act or must ask back first: nothing heard -> "Please repeat the command", a world
+// name heard with low confidence -> "Did you say the sponge?", a missing slot -> the parser's own
+// question, words that make no command -> "Please repeat the command".
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "errand/language/frame.hpp"
+#include "errand/language/heard.hpp"
+#include "errand/language/language_file.hpp"
+#include "errand/language/parser.hpp"
+#include "errand/language/vocabulary.hpp"
+#include "errand/voice/recognizer.hpp"
+#include "errand/voice/speech_grammar.hpp"
+
+namespace errand::voice {
+
+struct AskBack {
+  enum class Reason { none, nothing_heard, unsure_name, missing_slot, not_understood };
+  Reason reason = Reason::none;
+  std::string question;  // what the robot says; empty when it may act
+  std::string word;      // unsure_name: the name it is not sure of
+  [[nodiscard]] bool needed() const { return reason != Reason::none; }
+};
+
+[[nodiscard]] std::string to_string(AskBack::Reason reason);
+
+struct Understanding {
+  Hearing hearing;
+  language::ParseResult parse;
+  AskBack ask_back;
+};
+
+struct ListenerOptions {
+  GrammarOptions grammar;
+  RecognizerOptions recognizer;
+  // World names heard with a lower posterior are confirmed before acting.
+  double name_confidence_threshold = 0.35;
+  // Rewordings of commands for the fallback n-gram model (JSON lines with a "text" field, e.g.
+  // data/corpora/rewordings.jsonl); missing file: none.
+  std::filesystem::path rewordings;
+};
+
+// The ask-back decision for a parse of heard words. The questions come from the language file
+// ("repeat" and "confirm" under questions, "{thing}" filled in), in English when it has none.
+// With a lexicon, a person's name is asked about without an article ("Did you say Robin?").
+[[nodiscard]] AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& parse,
+                                      const language::LanguageFile& language,
+                                      const language::Lexicon* lexicon = nullptr);
+
+class Listener {
+ public:
+  Listener(const language::Vocabulary& vocabulary, const language::LanguageFile& language,
+           const ListenerOptions& options = {});
+
+  [[nodiscard]] Understanding listen(const Audio& audio);
+  // Understanding of words already heard (by this listener's recogniser or any other).
+  [[nodiscard]] Understanding understand(Hearing hearing) const;
+
+  [[nodiscard]] const SpeechGrammar& grammar() const { return grammar_; }
+  [[nodiscard]] Recognizer& recognizer() { return *recognizer_; }
+  [[nodiscard]] const language::Parser& parser() const { return parser_; }
+
+ private:
+  language::LanguageFile language_;
+  language::Parser parser_;
+  SpeechGrammar grammar_;
+  std::unique_ptr<Recognizer> recognizer_;
+  double threshold_;
+};
+
+// The "text" of every JSON line of a file (rewordings for the n-gram model), tokenised as the
+// parser does; lines that are not JSON objects with a text are skipped. Missing file: empty.
+[[nodiscard]] std::vector<std::string> corpus_sentences(const std::filesystem::path& jsonl);
+
+}  // namespace errand::voice

@@ -1,0 +1,84 @@
+#pragma once
+// Speech to words with pocketsphinx through its C library: the acoustic model is loaded once per
+// Recognizer and reused for every utterance. The search is the command grammar (JSGF from
+// make_speech_grammar); when the grammar search does not reach the end of a command, a small
+// n-gram model made from sentences of the same grammar (and any extra sentences, such as reworded
+// commands) gives the words instead, so that a command is never heard as nothing unless nothing
+// was said.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "errand/voice/audio.hpp"
+#include "errand/voice/speech_grammar.hpp"
+
+namespace errand::voice {
+
+struct RecognizerOptions {
+  std::filesystem::path acoustic_model;  // empty: default_acoustic_model()
+  std::filesystem::path dictionary;      // empty: default_pronunciation_dictionary()
+  std::filesystem::path cache_dir;       // empty: default_cache_dir()
+  // Sentences for the fallback n-gram model beside the grammar's own samples; with
+  // fallback false no n-gram model is made.
+  bool fallback = true;
+  std::vector<std::string> extra_sentences;
+  std::size_t sampled_sentences = 20000;
+  // pocketsphinx settings by flag ("-beam" -> "1e-60"), over errand's defaults.
+  std::map<std::string, std::string> decoder_settings;
+};
+
+struct HeardWord {
+  std::string word;
+  double confidence = 0.0;  // posterior probability, 0..1
+  double start = 0.0, end = 0.0;  // seconds
+};
+
+enum class HeardBy { nothing, grammar, language_model };
+
+struct Hearing {
+  std::vector<HeardWord> words;
+  std::string text;  // the words, space-separated
+  HeardBy by = HeardBy::nothing;
+  double audio_seconds = 0.0;
+  double cpu_seconds = 0.0;  // process CPU time spent recognising (both searches when both ran)
+  [[nodiscard]] bool empty() const { return words.empty(); }
+};
+
+// Where errand keeps generated files (grammar dictionaries, n-gram models): ERRAND_CACHE_DIR,
+// else $XDG_CACHE_HOME/errand, else ~/.cache/errand, else the system's temporary folder.
+[[nodiscard]] std::filesystem::path default_cache_dir();
+
+// The recogniser could not be set up: the model or dictionary is missing or pocketsphinx refused
+// the grammar. The message says which file or what.
+class RecognizerError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Recognizer {
+ public:
+  Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& options = {});
+  ~Recognizer();
+  Recognizer(const Recognizer&) = delete;
+  Recognizer& operator=(const Recognizer&) = delete;
+
+  // One utterance (resampled to 16 kHz when it is not). Not thread-safe: one Recognizer per thread.
+  [[nodiscard]] Hearing recognize(const Audio& audio);
+
+  // The folder holding this grammar's generated files.
+  [[nodiscard]] const std::filesystem::path& cache_folder() const { return cache_folder_; }
+  // Grammar words no pronunciation was found for (left out of what is listened for).
+  [[nodiscard]] const std::vector<std::string>& unpronounceable() const { return unpronounceable_; }
+
+ private:
+  struct Decoder;
+  std::unique_ptr<Decoder> decoder_;
+  std::filesystem::path cache_folder_;
+  std::vector<std::string> unpronounceable_;
+  bool has_fallback_ = false;
+};
+
+}  // namespace errand::voice

@@ -1,0 +1,228 @@
+// pocketsphinx behind errand's Recognizer: one decoder, two searches (the command grammar and the
+// fallback n-gram model), files generated into a cache folder named by the grammar's hash.
+#include "errand/voice/recognizer.hpp"
+
+#include <pocketsphinx.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <ctime>
+#include <set>
+#include <sstream>
+
+#include "errand/common/atomic_file.hpp"
+#include "errand/voice/pronunciation.hpp"
+
+namespace errand::voice {
+namespace {
+
+constexpr const char* grammar_search = "errand_grammar";
+constexpr const char* fallback_search = "errand_fallback";
+
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
+}
+
+// errand's decoder settings: measured on synthesized and noisy commands (docs/voice.md).
+std::map<std::string, std::string> default_settings() {
+  return {{"-logfn", "/dev/null"}, {"-bestpath", "yes"}, {"-remove_noise", "yes"}, {"-dither", "yes"}, {"-seed", "1"},
+          {"-fsgusefiller", "no"}};
+}
+
+std::string word_of(const char* segment_word) {
+  std::string word(segment_word);
+  if (auto paren = word.find('('); paren != std::string::npos && paren > 0) word.resize(paren);
+  return word;
+}
+
+bool is_filler(const std::string& word) {
+  return word.empty() || word.front() == '<' || word.front() == '[' || word.front() == '+' || word.front() == '(';
+}
+
+// The words the n-gram model may use: those of its sentences that have pronunciations.
+std::vector<std::string> sentence_words(const std::vector<std::string>& sentences) {
+  std::set<std::string> words;
+  for (const auto& sentence : sentences) {
+    std::istringstream in(sentence);
+    for (std::string w; in >> w;) words.insert(w);
+  }
+  return {words.begin(), words.end()};
+}
+
+// Sentences with a word outside `allowed` are dropped: the model may only hold dictionary words.
+std::vector<std::string> sentences_within(const std::vector<std::string>& sentences, const std::set<std::string>& allowed) {
+  std::vector<std::string> kept;
+  for (const auto& sentence : sentences) {
+    std::istringstream in(sentence);
+    bool ok = true;
+    for (std::string w; ok && in >> w;) ok = allowed.contains(w);
+    if (ok) kept.push_back(sentence);
+  }
+  return kept;
+}
+
+}  // namespace
+
+std::filesystem::path default_cache_dir() {
+  if (const char* dir = std::getenv("ERRAND_CACHE_DIR"); dir != nullptr && *dir != '\0') return dir;
+  if (const char* dir = std::getenv("XDG_CACHE_HOME"); dir != nullptr && *dir != '\0')
+    return std::filesystem::path(dir) / "errand";
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0')
+    return std::filesystem::path(home) / ".cache" / "errand";
+  return std::filesystem::temp_directory_path() / "errand-cache";
+}
+
+struct Recognizer::Decoder {
+  cmd_ln_t* config = nullptr;
+  ps_decoder_t* ps = nullptr;
+  ~Decoder() {
+    if (ps != nullptr) ps_free(ps);
+    if (config != nullptr) cmd_ln_free_r(config);
+  }
+};
+
+Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& options) : decoder_(std::make_unique<Decoder>()) {
+  auto model = options.acoustic_model.empty() ? default_acoustic_model() : options.acoustic_model;
+  auto dictionary_file = options.dictionary.empty() ? default_pronunciation_dictionary() : options.dictionary;
+  if (!std::filesystem::exists(model / "mdef"))
+    throw RecognizerError("no pocketsphinx acoustic model in " + model.string() +
+                          " (install pocketsphinx-en-us or set ERRAND_SPEECH_MODEL)");
+  PronunciationDictionary known(dictionary_file);
+
+  // Grammar words first; words of extra sentences only where a pronunciation exists.
+  std::vector<std::string> missing;
+  auto grammar_words = grammar.words();
+  std::vector<std::string> fallback_sentences;
+  if (options.fallback) {
+    fallback_sentences = grammar.sample(options.sampled_sentences, 1);
+    fallback_sentences.insert(fallback_sentences.end(), options.extra_sentences.begin(), options.extra_sentences.end());
+  }
+  std::set<std::string> all_words(grammar_words.begin(), grammar_words.end());
+  for (const auto& w : sentence_words(options.extra_sentences)) all_words.insert(w);
+  std::vector<std::string> word_list(all_words.begin(), all_words.end());
+
+  std::string key_text = grammar.key + "\n" + dictionary_file.string() + "\n";
+  for (const auto& sentence : options.extra_sentences) key_text += sentence + "\n";
+  key_text += std::to_string(options.sampled_sentences) + (options.fallback ? "+lm" : "");
+  cache_folder_ = (options.cache_dir.empty() ? default_cache_dir() : options.cache_dir) / "voice" / stable_hash(key_text);
+  auto dict_path = cache_folder_ / "words.dict";
+  auto missing_path = cache_folder_ / "unpronounceable.txt";
+  auto arpa_path = cache_folder_ / "fallback.arpa";
+  std::error_code error;
+  std::filesystem::create_directories(cache_folder_, error);
+  if (error) throw RecognizerError("cannot create the cache folder " + cache_folder_.string() + ": " + error.message());
+
+  if (!std::filesystem::exists(dict_path) || !std::filesystem::exists(missing_path)) {
+    auto entries = pronunciation_entries(word_list, known, &missing);
+    std::string missing_text;
+    for (const auto& w : missing) missing_text += w + "\n";
+    write_file_atomically(missing_path, missing_text);
+    write_file_atomically(dict_path, entries);
+  } else {
+    std::istringstream in(read_file(missing_path));
+    for (std::string w; in >> w;) missing.push_back(w);
+  }
+  std::set<std::string> missing_set(missing.begin(), missing.end());
+  for (const auto& w : grammar_words)
+    if (missing_set.contains(w)) unpronounceable_.push_back(w);
+  SpeechGrammar listened = grammar.without_words(missing_set);
+
+  std::set<std::string> pronounceable;
+  for (const auto& w : word_list)
+    if (!missing_set.contains(w)) pronounceable.insert(w);
+  if (options.fallback) {
+    fallback_sentences = sentences_within(fallback_sentences, pronounceable);
+    has_fallback_ = !fallback_sentences.empty();
+    if (has_fallback_ && !std::filesystem::exists(arpa_path))
+      write_file_atomically(arpa_path, make_arpa_model(fallback_sentences));
+  }
+
+  auto settings = default_settings();
+  for (const auto& [flag, value] : options.decoder_settings) settings[flag] = value;
+  settings["-hmm"] = model.string();
+  settings["-dict"] = dict_path.string();
+  // cmd_ln_parse_r reads arguments from argv[1], as a program's main would.
+  std::vector<std::string> arguments{"errand"};
+  for (const auto& [flag, value] : settings) {
+    arguments.push_back(flag);
+    arguments.push_back(value);
+  }
+  std::vector<char*> argv;
+  for (auto& a : arguments) argv.push_back(a.data());
+  decoder_->config = cmd_ln_parse_r(nullptr, ps_args(), static_cast<int32>(argv.size()), argv.data(), FALSE);
+  if (decoder_->config == nullptr) throw RecognizerError("pocketsphinx refused errand's decoder settings");
+  decoder_->ps = ps_init(decoder_->config);
+  if (decoder_->ps == nullptr)
+    throw RecognizerError("pocketsphinx could not load the acoustic model " + model.string() + " with the dictionary " +
+                          dict_path.string());
+  // The grammar is kept beside the dictionary so that what errand listens for can be read.
+  auto jsgf = listened.to_jsgf();
+  if (auto grammar_path = cache_folder_ / "grammar.jsgf"; !std::filesystem::exists(grammar_path))
+    write_file_atomically(grammar_path, jsgf);
+  if (ps_set_jsgf_string(decoder_->ps, grammar_search, jsgf.c_str()) != 0)
+    throw RecognizerError("pocketsphinx refused the command grammar (cache " + cache_folder_.string() + ")");
+  if (has_fallback_ && ps_set_lm_file(decoder_->ps, fallback_search, arpa_path.c_str()) != 0)
+    throw RecognizerError("pocketsphinx refused the n-gram model " + arpa_path.string());
+  ps_set_search(decoder_->ps, grammar_search);
+}
+
+Recognizer::~Recognizer() = default;
+
+namespace {
+
+// Runs one search over the samples and collects its words with their posteriors.
+std::vector<HeardWord> run_search(ps_decoder_t* ps, const char* search, const std::vector<std::int16_t>& samples,
+                                  int frame_rate) {
+  ps_set_search(ps, search);
+  ps_start_utt(ps);
+  ps_process_raw(ps, samples.data(), samples.size(), FALSE, TRUE);
+  ps_end_utt(ps);
+  std::vector<HeardWord> words;
+  int32 score = 0;
+  const char* hyp = ps_get_hyp(ps, &score);
+  if (hyp == nullptr || *hyp == '\0') return words;
+  logmath_t* logmath = ps_get_logmath(ps);
+  for (ps_seg_t* seg = ps_seg_iter(ps); seg != nullptr; seg = ps_seg_next(seg)) {
+    std::string word = word_of(ps_seg_word(seg));
+    if (is_filler(word)) continue;
+    int32 ascr = 0, lscr = 0, lback = 0;
+    int32 prob = ps_seg_prob(seg, &ascr, &lscr, &lback);
+    int start = 0, end = 0;
+    ps_seg_frames(seg, &start, &end);
+    HeardWord heard;
+    heard.word = word;
+    heard.confidence = std::clamp(logmath_exp(logmath, prob), 0.0, 1.0);
+    heard.start = static_cast<double>(start) / frame_rate;
+    heard.end = static_cast<double>(end + 1) / frame_rate;
+    words.push_back(std::move(heard));
+  }
+  return words;
+}
+
+}  // namespace
+
+Hearing Recognizer::recognize(const Audio& audio) {
+  Hearing hearing;
+  Audio resampled;
+  if (audio.sample_rate != recognition_sample_rate) resampled = resample(audio, recognition_sample_rate);
+  const auto& samples = audio.sample_rate == recognition_sample_rate ? audio.samples : resampled.samples;
+  hearing.audio_seconds = static_cast<double>(samples.size()) / recognition_sample_rate;
+  double started = thread_cpu_seconds();
+  int frame_rate = cmd_ln_int32_r(decoder_->config, "-frate");
+  if (!samples.empty()) {
+    hearing.words = run_search(decoder_->ps, grammar_search, samples, frame_rate);
+    if (!hearing.words.empty()) {
+      hearing.by = HeardBy::grammar;
+    } else if (has_fallback_) {
+      hearing.words = run_search(decoder_->ps, fallback_search, samples, frame_rate);
+      if (!hearing.words.empty()) hearing.by = HeardBy::language_model;
+    }
+  }
+  hearing.cpu_seconds = thread_cpu_seconds() - started;
+  for (const auto& word : hearing.words) hearing.text += (hearing.text.empty() ? "" : " ") + word.word;
+  return hearing;
+}
+
+}  // namespace errand::voice
