@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -62,10 +64,24 @@ TEST(ErrandRun, BadInterruptIsAUsageError) {
   EXPECT_EQ(result.exit_code, 2);
 }
 
+const std::string gpsr_corpus = std::string(ERRAND_SOURCE_DIR) + "/data/corpora/gpsr-incheon2026-dev.jsonl";
+
+// The lines of the shipped GPSR corpus with these ids, written to a file of their own.
+std::string corpus_of(const std::vector<std::string>& ids, const std::string& name) {
+  auto path = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".jsonl");
+  std::ifstream in(gpsr_corpus);
+  std::ofstream out(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    auto entry = nlohmann::json::parse(line);
+    if (std::find(ids.begin(), ids.end(), entry.value("id", "")) != ids.end()) out << line << "\n";
+  }
+  return path.string();
+}
+
 // A slice of the GPSR corpus, every command carried out with faults off.
 TEST(ErrandEvalRun, CarriesOutASliceOfTheGpsrCorpus) {
-  auto corpus = std::string(ERRAND_SOURCE_DIR) + "/../shared/gpsr/dev.jsonl";
-  if (!std::ifstream(corpus)) corpus = "/work/shared/gpsr/dev.jsonl";
+  const auto& corpus = gpsr_corpus;
   auto result = run_errand({"eval", "run", "--corpus", corpus, "--from-expected", "--json", "--limit", "60"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   auto lines = json_lines(result.out);
@@ -74,6 +90,65 @@ TEST(ErrandEvalRun, CarriesOutASliceOfTheGpsrCorpus) {
   ASSERT_TRUE(summary.value("summary", false));
   EXPECT_EQ(summary["total"], 60);
   EXPECT_GE(summary["rate"].get<double>(), 0.95) << result.out;
+}
+
+// Commands a referee sets up in ways that caught the planner out: a person met after "go to the
+// living room" or at the entrance, an object found near a landmark that holds nothing (the coat
+// rack, the exit), two people at the place a description names.
+TEST(ErrandEvalRun, CarriesOutTheCommandsThatNeedTheRefereesCare) {
+  auto corpus = corpus_of({"dev-00106", "dev-00304", "dev-00759", "dev-00863", "dev-01075", "dev-01118", "dev-01911"},
+                          "errand_eval_referee");
+  auto result = run_errand({"eval", "run", "--corpus", corpus, "--from-expected", "--json"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  auto lines = json_lines(result.out);
+  ASSERT_EQ(lines.size(), 8u) << result.out;
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) {
+    EXPECT_TRUE(lines[i]["ok"].get<bool>()) << lines[i].dump();
+  }
+  EXPECT_EQ(lines.back()["ok"], 7);
+  std::filesystem::remove(corpus);
+}
+
+// Every command gets its JSON line, also one that was not understood.
+TEST(ErrandEvalRun, ACommandNotUnderstoodStillGetsItsLine) {
+  auto corpus = std::filesystem::temp_directory_path() / ("errand_eval_unparsed_" + std::to_string(::getpid()) + ".jsonl");
+  {
+    std::ofstream out(corpus);
+    out << R"({"id": "a", "text": "fly the flibber to the moon"})" << "\n";
+    out << R"({"id": "b", "text": "go to the kitchen"})" << "\n";
+  }
+  auto result = run_errand({"eval", "run", "--corpus", corpus.string(), "--json"});
+  auto lines = json_lines(result.out);
+  ASSERT_EQ(lines.size(), 3u) << result.out;
+  EXPECT_EQ(lines[0]["id"], "a");
+  EXPECT_FALSE(lines[0]["ok"].get<bool>());
+  EXPECT_NE(lines[0]["reason"].get<std::string>().find("not understood"), std::string::npos);
+  EXPECT_EQ(lines[1]["id"], "b");
+  EXPECT_TRUE(lines[1]["ok"].get<bool>());
+  EXPECT_EQ(lines[2]["total"], 2);
+  std::filesystem::remove(corpus);
+}
+
+// --trace prints each command's event log, so that a failure can be understood.
+TEST(ErrandEvalRun, TraceShowsWhatTheRobotDid) {
+  auto corpus = corpus_of({"dev-00106"}, "errand_eval_trace");
+  auto result = run_errand({"eval", "run", "--corpus", corpus, "--from-expected", "--trace"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("== dev-00106"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("looking where I was sent first"), std::string::npos) << result.err;
+  std::filesystem::remove(corpus);
+}
+
+// The 24 evaluation sentences of the thesis errand grew from (section 4.2.1), in the lab they
+// were spoken in (data/worlds/thesis_lab): every one carried out, the ones the thesis's robot
+// failed included ("drive to the office grip the food bring it to the exit ...").
+TEST(ErrandEvalRun, CarriesOutTheThesisSentences) {
+  auto result = run_errand({"eval", "run", "--corpus", std::string(ERRAND_SOURCE_DIR) + "/data/corpora/thesis-sentences.jsonl",
+                            "--world", std::string(ERRAND_SOURCE_DIR) + "/data/worlds/thesis_lab", "--json"});
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  auto lines = json_lines(result.out);
+  ASSERT_EQ(lines.size(), 25u) << result.out;
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) EXPECT_TRUE(lines[i]["ok"].get<bool>()) << lines[i].dump();
 }
 
 }  // namespace

@@ -70,7 +70,9 @@ struct Check {
 // referee will check afterwards.
 class Referee {
  public:
-  Referee(World truth, std::uint64_t seed) : truth_(std::move(truth)), random_(seed) {
+  // reach: how far from a location's footprint the robot counts a person as at it (the
+  // simulator's arm reach).
+  Referee(World truth, std::uint64_t seed, double reach) : truth_(std::move(truth)), random_(seed), reach_(reach) {
     for (const auto& person : truth_.semantic().people) {
       if (!person.name.empty()) name_pool_.push_back(person.name);
     }
@@ -86,6 +88,8 @@ class Referee {
   }
 
   World& truth() { return truth_; }
+  // What the robot will hear when it listens, in order.
+  const std::vector<std::string>& answers() const { return answers_; }
   const std::vector<Check>& checks() const { return checks_; }
 
  private:
@@ -135,11 +139,25 @@ class Referee {
         check.place_id = place_id(frame.to);
         check.description = "the " + truth_.name_of(holding_) + " at the " + frame.to;
         current_place_ = frame.to;
+        const auto* location = truth_.location(check.place_id);
+        if (location != nullptr && !location->placeable) {
+          // "bring it to the exit": nothing to put it on there, so it stays in the robot's hand.
+          check.kind = Check::Kind::object_in_hand;
+          check.description = "the " + truth_.name_of(holding_) + " carried to the " + frame.to;
+          checks_.push_back(check);
+          return {};
+        }
       }
       checks_.push_back(check);
       holding_.clear();
+    } else if (task == "hear") {
+      // "hear next task": the operator says it when the robot listens.
+      if (!frame.text.empty()) answers_.push_back(frame.text);
     } else if (task == "find_person" || task == "greet" || task == "answer" || task == "follow" || task == "guide") {
-      if (frame.person && !frame.person->me && !frame.person->empty()) {
+      // "the person in front of you" is whoever stands there: the operator, unless the command
+      // took the robot elsewhere first.
+      bool in_front = frame.person && same_name(frame.person->at, "here");
+      if (frame.person && !frame.person->me && !frame.person->empty() && !in_front) {
         auto person = *frame.person;
         if (person.at.empty() && !frame.from.empty()) person.at = frame.from;
         auto id = ensure_person(person);
@@ -187,15 +205,19 @@ class Referee {
     return {};
   }
 
-  // A location that can hold objects at the place (the location itself, or one in the room).
+  // A location that can hold objects at the place: the location itself when objects can stand
+  // on it, else one in its room ("go to the coat rack, then find a toy": a referee puts the toy
+  // somewhere in the coat rack's room; for a door, the room it opens from).
   std::string placeable_location_at(const std::string& place) {
     auto id = place_id(place);
     if (id.empty()) return {};
-    if (const auto* location = truth_.location(id)) return location->id;
+    if (const auto* location = truth_.location(id); location != nullptr && location->placeable) return location->id;
+    const auto* place_room = truth_.room_of(id);
+    if (place_room == nullptr) return {};
     std::vector<std::string> options;
     for (const auto& location : truth_.semantic().locations) {
       const auto* room = truth_.room_of(location.id);
-      if (location.placeable && room != nullptr && room->id == id) options.push_back(location.id);
+      if (location.placeable && room != nullptr && room->id == place_room->id) options.push_back(location.id);
     }
     if (options.empty()) return {};
     return options[random_() % options.size()];
@@ -277,12 +299,26 @@ class Referee {
   }
 
   // A free spot for a person near a point, inside the room when one is given.
-  Point2 free_spot_near(Point2 point, const std::string& room_id) const {
-    for (double radius = 0.0; radius <= 2.5; radius += 0.25) {
+  // Not at a place another description of this command names: the newcomer at the entrance
+  // must not become "the person at the reception desk" beside it.
+  Point2 free_spot_near(Point2 point, const std::string& room_id, double max_radius = 2.5,
+                        const std::string& own_place = {}) const {
+    std::vector<const errand::world::Location*> claimed;
+    for (const auto& slot : people_) {
+      const auto* location = truth_.location(place_id(slot.description.at));
+      if (location != nullptr && !location->footprint.empty() && location->id != own_place) claimed.push_back(location);
+    }
+    auto at_claimed_place = [&](Point2 spot) {
+      return std::any_of(claimed.begin(), claimed.end(), [&](const auto* location) {
+        return errand::world::distance_to_area(location->footprint, spot) <= reach_ + 0.3;
+      });
+    };
+    for (double radius = 0.0; radius <= max_radius; radius += 0.25) {
       for (int k = 0; k < 16; ++k) {
         double angle = k * 3.14159265358979 / 8.0;
         Point2 candidate{point.x + radius * std::cos(angle), point.y + radius * std::sin(angle)};
         if (!truth_.is_free(errand::world::Pose2D{candidate.x, candidate.y, 0.0}, 0.3)) continue;
+        if (at_claimed_place(candidate)) continue;
         if (!room_id.empty()) {
           const auto* room = truth_.room_at(candidate);
           if (room == nullptr || room->id != room_id) continue;
@@ -306,7 +342,17 @@ class Referee {
     }
     std::string place = description.at.empty() ? current_place_ : description.at;
     auto id_of_place = place_id(place);
+    if (description.name.empty()) {
+      // "the person at the trash bin" when someone who fits stands there already: a referee
+      // means them, not a newcomer beside them.
+      if (auto present = person_present_at(description, id_of_place); !present.empty()) {
+        description.at = place;
+        people_.push_back({description, present});
+        return present;
+      }
+    }
     Point2 where{};
+    double max_radius = 2.5;
     std::string location_id;
     std::string room_id;
     if (const auto* location = truth_.location(id_of_place)) {
@@ -317,6 +363,12 @@ class Referee {
     } else if (truth_.room(id_of_place) != nullptr) {
       room_id = id_of_place;
       where = truth_.position_of(id_of_place).value_or(Point2{});
+    } else if (truth_.door(id_of_place) != nullptr) {
+      // "the person at the entrance": beside the door, inside the home.
+      const auto* room = truth_.room_of(id_of_place);
+      room_id = room ? room->id : std::string{};
+      where = truth_.position_of(id_of_place).value_or(Point2{});
+      max_radius = 2.0 * reach_;
     } else if (!truth_.semantic().rooms.empty()) {
       room_id = truth_.semantic().rooms.front().id;
       where = truth_.position_of(room_id).value_or(Point2{});
@@ -336,7 +388,7 @@ class Referee {
     person.pose = !description.pose.empty() ? description.pose : (person.pose.empty() ? poses[random_() % 2] : person.pose);
     if (!description.gesture.empty()) person.gesture = description.gesture;
     if (description.clothing) person.clothing = {{description.clothing->color, description.clothing->garment}};
-    auto spot = free_spot_near(where, room_id);
+    auto spot = free_spot_near(where, room_id, max_radius, id_of_place);
     person.position = errand::world::Pose2D{spot.x, spot.y, 0.0};
     person.location = location_id;
     errand::world::UpdateRequest update;
@@ -345,6 +397,73 @@ class Referee {
     description.at = place;
     people_.push_back({description, person.id});
     return person.id;
+  }
+
+  // Someone of the ground truth who fits the description and whom the robot would count as at
+  // the location (on it, or within reach of its footprint), and whom no other description took.
+  // When several fit, the one nearest the location stays and a referee asks the others to step
+  // aside, so that the description names one person.
+  std::string person_present_at(const PersonRef& description, const std::string& location_id) {
+    const auto* location = truth_.location(location_id);
+    if (location == nullptr || location->footprint.empty()) return {};
+    std::vector<std::pair<double, std::string>> present;  // (distance to the footprint, id)
+    for (const auto& person : truth_.semantic().people) {
+      bool taken = std::any_of(people_.begin(), people_.end(), [&](const PersonSlot& slot) { return slot.id == person.id; });
+      double distance = errand::world::distance_to_area(location->footprint, person.position.position());
+      bool there = person.location == location->id || distance <= reach_;
+      if (!taken && there && person.id != "operator" && fits_description(person, description)) {
+        present.emplace_back(distance, person.id);
+      }
+    }
+    if (present.empty()) return {};
+    std::sort(present.begin(), present.end());
+    for (std::size_t i = 1; i < present.size(); ++i) step_aside(present[i].second, *location);
+    return present.front().second;
+  }
+
+  // Moves a person to a free spot in their room out of reach of the location: at no location
+  // at all when there is such a spot (so that they do not become "the person at" another place
+  // the command names), else just away from this one.
+  void step_aside(const std::string& person_id, const errand::world::Location& location) {
+    if (!step_aside(person_id, location, true)) step_aside(person_id, location, false);
+  }
+
+  bool near_any_location(Point2 spot) const {
+    return std::any_of(truth_.semantic().locations.begin(), truth_.semantic().locations.end(), [&](const auto& other) {
+      return !other.footprint.empty() && errand::world::distance_to_area(other.footprint, spot) <= reach_ + 0.3;
+    });
+  }
+
+  bool step_aside(const std::string& person_id, const errand::world::Location& location, bool away_from_all) {
+    const auto* person = truth_.person(person_id);
+    if (person == nullptr) return false;
+    Point2 from = person->position.position();
+    const auto* room = truth_.room_at(from);
+    for (double radius = 1.0; radius <= 4.0; radius += 0.5) {
+      for (int k = 0; k < 16; ++k) {
+        double angle = k * 3.14159265358979 / 8.0;
+        Point2 spot{from.x + radius * std::cos(angle), from.y + radius * std::sin(angle)};
+        if (errand::world::distance_to_area(location.footprint, spot) <= reach_ + 0.3) continue;
+        if (away_from_all && near_any_location(spot)) continue;
+        if (!truth_.is_free(errand::world::Pose2D{spot.x, spot.y, 0.0}, 0.3)) continue;
+        const auto* spot_room = truth_.room_at(spot);
+        if (room != nullptr && (spot_room == nullptr || spot_room->id != room->id)) continue;
+        Person moved = *person;
+        moved.position = errand::world::Pose2D{spot.x, spot.y, person->position.yaw};
+        moved.location.clear();
+        errand::world::UpdateRequest update;
+        update.put(moved);
+        return truth_.apply(update).applied;
+      }
+    }
+    return false;
+  }
+
+  static bool fits_description(const Person& person, const PersonRef& description) {
+    auto same = [](const std::string& want, const std::string& have) { return want.empty() || same_name(want, have); };
+    bool clothing = !description.clothing || wears(person, *description.clothing);
+    return same(description.name, person.name) && same(description.pose, person.pose) &&
+           same(description.gesture, person.gesture) && clothing;
   }
 
   bool slot_is_at(const PersonSlot& slot, const std::string& place) const {
@@ -459,9 +578,11 @@ class Referee {
 
   World truth_;
   std::mt19937_64 random_;
+  double reach_;
   std::vector<std::string> name_pool_;
   std::vector<PersonSlot> people_;
   std::vector<Check> checks_;
+  std::vector<std::string> answers_;
   std::string current_place_;
   std::string it_;
   std::string holding_;
@@ -476,6 +597,7 @@ struct EvalOptions {
   std::uint64_t seed = 1;
   bool json = false;
   bool from_expected = false;
+  bool trace = false;
   std::string config;
   double min_rate = 0.0;
   std::size_t limit = 0;
@@ -615,6 +737,16 @@ int run_eval(const EvalOptions& o) {
   std::string line;
   std::size_t line_number = 0;
   auto started = std::chrono::steady_clock::now();
+  // Every command gets its line in --json, whatever became of it (not understood, the referee
+  // could not set it up, or it ran).
+  auto record = [&](CommandOutcome outcome) {
+    if (o.json) {
+      Json out = {{"id", outcome.id}, {"ok", outcome.ok}, {"reason", outcome.reason}};
+      std::printf("%s\n", out.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
+      std::fflush(stdout);
+    }
+    outcomes.push_back(std::move(outcome));
+  };
   while (std::getline(in, line)) {
     ++line_number;
     if (errand::trim(line).empty()) continue;
@@ -642,15 +774,15 @@ int run_eval(const EvalOptions& o) {
     } catch (const std::exception& error) {
       outcome.reason = error.what();
       if (outcome.type.empty()) outcome.type = "unparsed";
-      outcomes.push_back(outcome);
+      record(std::move(outcome));
       continue;
     }
     if (outcome.type.empty()) outcome.type = frames.empty() ? "empty" : frames.front().task;
-    Referee referee(loaded.world, o.seed * 1000003 + line_number);
+    Referee referee(loaded.world, o.seed * 1000003 + line_number, sim_options.config.reach);
     auto problem = referee.set_up(frames);
     if (!problem.empty()) {
       outcome.reason = "referee could not set the world up: " + problem;
-      outcomes.push_back(outcome);
+      record(std::move(outcome));
       continue;
     }
     errand::app::SimulationRequest request;
@@ -660,6 +792,16 @@ int run_eval(const EvalOptions& o) {
     request.sim = sim_options;
     request.sim.seed = o.seed * 7919 + line_number;
     request.planner = planner_config;
+    request.on_speech_setup = [answers = referee.answers()](errand::sim::SimulatedRobot& robot) {
+      if (!answers.empty()) robot.script_answers(answers);
+    };
+    if (o.trace) {
+      // Why a command failed is in its event log: the same lines `errand run` prints.
+      std::fprintf(stderr, "== %s\n", outcome.id.c_str());
+      request.sink = [](const errand::planner::PlannerEvent& event) {
+        std::fprintf(stderr, "%s\n", errand::planner::to_text_line(event).c_str());
+      };
+    }
     auto result = errand::app::run_in_simulation(std::move(request), frames);
     outcome.sim_time = result.sim_time;
     if (!result.report.carried_out) {
@@ -669,12 +811,7 @@ int run_eval(const EvalOptions& o) {
       outcome.ok = outcome.reason.empty();
       if (!outcome.ok) outcome.reason = "reported done, but " + outcome.reason;
     }
-    if (o.json) {
-      Json out = {{"id", outcome.id}, {"ok", outcome.ok}, {"reason", outcome.reason}};
-      std::printf("%s\n", out.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
-      std::fflush(stdout);
-    }
-    outcomes.push_back(std::move(outcome));
+    record(std::move(outcome));
   }
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::map<std::string, std::pair<std::size_t, std::size_t>> by_type;  // type -> (ok, total)
@@ -719,6 +856,7 @@ void setup(CLI::App& root, int& exit_code) {
   command->add_option("--faults", o.faults, "none, default, or a fault file")->default_val("none");
   command->add_option("--seed", o.seed, "Seed of the referee's and the simulation's chance");
   command->add_flag("--json", o.json, "One JSON line per command, then a summary line");
+  command->add_flag("--trace", o.trace, "Print each command's event log (plan, steps, decisions) to stderr");
   command->add_flag("--from-expected", o.from_expected, "Run each line's expected frames instead of parsing its text");
   command->add_option("--config", o.config, "Planner config file (default: data/config/planner.yaml)");
   command->add_option("--min-rate", o.min_rate, "Exit 1 when fewer than this share of commands succeed (0..1)")

@@ -42,6 +42,7 @@ void expect_in_sync(const std::string& arena) {
 
 TEST(ShippedWorlds, Incheon2026IsInSyncWithTheImporter) { expect_in_sync("incheon2026"); }
 TEST(ShippedWorlds, OakridgeCareHomeIsInSyncWithTheImporter) { expect_in_sync("oakridge_care_home"); }
+TEST(ShippedWorlds, ThesisLabIsInSyncWithTheImporter) { expect_in_sync("thesis_lab"); }
 
 }  // namespace
 }  // namespace errand::arena
