@@ -228,17 +228,34 @@ class FramePlanner {
     }
     auto candidates = candidates_for(frame, near);
     std::string note;
-    if (look_at.empty() && type == "find_object" && (!belief_.location.empty() || !belief_.room.empty()) &&
+    if (look_at.empty() && (type == "find_object" || type == "grab") && (!belief_.location.empty() || !belief_.room.empty()) &&
         !same_name(belief_.location, "me") && state_.moved_by_command) {
-      // "go to the shelf then find a toy": look where the command took the robot first.
+      // "go to the shelf then find a toy": look where the command took the robot first. A
+      // location is a landmark there, not a promise that the toy stands on it ("go to the coat
+      // rack then find a toy"), so the search covers the room around it.
       look_at = belief_.location.empty() ? belief_.room : belief_.location;
       note = "looking where I was sent first";
       auto here = map_.place(look_at);
+      // A grab takes from the surface it was sent to; a search covers the room around it.
+      if (here && here->kind != PlaceKind::room && !here->room.empty() && type == "find_object") {
+        look_at = here->room;
+        here = map_.place(look_at);
+      }
       if (here && here->kind == PlaceKind::room) {
         if (!go_to(look_at, "", type)) return;
+        info.type = "find_object";
         info.location = look_at;
-        auto& step = push(std::move(info), StepOrigin::command, "looking over the whole " + look_at);
+        auto& step = push(std::move(info), type == "find_object" ? StepOrigin::command : StepOrigin::inserted,
+                          "looking over the whole " + look_at);
         step.candidates = std::move(candidates);
+        if (type == "grab") {
+          TaskInfo grab;
+          grab.type = "grab";
+          grab.object = frame.object;
+          grab.category = frame.category;
+          auto& taking = push(std::move(grab), StepOrigin::command, "takes what the search found");
+          taking.uses_found_object = true;
+        }
         return;
       }
     }
@@ -299,13 +316,25 @@ class FramePlanner {
       skip("place", "no_destination", "I was not told where to put " + with_article(frame.object.empty() ? frame.category : frame.object));
       return;
     }
-    if (!go_to(frame.on, "the place needs the robot at the " + frame.on, "place")) return;
+    take_what_was_found(frame, "place");
+    auto on = resolve_place_name(frame.on);
+    std::string note;
+    if (auto place = map_.place(on); place && place->kind == PlaceKind::room) {
+      // "release it in the kitchen": on a surface of that room, where such things are kept if
+      // one of them is there.
+      auto surface = surface_in_room(place->name, frame.object.empty() ? frame.category : frame.object);
+      if (!surface.empty()) {
+        note = "in the " + place->name + ": on the " + surface;
+        on = surface;
+      }
+    }
+    if (!go_to(on, "the place needs the robot at the " + on, "place")) return;
     TaskInfo info;
     info.type = "place";
     info.object = frame.object;
     info.category = frame.category;
-    info.location = resolve_place_name(frame.on);
-    push(std::move(info), StepOrigin::command, "");
+    info.location = on;
+    push(std::move(info), StepOrigin::command, note);
     belief_.holding.clear();
   }
 
@@ -317,6 +346,16 @@ class FramePlanner {
       go_to("me", "the " + readable(for_task) + " is for the operator", for_task);
       return person;
     }
+    if (same_name(person.at, "here") && from.empty()) {
+      // "the person in front of you": no drive and no search; the robot looks where it stands.
+      TaskInfo info;
+      info.type = "find_person";
+      info.person = person;
+      push(std::move(info), for_task == "find_person" ? StepOrigin::command : StepOrigin::inserted,
+           "the person in front of me");
+      person_at_hand_ = person;
+      return person;
+    }
     std::string where = !from.empty() ? from : person.at;
     bool with_them = person_at_hand_ && same_person(*person_at_hand_, person) &&
                      (where.empty() || same_name(where, person_at_hand_->at) ||
@@ -324,11 +363,21 @@ class FramePlanner {
                       (!belief_.room.empty() && same_name(where, belief_.room)));
     if (with_them) return *person_at_hand_;
     std::string note;
+    std::string last_seen;
     if (where.empty() && !person.name.empty()) {
-      if (auto seen = map_.person_place(person.name)) {
-        where = *seen;
-        note = person.name + " was last seen at the " + where;
-      }
+      if (auto seen = map_.person_place(person.name)) last_seen = *seen;
+    }
+    if (where.empty() && state_.moved_by_command && !same_name(belief_.location, "me") &&
+        (!belief_.room.empty() || !belief_.location.empty())) {
+      // "go to the living room then meet Paris": the command sent the robot where Paris is
+      // expected, which beats where the map last saw them; that place is searched next. A door
+      // of the home ("go to the entrance then meet Simone") stands in no room: look around it.
+      where = !belief_.room.empty() ? belief_.room : belief_.location;
+      note = "looking where I was sent first";
+    } else if (!last_seen.empty()) {
+      where = last_seen;
+      note = person.name + " was last seen at the " + where;
+      last_seen.clear();
     }
     if (!where.empty() && !go_to(where, "looking for " + describe_person(person) + " at the " + where, for_task)) {
       return person;
@@ -342,7 +391,15 @@ class FramePlanner {
                       note.empty() ? "the " + readable(for_task) + " needs " + describe_person(person) : note);
     auto start_room = belief_.room;
     if (auto place = map_.place(step.info.location)) start_room = place->room;
+    if (auto seen = last_seen.empty() ? std::nullopt : map_.place(last_seen); seen && !seen->room.empty() &&
+                                                                            !same_name(seen->room, start_room)) {
+      step.search_rooms.push_back(seen->room);
+    }
     for (auto& room : map_.rooms_nearest_first(start_room)) {
+      if (std::find_if(step.search_rooms.begin(), step.search_rooms.end(),
+                       [&](const std::string& known) { return same_name(known, room); }) != step.search_rooms.end()) {
+        continue;
+      }
       if (same_name(room, start_room) && !start_room.empty()) continue;
       if (step.search_rooms.size() >= static_cast<std::size_t>(config_.max_search_rooms)) break;
       step.search_rooms.push_back(std::move(room));
@@ -416,7 +473,33 @@ class FramePlanner {
     if (person_at_hand_) person_at_hand_->at = belief_.location.empty() ? belief_.room : belief_.location;
   }
 
+  std::string surface_in_room(const std::string& room, const std::string& thing) const {
+    for (const auto& usual : map_.usual_places(thing)) {
+      auto place = map_.place(usual);
+      if (place && place->kind == PlaceKind::location && same_name(place->room, room)) return place->name;
+    }
+    auto surfaces = map_.surfaces_in(room);
+    return surfaces.empty() ? std::string{} : surfaces.front();
+  }
+
+  // "find a cup and put it on the table": what a search just found must be in the hand before it
+  // can be put down or handed over, so the grab the command left out is inserted.
+  void take_what_was_found(const language::Frame& frame, const std::string& for_task) {
+    if (!belief_.holding.empty() || !found_earlier(frame)) return;
+    TaskInfo info;
+    info.type = "grab";
+    info.object = frame.object;
+    info.category = frame.category;
+    info.location = belief_.location;
+    auto& step = push(std::move(info), StepOrigin::inserted,
+                      "the " + readable(for_task) + " needs the " + (frame.object.empty() ? frame.category : frame.object) +
+                          " in my hand; I take what the search found");
+    step.uses_found_object = true;
+    belief_.holding = frame.object.empty() ? frame.category : frame.object;
+  }
+
   void plan_deliver(const language::Frame& frame) {
+    take_what_was_found(frame, "deliver");
     TaskInfo info;
     info.type = "deliver";
     info.object = frame.object;

@@ -384,7 +384,65 @@ void TaskPlanner::send_start(PlanStep step, double now) {
   emit(EventKind::step_started, now, &current_->step, std::move(message));
 }
 
+// Is what the grab took what the step asked for? A robot that took the wrong thing (it looked
+// like a toy) finds out when it holds it.
+bool TaskPlanner::took_what_was_asked(const tasks::TaskInfo& info, const TaskStatus& status) const {
+  auto held_id = first_of(status.results, {"object_id"});
+  auto held_name = first_of(status.results, {"object_name", "object"});
+  auto held_category = first_of(status.results, {"category"});
+  if (held_name.empty() && held_id.empty()) return true;  // a robot that does not say
+  if (!info.object.empty()) {
+    if (same_name(info.object, held_name) || same_name(info.object, held_id)) return true;
+    // The step names a thing by a synonym or an id the map knows under its category.
+    auto asked_category = map_.category_of(info.object);
+    return !map_.is_object(info.object) && !asked_category.empty() && map_.category_is_a(held_category, asked_category);
+  }
+  if (!info.category.empty()) {
+    if (held_category.empty()) held_category = map_.category_of(held_name);
+    return held_category.empty() || map_.category_is_a(held_category, info.category);
+  }
+  return true;
+}
+
+// The grab took the wrong object: put it back where it was taken, then grab again while retries
+// last; the step fails otherwise, with the hand empty again.
+void TaskPlanner::put_back_wrong_object(const TaskStatus& status, double now) {
+  auto& running = *current_;
+  auto held_name = first_of(status.results, {"object_name", "object", "object_id"});
+  auto from = first_of(status.results, {"location"});
+  if (auto place = map_.place(from)) from = place->name;
+  if (from.empty()) from = running.step.info.location;
+  auto wanted = running.step.info.object.empty() ? "a " + running.step.info.category : "the " + running.step.info.object;
+  std::string message = "I took the " + held_name + ", not " + wanted;
+  PlanStep put_back;
+  put_back.id = next_id();
+  put_back.info.type = "place";
+  put_back.info.object = first_of(status.results, {"object_id", "object_name"});
+  put_back.info.location = from;
+  put_back.origin = StepOrigin::recovery;
+  put_back.frame = running.step.frame;
+  put_back.note = "putting back what I took by mistake";
+  bool again = running.attempts <= config_.max_retries && !from.empty();
+  emit(EventKind::decision, now, &running.step,
+       message + (again ? "; I put it back and try again" : "; I put it back"), std::string(tasks::reason::wrong_object));
+  close_record(running.record, Outcome::failed, std::string(tasks::reason::wrong_object), message, now);
+  if (again) {
+    PlanStep retry = running.step;
+    retry.id = next_id();
+    retry.origin = StepOrigin::recovery;
+    retry.prior_attempts = running.attempts;
+    agenda_.push_front(std::move(retry));
+  }
+  current_.reset();
+  if (!from.empty()) agenda_.push_front(std::move(put_back));
+  begin_next(now);
+}
+
 void TaskPlanner::succeed(const TaskStatus& status, double now) {
+  if (current_->step.info.type == "grab" && !took_what_was_asked(current_->step.info, status)) {
+    put_back_wrong_object(status, now);
+    return;
+  }
   auto running = std::move(*current_);
   current_.reset();
   const auto& info = running.step.info;
@@ -430,7 +488,13 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
 void TaskPlanner::fail_attempt(const std::string& reason, const std::string& message, double now) {
   auto& running = *current_;
   const auto& type = running.step.info.type;
-  if (reason == tasks::reason::not_found || reason == "wrong_object") {
+  // Where the command or the map says the thing is, one more look comes before searching
+  // elsewhere: people turn away and objects hide behind others, and the way to the next room
+  // and back costs far more than a second look.
+  bool first_look_here = reason == tasks::reason::not_found && running.step.origin != StepOrigin::recovery &&
+                         running.attempts == 1 && running.step.prior_attempts == 0 && config_.max_retries > 0 &&
+                         (type == "find_person" || type == "find_object" || type == "grab");
+  if (!first_look_here && (reason == tasks::reason::not_found || reason == "wrong_object")) {
     if ((type == "grab" || type == "find_object") && try_next_candidate(now)) return;
     if (type == "find_person" && try_search_elsewhere(now)) return;
   }

@@ -77,6 +77,25 @@ bool WorldMapView::is_category(std::string_view name) const {
   return knowledge_ != nullptr && knowledge_->find(name).has_value();
 }
 
+bool MapView::category_is_a(std::string_view category, std::string_view ancestor) const {
+  return same_name(category, ancestor);
+}
+
+std::vector<std::string> MapView::surfaces_in(std::string_view /*room*/) const { return {}; }
+
+std::vector<std::string> WorldMapView::surfaces_in(std::string_view room_name) const {
+  std::vector<std::string> surfaces;
+  for (const auto& location : world_.semantic().locations) {
+    const auto* room = world_.room_of(location.id);
+    if (location.placeable && room != nullptr && same_name(room->name, room_name)) surfaces.push_back(location.name);
+  }
+  return surfaces;
+}
+
+bool WorldMapView::category_is_a(std::string_view category, std::string_view ancestor) const {
+  return same_name(category, ancestor) || world_.category_matches(category, ancestor);
+}
+
 std::string WorldMapView::category_of(std::string_view object) const {
   const auto* found = first_object_named(object);
   return found == nullptr ? std::string{} : found->category;

@@ -462,9 +462,27 @@ std::vector<const world::Person*> RobotBody::look_at_people(const std::string& p
         candidates.push_back(&person);
       }
     }
+  } else if (world_.door(place) != nullptr) {
+    // "the person at the entrance": people stand around a door, not on it.
+    auto door_position = world_.position_of(place);
+    for (const auto& person : world_.semantic().people) {
+      if (door_position && world::distance(*door_position, person.position.position()) <= door_radius()) {
+        candidates.push_back(&person);
+      }
+    }
   } else {
     std::string room = place.empty() ? room_id() : place;
     if (!room.empty()) candidates = world_.people({.room = room});
+    if (place.empty()) {
+      // Around the robot: standing in a doorway, the person beside it may be across the line
+      // between two rooms.
+      for (const auto& person : world_.semantic().people) {
+        bool listed = std::find(candidates.begin(), candidates.end(), &person) != candidates.end();
+        if (!listed && world::distance(person.position.position(), pose_.position()) <= door_radius()) {
+          candidates.push_back(&person);
+        }
+      }
+    }
   }
   std::vector<const world::Person*> seen;
   for (const world::Person* person : candidates) {
@@ -547,6 +565,10 @@ bool RobotBody::can_inspect(const std::string& place) const {
     }
     return world::distance_to_area(location->footprint, pose_.position()) <= config_.reach;
   }
+  if (world_.door(place) != nullptr) {
+    auto where = world_.position_of(place);
+    return where && world::distance(*where, pose_.position()) <= door_radius();
+  }
   return false;
 }
 
@@ -563,6 +585,23 @@ bool RobotBody::walk_person_to(const std::string& person_id, world::Point2 goal,
     return false;
   }
   auto path = plan(person->position.position(), goal);
+  if (!path && !planner().empty()) {
+    // People squeeze where the robot's base cannot (between a bin and the wall): they step out
+    // to the nearest spot the robot's map counts as open, then walk as the robot would.
+    // The same at the goal (a room's middle may be under its table); the way out must lead
+    // to the goal, not into a pocket between the furniture.
+    auto way_in = planner().nearest_traversable(goal, 1.5);
+    std::optional<world::Point2> way_out;
+    if (way_in) {
+      auto connected = planner().reachable_from(*way_in);
+      way_out = planner().nearest_traversable_if(person->position.position(), 2.5,
+                                                 [&](world::Point2 point) { return connected.contains(point); });
+    }
+    if (way_out && way_in) {
+      path = plan(*way_out, *way_in);
+      if (path) path->insert(path->begin(), person->position.position());
+    }
+  }
   if (!path) {
     why = {std::string(tasks::reason::unreachable), person->name + " cannot get there"};
     return false;

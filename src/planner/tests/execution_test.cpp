@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "errand/planner/task_planner.hpp"
@@ -126,7 +127,8 @@ TEST(Execution, APlannerSideStepTimeoutStopsASkillThatRunsForever) {
 
 TEST(Execution, TriesTheNextCandidateWhenTheObjectIsNotThere) {
   Fixture f;
-  f.skills.script("grab", {fail("not_found")});
+  // Not there at the first look, nor at the second: the next candidate.
+  f.skills.script("grab", {fail("not_found"), fail("not_found")});
   const auto& report = f.run_frames({Frame{.task = "grab", .category = "drink"}});
   EXPECT_TRUE(report.carried_out) << report.to_text();
   EXPECT_TRUE(f.has_decision("next_candidate"));
@@ -146,17 +148,38 @@ TEST(Execution, AWrongObjectAlsoMovesToTheNextCandidate) {
   EXPECT_TRUE(f.has_decision("next_candidate"));
 }
 
+// Where find_person looked, in order: each start, and each restart again where it started.
+std::vector<std::string> person_looks(const Fixture& f) {
+  std::vector<std::string> looks;
+  for (const auto& request : f.skills.requests) {
+    if (const auto* start = std::get_if<tasks::StartTask>(&request); start && start->info.type == "find_person") {
+      looks.push_back(start->info.location);
+    } else if (const auto* restart = std::get_if<tasks::RestartTask>(&request);
+               restart && restart->type == "find_person" && !looks.empty()) {
+      looks.push_back(looks.back());
+    }
+  }
+  return looks;
+}
+
 TEST(Execution, SearchesAPersonRoomByRoomNearestFirst) {
   Fixture f;
-  f.skills.script("find_person", {fail("not_found"), fail("not_found")});
+  f.skills.script("find_person", {fail("not_found"), fail("not_found"), fail("not_found")});
   const auto& report = f.run_frames({Frame{.task = "greet", .person = PersonRef{.name = "alex", .at = "kitchen"}}});
   EXPECT_TRUE(report.carried_out) << report.to_text();
-  std::vector<std::string> searched;
-  for (const auto& start : f.skills.starts()) {
-    if (start.info.type == "find_person") searched.push_back(start.info.location);
-  }
-  EXPECT_EQ(searched, (std::vector<std::string>{"kitchen", "living room", "bedroom"}));
+  auto searched = person_looks(f);
+  // Two looks where the command said, then the other rooms nearest first.
+  EXPECT_EQ(searched, (std::vector<std::string>{"kitchen", "kitchen", "living room", "bedroom"}));
   EXPECT_TRUE(f.has_decision("search_elsewhere"));
+}
+
+TEST(Execution, LooksOnceMoreWhereThePersonShouldBeBeforeSearchingElsewhere) {
+  Fixture f;
+  f.skills.script("find_person", {fail("not_found")});
+  const auto& report = f.run_frames({Frame{.task = "greet", .person = PersonRef{.name = "alex", .at = "kitchen"}}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_EQ(person_looks(f), (std::vector<std::string>{"kitchen", "kitchen"}));
+  EXPECT_FALSE(f.has_decision("search_elsewhere"));
 }
 
 TEST(Execution, APersonNotFoundAnywhereFailsWithAClearReport) {
@@ -171,8 +194,35 @@ TEST(Execution, APersonNotFoundAnywhereFailsWithAClearReport) {
   // The follow does not search every room a second time.
   int searches = 0;
   for (const auto& type : f.skills.started_types()) searches += type == "find_person";
-  EXPECT_LE(searches, 4 + f.config.max_retries + 1);
+  EXPECT_LE(searches, 4 + f.config.max_retries + 2);  // rooms, a second look at the first, retries at the last
   EXPECT_NE(report.to_text().find("failed"), std::string::npos);
+}
+
+TEST(Execution, PutsBackAWrongObjectTheGrabTookAndGrabsAgain) {
+  Fixture f;
+  // The first grab takes the sponge for a drink; the second takes the juice.
+  f.skills.script("grab", {succeed(1.0, {{"object_name", "sponge"}, {"category", "cleaning supply"}, {"location", "counter"}}),
+                           succeed(1.0, {{"object_name", "juice"}, {"category", "drink"}, {"location", "counter"}})});
+  const auto& report = f.run_frames({Frame{.task = "grab", .category = "drink", .from = "counter"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_TRUE(f.has_decision("wrong_object"));
+  std::vector<std::string> types;
+  for (const auto& start : f.skills.starts()) {
+    if (start.info.type != "navigate") types.push_back(start.info.type);
+  }
+  EXPECT_EQ(types, (std::vector<std::string>{"grab", "place", "grab"}));
+  auto starts = f.skills.starts();
+  auto put_back = std::find_if(starts.begin(), starts.end(), [](const auto& s) { return s.info.type == "place"; });
+  ASSERT_NE(put_back, starts.end());
+  EXPECT_EQ(put_back->info.location, "counter");
+}
+
+TEST(Execution, AGrabThatTakesWhatWasAskedIsNotQuestioned) {
+  Fixture f;
+  f.skills.script("grab", {succeed(1.0, {{"object_name", "cola"}, {"category", "drink"}})});
+  const auto& report = f.run_frames({Frame{.task = "grab", .category = "drink"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_FALSE(f.has_decision("wrong_object"));
 }
 
 TEST(Execution, AFailedGrabStillDrivesButSkipsTheArmMotion) {

@@ -120,6 +120,40 @@ TEST(Verification, APersonWithoutAPlaceIsLookedForWhereTheMapSawThem) {
   EXPECT_EQ(plan.steps[0].info.location, "sofa");
 }
 
+TEST(Verification, APersonMetWhereTheCommandSentTheRobotIsLookedForThereFirst) {
+  FakeMap map;
+  // "go to the kitchen then meet Robin": the map saw Robin in the bedroom, but the command says
+  // the kitchen; the bedroom is the first place searched after it.
+  Frame go{.task = "navigate", .to = "kitchen"};
+  Frame meet{.task = "find_person", .person = PersonRef{.name = "robin"}};
+  auto plan = build_plan({go, meet}, map, context_in("living room"));
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "find_person"}));
+  EXPECT_EQ(plan.steps[1].info.location, "kitchen");
+  ASSERT_FALSE(plan.steps[1].search_rooms.empty());
+  EXPECT_EQ(plan.steps[1].search_rooms.front(), "bedroom");
+}
+
+TEST(Verification, ASearchFromALandmarkCoversItsRoom) {
+  FakeMap map;
+  // "go to the cabinet then find a sponge": the sponge may stand anywhere near, not only on it.
+  Frame go{.task = "navigate", .to = "cabinet"};
+  Frame find{.task = "find_object", .object = "sponge"};
+  auto plan = build_plan({go, find}, map, context_in("living room"));
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "find_object"}));
+  EXPECT_EQ(plan.steps[1].info.location, "kitchen");
+}
+
+TEST(Verification, PuttingDownWhatWasFoundInsertsTheGrab) {
+  FakeMap map;
+  // "find the plate and put it on the counter": the grab the command left out.
+  Frame find{.task = "find_object", .object = "plate"};
+  Frame place{.task = "place", .object = "plate", .on = "counter"};
+  auto plan = build_plan({find, place}, map, context_in("living room"));
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "find_object", "grab", "navigate", "place"}));
+  EXPECT_EQ(plan.steps[2].origin, StepOrigin::inserted);
+  EXPECT_TRUE(plan.steps[2].uses_found_object);
+}
+
 TEST(Verification, FollowingThePersonJustFoundNeedsNoNewSearch) {
   FakeMap map;
   Frame find{.task = "find_person", .person = PersonRef{.gesture = "waving", .at = "bedroom"}};

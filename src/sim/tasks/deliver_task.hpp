@@ -20,6 +20,7 @@ class DeliverTask : public SimTask {
     phase_ = Phase::driving;
     person_.clear();
     location_.clear();
+    keep_in_hand_ = false;
     if (body().held_object().empty()) return fail(tasks::reason::hand_empty, "my hand is empty");
     if (!holds_requested(body(), info)) {
       return fail(tasks::reason::wrong_object, "I am holding the " +
@@ -31,10 +32,9 @@ class DeliverTask : public SimTask {
       where.location.clear();
     } else {
       const world::Location* location = body().world().location(body().place_id(info.location));
-      if (location && !location->placeable) {
-        return fail(tasks::reason::not_placeable, "nothing can be put on the " + location->name);
-      }
-      if (location) location_ = location->id;
+      // "bring it to the exit": carried there; with nothing to put it on, it stays in the hand.
+      keep_in_hand_ = location && !location->placeable;
+      if (location && !keep_in_hand_) location_ = location->id;
     }
     Refusal why;
     auto goal = body().resolve_goal(where, why);
@@ -51,6 +51,12 @@ class DeliverTask : public SimTask {
       const world::Person* person = body().world().person(person_);
       if (person && body().distance_to_person(*person) > body().config().reach + body().config().goal_tolerance) {
         return fail(tasks::reason::person_lost, person->name + " is no longer here");
+      }
+      if (keep_in_hand_) {
+        set_result("object_id", body().held_object());
+        set_result("kept_in_hand", "true");
+        return succeed("I brought the " + detail::display_name(body().world(), body().held_object()) + " to " +
+                       destination_ + "; nothing can be put there, so I keep it in my hand");
       }
       phase_ = Phase::handing;
       body().set_arm(ArmState::moving);
@@ -78,6 +84,7 @@ class DeliverTask : public SimTask {
   std::string person_;
   std::string location_;
   std::string destination_;
+  bool keep_in_hand_ = false;
 };
 
 }  // namespace errand::sim

@@ -288,9 +288,21 @@ TEST(Deliver, FailureReasons) {
   ASSERT_EQ(h.run(grab).status, Status::SUCCESS);
   deliver.person.name = "Zoe";
   EXPECT_EQ(h.run(deliver).reason, "not_found");
-  deliver.person = {};
+}
+
+// "bring it to the plant": carried there, and with nothing to put it on, kept in the hand.
+TEST(Deliver, ToAPlaceThatHoldsNothingKeepsTheObjectInTheHand) {
+  Harness h;
+  h.go("table");
+  auto grab = task("grab");
+  grab.object = "coke";
+  ASSERT_EQ(h.run(grab).status, Status::SUCCESS);
+  auto deliver = task("deliver");
   deliver.location = "plant";
-  EXPECT_EQ(h.run(deliver).reason, "not_placeable");
+  auto status = h.run(deliver);
+  EXPECT_EQ(status.status, Status::SUCCESS) << status.info;
+  EXPECT_NE(status.info.find("keep it in my hand"), std::string::npos) << status.info;
+  EXPECT_EQ(h.robot.held_object(), "coke");
 }
 
 TEST(FindPerson, ByGestureInTheRoom) {

@@ -42,6 +42,9 @@ class MapView {
   [[nodiscard]] virtual bool is_category(std::string_view name) const = 0;
   // The knowledge-base category of a world object ("drink" for "cola"); empty when unknown.
   [[nodiscard]] virtual std::string category_of(std::string_view object) const = 0;
+  // Is `category` the category `ancestor` or one below it ("cola" is a drink, a drink is food)?
+  // Maps without a hierarchy compare the names.
+  [[nodiscard]] virtual bool category_is_a(std::string_view category, std::string_view ancestor) const;
 
   // Candidate objects for an object name or a category, ranked: objects the map has seen first
   // (at `near` when it is given: a room or location), then the usual places of the category.
@@ -49,6 +52,9 @@ class MapView {
                                                                        std::string_view near) const = 0;
   // Where things of this category (or this object's category) are usually kept, best first.
   [[nodiscard]] virtual std::vector<std::string> usual_places(std::string_view object_or_category) const = 0;
+  // The locations of a room that objects can be put on, in the map's order; maps that do not
+  // know return none.
+  [[nodiscard]] virtual std::vector<std::string> surfaces_in(std::string_view room) const;
   // Where the map last saw the person of that name: a location or room; nullopt when unknown.
   [[nodiscard]] virtual std::optional<std::string> person_place(std::string_view name) const = 0;
 };

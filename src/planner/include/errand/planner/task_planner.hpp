@@ -106,6 +106,8 @@ class TaskPlanner {
   bool ready_to_start(PlanStep& step, double now);
   void send_start(PlanStep step, double now);
   void succeed(const tasks::TaskStatus& status, double now);
+  [[nodiscard]] bool took_what_was_asked(const tasks::TaskInfo& info, const tasks::TaskStatus& status) const;
+  void put_back_wrong_object(const tasks::TaskStatus& status, double now);
   void fail_attempt(const std::string& reason, const std::string& message, double now);
   void fail_step(const std::string& reason, const std::string& message, double now);
   bool try_next_candidate(double now);

@@ -21,9 +21,11 @@ class WorldMapView final : public MapView {
   [[nodiscard]] bool is_object(std::string_view name) const override;
   [[nodiscard]] bool is_category(std::string_view name) const override;
   [[nodiscard]] std::string category_of(std::string_view object) const override;
+  [[nodiscard]] bool category_is_a(std::string_view category, std::string_view ancestor) const override;
   [[nodiscard]] std::vector<ObjectCandidate> object_candidates(std::string_view object_or_category,
                                                                std::string_view near) const override;
   [[nodiscard]] std::vector<std::string> usual_places(std::string_view object_or_category) const override;
+  [[nodiscard]] std::vector<std::string> surfaces_in(std::string_view room) const override;
   [[nodiscard]] std::optional<std::string> person_place(std::string_view name) const override;
 
  private:

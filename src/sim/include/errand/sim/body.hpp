@@ -120,6 +120,9 @@ class RobotBody {
   void move_person(const std::string& person_id, world::Point2 position);
   [[nodiscard]] const std::string& escorted() const { return escorted_; }
 
+  // How far from a door the robot sees (and counts as at the door) the people around it.
+  [[nodiscard]] double door_radius() const { return 2.0 * config_.reach; }
+
   // --- Speech ---------------------------------------------------------------------------
   void say(const std::string& text);
   [[nodiscard]] double speech_duration(const std::string& text) const;
