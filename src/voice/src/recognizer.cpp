@@ -5,6 +5,9 @@
 #include <pocketsphinx.h>
 
 #include <algorithm>
+#include <cmath>
+#include <unordered_map>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <set>
@@ -172,9 +175,47 @@ Recognizer::~Recognizer() = default;
 
 namespace {
 
+// Word posteriors from the search's lattice (pocketsphinx's forward-backward after a best-path
+// search): for a heard word, the summed posterior of the lattice nodes of the same word that
+// span the middle of its segment. Grammar searches give no per-segment posterior of their own.
+// The lattice of a grammar search does not always link the last word to its end; a last word
+// the lattice gives nothing for keeps confidence 1 rather than being taken for a mishearing.
+void add_posteriors(ps_decoder_t* ps, cmd_ln_t* config, std::vector<HeardWord>& words, int frame_rate) {
+  ps_lattice_t* dag = ps_get_lattice(ps);
+  if (dag == nullptr || words.empty()) return;
+  float32 ascale = cmd_ln_float32_r(config, "-ascale");
+  ps_lattice_bestpath(dag, nullptr, 1.0f, ascale);
+  ps_lattice_posterior(dag, nullptr, ascale);
+  logmath_t* logmath = ps_get_logmath(ps);
+  struct Node {
+    std::string word;
+    int start, last_end;
+    double posterior;
+  };
+  std::vector<Node> nodes;
+  for (ps_latnode_iter_t* it = ps_latnode_iter(dag); it != nullptr; it = ps_latnode_iter_next(it)) {
+    ps_latnode_t* node = ps_latnode_iter_node(it);
+    int16 first_end = 0, last_end = 0;
+    int start = ps_latnode_times(node, &first_end, &last_end);
+    ps_latlink_t* best = nullptr;
+    double posterior = logmath_exp(logmath, ps_latnode_prob(dag, node, &best));
+    if (!std::isfinite(posterior)) posterior = 0.0;
+    nodes.push_back({word_of(ps_latnode_baseword(dag, node)), start, last_end, posterior});
+  }
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    auto& word = words[i];
+    int middle = static_cast<int>((word.start + word.end) / 2.0 * frame_rate);
+    double sum = 0.0;
+    for (const auto& node : nodes)
+      if (node.word == word.word && node.start <= middle && middle <= node.last_end) sum += node.posterior;
+    word.confidence = std::clamp(sum, 0.0, 1.0);
+    if (i + 1 == words.size() && sum == 0.0) word.confidence = 1.0;
+  }
+}
+
 // Runs one search over the samples and collects its words with their posteriors.
-std::vector<HeardWord> run_search(ps_decoder_t* ps, const char* search, const std::vector<std::int16_t>& samples,
-                                  int frame_rate) {
+std::vector<HeardWord> run_search(ps_decoder_t* ps, cmd_ln_t* config, const char* search,
+                                  const std::vector<std::int16_t>& samples, int frame_rate) {
   ps_set_search(ps, search);
   ps_start_utt(ps);
   ps_process_raw(ps, samples.data(), samples.size(), FALSE, TRUE);
@@ -183,21 +224,19 @@ std::vector<HeardWord> run_search(ps_decoder_t* ps, const char* search, const st
   int32 score = 0;
   const char* hyp = ps_get_hyp(ps, &score);
   if (hyp == nullptr || *hyp == '\0') return words;
-  logmath_t* logmath = ps_get_logmath(ps);
   for (ps_seg_t* seg = ps_seg_iter(ps); seg != nullptr; seg = ps_seg_next(seg)) {
     std::string word = word_of(ps_seg_word(seg));
     if (is_filler(word)) continue;
-    int32 ascr = 0, lscr = 0, lback = 0;
-    int32 prob = ps_seg_prob(seg, &ascr, &lscr, &lback);
     int start = 0, end = 0;
     ps_seg_frames(seg, &start, &end);
     HeardWord heard;
     heard.word = word;
-    heard.confidence = std::clamp(logmath_exp(logmath, prob), 0.0, 1.0);
+    heard.confidence = 1.0;
     heard.start = static_cast<double>(start) / frame_rate;
     heard.end = static_cast<double>(end + 1) / frame_rate;
     words.push_back(std::move(heard));
   }
+  add_posteriors(ps, config, words, frame_rate);
   return words;
 }
 
@@ -212,11 +251,11 @@ Hearing Recognizer::recognize(const Audio& audio) {
   double started = thread_cpu_seconds();
   int frame_rate = cmd_ln_int32_r(decoder_->config, "-frate");
   if (!samples.empty()) {
-    hearing.words = run_search(decoder_->ps, grammar_search, samples, frame_rate);
+    hearing.words = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate);
     if (!hearing.words.empty()) {
       hearing.by = HeardBy::grammar;
     } else if (has_fallback_) {
-      hearing.words = run_search(decoder_->ps, fallback_search, samples, frame_rate);
+      hearing.words = run_search(decoder_->ps, decoder_->config, fallback_search, samples, frame_rate);
       if (!hearing.words.empty()) hearing.by = HeardBy::language_model;
     }
   }

@@ -1,0 +1,152 @@
+// Spoken commands to frames: audio synthesized here by espeak-ng (never recordings), recognised
+// with the world's command grammar and parsed; silence, noise and another arena's commands must
+// end in a question back, never in acting on a guess.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "errand/language/json.hpp"
+#include "errand/language/language_file.hpp"
+#include "errand/language/world_vocabulary.hpp"
+#include "errand/voice/audio.hpp"
+#include "errand/voice/listener.hpp"
+#include "errand/voice/synthesizer.hpp"
+
+namespace errand::voice {
+namespace {
+
+std::filesystem::path world(const std::string& name) { return language::default_world_dir().parent_path() / name; }
+
+std::filesystem::path test_cache() {
+  return std::filesystem::temp_directory_path() / ("errand_listen_test_cache_" + std::to_string(::getpid()));
+}
+
+std::unique_ptr<Listener> make_listener(const std::string& world_name) {
+  ListenerOptions options;
+  options.recognizer.cache_dir = test_cache();
+  options.recognizer.sampled_sentences = 2000;  // a small fallback model keeps the test quick
+  return std::make_unique<Listener>(language::vocabulary_for_world(world(world_name)),
+                                    language::load_language_file(language::default_language_file()), options);
+}
+
+class Listening : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { incheon_ = make_listener("incheon2026").release(); }
+  static void TearDownTestSuite() {
+    delete incheon_;
+    incheon_ = nullptr;
+    std::filesystem::remove_all(test_cache());
+  }
+  static Audio speak(const std::string& text) {
+    Synthesizer synthesizer;
+    return synthesizer.synthesize(text, VoiceSettings{});
+  }
+  static bool frames_match(const Understanding& understanding, const std::string& expected) {
+    auto got = language::to_json(understanding.parse);
+    std::string why;
+    bool match = language::json_matches(nlohmann::json::parse(expected), got["steps"], &why);
+    if (!match) ADD_FAILURE() << "heard '" << understanding.hearing.text << "': " << why;
+    return match;
+  }
+  static Listener* incheon_;
+};
+Listener* Listening::incheon_ = nullptr;
+
+TEST_F(Listening, SpokenCommandsBecomeTheirFrames) {
+  auto take = incheon_->listen(speak("Take a plate from the tv stand and deliver it to Robin in the bedroom"));
+  EXPECT_EQ(take.hearing.by, HeardBy::grammar);
+  EXPECT_TRUE(take.parse.ok);
+  EXPECT_TRUE(frames_match(take, R"([{"task": "grab", "object": "plate", "from": "tv stand"},
+                                     {"task": "deliver", "to": {"name": "robin", "at": "bedroom"}, "object": "plate"}])"));
+  // "mangostane" is in no dictionary: its pronunciation comes from espeak-ng.
+  auto go = incheon_->listen(speak("Go to the bedroom then find a mangostane and get it and deliver it to me"));
+  EXPECT_TRUE(go.parse.ok);
+  EXPECT_TRUE(frames_match(go, R"([{"task": "navigate", "to": "bedroom"}, {"task": "find_object", "object": "mangostane"},
+                                   {"task": "grab", "object": "mangostane"}, {"task": "deliver", "to": "me", "object": "mangostane"}])"));
+  for (const auto& word : go.hearing.words) {
+    EXPECT_GE(word.confidence, 0.0);
+    EXPECT_LE(word.confidence, 1.0);
+    EXPECT_LT(word.start, word.end);
+  }
+  EXPECT_GT(go.hearing.audio_seconds, 1.0);
+  EXPECT_GT(go.hearing.cpu_seconds, 0.0);
+}
+
+TEST_F(Listening, SilenceIsAskedAgainWithNoFrames) {
+  auto understanding = incheon_->listen(make_silence(2.0));
+  EXPECT_TRUE(understanding.hearing.empty());
+  EXPECT_TRUE(understanding.parse.steps.empty());
+  EXPECT_FALSE(understanding.parse.ok);
+  EXPECT_EQ(understanding.ask_back.reason, AskBack::Reason::nothing_heard);
+  EXPECT_EQ(understanding.ask_back.question, "Please repeat the command.");
+}
+
+TEST_F(Listening, NoiseIsNeverActedOn) {
+  auto understanding = incheon_->listen(make_noise(2.0, -30.0, 5));
+  // Noise may sound like a word or two, but never like a whole command to act on.
+  EXPECT_TRUE(understanding.ask_back.needed() || !understanding.parse.ok) << understanding.hearing.text;
+}
+
+TEST_F(Listening, NoAudioAtAllIsNothingHeard) {
+  auto understanding = incheon_->listen(Audio{});
+  EXPECT_EQ(understanding.ask_back.reason, AskBack::Reason::nothing_heard);
+}
+
+TEST_F(Listening, AnotherArenasCommandIsNotTakenForThisArenasOne) {
+  // Names of the care home are not in the Incheon grammar: whatever is heard is not the care
+  // home's command.
+  const std::string text = "Take a sticky notes from the armchair and deliver it to Kwame in the reception";
+  const std::string expected = R"([{"task":"grab","object":"sticky notes","from":"armchair"},
+                                   {"task":"deliver","to":{"name":"kwame","at":"reception"},"object":"sticky notes"}])";
+  auto audio = speak(text);
+  auto at_incheon = incheon_->listen(audio);
+  auto got = language::to_json(at_incheon.parse);
+  EXPECT_FALSE(language::json_matches(nlohmann::json::parse(expected), got["steps"]));
+  EXPECT_EQ(at_incheon.hearing.text.find("kwame"), std::string::npos);
+  // With the care home's world the grammar is regenerated and the same audio is understood.
+  auto oakridge = make_listener("oakridge_care_home");
+  EXPECT_NE(oakridge->grammar().key, incheon_->grammar().key);
+  EXPECT_NE(oakridge->recognizer().cache_folder(), incheon_->recognizer().cache_folder());
+  auto at_oakridge = oakridge->listen(audio);
+  EXPECT_TRUE(frames_match(at_oakridge, expected));
+}
+
+TEST_F(Listening, AnUnsureNameIsConfirmedFirst) {
+  Hearing hearing;
+  hearing.by = HeardBy::grammar;
+  for (const auto& [word, confidence] : std::vector<std::pair<std::string, double>>{
+           {"bring", 0.9}, {"me", 0.9}, {"a", 0.9}, {"sponge", 0.2}, {"from", 0.9}, {"the", 0.9}, {"kitchen", 0.9}})
+    hearing.words.push_back({word, confidence, 0, 0});
+  auto understanding = incheon_->understand(hearing);
+  EXPECT_TRUE(understanding.parse.ok);
+  EXPECT_EQ(understanding.ask_back.reason, AskBack::Reason::unsure_name);
+  EXPECT_EQ(understanding.ask_back.question, "Did you say the sponge?");
+  ASSERT_FALSE(understanding.parse.corrections.empty());
+  EXPECT_DOUBLE_EQ(understanding.parse.corrections.front().confidence, 0.2);
+
+  for (auto& word : hearing.words) word.confidence = 0.95;
+  auto sure = incheon_->understand(hearing);
+  EXPECT_FALSE(sure.ask_back.needed());
+  EXPECT_TRUE(sure.parse.corrections.empty());
+}
+
+TEST_F(Listening, AnUnsurePersonIsAskedAboutByName) {
+  Hearing hearing;
+  for (const auto& [word, confidence] : std::vector<std::pair<std::string, double>>{{"follow", 0.9}, {"robin", 0.1}})
+    hearing.words.push_back({word, confidence, 0, 0});
+  EXPECT_EQ(incheon_->understand(hearing).ask_back.question, "Did you say robin?");
+}
+
+TEST_F(Listening, AMissingSlotAsksTheParsersQuestion) {
+  Hearing hearing;
+  for (const auto& word : {"go", "to", "the"}) hearing.words.push_back({word, 0.9, 0, 0});
+  auto understanding = incheon_->understand(hearing);
+  EXPECT_FALSE(understanding.parse.ok);
+  ASSERT_TRUE(understanding.ask_back.needed());
+  EXPECT_FALSE(understanding.ask_back.question.empty());
+}
+
+}  // namespace
+}  // namespace errand::voice
