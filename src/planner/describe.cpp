@@ -18,7 +18,7 @@ std::string readable(std::string_view text) {
 std::string the(const std::string& thing) { return "the " + thing; }
 
 std::string thing_of(const std::string& object, const std::string& category) {
-  if (!object.empty()) return the(object);
+  if (!object.empty()) return the(readable(object));  // an id ("rubiks_cube") reads as its words
   if (!category.empty()) return "a " + category;
   return "an object";
 }
@@ -55,7 +55,7 @@ std::string describe_step(const tasks::TaskInfo& info) {
   const auto& type = info.type;
   auto person = describe_person(info.person);
   auto param = [&](std::string_view key) { return tasks::parameter_or(info.parameters, key); };
-  if (type == "navigate") return "go to the " + info.location;
+  if (type == "navigate") return same_name(info.location, "me") ? std::string("come back to you") : "go to the " + info.location;
   if (type == "find_object") return "look for " + thing_of(info.object, info.category) + place_phrase("on", info.location);
   if (type == "grab") return "take " + thing_of(info.object, info.category) + place_phrase("from", info.location);
   if (type == "place") return "put " + thing_of(info.object, info.category) + place_phrase("on", info.location);
