@@ -237,8 +237,10 @@ int run_command(const RunOptions& o) {
   if (!o.json || speaker) {
     request.on_speech_setup = [&o, &speaker](errand::sim::SimulatedRobot& robot) {
       robot.set_speech_output([&o, &speaker](const errand::sim::SpeechLine& line) {
-        if (!o.json) std::printf("[%7.1f s] robot says: \"%s\"\n", line.time, line.text.c_str());
-        if (!o.json) std::fflush(stdout);  // the line is on screen while it is being spoken
+        if (!o.json) {
+          std::printf("[%7.1f s] robot says: \"%s\"\n", line.time, line.text.c_str());
+          std::fflush(stdout);  // the line is on screen while it is being spoken
+        }
         speak_line(speaker, line.text);
       });
     };
