@@ -8,6 +8,8 @@
 #include <filesystem>
 
 #include "errand/voice/audio.hpp"
+#include "errand/voice/speaker.hpp"
+#include "errand/voice/synthesizer.hpp"
 #include "run_errand.hpp"
 
 namespace {
@@ -40,6 +42,33 @@ TEST(ErrandSpeak, SpeakToWritesWhatTheRobotSays) {
   EXPECT_EQ(audio.sample_rate, 16000);
   EXPECT_GT(audio.seconds(), 1.0);
   EXPECT_GT(loud_seconds(audio), 0.5);
+  fs::remove_all(wav.parent_path());
+}
+
+// The lines `errand run` printed as `robot says: "..."`, in order.
+std::vector<std::string> said_lines(const std::string& out) {
+  std::vector<std::string> lines;
+  const std::string marker = "robot says: \"";
+  for (auto at = out.find(marker); at != std::string::npos; at = out.find(marker, at + 1)) {
+    const auto start = at + marker.size();
+    lines.push_back(out.substr(start, out.find("\"\n", start) - start));
+  }
+  return lines;
+}
+
+TEST(ErrandSpeak, TheFileHoldsEveryLineTheRobotSaid) {
+  const fs::path wav = scratch("greet.wav");
+  auto result = run_errand({"run", "--speak-to", wav.string(), "Find a standing person in the bedroom and greet them"});
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  const auto lines = said_lines(result.out);
+  ASSERT_FALSE(lines.empty()) << result.out;
+  // As long as each printed line spoken on its own, plus the gap after each.
+  errand::voice::Synthesizer synthesizer;
+  double expected = 0;
+  for (const auto& line : lines) {
+    expected += synthesizer.synthesize(line).seconds() + errand::voice::SpeakerSettings{}.gap_seconds;
+  }
+  EXPECT_NEAR(errand::voice::read_wav(wav).seconds(), expected, 0.05 * static_cast<double>(lines.size()));
   fs::remove_all(wav.parent_path());
 }
 
