@@ -200,6 +200,27 @@ class FramePlanner {
     return candidates;
   }
 
+  // Looks over a whole room (the robot is there); for a grab, then takes what the search found
+  // where it was seen. `candidates` are the places to try when the room holds none.
+  void search_room(const language::Frame& frame, const std::string& type, const std::string& room,
+                   std::vector<ObjectCandidate> candidates) {
+    TaskInfo info;
+    info.type = "find_object";
+    info.object = frame.object;
+    info.category = frame.category;
+    info.location = room;
+    auto& step = push(std::move(info), type == "find_object" ? StepOrigin::command : StepOrigin::inserted,
+                      "looking over the whole " + room);
+    step.candidates = std::move(candidates);
+    if (type != "grab") return;
+    TaskInfo grab;
+    grab.type = "grab";
+    grab.object = frame.object;
+    grab.category = frame.category;
+    auto& taking = push(std::move(grab), StepOrigin::command, "takes what the search found");
+    taking.uses_found_object = true;
+  }
+
   // find_object and a grab without a find before it: drive to the best candidate, try there,
   // keep the others for recovery.
   void plan_object_search(const language::Frame& frame, const std::string& type, const std::string& near) {
@@ -212,18 +233,7 @@ class FramePlanner {
     if (near_place && near_place->kind == PlaceKind::room) {
       // "in the kitchen": look over the whole room; a grab then takes it where it was seen.
       if (!go_to(look_at, "the search covers the " + look_at, type)) return;
-      info.type = "find_object";
-      info.location = near_place->name;
-      push(std::move(info), type == "find_object" ? StepOrigin::command : StepOrigin::inserted,
-           "looking over the whole " + near_place->name);
-      if (type == "grab") {
-        TaskInfo grab;
-        grab.type = "grab";
-        grab.object = frame.object;
-        grab.category = frame.category;
-        auto& step = push(std::move(grab), StepOrigin::command, "takes what the search found");
-        step.uses_found_object = true;
-      }
+      search_room(frame, type, near_place->name, {});
       return;
     }
     auto candidates = candidates_for(frame, near);
@@ -243,19 +253,7 @@ class FramePlanner {
       }
       if (here && here->kind == PlaceKind::room) {
         if (!go_to(look_at, "", type)) return;
-        info.type = "find_object";
-        info.location = look_at;
-        auto& step = push(std::move(info), type == "find_object" ? StepOrigin::command : StepOrigin::inserted,
-                          "looking over the whole " + look_at);
-        step.candidates = std::move(candidates);
-        if (type == "grab") {
-          TaskInfo grab;
-          grab.type = "grab";
-          grab.object = frame.object;
-          grab.category = frame.category;
-          auto& taking = push(std::move(grab), StepOrigin::command, "takes what the search found");
-          taking.uses_found_object = true;
-        }
+        search_room(frame, type, look_at, std::move(candidates));
         return;
       }
     }
