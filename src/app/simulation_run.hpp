@@ -35,6 +35,8 @@ struct SimulationRequest {
   bool auto_continue = true;
   planner::EventSink sink;
   std::function<void(sim::SimulatedRobot&)> on_speech_setup;
+  // What the robot hears when it listens (hear, answer), in order: what the operator says.
+  std::vector<std::string> heard;
 };
 
 struct SimulationResult {

@@ -59,6 +59,18 @@ TEST(ErrandRun, ACommandNotUnderstoodIsBadInput) {
   EXPECT_EQ(result.exit_code, 2) << result.out;
 }
 
+// "hear next task" waits for the operator; --hear is what they say.
+TEST(ErrandRun, HearTakesWhatTheOperatorSays) {
+  auto silent = run_errand({"run", "--world", std::string(ERRAND_SOURCE_DIR) + "/data/worlds/thesis_lab",
+                            "drive to the office and hear next task"});
+  EXPECT_EQ(silent.exit_code, 1) << silent.out;
+  EXPECT_NE(silent.out.find("I heard nothing"), std::string::npos) << silent.out;
+  auto heard = run_errand({"run", "--world", std::string(ERRAND_SOURCE_DIR) + "/data/worlds/thesis_lab", "--hear",
+                           "the next task please", "drive to the office and hear next task"});
+  EXPECT_EQ(heard.exit_code, 0) << heard.out;
+  EXPECT_NE(heard.out.find("I heard: the next task please"), std::string::npos) << heard.out;
+}
+
 TEST(ErrandRun, BadInterruptIsAUsageError) {
   auto result = run_errand({"run", "--interrupt", "later", "go to the kitchen"});
   EXPECT_EQ(result.exit_code, 2);

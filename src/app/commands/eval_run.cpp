@@ -792,9 +792,7 @@ int run_eval(const EvalOptions& o) {
     request.sim = sim_options;
     request.sim.seed = o.seed * 7919 + line_number;
     request.planner = planner_config;
-    request.on_speech_setup = [answers = referee.answers()](errand::sim::SimulatedRobot& robot) {
-      if (!answers.empty()) robot.script_answers(answers);
-    };
+    request.heard = referee.answers();
     if (o.trace) {
       // Why a command failed is in its event log: the same lines `errand run` prints.
       std::fprintf(stderr, "== %s\n", outcome.id.c_str());

@@ -39,6 +39,7 @@ SimulationResult run_in_simulation(SimulationRequest request, const std::vector<
   result.robot = std::make_unique<sim::SimulatedRobot>(std::move(request.ground_truth), request.sim);
   auto& robot = *result.robot;
   if (request.on_speech_setup) request.on_speech_setup(robot);
+  if (!request.heard.empty()) robot.script_answers(request.heard);
   transport::InProcessTransport transport;
   robot.connect(transport);
   auto endpoint = transport.planner_endpoint();
@@ -134,6 +135,7 @@ struct RunOptions {
   std::string config;
   double time_limit = 1800.0;
   std::string command;
+  std::vector<std::string> heard;
   // Speaking (docs/speech.md): to the sound device and/or appended to a WAV file.
   bool speak = false;
   std::string speak_to;
@@ -210,6 +212,7 @@ int run_command(const RunOptions& o) {
   request.planner = errand::app::planner_config_from(o.config);
   request.speed = o.speed;
   request.time_limit = o.time_limit;
+  request.heard = o.heard;
   request.interrupts = interrupts;
   bool printed_plan_header = false;
   bool printed_run_header = false;
@@ -277,6 +280,7 @@ void setup(CLI::App& root, int& exit_code) {
   command->add_flag("--json", o.json, "Write the event log as JSON lines, then the final state");
   command->add_option("--interrupt", o.interrupts, "stop@SECONDS or continue@SECONDS (simulated time); repeatable");
   command->add_option("--config", o.config, "Planner config file (default: data/config/planner.yaml)");
+  command->add_option("--hear", o.heard, "What the operator says when the robot listens (hear next task), in order; repeatable");
   command->add_option("--time-limit", o.time_limit, "Simulated seconds after which the run is stopped")
       ->check(CLI::PositiveNumber);
   command->add_flag("--speak", o.speak, "Say the robot's lines on the sound device (espeak-ng, ALSA)");
