@@ -55,18 +55,33 @@ Audio CaptureDevice::read_chunk() {
 }
 
 UtteranceListener::UtteranceListener(CaptureDevice& device, UtteranceSegmenter& segmenter)
-    : device_(device), segmenter_(segmenter) {
+    : read_chunk_([&device] { return device.read_chunk(); }), segmenter_(segmenter) {
   if (device.settings().sample_rate != segmenter.settings().sample_rate) {
     throw std::invalid_argument("listen: the capture device and the segmenter use different sample rates");
   }
 }
 
+UtteranceListener::UtteranceListener(std::function<Audio()> read_chunk, UtteranceSegmenter& segmenter)
+    : read_chunk_(std::move(read_chunk)), segmenter_(segmenter) {
+  if (!read_chunk_) throw std::invalid_argument("listen: no source of audio chunks");
+}
+
 std::optional<Utterance> UtteranceListener::next(const std::function<bool()>& keep_listening) {
-  while (pending_.empty()) {
+  while (pending_.empty() && !ended_) {
     if (keep_listening && !keep_listening()) return std::nullopt;
-    const Audio chunk = device_.read_chunk();
+    const Audio chunk = read_chunk_();
+    if (chunk.samples.empty()) {
+      ended_ = true;
+      if (auto last = segmenter_.flush()) pending_.push_back(std::move(*last));
+      break;
+    }
+    if (chunk.sample_rate != segmenter_.settings().sample_rate) {
+      throw std::invalid_argument("listen: a chunk at " + std::to_string(chunk.sample_rate) + " Hz for a segmenter at " +
+                                  std::to_string(segmenter_.settings().sample_rate) + " Hz");
+    }
     for (auto& utterance : segmenter_.feed(chunk.samples)) pending_.push_back(std::move(utterance));
   }
+  if (pending_.empty()) return std::nullopt;
   Utterance next = std::move(pending_.front());
   pending_.pop_front();
   return next;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "errand/voice/capture.hpp"
 #include "errand/voice/synthesizer.hpp"
 
 namespace errand::voice {
@@ -181,6 +182,29 @@ TEST(UtteranceSegmenter, FlushReturnsTheCommandInProgress) {
   ASSERT_TRUE(last.has_value());
   EXPECT_NEAR(last->end_seconds, audio.seconds(), 1e-9);
   EXPECT_FALSE(segmenter.flush().has_value());
+}
+
+TEST(UtteranceListener, HandsOutOneCommandPerCallFromAChunkSource) {
+  const Stream stream = make_stream(commands, 1.2, -45, 8);
+  std::size_t at = 0;
+  const auto read_chunk = [&] {  // 32 ms chunks, as CaptureDevice delivers them; empty at the end
+    Audio chunk;
+    const std::size_t take = std::min<std::size_t>(512, stream.audio.samples.size() - at);
+    chunk.samples.assign(stream.audio.samples.begin() + static_cast<std::ptrdiff_t>(at),
+                         stream.audio.samples.begin() + static_cast<std::ptrdiff_t>(at + take));
+    at += take;
+    return chunk;
+  };
+  UtteranceSegmenter segmenter;
+  UtteranceListener listener(read_chunk, segmenter);
+  std::vector<Utterance> found;
+  while (auto utterance = listener.next()) found.push_back(std::move(*utterance));
+  expect_one_utterance_per_command(stream, found);
+  EXPECT_FALSE(listener.next().has_value());
+  // Asked to stop, it returns at once without reading.
+  UtteranceSegmenter other;
+  UtteranceListener stopped(read_chunk, other);
+  EXPECT_FALSE(stopped.next([] { return false; }).has_value());
 }
 
 TEST(UtteranceSegmenter, NonsenseSettingsAreRejected) {

@@ -45,6 +45,9 @@ class UtteranceListener {
  public:
   // Both must outlive the listener.
   UtteranceListener(CaptureDevice& device, UtteranceSegmenter& segmenter);
+  // Any other source of chunks (a network stream, a test); an empty chunk means the source has
+  // ended, and the utterance in progress is returned if it holds speech.
+  UtteranceListener(std::function<Audio()> read_chunk, UtteranceSegmenter& segmenter);
 
   // Blocks until the next utterance is complete and returns it; nullopt when keep_listening()
   // (checked after every chunk; empty: always) says to stop first. Utterances that complete in
@@ -52,9 +55,10 @@ class UtteranceListener {
   [[nodiscard]] std::optional<Utterance> next(const std::function<bool()>& keep_listening = {});
 
  private:
-  CaptureDevice& device_;
+  std::function<Audio()> read_chunk_;
   UtteranceSegmenter& segmenter_;
   std::deque<Utterance> pending_;
+  bool ended_ = false;
 };
 
 }  // namespace errand::voice
