@@ -61,8 +61,9 @@ enum class NoiseColour { white, pink };
 // sine -3 dBFS.
 //
 // Noise alone: `seconds` of noise whose RMS level is noise_db dBFS. The same seed gives the same
-// samples on every machine and compiler: errand's own generator (splitmix64 and integer-only
-// uniform-to-Gaussian steps), not the C library's rand() or <random>'s unspecified distributions.
+// samples every time: errand's own generator (splitmix64, shaped with additions and
+// multiplications only), not the C library's rand() or <random>'s distributions, whose output
+// the C++ standard leaves to each library.
 [[nodiscard]] Audio make_noise(double seconds, double noise_db, std::uint64_t seed,
                                NoiseColour colour = NoiseColour::white,
                                int sample_rate = recognition_sample_rate);
