@@ -1,55 +1,19 @@
 #pragma once
-// Carrying out one command in a fresh simulation: the planner and the simulated robot on an
-// in-process transport and a simulated clock. Shared by `errand run` (run.cpp, which defines it)
-// and `errand eval run` (eval_run.cpp).
+// What the `errand` commands share about running a command in a simulation: the runner itself
+// lives in errand_simulation (src/simulation), which the web studio uses too.
 
 #include <filesystem>
-#include <functional>
-#include <memory>
 #include <string>
-#include <utility>
-#include <vector>
 
-#include "errand/knowledge/knowledge_base.hpp"
-#include "errand/language/frame.hpp"
 #include "errand/planner/config.hpp"
-#include "errand/planner/task_planner.hpp"
-#include "errand/sim/simulated_robot.hpp"
-#include "errand/world/world.hpp"
+#include "errand/simulation/simulation_run.hpp"
 
 namespace errand::app {
 
-// One command carried out in a fresh simulation.
-struct SimulationRequest {
-  const world::World* map = nullptr;  // the planner's map (its belief)
-  std::shared_ptr<const knowledge::KnowledgeBase> knowledge;
-  world::World ground_truth;  // the simulator's world (a referee may have changed it)
-  sim::SimOptions sim;
-  planner::PlannerConfig planner;
-  double speed = 0.0;          // 0: as fast as possible
-  double time_limit = 1800.0;  // simulated seconds before the run is stopped
-  // Interrupts at simulated times, in order.
-  std::vector<std::pair<double, planner::Interrupt>> interrupts;
-  // Say CONTINUE when a follow without destination has arrived with its person (what the
-  // operator would say), so an open-ended follow ends.
-  bool auto_continue = true;
-  planner::EventSink sink;
-  std::function<void(sim::SimulatedRobot&)> on_speech_setup;
-  // What the robot hears when it listens (hear, answer), in order: what the operator says.
-  std::vector<std::string> heard;
-};
+using simulation::run_in_simulation;
+using simulation::SimulationRequest;
+using simulation::SimulationResult;
 
-struct SimulationResult {
-  planner::Report report;
-  double sim_time = 0.0;
-  bool time_limit_reached = false;
-  std::vector<sim::SpeechLine> speech;
-  std::string held_object;
-  world::Pose2D robot_pose;
-  std::unique_ptr<sim::SimulatedRobot> robot;  // kept for referees: ground truth after the run
-};
-
-SimulationResult run_in_simulation(SimulationRequest request, const std::vector<language::Frame>& frames);
 std::filesystem::path default_world_folder();
 planner::PlannerConfig planner_config_from(const std::string& file);
 

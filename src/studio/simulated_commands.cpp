@@ -1,6 +1,6 @@
-// The studio's commands through errand's own parser, task planner and simulated robot: the same
-// pieces `errand run` puts together (src/app/commands/run.cpp), stepped on the simulated clock at
-// a speed a person can watch, with the robot's pose sampled into the event stream.
+// The studio's commands through errand's own parser and errand_simulation (the planner and the
+// simulated robot, as `errand run` runs them), stepped on the simulated clock at a speed a person
+// can watch, with the robot's pose sampled into the event stream.
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -13,11 +13,9 @@
 #include "errand/planner/config.hpp"
 #include "errand/planner/events.hpp"
 #include "errand/planner/task_planner.hpp"
-#include "errand/planner/world_map_view.hpp"
 #include "errand/sim/simulated_robot.hpp"
+#include "errand/simulation/simulation_run.hpp"
 #include "errand/studio/command_service.hpp"
-#include "errand/tasks/runner.hpp"
-#include "errand/transport/in_process.hpp"
 
 namespace errand::studio {
 
@@ -30,7 +28,6 @@ constexpr double robot_report_distance = 0.1;  // metres
 constexpr double robot_report_turn = 0.2;      // radians
 constexpr double robot_report_interval = 1.0;  // simulated seconds
 constexpr double run_time_limit = 1800.0;      // simulated seconds, as `errand run`
-constexpr int stop_ticks = 200;                // ticks allowed for a STOP to be confirmed
 
 json event_json(const planner::PlannerEvent& event) {
   return {{"time", event.time},       {"step", event.step},     {"task", event.task},
@@ -55,59 +52,32 @@ class SimulatedCommands final : public CommandService {
       return {{"carried_out", false}, {"message", message}};
     }
 
-    sim::SimOptions sim_options = sim::default_sim_options("none");
-    sim::SimulatedRobot robot(world, sim_options);
-    transport::InProcessTransport transport;
-    robot.connect(transport);
-    auto endpoint = transport.planner_endpoint();
-    planner::WorldMapView view(world, world.knowledge());
-    planner::TaskPlanner task_planner(*endpoint, view, planner::default_planner_config());
-    task_planner.set_event_sink([&emit](const planner::PlannerEvent& event) {
+    simulation::SimulationRequest request;
+    request.map = &world;
+    request.knowledge = world.knowledge();
+    request.ground_truth = world;
+    request.sim = sim::default_sim_options("none");
+    request.planner = planner::default_planner_config();
+    request.speed = speed_;
+    request.time_limit = run_time_limit;
+    request.cancel = &cancelled;
+    request.sink = [&emit](const planner::PlannerEvent& event) {
       emit({std::string(planner::to_string(event.kind)), event_json(event)});
-    });
-
-    planner::PlanContext context;
-    const auto start = robot.robot_pose();
-    if (auto room = view.room_at(start.x, start.y)) {
-      context.robot.room = *room;
-      context.operator_place = *room;  // the operator gives the command where the robot starts
-    }
-
+    };
     RobotReporter reporter(world, emit);
-    reporter.report(robot, 0.0, true);
-    tasks::RunOptions options;
-    options.speed = speed_;
-    options.time_limit = run_time_limit;
-    tasks::Runner runner(options);
-    bool continue_sent_for_follow = false;
-    bool stop_sent = false;
-    runner.add([&](double now) { robot.update(now); });
-    runner.add([&](double now) {
-      task_planner.step(now);
-      if (cancelled && !stop_sent) {
-        stop_sent = true;
-        task_planner.interrupt(planner::Interrupt::stop, now);
-      }
-      continue_open_follow(robot, task_planner, continue_sent_for_follow, now);
-      reporter.report(robot, now, false);
-    });
-    task_planner.start(parsed.steps, context, 0.0);
-    auto outcome = runner.run_until([&] { return task_planner.finished(); });
-    if (!outcome.done) {
-      // Out of time: stop cleanly, as an operator would, and let the stop be confirmed.
-      task_planner.interrupt(planner::Interrupt::stop, runner.clock().now());
-      for (int i = 0; i < stop_ticks && !task_planner.finished(); ++i) runner.tick();
-    }
-    reporter.report(robot, runner.clock().now(), true);
+    request.on_speech_setup = [&reporter](sim::SimulatedRobot& robot) { reporter.report(robot, 0.0, true); };
+    request.on_tick = [&reporter](const sim::SimulatedRobot& robot, double now) { reporter.report(robot, now, false); };
+    auto outcome = simulation::run_in_simulation(std::move(request), parsed.steps);
+    reporter.report(*outcome.robot, outcome.sim_time, true);
 
-    const auto& report = task_planner.report();
+    const auto& report = outcome.report;
     json result = json::parse(report.to_json());
     result["message"] = report.to_text();
     result["carried_out"] = report.carried_out;
-    result["sim_time"] = runner.clock().now();
-    result["time_limit_reached"] = !outcome.done;
+    result["sim_time"] = outcome.sim_time;
+    result["time_limit_reached"] = outcome.time_limit_reached;
     json said = json::array();
-    for (const auto& line : robot.speech_log()) said.push_back({{"time", line.time}, {"text", line.text}});
+    for (const auto& line : outcome.speech) said.push_back({{"time", line.time}, {"text", line.text}});
     result["said"] = said;
     return result;
   }
@@ -140,21 +110,6 @@ class SimulatedCommands final : public CommandService {
     double last_time_ = -1.0;
     std::string holding_;
   };
-
-  // A follow without a destination ends when the operator says CONTINUE; the studio says it once
-  // the robot stands with the person who stopped walking, as `errand run` does.
-  static void continue_open_follow(sim::SimulatedRobot& robot, planner::TaskPlanner& task_planner, bool& sent,
-                                   double now) {
-    if (!task_planner.running()) return;
-    auto status = robot.server().status_of("follow");
-    const bool arrived = status.state == tasks::State::PERFORMING_TASK && tasks::find_parameter(status.results, "room") &&
-                         tasks::parameter_or(status.results, "room") != "";
-    if (arrived && !sent) {
-      sent = true;
-      task_planner.interrupt(planner::Interrupt::continue_task, now);
-    }
-    if (status.state != tasks::State::PERFORMING_TASK) sent = false;
-  }
 
   language::Parser parser_for(const world::World& world) const {
     auto knowledge = world.knowledge() ? world.knowledge()
