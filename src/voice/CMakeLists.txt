@@ -36,13 +36,3 @@ file(GLOB voice_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests
 if(voice_sources AND voice_test_sources)
   errand_tests(voice SOURCES ${voice_test_sources} DEPENDS errand::voice)
 endif()
-
-# tests/cli/speak_test.cpp reads the WAV that `errand run --speak-to` writes with read_wav, so the
-# command-line test program links errand_voice too. tests/ is configured after src/, hence the
-# deferred call at the end of the root directory.
-function(errand_voice_link_cli_tests)
-  if(TARGET errand_cli_tests AND TARGET errand_voice)
-    target_link_libraries(errand_cli_tests PRIVATE errand::voice)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL errand_voice_link_cli_tests)
