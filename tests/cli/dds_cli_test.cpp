@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "errand/voice/audio.hpp"
 #include "run_errand.hpp"
 
 namespace {
@@ -266,6 +267,23 @@ TEST_F(DdsProcesses, ACommandIsCarriedOutBySkillsInAnotherProcess) {
   EXPECT_NE(result.out.find("step done"), std::string::npos) << result.out;
   EXPECT_NE(planner.output().find("go to the bedroom and say hello"), std::string::npos);
   EXPECT_NE(skills.output().find("hello"), std::string::npos) << "the robot in the other process spoke";
+}
+
+// The simulated robot in its own process speaks as in `errand run`: --speak-to writes its lines.
+TEST_F(DdsProcesses, TheSkillServerSpeaksItsLinesToAWavFile) {
+  auto wav = std::filesystem::temp_directory_path() / ("errand_skill_server_said_" + std::to_string(::getpid()) + ".wav");
+  auto args = skill_server_args(69, "robot1", "20");
+  args.insert(args.end(), {"--speak-to", wav.string()});
+  BackgroundErrand skills(args);
+  BackgroundErrand planner(planner_args(69, "robot1"));
+  ASSERT_TRUE(skills.wait_for_output("serving")) << skills.output();
+  ASSERT_TRUE(planner.wait_for_output("listening")) << planner.output();
+  auto result = run_errand(command_args(69, "robot1", "say hello"));
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  ASSERT_TRUE(skills.wait_for_output("hello")) << skills.output();
+  auto said = errand::voice::read_wav(wav);
+  EXPECT_GT(said.seconds(), 0.3) << "the WAV holds the spoken line";
+  std::filesystem::remove(wav);
 }
 
 TEST_F(DdsProcesses, ACommandNeedingATaskTypeNobodyServesIsRefused) {

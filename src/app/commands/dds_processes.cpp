@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "command_registry.hpp"
+#include "speech_options.hpp"
 
 #if __has_include("errand/transport/dds/dds_transport.hpp")
 #define ERRAND_DDS_PROCESSES_HAVE_DDS 1
@@ -222,6 +223,7 @@ struct SkillServerOptions {
   std::vector<std::string> tasks;
   std::string faults = "none";
   std::uint64_t seed = 1;
+  errand::app::SpeechOptions speech;
 };
 
 std::string join(const std::vector<TaskType>& types) {
@@ -258,7 +260,13 @@ int run_skill_server(const SkillServerOptions& options) {
   install_stop_handlers();
   dds::DdsTransport transport(transport_options(options.dds, "skill-server"));
   TypeFilter filtered(transport, allowed);
-  robot.set_speech_output(errand::sim::print_speech_to(std::cout));
+  // The robot's lines are printed, and spoken too with --speak / --speak-to.
+  auto speaker = errand::app::make_speaker(options.speech);
+  robot.set_speech_output([print = errand::sim::print_speech_to(std::cout), &speaker](const errand::sim::SpeechLine& line) {
+    print(line);
+    std::cout.flush();
+    errand::app::speak_line(speaker, line.text);
+  });
   robot.connect(filtered);
   std::printf("errand skill-server: serving %s on '%s' (domain %u)\n",
               join(std::vector<TaskType>(allowed.begin(), allowed.end())).c_str(),
@@ -541,6 +549,7 @@ void setup(CLI::App& root, int& exit_code) {
   static std::vector<std::string> task_types;
   static std::string faults = "none";
   static std::uint64_t seed = 1;
+  static errand::app::SpeechOptions skill_speech;
   auto* skills = root.add_subcommand("skill-server", "Host a robot's skills over DDS (the simulated robot with --sim)");
   add_dds_options(skills, skill_dds);
   skills->add_flag("--sim", sim, "Serve the simulated robot's skills");
@@ -550,10 +559,11 @@ void setup(CLI::App& root, int& exit_code) {
   skills->add_option("--tasks", task_types, "Serve only these task types (comma separated)")->delimiter(',');
   skills->add_option("--faults", faults, "Simulated faults: none, default, or a faults YAML file");
   skills->add_option("--seed", seed, "Seed of the simulated robot");
+  errand::app::add_speech_options(skills, skill_speech);
   skills->callback([&exit_code] {
 #ifdef ERRAND_DDS_PROCESSES_COMPLETE
     guarded(exit_code, "skill-server", [] {
-      return run_skill_server({skill_dds, sim, task_types, faults, seed});
+      return run_skill_server({skill_dds, sim, task_types, faults, seed, skill_speech});
     });
 #else
     not_built(exit_code, "skill-server");

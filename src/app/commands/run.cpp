@@ -16,6 +16,7 @@
 
 #include "command_registry.hpp"
 #include "simulation_run.hpp"
+#include "speech_options.hpp"
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
@@ -29,7 +30,6 @@
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/tasks/runner.hpp"
 #include "errand/transport/in_process.hpp"
-#include "errand/voice/speaker.hpp"
 #include "errand/world/world_folder.hpp"
 
 namespace errand::app {
@@ -76,12 +76,7 @@ struct RunOptions {
   double time_limit = 1800.0;
   std::string command;
   std::vector<std::string> heard;
-  // Speaking (docs/speech.md): to the sound device and/or appended to a WAV file.
-  bool speak = false;
-  std::string speak_to;
-  std::string voice = "en-us";
-  int speak_rate = 175;
-  std::string sound_device;
+  errand::app::SpeechOptions speech;  // docs/speech.md
 };
 
 RunOptions& options() {
@@ -89,32 +84,8 @@ RunOptions& options() {
   return shared;
 }
 
-// The robot's voice when --speak or --speak-to asks for one; the device is opened and the voice
-// checked before anything runs, so a missing sound card is one clear error at the start.
-std::unique_ptr<errand::voice::Speaker> make_speaker(const RunOptions& o) {
-  if (!o.speak && o.speak_to.empty()) return nullptr;
-  errand::voice::SpeakerSettings settings;
-  settings.voice = {o.voice, o.speak_rate, settings.voice.pitch};
-  auto speaker = std::make_unique<errand::voice::Speaker>(settings);
-  speaker->check_voice();
-  if (o.speak) speaker->play_on(o.sound_device.empty() ? errand::voice::default_sound_device() : o.sound_device);
-  if (!o.speak_to.empty()) speaker->append_to(o.speak_to);
-  return speaker;
-}
-
-// Says a line; a sound device that fails halfway through a run stops the speaking, not the run.
-void speak_line(std::unique_ptr<errand::voice::Speaker>& speaker, const std::string& text) {
-  if (!speaker) return;
-  try {
-    speaker->say(text);
-  } catch (const errand::voice::AudioDeviceError& error) {
-    std::fprintf(stderr, "errand: speaking stopped: %s\n", error.what());
-    speaker.reset();
-  }
-}
-
 int run_command(const RunOptions& o) {
-  auto speaker = make_speaker(o);
+  auto speaker = errand::app::make_speaker(o.speech);
   auto folder = o.world.empty() ? errand::app::default_world_folder() : std::filesystem::path(o.world);
   auto loaded = errand::world::load_world(folder);
   errand::language::Parser parser(errand::language::vocabulary_for_world(folder),
@@ -133,7 +104,7 @@ int run_command(const RunOptions& o) {
       std::printf("I did not understand: %s\n", parsed.error.c_str());
       if (!parsed.question.empty()) std::printf("%s\n", parsed.question.c_str());
     }
-    speak_line(speaker, parsed.question.empty() ? "I did not understand: " + parsed.error : parsed.question);
+    errand::app::speak_line(speaker, parsed.question.empty() ? "I did not understand: " + parsed.error : parsed.question);
     return 2;
   }
   if (!o.json) {
@@ -184,7 +155,7 @@ int run_command(const RunOptions& o) {
           std::printf("[%7.1f s] robot says: \"%s\"\n", line.time, line.text.c_str());
           std::fflush(stdout);  // the line is on screen while it is being spoken
         }
-        speak_line(speaker, line.text);
+        errand::app::speak_line(speaker, line.text);
       });
     };
   }
@@ -223,14 +194,7 @@ void setup(CLI::App& root, int& exit_code) {
   command->add_option("--hear", o.heard, "What the operator says when the robot listens (hear next task), in order; repeatable");
   command->add_option("--time-limit", o.time_limit, "Simulated seconds after which the run is stopped")
       ->check(CLI::PositiveNumber);
-  command->add_flag("--speak", o.speak, "Say the robot's lines on the sound device (espeak-ng, ALSA)");
-  command->add_option("--speak-to", o.speak_to, "Write every line the robot says, in order, to this WAV file");
-  command->add_option("--voice", o.voice, "espeak-ng voice for --speak/--speak-to, e.g. en-us, en-gb, en-gb+f3")
-      ->default_val("en-us");
-  command->add_option("--speak-rate", o.speak_rate, "Speaking speed in words per minute (80 to 450)")
-      ->default_val(175)
-      ->check(CLI::Range(80, 450));
-  command->add_option("--sound-device", o.sound_device, "ALSA device for --speak (default: $ERRAND_SOUND_DEVICE or 'default')");
+  errand::app::add_speech_options(command, o.speech);
   command->callback([&exit_code] { exit_code = run_command(options()); });
 }
 
