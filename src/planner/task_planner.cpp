@@ -384,8 +384,8 @@ void TaskPlanner::send_start(PlanStep step, double now) {
   emit(EventKind::step_started, now, &current_->step, std::move(message));
 }
 
-// Is what the grab took what the step asked for? A robot that took the wrong thing (it looked
-// like a toy) finds out when it holds it.
+// Is what the grab took (or the search found) what the step asked for? A robot that took the
+// wrong thing (it looked like a toy) finds out when it holds it or looks again.
 bool TaskPlanner::took_what_was_asked(const tasks::TaskInfo& info, const TaskStatus& status) const {
   auto held_id = first_of(status.results, {"object_id"});
   auto held_name = first_of(status.results, {"object_name", "object"});
@@ -441,6 +441,15 @@ void TaskPlanner::put_back_wrong_object(const TaskStatus& status, double now) {
 void TaskPlanner::succeed(const TaskStatus& status, double now) {
   if (current_->step.info.type == "grab" && !took_what_was_asked(current_->step.info, status)) {
     put_back_wrong_object(status, now);
+    return;
+  }
+  if (current_->step.info.type == "find_object" && !took_what_was_asked(current_->step.info, status)) {
+    // What the search took for a plate is, looked at again, the instant noodles: not found yet.
+    const auto& info = current_->step.info;
+    fail_attempt(std::string(tasks::reason::wrong_object),
+                 "the " + first_of(status.results, {"object_name", "object", "object_id"}) + " is not " +
+                     (info.object.empty() ? "a " + info.category : "the " + info.object),
+                 now);
     return;
   }
   auto running = std::move(*current_);

@@ -217,6 +217,18 @@ TEST(Execution, PutsBackAWrongObjectTheGrabTookAndGrabsAgain) {
   EXPECT_EQ(put_back->info.location, "counter");
 }
 
+TEST(Execution, ASearchThatFoundSomethingElseLooksOnForWhatWasAsked) {
+  Fixture f;
+  // The search took the sponge for a drink; looked at again, it is not one: the next try finds
+  // the juice.
+  f.skills.script("find_object", {succeed(1.0, {{"object_name", "sponge"}, {"category", "cleaning supply"}}),
+                                  succeed(1.0, {{"object_name", "juice"}, {"category", "drink"}})});
+  const auto& report = f.run_frames({Frame{.task = "find_object", .category = "drink", .at = "kitchen"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_EQ(f.skills.count<tasks::StartTask>() + f.skills.count<tasks::RestartTask>(), 2);
+  EXPECT_NE(report.to_text().find("done"), std::string::npos);
+}
+
 TEST(Execution, AGrabThatTakesWhatWasAskedIsNotQuestioned) {
   Fixture f;
   f.skills.script("grab", {succeed(1.0, {{"object_name", "cola"}, {"category", "drink"}})});
