@@ -49,6 +49,10 @@ struct ListenOptions {
   bool show_failures = false;
   std::vector<std::string> decoder;
   std::size_t phrases_per_list = errand::voice::GrammarOptions{}.phrases_per_list;
+  double padding = -1;
+  double floor = 0;
+  bool floor_set = false;
+  bool no_confidence = false;
 };
 
 std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
@@ -59,6 +63,9 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
                                                            : std::filesystem::path(options.rewordings);
   if (options.rewordings == "none") listener_options.rewordings.clear();
   listener_options.grammar.phrases_per_list = options.phrases_per_list;
+  if (options.padding >= 0) listener_options.recognizer.padding_seconds = options.padding;
+  listener_options.recognizer.word_confidence = !options.no_confidence;
+  if (options.floor_set) listener_options.recognizer.noise_floor_db = options.floor;
   for (const auto& setting : options.decoder) {
     auto equals = setting.find('=');
     if (equals == std::string::npos || setting.front() != '-')
@@ -343,6 +350,10 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
                       "data/corpora/rewordings.jsonl; 'none' for none)");
   command->add_option("--phrases-per-list", options.phrases_per_list,
                       "Listen for the first N phrases of each language-file list (verbs, articles, ...); 0: all");
+  command->add_option("--padding", options.padding, "Seconds of silence added around each utterance (default 0)");
+  command->add_option("--noise-floor", options.floor, "Faint noise floor (dBFS) mixed in before recognition; 0: none (default -40)")
+      ->each([&options](const std::string&) { options.floor_set = true; });
+  command->add_flag("--no-confidence", options.no_confidence, "Skip per-word posteriors (half the CPU; every word gets confidence 1)");
   command->add_option("--decoder", options.decoder, "pocketsphinx setting over errand's own, as -FLAG=VALUE (e.g. -beam=1e-40)");
 }
 

@@ -86,7 +86,13 @@ struct Recognizer::Decoder {
   }
 };
 
-Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& options) : decoder_(std::make_unique<Decoder>()) {
+Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& options)
+    : decoder_(std::make_unique<Decoder>()),
+      noise_floor_db_(options.noise_floor_db),
+      word_confidence_(options.word_confidence),
+      speech_threshold_db_(options.speech_threshold_db),
+      speech_range_db_(options.speech_range_db),
+      padding_seconds_(options.padding_seconds) {
   auto model = options.acoustic_model.empty() ? default_acoustic_model() : options.acoustic_model;
   auto dictionary_file = options.dictionary.empty() ? default_pronunciation_dictionary() : options.dictionary;
   if (!std::filesystem::exists(model / "mdef"))
@@ -215,7 +221,7 @@ void add_posteriors(ps_decoder_t* ps, cmd_ln_t* config, std::vector<HeardWord>& 
 
 // Runs one search over the samples and collects its words with their posteriors.
 std::vector<HeardWord> run_search(ps_decoder_t* ps, cmd_ln_t* config, const char* search,
-                                  const std::vector<std::int16_t>& samples, int frame_rate) {
+                                  const std::vector<std::int16_t>& samples, int frame_rate, bool confidence) {
   ps_set_search(ps, search);
   ps_start_utt(ps);
   ps_process_raw(ps, samples.data(), samples.size(), FALSE, TRUE);
@@ -236,8 +242,23 @@ std::vector<HeardWord> run_search(ps_decoder_t* ps, cmd_ln_t* config, const char
     heard.end = static_cast<double>(end + 1) / frame_rate;
     words.push_back(std::move(heard));
   }
-  add_posteriors(ps, config, words, frame_rate);
+  if (confidence) add_posteriors(ps, config, words, frame_rate);
   return words;
+}
+
+// Whether audio may hold speech: its loudest 20 ms frame is loud enough, and far enough above
+// its quiet frames. Speech comes and goes (syllables, gaps between words); a steady hum, hiss or
+// fan does not, and searching it only makes up words.
+bool may_hold_speech(const std::vector<std::int16_t>& samples, double threshold_db, double range_db) {
+  constexpr std::size_t frame = recognition_sample_rate / 50;
+  std::vector<double> levels;
+  for (std::size_t at = 0; at + frame <= samples.size(); at += frame)
+    levels.push_back(rms_dbfs(std::span(samples).subspan(at, frame)));
+  if (levels.empty()) return false;
+  std::sort(levels.begin(), levels.end());
+  double loudest = levels.back();
+  double quiet = levels[levels.size() / 10];
+  return loudest >= threshold_db && loudest - quiet >= range_db;
 }
 
 }  // namespace
@@ -246,16 +267,35 @@ Hearing Recognizer::recognize(const Audio& audio) {
   Hearing hearing;
   Audio resampled;
   if (audio.sample_rate != recognition_sample_rate) resampled = resample(audio, recognition_sample_rate);
-  const auto& samples = audio.sample_rate == recognition_sample_rate ? audio.samples : resampled.samples;
-  hearing.audio_seconds = static_cast<double>(samples.size()) / recognition_sample_rate;
+  const auto& spoken = audio.sample_rate == recognition_sample_rate ? audio.samples : resampled.samples;
+  std::vector<std::int16_t> samples;
+  if (!may_hold_speech(spoken, speech_threshold_db_, speech_range_db_)) {
+    hearing.audio_seconds = static_cast<double>(spoken.size()) / recognition_sample_rate;
+    return hearing;
+  }
+  if (!spoken.empty() && padding_seconds_ > 0) {
+    auto pad = make_silence(padding_seconds_);
+    samples.reserve(spoken.size() + 2 * pad.samples.size());
+    samples.insert(samples.end(), pad.samples.begin(), pad.samples.end());
+    samples.insert(samples.end(), spoken.begin(), spoken.end());
+    samples.insert(samples.end(), pad.samples.begin(), pad.samples.end());
+  } else {
+    samples = spoken;
+  }
+  if (!samples.empty() && noise_floor_db_ < 0) {
+    // The same floor for the same audio every time, so that recognition is reproducible.
+    Audio floored{recognition_sample_rate, std::move(samples)};
+    samples = add_noise(floored, noise_floor_db_, 0x5eed).samples;
+  }
+  hearing.audio_seconds = static_cast<double>(spoken.size()) / recognition_sample_rate;
   double started = thread_cpu_seconds();
   int frame_rate = cmd_ln_int32_r(decoder_->config, "-frate");
   if (!samples.empty()) {
-    hearing.words = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate);
+    hearing.words = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate, word_confidence_);
     if (!hearing.words.empty()) {
       hearing.by = HeardBy::grammar;
     } else if (has_fallback_) {
-      hearing.words = run_search(decoder_->ps, decoder_->config, fallback_search, samples, frame_rate);
+      hearing.words = run_search(decoder_->ps, decoder_->config, fallback_search, samples, frame_rate, word_confidence_);
       if (!hearing.words.empty()) hearing.by = HeardBy::language_model;
     }
   }

@@ -92,6 +92,10 @@ TEST_F(Listening, NoiseIsNeverActedOn) {
 TEST_F(Listening, NoAudioAtAllIsNothingHeard) {
   auto understanding = incheon_->listen(Audio{});
   EXPECT_EQ(understanding.ask_back.reason, AskBack::Reason::nothing_heard);
+  // A quiet room (a faint hum, no speech) is no command either.
+  auto hum = incheon_->listen(make_noise(1.5, -60.0, 9, NoiseColour::pink));
+  EXPECT_TRUE(hum.hearing.empty()) << hum.hearing.text;
+  EXPECT_EQ(hum.ask_back.reason, AskBack::Reason::nothing_heard);
 }
 
 TEST_F(Listening, AnotherArenasCommandIsNotTakenForThisArenasOne) {

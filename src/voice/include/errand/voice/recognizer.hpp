@@ -26,6 +26,24 @@ struct RecognizerOptions {
   bool fallback = true;
   std::vector<std::string> extra_sentences;
   std::size_t sampled_sentences = 20000;
+  // A faint noise floor (dBFS) mixed into every utterance before recognition; nothing when
+  // not below 0. pocketsphinx's noise and silence estimation was made for real microphones,
+  // which always have a floor: on audio that is digitally clean (synthesized, or a quiet
+  // line-in) it mishears the first words badly, and a floor far below speech fixes that
+  // (docs/voice.md has the figures).
+  double noise_floor_db = -40.0;
+  // Per-word posteriors from the search lattice; without them every heard word has confidence 1
+  // and only the parser's own corrections lead to "Did you say ...?". They cost about as much
+  // CPU as the search itself.
+  bool word_confidence = true;
+  // Audio whose loudest 20 ms stays below this level (dBFS) holds no speech: it is heard as
+  // nothing, without a search that could make words out of silence.
+  double speech_threshold_db = -45.0;
+  // ... and audio whose loudest frame is less than this far above its quietest tenth is a
+  // steady sound (hum, hiss, fan), not speech.
+  double speech_range_db = 12.0;
+  // Seconds of that floor added before and after each utterance (0: none).
+  double padding_seconds = 0.0;
   // pocketsphinx settings by flag ("-beam" -> "1e-60"), over errand's defaults.
   std::map<std::string, std::string> decoder_settings;
 };
@@ -79,6 +97,11 @@ class Recognizer {
   std::filesystem::path cache_folder_;
   std::vector<std::string> unpronounceable_;
   bool has_fallback_ = false;
+  double noise_floor_db_ = 0.0;
+  bool word_confidence_ = true;
+  double speech_threshold_db_ = -45.0;
+  double speech_range_db_ = 12.0;
+  double padding_seconds_ = 0.0;
 };
 
 }  // namespace errand::voice

@@ -1,0 +1,86 @@
+// Recognition speed on one core: the real-time factor over a handful of commands synthesized by
+// espeak-ng (the goal is <= 0.1), with and without per-word confidence, and the time to build the
+// command grammar of a world. Figures go into docs/performance.md ("Voice").
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "errand/language/language_file.hpp"
+#include "errand/language/world_vocabulary.hpp"
+#include "errand/voice/listener.hpp"
+#include "errand/voice/synthesizer.hpp"
+
+namespace {
+
+const std::string root = ERRAND_SOURCE_DIR;
+
+const errand::language::Vocabulary& vocabulary() {
+  static const auto instance = errand::language::vocabulary_for_world(root + "/data/worlds/incheon2026");
+  return instance;
+}
+const errand::language::LanguageFile& language() {
+  static const auto instance = errand::language::load_language_file(root + "/data/language/en.yaml");
+  return instance;
+}
+
+const std::vector<errand::voice::Audio>& commands() {
+  static const auto audio = [] {
+    std::vector<errand::voice::Audio> spoken;
+    errand::voice::Synthesizer synthesizer;
+    for (const char* text : {"Take a plate from the tv stand and deliver it to Robin in the bedroom",
+                             "Tell me how many fabrics there are on the dinner table",
+                             "Lead the person wearing a white t shirt from the laundry trash bin to the counter",
+                             "Go to the bedroom then find a mangostane and get it and deliver it to me",
+                             "Meet Angel at the dishwasher then look for them in the laundry"})
+      spoken.push_back(synthesizer.synthesize(text));
+    return spoken;
+  }();
+  return audio;
+}
+
+errand::voice::Listener& listener(bool confidence) {
+  static std::unique_ptr<errand::voice::Listener> with, without;
+  auto& slot = confidence ? with : without;
+  if (!slot) {
+    errand::voice::ListenerOptions options;
+    options.recognizer.word_confidence = confidence;
+    options.rewordings = root + "/data/corpora/rewordings.jsonl";
+    slot = std::make_unique<errand::voice::Listener>(vocabulary(), language(), options);
+  }
+  return *slot;
+}
+
+void recognise(benchmark::State& state, bool confidence) {
+  auto& ear = listener(confidence);
+  double cpu = 0, audio = 0;
+  for (auto _ : state) {
+    for (const auto& command : commands()) {
+      auto understanding = ear.listen(command);
+      cpu += understanding.hearing.cpu_seconds;
+      audio += understanding.hearing.audio_seconds;
+      benchmark::DoNotOptimize(understanding.parse.ok);
+    }
+  }
+  state.counters["real_time_factor"] = audio > 0 ? cpu / audio : 0.0;
+  state.counters["audio_seconds_per_command"] = audio / static_cast<double>(state.iterations() * commands().size());
+}
+
+void BM_RecogniseCommands(benchmark::State& state) { recognise(state, true); }
+void BM_RecogniseCommandsWithoutConfidence(benchmark::State& state) { recognise(state, false); }
+BENCHMARK(BM_RecogniseCommands)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RecogniseCommandsWithoutConfidence)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_MakeGrammar(benchmark::State& state) {
+  for (auto _ : state) {
+    auto grammar = errand::voice::make_speech_grammar(vocabulary(), language());
+    benchmark::DoNotOptimize(grammar.key);
+  }
+}
+BENCHMARK(BM_MakeGrammar)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

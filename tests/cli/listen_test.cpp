@@ -1,0 +1,163 @@
+// `errand listen` and `errand eval listen` through the real executable, with audio made in the
+// test by espeak-ng (never recordings): a spoken command gives its frames, silence a question
+// back, a file that is no WAV a clear error.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_errand.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using errand::testing::run_errand;
+using errand::testing::shell_quote;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("errand_listen_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+class ErrandListen : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // The grammar's generated files go to a folder of this test, not the user's cache.
+    ::setenv("ERRAND_CACHE_DIR", scratch("cache").c_str(), 1);
+  }
+  static void TearDownTestSuite() { fs::remove_all(scratch("").parent_path()); }
+
+  // espeak-ng's command-line program writes the test audio (22 kHz; errand resamples it).
+  static fs::path spoken(const std::string& name, const std::string& text) {
+    auto wav = scratch(name);
+    std::string command = "espeak-ng -v en-us -w " + shell_quote(wav.string()) + " " + shell_quote(text) + " 2>/dev/null";
+    if (std::system(command.c_str()) != 0 || !fs::exists(wav)) return {};
+    return wav;
+  }
+
+  // A 16 kHz mono 16-bit WAV of digital silence.
+  static fs::path silence(const std::string& name, double seconds) {
+    auto wav = scratch(name);
+    std::uint32_t samples = static_cast<std::uint32_t>(seconds * 16000);
+    std::uint32_t data_bytes = samples * 2;
+    std::ofstream out(wav, std::ios::binary);
+    auto u32 = [&](std::uint32_t v) { out.write(reinterpret_cast<const char*>(&v), 4); };
+    auto u16 = [&](std::uint16_t v) { out.write(reinterpret_cast<const char*>(&v), 2); };
+    out.write("RIFF", 4);
+    u32(36 + data_bytes);
+    out.write("WAVEfmt ", 8);
+    u32(16);
+    u16(1);
+    u16(1);
+    u32(16000);
+    u32(32000);
+    u16(2);
+    u16(16);
+    out.write("data", 4);
+    u32(data_bytes);
+    std::string zeros(data_bytes, '\0');
+    out.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+    return wav;
+  }
+};
+
+TEST_F(ErrandListen, ASpokenCommandPrintsWhatWasHeardAndItsFrames) {
+  auto wav = spoken("bring.wav", "Bring me a peach from the dinner table");
+  if (wav.empty()) GTEST_SKIP() << "espeak-ng's program is not installed";
+  auto text = run_errand({"listen", wav.string()});
+  ASSERT_EQ(text.exit_code, 0) << text.out << text.err;
+  EXPECT_NE(text.out.find("heard: bring("), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("grab object=peach from=dinner table"), std::string::npos) << text.out;
+
+  auto json = run_errand({"listen", "--json", wav.string()});
+  ASSERT_EQ(json.exit_code, 0) << json.out << json.err;
+  auto record = nlohmann::json::parse(json.out);
+  EXPECT_EQ(record["heard"].get<std::string>().rfind("bring me", 0), 0u) << record["heard"];
+  EXPECT_EQ(record["heard_by"], "grammar");
+  ASSERT_GE(record["words"].size(), 7u);
+  EXPECT_TRUE(record["words"][0].contains("confidence"));
+  EXPECT_EQ(record["ask_back"]["reason"], "none");
+  EXPECT_EQ(record["steps"][0]["task"], "grab");
+  EXPECT_EQ(record["steps"][1]["task"], "deliver");
+}
+
+TEST_F(ErrandListen, SilenceAsksToRepeat) {
+  auto wav = silence("silence.wav", 1.5);
+  auto result = run_errand({"listen", "--json", wav.string()});
+  EXPECT_EQ(result.exit_code, 1) << result.out << result.err;
+  auto record = nlohmann::json::parse(result.out);
+  EXPECT_EQ(record["heard"], "");
+  EXPECT_EQ(record["ask_back"]["reason"], "nothing_heard");
+  EXPECT_EQ(record["ask_back"]["question"], "Please repeat the command.");
+  EXPECT_TRUE(record["steps"].empty());
+}
+
+TEST_F(ErrandListen, AFileThatIsNoWavIsAClearError) {
+  auto bad = scratch("bad.wav");
+  std::ofstream(bad) << "this is not a RIFF file";
+  auto result = run_errand({"listen", bad.string()});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("bad.wav"), std::string::npos) << result.err;
+
+  auto missing = run_errand({"listen", scratch("missing.wav").string()});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("missing.wav"), std::string::npos) << missing.err;
+}
+
+TEST_F(ErrandListen, JsonLinesNameTheirWavFilesRelativeToTheirFolder) {
+  auto wav = spoken("go.wav", "Go to the kitchen then meet Jane and follow them");
+  if (wav.empty()) GTEST_SKIP() << "espeak-ng's program is not installed";
+  auto in = scratch("in.jsonl");
+  auto out = scratch("out.jsonl");
+  std::ofstream(in) << R"({"id": "a", "wav": "go.wav"})" << "\n"
+                    << R"({"id": "b", "wav": "nowhere.wav"})" << "\n"
+                    << "not json\n";
+  auto result = run_errand({"listen", "--jsonl", in.string(), out.string()});
+  EXPECT_EQ(result.exit_code, 1) << result.err;
+  std::ifstream lines(out);
+  std::string line;
+  std::vector<nlohmann::json> records;
+  while (std::getline(lines, line)) records.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(records.size(), 3u);
+  EXPECT_EQ(records[0]["id"], "a");
+  EXPECT_EQ(records[0]["steps"][0]["task"], "navigate");
+  EXPECT_EQ(records[1]["ok"], false);
+  EXPECT_NE(records[1]["error"].get<std::string>().find("nowhere.wav"), std::string::npos);
+  EXPECT_NE(records[2]["error"].get<std::string>().find(":3"), std::string::npos);
+}
+
+TEST_F(ErrandListen, WithoutAFileOrDeviceItSaysSo) {
+  auto result = run_errand({"listen"});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find("capture device"), std::string::npos) << result.err;
+}
+
+TEST_F(ErrandListen, EvalListenReportsAccuracyAndRealTimeFactorPerVoice) {
+  auto corpus = scratch("corpus.jsonl");
+  std::ofstream(corpus)
+      << R"({"id": "c1", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})" << "\n"
+      << R"({"id": "c2", "text": "Follow Jane from the sofa to the kitchen", "expected": [{"task": "follow", "person": {"name": "jane"}, "from": "sofa", "to": "kitchen"}]})"
+      << "\n";
+  auto result = run_errand({"eval", "listen", "--corpus", corpus.string(), "--voice", "en-us", "--noise", "-50", "--json"});
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  auto report = nlohmann::json::parse(result.out);
+  const auto& voice = report["voices"]["en-us"];
+  EXPECT_EQ(voice["commands"], 2);
+  EXPECT_GE(voice["frame_accuracy"].get<double>(), 0.5);
+  EXPECT_EQ(voice["empty_results"], 0);
+  EXPECT_GT(voice["real_time_factor"].get<double>(), 0.0);
+  EXPECT_TRUE(voice.contains("word_error_rate"));
+  EXPECT_EQ(report["noise_db"], -50.0);
+
+  auto bad = run_errand({"eval", "listen", "--corpus", scratch("none.jsonl").string()});
+  EXPECT_EQ(bad.exit_code, 2);
+}
+
+}  // namespace
