@@ -134,6 +134,11 @@ TEST_F(ErrandListen, JsonLinesNameTheirWavFilesRelativeToTheirFolder) {
 }
 
 TEST_F(ErrandListen, WithoutAFileOrDeviceItSaysSo) {
+  // With a capture device errand would wait for someone to speak.
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator("/dev/snd", error))
+    if (entry.path().filename().string().starts_with("pcmC") && entry.path().filename().string().ends_with("c"))
+      GTEST_SKIP() << "this machine has a capture device";
   auto result = run_errand({"listen"});
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("capture device"), std::string::npos) << result.err;

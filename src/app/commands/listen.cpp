@@ -22,6 +22,8 @@
 #include "errand/language/lexicon.hpp"
 #include "errand/language/world_vocabulary.hpp"
 #include "errand/voice/audio.hpp"
+#include "errand/voice/audio_device.hpp"
+#include "errand/voice/capture.hpp"
 #include "errand/voice/listener.hpp"
 #include "errand/voice/synthesizer.hpp"
 
@@ -53,6 +55,7 @@ struct ListenOptions {
   double floor = 0;
   bool floor_set = false;
   bool no_confidence = false;
+  bool keep_listening = false;
 };
 
 std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
@@ -357,9 +360,34 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
   command->add_option("--decoder", options.decoder, "pocketsphinx setting over errand's own, as -FLAG=VALUE (e.g. -beam=1e-40)");
 }
 
-int listen_device() {
-  std::fprintf(stderr, "error: listening on a capture device is not available in this build; give a WAV file\n");
-  return 1;
+// One utterance from the default capture device, cut by voice activity detection, then heard
+// and parsed like a file; with keep_listening, one result per utterance until interrupted.
+int listen_device(const ListenOptions& options, bool keep_listening) {
+  std::unique_ptr<errand::voice::CaptureDevice> device;
+  try {
+    device = std::make_unique<errand::voice::CaptureDevice>();
+  } catch (const errand::voice::AudioDeviceError& error) {
+    std::fprintf(stderr, "error: no capture device to listen on: %s\n", error.what());
+    return 1;
+  }
+  auto listener = make_listener(options);
+  errand::voice::UtteranceSegmenter segmenter;
+  errand::voice::UtteranceListener utterances(*device, segmenter);
+  std::fprintf(stderr, "listening on %s ...\n", device->settings().device.c_str());
+  int code = 1;
+  while (auto utterance = utterances.next()) {
+    auto understanding = listener->listen(utterance->audio);
+    if (options.json) {
+      const Json heard = to_json(understanding);
+      std::printf("%s\n", heard.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+    } else {
+      print_text(understanding);
+    }
+    std::fflush(stdout);
+    code = exit_code_of(understanding);
+    if (!keep_listening) break;
+  }
+  return code;
 }
 
 void setup(CLI::App& root, int& exit_code) {
@@ -368,11 +396,12 @@ void setup(CLI::App& root, int& exit_code) {
   add_world_options(listen, *options);
   listen->add_option("file", options->file, "WAV file with one command (none: the default capture device)");
   listen->add_flag("--json", options->json, "Print what was heard and the frames as JSON");
+  listen->add_flag("--keep-listening", options->keep_listening, "Without a file: one result per utterance until interrupted");
   listen->add_option("--jsonl", options->jsonl, "IN OUT: every JSON line of IN with a \"wav\" field (relative to IN's folder) to OUT ('-': standard output)")
       ->expected(2);
   listen->callback([options, &exit_code] {
     guarded(exit_code, [&] {
-      if (options->file.empty() && options->jsonl.empty()) return listen_device();
+      if (options->file.empty() && options->jsonl.empty()) return listen_device(*options, options->keep_listening);
       if (!options->file.empty() && !std::filesystem::exists(options->file)) {
         std::fprintf(stderr, "error: %s: no such file\n", options->file.c_str());
         return 2;
