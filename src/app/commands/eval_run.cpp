@@ -417,7 +417,9 @@ class Referee {
     }
     if (present.empty()) return {};
     std::sort(present.begin(), present.end());
-    for (std::size_t i = 1; i < present.size(); ++i) step_aside(present[i].second, *location);
+    // A copy: moving a person rebuilds the world's entity lists, and `location` points into them.
+    const errand::world::Location place = *location;
+    for (std::size_t i = 1; i < present.size(); ++i) step_aside(present[i].second, place);
     return present.front().second;
   }
 
