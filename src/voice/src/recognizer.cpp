@@ -16,6 +16,22 @@
 #include "errand/common/atomic_file.hpp"
 #include "errand/voice/pronunciation.hpp"
 
+// Debian's pocketsphinx 5prealpha leaks the JSGF grammar it parses in ps_set_jsgf_string (the
+// links jsgf_add_link makes are never freed; fixed upstream in later releases). It is a few
+// hundred kilobytes once per grammar, but LeakSanitizer would fail every test that loads one,
+// so leaks allocated inside libsphinxbase are not reported. Our own allocations still are.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ERRAND_VOICE_UNDER_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define ERRAND_VOICE_UNDER_ASAN 1
+#endif
+#ifdef ERRAND_VOICE_UNDER_ASAN
+extern "C" const char* __lsan_default_suppressions() { return "leak:libsphinxbase.so\n"; }
+#endif
+
 namespace errand::voice {
 namespace {
 
