@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "command_errors.hpp"
 #include "command_registry.hpp"
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
@@ -332,19 +333,6 @@ int evaluate(Listener& listener, const ListenOptions& options) {
   return 0;
 }
 
-template <typename Body>
-void guarded(int& exit_code, Body body) {
-  try {
-    exit_code = body();
-  } catch (const errand::LoadError& error) {
-    std::fprintf(stderr, "error: %s: %s\n", error.where().to_string().c_str(), error.reason().c_str());
-    exit_code = 2;
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "error: %s\n", error.what());
-    exit_code = 2;
-  }
-}
-
 void add_world_options(CLI::App* command, ListenOptions& options) {
   command->add_option("--world", options.world, "World folder (default: data/worlds/incheon2026) or a vocabulary YAML file");
   command->add_option("--language", options.language, "Language file (default: data/language/en.yaml)");
@@ -400,7 +388,7 @@ void setup(CLI::App& root, int& exit_code) {
   listen->add_option("--jsonl", options->jsonl, "IN OUT: every JSON line of IN with a \"wav\" field (relative to IN's folder) to OUT ('-': standard output)")
       ->expected(2);
   listen->callback([options, &exit_code] {
-    guarded(exit_code, [&] {
+    errand::app::guarded(exit_code, [&] {
       if (options->file.empty() && options->jsonl.empty()) return listen_device(*options, options->keep_listening);
       if (!options->file.empty() && !std::filesystem::exists(options->file)) {
         std::fprintf(stderr, "error: %s: no such file\n", options->file.c_str());
@@ -426,7 +414,7 @@ void setup(CLI::App& root, int& exit_code) {
   eval_listen->add_flag("--failures", options->show_failures, "List the commands whose frames were wrong");
   eval_listen->add_flag("--json", options->json, "Print the report as JSON");
   eval_listen->callback([options, &exit_code] {
-    guarded(exit_code, [&] {
+    errand::app::guarded(exit_code, [&] {
       auto listener = make_listener(*options);
       return evaluate(*listener, *options);
     });

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "command_errors.hpp"
 #include "command_registry.hpp"
 #include "errand/common/error.hpp"
 #include "errand/language/json.hpp"
@@ -162,19 +163,6 @@ int evaluate(const Parser& parser, const std::string& corpus_path, bool json) {
   return passed == total ? 0 : 1;
 }
 
-template <typename Body>
-void guarded(int& exit_code, Body body) {
-  try {
-    exit_code = body();
-  } catch (const errand::LoadError& error) {
-    std::fprintf(stderr, "error: %s: %s\n", error.where().to_string().c_str(), error.reason().c_str());
-    exit_code = 2;
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "error: %s\n", error.what());
-    exit_code = 2;
-  }
-}
-
 void setup(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<ParseOptions>();
   auto* parse = root.add_subcommand("parse", "Parse a command into task frames");
@@ -184,7 +172,7 @@ void setup(CLI::App& root, int& exit_code) {
   parse->add_option("--jsonl", options->jsonl, "IN OUT: parse every JSON line of IN (field \"text\"), write results to OUT ('-': standard output)")
       ->expected(2);
   parse->callback([options, &exit_code] {
-    guarded(exit_code, [&] {
+    errand::app::guarded(exit_code, [&] {
       if (options->jsonl.empty() && options->text.empty()) {
         std::fprintf(stderr, "error: give a command, or --jsonl IN OUT\n");
         return 2;
@@ -207,7 +195,7 @@ void setup(CLI::App& root, int& exit_code) {
   eval_parse->add_option("--corpus", options->corpus, "Corpus file (JSON lines)")->required();
   eval_parse->add_flag("--json", options->json, "Print the report as JSON");
   eval_parse->callback([options, &exit_code] {
-    guarded(exit_code, [&] { return evaluate(*make_parser(*options), options->corpus, options->json); });
+    errand::app::guarded(exit_code, [&] { return evaluate(*make_parser(*options), options->corpus, options->json); });
   });
 }
 
