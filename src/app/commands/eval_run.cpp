@@ -66,6 +66,19 @@ struct Check {
   std::optional<PersonRef> person = {};
 };
 
+// Does the person fit the description (where they are aside)?
+bool fits(const Person& person, const PersonRef& description) {
+  auto same = [](const std::string& want, const std::string& have) { return want.empty() || same_name(want, have); };
+  bool clothing = !description.clothing;
+  if (description.clothing) {
+    for (const auto& worn : person.clothing) {
+      clothing |= same(description.clothing->color, worn.color) && same(description.clothing->garment, worn.garment);
+    }
+  }
+  return same(description.name, person.name) && same(description.pose, person.pose) &&
+         same(description.gesture, person.gesture) && clothing;
+}
+
 // Sets the ground truth up so that what a command names is there, and writes down what a
 // referee will check afterwards.
 class Referee {
@@ -411,7 +424,7 @@ class Referee {
       bool taken = std::any_of(people_.begin(), people_.end(), [&](const PersonSlot& slot) { return slot.id == person.id; });
       double distance = errand::world::distance_to_area(location->footprint, person.position.position());
       bool there = person.location == location->id || distance <= reach_;
-      if (!taken && there && person.id != "operator" && fits_description(person, description)) {
+      if (!taken && there && person.id != "operator" && fits(person, description)) {
         present.emplace_back(distance, person.id);
       }
     }
@@ -459,13 +472,6 @@ class Referee {
       }
     }
     return false;
-  }
-
-  static bool fits_description(const Person& person, const PersonRef& description) {
-    auto same = [](const std::string& want, const std::string& have) { return want.empty() || same_name(want, have); };
-    bool clothing = !description.clothing || wears(person, *description.clothing);
-    return same(description.name, person.name) && same(description.pose, person.pose) &&
-           same(description.gesture, person.gesture) && clothing;
   }
 
   bool slot_is_at(const PersonSlot& slot, const std::string& place) const {
@@ -629,18 +635,6 @@ bool moved(const errand::app::SimulationResult& result, const std::string& objec
   return false;
 }
 
-// Does the person fit the description (where they are aside)?
-bool fits(const Person& person, const PersonRef& description) {
-  auto same = [](const std::string& want, const std::string& have) { return want.empty() || same_name(want, have); };
-  bool clothing = !description.clothing;
-  if (description.clothing) {
-    for (const auto& worn : person.clothing) {
-      clothing |= same(description.clothing->color, worn.color) && same(description.clothing->garment, worn.garment);
-    }
-  }
-  return same(description.name, person.name) && same(description.pose, person.pose) &&
-         same(description.gesture, person.gesture) && clothing;
-}
 
 // Did the run leave the world as the checks say?
 std::string first_failed_check(const std::vector<Check>& checks, errand::app::SimulationResult& result) {
