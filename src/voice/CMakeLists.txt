@@ -15,14 +15,13 @@ endforeach()
 target_link_libraries(errand_pocketsphinx INTERFACE ${POCKETSPHINX_LINK_LIBRARIES})
 pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET espeak-ng)
 pkg_check_modules(ALSA REQUIRED IMPORTED_TARGET alsa)
-pkg_check_modules(SOX REQUIRED IMPORTED_TARGET sox)
 
 # Every source file under src/ belongs to the library, so adding a file needs no edit here.
 file(GLOB voice_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(voice_sources)
   errand_module(voice SOURCES ${voice_sources}
     DEPENDS errand::common errand::language nlohmann_json::nlohmann_json
-            errand_pocketsphinx PkgConfig::ESPEAK_NG PkgConfig::ALSA PkgConfig::SOX)
+            errand_pocketsphinx PkgConfig::ESPEAK_NG PkgConfig::ALSA)
   # Where Debian's packages put the acoustic model and espeak-ng's data; errand looks there
   # unless ERRAND_SPEECH_MODEL says otherwise.
   pkg_get_variable(POCKETSPHINX_MODEL_DIR pocketsphinx modeldir)
