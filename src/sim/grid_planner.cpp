@@ -155,6 +155,28 @@ std::optional<world::Point2> GridPlanner::nearest_traversable(world::Point2 poin
   return nearest_traversable_if(point, max_distance, [](world::Point2) { return true; });
 }
 
+// Every move from `cell` the base can make: the 8 neighbours inside the grid and not blocked,
+// and no cutting corners (both cells beside a diagonal step must be free too). A* and the
+// reachability search walk the same graph.
+template <class Visit>
+void GridPlanner::for_each_step(std::size_t cell, Visit&& visit) const {
+  const long x = static_cast<long>(cell % width_);
+  const long y = static_cast<long>(cell / width_);
+  for (const auto& n : neighbours) {
+    const long nx = x + n.dx;
+    const long ny = y + n.dy;
+    if (nx < 0 || ny < 0 || nx >= static_cast<long>(width_) || ny >= static_cast<long>(height_)) continue;
+    const std::size_t next = static_cast<std::size_t>(ny) * width_ + static_cast<std::size_t>(nx);
+    if (blocked_[next]) continue;
+    if (n.dx != 0 && n.dy != 0) {
+      const std::size_t side_a = static_cast<std::size_t>(y) * width_ + static_cast<std::size_t>(nx);
+      const std::size_t side_b = static_cast<std::size_t>(ny) * width_ + static_cast<std::size_t>(x);
+      if (blocked_[side_a] || blocked_[side_b]) continue;
+    }
+    visit(next, n.cost);
+  }
+}
+
 std::optional<std::vector<world::Point2>> GridPlanner::plan(world::Point2 start, world::Point2 goal) const {
   auto start_cell = cell_of(start);
   auto goal_cell = cell_of(goal);
@@ -189,26 +211,18 @@ std::optional<std::vector<world::Point2>> GridPlanner::plan(world::Point2 start,
     if (closed[cell]) continue;
     closed[cell] = 1;
     if (cell == *goal_cell) break;
-    const long x = static_cast<long>(cell % width_);
-    const long y = static_cast<long>(cell / width_);
-    for (const auto& n : neighbours) {
-      long nx = x + n.dx, ny = y + n.dy;
-      if (nx < 0 || ny < 0 || nx >= static_cast<long>(width_) || ny >= static_cast<long>(height_)) continue;
-      std::size_t next = static_cast<std::size_t>(ny) * width_ + static_cast<std::size_t>(nx);
-      if (blocked_[next] || closed[next]) continue;
-      if (n.dx != 0 && n.dy != 0) {
-        // No cutting corners: both cells beside a diagonal step must be free too.
-        std::size_t side_a = static_cast<std::size_t>(y) * width_ + static_cast<std::size_t>(nx);
-        std::size_t side_b = static_cast<std::size_t>(ny) * width_ + static_cast<std::size_t>(x);
-        if (blocked_[side_a] || blocked_[side_b]) continue;
-      }
-      double next_cost = cost[cell] + n.cost;
+    const std::size_t from = cell;  // clang 14 cannot capture a structured binding in a lambda
+    for_each_step(from, [&](std::size_t next, double step_cost) {
+      if (closed[next]) return;
+      double next_cost = cost[from] + step_cost;
       if (next_cost < cost[next]) {
         cost[next] = next_cost;
-        parent[next] = cell;
+        parent[next] = from;
+        const long nx = static_cast<long>(next % width_);
+        const long ny = static_cast<long>(next / width_);
         open.emplace(next_cost + octile(gx - nx, gy - ny), sequence++, next);
       }
-    }
+    });
   }
   if (!closed[*goal_cell]) return std::nullopt;
   std::vector<world::Point2> path;
@@ -248,21 +262,11 @@ Reachability GridPlanner::reachable_from(world::Point2 start) const {
   while (!queue.empty()) {
     std::size_t cell = queue.front();
     queue.pop_front();
-    const long x = static_cast<long>(cell % width_);
-    const long y = static_cast<long>(cell / width_);
-    for (const auto& n : neighbours) {
-      long nx = x + n.dx, ny = y + n.dy;
-      if (nx < 0 || ny < 0 || nx >= static_cast<long>(width_) || ny >= static_cast<long>(height_)) continue;
-      std::size_t next = static_cast<std::size_t>(ny) * width_ + static_cast<std::size_t>(nx);
-      if (blocked_[next] || reach.cells_[next]) continue;
-      if (n.dx != 0 && n.dy != 0) {
-        std::size_t side_a = static_cast<std::size_t>(y) * width_ + static_cast<std::size_t>(nx);
-        std::size_t side_b = static_cast<std::size_t>(ny) * width_ + static_cast<std::size_t>(x);
-        if (blocked_[side_a] || blocked_[side_b]) continue;
-      }
+    for_each_step(cell, [&](std::size_t next, double) {
+      if (reach.cells_[next]) return;
       reach.cells_[next] = 1;
       queue.push_back(next);
-    }
+    });
   }
   return reach;
 }

@@ -64,6 +64,8 @@ class GridPlanner {
   [[nodiscard]] std::optional<std::size_t> cell_of(world::Point2 point) const;
   [[nodiscard]] world::Point2 center_of(std::size_t cell) const;
   [[nodiscard]] std::vector<std::size_t> breadth_first(std::size_t from, double max_distance) const;
+  template <class Visit>
+  void for_each_step(std::size_t cell, Visit&& visit) const;
   void inflate_from(const std::vector<std::size_t>& obstacles);
 
   std::size_t width_ = 0;
