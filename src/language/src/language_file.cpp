@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
@@ -49,6 +50,59 @@ std::map<std::string, std::vector<std::string>> phrase_map(const std::filesystem
     auto more = phrases(file, item.second, what + "." + key);
     list.insert(list.end(), more.begin(), more.end());
   }
+  return out;
+}
+
+// A spoken shape: lower-case words, {rule} references and [optional parts], which may nest.
+// Returns what is wrong with it, or nothing.
+std::string shape_error(const std::string& shape) {
+  int depth = 0;
+  bool in_reference = false, empty = true;
+  std::string name;
+  for (char c : shape) {
+    if (in_reference) {
+      if (c == '}') {
+        if (name.empty()) return "an empty {} reference";
+        in_reference = false;
+        name.clear();
+      } else if (std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_') {
+        name += c;
+      } else {
+        return std::string("'") + c + "' in a {rule} reference (rule names are lower case, digits and _)";
+      }
+      continue;
+    }
+    if (c == '{') in_reference = true, empty = false;
+    else if (c == '[') ++depth;
+    else if (c == ']') {
+      if (--depth < 0) return "a ']' without its '['";
+    }
+    else if (std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c))) empty = false;
+    else if (c != ' ') return std::string("'") + c + "' (shapes are lower-case words, {rule} and [optional])";
+  }
+  if (in_reference) return "a '{' without its '}'";
+  if (depth != 0) return "a '[' without its ']'";
+  if (empty) return "nothing to say";
+  return {};
+}
+
+std::map<std::string, std::vector<std::string>> spoken_shapes(const std::filesystem::path& file, const YAML::Node& node) {
+  std::map<std::string, std::vector<std::string>> out;
+  if (!node.IsMap()) fail(file, node, "spoken must be a map of rule name to shapes");
+  for (const auto& rule : node) {
+    const auto& name = rule.first.Scalar();
+    if (name.empty() || !std::all_of(name.begin(), name.end(), [](char c) {
+          return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_';
+        }))
+      fail(file, rule.first, "spoken rule name '" + name + "' must be lower case, digits and _");
+    if (!rule.second.IsSequence()) fail(file, rule.second, "spoken." + name + " must be a list of shapes");
+    for (const auto& shape : rule.second) {
+      if (!shape.IsScalar()) fail(file, shape, "spoken." + name + " must be a list of shapes");
+      if (auto why = shape_error(shape.Scalar()); !why.empty()) fail(file, shape, "spoken." + name + ": " + why);
+      out[name].push_back(shape.Scalar());
+    }
+  }
+  if (!out.empty() && !out.contains("command")) fail(file, node, "spoken has no 'command' rule, the shape of a whole command");
   return out;
 }
 
@@ -100,6 +154,8 @@ LanguageFile load_language_file(const std::filesystem::path& file) {
         if (!question.second.IsScalar()) fail(file, question.second, "a question must be a text");
         language.questions[question.first.Scalar()] = question.second.Scalar();
       }
+    } else if (key == "spoken") {
+      language.spoken = spoken_shapes(file, node);
     } else {
       fail(file, item.first, "unknown section '" + key + "'");
     }

@@ -33,6 +33,40 @@ TEST(LanguageFile, UnknownVerbClassNamesFileAndLine) {
   std::filesystem::remove(path);
 }
 
+TEST(LanguageFile, ShippedFileHasSpokenShapes) {
+  auto language = load_language_file(source_dir() / "data" / "language" / "en.yaml");
+  ASSERT_TRUE(language.spoken.contains("command"));
+  EXPECT_GT(language.spoken.at("command").size(), 10u);
+}
+
+TEST(LanguageFile, ABadSpokenShapeNamesFileLineAndWhat) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"spoken:\n  command:\n    - \"go to the [{room}\"\n", "'['"},
+      {"spoken:\n  command:\n    - \"go to the {room\"\n", "'{'"},
+      {"spoken:\n  command:\n    - \"go to the {Room}\"\n", "'R'"},
+      {"spoken:\n  command:\n    - \"go to the room]\"\n", "']'"},
+      {"spoken:\n  command:\n    - \"go, then stop\"\n", "','"},
+      {"spoken:\n  command:\n    - \"[ ]\"\n", "nothing to say"},
+      {"spoken:\n  command:\n    - \"{}\"\n", "empty"},
+      {"spoken:\n  command: \"go\"\n", "list of shapes"},
+      {"spoken:\n  go_next:\n    - \"go\"\n", "no 'command' rule"},
+      {"spoken:\n  Command:\n    - \"go\"\n", "lower case"}};
+  for (const auto& [text, why] : cases) {
+    auto path = write_temp("spoken.yaml", text);
+    try {
+      (void)load_language_file(path);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const LoadError& error) {
+      EXPECT_GE(error.where().line, 1u) << text;
+      EXPECT_NE(error.reason().find(why), std::string::npos) << text << " -> " << error.reason();
+    }
+    std::filesystem::remove(path);
+  }
+  auto path = write_temp("spoken_good.yaml", "spoken:\n  command:\n    - \"{v_navigate} to the {place} [and {next}]\"\n");
+  EXPECT_EQ(load_language_file(path).spoken.at("command").size(), 1u);
+  std::filesystem::remove(path);
+}
+
 TEST(LanguageFile, BrokenYamlIsALoadError) {
   auto path = write_temp("broken.yaml", "verbs: [unclosed\n");
   EXPECT_THROW((void)load_language_file(path), LoadError);

@@ -27,6 +27,10 @@ struct LanguageFile {
   // id -> phrases. Ids the vocabulary does not have are ignored.
   std::map<std::string, std::map<std::string, std::vector<std::string>>> attribute_phrases;
   std::map<std::string, std::string> questions;  // slot -> question asked back, "{object}" filled in
+  // The shapes commands are usually said in, for the speech grammar (docs/voice.md): rule name ->
+  // alternatives, each words, {rule} references and [optional parts]. "command" is the top rule.
+  // Kept as written; the loader has checked the brackets and names.
+  std::map<std::string, std::vector<std::string>> spoken;
 };
 
 // Throws errand::LoadError with file and line when the file cannot be read or has a bad shape.
