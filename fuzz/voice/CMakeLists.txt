@@ -1,3 +1,6 @@
-# libFuzzer target of the voice module: the WAV reader (every RIFF chunk size and format field).
+# libFuzzer targets of the voice module: the WAV reader (every RIFF chunk size and format field)
 errand_fuzzer(voice_wav SOURCE wav_fuzzer.cpp DEPENDS errand::voice
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/wav RUNS 30000)
+# ... and the language file's spoken shapes, loaded and made into the speech grammar.
+errand_fuzzer(voice_spoken SOURCE spoken_fuzzer.cpp DEPENDS errand::voice
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/spoken RUNS 20000)

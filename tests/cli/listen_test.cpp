@@ -80,7 +80,8 @@ TEST_F(ErrandListen, ASpokenCommandPrintsWhatWasHeardAndItsFrames) {
   ASSERT_EQ(json.exit_code, 0) << json.out << json.err;
   auto record = nlohmann::json::parse(json.out);
   EXPECT_EQ(record["heard"].get<std::string>().rfind("bring me", 0), 0u) << record["heard"];
-  EXPECT_EQ(record["heard_by"], "grammar");
+  EXPECT_EQ(record["heard_by"], "shapes");
+  EXPECT_GT(record["shapes_misfit"].get<double>(), 0.0);
   ASSERT_GE(record["words"].size(), 7u);
   EXPECT_TRUE(record["words"][0].contains("confidence"));
   EXPECT_EQ(record["ask_back"]["reason"], "none");

@@ -56,6 +56,9 @@ struct ListenOptions {
   double floor = 0;
   bool floor_set = false;
   bool no_confidence = false;
+  bool no_shapes = false;
+  double misfit_limit = errand::voice::RecognizerOptions{}.shapes_misfit_limit;
+  double clauses_margin = errand::voice::RecognizerOptions{}.clauses_margin;
   bool keep_listening = false;
 };
 
@@ -67,6 +70,9 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
                                                            : std::filesystem::path(options.rewordings);
   if (options.rewordings == "none") listener_options.rewordings.clear();
   listener_options.grammar.phrases_per_list = options.phrases_per_list;
+  listener_options.grammar.shapes = !options.no_shapes;
+  listener_options.recognizer.shapes_misfit_limit = options.misfit_limit;
+  listener_options.recognizer.clauses_margin = options.clauses_margin;
   if (options.padding >= 0) listener_options.recognizer.padding_seconds = options.padding;
   listener_options.recognizer.word_confidence = !options.no_confidence;
   if (options.floor_set) listener_options.recognizer.noise_floor_db = options.floor;
@@ -82,6 +88,7 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
 
 const char* heard_by(errand::voice::HeardBy by) {
   switch (by) {
+    case errand::voice::HeardBy::shapes: return "shapes";
     case errand::voice::HeardBy::grammar: return "grammar";
     case errand::voice::HeardBy::language_model: return "language_model";
     case errand::voice::HeardBy::nothing: break;
@@ -97,6 +104,8 @@ Json to_json(const Understanding& understanding) {
     words.push_back({{"word", w.word}, {"confidence", std::round(w.confidence * 1000) / 1000},
                      {"start", std::round(w.start * 100) / 100}, {"end", std::round(w.end * 100) / 100}});
   record["heard_by"] = heard_by(understanding.hearing.by);
+  if (understanding.hearing.shapes_misfit != 0.0)
+    record["shapes_misfit"] = std::round(understanding.hearing.shapes_misfit * 10) / 10;
   record["ask_back"] = {{"reason", errand::voice::to_string(understanding.ask_back.reason)},
                         {"question", understanding.ask_back.question}};
   const Json parsed = errand::language::to_json(understanding.parse);
@@ -345,6 +354,11 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
   command->add_option("--noise-floor", options.floor, "Faint noise floor (dBFS) mixed in before recognition; 0: none (default -40)")
       ->each([&options](const std::string&) { options.floor_set = true; });
   command->add_flag("--no-confidence", options.no_confidence, "Skip per-word posteriors (half the CPU; every word gets confidence 1)");
+  command->add_flag("--no-shapes", options.no_shapes, "Listen with the clause grammar only, not the language file's spoken shapes first");
+  command->add_option("--shapes-misfit-limit", options.misfit_limit,
+                      "Also hear the clause grammar when the shapes fit this much worse than a phone loop (score per frame, default 24)");
+  command->add_option("--clauses-margin", options.clauses_margin,
+                      "Take the clause grammar's words when they fit this much better than the shapes' (score per frame, default 2)");
   command->add_option("--decoder", options.decoder, "pocketsphinx setting over errand's own, as -FLAG=VALUE (e.g. -beam=1e-40)");
 }
 

@@ -35,7 +35,9 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libsphinxbas
 namespace errand::voice {
 namespace {
 
+constexpr const char* shapes_search = "errand_shapes";
 constexpr const char* grammar_search = "errand_grammar";
+constexpr const char* phones_search = "errand_phones";
 constexpr const char* fallback_search = "errand_fallback";
 
 double thread_cpu_seconds() {
@@ -48,6 +50,21 @@ double thread_cpu_seconds() {
 std::map<std::string, std::string> default_settings() {
   return {{"-logfn", "/dev/null"}, {"-bestpath", "yes"}, {"-remove_noise", "yes"}, {"-dither", "yes"}, {"-seed", "1"},
           {"-fsgusefiller", "no"}};
+}
+
+// Sets float settings (beams) on the decoder's configuration, which pocketsphinx reads when a
+// search is made: each search keeps the values it was made with.
+void set_float_settings(cmd_ln_t* config, const std::map<std::string, std::string>& settings) {
+  for (const auto& [flag, value] : settings) {
+    double number = 0;
+    try {
+      number = std::stod(value);
+    } catch (const std::exception&) {
+      throw RecognizerError("the decoder setting " + flag + " needs a number, got '" + value + "'");
+    }
+    if (!cmd_ln_exists_r(config, flag.c_str())) throw RecognizerError("pocketsphinx has no setting " + flag);
+    cmd_ln_set_float_r(config, flag.c_str(), number);
+  }
 }
 
 std::string word_of(const char* segment_word) {
@@ -82,6 +99,26 @@ std::vector<std::string> sentences_within(const std::vector<std::string>& senten
   return kept;
 }
 
+// Makes a search with its own float settings (beams) over the decoder's, settings given explicitly
+// winning, and puts the decoder's back for the searches made after it.
+template <typename MakeSearch>
+int with_float_settings(cmd_ln_t* config, const std::map<std::string, std::string>& own,
+                        const std::map<std::string, std::string>& explicit_settings, MakeSearch make_search) {
+  std::map<std::string, std::string> used, restore;
+  for (const auto& [flag, value] : own) {
+    if (explicit_settings.contains(flag)) continue;
+    if (!cmd_ln_exists_r(config, flag.c_str())) throw RecognizerError("pocketsphinx has no setting " + flag);
+    char number[32];
+    std::snprintf(number, sizeof number, "%.17g", cmd_ln_float_r(config, flag.c_str()));
+    used[flag] = value;
+    restore[flag] = number;
+  }
+  set_float_settings(config, used);
+  int result = make_search();
+  set_float_settings(config, restore);
+  return result;
+}
+
 }  // namespace
 
 std::filesystem::path default_cache_dir() {
@@ -108,7 +145,9 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
       word_confidence_(options.word_confidence),
       speech_threshold_db_(options.speech_threshold_db),
       speech_range_db_(options.speech_range_db),
-      padding_seconds_(options.padding_seconds) {
+      padding_seconds_(options.padding_seconds),
+      shapes_misfit_limit_(options.shapes_misfit_limit),
+      clauses_margin_(options.clauses_margin) {
   auto model = options.acoustic_model.empty() ? default_acoustic_model() : options.acoustic_model;
   auto dictionary_file = options.dictionary.empty() ? default_pronunciation_dictionary() : options.dictionary;
   if (!std::filesystem::exists(model / "mdef"))
@@ -188,6 +227,22 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
     write_file_atomically(grammar_path, jsgf);
   if (ps_set_jsgf_string(decoder_->ps, grammar_search, jsgf.c_str()) != 0)
     throw RecognizerError("pocketsphinx refused the command grammar (cache " + cache_folder_.string() + ")");
+  if (!listened.shaped_rule.empty()) {
+    auto shapes = listened.to_jsgf(listened.shaped_rule);
+    if (auto shapes_path = cache_folder_ / "shapes.jsgf"; !std::filesystem::exists(shapes_path))
+      write_file_atomically(shapes_path, shapes);
+    int refused = with_float_settings(decoder_->config, options.shapes_decoder_settings, options.decoder_settings, [&] {
+      return ps_set_jsgf_string(decoder_->ps, shapes_search, shapes.c_str());
+    });
+    if (refused != 0)
+      throw RecognizerError("pocketsphinx refused the spoken shapes grammar (cache " + cache_folder_.string() + ")");
+    has_shapes_ = true;
+    // A loop of context-independent phones, the yardstick of how well the shapes fit.
+    cmd_ln_set_boolean_r(decoder_->config, "-allphone_ci", TRUE);
+    if (with_float_settings(decoder_->config, options.phone_loop_decoder_settings, options.decoder_settings,
+                            [&] { return ps_set_allphone(decoder_->ps, phones_search, nullptr); }) != 0)
+      throw RecognizerError("pocketsphinx could not make its phone loop search");
+  }
   if (has_fallback_ && ps_set_lm_file(decoder_->ps, fallback_search, arpa_path.c_str()) != 0)
     throw RecognizerError("pocketsphinx refused the n-gram model " + arpa_path.string());
   ps_set_search(decoder_->ps, grammar_search);
@@ -237,7 +292,8 @@ void add_posteriors(ps_decoder_t* ps, cmd_ln_t* config, std::vector<HeardWord>& 
 
 // Runs one search over the samples and collects its words with their posteriors.
 std::vector<HeardWord> run_search(ps_decoder_t* ps, cmd_ln_t* config, const char* search,
-                                  const std::vector<std::int16_t>& samples, int frame_rate, bool confidence) {
+                                  const std::vector<std::int16_t>& samples, int frame_rate, bool confidence,
+                                  int* path_score = nullptr) {
   ps_set_search(ps, search);
   ps_start_utt(ps);
   ps_process_raw(ps, samples.data(), samples.size(), FALSE, TRUE);
@@ -245,6 +301,7 @@ std::vector<HeardWord> run_search(ps_decoder_t* ps, cmd_ln_t* config, const char
   std::vector<HeardWord> words;
   int32 score = 0;
   const char* hyp = ps_get_hyp(ps, &score);
+  if (path_score != nullptr) *path_score = score;
   if (hyp == nullptr || *hyp == '\0') return words;
   for (ps_seg_t* seg = ps_seg_iter(ps); seg != nullptr; seg = ps_seg_next(seg)) {
     std::string word = word_of(ps_seg_word(seg));
@@ -279,6 +336,30 @@ bool may_hold_speech(const std::vector<std::int16_t>& samples, double threshold_
 
 }  // namespace
 
+// The spoken shapes first. A reworded command still ends in some shape, but one that fits the
+// audio far worse than a free loop of phones does; then the broader clause grammar is heard too,
+// and kept when it fits clearly better. Scores are pocketsphinx path scores per 10 ms frame.
+Hearing Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate) {
+  Hearing hearing;
+  int shapes_score = 0, phones_score = 0, clauses_score = 0;
+  hearing.words = run_search(decoder_->ps, decoder_->config, shapes_search, samples, frame_rate, word_confidence_, &shapes_score);
+  if (!hearing.words.empty()) {
+    hearing.by = HeardBy::shapes;
+    (void)run_search(decoder_->ps, decoder_->config, phones_search, samples, frame_rate, false, &phones_score);
+    double frames = static_cast<double>(samples.size()) / recognition_sample_rate * frame_rate;
+    hearing.shapes_misfit = (phones_score - shapes_score) / frames;
+    if (hearing.shapes_misfit <= shapes_misfit_limit_) return hearing;
+  }
+  auto clauses = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate, word_confidence_, &clauses_score);
+  if (clauses.empty()) return hearing;
+  double frames = static_cast<double>(samples.size()) / recognition_sample_rate * frame_rate;
+  if (hearing.words.empty() || (clauses_score - shapes_score) / frames > clauses_margin_) {
+    hearing.words = std::move(clauses);
+    hearing.by = HeardBy::grammar;
+  }
+  return hearing;
+}
+
 Hearing Recognizer::recognize(const Audio& audio) {
   Hearing hearing;
   Audio resampled;
@@ -307,10 +388,18 @@ Hearing Recognizer::recognize(const Audio& audio) {
   double started = thread_cpu_seconds();
   int frame_rate = cmd_ln_int32_r(decoder_->config, "-frate");
   if (!samples.empty()) {
-    hearing.words = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate, word_confidence_);
-    if (!hearing.words.empty()) {
-      hearing.by = HeardBy::grammar;
-    } else if (has_fallback_) {
+    // The usual shapes first: they are tight, so words are hardly ever swapped for others; the
+    // broader clause grammar hears what they do not fit.
+    if (has_shapes_) {
+      auto audio_seconds = hearing.audio_seconds;
+      hearing = hear_shapes_or_clauses(samples, frame_rate);
+      hearing.audio_seconds = audio_seconds;
+    }
+    if (hearing.words.empty() && !has_shapes_) {
+      hearing.words = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate, word_confidence_);
+      if (!hearing.words.empty()) hearing.by = HeardBy::grammar;
+    }
+    if (hearing.words.empty() && has_fallback_) {
       hearing.words = run_search(decoder_->ps, decoder_->config, fallback_search, samples, frame_rate, word_confidence_);
       if (!hearing.words.empty()) hearing.by = HeardBy::language_model;
     }

@@ -276,6 +276,185 @@ void add_clause_rules(GrammarBuilder& b, const LanguageFile& language) {
   b.alternatives("sentence", {{rule("navigate"), maybe("arrival_tail")}, {rule("arrival")}, {rule("single")}});
 }
 
+// The usual phrase of an attribute or topic: the language file's first one, else its plain id,
+// else the knowledge base's first phrase ("raising their left arm", "the time", "blue").
+std::string usual_phrase(const language::AttributeEntry& entry, const LanguageFile& language, const std::string& kind) {
+  if (auto extra = language.attribute_phrases.find(kind); extra != language.attribute_phrases.end())
+    if (auto more = extra->second.find(entry.id); more != extra->second.end() && !more->second.empty())
+      return more->second.front();
+  if (entry.id.find('_') == std::string::npos) return entry.id;
+  return entry.phrases.empty() ? std::string{} : entry.phrases.front();
+}
+
+std::vector<std::string> first_of_each(const std::map<std::string, std::vector<std::string>>& lists) {
+  std::vector<std::string> firsts;
+  for (const auto& [_, phrases] : lists)
+    if (!phrases.empty()) firsts.push_back(phrases.front());
+  return firsts;
+}
+
+// The lists a spoken shape may name, in their usual form: canonical names without synonyms and
+// one phrase per attribute, so that the shapes stay as tight as the commands people are given.
+const std::set<std::string>& usual_list_names() {
+  static const std::set<std::string> names{"room",   "location",      "placement",      "object",    "category",
+                                           "categories", "name",    "color",          "garment",   "garments",
+                                           "topic",  "property",      "info",           "answer_kind", "gesture_word",
+                                           "gesture_phrase", "pose_word", "pose_phrase"};
+  return names;
+}
+
+void add_usual_rules(GrammarBuilder& b, const Vocabulary& vocabulary, const LanguageFile& language) {
+  std::vector<std::string> rooms, locations, placements, objects, names, singular, plural, garments, garment_plurals;
+  for (const auto& room : vocabulary.rooms) rooms.push_back(room.name);
+  for (const auto& location : vocabulary.locations) {
+    locations.push_back(location.name);
+    if (location.placeable) placements.push_back(location.name);
+  }
+  for (const auto& object : vocabulary.objects) objects.push_back(object.name);
+  for (const auto& person : vocabulary.people) names.push_back(person.name);
+  for (const auto& category : vocabulary.categories) {
+    // Arena files name a category by its plural as often as by its singular ("a linens").
+    auto usual_plural = category.plurals.empty() ? language::english_plural(category.singular) : category.plurals.front();
+    singular.push_back(category.singular);
+    singular.push_back(usual_plural);
+    plural.push_back(usual_plural);
+  }
+  for (const auto& garment : vocabulary.garments) {
+    garments.push_back(garment.singular);
+    garment_plurals.push_back(garment.plurals.empty() ? language::english_plural(garment.singular) : garment.plurals.front());
+  }
+  b.phrases("u_room", rooms);
+  b.phrases("u_location", locations);
+  b.phrases("u_placement", placements);
+  b.phrases("u_object", objects);
+  b.phrases("u_name", names);
+  b.phrases("u_category", singular);
+  b.phrases("u_categories", plural);
+  b.phrases("u_garment", garments);
+  b.phrases("u_garments", garment_plurals);
+  auto usual = [&](const std::vector<language::AttributeEntry>& entries, const std::string& kind) {
+    std::vector<std::string> words, phrases;
+    for (const auto& entry : entries) {
+      auto phrase = usual_phrase(entry, language, kind);
+      (phrase_words(phrase).size() == 1 ? words : phrases).push_back(phrase);
+    }
+    return std::pair{words, phrases};
+  };
+  std::vector<std::string> colors, topics;
+  for (const auto& color : vocabulary.colors) colors.push_back(usual_phrase(color, language, "color"));
+  for (const auto& topic : vocabulary.topics) topics.push_back(usual_phrase(topic, language, "topic"));
+  b.phrases("u_color", colors);
+  b.phrases("u_topic", topics);
+  auto [gesture_words, gesture_phrases] = usual(vocabulary.gestures, "gesture");
+  auto [pose_words, pose_phrases] = usual(vocabulary.poses, "pose");
+  b.phrases("u_gesture_word", gesture_words);
+  b.phrases("u_gesture_phrase", gesture_phrases);
+  b.phrases("u_pose_word", pose_words);
+  b.phrases("u_pose_phrase", pose_phrases);
+  b.phrases("u_property", first_of_each(language.properties));
+  b.phrases("u_info", first_of_each(language.info));
+  b.phrases("u_answer_kind", first_of_each(language.answer_kinds));
+}
+
+// Removes alternatives that need a rule which is not there, and rules left with nothing to say,
+// until nothing changes (removing one rule can empty the rules that need it).
+void prune(SpeechGrammar& grammar) {
+  auto& rules = grammar.rules;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (auto it = rules.begin(); it != rules.end();) {
+      if (it->second.empty()) {
+        it = rules.erase(it);
+        changed = true;
+      } else {
+        ++it;
+      }
+    }
+    for (auto& [_, alternatives] : rules) {
+      for (auto& alternative : alternatives)
+        changed |= std::erase_if(alternative, [&](const GrammarSymbol& s) {
+                      return s.rule && s.optional && !rules.contains(s.name);
+                    }) > 0;
+      changed |= std::erase_if(alternatives, [&](const GrammarAlternative& alternative) {
+                   return alternative.empty() || std::any_of(alternative.begin(), alternative.end(), [&](const GrammarSymbol& s) {
+                            return s.rule && !rules.contains(s.name);
+                          });
+                 }) > 0;
+    }
+  }
+}
+
+// Reads the language file's spoken shapes into rules named "s_<name>"; an optional part of
+// several words or references becomes a rule of its own ("s_<name>_<n>").
+class ShapeReader {
+ public:
+  ShapeReader(SpeechGrammar& grammar, const LanguageFile& language) : grammar_(grammar), language_(language) {}
+
+  void read_all() {
+    for (const auto& [name, shapes] : language_.spoken) {
+      rule_ = name;
+      for (const auto& shape : shapes) {
+        text_ = &shape;
+        at_ = 0;
+        auto alternative = sequence();
+        if (!alternative.empty()) grammar_.rules["s_" + name].push_back(std::move(alternative));
+      }
+    }
+  }
+
+ private:
+  GrammarAlternative sequence() {
+    GrammarAlternative symbols;
+    const std::string& text = *text_;
+    while (at_ < text.size() && text[at_] != ']') {
+      char c = text[at_];
+      if (c == ' ') {
+        ++at_;
+      } else if (c == '[') {
+        ++at_;
+        auto inner = sequence();
+        ++at_;  // the ']' (the loader checked that it is there)
+        if (inner.size() == 1) {
+          inner.front().optional = true;
+          symbols.push_back(inner.front());
+        } else if (!inner.empty()) {
+          auto name = "s_" + rule_ + "_" + std::to_string(++optional_parts_);
+          grammar_.rules[name].push_back(std::move(inner));
+          symbols.push_back(maybe(name));
+        }
+      } else if (c == '{') {
+        auto end = text.find('}', at_);
+        symbols.push_back(rule(resolve(text.substr(at_ + 1, end - at_ - 1))));
+        at_ = end + 1;
+      } else {
+        auto end = text.find_first_of(" []{", at_);
+        if (end == std::string::npos) end = text.size();
+        symbols.push_back(word(text.substr(at_, end - at_)));
+        at_ = end;
+      }
+    }
+    return symbols;
+  }
+
+  // A spoken rule of the language file, else a usual list, else a list of the language file.
+  std::string resolve(const std::string& name) const {
+    if (language_.spoken.contains(name)) return "s_" + name;
+    if (usual_list_names().contains(name)) return "u_" + name;
+    static const std::array<const char*, 8> list_prefixes{"v_", "p_", "r_", "w_", "q_", "i_", "k_", "t_"};
+    for (const char* prefix : list_prefixes)
+      if (name.starts_with(prefix)) return name;
+    throw GrammarError("the language file's spoken." + rule_ + " names {" + name +
+                       "}, which is no spoken rule, usual list or word list (docs/voice.md lists them)");
+  }
+
+  SpeechGrammar& grammar_;
+  const LanguageFile& language_;
+  std::string rule_;
+  const std::string* text_ = nullptr;
+  std::size_t at_ = 0;
+  int optional_parts_ = 0;
+};
+
 }  // namespace
 
 SpeechGrammar make_speech_grammar(const Vocabulary& vocabulary, const LanguageFile& language, const GrammarOptions& options) {
@@ -285,11 +464,39 @@ SpeechGrammar make_speech_grammar(const Vocabulary& vocabulary, const LanguageFi
   add_phrase_rules(b, grammar);
   add_clause_rules(b, language);
   b.alternatives("command", {{maybe("w_filler"), rule("sentence"), maybe("w_filler")}});
-  grammar.key = stable_hash(grammar.to_jsgf());
+  if (options.shapes && !language.spoken.empty()) {
+    add_usual_rules(b, vocabulary, language);
+    ShapeReader(grammar, language).read_all();
+    prune(grammar);
+    if (grammar.rules.contains("s_command")) grammar.shaped_rule = "s_command";
+  }
+  grammar.key = stable_hash(grammar.to_jsgf() + (grammar.shaped_rule.empty() ? "" : grammar.to_jsgf(grammar.shaped_rule)));
   return grammar;
 }
 
-std::string SpeechGrammar::to_jsgf() const {
+namespace {
+
+// The rules a top rule needs, itself included.
+std::set<std::string> reachable_rules(const SpeechGrammar& grammar, const std::string& top) {
+  std::set<std::string> seen;
+  std::vector<std::string> open{top};
+  while (!open.empty()) {
+    auto name = open.back();
+    open.pop_back();
+    auto found = grammar.rules.find(name);
+    if (found == grammar.rules.end() || !seen.insert(name).second) continue;
+    for (const auto& alternative : found->second)
+      for (const auto& symbol : alternative)
+        if (symbol.rule) open.push_back(symbol.name);
+  }
+  return seen;
+}
+
+}  // namespace
+
+std::string SpeechGrammar::to_jsgf(const std::string& top) const {
+  const std::string& public_rule = top.empty() ? top_rule : top;
+  auto needed = reachable_rules(*this, public_rule);
   std::ostringstream out;
   out << "#JSGF V1.0;\ngrammar errand;\n";
   auto symbol_text = [](const GrammarSymbol& s) {
@@ -298,7 +505,8 @@ std::string SpeechGrammar::to_jsgf() const {
     return s.optional ? "[" + text + "]" : text;
   };
   for (const auto& [name, alternatives] : rules) {
-    out << (name == top_rule ? "public <" : "<") << name << "> = ";
+    if (!needed.contains(name)) continue;
+    out << (name == public_rule ? "public <" : "<") << name << "> = ";
     for (std::size_t a = 0; a < alternatives.size(); ++a) {
       if (a > 0) out << " | ";
       if (alternatives.size() > 1) out << '(';
@@ -364,30 +572,57 @@ SpeechGrammar SpeechGrammar::without_words(const std::set<std::string>& words) c
       return std::any_of(alternative.begin(), alternative.end(),
                          [&](const GrammarSymbol& s) { return !s.rule && words.contains(s.name); });
     });
-  // Removing a rule can empty the rules that need it: repeat until nothing changes.
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (auto it = kept.rules.begin(); it != kept.rules.end();) {
-      if (it->second.empty()) {
-        it = kept.rules.erase(it);
-        changed = true;
-      } else {
-        ++it;
-      }
-    }
-    for (auto& [_, alternatives] : kept.rules) {
-      for (auto& alternative : alternatives)
-        changed |= std::erase_if(alternative, [&](const GrammarSymbol& s) {
-                      return s.rule && s.optional && !kept.rules.contains(s.name);
-                    }) > 0;
-      changed |= std::erase_if(alternatives, [&](const GrammarAlternative& alternative) {
-                   return alternative.empty() || std::any_of(alternative.begin(), alternative.end(), [&](const GrammarSymbol& s) {
-                            return s.rule && !kept.rules.contains(s.name);
-                          });
-                 }) > 0;
-    }
-  }
+  prune(kept);
+  if (!kept.shaped_rule.empty() && !kept.rules.contains(kept.shaped_rule)) kept.shaped_rule.clear();
   return kept;
+}
+
+bool SpeechGrammar::accepts(const std::vector<std::string>& words, const std::string& top) const {
+  // Where each rule can end when it starts at a position, memoised; a rule met again while it is
+  // being matched at the same position (no grammar errand makes does this) matches nothing there.
+  std::map<std::pair<std::string, std::size_t>, std::set<std::size_t>> memo;
+  std::set<std::pair<std::string, std::size_t>> active;
+  std::function<std::set<std::size_t>(const std::string&, std::size_t)> ends = [&](const std::string& name,
+                                                                                   std::size_t from) {
+    auto key = std::pair{name, from};
+    if (auto found = memo.find(key); found != memo.end()) return found->second;
+    auto rule_found = rules.find(name);
+    if (rule_found == rules.end() || !active.insert(key).second) return std::set<std::size_t>{};
+    std::set<std::size_t> result;
+    for (const auto& alternative : rule_found->second) {
+      std::set<std::size_t> at{from};
+      for (const auto& symbol : alternative) {
+        auto step = [&](const std::set<std::size_t>& starts) {
+          std::set<std::size_t> next;
+          for (auto position : starts) {
+            if (symbol.rule) {
+              auto more = ends(symbol.name, position);
+              next.insert(more.begin(), more.end());
+            } else if (position < words.size() && words[position] == symbol.name) {
+              next.insert(position + 1);
+            }
+          }
+          return next;
+        };
+        auto next = step(at);
+        if (symbol.repeat)
+          for (auto frontier = next; !frontier.empty();) {
+            auto further = step(frontier);
+            frontier.clear();
+            for (auto position : further)
+              if (next.insert(position).second) frontier.insert(position);
+          }
+        if (symbol.optional || symbol.repeat) next.insert(at.begin(), at.end());
+        at = std::move(next);
+        if (at.empty()) break;
+      }
+      result.insert(at.begin(), at.end());
+    }
+    active.erase(key);
+    memo[key] = result;
+    return result;
+  };
+  return ends(top.empty() ? top_rule : top, 0).contains(words.size());
 }
 
 std::string make_arpa_model(const std::vector<std::string>& sentences) {

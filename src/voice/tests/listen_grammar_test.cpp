@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "errand/common/error.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/world_vocabulary.hpp"
+#include "errand/voice/listener.hpp"
 #include "errand/voice/pronunciation.hpp"
 #include "errand/voice/speech_grammar.hpp"
 
@@ -121,6 +123,74 @@ TEST(Pronunciation, AMalformedDictionaryNamesFileAndLine) {
   }
   std::filesystem::remove(file);
   EXPECT_THROW(PronunciationDictionary("/nonexistent/errand.dict"), LoadError);
+}
+
+// The words of each command of a corpus, as the parser tokenises them.
+std::vector<std::vector<std::string>> corpus_commands(const std::filesystem::path& file) {
+  std::vector<std::vector<std::string>> commands;
+  for (const auto& sentence : corpus_sentences(file)) {
+    std::vector<std::string> words;
+    std::istringstream in(sentence);
+    for (std::string w; in >> w;) words.push_back(w);
+    commands.push_back(std::move(words));
+  }
+  return commands;
+}
+
+// Every command of the official generator, in two arenas, is one of the spoken shapes: the
+// shapes are the generator's, and the arena's names fill them in with no code change.
+TEST(SpeechGrammar, EveryGeneratorCommandIsASpokenShapeInBothArenas) {
+  auto language = language::load_language_file(language::default_language_file());
+  auto corpora = language::default_world_dir().parent_path().parent_path() / "corpora";
+  for (const auto& [arena, corpus] : {std::pair{"incheon2026", "gpsr-incheon2026-dev.jsonl"},
+                                      std::pair{"oakridge_care_home", "gpsr-oakridge_care_home.jsonl"}}) {
+    auto grammar = make_speech_grammar(language::vocabulary_for_world(world(arena)), language);
+    ASSERT_EQ(grammar.shaped_rule, "s_command");
+    auto commands = corpus_commands(corpora / corpus);
+    ASSERT_GT(commands.size(), 1000u);
+    std::size_t outside = 0;
+    for (const auto& words : commands)
+      if (!grammar.accepts(words, grammar.shaped_rule)) {
+        if (++outside <= 5) ADD_FAILURE() << arena << ": not a spoken shape: " << testing::PrintToString(words);
+      }
+    EXPECT_EQ(outside, 0u) << arena;
+  }
+}
+
+TEST(SpeechGrammar, TheShapesAreTighterThanTheClauseGrammar) {
+  auto language = language::load_language_file(language::default_language_file());
+  auto grammar = make_speech_grammar(language::vocabulary_for_world(world("incheon2026")), language);
+  std::vector<std::string> usual{"bring", "me", "a", "pepsi", "from", "the", "shelf"};
+  std::vector<std::string> reworded{"please", "bring", "me", "the", "pepsi", "from", "the", "shelf"};
+  EXPECT_TRUE(grammar.accepts(usual, grammar.shaped_rule));
+  EXPECT_TRUE(grammar.accepts(usual));
+  EXPECT_FALSE(grammar.accepts(reworded, grammar.shaped_rule));
+  EXPECT_TRUE(grammar.accepts(reworded));
+  // The shapes' JSGF holds only what the shapes need, and no synonym of a world name.
+  auto shapes = grammar.to_jsgf(grammar.shaped_rule);
+  EXPECT_NE(shapes.find("public <s_command> ="), std::string::npos);
+  EXPECT_EQ(shapes.find("<sentence>"), std::string::npos);
+  EXPECT_EQ(shapes.find("greyish"), std::string::npos);
+  EXPECT_EQ(grammar.to_jsgf().find("<s_command>"), std::string::npos);
+}
+
+TEST(SpeechGrammar, WithoutSpokenShapesOnlyTheClauseGrammarIsListenedFor) {
+  auto language = language::load_language_file(language::default_language_file());
+  auto vocabulary = language::vocabulary_for_world(world("incheon2026"));
+  EXPECT_TRUE(make_speech_grammar(vocabulary, language, {.shapes = false}).shaped_rule.empty());
+  language.spoken.clear();
+  EXPECT_TRUE(make_speech_grammar(vocabulary, language).shaped_rule.empty());
+}
+
+TEST(SpeechGrammar, AShapeNamingNoRuleIsAnError) {
+  auto language = language::load_language_file(language::default_language_file());
+  language.spoken["command"].push_back("{v_navigate} to the {rom}");
+  try {
+    (void)make_speech_grammar(language::vocabulary_for_world(world("incheon2026")), language);
+    FAIL() << "a reference to no rule was accepted";
+  } catch (const GrammarError& error) {
+    EXPECT_NE(std::string(error.what()).find("{rom}"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace

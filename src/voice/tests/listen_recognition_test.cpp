@@ -56,7 +56,7 @@ Listener* Listening::incheon_ = nullptr;
 
 TEST_F(Listening, SpokenCommandsBecomeTheirFrames) {
   auto take = incheon_->listen(speak("Take a plate from the tv stand and deliver it to Robin in the bedroom"));
-  EXPECT_EQ(take.hearing.by, HeardBy::grammar);
+  EXPECT_EQ(take.hearing.by, HeardBy::shapes);
   EXPECT_TRUE(take.parse.ok);
   EXPECT_TRUE(frames_match(take, R"([{"task": "grab", "object": "plate", "from": "tv stand"},
                                      {"task": "deliver", "to": {"name": "robin", "at": "bedroom"}, "object": "plate"}])"));
@@ -72,6 +72,20 @@ TEST_F(Listening, SpokenCommandsBecomeTheirFrames) {
   }
   EXPECT_GT(go.hearing.audio_seconds, 1.0);
   EXPECT_GT(go.hearing.cpu_seconds, 0.0);
+}
+
+TEST_F(Listening, ARewordedCommandIsHeardByTheClauseGrammarNotForcedIntoAShape) {
+  // No spoken shape starts with "please" or says "who is in": the shapes' best sentence fits
+  // this audio far worse than a phone loop does, so the clause grammar hears it.
+  auto reworded = incheon_->listen(speak("Please take the plate from the tv stand and then give it to Robin who is in the bedroom"));
+  EXPECT_EQ(reworded.hearing.by, HeardBy::grammar) << reworded.hearing.text;
+  EXPECT_GT(reworded.hearing.shapes_misfit, 24.0) << reworded.hearing.text;
+  EXPECT_EQ(reworded.hearing.text.rfind("please take the plate from", 0), 0u) << reworded.hearing.text;
+  // The generator's wording of the same command fits a shape well.
+  auto usual = incheon_->listen(speak("Take a plate from the tv stand and deliver it to Robin in the bedroom"));
+  EXPECT_EQ(usual.hearing.by, HeardBy::shapes);
+  EXPECT_GT(usual.hearing.shapes_misfit, 0.0);
+  EXPECT_LT(usual.hearing.shapes_misfit, 24.0);
 }
 
 TEST_F(Listening, SilenceIsAskedAgainWithNoFrames) {

@@ -46,6 +46,20 @@ struct RecognizerOptions {
   double padding_seconds = 0.0;
   // pocketsphinx settings by flag ("-beam" -> "1e-60"), over errand's defaults.
   std::map<std::string, std::string> decoder_settings;
+  // Beams of the spoken-shapes search only (float settings; decoder_settings win). Wider than
+  // pocketsphinx's defaults (1e-48, 1e-48, 7e-29): with those the right path of a long command
+  // ("tell the gesture of the person at the bed to the person at the exit") is pruned in its
+  // first second and the search ends in a shorter shape that stretches its last word over the
+  // rest. The shapes are tight enough to afford it; the broader grammar is not (docs/voice.md).
+  // When the shapes' path score per frame falls this far below a free phone loop's, the command
+  // may have been said in other words: the clause grammar is heard too ...
+  double shapes_misfit_limit = 24.0;
+  // ... and its words are taken when its path score per frame beats the shapes' by this much.
+  // Measured on generator commands in four voices and on reworded ones (docs/voice.md).
+  double clauses_margin = 2.0;
+  std::map<std::string, std::string> shapes_decoder_settings{{"-beam", "1e-70"}, {"-pbeam", "1e-70"}, {"-wbeam", "1e-50"}};
+  // Beams of the phone loop the shapes are measured against: narrow, as only its score is used.
+  std::map<std::string, std::string> phone_loop_decoder_settings{{"-beam", "1e-20"}, {"-pbeam", "1e-20"}};
 };
 
 struct HeardWord {
@@ -54,7 +68,8 @@ struct HeardWord {
   double start = 0.0, end = 0.0;  // seconds
 };
 
-enum class HeardBy { nothing, grammar, language_model };
+// Which search heard the words: the spoken shapes, the broader clause grammar or the n-gram model.
+enum class HeardBy { nothing, shapes, grammar, language_model };
 
 struct Hearing {
   std::vector<HeardWord> words;
@@ -62,6 +77,9 @@ struct Hearing {
   HeardBy by = HeardBy::nothing;
   double audio_seconds = 0.0;
   double cpu_seconds = 0.0;  // process CPU time spent recognising (both searches when both ran)
+  // How much worse than a free phone loop the spoken shapes fit the audio (path score per frame;
+  // 0 when the shapes heard nothing).
+  double shapes_misfit = 0.0;
   [[nodiscard]] bool empty() const { return words.empty(); }
 };
 
@@ -93,15 +111,19 @@ class Recognizer {
 
  private:
   struct Decoder;
+  Hearing hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate);
   std::unique_ptr<Decoder> decoder_;
   std::filesystem::path cache_folder_;
   std::vector<std::string> unpronounceable_;
   bool has_fallback_ = false;
+  bool has_shapes_ = false;
   double noise_floor_db_ = 0.0;
   bool word_confidence_ = true;
   double speech_threshold_db_ = -45.0;
   double speech_range_db_ = 12.0;
   double padding_seconds_ = 0.0;
+  double shapes_misfit_limit_ = 24.0;
+  double clauses_margin_ = 2.0;
 };
 
 }  // namespace errand::voice

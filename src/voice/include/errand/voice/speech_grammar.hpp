@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,12 +32,19 @@ using GrammarAlternative = std::vector<GrammarSymbol>;
 
 struct SpeechGrammar {
   std::map<std::string, std::vector<GrammarAlternative>> rules;
+  // The broad grammar: every clause chain the parser understands.
   std::string top_rule = "command";
+  // The shapes commands are usually said in (the language file's "spoken" section), listened
+  // for first; empty when the language file has none.
+  std::string shaped_rule;
   // A stable hash of everything the grammar was made from: the cache key of its files.
   std::string key;
 
-  // The grammar in JSGF ("#JSGF V1.0; grammar errand; public <command> = ...").
-  [[nodiscard]] std::string to_jsgf() const;
+  // The grammar of one top rule (default top_rule) in JSGF ("#JSGF V1.0; grammar errand;
+  // public <command> = ..."), with only the rules it needs.
+  [[nodiscard]] std::string to_jsgf(const std::string& top = {}) const;
+  // Whether the rule (default top_rule) can say exactly these words.
+  [[nodiscard]] bool accepts(const std::vector<std::string>& words, const std::string& top = {}) const;
   // Every word any rule can produce, sorted, without duplicates.
   [[nodiscard]] std::vector<std::string> words() const;
   // `count` random sentences of the grammar, reproducible for a seed.
@@ -52,9 +60,18 @@ struct GrammarOptions {
   // and every rarer synonym makes the usual ones easier to mishear. 0: all of them. World names
   // are never cut.
   std::size_t phrases_per_list = 6;
+  // Listen for the language file's spoken shapes first (when it has them).
+  bool shapes = true;
+};
+
+// The language file's spoken shapes are wrong: a reference to no rule errand knows.
+class GrammarError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // The command grammar of a world. Phrases are tokenised as the parser tokenises commands.
+// Throws GrammarError when a spoken shape names a rule that is not there.
 [[nodiscard]] SpeechGrammar make_speech_grammar(const language::Vocabulary& vocabulary,
                                                 const language::LanguageFile& language,
                                                 const GrammarOptions& options = {});

@@ -1,0 +1,4 @@
+spoken:
+  command:
+    - "{command} go"
+    - "go {command}"

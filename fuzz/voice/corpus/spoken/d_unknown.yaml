@@ -1,0 +1,3 @@
+spoken:
+  command:
+    - "{nothing_here}"
