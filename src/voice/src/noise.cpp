@@ -8,35 +8,20 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "errand/common/random.hpp"
 #include "errand/voice/audio.hpp"
 
 namespace errand::voice {
 namespace {
 
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, 1) from the top 53 bits: exact, no library calls.
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  std::uint64_t state_;
-};
-
 // Roughly Gaussian (Irwin-Hall sum of four uniforms, variance 1 after scaling) with additions
 // and multiplications only, so no libm differences can change the samples.
-double gaussian(SplitMix64& random) {
-  const double sum = random.uniform() + random.uniform() + random.uniform() + random.uniform();
+double gaussian(Random& random) {
+  const double sum = random.unit() + random.unit() + random.unit() + random.unit();
   return (sum - 2.0) * 1.7320508075688772;  // sqrt(12 / 4)
 }
 
-std::vector<double> white(std::size_t count, SplitMix64& random) {
+std::vector<double> white(std::size_t count, Random& random) {
   std::vector<double> values(count);
   for (double& v : values) v = gaussian(random);
   return values;
@@ -44,7 +29,7 @@ std::vector<double> white(std::size_t count, SplitMix64& random) {
 
 // Paul Kellet's refined pink filter (accurate to about 0.05 dB above 9 Hz at 44.1 kHz; at 16 kHz
 // the slope is still -3 dB per octave over the speech band).
-std::vector<double> pink(std::size_t count, SplitMix64& random) {
+std::vector<double> pink(std::size_t count, Random& random) {
   std::vector<double> values(count);
   double b0 = 0, b1 = 0, b2 = 0, b3 = 0, b4 = 0, b5 = 0, b6 = 0;
   for (double& v : values) {
@@ -66,7 +51,7 @@ std::vector<double> noise_samples(std::size_t count, double noise_db, std::uint6
   if (!std::isfinite(noise_db) || noise_db > 0.0) {
     throw std::invalid_argument("noise: level " + std::to_string(noise_db) + " dBFS must be finite and at most 0");
   }
-  SplitMix64 random(seed);
+  Random random(seed);
   std::vector<double> values = colour == NoiseColour::pink ? pink(count, random) : white(count, random);
   double sum = 0;
   for (const double v : values) sum += v * v;

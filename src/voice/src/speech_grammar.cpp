@@ -10,6 +10,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "errand/common/random.hpp"
 #include "errand/language/lexicon.hpp"
 
 namespace errand::voice {
@@ -528,14 +529,8 @@ std::vector<std::string> SpeechGrammar::words() const {
 }
 
 std::vector<std::string> SpeechGrammar::sample(std::size_t count, std::uint64_t seed) const {
-  std::uint64_t state = seed;
-  auto next = [&state](std::uint64_t bound) {
-    state += 0x9e3779b97f4a7c15ULL;  // splitmix64: the same sentences on every machine
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return (z ^ (z >> 31)) % bound;
-  };
+  Random random(seed);  // the same sentences on every machine
+  auto next = [&random](std::uint64_t bound) { return random.below(bound); };
   std::vector<std::string> sentences;
   std::function<void(const std::string&, int, std::string&)> expand = [&](const std::string& name, int depth,
                                                                           std::string& out) {
@@ -700,13 +695,8 @@ std::string make_arpa_model(const std::vector<std::string>& sentences) {
 }
 
 std::string stable_hash(const std::string& text) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 0x100000001b3ULL;
-  }
   char buffer[17];
-  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(errand::stable_hash(text)));
   return buffer;
 }
 
