@@ -1,6 +1,8 @@
 // Recognition speed on one core: the real-time factor over a handful of commands synthesized by
-// espeak-ng (the goal is <= 0.1), with and without per-word confidence, and the time to build the
-// command grammar of a world. Figures go into docs/performance.md ("Voice").
+// espeak-ng (the goal is <= 0.1): the default (spoken shapes, phone loop, word confidences),
+// without confidences, with the clause grammar only, and for reworded commands (which the clause
+// grammar hears too); and the time to build the command grammar of a world. Figures go into
+// docs/performance.md ("Voice").
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -26,38 +28,49 @@ const errand::language::LanguageFile& language() {
   return instance;
 }
 
+std::vector<errand::voice::Audio> synthesize(const std::vector<const char*>& texts) {
+  std::vector<errand::voice::Audio> spoken;
+  errand::voice::Synthesizer synthesizer;
+  for (const char* text : texts) spoken.push_back(synthesizer.synthesize(text));
+  return spoken;
+}
+
 const std::vector<errand::voice::Audio>& commands() {
-  static const auto audio = [] {
-    std::vector<errand::voice::Audio> spoken;
-    errand::voice::Synthesizer synthesizer;
-    for (const char* text : {"Take a plate from the tv stand and deliver it to Robin in the bedroom",
-                             "Tell me how many fabrics there are on the dinner table",
-                             "Lead the person wearing a white t shirt from the laundry trash bin to the counter",
-                             "Go to the bedroom then find a mangostane and get it and deliver it to me",
-                             "Meet Angel at the dishwasher then look for them in the laundry"})
-      spoken.push_back(synthesizer.synthesize(text));
-    return spoken;
-  }();
+  static const auto audio = synthesize({"Take a plate from the tv stand and deliver it to Robin in the bedroom",
+                                        "Tell me how many fabrics there are on the dinner table",
+                                        "Lead the person wearing a white t shirt from the laundry trash bin to the counter",
+                                        "Go to the bedroom then find a mangostane and get it and deliver it to me",
+                                        "Meet Angel at the dishwasher then look for them in the laundry"});
   return audio;
 }
 
-errand::voice::Listener& listener(bool confidence) {
-  static std::unique_ptr<errand::voice::Listener> with, without;
-  auto& slot = confidence ? with : without;
+const std::vector<errand::voice::Audio>& reworded_commands() {
+  static const auto audio = synthesize({"Could you please take a plate from the tv stand and deliver it to Robin in the bedroom",
+                                        "Please take the plate from the tv stand and then give it to Robin who is in the bedroom",
+                                        "Hey robot, follow the person who is waving in the kitchen"});
+  return audio;
+}
+
+enum class Setup { defaults, no_confidence, clauses_only };
+
+errand::voice::Listener& listener(Setup setup) {
+  static std::unique_ptr<errand::voice::Listener> slots[3];
+  auto& slot = slots[static_cast<int>(setup)];
   if (!slot) {
     errand::voice::ListenerOptions options;
-    options.recognizer.word_confidence = confidence;
+    options.recognizer.word_confidence = setup != Setup::no_confidence;
+    options.grammar.shapes = setup != Setup::clauses_only;
     options.rewordings = root + "/data/corpora/rewordings.jsonl";
     slot = std::make_unique<errand::voice::Listener>(vocabulary(), language(), options);
   }
   return *slot;
 }
 
-void recognise(benchmark::State& state, bool confidence) {
-  auto& ear = listener(confidence);
+void recognise(benchmark::State& state, Setup setup, const std::vector<errand::voice::Audio>& spoken) {
+  auto& ear = listener(setup);
   double cpu = 0, audio = 0;
   for (auto _ : state) {
-    for (const auto& command : commands()) {
+    for (const auto& command : spoken) {
       auto understanding = ear.listen(command);
       cpu += understanding.hearing.cpu_seconds;
       audio += understanding.hearing.audio_seconds;
@@ -65,13 +78,17 @@ void recognise(benchmark::State& state, bool confidence) {
     }
   }
   state.counters["real_time_factor"] = audio > 0 ? cpu / audio : 0.0;
-  state.counters["audio_seconds_per_command"] = audio / static_cast<double>(state.iterations() * commands().size());
+  state.counters["audio_seconds_per_command"] = audio / static_cast<double>(state.iterations() * spoken.size());
 }
 
-void BM_RecogniseCommands(benchmark::State& state) { recognise(state, true); }
-void BM_RecogniseCommandsWithoutConfidence(benchmark::State& state) { recognise(state, false); }
+void BM_RecogniseCommands(benchmark::State& state) { recognise(state, Setup::defaults, commands()); }
+void BM_RecogniseCommandsWithoutConfidence(benchmark::State& state) { recognise(state, Setup::no_confidence, commands()); }
+void BM_RecogniseCommandsClauseGrammarOnly(benchmark::State& state) { recognise(state, Setup::clauses_only, commands()); }
+void BM_RecogniseRewordedCommands(benchmark::State& state) { recognise(state, Setup::defaults, reworded_commands()); }
 BENCHMARK(BM_RecogniseCommands)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RecogniseCommandsWithoutConfidence)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RecogniseCommandsClauseGrammarOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RecogniseRewordedCommands)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_MakeGrammar(benchmark::State& state) {
   for (auto _ : state) {
