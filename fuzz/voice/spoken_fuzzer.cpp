@@ -18,8 +18,8 @@
 
 namespace {
 const errand::language::Vocabulary& vocabulary() {
-  static const auto instance =
-      errand::language::load_vocabulary(std::string(ERRAND_SOURCE_DIR) + "/data/corpora/vocabularies/incheon2026.yaml");
+  static const auto instance = errand::language::load_vocabulary(
+      std::string(ERRAND_SOURCE_DIR) + "/data/corpora/vocabularies/incheon2026.yaml");
   return instance;
 }
 
@@ -34,8 +34,10 @@ std::vector<std::string> plain_words(const std::string& shape) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const auto path = std::filesystem::temp_directory_path() / ("errand_fuzz_spoken_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  static const auto path =
+      std::filesystem::temp_directory_path() / ("errand_fuzz_spoken_" + std::to_string(::getpid()) + ".yaml");
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   errand::language::LanguageFile language;
   try {
     language = errand::language::load_language_file(path);
