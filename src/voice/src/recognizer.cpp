@@ -49,22 +49,7 @@ double thread_cpu_seconds() {
 // errand's decoder settings: measured on synthesized and noisy commands (docs/voice.md).
 std::map<std::string, std::string> default_settings() {
   return {{"-logfn", "/dev/null"}, {"-bestpath", "yes"}, {"-remove_noise", "yes"}, {"-dither", "yes"}, {"-seed", "1"},
-          {"-fsgusefiller", "no"}};
-}
-
-// Sets float settings (beams) on the decoder's configuration, which pocketsphinx reads when a
-// search is made: each search keeps the values it was made with.
-void set_float_settings(cmd_ln_t* config, const std::map<std::string, std::string>& settings) {
-  for (const auto& [flag, value] : settings) {
-    double number = 0;
-    try {
-      number = std::stod(value);
-    } catch (const std::exception&) {
-      throw RecognizerError("the decoder setting " + flag + " needs a number, got '" + value + "'");
-    }
-    if (!cmd_ln_exists_r(config, flag.c_str())) throw RecognizerError("pocketsphinx has no setting " + flag);
-    cmd_ln_set_float_r(config, flag.c_str(), number);
-  }
+          {"-fsgusefiller", "no"},  {"-allphone_ci", "yes"}};
 }
 
 std::string word_of(const char* segment_word) {
@@ -100,22 +85,26 @@ std::vector<std::string> sentences_within(const std::vector<std::string>& senten
 }
 
 // Makes a search with its own float settings (beams) over the decoder's, settings given explicitly
-// winning, and puts the decoder's back for the searches made after it.
+// winning, and puts the decoder's back for the searches made after it: pocketsphinx reads them
+// from the configuration when a search is made, and each search keeps the values it was made with.
 template <typename MakeSearch>
 int with_float_settings(cmd_ln_t* config, const std::map<std::string, std::string>& own,
                         const std::map<std::string, std::string>& explicit_settings, MakeSearch make_search) {
-  std::map<std::string, std::string> used, restore;
+  std::vector<std::pair<std::string, double>> restore;
   for (const auto& [flag, value] : own) {
     if (explicit_settings.contains(flag)) continue;
     if (!cmd_ln_exists_r(config, flag.c_str())) throw RecognizerError("pocketsphinx has no setting " + flag);
-    char number[32];
-    std::snprintf(number, sizeof number, "%.17g", cmd_ln_float_r(config, flag.c_str()));
-    used[flag] = value;
-    restore[flag] = number;
+    double number = 0;
+    try {
+      number = std::stod(value);
+    } catch (const std::exception&) {
+      throw RecognizerError("the decoder setting " + flag + " needs a number, got '" + value + "'");
+    }
+    restore.emplace_back(flag, cmd_ln_float_r(config, flag.c_str()));
+    cmd_ln_set_float_r(config, flag.c_str(), number);
   }
-  set_float_settings(config, used);
   int result = make_search();
-  set_float_settings(config, restore);
+  for (const auto& [flag, number] : restore) cmd_ln_set_float_r(config, flag.c_str(), number);
   return result;
 }
 
@@ -237,8 +226,7 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
     if (refused != 0)
       throw RecognizerError("pocketsphinx refused the spoken shapes grammar (cache " + cache_folder_.string() + ")");
     has_shapes_ = true;
-    // A loop of context-independent phones, the yardstick of how well the shapes fit.
-    cmd_ln_set_boolean_r(decoder_->config, "-allphone_ci", TRUE);
+    // A loop of context-independent phones (-allphone_ci), the yardstick of how well the shapes fit.
     if (with_float_settings(decoder_->config, options.phone_loop_decoder_settings, options.decoder_settings,
                             [&] { return ps_set_allphone(decoder_->ps, phones_search, nullptr); }) != 0)
       throw RecognizerError("pocketsphinx could not make its phone loop search");
@@ -339,25 +327,21 @@ bool may_hold_speech(const std::vector<std::int16_t>& samples, double threshold_
 // The spoken shapes first. A reworded command still ends in some shape, but one that fits the
 // audio far worse than a free loop of phones does; then the broader clause grammar is heard too,
 // and kept when it fits clearly better. Scores are pocketsphinx path scores per 10 ms frame.
-Hearing Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate) {
-  Hearing hearing;
+void Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing) {
+  const double frames = static_cast<double>(samples.size()) / recognition_sample_rate * frame_rate;
   int shapes_score = 0, phones_score = 0, clauses_score = 0;
   hearing.words = run_search(decoder_->ps, decoder_->config, shapes_search, samples, frame_rate, word_confidence_, &shapes_score);
   if (!hearing.words.empty()) {
     hearing.by = HeardBy::shapes;
     (void)run_search(decoder_->ps, decoder_->config, phones_search, samples, frame_rate, false, &phones_score);
-    double frames = static_cast<double>(samples.size()) / recognition_sample_rate * frame_rate;
     hearing.shapes_misfit = (phones_score - shapes_score) / frames;
-    if (hearing.shapes_misfit <= shapes_misfit_limit_) return hearing;
+    if (hearing.shapes_misfit <= shapes_misfit_limit_) return;
   }
   auto clauses = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate, word_confidence_, &clauses_score);
-  if (clauses.empty()) return hearing;
-  double frames = static_cast<double>(samples.size()) / recognition_sample_rate * frame_rate;
-  if (hearing.words.empty() || (clauses_score - shapes_score) / frames > clauses_margin_) {
+  if (!clauses.empty() && (hearing.words.empty() || (clauses_score - shapes_score) / frames > clauses_margin_)) {
     hearing.words = std::move(clauses);
     hearing.by = HeardBy::grammar;
   }
-  return hearing;
 }
 
 Hearing Recognizer::recognize(const Audio& audio) {
@@ -391,11 +375,8 @@ Hearing Recognizer::recognize(const Audio& audio) {
     // The usual shapes first: they are tight, so words are hardly ever swapped for others; the
     // broader clause grammar hears what they do not fit.
     if (has_shapes_) {
-      auto audio_seconds = hearing.audio_seconds;
-      hearing = hear_shapes_or_clauses(samples, frame_rate);
-      hearing.audio_seconds = audio_seconds;
-    }
-    if (hearing.words.empty() && !has_shapes_) {
+      hear_shapes_or_clauses(samples, frame_rate, hearing);
+    } else {
       hearing.words = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate, word_confidence_);
       if (!hearing.words.empty()) hearing.by = HeardBy::grammar;
     }

@@ -111,7 +111,7 @@ class Recognizer {
 
  private:
   struct Decoder;
-  Hearing hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate);
+  void hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
   std::unique_ptr<Decoder> decoder_;
   std::filesystem::path cache_folder_;
   std::vector<std::string> unpronounceable_;
