@@ -53,36 +53,43 @@ std::map<std::string, std::vector<std::string>> phrase_map(const std::filesystem
   return out;
 }
 
+// A character of a spoken rule's name: lower case, digits and _.
+bool is_rule_name_char(char c) {
+  return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_';
+}
+
 // A spoken shape: lower-case words, {rule} references and [optional parts], which may nest.
 // Returns what is wrong with it, or nothing.
 std::string shape_error(const std::string& shape) {
   int depth = 0;
-  bool in_reference = false, empty = true;
-  std::string name;
+  bool in_reference = false, reference_empty = true, nothing_said = true;
   for (char c : shape) {
     if (in_reference) {
       if (c == '}') {
-        if (name.empty()) return "an empty {} reference";
+        if (reference_empty) return "an empty {} reference";
         in_reference = false;
-        name.clear();
-      } else if (std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_') {
-        name += c;
+      } else if (is_rule_name_char(c)) {
+        reference_empty = false;
       } else {
         return std::string("'") + c + "' in a {rule} reference (rule names are lower case, digits and _)";
       }
-      continue;
-    }
-    if (c == '{') in_reference = true, empty = false;
-    else if (c == '[') ++depth;
-    else if (c == ']') {
+    } else if (c == '{') {
+      in_reference = true;
+      reference_empty = true;
+      nothing_said = false;
+    } else if (c == '[') {
+      ++depth;
+    } else if (c == ']') {
       if (--depth < 0) return "a ']' without its '['";
+    } else if (std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c))) {
+      nothing_said = false;
+    } else if (c != ' ') {
+      return std::string("'") + c + "' (shapes are lower-case words, {rule} and [optional])";
     }
-    else if (std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c))) empty = false;
-    else if (c != ' ') return std::string("'") + c + "' (shapes are lower-case words, {rule} and [optional])";
   }
   if (in_reference) return "a '{' without its '}'";
   if (depth != 0) return "a '[' without its ']'";
-  if (empty) return "nothing to say";
+  if (nothing_said) return "nothing to say";
   return {};
 }
 
@@ -91,9 +98,7 @@ std::map<std::string, std::vector<std::string>> spoken_shapes(const std::filesys
   if (!node.IsMap()) fail(file, node, "spoken must be a map of rule name to shapes");
   for (const auto& rule : node) {
     const auto& name = rule.first.Scalar();
-    if (name.empty() || !std::all_of(name.begin(), name.end(), [](char c) {
-          return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_';
-        }))
+    if (name.empty() || !std::all_of(name.begin(), name.end(), is_rule_name_char))
       fail(file, rule.first, "spoken rule name '" + name + "' must be lower case, digits and _");
     if (!rule.second.IsSequence()) fail(file, rule.second, "spoken." + name + " must be a list of shapes");
     for (const auto& shape : rule.second) {
