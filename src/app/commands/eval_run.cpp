@@ -28,7 +28,6 @@
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/world/world_folder.hpp"
 
-
 namespace {
 
 using errand::same_name;
@@ -634,7 +633,6 @@ bool moved(const errand::app::SimulationResult& result, const std::string& objec
   }
   return false;
 }
-
 
 // Did the run leave the world as the checks say?
 std::string first_failed_check(const std::vector<Check>& checks, errand::app::SimulationResult& result) {
