@@ -142,16 +142,9 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
   if (!std::filesystem::exists(model / "mdef"))
     throw RecognizerError("no pocketsphinx acoustic model in " + model.string() +
                           " (install pocketsphinx-en-us or set ERRAND_SPEECH_MODEL)");
-  PronunciationDictionary known(dictionary_file);
-
   // Grammar words first; words of extra sentences only where a pronunciation exists.
   std::vector<std::string> missing;
   auto grammar_words = grammar.words();
-  std::vector<std::string> fallback_sentences;
-  if (options.fallback) {
-    fallback_sentences = grammar.sample(options.sampled_sentences, 1);
-    fallback_sentences.insert(fallback_sentences.end(), options.extra_sentences.begin(), options.extra_sentences.end());
-  }
   std::set<std::string> all_words(grammar_words.begin(), grammar_words.end());
   for (const auto& w : sentence_words(options.extra_sentences)) all_words.insert(w);
   std::vector<std::string> word_list(all_words.begin(), all_words.end());
@@ -167,7 +160,9 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
   std::filesystem::create_directories(cache_folder_, error);
   if (error) throw RecognizerError("cannot create the cache folder " + cache_folder_.string() + ": " + error.message());
 
+  // The whole pronunciation dictionary is read only when this grammar's own is not cached yet.
   if (!std::filesystem::exists(dict_path) || !std::filesystem::exists(missing_path)) {
+    PronunciationDictionary known(dictionary_file);
     auto entries = pronunciation_entries(word_list, known, &missing);
     std::string missing_text;
     for (const auto& w : missing) missing_text += w + "\n";
@@ -185,11 +180,16 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
   std::set<std::string> pronounceable;
   for (const auto& w : word_list)
     if (!missing_set.contains(w)) pronounceable.insert(w);
-  if (options.fallback) {
+  // The sentences are sampled only to make a model that is not cached yet (the cache folder's
+  // name covers the grammar, the extra sentences and how many are sampled).
+  if (options.fallback && std::filesystem::exists(arpa_path)) {
+    has_fallback_ = true;
+  } else if (options.fallback) {
+    auto fallback_sentences = grammar.sample(options.sampled_sentences, 1);
+    fallback_sentences.insert(fallback_sentences.end(), options.extra_sentences.begin(), options.extra_sentences.end());
     fallback_sentences = sentences_within(fallback_sentences, pronounceable);
     has_fallback_ = !fallback_sentences.empty();
-    if (has_fallback_ && !std::filesystem::exists(arpa_path))
-      write_file_atomically(arpa_path, make_arpa_model(fallback_sentences));
+    if (has_fallback_) write_file_atomically(arpa_path, make_arpa_model(fallback_sentences));
   }
 
   auto settings = default_settings();
