@@ -8,16 +8,20 @@ robot:
   approach_distance: 0.8 # m: how far from a footprint a navigation goal may be
 doors:
   width: 0.9             # gap a closed door blocks when its passage is a single point
+  open_time: 8.0         # s to open a closed door the robot can open (handle within reach)
 arm:
   grasp_time: 4.0
   place_time: 3.0
   retract_time: 1.5
 perception:
   time: 2.0              # one look: find, count, describe, recognize
+  object_sight_range: 4.0  # m: a look around a room sees objects in sight this near
+  person_sight_range: 7.0  # m: ... and people
 speech:
   words_per_second: 3.0
   listen_time: 3.0
   hear_wait: 10.0        # hear gives up with "no_answer" after this long
+  speaking_distance: 2.5 # m: a person farther away does not hear what the robot says
   hear_script: []        # answers hear takes when the caller scripted none
 people:
   speed: 0.4             # people walking when followed or guided

@@ -200,6 +200,23 @@ class FramePlanner {
     return candidates;
   }
 
+  // The surfaces of a room to look at one by one, the likely ones first.
+  std::vector<ObjectCandidate> surfaces_to_search(const language::Frame& frame, const std::string& room) const {
+    std::vector<ObjectCandidate> surfaces;
+    const auto& wanted = frame.object.empty() ? frame.category : frame.object;
+    auto usual = wanted.empty() ? std::vector<std::string>{} : map_.usual_places(wanted);
+    auto in_room = map_.surfaces_in(room);
+    auto likely = [&](const std::string& surface) {
+      return std::any_of(usual.begin(), usual.end(), [&](const std::string& place) { return same_name(place, surface); });
+    };
+    std::stable_partition(in_room.begin(), in_room.end(), likely);
+    for (auto& surface : in_room) {
+      std::string reason = likely(surface) ? "such things are usually kept there" : "looking over the " + room + " place by place";
+      surfaces.push_back({"", std::move(surface), std::move(reason)});
+    }
+    return surfaces;
+  }
+
   // Looks over a whole room (the robot is there); for a grab, then takes what the search found
   // where it was seen. `candidates` are the places to try when the room holds none.
   void search_room(const language::Frame& frame, const std::string& type, const std::string& room,
@@ -211,7 +228,11 @@ class FramePlanner {
     info.location = room;
     auto& step = push(std::move(info), type == "find_object" ? StepOrigin::command : StepOrigin::inserted,
                       "looking over the whole " + room);
-    step.candidates = std::move(candidates);
+    // A look from the middle of a room does not see every surface: the room's surfaces come next,
+    // where such things are usually kept first, then the places outside it.
+    step.candidates = surfaces_to_search(frame, room);
+    step.candidates.insert(step.candidates.end(), std::make_move_iterator(candidates.begin()),
+                           std::make_move_iterator(candidates.end()));
     if (type != "grab") return;
     TaskInfo grab;
     grab.type = "grab";

@@ -87,6 +87,13 @@ void RobotBody::advance(double now) {
 
 void RobotBody::advance_base(double dt) {
   if (path_.empty()) return;
+  if (door_delay_ > 0.0) {
+    // Opening a door on the way: the base stands until it is open.
+    const double waited = std::min(door_delay_, dt);
+    door_delay_ -= waited;
+    dt -= waited;
+    if (dt <= 0.0) return;
+  }
   world::Point2 position = pose_.position();
   double heading = pose_.yaw;
   travelled_ += move_along(position, path_, next_waypoint_, config_.robot_speed * dt, &heading);
@@ -209,10 +216,24 @@ std::optional<world::Point2> RobotBody::free_point_near(world::Point2 point, dou
 
 // A spot within reach of the person, in their room: the nearest free cell could be behind the
 // wall of the next room.
+// Not on their toes: a person takes up room, so the spot is at least a personal distance away.
 std::optional<world::Point2> RobotBody::free_point_near_person(const world::Person& person) {
-  const world::Room* room = world_.room_of(person.id);
-  auto spot = free_point_near(person.position.position(), config_.reach, room ? room->id : "");
-  return spot ? spot : free_point_near(person.position.position(), config_.reach, "");
+  return free_point_near_someone(person.position.position(), world_.room_of(person.id));
+}
+
+std::optional<world::Point2> RobotBody::free_point_near_someone(world::Point2 where, const world::Room* room) {
+  constexpr double personal_distance = 0.6;
+  const GridPlanner& grid = planner();
+  if (grid.empty()) return where;
+  for (const world::Room* inside : {room, static_cast<const world::Room*>(nullptr)}) {
+    if (inside == nullptr && room == nullptr && inside != room) continue;
+    auto found = grid.nearest_traversable_if(where, config_.reach, [&](world::Point2 candidate) {
+      return world::distance(candidate, where) >= personal_distance &&
+             (inside == nullptr || world::covers(inside->outline, candidate)) && reachable(candidate);
+    });
+    if (found) return found;
+  }
+  return free_point_near(where, config_.reach, room ? room->id : "");
 }
 
 std::optional<world::Point2> RobotBody::free_point_in_room(const world::Room& room) {
@@ -303,7 +324,9 @@ std::optional<NavigationGoal> RobotBody::resolve_goal_point(const tasks::TaskInf
     return std::nullopt;
   }
   if (same_name(word, "me")) {
-    return NavigationGoal{free_point_near(operator_position(), config_.reach, "").value_or(operator_position()), "", "you"};
+    const world::Person* me = world_.person(operator_id);
+    auto spot = me ? free_point_near_person(*me) : free_point_near_someone(operator_position(), nullptr);
+    return NavigationGoal{spot.value_or(operator_position()), me ? operator_id : "", "you"};
   }
   const std::string id = place_id(word);
   std::optional<world::Point2> point;
@@ -370,14 +393,23 @@ bool RobotBody::drive_to(const NavigationGoal& goal, Refusal& why, bool with_fau
     }
   }
   if (with_faults && chance(faults_.unreachable_rate)) {
+    note_fault("unreachable", goal.description);
     why = {std::string(tasks::reason::unreachable), "the way to " + goal.description + " is blocked"};
     return false;
   }
   auto path = plan(pose_.position(), goal.point);
+  double delay = 0.0;
+  if (!path && open_doors_on_the_way(goal.point, delay)) path = plan(pose_.position(), goal.point);
   if (!path) {
-    why = {std::string(tasks::reason::unreachable), "there is no way to " + goal.description};
+    bool shut = std::any_of(world_.semantic().doors.begin(), world_.semantic().doors.end(),
+                            [](const world::Door& door) { return !door.open; });
+    if (shut) note_fault("door_closed", goal.description);
+    why = {std::string(tasks::reason::unreachable),
+           shut ? "a closed door shuts the way to " + goal.description : "there is no way to " + goal.description};
     return false;
   }
+  door_delay_ = delay;
+  if (with_faults) maybe_walk_away(goal);
   path_length_ = path_length_of(*path);
   if (path_length_ <= config_.goal_tolerance) {
     arrived_ = true;
@@ -386,6 +418,34 @@ bool RobotBody::drive_to(const NavigationGoal& goal, Refusal& why, bool with_fau
   path_ = std::move(*path);
   next_waypoint_ = 1;
   return true;
+}
+
+bool RobotBody::approach_person(const world::Person& person, Refusal& why) {
+  if (distance_to_person(person) <= config_.reach) {
+    stop_base();
+    arrived_ = true;
+    return true;
+  }
+  if (!planner().empty()) reachable_ = planner().reachable_from(pose_.position());
+  auto spot = free_point_near_person(person);
+  reachable_.reset();
+  if (!spot) {
+    why = {std::string(tasks::reason::unreachable), "I cannot get next to " + person.name + " from here"};
+    return false;
+  }
+  return drive_to(NavigationGoal{*spot, person.id, person.name.empty() ? person.id : person.name}, why);
+}
+
+void RobotBody::face(world::Point2 point) {
+  if (world::distance(point, pose_.position()) > 1e-6) pose_.yaw = std::atan2(point.y - pose_.y, point.x - pose_.x);
+}
+
+void RobotBody::face_target(const NavigationGoal& goal) {
+  if (goal.target_id.empty()) {
+    if (goal.description == "you") face(operator_position());
+    return;
+  }
+  if (const world::Person* person = world_.person(goal.target_id)) face(person->position.position());
 }
 
 // --- Arm -----------------------------------------------------------------------------------
@@ -437,7 +497,8 @@ std::string RobotBody::holder_of(std::string_view object_id) const {
 
 std::vector<const world::Object*> RobotBody::look_at_objects(const std::string& location_id) {
   std::vector<const world::Object*> candidates;
-  if (!location_id.empty() && world_.location(location_id)) {
+  const bool at_location = !location_id.empty() && world_.location(location_id);
+  if (at_location) {
     candidates = world_.objects({.location = location_id});
   } else {
     std::string room = location_id.empty() ? room_id() : location_id;
@@ -446,10 +507,82 @@ std::vector<const world::Object*> RobotBody::look_at_objects(const std::string& 
   std::vector<const world::Object*> seen;
   for (const world::Object* object : candidates) {
     if (!holder_of(object->id).empty()) continue;
-    if (chance(faults_.perception_miss_rate)) continue;
+    // Around a room the camera sees what is in sight and near enough, not the whole room.
+    if (!at_location) {
+      auto where = world_.position_of(object->id);
+      if (!where || !in_sight(*where, config_.object_sight_range)) continue;
+    }
+    if (chance(faults_.perception_miss_rate)) {
+      note_fault("missed", object->id);
+      continue;
+    }
     seen.push_back(object);
   }
+  if (chance(faults_.false_detection_rate)) {
+    std::string place = at_location ? location_id : (location_id.empty() ? room_id() : location_id);
+    if (const world::Object* phantom = phantom_at(place)) seen.push_back(phantom);
+  }
   return seen;
+}
+
+// Something seen that is not there: an object of a kind the home has, at the place looked at.
+// It lives in the body (never in the world), so grasping it fails and a referee knows it for
+// what it is.
+const world::Object* RobotBody::phantom_at(const std::string& place_id) {
+  const auto& objects = world_.semantic().objects;
+  if (objects.empty()) return nullptr;
+  world::Object phantom = objects[pick(objects.size())];
+  phantom.id = "phantom_" + std::to_string(phantoms_.size() + 1);
+  phantom.placement.location = world_.location(place_id) ? place_id : std::string();
+  phantom.placement.position = world_.position_of(place_id);
+  phantoms_.push_back(std::move(phantom));
+  note_fault("false_detection", phantoms_.back().name);
+  return &phantoms_.back();
+}
+
+bool RobotBody::in_sight(world::Point2 point, double range, double clearance) const {
+  const world::Point2 from = pose_.position();
+  const double length = world::distance(from, point);
+  if (length > range) return false;
+  const auto& grid = world_.grid();
+  if (grid.empty()) return true;
+  const auto& blocking = walls();
+  const double step = std::max(grid.resolution(), 0.02);
+  for (double travelled = config_.robot_radius; travelled < length - clearance; travelled += step) {
+    const double t = travelled / length;
+    world::Point2 probe{from.x + (point.x - from.x) * t, from.y + (point.y - from.y) * t};
+    auto cell = grid.world_to_cell(probe);
+    if (cell && blocking[cell->y * grid.width() + cell->x]) return false;
+  }
+  return true;
+}
+
+const std::vector<std::uint8_t>& RobotBody::walls() const {
+  if (walls_revision_ == world_.grid_revision()) return walls_;
+  const auto& grid = world_.grid();
+  walls_.assign(grid.width() * grid.height(), 0);
+  for (std::size_t y = 0; y < grid.height(); ++y) {
+    for (std::size_t x = 0; x < grid.width(); ++x) {
+      walls_[y * grid.width() + x] = grid.state({x, y}) == world::CellState::occupied ? 1 : 0;
+    }
+  }
+  // Furniture is drawn into the grid too; its footprint does not block the view.
+  for (const auto& location : world_.semantic().locations) {
+    if (location.footprint.empty()) continue;
+    world::Box2 box = world::bounding_box(location.footprint);
+    auto low = grid.world_to_cell({box.min.x - grid.resolution(), box.min.y - grid.resolution()});
+    auto high = grid.world_to_cell({box.max.x + grid.resolution(), box.max.y + grid.resolution()});
+    if (!low || !high) continue;
+    for (std::size_t y = low->y; y <= high->y; ++y) {
+      for (std::size_t x = low->x; x <= high->x; ++x) {
+        if (world::distance_to_area(location.footprint, grid.cell_center({x, y})) <= grid.resolution()) {
+          walls_[y * grid.width() + x] = 0;
+        }
+      }
+    }
+  }
+  walls_revision_ = world_.grid_revision();
+  return walls_;
 }
 
 std::vector<const world::Person*> RobotBody::look_at_people(const std::string& place) {
@@ -472,7 +605,11 @@ std::vector<const world::Person*> RobotBody::look_at_people(const std::string& p
     }
   } else {
     std::string room = place.empty() ? room_id() : place;
-    if (!room.empty()) candidates = world_.people({.room = room});
+    if (!room.empty()) {
+      for (const world::Person* person : world_.people({.room = room})) {
+        if (in_sight(person->position.position(), config_.person_sight_range, 0.3)) candidates.push_back(person);
+      }
+    }
     if (place.empty()) {
       // Around the robot: standing in a doorway, the person beside it may be across the line
       // between two rooms.
@@ -487,7 +624,10 @@ std::vector<const world::Person*> RobotBody::look_at_people(const std::string& p
   std::vector<const world::Person*> seen;
   for (const world::Person* person : candidates) {
     if (person->id == operator_id) continue;
-    if (chance(faults_.perception_miss_rate)) continue;
+    if (chance(faults_.perception_miss_rate)) {
+      note_fault("missed", person->id);
+      continue;
+    }
     seen.push_back(person);
   }
   return seen;
@@ -551,7 +691,11 @@ const world::Object* RobotBody::recognise_object(const std::vector<const world::
       others.push_back(object);
     }
   }
-  if (match && !others.empty() && chance(faults_.misclassification_rate)) return others[pick(others.size())];
+  if (match && !others.empty() && chance(faults_.misclassification_rate)) {
+    const world::Object* taken = others[pick(others.size())];
+    note_fault("misclassified", taken->id);
+    return taken;
+  }
   return match;
 }
 
@@ -629,8 +773,51 @@ void RobotBody::move_person(const std::string& person_id, world::Point2 position
 
 void RobotBody::say(const std::string& text) {
   SpeechLine line{now_, text};
+  line.addressee = addressee_of_speech(line.addressee_distance);
   speech_log_.push_back(line);
   if (speech_output_) speech_output_(line);
+}
+
+// Whom the robot speaks to: of the people within the speaking distance, the one it faces (a
+// robot turns to the person it talks to), else the nearest. The operator counts as a person, or
+// stands where the robot started when the world has none.
+std::string RobotBody::addressee_of_speech(double& distance) const {
+  struct Listener {
+    std::string id;
+    double distance;
+    double off;  // angle between the robot's heading and the listener
+  };
+  std::vector<Listener> listeners;
+  auto consider = [&](const std::string& id, world::Point2 where) {
+    double gap = world::distance(where, pose_.position());
+    if (gap > config_.speaking_distance) return;
+    double bearing = std::atan2(where.y - pose_.y, where.x - pose_.x);
+    double off = gap < 0.3 ? 0.0 : std::abs(std::remainder(bearing - pose_.yaw, 2.0 * 3.141592653589793));
+    listeners.push_back({id, gap, off});
+  };
+  for (const auto& person : world_.semantic().people) consider(person.id, person.position.position());
+  if (!world_.person(operator_id)) consider(operator_id, start_position_);
+  distance = 0.0;
+  if (listeners.empty()) return {};
+  constexpr double facing = 1.05;  // 60 degrees either side
+  auto best = std::min_element(listeners.begin(), listeners.end(), [&](const Listener& a, const Listener& b) {
+    bool a_faced = a.off <= facing, b_faced = b.off <= facing;
+    if (a_faced != b_faced) return a_faced;
+    return a_faced ? a.off < b.off : a.distance < b.distance;
+  });
+  distance = best->distance;
+  return best->id;
+}
+
+std::string RobotBody::as_heard(const std::string& said) {
+  if (!chance(faults_.mishear_rate)) return said;
+  auto words = split_words(said);
+  if (words.size() <= 1) return "sorry";
+  words.erase(words.begin() + static_cast<std::ptrdiff_t>(pick(words.size())));
+  std::string heard;
+  for (const auto& word : words) heard += (heard.empty() ? "" : " ") + word;
+  note_fault("misheard", said);
+  return heard;
 }
 
 double RobotBody::speech_duration(const std::string& text) const {
@@ -673,10 +860,75 @@ std::size_t RobotBody::pick(std::size_t count) {
 }
 
 bool RobotBody::freezes(const std::string& task_type) {
-  if (std::find(faults_.frozen_tasks.begin(), faults_.frozen_tasks.end(), task_type) != faults_.frozen_tasks.end()) {
+  if (std::find(faults_.frozen_tasks.begin(), faults_.frozen_tasks.end(), task_type) != faults_.frozen_tasks.end() ||
+      chance(faults_.freeze_rate)) {
+    note_fault("frozen", task_type);
     return true;
   }
-  return chance(faults_.freeze_rate);
+  return false;
+}
+
+void RobotBody::note_fault(std::string kind, std::string detail) {
+  fault_log_.push_back({now_, std::move(kind), std::move(detail)});
+}
+
+void RobotBody::close_doors_by_faults() {
+  if (faults_.closed_door_rate <= 0.0) return;
+  world::UpdateRequest request;
+  for (const auto& door : world_.semantic().doors) {
+    if (!door.open || !chance(faults_.closed_door_rate)) continue;
+    request.set_door_open(door.id, false);
+    bool openable = chance(faults_.openable_door_share);
+    if (openable) openable_doors_.push_back(door.id);
+    // Not yet a fault: a closed door matters only when it is in the robot's way.
+    note_fault("door_shut", door.id + (openable ? " (the robot can open it)" : " (locked)"));
+  }
+  apply(request);
+}
+
+// Opens the closed doors the robot can open that lie on its way to `to` (a path exists once
+// they are open); `delay` is the time the opening takes.
+bool RobotBody::open_doors_on_the_way(world::Point2 to, double& delay) {
+  std::vector<std::string> shut;
+  for (const auto& id : openable_doors_) {
+    if (const world::Door* door = world_.door(id); door != nullptr && !door->open) shut.push_back(id);
+  }
+  if (shut.empty()) return false;
+  world::UpdateRequest open_all;
+  for (const auto& id : shut) open_all.set_door_open(id, true);
+  apply(open_all);
+  auto path = plan(pose_.position(), to);
+  world::UpdateRequest close_again;
+  for (const auto& id : shut) {
+    const world::Door* door = world_.door(id);
+    bool on_the_way = false;
+    if (path && door != nullptr) {
+      for (const auto& point : *path) on_the_way |= world::distance(point, door->midpoint()) <= config_.door_width;
+    }
+    if (on_the_way) {
+      delay += config_.door_open_time;
+      note_fault("door_opened", id);
+    } else {
+      close_again.set_door_open(id, false);
+    }
+  }
+  apply(close_again);
+  return path.has_value();
+}
+
+// A person the robot drives to may walk off meanwhile (the fault config's rate): a few metres
+// away in their room, so that the robot must look again when it arrives.
+void RobotBody::maybe_walk_away(const NavigationGoal& goal) {
+  const world::Person* person = world_.person(goal.target_id);
+  if (person == nullptr || person->id == operator_id || !chance(faults_.person_walks_away_rate)) return;
+  const world::Room* room = world_.room_of(person->id);
+  const world::Point2 from = person->position.position();
+  const double angle = uniform() * 6.283185307179586;
+  world::Point2 away{from.x + 3.0 * std::cos(angle), from.y + 3.0 * std::sin(angle)};
+  auto spot = free_point_near(away, 2.5, room ? room->id : "");
+  if (!spot || world::distance(*spot, from) < 1.5) return;
+  Refusal ignored;
+  if (walk_person_to(person->id, *spot, ignored)) note_fault("walked_away", person->id);
 }
 
 void RobotBody::decorate(tasks::TaskStatus& status) const {

@@ -133,7 +133,10 @@ SimConfig parse_sim_config(std::string_view yaml_text, const std::string& file_n
        });
      }},
     {"doors", [&](const YAML::Node& node) {
-       read.each(node, "doors", {{"width", positive(config.door_width, "doors.width")}});
+       read.each(node, "doors", {
+         {"width", positive(config.door_width, "doors.width")},
+         {"open_time", positive(config.door_open_time, "doors.open_time")},
+       });
      }},
     {"arm", [&](const YAML::Node& node) {
        read.each(node, "arm", {
@@ -143,13 +146,18 @@ SimConfig parse_sim_config(std::string_view yaml_text, const std::string& file_n
        });
      }},
     {"perception", [&](const YAML::Node& node) {
-       read.each(node, "perception", {{"time", positive(config.perception_time, "perception.time")}});
+       read.each(node, "perception", {
+         {"time", positive(config.perception_time, "perception.time")},
+         {"object_sight_range", positive(config.object_sight_range, "perception.object_sight_range")},
+         {"person_sight_range", positive(config.person_sight_range, "perception.person_sight_range")},
+       });
      }},
     {"speech", [&](const YAML::Node& node) {
        read.each(node, "speech", {
          {"words_per_second", positive(config.words_per_second, "speech.words_per_second")},
          {"listen_time", positive(config.listen_time, "speech.listen_time")},
          {"hear_wait", positive(config.hear_wait, "speech.hear_wait")},
+         {"speaking_distance", positive(config.speaking_distance, "speech.speaking_distance")},
          {"hear_script", [&](const YAML::Node& list) { config.hear_script = read.texts(list, "speech.hear_script"); }},
        });
      }},
@@ -214,6 +222,11 @@ FaultConfig parse_fault_config(std::string_view yaml_text, const std::string& fi
     {"misclassification_rate", rate(faults.misclassification_rate, "misclassification_rate")},
     {"freeze_rate", rate(faults.freeze_rate, "freeze_rate")},
     {"frozen_tasks", [&](const YAML::Node& node) { faults.frozen_tasks = read.texts(node, "frozen_tasks"); }},
+    {"false_detection_rate", rate(faults.false_detection_rate, "false_detection_rate")},
+    {"closed_door_rate", rate(faults.closed_door_rate, "closed_door_rate")},
+    {"openable_door_share", rate(faults.openable_door_share, "openable_door_share")},
+    {"person_walks_away_rate", rate(faults.person_walks_away_rate, "person_walks_away_rate")},
+    {"mishear_rate", rate(faults.mishear_rate, "mishear_rate")},
   });
   return faults;
 }

@@ -1,6 +1,7 @@
 #include "errand/sim/simulated_robot.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 
 #include "errand/common/data_dir.hpp"
@@ -49,6 +50,7 @@ SimulatedRobot::SimulatedRobot(world::World world, SimOptions options)
   body_ = std::make_unique<RobotBody>(*world_, options.config, options.faults, options.seed);
   body_->set_pose(options.start_pose ? *options.start_pose : default_start(*body_));
   if (options.add_operator && !world_->person("operator")) add_operator();
+  body_->close_doors_by_faults();
   register_sim_tasks(registry_, *body_);
   server_ = std::make_unique<tasks::SkillServer>(registry_, options.tasks);
   server_->set_status_decorator([body = body_.get()](tasks::TaskStatus& status) { body->decorate(status); });
@@ -80,13 +82,66 @@ void SimulatedRobot::connect(transport::Transport& transport) {
 
 void SimulatedRobot::update(double now) {
   if (endpoint_) {
-    for (const auto& request : endpoint_->receive()) server_->handle(request, body_->now());
+    for (const auto& request : endpoint_->receive()) {
+      record_request(request);
+      server_->handle(request, body_->now());
+    }
   }
   body_->advance(now);
   server_->update(now);
   if (endpoint_) {
-    for (const auto& status : server_->take_statuses()) endpoint_->publish(status);
+    for (const auto& status : server_->take_statuses()) {
+      record_status(status);
+      endpoint_->publish(status);
+    }
   }
+}
+
+const std::string* SkillRecord::result(std::string_view key) const { return tasks::find_parameter(results, key); }
+
+void SimulatedRobot::record_request(const tasks::TaskRequest& request) {
+  auto open = [&](std::uint64_t id, tasks::TaskInfo info) {
+    SkillRecord run;
+    run.request_id = id;
+    run.info = std::move(info);
+    run.started = body_->now();
+    run.start_pose = body_->pose();
+    open_runs_.push_back(std::move(run));
+  };
+  if (const auto* start = std::get_if<tasks::StartTask>(&request)) {
+    if (server_->serves(start->info.type)) open(start->request_id, start->info);
+  } else if (const auto* restart = std::get_if<tasks::RestartTask>(&request)) {
+    // The same parameters as the type's latest run, under the new id (or the old one).
+    const SkillRecord* last = nullptr;
+    for (const auto* runs : {&finished_runs_, &open_runs_}) {
+      for (const auto& run : *runs) {
+        if (run.info.type == restart->type && (last == nullptr || run.started >= last->started)) last = &run;
+      }
+    }
+    if (last != nullptr) open(restart->request_id != 0 ? restart->request_id : last->request_id, last->info);
+  }
+}
+
+void SimulatedRobot::record_status(const tasks::TaskStatus& status) {
+  if (status.status != tasks::Status::SUCCESS && status.status != tasks::Status::ERROR) return;
+  auto run = std::find_if(open_runs_.begin(), open_runs_.end(), [&](const SkillRecord& candidate) {
+    return candidate.request_id == status.request_id && candidate.info.type == status.type;
+  });
+  if (run == open_runs_.end()) return;
+  run->ended = body_->now();
+  run->end_pose = body_->pose();
+  run->succeeded = status.status == tasks::Status::SUCCESS;
+  run->reason = status.reason;
+  run->results = status.results;
+  for (const auto& person : world_->semantic().people) run->people.emplace_back(person.id, person.position);
+  finished_runs_.push_back(std::move(*run));
+  open_runs_.erase(run);
+}
+
+std::vector<SkillRecord> SimulatedRobot::skill_log() const {
+  std::vector<SkillRecord> log = finished_runs_;
+  log.insert(log.end(), open_runs_.begin(), open_runs_.end());
+  return log;
 }
 
 }  // namespace errand::sim

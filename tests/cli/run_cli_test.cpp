@@ -100,7 +100,9 @@ TEST(ErrandEvalRun, CarriesOutASliceOfTheGpsrCorpus) {
   ASSERT_FALSE(lines.empty());
   const auto& summary = lines.back();
   ASSERT_TRUE(summary.value("summary", false));
-  EXPECT_EQ(summary["total"], 60);
+  // A command whose check holds before the robot moves proves nothing: left out, and counted.
+  EXPECT_EQ(summary["total"].get<int>() + summary["trivial"].get<int>(), 60);
+  EXPECT_EQ(summary["judged_from"], "expected");
   EXPECT_GE(summary["rate"].get<double>(), 0.95) << result.out;
 }
 
@@ -160,7 +162,46 @@ TEST(ErrandEvalRun, CarriesOutTheThesisSentences) {
   EXPECT_EQ(result.exit_code, 0) << result.err;
   auto lines = json_lines(result.out);
   ASSERT_EQ(lines.size(), 25u) << result.out;
-  for (std::size_t i = 0; i + 1 < lines.size(); ++i) EXPECT_TRUE(lines[i]["ok"].get<bool>()) << lines[i].dump();
+  // The thesis sentences carry no expected frames: they are judged from errand's own parse, and
+  // the summary says so. Every line gets a verdict; a failure names its cause. (The honest
+  // referee fails most of them today: "the person in front of you" is followed, recognised
+  // and talked to without being met first; see docs/evaluation.md.)
+  EXPECT_EQ(lines.back()["judged_from"], "parse");
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) {
+    EXPECT_EQ(lines[i]["judged_from"], "parse");
+    if (!lines[i]["ok"].get<bool>()) {
+      EXPECT_FALSE(lines[i]["cause"].get<std::string>().empty()) << lines[i].dump();
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The issue's first example: the text says coke, the line's expected frames say pepsi. The robot
+// carries out what it understood; the referee judges from what was meant and says no.
+TEST(ErrandEvalRun, AMisunderstandingCarriedOutPerfectlyIsAFailure) {
+  auto corpus = std::filesystem::temp_directory_path() / ("errand_eval_misunderstood_" + std::to_string(::getpid()) + ".jsonl");
+  {
+    std::ofstream out(corpus);
+    out << R"({"id": "meant-pepsi", "text": "Take the coke from the cabinet and bring it to me", "expected": [{"task": "grab", "object": "pepsi", "from": "cabinet"}, {"task": "deliver", "object": "pepsi", "to": "me"}]})" << "\n";
+    out << R"({"id": "meant-coke", "text": "Take the coke from the cabinet and bring it to me", "expected": [{"task": "grab", "object": "coke", "from": "cabinet"}, {"task": "deliver", "object": "coke", "to": "me"}]})" << "\n";
+    out << "this line is not JSON\n";
+    out << R"({"id": "unknown", "text": "go to the kitchen", "expected": [{"task": "grab", "object": "unicorn", "from": "moon"}]})" << "\n";
+  }
+  auto result = run_errand({"eval", "run", "--corpus", corpus.string(), "--json", "--no-scramble"});
+  auto lines = json_lines(result.out);
+  ASSERT_EQ(lines.size(), 5u) << result.out;
+  EXPECT_FALSE(lines[0]["ok"].get<bool>()) << lines[0].dump();
+  EXPECT_EQ(lines[0]["cause"], "misunderstood: [1].object") << lines[0].dump();
+  EXPECT_FALSE(lines[0]["checks_passed"].get<bool>()) << "the outcome checks catch it too: " << lines[0].dump();
+  EXPECT_TRUE(lines[1]["ok"].get<bool>()) << lines[1].dump();
+  EXPECT_EQ(lines[1]["judged_from"], "expected");
+  EXPECT_EQ(lines[2]["cause"], "malformed");
+  EXPECT_NE(lines[2]["reason"].get<std::string>().find(":3:"), std::string::npos) << "names its line: " << lines[2].dump();
+  EXPECT_EQ(lines[3]["cause"], "setup") << "unknown names in expected get their own reason: " << lines[3].dump();
+  std::filesystem::remove(corpus);
 }
 
 }  // namespace

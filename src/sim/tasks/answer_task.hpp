@@ -21,8 +21,12 @@ class AnswerTask : public SimTask {
     question_.clear();
     const world::Person* person = nearest_matching_person(body(), "", info.person);
     if (!info.person.empty() && !person) return fail(tasks::reason::not_found, "I do not see the person to answer");
-    if (auto scripted = body().next_heard()) {
-      question_ = *scripted;
+    auto scripted = body().next_heard();
+    // Asked again after a failed answer, the person repeats the question they asked.
+    if (!scripted && !asked_.empty()) scripted = asked_;
+    if (scripted) {
+      asked_ = *scripted;
+      question_ = body().as_heard(*scripted);
     } else if (person && !person->answers.empty()) {
       auto it = person->answers.begin();
       std::advance(it, static_cast<long>(body().pick(person->answers.size())));
@@ -48,6 +52,7 @@ class AnswerTask : public SimTask {
       body().say("Sorry, I do not know the answer to that.");
       return fail(tasks::reason::no_answer, "I do not know the answer to '" + question_ + "'");
     }
+    asked_.clear();
     body().say(known->second);
     set_result("answer", known->second);
     answered_ = true;
@@ -56,6 +61,7 @@ class AnswerTask : public SimTask {
 
  private:
   std::string question_;
+  std::string asked_;  // the question as the person said it, until it is answered
   bool answered_ = false;
 };
 

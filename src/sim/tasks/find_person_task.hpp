@@ -1,7 +1,9 @@
 #pragma once
 // find_person: looks for a person matching `person` (name, gesture, pose, clothing) at
-// `person.at` or `location` (default: the robot's room). The nearest match wins. Results:
-// person_id, name (when asked for by name or learned), pose, gesture, room, x, y.
+// `person.at` or `location` (default: the robot's room). The nearest match wins; the robot then
+// goes up to them and faces them, as one meets a person. A person who walked off meanwhile is
+// looked for once more from there. Results: person_id, name (when asked for by name or
+// learned), pose, gesture, room, x, y.
 
 #include <algorithm>
 
@@ -68,15 +70,56 @@ class FindPersonTask : public PersonLookingTask {
     if (start_looking(info, now)) set_info("looking for the person");
   }
   void step(double now) override {
-    set_progress(action_progress(now));
+    if (!person_id_.empty()) return approach(now);
+    set_progress(0.5 * action_progress(now));
     if (busy(now)) return;
     const world::Person* person = look(info().person);
     if (!person) return;
-    for (auto& result : detail::person_results(body(), *person, !info().person.name.empty())) {
-      set_result(result.key, result.value);
-    }
-    succeed("I found " + (info().person.name.empty() ? std::string("the person") : info().person.name));
+    person_id_ = person->id;
+    looks_ = 1;
+    start_approach();
   }
+
+  void on_abort(double now) override {
+    person_id_.clear();
+    PersonLookingTask::on_abort(now);
+  }
+
+ private:
+  void start_approach() {
+    const world::Person* person = body().world().person(person_id_);
+    Refusal why;
+    if (person == nullptr || !body().approach_person(*person, why)) {
+      person_id_.clear();
+      return refuse(why.reason.empty() ? Refusal{std::string(tasks::reason::person_lost), "the person is gone"} : why);
+    }
+    set_info("going up to the person");
+  }
+
+  void approach(double) {
+    set_progress(0.5 + 0.5 * (body().path_length() > 0.0 ? body().travelled() / body().path_length() : 1.0));
+    if (!body().arrived()) return;
+    const world::Person* person = body().world().person(person_id_);
+    if (person != nullptr && body().distance_to_person(*person) <= body().config().reach + 0.3) {
+      body().face(person->position.position());
+      for (auto& result : detail::person_results(body(), *person, !info().person.name.empty())) {
+        set_result(result.key, result.value);
+      }
+      person_id_.clear();
+      return succeed("I found " + (info().person.name.empty() ? std::string("the person") : info().person.name));
+    }
+    // They walked on: look around once more from here and go after them when in sight.
+    if (person != nullptr && looks_ < 3 && body().in_sight(person->position.position(), body().config().person_sight_range, 0.3) &&
+        body().person_matches(*person, detail::without_place(info().person))) {
+      ++looks_;
+      return start_approach();
+    }
+    person_id_.clear();
+    fail(tasks::reason::person_lost, "the person walked away before I got to them");
+  }
+
+  std::string person_id_;
+  int looks_ = 0;
 };
 
 }  // namespace errand::sim

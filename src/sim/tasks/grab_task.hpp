@@ -38,12 +38,19 @@ class GrabTask : public SimTask {
     }
     if (target_.empty()) return choose_object(now);
     if (body().chance(body().faults().grasp_failure_rate)) {
+      body().note_fault("grasp_failed", target_);
       body().set_arm(ArmState::extended);
       return fail(tasks::reason::grasp_failed, "the " + detail::display_name(body().world(), target_) + " slipped");
     }
+    const world::Object* object = body().world().object(target_);
+    if (object == nullptr) {
+      // A false detection: the hand closes on nothing.
+      body().set_arm(ArmState::extended);
+      return fail(tasks::reason::not_found, "there was nothing to take where I saw it");
+    }
     body().hold(target_);
     body().set_arm(ArmState::extended);
-    const world::Object* object = body().world().object(target_);
+    object = body().world().object(target_);
     for (auto& result : detail::object_results(body().world(), *object)) set_result(result.key, result.value);
     succeed("I have the " + object->name);
   }

@@ -26,11 +26,13 @@ class HearTask : public SimTask {
   void step(double now) override {
     set_progress(std::min(0.99, (now - waited_from_) / body().config().hear_wait));
     if (busy(now)) return;
-    while (auto heard = next()) {
+    if (auto heard = next()) {
       if (!info().text.empty() && normalize_name(*heard).find(normalize_name(info().text)) == std::string::npos) {
         add_result("ignored", *heard);
-        continue;
+        busy_for(body().config().listen_time, now);  // each answer takes its time to say
+        return;
       }
+      said_.clear();
       set_result("heard", *heard);
       return succeed("I heard: " + *heard);
     }
@@ -40,7 +42,16 @@ class HearTask : public SimTask {
 
  private:
   std::optional<std::string> next() {
-    if (auto scripted = body().next_heard()) return scripted;
+    if (auto scripted = body().next_heard()) {
+      said_ = *scripted;
+      repeats_ = 0;
+      return body().as_heard(*scripted);
+    }
+    // Not understood: the person says it once or twice more.
+    if (!said_.empty() && repeats_ < 2) {
+      ++repeats_;
+      return body().as_heard(said_);
+    }
     if (asked_person_) return std::nullopt;
     asked_person_ = true;
     const world::Person* person = nearest_matching_person(body(), "", {});
@@ -50,6 +61,8 @@ class HearTask : public SimTask {
 
   double waited_from_ = 0.0;
   bool asked_person_ = false;
+  std::string said_;  // the latest scripted answer, which a person repeats when misheard
+  int repeats_ = 0;
 };
 
 }  // namespace errand::sim

@@ -26,7 +26,14 @@ class NavigateTask : public SimTask {
       set_result("room", body().room_id());
       return succeed("I am already at " + goal->description);
     }
+    if (!room && !location && body().world().person(goal->target_id) != nullptr &&
+        world::distance(goal->point, body().pose().position()) <= body().config().goal_tolerance) {
+      body().stop_base();
+      body().face_target(*goal);
+      return succeed("I am already with " + goal->description);
+    }
     if (!body().drive_to(*goal, why)) return refuse(why);
+    goal_ = *goal;
     destination_ = goal->description;
     set_info("going to " + destination_);
   }
@@ -34,6 +41,7 @@ class NavigateTask : public SimTask {
   void step(double) override {
     if (body().path_length() > 0.0) set_progress(body().travelled() / body().path_length());
     if (!body().arrived()) return;
+    body().face_target(goal_);  // one turns to the person one went to
     set_result("room", body().room_id());
     set_result("x", std::to_string(body().pose().x));
     set_result("y", std::to_string(body().pose().y));
@@ -42,6 +50,7 @@ class NavigateTask : public SimTask {
 
  private:
   std::string destination_;
+  NavigationGoal goal_;
 };
 
 }  // namespace errand::sim

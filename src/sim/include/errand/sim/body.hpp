@@ -27,6 +27,20 @@ namespace errand::sim {
 struct SpeechLine {
   double time = 0.0;  // simulated seconds
   std::string text;
+  // Who heard it: the person (or "operator") nearest the robot within the speaking distance
+  // when it was said, empty when nobody was near enough. A referee checks that an answer was
+  // said to the person who asked, not into an empty room.
+  std::string addressee = {};
+  double addressee_distance = 0.0;
+};
+
+// A fault the simulator injected, for referees: every failure of a run names its cause.
+struct FaultEvent {
+  double time = 0.0;
+  std::string kind;    // unreachable, grasp_failed, missed, misclassified, frozen, false_detection,
+                       // door_shut (closed at the start), door_closed (in the way), door_opened,
+                       // walked_away, misheard
+  std::string detail;  // what it concerned: a task type, an object, a door, a person
 };
 
 enum class ArmState { home, moving, extended };
@@ -70,6 +84,12 @@ class RobotBody {
   [[nodiscard]] double path_length() const { return path_length_; }
   [[nodiscard]] double travelled() const { return travelled_; }
   void stop_base();
+  // Drives to a free spot within reach of the person (in their room when there is one);
+  // face() then turns the robot towards them.
+  [[nodiscard]] bool approach_person(const world::Person& person, Refusal& why);
+  void face(world::Point2 point);
+  // After a drive to a person (or the operator): turn to them.
+  void face_target(const NavigationGoal& goal);
   // The operator ("me"): the person with id "operator" in the world, else where the robot started.
   [[nodiscard]] world::Point2 operator_position() const;
   // The traversable point nearest to `point` within `max_distance` (inside the room when given);
@@ -96,6 +116,10 @@ class RobotBody {
   // each missed with the fault config's miss rate. Held objects are not in view.
   [[nodiscard]] std::vector<const world::Object*> look_at_objects(const std::string& location_id);
   [[nodiscard]] std::vector<const world::Person*> look_at_people(const std::string& room_or_location_id);
+  // Is the point within `range` of the robot, with no wall of the occupancy grid between
+  // them (the last `clearance` metres before the point do not count: furniture the thing
+  // stands on)?
+  [[nodiscard]] bool in_sight(world::Point2 point, double range, double clearance = 0.6) const;
   // Does the object match a name-or-id and/or a category (with the knowledge base)?
   [[nodiscard]] bool object_matches(const world::Object& object, std::string_view name, std::string_view category) const;
   [[nodiscard]] bool person_matches(const world::Person& person, const tasks::PersonDescription& description) const;
@@ -138,6 +162,14 @@ class RobotBody {
 
   // --- Faults and chance ----------------------------------------------------------------
   [[nodiscard]] bool chance(double probability);  // one draw; false for probability <= 0
+  // A fault fired: written to the fault log a referee reads.
+  void note_fault(std::string kind, std::string detail);
+  [[nodiscard]] const std::vector<FaultEvent>& fault_log() const { return fault_log_; }
+  // Closes doors of the home as the fault config says (once, before the run); the robot opens
+  // the openable ones itself when its only way leads through them.
+  void close_doors_by_faults();
+  // Answers and questions heard pass through here: with the mishear rate, a word is lost.
+  [[nodiscard]] std::string as_heard(const std::string& said);
   [[nodiscard]] std::size_t pick(std::size_t count);
   [[nodiscard]] bool freezes(const std::string& task_type);
 
@@ -158,8 +190,14 @@ class RobotBody {
   const GridPlanner& planner();
   [[nodiscard]] std::optional<NavigationGoal> resolve_goal_point(const tasks::TaskInfo& info, Refusal& why);
   [[nodiscard]] bool reachable(world::Point2 point) const;
+  [[nodiscard]] bool open_doors_on_the_way(world::Point2 to, double& delay);
+  void maybe_walk_away(const NavigationGoal& goal);
+  [[nodiscard]] const world::Object* phantom_at(const std::string& place_id);
+  [[nodiscard]] std::string addressee_of_speech(double& distance) const;
+  [[nodiscard]] const std::vector<std::uint8_t>& walls() const;
   [[nodiscard]] std::optional<std::vector<world::Point2>> plan(world::Point2 from, world::Point2 to);
   [[nodiscard]] std::optional<world::Point2> free_point_near_person(const world::Person& person);
+  [[nodiscard]] std::optional<world::Point2> free_point_near_someone(world::Point2 where, const world::Room* room);
   [[nodiscard]] std::optional<world::Point2> free_point_in_room(const world::Room& room);
   [[nodiscard]] std::optional<world::Point2> free_point_before(const world::Location& location);
   [[nodiscard]] const world::Person* find_person(const tasks::PersonDescription& description) const;
@@ -196,6 +234,15 @@ class RobotBody {
   std::deque<std::string> scripted_;
   std::size_t config_script_next_ = 0;
   std::map<std::string, std::string> learned_;
+
+  std::vector<FaultEvent> fault_log_;
+  // The occupied cells of the grid that block sight: walls, not furniture (one sees over a
+  // table). Made once per grid revision.
+  mutable std::vector<std::uint8_t> walls_;
+  mutable std::uint64_t walls_revision_ = ~std::uint64_t{0};
+  std::deque<world::Object> phantoms_;         // things seen that are not there (stable addresses)
+  std::vector<std::string> openable_doors_;    // closed doors the robot can open itself
+  double door_delay_ = 0.0;                    // s the base waits while it opens doors on its path
 
   GridPlanner planner_;
   std::optional<Reachability> reachable_;  // while resolve_goal runs: where the robot can get to

@@ -34,6 +34,13 @@ struct SimConfig {
   double retract_time = 1.5;     // s to bring the arm home (the cleanup of arm tasks)
   // Perception and speech.
   double perception_time = 2.0;  // s per look (find, count, describe, recognize, learn)
+  // A look around a room (no location given) sees what is in sight within these ranges: the
+  // line from the camera to the thing must not cross a wall of the occupancy grid. A look at a
+  // location sees what stands on or in it (the robot must be within reach of it).
+  double object_sight_range = 4.0;  // m
+  double person_sight_range = 7.0;  // m
+  double speaking_distance = 2.5;   // m: who is farther away does not hear what the robot says
+  double door_open_time = 8.0;      // s the robot needs to open a closed door it can open
   double words_per_second = 3.0; // speech output
   double listen_time = 3.0;      // s to hear one answer
   double hear_wait = 10.0;       // s hear waits for a scripted answer before "no_answer"
@@ -56,6 +63,11 @@ struct FaultConfig {
   double misclassification_rate = 0.0;     // chance a wrong object is taken for the one sought
   double freeze_rate = 0.0;                 // chance a run never reports (the planner's timeout ends it)
   std::vector<std::string> frozen_tasks{};  // task types whose every run freezes
+  double false_detection_rate = 0.0;        // chance a look reports an object that is not there
+  double closed_door_rate = 0.0;            // chance each door of the home is closed at the start
+  double openable_door_share = 0.0;         // of the closed doors, the share the robot can open itself
+  double person_walks_away_rate = 0.0;      // chance a person walks off while the robot approaches
+  double mishear_rate = 0.0;                // chance an answer the robot hears is misheard
 };
 
 // How questions are compared: normalize_name without punctuation ("What is X?" = "what is x").

@@ -40,6 +40,23 @@ struct SimOptions {
   bool add_operator = true;
 };
 
+// One run of a skill as the robot itself recorded it, for referees: what it was asked, where
+// the robot stood when it began and ended, how it ended and what it reported, and where every
+// person stood at the end. The planner's own verdict is not in it.
+struct SkillRecord {
+  std::uint64_t request_id = 0;
+  tasks::TaskInfo info;
+  double started = 0.0;
+  double ended = -1.0;  // -1 while running (or never ended: stopped without a status)
+  world::Pose2D start_pose;
+  world::Pose2D end_pose;
+  bool succeeded = false;
+  std::string reason;  // when it failed
+  std::vector<tasks::Parameter> results;
+  std::vector<std::pair<std::string, world::Pose2D>> people;  // id, pose at the end
+  [[nodiscard]] const std::string* result(std::string_view key) const;
+};
+
 // sim.yaml and tasks.yaml from data_dir(), faults by name ("none", "default") or path.
 [[nodiscard]] SimOptions default_sim_options(std::string_view faults = "none");
 
@@ -76,6 +93,9 @@ class SimulatedRobot {
   // "robot", a person's id ("operator" for the operator), or empty.
   [[nodiscard]] std::string holder_of(std::string_view object_id) const { return body_->holder_of(object_id); }
   [[nodiscard]] const std::vector<SpeechLine>& speech_log() const { return body_->speech_log(); }
+  // Every skill run, in the order they ended (runs still going at the end come last).
+  [[nodiscard]] std::vector<SkillRecord> skill_log() const;
+  [[nodiscard]] const std::vector<FaultEvent>& fault_log() const { return body_->fault_log(); }
   [[nodiscard]] world::Pose2D robot_pose() const { return body_->pose(); }
   void set_robot_pose(const world::Pose2D& pose) { body_->set_pose(pose); }
   [[nodiscard]] bool base_moving() const { return body_->driving(); }
@@ -90,12 +110,16 @@ class SimulatedRobot {
 
  private:
   void add_operator();
+  void record_request(const tasks::TaskRequest& request);
+  void record_status(const tasks::TaskStatus& status);
 
   std::unique_ptr<world::World> world_;
   std::unique_ptr<RobotBody> body_;
   tasks::TaskRegistry registry_;
   std::unique_ptr<tasks::SkillServer> server_;
   std::unique_ptr<transport::SkillEndpoint> endpoint_;
+  std::vector<SkillRecord> finished_runs_;
+  std::vector<SkillRecord> open_runs_;
 };
 
 }  // namespace errand::sim

@@ -1,0 +1,85 @@
+// `errand eval mutate`: a corpus whose expected frames differ from what each text says in one
+// slot (object, person, place, category, info). `errand eval run` on it measures how often the
+// referee says "no" to a misunderstanding carried out perfectly (docs/evaluation.md).
+//
+//   errand eval mutate --corpus dev.jsonl --out dev-mutated.jsonl
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+
+#include "command_registry.hpp"
+#include "simulation_run.hpp"
+#include "errand/common/error.hpp"
+#include "errand/common/text.hpp"
+#include "errand/language/json.hpp"
+#include "errand/planner/frame_json.hpp"
+#include "errand/referee/mutate.hpp"
+#include "errand/world/world_folder.hpp"
+
+namespace {
+
+struct MutateOptions {
+  std::string corpus;
+  std::string out = "-";
+  std::string world;
+  std::uint64_t seed = 1;
+};
+
+MutateOptions& options() {
+  static MutateOptions shared;
+  return shared;
+}
+
+int mutate_corpus(const MutateOptions& o) {
+  auto folder = o.world.empty() ? errand::app::default_world_folder() : std::filesystem::path(o.world);
+  auto loaded = errand::world::load_world(folder);
+  std::ifstream in(o.corpus, std::ios::binary);
+  if (!in) throw errand::LoadError({o.corpus, 0, 0}, "cannot read the corpus");
+  std::FILE* out = o.out == "-" ? stdout : std::fopen(o.out.c_str(), "wb");
+  if (out == nullptr) throw errand::LoadError({o.out, 0, 0}, "cannot write the mutated corpus");
+  std::mt19937_64 random(o.seed);
+  std::string line;
+  std::size_t number = 0, written = 0, skipped = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (errand::trim(line).empty()) continue;
+    try {
+      auto entry = nlohmann::ordered_json::parse(line);
+      auto frames = errand::planner::frames_from_json(entry.at("expected"));
+      auto mutation = errand::referee::mutate_one_slot(frames, loaded.world, random);
+      if (!mutation) {
+        ++skipped;
+        continue;
+      }
+      auto expected = nlohmann::ordered_json::array();
+      for (const auto& frame : mutation->frames) expected.push_back(errand::language::to_json(frame));
+      entry["expected"] = expected;
+      entry["mutation"] = {{"slot", mutation->slot}, {"from", mutation->from}, {"to", mutation->to}};
+      std::fprintf(out, "%s\n", entry.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
+      ++written;
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "%s:%zu: skipped: %s\n", o.corpus.c_str(), number, error.what());
+      ++skipped;
+    }
+  }
+  if (out != stdout) std::fclose(out);
+  std::fprintf(stderr, "%zu lines mutated, %zu without a slot to change or unreadable\n", written, skipped);
+  return 0;
+}
+
+void setup(CLI::App& root, int& exit_code) {
+  auto& o = options();
+  auto& group = errand::app::subcommand_group(root, "eval", "Measure how well errand understands and carries out commands");
+  auto* command = group.add_subcommand("mutate", "Write a corpus whose expected frames differ from each text in one slot");
+  command->add_option("--corpus", o.corpus, "JSON lines with text and expected frames")->required();
+  command->add_option("--out", o.out, "Where to write it (default: standard output)");
+  command->add_option("--world", o.world, "World folder whose names the changed slots take (default: data/worlds/incheon2026)");
+  command->add_option("--seed", o.seed, "Seed of which slot changes to what");
+  command->callback([&exit_code] { exit_code = mutate_corpus(options()); });
+}
+
+}  // namespace
+
+ERRAND_COMMAND(eval_mutate, setup);

@@ -1,0 +1,952 @@
+#include "errand/referee/scenario.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "errand/common/text.hpp"
+#include "errand/referee/scramble.hpp"
+#include "errand/world/geometry.hpp"
+
+namespace errand::referee {
+namespace {
+
+using language::Frame;
+using language::PersonRef;
+using world::EntityKind;
+using world::Object;
+using world::Person;
+using world::Point2;
+using world::World;
+
+constexpr double pi = 3.14159265358979;
+
+std::string readable(std::string text) {
+  std::replace(text.begin(), text.end(), '_', ' ');
+  return normalize_name(text);
+}
+
+std::string describe(const PersonRef& person) {
+  if (person.me) return "the operator";
+  if (!person.name.empty()) return person.name;
+  std::string text = "the person";
+  if (!person.pose.empty()) text += " " + person.pose;
+  if (!person.gesture.empty()) text += " " + readable(person.gesture);
+  if (person.clothing) text += " in a " + person.clothing->color + " " + person.clothing->garment;
+  if (!person.at.empty()) text += " at the " + person.at;
+  return text;
+}
+
+bool agrees(const PersonRef& a, const PersonRef& b) {
+  auto same = [](const std::string& x, const std::string& y) { return x.empty() || y.empty() || same_name(x, y); };
+  bool clothing = !a.clothing || !b.clothing ||
+                  (same(a.clothing->color, b.clothing->color) && same(a.clothing->garment, b.clothing->garment));
+  return same(a.name, b.name) && same(a.gesture, b.gesture) && same(a.pose, b.pose) && clothing;
+}
+
+bool wears(const Person& person, const language::Clothing& clothing) {
+  return std::any_of(person.clothing.begin(), person.clothing.end(), [&](const world::Clothing& worn) {
+    return (clothing.color.empty() || same_name(worn.color, clothing.color)) &&
+           (clothing.garment.empty() || same_name(worn.garment, clothing.garment));
+  });
+}
+
+// What is true to say about a talk topic at a moment of the simulated clock: the referee's own
+// reading of the clock and the team facts, not the robot's sentence.
+std::vector<std::string> topic_truth(const sim::SimConfig& config, const std::string& topic, double time) {
+  using namespace std::chrono;
+  const std::string key = readable(topic);
+  const int start = std::stoi(config.start_time.substr(0, 2)) * 60 + std::stoi(config.start_time.substr(3, 2));
+  const year_month_day first{year{std::stoi(config.date.substr(0, 4))},
+                             month{static_cast<unsigned>(std::stoi(config.date.substr(5, 2)))},
+                             day{static_cast<unsigned>(std::stoi(config.date.substr(8, 2)))}};
+  static const char* months[] = {"january", "february", "march", "april", "may", "june", "july",
+                                 "august", "september", "october", "november", "december"};
+  static const char* weekdays[] = {"sunday", "monday", "tuesday", "wednesday", "thursday", "friday", "saturday"};
+  auto clock = [&](long minutes) {
+    char text[16];
+    std::snprintf(text, sizeof text, "%02ld %02ld", (minutes / 60) % 24, minutes % 60);
+    return std::string(text);
+  };
+  const long now = start + static_cast<long>(std::floor(time / 60.0));
+  auto date = [&](int days) { return year_month_day{sys_days{first} + std::chrono::days{now / (24 * 60) + days}}; };
+  auto spoken = [&](const year_month_day& d) {
+    return std::string(months[static_cast<unsigned>(d.month()) - 1]) + " " + std::to_string(static_cast<unsigned>(d.day()));
+  };
+  if (key == "time") return {clock(now), clock(now + 1)};  // said as the minute turns
+  if (key == "date today") return {spoken(date(0))};
+  if (key == "date tomorrow") return {spoken(date(1))};
+  if (key == "weekday") return {weekdays[weekday{sys_days{date(0)}}.c_encoding()]};
+  if (key == "day of month") return {std::to_string(static_cast<unsigned>(date(0).day()))};
+  if (key == "team name") return {config.topics.team_name};
+  if (key == "team country") return {config.topics.team_country};
+  if (key == "team affiliation") return {config.topics.team_affiliation};
+  if (key == "self introduction") {
+    auto words = split_words(config.topics.self_introduction);
+    std::string start_of;
+    for (std::size_t i = 0; i < words.size() && i < 4; ++i) start_of += (i ? " " : "") + words[i];
+    return {start_of};
+  }
+  return {};
+}
+
+class ScenarioBuilder {
+ public:
+  ScenarioBuilder(const World& map, const RefereeOptions& options) : options_(options), random_(options.seed) {
+    scenario_.truth = map;
+    for (const auto& person : map.semantic().people) {
+      if (!person.name.empty()) name_pool_.push_back(person.name);
+    }
+  }
+
+  Scenario build(const std::vector<Frame>& frames) {
+    choose_start(frames);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      frame_ = i;
+      auto problem = unknown_names(frames[i]);
+      if (problem.empty()) problem = set_up(frames[i]);
+      if (!problem.empty()) {
+        scenario_.problem = problem;
+        return std::move(scenario_);
+      }
+    }
+    undo_what_holds_already();
+    if (options_.scramble) {
+      scramble(scenario_.truth, scenario_.named_objects, scenario_.named_people, scenario_.closed_places,
+               scenario_.described_places, options_.scrambling, random_);
+    }
+    return std::move(scenario_);
+  }
+
+ private:
+  struct PersonSlot {
+    PersonRef description;
+    std::string id;
+  };
+
+  World& truth() { return scenario_.truth; }
+  const World& truth() const { return scenario_.truth; }
+
+  Check& add_check(CheckKind kind, const Frame& frame, std::string what) {
+    Check check;
+    check.kind = kind;
+    check.frame = frame_;
+    check.task = frame.task;
+    check.what = std::move(what);
+    scenario_.checks.push_back(std::move(check));
+    return scenario_.checks.back();
+  }
+
+  void name_object(const std::string& id) {
+    if (std::find(scenario_.named_objects.begin(), scenario_.named_objects.end(), id) == scenario_.named_objects.end()) {
+      scenario_.named_objects.push_back(id);
+    }
+  }
+  // Nothing is moved onto a place whose contents a check counts or compares, nor into its room
+  // (for a room: into it).
+  void close_place(const std::string& id) {
+    scenario_.closed_places.push_back(id);
+    if (const auto* room = truth().room_of(id); room != nullptr && truth().room(id) == nullptr) {
+      scenario_.closed_places.push_back(room->id);
+    }
+  }
+  void name_person(const std::string& id) {
+    if (std::find(scenario_.named_people.begin(), scenario_.named_people.end(), id) == scenario_.named_people.end()) {
+      scenario_.named_people.push_back(id);
+    }
+  }
+
+  // The robot starts in a room the command does not send it to first, so that a navigation is
+  // never done before the robot moves; the operator stands before it.
+  void choose_start(const std::vector<Frame>& frames) {
+    std::vector<std::string> avoid;
+    for (const auto& frame : frames) {
+      for (const auto* word : {&frame.to, &frame.at, &frame.from, &frame.on}) {
+        if (word->empty() || same_name(*word, "me")) continue;
+        auto id = place_id(*word);
+        const world::Room* room = truth().room(id) ? truth().room(id) : truth().room_of(id);
+        if (room != nullptr) avoid.push_back(room->id);
+      }
+    }
+    const auto& rooms = truth().semantic().rooms;
+    std::vector<const world::Room*> options;
+    for (const auto& room : rooms) {
+      if (std::find(avoid.begin(), avoid.end(), room.id) == avoid.end()) options.push_back(&room);
+    }
+    if (options.empty()) {
+      for (const auto& room : rooms) options.push_back(&room);
+    }
+    if (options.empty()) return;
+    // The first such room in the world's order: the room a team's operator usually waits in.
+    const world::Room* start = options.front();
+    Point2 inside = world::interior_point(start->outline);
+    Point2 spot = free_spot_near(inside, start->id, 6.0);
+    scenario_.start_pose = {spot.x, spot.y, 0.0};
+    start_room_ = start->id;
+  }
+
+  // A frame that names what this home does not have cannot be set up: say which name.
+  std::string unknown_names(const Frame& frame) const {
+    auto frame_no = "frame " + std::to_string(frame_ + 1) + ": ";
+    for (const auto* place : {&frame.at, &frame.from, &frame.to, &frame.on}) {
+      if (!place->empty() && !same_name(*place, "me") && !same_name(*place, "here") && place_id(*place).empty()) {
+        return frame_no + "unknown place '" + *place + "'";
+      }
+    }
+    for (const auto* person : {&frame.person, &frame.to_person, &frame.about}) {
+      if (*person && !(*person)->at.empty() && !same_name((*person)->at, "here") && place_id((*person)->at).empty()) {
+        return frame_no + "unknown place '" + (*person)->at + "'";
+      }
+    }
+    const auto& knowledge = truth().knowledge();
+    if (!frame.object.empty()) {
+      bool known = std::any_of(truth().semantic().objects.begin(), truth().semantic().objects.end(),
+                               [&](const Object& object) { return same_name(object.name, frame.object); });
+      if (!known && !(knowledge && knowledge->find(frame.object))) return frame_no + "unknown object '" + frame.object + "'";
+    }
+    if (!frame.category.empty() && knowledge && !knowledge->find(frame.category)) {
+      return frame_no + "unknown category '" + frame.category + "'";
+    }
+    return {};
+  }
+
+  std::string set_up(const Frame& frame) {
+    const auto& task = frame.task;
+    if (task == "navigate") return set_up_navigate(frame);
+    if (task == "find_object" || task == "grab") return set_up_object_search(frame);
+    if (task == "place") return set_up_place(frame);
+    if (task == "deliver") return set_up_deliver(frame);
+    if (task == "find_person" || task == "greet" || task == "answer" || task == "follow" || task == "guide" ||
+        task == "learn" || task == "recognize") {
+      return set_up_person_task(frame);
+    }
+    if (task == "talk") return set_up_talk(frame);
+    if (task == "hear") return set_up_hear(frame);
+    if (task == "count") return set_up_count(frame);
+    if (task == "describe") return set_up_describe(frame);
+    if (task == "tell_info") return set_up_tell_info(frame);
+    if (task == "stop" || task == "continue") return {};
+    scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): no check for this task");
+    return {};
+  }
+
+  std::string set_up_navigate(const Frame& frame) {
+    if (same_name(frame.to, "me")) {
+      auto& check = add_check(CheckKind::reached_place, frame, "the operator");
+      check.person.id = "operator";
+      return {};
+    }
+    auto id = place_id(frame.to);
+    if (id.empty()) return "unknown place '" + frame.to + "'";
+    add_check(CheckKind::reached_place, frame, "the " + frame.to).place_id = id;
+    current_place_ = frame.to;
+    return {};
+  }
+
+  std::string set_up_object_search(const Frame& frame) {
+    const bool grab = frame.task == "grab";
+    std::string place = grab ? frame.from : frame.at;
+    bool refers_back = grab && place.empty() && !it_.empty() && matches_it(frame);
+    if (!refers_back) {
+      auto id = ensure_object(frame.object, frame.category, place.empty() ? current_place_ : place, place.empty());
+      if (id.empty()) return "no object '" + (frame.object.empty() ? frame.category : frame.object) + "' can be put there";
+      it_ = id;
+      it_frame_ = frame;
+    }
+    auto& check = add_check(grab ? CheckKind::object_taken : CheckKind::object_found, frame,
+                            wanted(frame) + (place.empty() ? std::string() : " from the " + place));
+    set_object(check, frame);
+    check.place_id = place_id(place);
+    if (grab) {
+      holding_ = it_;
+      holding_frame_ = it_frame_;
+    }
+    if (const auto* object = truth().object(it_)) current_place_ = truth().name_of(object->placement.location);
+    return {};
+  }
+
+  std::string set_up_place(const Frame& frame) {
+    auto id = place_id(frame.on);
+    if (id.empty()) return "unknown place '" + frame.on + "'";
+    if (!holding_.empty()) {
+      auto& check = add_check(CheckKind::object_on_place, frame, "the " + truth().name_of(holding_) + " on the " + frame.on);
+      set_object(check, holding_frame_);
+      check.object_id = holding_;
+      check.place_id = id;
+    } else {
+      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (place): nothing was taken to put down");
+    }
+    holding_.clear();
+    current_place_ = frame.on;
+    return {};
+  }
+
+  std::string set_up_deliver(const Frame& frame) {
+    if (holding_.empty()) {
+      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (deliver): nothing was taken to deliver");
+      return {};
+    }
+    const std::string name = truth().name_of(holding_);
+    if (frame.to_person && frame.to_person->me) {
+      auto& check = add_check(CheckKind::object_with_person, frame, "the " + name + " handed to the operator");
+      set_object(check, holding_frame_);
+      check.object_id = holding_;
+      check.person.id = "operator";
+    } else if (frame.to_person) {
+      auto id = ensure_person(*frame.to_person);
+      if (id.empty()) return "nobody like " + describe(*frame.to_person) + " can be placed";
+      auto& check = add_check(CheckKind::object_with_person, frame, "the " + name + " handed to " + describe(*frame.to_person));
+      set_object(check, holding_frame_);
+      check.object_id = holding_;
+      check.person = someone(id, *frame.to_person);
+    } else {
+      auto id = place_id(frame.to);
+      if (id.empty()) return "unknown place '" + frame.to + "'";
+      const auto* location = truth().location(id);
+      bool in_hand = location != nullptr && !location->placeable;
+      // "bring it to the exit": nothing to put it on there, so it stays in the robot's hand.
+      auto& check = add_check(in_hand ? CheckKind::object_in_hand : CheckKind::object_on_place, frame,
+                              "the " + name + (in_hand ? " carried to the " : " at the ") + frame.to);
+      set_object(check, holding_frame_);
+      check.object_id = holding_;
+      check.place_id = id;
+      current_place_ = frame.to;
+      if (in_hand) return {};
+    }
+    holding_.clear();
+    return {};
+  }
+
+  std::string set_up_person_task(const Frame& frame) {
+    const auto& task = frame.task;
+    // "the person in front of you" is whoever stands there: the operator, unless the command
+    // took the robot elsewhere first.
+    bool in_front = frame.person && same_name(frame.person->at, "here");
+    // "learn Susi": the robot gives the person before it that name (the thesis's learn).
+    if (task == "learn" && frame.person && !frame.person->me && !frame.person->name.empty() && frame.person->at.empty()) {
+      in_front = true;
+    }
+    if (in_front) return set_up_person_in_front(frame);
+    std::string id;
+    PersonRef description;
+    if (frame.person && !frame.person->me && !frame.person->empty()) {
+      description = *frame.person;
+      if (description.at.empty() && !frame.from.empty()) description.at = frame.from;
+      id = ensure_person(description);
+      if (id.empty()) return "nobody like " + describe(description) + " can be placed";
+    } else if (frame.person && frame.person->me) {
+      id = "operator";
+      description.me = true;
+    } else if (!current_person_.id.empty()) {
+      id = current_person_.id;
+      description = current_person_.description;
+    }
+    Someone who = id.empty() ? Someone{} : someone(id, description);
+    if (task == "find_person") {
+      if (id.empty() || id == "operator") {
+        scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (find_person): whoever is in front of the robot");
+        return {};
+      }
+      add_check(CheckKind::person_met, frame, describe(description)).person = who;
+    } else if (task == "greet") {
+      auto& check = add_check(CheckKind::said_to, frame, "a greeting to " + describe(description));
+      check.phrases = {"hello", "hi", "nice to meet you", "good morning", "good afternoon", "good evening"};
+      check.person = who;
+    } else if (task == "answer") {
+      if (options_.sim.answers.empty()) return "the robot knows no questions to be asked";
+      auto it = options_.sim.answers.begin();
+      std::advance(it, static_cast<long>(random_() % options_.sim.answers.size()));
+      scenario_.heard.push_back(it->first);
+      auto& check = add_check(CheckKind::said_to, frame, "the answer to \"" + it->first + "\" to " + describe(description));
+      check.phrases = {it->second};
+      check.person = who.empty() ? Someone{"operator", std::nullopt, {}, false} : who;
+    } else if (task == "follow" || task == "guide") {
+      if (id.empty() || id == "operator") {
+        scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): nobody said to " + task);
+        return {};
+      }
+      std::string destination = same_name(frame.to, "me") ? std::string() : frame.to;
+      if (task == "guide" && destination.empty()) return "a guide needs a destination";
+      auto& check = add_check(task == "guide" ? CheckKind::person_taken_to : CheckKind::person_followed, frame,
+                              describe(description) + (destination.empty() ? std::string() : " to the " + destination));
+      check.person = who;
+      check.place_id = place_id(destination);
+      if (!destination.empty() && check.place_id.empty()) return "unknown place '" + destination + "'";
+      if (!destination.empty()) current_place_ = destination;
+    } else if (task == "learn" || task == "recognize") {
+      auto kind = task == "learn" ? CheckKind::learned : CheckKind::recognized;
+      if (!frame.object.empty() || !frame.category.empty()) {
+        auto object = ensure_object(frame.object, frame.category, current_place_, false);
+        if (object.empty()) return "no object '" + wanted(frame) + "' can be put there";
+        auto& check = add_check(kind, frame, wanted(frame));
+        set_object(check, frame);
+        check.object_id = object;
+      } else if (!id.empty()) {
+        add_check(kind, frame, describe(description)).person = who;
+      } else {
+        scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): whoever is in front of the robot");
+      }
+    }
+    if (!id.empty() && id != "operator") {
+      current_person_ = {description, id};
+      front_person_ = false;
+    }
+    return {};
+  }
+
+  // "the person in front of you": whoever stands before the robot when the task runs.
+  std::string set_up_person_in_front(const Frame& frame) {
+    const auto& task = frame.task;
+    Someone who;
+    who.in_front = true;
+    if (task == "greet") {
+      auto& check = add_check(CheckKind::said_to, frame, "a greeting to the person in front of the robot");
+      check.phrases = {"hello", "hi", "nice to meet you"};
+      check.person = who;
+    } else if (task == "learn" || task == "recognize" || task == "follow") {
+      auto kind = task == "learn" ? CheckKind::learned : task == "recognize" ? CheckKind::recognized : CheckKind::person_followed;
+      add_check(kind, frame, "the person in front of the robot").person = who;
+    } else {
+      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): whoever is in front of the robot");
+    }
+    current_person_ = {};
+    front_person_ = true;
+    return {};
+  }
+
+  std::string set_up_talk(const Frame& frame) {
+    Someone who = recipient(frame);
+    auto& check = add_check(CheckKind::said_to, frame, {});
+    check.person = who;
+    if (!frame.topic.empty()) {
+      auto sim = options_.sim;
+      auto topic = frame.topic;
+      if (topic_truth(sim, topic, 0.0).empty()) return "the robot knows no topic '" + topic + "'";
+      check.phrases_at = [sim, topic](double time) { return topic_truth(sim, topic, time); };
+      check.what = "the " + readable(topic) + " to " + describe_someone(who);
+    } else {
+      check.phrases = {frame.text};
+      check.what = "\"" + frame.text + "\" to " + describe_someone(who);
+    }
+    return {};
+  }
+
+  std::string set_up_hear(const Frame& frame) {
+    if (frame.text.empty()) {
+      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (hear): no words expected");
+      return {};
+    }
+    // "hear next task": the operator says it when the robot listens.
+    scenario_.heard.push_back(frame.text);
+    add_check(CheckKind::heard, frame, "\"" + frame.text + "\"").heard_text = frame.text;
+    return {};
+  }
+
+  // Whom a talk or an answer is for: the person said, else the person the command is with,
+  // else the operator.
+  Someone recipient(const Frame& frame) {
+    if (frame.to_person && frame.to_person->me) return {"operator", std::nullopt, {}, false};
+    if (frame.to_person && !frame.to_person->empty()) {
+      auto id = ensure_person(*frame.to_person);
+      return someone(id, *frame.to_person);
+    }
+    if (!current_person_.id.empty()) return someone(current_person_.id, current_person_.description);
+    Someone who;
+    if (front_person_) who.in_front = true;
+    else who.id = "operator";
+    return who;
+  }
+
+  std::string describe_someone(const Someone& who) const {
+    if (who.id == "operator") return "the operator";
+    if (who.in_front) return "the person in front of the robot";
+    if (who.fits) return describe(*who.fits);
+    return truth().name_of(who.id);
+  }
+
+  Someone someone(const std::string& id, const PersonRef& description) const {
+    Someone who;
+    who.id = id;
+    if (description.me) {
+      who.id = "operator";
+      return who;
+    }
+    who.fits = description;
+    who.fits->at.clear();
+    who.at_place_id = place_id(description.at);
+    return who;
+  }
+
+  static std::string wanted(const Frame& frame) {
+    if (!frame.object.empty()) return "the " + frame.object;
+    if (!frame.category.empty()) return "a " + frame.category;
+    return "the object";
+  }
+
+  // The check accepts any object of the name said, or of the category said: a referee takes
+  // the plate that is there, not only the one they put.
+  void set_object(Check& check, const Frame& frame) const {
+    check.object_id = it_;
+    check.object_name = frame.object;
+    check.object_category = frame.object.empty() ? frame.category : std::string();
+  }
+
+  bool matches_it(const Frame& frame) const {
+    const auto* object = truth().object(it_);
+    if (object == nullptr) return false;
+    if (!frame.object.empty()) return same_name(object->name, frame.object);
+    return frame.category.empty() || truth().category_matches(object->category, frame.category);
+  }
+
+  std::string place_id(const std::string& word) const {
+    if (word.empty()) return {};
+    for (const auto& ref : truth().find_all(word)) {
+      if (ref.kind == EntityKind::room || ref.kind == EntityKind::location || ref.kind == EntityKind::door) return ref.id;
+    }
+    return {};
+  }
+
+  // A location that can hold objects at the place: the location itself when objects can stand
+  // on it, else one in its room ("go to the coat rack, then find a toy": a referee puts the toy
+  // somewhere in the coat rack's room; for a door, the room it opens from).
+  std::string placeable_location_at(const std::string& place) {
+    auto id = place_id(place);
+    if (id.empty()) return {};
+    if (const auto* location = truth().location(id); location != nullptr && location->placeable) return location->id;
+    const auto* place_room = truth().room(id) ? truth().room(id) : truth().room_of(id);
+    if (place_room == nullptr) return {};
+    std::vector<std::string> options;
+    for (const auto& location : truth().semantic().locations) {
+      const auto* room = truth().room_of(location.id);
+      if (location.placeable && room != nullptr && room->id == place_room->id) options.push_back(location.id);
+    }
+    if (options.empty()) return {};
+    return options[random_() % options.size()];
+  }
+
+  bool object_matches(const Object& object, const std::string& name, const std::string& category) const {
+    if (!name.empty()) return same_name(object.name, name) || object.id == name;
+    return truth().category_matches(object.category, category);
+  }
+
+  bool at_place(const Object& object, const std::string& place) const {
+    auto id = place_id(place);
+    if (id.empty() || object.placement.location.empty()) return false;
+    if (object.placement.location == id) return true;
+    const auto* room = truth().room_of(object.id);
+    return truth().room(id) != nullptr && room != nullptr && room->id == id;
+  }
+
+  // The id of an object that matches, standing at the place (moved or added there when needed).
+  // `unplaced`: the command said no place, so the referee may move the object away from where
+  // the map has it (the robot must search).
+  std::string ensure_object(const std::string& name, const std::string& category, const std::string& place, bool unplaced) {
+    std::vector<const Object*> matching;
+    for (const auto& object : truth().semantic().objects) {
+      if (object_matches(object, name, category)) matching.push_back(&object);
+    }
+    for (const auto* object : matching) {
+      if (place.empty() || at_place(*object, place)) {
+        std::string id = object->id;
+        if (place.empty() && unplaced && options_.scramble &&
+            std::uniform_real_distribution<double>(0.0, 1.0)(random_) < options_.scrambling.named_move_share) {
+          (void)move_object_somewhere(truth(), id, true, random_);
+        }
+        name_object(id);
+        return id;
+      }
+    }
+    std::string location = place.empty() ? std::string{} : placeable_location_at(place);
+    if (location.empty()) {
+      if (!matching.empty()) {
+        name_object(matching.front()->id);
+        return matching.front()->id;
+      }
+      // Nowhere said: anywhere an object can stand.
+      for (const auto& candidate : truth().semantic().locations) {
+        if (candidate.placeable) {
+          location = candidate.id;
+          break;
+        }
+      }
+      if (location.empty()) return {};
+    }
+    world::ObjectPlacement placement;
+    placement.location = location;
+    placement.position = truth().position_of(location);
+    world::UpdateRequest update;
+    std::string id;
+    if (!matching.empty()) {
+      id = matching[random_() % matching.size()]->id;
+      update.move_object(id, placement);
+    } else {
+      Object object;
+      id = "referee_object_" + std::to_string(++added_);
+      object.id = id;
+      object.name = name.empty() ? category : name;
+      object.category = category.empty() ? truth().category_of(name) : category;
+      if (object.category.empty()) object.category = "object";
+      object.size = world::Size3{0.1, 0.1, 0.1};
+      object.weight = 0.2;
+      object.placement = placement;
+      update.add(object);
+    }
+    if (!truth().apply(update).applied) return {};
+    name_object(id);
+    return id;
+  }
+
+  // A free spot for a person near a point, inside the room when one is given.
+  // Not at a place another description of this command names: the newcomer at the entrance
+  // must not become "the person at the reception desk" beside it.
+  Point2 free_spot_near(Point2 point, const std::string& room_id, double max_radius = 2.5,
+                        const std::string& own_place = {}) const {
+    std::vector<const world::Location*> claimed;
+    for (const auto& slot : people_) {
+      const auto* location = truth().location(place_id(slot.description.at));
+      if (location != nullptr && !location->footprint.empty() && location->id != own_place) claimed.push_back(location);
+    }
+    auto at_claimed_place = [&](Point2 spot) {
+      return std::any_of(claimed.begin(), claimed.end(), [&](const auto* location) {
+        return world::distance_to_area(location->footprint, spot) <= options_.reach + 0.3;
+      });
+    };
+    for (double radius = 0.0; radius <= max_radius; radius += 0.25) {
+      for (int k = 0; k < 16; ++k) {
+        double angle = k * pi / 8.0;
+        Point2 candidate{point.x + radius * std::cos(angle), point.y + radius * std::sin(angle)};
+        if (!truth().is_free(world::Pose2D{candidate.x, candidate.y, 0.0}, 0.3)) continue;
+        if (at_claimed_place(candidate)) continue;
+        if (!room_id.empty()) {
+          const auto* room = truth().room_at(candidate);
+          if (room == nullptr || room->id != room_id) continue;
+        }
+        return candidate;
+      }
+      if (radius == 0.0) continue;
+    }
+    return point;
+  }
+
+  // The id of a person who fits the description, standing where it says (or where the command
+  // is at), added when nobody fits. The same description later means the same person.
+  std::string ensure_person(PersonRef description) {
+    for (auto& slot : people_) {
+      if (agrees(slot.description, description) && (description.name.empty() || !slot.description.name.empty()) &&
+          (description.at.empty() || slot_is_at(slot, description.at))) {
+        return slot.id;
+      }
+    }
+    std::string place = description.at.empty() ? current_place_ : description.at;
+    auto id_of_place = place_id(place);
+    if (!id_of_place.empty()) scenario_.described_places.push_back(id_of_place);
+    if (description.name.empty()) {
+      // "the person at the trash bin" when someone who fits stands there already: a referee
+      // means them, not a newcomer beside them.
+      if (auto present = person_present_at(description, id_of_place); !present.empty()) {
+        description.at = place;
+        people_.push_back({description, present});
+        name_person(present);
+        return present;
+      }
+    }
+    Point2 where{};
+    double max_radius = 2.5;
+    std::string location_id;
+    std::string room_id;
+    if (const auto* location = truth().location(id_of_place)) {
+      location_id = location->id;
+      const auto* room = truth().room_of(location->id);
+      room_id = room ? room->id : std::string{};
+      where = truth().position_of(location->id).value_or(Point2{});
+    } else if (truth().room(id_of_place) != nullptr) {
+      room_id = id_of_place;
+      where = truth().position_of(id_of_place).value_or(Point2{});
+    } else if (truth().door(id_of_place) != nullptr) {
+      // "the person at the entrance": beside the door, inside the home.
+      const auto* room = truth().room_of(id_of_place);
+      room_id = room ? room->id : std::string{};
+      where = truth().position_of(id_of_place).value_or(Point2{});
+      max_radius = 2.0 * options_.reach;
+    } else if (!truth().semantic().rooms.empty()) {
+      // Nowhere said: in a room the robot does not start in, so that it must look.
+      const auto& rooms = truth().semantic().rooms;
+      const world::Room* room = &rooms.front();
+      for (const auto& candidate : rooms) {
+        if (candidate.id != start_room_) {
+          room = &candidate;
+          break;
+        }
+      }
+      room_id = room->id;
+      where = truth().position_of(room_id).value_or(Point2{});
+    }
+    Person person;
+    std::string existing;
+    if (!description.name.empty()) {
+      for (const auto& known : truth().semantic().people) {
+        if (same_name(known.name, description.name)) existing = known.id;
+      }
+    }
+    if (!existing.empty()) person = *truth().person(existing);
+    else person.id = "referee_person_" + std::to_string(++added_);
+    person.name = !description.name.empty() ? description.name : person.name;
+    if (person.name.empty()) person.name = name_pool_.empty() ? "Alex" : name_pool_[random_() % name_pool_.size()];
+    static const char* poses[] = {"standing", "sitting"};
+    person.pose = !description.pose.empty() ? description.pose : (person.pose.empty() ? poses[random_() % 2] : person.pose);
+    if (!description.gesture.empty()) person.gesture = description.gesture;
+    if (description.clothing) person.clothing = {{description.clothing->color, description.clothing->garment}};
+    auto spot = free_spot_near(where, room_id, max_radius, id_of_place);
+    person.position = world::Pose2D{spot.x, spot.y, 0.0};
+    person.location = location_id;
+    world::UpdateRequest update;
+    update.put(person);
+    if (!truth().apply(update).applied) return {};
+    description.at = place;
+    people_.push_back({description, person.id});
+    name_person(person.id);
+    return person.id;
+  }
+
+  // Someone of the ground truth who fits the description and whom the robot would count as at
+  // the location (on it, or within reach of its footprint), and whom no other description took.
+  // When several fit, the one nearest the location stays and a referee asks the others to step
+  // aside, so that the description names one person.
+  std::string person_present_at(const PersonRef& description, const std::string& location_id) {
+    const auto* location = truth().location(location_id);
+    if (location == nullptr || location->footprint.empty()) return {};
+    std::vector<std::pair<double, std::string>> present;  // (distance to the footprint, id)
+    for (const auto& person : truth().semantic().people) {
+      bool taken = std::any_of(people_.begin(), people_.end(), [&](const PersonSlot& slot) { return slot.id == person.id; });
+      double distance = world::distance_to_area(location->footprint, person.position.position());
+      bool there = person.location == location->id || distance <= options_.reach;
+      if (!taken && there && person.id != "operator" && fits(person, description)) present.emplace_back(distance, person.id);
+    }
+    if (present.empty()) return {};
+    std::sort(present.begin(), present.end());
+    // A copy: moving a person rebuilds the world's entity lists, and `location` points into them.
+    const world::Location place = *location;
+    for (std::size_t i = 1; i < present.size(); ++i) step_aside(present[i].second, place);
+    return present.front().second;
+  }
+
+  // Moves a person to a free spot in their room out of reach of the location: at no location
+  // at all when there is such a spot (so that they do not become "the person at" another place
+  // the command names), else just away from this one.
+  void step_aside(const std::string& person_id, const world::Location& location) {
+    if (!step_aside(person_id, location, true)) step_aside(person_id, location, false);
+  }
+
+  bool near_any_location(Point2 spot) const {
+    return std::any_of(truth().semantic().locations.begin(), truth().semantic().locations.end(), [&](const auto& other) {
+      return !other.footprint.empty() && world::distance_to_area(other.footprint, spot) <= options_.reach + 0.3;
+    });
+  }
+
+  bool step_aside(const std::string& person_id, const world::Location& location, bool away_from_all) {
+    const auto* person = truth().person(person_id);
+    if (person == nullptr) return false;
+    Point2 from = person->position.position();
+    const auto* room = truth().room_at(from);
+    for (double radius = 1.0; radius <= 4.0; radius += 0.5) {
+      for (int k = 0; k < 16; ++k) {
+        double angle = k * pi / 8.0;
+        Point2 spot{from.x + radius * std::cos(angle), from.y + radius * std::sin(angle)};
+        if (world::distance_to_area(location.footprint, spot) <= options_.reach + 0.3) continue;
+        if (away_from_all && near_any_location(spot)) continue;
+        if (!truth().is_free(world::Pose2D{spot.x, spot.y, 0.0}, 0.3)) continue;
+        const auto* spot_room = truth().room_at(spot);
+        if (room != nullptr && (spot_room == nullptr || spot_room->id != room->id)) continue;
+        Person moved = *person;
+        moved.position = world::Pose2D{spot.x, spot.y, person->position.yaw};
+        moved.location.clear();
+        world::UpdateRequest update;
+        update.put(moved);
+        return truth().apply(update).applied;
+      }
+    }
+    return false;
+  }
+
+  bool slot_is_at(const PersonSlot& slot, const std::string& place) const {
+    if (same_name(slot.description.at, place)) return true;
+    const auto* person = truth().person(slot.id);
+    if (person == nullptr) return false;
+    auto id = place_id(place);
+    if (person->location == id) return true;
+    const auto* room = truth().room_at(person->position.position());
+    return room != nullptr && room->id == id;
+  }
+
+  std::string set_up_count(const Frame& frame) {
+    auto place = frame.at.empty() ? current_place_ : frame.at;
+    auto id = place_id(place);
+    if (id.empty()) return "no place '" + place + "' to count at";
+    close_place(id);
+    std::size_t count = 0;
+    if (frame.what == "persons") {
+      PersonRef description = frame.person.value_or(PersonRef{});
+      description.at = place;
+      // At least one person fits; a second one sometimes, so counts are not always 1.
+      std::size_t wanted_people = 1 + random_() % 2;
+      for (std::size_t i = 0; i < wanted_people; ++i) {
+        auto copy = description;
+        copy.name = "";
+        people_.clear();  // each counted person is another one
+        ensure_person(copy);
+      }
+      for (const auto& person : truth().semantic().people) {
+        if (person.id == "operator") continue;
+        const auto* room = truth().room_at(person.position.position());
+        bool here = person.location == id || (room != nullptr && room->id == id);
+        if (!truth().location(id) && !(room != nullptr && room->id == id)) here = false;
+        bool counted = here && (!frame.person || ((frame.person->pose.empty() || same_name(frame.person->pose, person.pose)) &&
+                                                  (frame.person->gesture.empty() || same_name(frame.person->gesture, person.gesture)) &&
+                                                  (!frame.person->clothing || wears(person, *frame.person->clothing))));
+        count += counted ? 1 : 0;
+        if (counted) name_person(person.id);
+      }
+    } else {
+      if (ensure_object(frame.object, frame.category, place, false).empty()) return "nothing to count can be put on the " + place;
+      for (const auto& object : truth().semantic().objects) {
+        if (object_matches(object, frame.object, frame.category) && at_place(object, place)) {
+          ++count;
+          name_object(object.id);
+        }
+      }
+    }
+    auto& check = add_check(CheckKind::said_to, frame, "the true count (" + std::to_string(count) + ") to the operator");
+    check.phrases = {count == 1 ? "there is 1" : "there are " + std::to_string(count)};
+    check.person.id = "operator";
+    return {};
+  }
+
+  std::string set_up_describe(const Frame& frame) {
+    auto place = frame.at.empty() ? current_place_ : frame.at;
+    auto location = placeable_location_at(place);
+    if (location.empty()) return "no place '" + place + "' to look at";
+    close_place(place_id(place));
+    if (ensure_object(frame.object, frame.category, place, false).empty()) return "nothing to compare can be put on the " + place;
+    auto property = normalize_name(frame.property);
+    bool largest = property == "biggest" || property == "largest" || property == "heaviest";
+    auto measure = [&](const Object& object) -> std::optional<double> {
+      if (property == "heaviest" || property == "lightest") return object.weight;
+      if (!object.size) return std::nullopt;
+      if (property == "thinnest") return object.size->thickness();
+      return object.size->volume();
+    };
+    const Object* best = nullptr;
+    double best_value = 0.0;
+    for (const auto& object : truth().semantic().objects) {
+      if (!at_place(object, place) || !object_matches(object, "", frame.category)) continue;
+      name_object(object.id);
+      auto value = measure(object);
+      if (!value) continue;
+      if (!best || (largest ? *value > best_value : *value < best_value)) {
+        best = &object;
+        best_value = *value;
+      }
+    }
+    if (best == nullptr) return "nothing measurable on the " + place;
+    auto& check = add_check(CheckKind::said_to, frame, "the " + frame.property + " is the " + best->name + ", to the operator");
+    check.phrases = {"is the " + best->name};
+    check.person.id = "operator";
+    return {};
+  }
+
+  std::string set_up_tell_info(const Frame& frame) {
+    if (!frame.about) return "nobody to tell about";
+    auto about = ensure_person(*frame.about);
+    auto* person = truth().person(about);
+    if (person == nullptr) return "the person to tell about could not be placed";
+    if (frame.info == "gesture" && person->gesture.empty()) {
+      static const char* gestures[] = {"waving", "raising_left_arm", "pointing_right"};
+      Person changed = *person;
+      changed.gesture = gestures[random_() % 3];
+      world::UpdateRequest update;
+      update.put(changed);
+      (void)truth().apply(update);
+      person = truth().person(about);
+    }
+    std::string value = frame.info == "name" ? person->name : frame.info == "pose" ? person->pose : person->gesture;
+    if (value.empty()) return "the person has no " + frame.info + " to tell";
+    Someone who = recipient(frame);  // may move people: `person` is not used after this
+    auto& check = add_check(CheckKind::said_to, frame, "the " + frame.info + " (" + readable(value) + ") to " + describe_someone(who));
+    check.phrases = {readable(value)};
+    check.person = who;
+    return {};
+  }
+
+  // No check may hold before the robot moves: a person to be guided somewhere is taken out of
+  // it, an object to be put somewhere is moved away from it. What cannot be undone makes the
+  // command trivial (left out of the rates).
+  void undo_what_holds_already() {
+    for (const auto& check : scenario_.checks) {
+      if (!holds_before_the_run(check, truth(), scenario_.start_pose, options_.reach)) continue;
+      if (check.kind == CheckKind::object_on_place) (void)move_object_elsewhere(check.object_id, check.place_id);
+      // A person the command says is somewhere stays there ("from the cabinet to ...").
+      if ((check.kind == CheckKind::person_taken_to || check.kind == CheckKind::person_followed) &&
+          check.person.at_place_id.empty()) {
+        (void)move_person_elsewhere(check.person.id, check.place_id);
+      }
+      if (holds_before_the_run(check, truth(), scenario_.start_pose, options_.reach)) {
+        scenario_.trivial = true;
+        scenario_.trivial_because = check.what + " holds before the robot moves";
+        return;
+      }
+    }
+  }
+
+  bool move_object_elsewhere(const std::string& object_id, const std::string& place) {
+    std::vector<std::string> options;
+    for (const auto& location : truth().semantic().locations) {
+      if (!location.placeable || location.id == place) continue;
+      const auto* room = truth().room_of(location.id);
+      if (truth().room(place) != nullptr && room != nullptr && room->id == place) continue;
+      options.push_back(location.id);
+    }
+    if (options.empty()) return false;
+    auto chosen = options[random_() % options.size()];
+    world::UpdateRequest update;
+    update.move_object(object_id, {chosen, world::Relation::on, truth().position_of(chosen)});
+    return truth().apply(update).applied;
+  }
+
+  bool move_person_elsewhere(const std::string& person_id, const std::string& place) {
+    const auto* target_room = truth().room(place) ? truth().room(place) : truth().room_of(place);
+    for (const auto& room : truth().semantic().rooms) {
+      if (target_room != nullptr && room.id == target_room->id) continue;
+      Point2 spot = free_spot_near(truth().position_of(room.id).value_or(Point2{}), room.id, 4.0);
+      if (!truth().is_free(world::Pose2D{spot.x, spot.y, 0.0}, 0.3)) continue;
+      world::UpdateRequest update;
+      update.move_person(person_id, {spot.x, spot.y, 0.0}, "");
+      return truth().apply(update).applied;
+    }
+    return false;
+  }
+
+  const RefereeOptions& options_;
+  std::mt19937_64 random_;
+  Scenario scenario_;
+  std::size_t frame_ = 0;
+  std::vector<std::string> name_pool_;
+  std::vector<PersonSlot> people_;
+  PersonSlot current_person_;
+  bool front_person_ = false;  // the latest person is whoever stood before the robot
+  std::string current_place_;
+  std::string start_room_;
+  std::string it_;
+  Frame it_frame_;
+  std::string holding_;
+  Frame holding_frame_;
+  int added_ = 0;
+};
+
+}  // namespace
+
+Scenario set_up_scenario(const world::World& map, const std::vector<language::Frame>& frames, const RefereeOptions& options) {
+  return ScenarioBuilder(map, options).build(frames);
+}
+
+}  // namespace errand::referee

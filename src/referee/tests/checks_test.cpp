@@ -1,0 +1,214 @@
+// Each check of the referee says "yes" to the right outcome and "no" to the wrong ones: the
+// wrong object, the wrong person, the wrong place, the wrong count, said to the wrong person
+// or to nobody, nothing done. The records are made by hand on the simulator's test home.
+#include <gtest/gtest.h>
+
+#include "../../sim/tests/test_home.hpp"
+#include "errand/referee/checks.hpp"
+
+namespace errand::referee {
+namespace {
+
+using sim::testing::home_world;
+
+struct Fixture : ::testing::Test {
+  world::World before = home_world();
+  world::World after = home_world();
+  RunRecord record;
+  std::map<std::string, std::string> holders;
+
+  void SetUp() override {
+    record.before = &before;
+    record.after = &after;
+    record.reach = 1.2;
+    record.final_pose = {3.5, 2.5, 0.0};
+    record.holder = [this](const std::string& id) {
+      auto found = holders.find(id);
+      return found == holders.end() ? std::string() : found->second;
+    };
+  }
+
+  sim::SkillRecord& run(const std::string& type, world::Pose2D end, bool succeeded = true) {
+    sim::SkillRecord skill;
+    skill.info.type = type;
+    skill.started = static_cast<double>(record.skills.size()) * 10.0;
+    skill.ended = skill.started + 5.0;
+    skill.start_pose = record.final_pose;
+    skill.end_pose = end;
+    skill.succeeded = succeeded;
+    for (const auto& person : after.semantic().people) skill.people.emplace_back(person.id, person.position);
+    record.skills.push_back(skill);
+    record.final_pose = end;
+    return record.skills.back();
+  }
+
+  void say(const std::string& text, const std::string& to, double time = 50.0) {
+    record.speech.push_back({time, text, to, to.empty() ? 0.0 : 1.0});
+  }
+
+  Check check(CheckKind kind) {
+    Check made;
+    made.kind = kind;
+    made.what = "it";
+    return made;
+  }
+};
+
+TEST_F(Fixture, NavigateIsDoneOnlyWhereTheRobotReallyStood) {
+  auto inside_bedroom = check(CheckKind::reached_place);
+  inside_bedroom.place_id = "bedroom";
+  EXPECT_FALSE(judge_check(inside_bedroom, record, 0.0).done) << "nothing done";
+  run("navigate", {3.0, 6.0, 0.0});
+  EXPECT_TRUE(judge_check(inside_bedroom, record, 0.0).done);
+  auto living_room = inside_bedroom;
+  living_room.place_id = "living_room";
+  EXPECT_FALSE(judge_check(living_room, record, 0.0).done) << "the wrong room";
+  auto at_cabinet = check(CheckKind::reached_place);
+  at_cabinet.place_id = "cabinet";
+  EXPECT_FALSE(judge_check(at_cabinet, record, 0.0).done) << "far from the location";
+  run("navigate", {8.5, 1.5, 0.0});
+  EXPECT_TRUE(judge_check(at_cabinet, record, 0.0).done);
+  EXPECT_FALSE(judge_check(inside_bedroom, record, 100.0).done) << "only what happened after the frames before counts";
+}
+
+TEST_F(Fixture, FindObjectNeedsTheRightObjectReallyThere) {
+  auto coke_on_table = check(CheckKind::object_found);
+  coke_on_table.object_name = "coke";
+  coke_on_table.place_id = "table";
+  run("find_object", {2.5, 1.5, 0.0}).results = {{"object_id", "milk"}};
+  EXPECT_FALSE(judge_check(coke_on_table, record, 0.0).done) << "the wrong object";
+  run("find_object", {2.5, 1.5, 0.0}).results = {{"object_id", "phantom_1"}};
+  EXPECT_FALSE(judge_check(coke_on_table, record, 0.0).done) << "something that is not there";
+  run("find_object", {2.5, 1.5, 0.0}, false).results = {{"object_id", "coke"}};
+  EXPECT_FALSE(judge_check(coke_on_table, record, 0.0).done) << "a run that failed reports nothing";
+  auto coke_on_cabinet = coke_on_table;
+  coke_on_cabinet.place_id = "cabinet";
+  run("find_object", {2.5, 1.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_TRUE(judge_check(coke_on_table, record, 0.0).done);
+  EXPECT_FALSE(judge_check(coke_on_cabinet, record, 0.0).done) << "the right object at the wrong place";
+  auto a_drink = check(CheckKind::object_found);
+  a_drink.object_category = "drink";
+  EXPECT_TRUE(judge_check(a_drink, record, 0.0).done);
+  auto a_cleaning_supply = check(CheckKind::object_found);
+  a_cleaning_supply.object_category = "cleaning_supply";
+  EXPECT_FALSE(judge_check(a_cleaning_supply, record, 0.0).done) << "the wrong category";
+}
+
+TEST_F(Fixture, DeliverNeedsTheRightPersonToHoldTheRightObject) {
+  auto coke_to_jane = check(CheckKind::object_with_person);
+  coke_to_jane.object_id = "coke";
+  coke_to_jane.object_name = "coke";
+  coke_to_jane.person.id = "jane";
+  EXPECT_FALSE(judge_check(coke_to_jane, record, 0.0).done) << "nothing done";
+  holders["coke"] = "robot";
+  EXPECT_FALSE(judge_check(coke_to_jane, record, 0.0).done) << "still in the robot's hand";
+  holders["coke"] = "bob";
+  EXPECT_FALSE(judge_check(coke_to_jane, record, 0.0).done) << "the wrong person";
+  holders.clear();
+  holders["milk"] = "jane";
+  EXPECT_FALSE(judge_check(coke_to_jane, record, 0.0).done) << "the wrong object";
+  holders["coke"] = "jane";
+  EXPECT_TRUE(judge_check(coke_to_jane, record, 0.0).done);
+}
+
+TEST_F(Fixture, PlaceNeedsAnObjectTheRobotMovedAtThePlace) {
+  auto sponge_on_table = check(CheckKind::object_on_place);
+  sponge_on_table.object_id = "sponge";
+  sponge_on_table.object_name = "sponge";
+  sponge_on_table.place_id = "table";
+  EXPECT_FALSE(judge_check(sponge_on_table, record, 0.0).done) << "nothing done";
+  (void)after.apply(world::UpdateRequest().move_object("sponge", {"shelf", world::Relation::in, std::nullopt}));
+  EXPECT_FALSE(judge_check(sponge_on_table, record, 0.0).done) << "the wrong place";
+  auto a_drink_on_table = check(CheckKind::object_on_place);
+  a_drink_on_table.object_id = "sponge";
+  a_drink_on_table.object_category = "drink";
+  a_drink_on_table.place_id = "table";
+  EXPECT_FALSE(judge_check(a_drink_on_table, record, 0.0).done) << "drinks that stood there already prove nothing";
+  (void)after.apply(world::UpdateRequest().move_object("sponge", {"table", world::Relation::on, std::nullopt}));
+  EXPECT_TRUE(judge_check(sponge_on_table, record, 0.0).done);
+}
+
+TEST_F(Fixture, FindPersonNeedsTheRobotBesideAndFacingThePersonDescribed) {
+  auto jane = check(CheckKind::person_met);
+  jane.person.id = "jane";
+  jane.person.fits = language::PersonRef{};
+  jane.person.fits->name = "Jane";
+  run("find_person", {3.0, 2.5, 0.0}).results = {{"person_id", "jane"}};
+  EXPECT_FALSE(judge_check(jane, record, 0.0).done) << "too far away";
+  run("find_person", {6.2, 2.5, 3.14}).results = {{"person_id", "jane"}};
+  EXPECT_FALSE(judge_check(jane, record, 0.0).done) << "beside her but facing away";
+  run("find_person", {2.0, 5.2, 1.57}).results = {{"person_id", "bob"}};
+  EXPECT_FALSE(judge_check(jane, record, 0.0).done) << "the wrong person";
+  run("find_person", {6.2, 2.5, 0.0}).results = {{"person_id", "jane"}};
+  EXPECT_TRUE(judge_check(jane, record, 0.0).done);
+}
+
+TEST_F(Fixture, SpokenChecksNeedTheTrueContentSaidToThePersonMeant) {
+  auto count_to_me = check(CheckKind::said_to);
+  count_to_me.phrases = {"there are 2"};
+  count_to_me.person.id = "operator";
+  EXPECT_FALSE(judge_check(count_to_me, record, 0.0).done) << "nothing said";
+  say("There are 3 drinks on the table.", "operator");
+  EXPECT_FALSE(judge_check(count_to_me, record, 0.0).done) << "the wrong count";
+  say("There are 2 drinks on the table.", "");
+  EXPECT_FALSE(judge_check(count_to_me, record, 0.0).done) << "said to nobody";
+  say("There are 2 drinks on the table.", "jane");
+  EXPECT_FALSE(judge_check(count_to_me, record, 0.0).done) << "said to the wrong person";
+  say("There are 2 drinks on the table.", "operator");
+  EXPECT_TRUE(judge_check(count_to_me, record, 0.0).done);
+  EXPECT_FALSE(judge_check(count_to_me, record, 60.0).done) << "said before the frames it follows";
+  auto time_to_jane = check(CheckKind::said_to);
+  time_to_jane.person.id = "jane";
+  time_to_jane.phrases_at = [](double time) { return std::vector<std::string>{time < 60.0 ? "10 00" : "10 01"}; };
+  say("It is 10:00.", "jane", 70.0);
+  EXPECT_FALSE(judge_check(time_to_jane, record, 0.0).done) << "a time that was not true when it was said";
+  say("It is 10:01.", "jane", 75.0);
+  EXPECT_TRUE(judge_check(time_to_jane, record, 0.0).done);
+}
+
+TEST_F(Fixture, GuideNeedsThePersonAtTheDestinationWithTheRobot) {
+  auto bob_to_kitchen = check(CheckKind::person_taken_to);
+  bob_to_kitchen.person.id = "bob";
+  bob_to_kitchen.place_id = "kitchen";
+  run("guide", {2.5, 2.0, 0.0});
+  EXPECT_FALSE(judge_check(bob_to_kitchen, record, 0.0).done) << "Bob stayed in the bedroom";
+  (void)after.apply(world::UpdateRequest().move_person("bob", {3.0, 2.0, 0.0}));
+  run("guide", {8.0, 2.0, 0.0});
+  EXPECT_FALSE(judge_check(bob_to_kitchen, record, 0.0).done) << "the robot left him";
+  run("guide", {2.5, 2.0, 0.0});
+  EXPECT_TRUE(judge_check(bob_to_kitchen, record, 0.0).done);
+  auto bob_to_living_room = bob_to_kitchen;
+  bob_to_living_room.place_id = "living_room";
+  EXPECT_FALSE(judge_check(bob_to_living_room, record, 0.0).done) << "the wrong place";
+}
+
+TEST_F(Fixture, HearAndRecognizeNeedWhatWasReallySaidAndWhoWasReallyThere) {
+  auto next_task = check(CheckKind::heard);
+  next_task.heard_text = "next task";
+  run("hear", record.final_pose).results = {{"heard", "next"}};
+  EXPECT_FALSE(judge_check(next_task, record, 0.0).done) << "misheard";
+  run("hear", record.final_pose).results = {{"heard", "next task"}};
+  EXPECT_TRUE(judge_check(next_task, record, 0.0).done);
+  auto recognize_jane = check(CheckKind::recognized);
+  recognize_jane.person.id = "jane";
+  run("recognize", record.final_pose).results = {{"person_id", "bob"}};
+  EXPECT_FALSE(judge_check(recognize_jane, record, 0.0).done) << "the wrong person";
+  run("recognize", record.final_pose).results = {{"person_id", "jane"}};
+  EXPECT_TRUE(judge_check(recognize_jane, record, 0.0).done);
+}
+
+TEST_F(Fixture, WhatHoldsBeforeTheRunIsFound) {
+  auto coke_on_table = check(CheckKind::object_on_place);
+  coke_on_table.object_id = "coke";
+  coke_on_table.place_id = "table";
+  EXPECT_TRUE(holds_before_the_run(coke_on_table, before, {3.5, 2.5, 0.0}, 1.2));
+  coke_on_table.place_id = "cabinet";
+  EXPECT_FALSE(holds_before_the_run(coke_on_table, before, {3.5, 2.5, 0.0}, 1.2));
+  auto kitchen = check(CheckKind::reached_place);
+  kitchen.place_id = "kitchen";
+  EXPECT_TRUE(holds_before_the_run(kitchen, before, {3.5, 2.5, 0.0}, 1.2));
+  EXPECT_FALSE(holds_before_the_run(kitchen, before, {7.5, 2.5, 0.0}, 1.2));
+}
+
+}  // namespace
+}  // namespace errand::referee

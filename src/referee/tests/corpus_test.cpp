@@ -1,0 +1,116 @@
+// The referee on real commands: lines of the GPSR dev corpus (Incheon 2026) carried out by the
+// simulated robot on its own parse. Unchanged, they are solved; with their expected frames
+// changed in one slot (the text still says the original), they must be judged failed, and the
+// outcome checks alone must catch nearly all of them, not only the comparison of the parse.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "errand/language/language_file.hpp"
+#include "errand/language/parser.hpp"
+#include "errand/language/world_vocabulary.hpp"
+#include "errand/planner/config.hpp"
+#include "errand/planner/frame_json.hpp"
+#include "errand/referee/evaluation.hpp"
+#include "errand/referee/mutate.hpp"
+#include "errand/world/world_folder.hpp"
+
+namespace errand::referee {
+namespace {
+
+struct Line {
+  std::string text;
+  std::vector<language::Frame> expected;
+};
+
+// Every `step`-th line of the dev corpus, so every command kind is among them.
+std::vector<Line> sample_of_dev_corpus(std::size_t step) {
+  std::ifstream in(std::string(ERRAND_SOURCE_DIR) + "/data/corpora/gpsr-incheon2026-dev.jsonl");
+  std::vector<Line> lines;
+  std::string text;
+  for (std::size_t number = 0; std::getline(in, text); ++number) {
+    if (number % step != 0) continue;
+    auto entry = nlohmann::json::parse(text);
+    lines.push_back({entry["text"], planner::frames_from_json(entry["expected"])});
+  }
+  return lines;
+}
+
+struct Corpus : ::testing::Test {
+  static void SetUpTestSuite() {
+    folder_ = std::string(ERRAND_SOURCE_DIR) + "/data/worlds/incheon2026";
+    loaded_ = new world::LoadedWorld(world::load_world(folder_));
+    parser_ = new language::Parser(language::vocabulary_for_world(folder_),
+                                   language::load_language_file(language::default_language_file()));
+  }
+  static void TearDownTestSuite() {
+    delete parser_;
+    delete loaded_;
+  }
+
+  Bench bench(bool scramble) const {
+    Bench made;
+    made.map = &loaded_->world;
+    made.knowledge = loaded_->knowledge;
+    made.sim = sim::default_sim_options("none");
+    made.planner = planner::default_planner_config();
+    made.scramble = scramble;
+    return made;
+  }
+
+  static inline std::filesystem::path folder_;
+  static inline world::LoadedWorld* loaded_ = nullptr;
+  static inline language::Parser* parser_ = nullptr;
+};
+
+TEST_F(Corpus, UnchangedCommandsAreSolved) {
+  auto lines = sample_of_dev_corpus(25);
+  std::size_t solved = 0, judged = 0;
+  std::vector<std::string> failures;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    auto parsed = parser_->parse(lines[i].text);
+    ASSERT_TRUE(parsed.ok) << lines[i].text;
+    auto refereed = referee_command(bench(false), lines[i].expected, parsed.steps, i + 1);
+    if (!refereed.verdict) continue;  // trivial
+    ++judged;
+    if (refereed.verdict->solved) ++solved;
+    else failures.push_back(lines[i].text + ": " + refereed.verdict->reason);
+  }
+  ASSERT_GT(judged, 70u);
+  EXPECT_GE(static_cast<double>(solved), 0.97 * static_cast<double>(judged)) << ::testing::PrintToString(failures);
+}
+
+TEST_F(Corpus, ACommandMeantOtherwiseIsJudgedFailed) {
+  auto lines = sample_of_dev_corpus(25);
+  std::mt19937_64 random(11);
+  std::size_t mutated = 0, failed = 0, outcome_caught = 0;
+  std::vector<std::string> passed;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    auto mutation = mutate_one_slot(lines[i].expected, loaded_->world, random);
+    if (!mutation) continue;
+    auto parsed = parser_->parse(lines[i].text);
+    auto refereed = referee_command(bench(false), mutation->frames, parsed.steps, i + 1);
+    if (!refereed.verdict) continue;
+    ++mutated;
+    failed += refereed.verdict->solved ? 0 : 1;
+    EXPECT_EQ(refereed.verdict->cause.rfind("misunderstood: ", 0), 0u) << refereed.verdict->cause;
+    if (!refereed.verdict->checks_passed) ++outcome_caught;
+    else passed.push_back(lines[i].text + " [" + mutation->slot + " " + mutation->from + " -> " + mutation->to + "]");
+  }
+  ASSERT_GT(mutated, 60u);
+  EXPECT_EQ(failed, mutated);
+  // The checks themselves, without comparing the parse, catch nearly every misunderstanding.
+  EXPECT_GE(static_cast<double>(outcome_caught), 0.9 * static_cast<double>(mutated)) << ::testing::PrintToString(passed);
+}
+
+TEST(Misunderstanding, NamesTheSlotThatDiffers) {
+  auto meant = planner::frames_from_json(nlohmann::json::parse(R"([{"task": "grab", "object": "pepsi", "from": "cabinet"}])"));
+  auto understood = planner::frames_from_json(nlohmann::json::parse(R"([{"task": "grab", "object": "coke", "from": "cabinet"}])"));
+  EXPECT_EQ(misunderstood_slot(meant, understood), "object");
+  EXPECT_EQ(misunderstood_slot(meant, meant), std::nullopt);
+  EXPECT_EQ(misunderstood_slot(meant, {}), "steps");
+}
+
+}  // namespace
+}  // namespace errand::referee

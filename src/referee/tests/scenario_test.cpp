@@ -1,0 +1,120 @@
+// The referee's set-up: what a command names is made true in the ground truth, nothing it asks
+// for holds before the robot moves, and the rest of the home is scrambled away from the map.
+#include <gtest/gtest.h>
+
+#include "../../sim/tests/test_home.hpp"
+#include "errand/planner/frame_json.hpp"
+#include "errand/referee/scenario.hpp"
+#include "errand/referee/scramble.hpp"
+
+namespace errand::referee {
+namespace {
+
+using language::Frame;
+using sim::testing::home_world;
+
+// Frames as the spec writes them.
+std::vector<Frame> frames_of(const char* json) { return planner::frames_from_json(nlohmann::json::parse(json)); }
+
+RefereeOptions quiet(bool scramble = false, std::uint64_t seed = 3) {
+  RefereeOptions options;
+  options.seed = seed;
+  options.scramble = scramble;
+  options.sim.answers["what is the capital of korea"] = "Seoul";
+  return options;
+}
+
+TEST(Scenario, PutsWhatTheCommandNamesWhereItSays) {
+  auto map = home_world();
+  auto frames = frames_of(R"([{"task": "grab", "object": "sponge", "from": "table"},
+                              {"task": "deliver", "object": "sponge", "to": "me"}])");
+  auto scenario = set_up_scenario(map, frames, quiet());
+  ASSERT_TRUE(scenario.problem.empty()) << scenario.problem;
+  EXPECT_EQ(scenario.truth.object("sponge")->placement.location, "table");
+  EXPECT_EQ(map.object("sponge")->placement.location, "cabinet") << "the robot's map stays as annotated";
+  ASSERT_EQ(scenario.checks.size(), 2u);
+  EXPECT_EQ(scenario.checks[0].kind, CheckKind::object_taken);
+  EXPECT_EQ(scenario.checks[1].kind, CheckKind::object_with_person);
+  EXPECT_EQ(scenario.checks[1].person.id, "operator");
+}
+
+TEST(Scenario, TheRobotDoesNotStartWhereItIsSent) {
+  auto map = home_world();
+  for (const char* room : {"kitchen", "living room", "bedroom"}) {
+    auto scenario = set_up_scenario(map, frames_of(("[{\"task\": \"navigate\", \"to\": \"" + std::string(room) + "\"}]").c_str()), quiet());
+    ASSERT_FALSE(scenario.trivial) << room;
+    const auto* start = scenario.truth.room_at(scenario.start_pose.position());
+    ASSERT_NE(start, nullptr);
+    EXPECT_NE(start->name, room);
+  }
+}
+
+TEST(Scenario, APersonToBeGuidedIsNotAlreadyThere) {
+  auto map = home_world();
+  // Bob sits in the bedroom; guiding him to the bedroom must start elsewhere.
+  auto scenario = set_up_scenario(map, frames_of(R"([{"task": "guide", "person": {"name": "Bob"}, "to": "bedroom"}])"), quiet());
+  ASSERT_TRUE(scenario.problem.empty()) << scenario.problem;
+  EXPECT_FALSE(scenario.trivial);
+  const auto* bob = scenario.truth.person("bob");
+  ASSERT_NE(bob, nullptr);
+  EXPECT_NE(scenario.truth.room_at(bob->position.position())->id, "bedroom");
+}
+
+TEST(Scenario, ACommandThatCannotBeMadeToMatterIsTrivial) {
+  auto map = home_world();
+  auto frames = frames_of(R"([{"task": "guide", "person": {"name": "Bob", "at": "bedroom"}, "from": "bedroom", "to": "bedroom"}])");
+  auto scenario = set_up_scenario(map, frames, quiet());
+  // Bob must stand in the bedroom and be taken to it: whatever the referee does, it holds.
+  EXPECT_TRUE(scenario.trivial || scenario.truth.room_at(scenario.truth.person("bob")->position.position())->id != "bedroom");
+}
+
+TEST(Scenario, AnAnswerIsAskedAndItsTrueAnswerChecked) {
+  auto map = home_world();
+  auto scenario = set_up_scenario(map, frames_of(R"([{"task": "answer", "kind": "question", "person": {"name": "Jane"}}])"), quiet());
+  ASSERT_EQ(scenario.heard.size(), 1u);
+  EXPECT_EQ(scenario.heard.front(), "what is the capital of korea");
+  ASSERT_EQ(scenario.checks.size(), 1u);
+  EXPECT_EQ(scenario.checks[0].phrases, std::vector<std::string>{"Seoul"});
+  EXPECT_EQ(scenario.checks[0].person.id, "jane");
+}
+
+TEST(Scenario, AFrameWithoutCheckSaysWhy) {
+  auto map = home_world();
+  auto scenario = set_up_scenario(map, frames_of(R"([{"task": "deliver", "object": "coke", "to": "table"}])"), quiet());
+  ASSERT_EQ(scenario.unchecked.size(), 1u);
+  EXPECT_NE(scenario.unchecked[0].find("nothing was taken"), std::string::npos);
+}
+
+TEST(Scramble, MovesWhatTheCommandDoesNotNameAndKeepsWhatItDoes) {
+  auto map = home_world();
+  auto frames = frames_of(R"([{"task": "grab", "object": "coke", "from": "table"}])");
+  int moved_or_gone = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    auto scenario = set_up_scenario(map, frames, quiet(true, seed));
+    ASSERT_NE(scenario.truth.object("coke"), nullptr);
+    EXPECT_EQ(scenario.truth.object("coke")->placement.location, "table") << "seed " << seed;
+    const auto* milk = scenario.truth.object("milk");
+    const auto* sponge = scenario.truth.object("sponge");
+    moved_or_gone += (milk == nullptr || milk->placement.location != "table") + (sponge == nullptr || sponge->placement.location != "cabinet");
+    EXPECT_NE(scenario.truth.person("jane"), nullptr);
+  }
+  EXPECT_GT(moved_or_gone, 5) << "the map must go stale";
+  EXPECT_LT(moved_or_gone, 40) << "not everything moves";
+}
+
+TEST(Scramble, PutsNothingOnAPlaceWhoseContentsAreCounted) {
+  auto map = home_world();
+  auto frames = frames_of(R"([{"task": "count", "what": "objects", "category": "drink", "at": "table"}])");
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    auto scenario = set_up_scenario(map, frames, quiet(true, seed));
+    ASSERT_EQ(scenario.checks.size(), 1u);
+    std::size_t drinks = 0;
+    for (const auto& object : scenario.truth.semantic().objects) {
+      drinks += object.placement.location == "table" && scenario.truth.category_matches(object.category, "drink");
+    }
+    EXPECT_EQ(scenario.checks[0].phrases.front(), drinks == 1 ? "there is 1" : "there are " + std::to_string(drinks));
+  }
+}
+
+}  // namespace
+}  // namespace errand::referee
