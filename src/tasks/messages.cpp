@@ -14,6 +14,14 @@ const TaskType& request_type(const TaskRequest& request) {
       request);
 }
 
+std::optional<Reason> parse_reason(std::string_view wire) {
+  for (int code = 0; code <= static_cast<int>(Reason::internal_error); ++code) {
+    const auto reason = static_cast<Reason>(code);
+    if (to_string(reason) == wire) return reason;
+  }
+  return std::nullopt;
+}
+
 std::string_view to_string(Status status) {
   switch (status) {
     case Status::NOT_STARTED: return "NOT_STARTED";

@@ -7,7 +7,7 @@ namespace errand::tasks {
 SkillServer::SkillServer(const TaskRegistry& registry, const TaskConfig& config) {
   for (const auto& type : registry.types()) {
     auto task = registry.create(type);
-    task->configure(type, config.timeout_for(type));
+    task->configure(registry.declaration(type), config.timeout_for(type));
     (void)task->take_changed();
     tasks_.push_back(std::move(task));
   }
@@ -17,6 +17,12 @@ std::vector<TaskType> SkillServer::served_types() const {
   std::vector<TaskType> types;
   for (const auto& task : tasks_) types.push_back(task->type());
   return types;
+}
+
+std::vector<TaskDeclaration> SkillServer::served_tasks() const {
+  std::vector<TaskDeclaration> served;
+  for (const auto& task : tasks_) served.push_back(task->declaration());
+  return served;
 }
 
 bool SkillServer::serves(std::string_view type) const {
@@ -56,7 +62,7 @@ void SkillServer::handle(const TaskRequest& request) {
       TaskStatus refused = target->status();
       refused.request_id = start->request_id;
       refused.status = Status::ERROR;
-      refused.reason = std::string(reason::busy);
+      refused.reason = Reason::busy;
       refused.info = "the " + type + " task is still working on request " +
                      std::to_string(target->status().request_id);
       refused.results.clear();
@@ -71,7 +77,7 @@ void SkillServer::handle(const TaskRequest& request) {
       TaskStatus refused = target->status();
       refused.request_id = restart->request_id;
       refused.status = Status::ERROR;
-      refused.reason = std::string(reason::nothing_to_restart);
+      refused.reason = Reason::nothing_to_restart;
       refused.info = "the " + type + " task has never been started";
       publish_changes();
       publish(refused);
@@ -104,7 +110,7 @@ TaskStatus SkillServer::status_of(std::string_view type) const {
   unknown.type = TaskType(type);
   unknown.status = Status::ERROR;
   unknown.state = State::ERROR;
-  unknown.reason = std::string(reason::unknown_task);
+  unknown.reason = Reason::unknown_task;
   return finish(unknown);
 }
 
@@ -134,7 +140,7 @@ void SkillServer::answer_unknown(std::uint64_t request_id, const TaskType& type,
   unknown.type = type;
   unknown.status = Status::ERROR;
   unknown.state = State::ERROR;
-  unknown.reason = std::string(reason::unknown_task);
+  unknown.reason = Reason::unknown_task;
   unknown.info = std::string(what) + " '" + type + "'";
   publish(std::move(unknown));
 }

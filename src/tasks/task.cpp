@@ -8,26 +8,20 @@
 namespace errand::tasks {
 namespace {
 
-// A request's own "timeout" parameter, when it is a number of seconds.
+// A request's own "timeout" parameter (checked against the declaration before a run starts).
 std::optional<double> requested_timeout(const TaskInfo& info) {
   const std::string* text = find_parameter(info.parameters, "timeout");
   if (!text) return std::nullopt;
-  try {
-    std::size_t used = 0;
-    double seconds = std::stod(*text, &used);
-    if (used != text->size() || !std::isfinite(seconds)) return std::nullopt;
-    return seconds;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  auto seconds = parse_number("timeout", *text);
+  return seconds ? std::optional<double>(*seconds) : std::nullopt;
 }
 
-bool is_true(const std::string& text) { return text == "true" || text == "1" || text == "yes"; }
+bool is_true(const std::string* text) { return text && parse_boolean("hold_finished", *text).value_or(false); }
 
 }  // namespace
 
-void Task::configure(TaskType type, double timeout_seconds) {
-  type_ = std::move(type);
+void Task::configure(TaskDeclaration declaration, double timeout_seconds) {
+  declaration_ = std::move(declaration);
   configured_timeout_ = timeout_seconds;
   timeout_ = timeout_seconds;
 }
@@ -60,7 +54,7 @@ void Task::stop(const StopTask& request, double now) {
   if (!addressed) return;  // a stale stop for an earlier run
   switch (state_) {
     case State::PERFORMING_TASK:
-      end_run(reason::stopped, "stopped on request", now);
+      end_run(Reason::stopped, "stopped on request", now);
       enter_cleanup(now);
       break;
     case State::FINISHED:
@@ -82,7 +76,7 @@ bool Task::restart(const RestartTask& request, double now) {
       begin(again, now);
       break;
     case State::PERFORMING_TASK:
-      end_run(reason::stopped, "restarted on request", now);
+      end_run(Reason::stopped, "restarted on request", now);
       pending_ = again;
       enter_cleanup(now);
       break;
@@ -102,7 +96,7 @@ void Task::update(double now) {
   if (state_ == State::PERFORMING_TASK) {
     run_hook_safely(now, false);
     if (state_ == State::PERFORMING_TASK && timeout_ > 0.0 && now - started_at_ >= timeout_) {
-      end_run(reason::timeout, "no outcome within " + std::to_string(static_cast<long>(timeout_)) +
+      end_run(Reason::timeout, "no outcome within " + std::to_string(static_cast<long>(timeout_)) +
                                    " s",
               now);
       state_ = State::ERROR;
@@ -115,7 +109,7 @@ void Task::update(double now) {
 TaskStatus Task::status() const {
   TaskStatus status;
   status.request_id = request_.request_id;
-  status.type = type_;
+  status.type = declaration_.type;
   status.status = status_;
   status.state = state_;
   status.info = info_;
@@ -135,7 +129,7 @@ void Task::succeed(std::string info) {
   if (state_ != State::PERFORMING_TASK) return;
   status_ = Status::SUCCESS;
   info_ = std::move(info);
-  reason_.clear();
+  reason_ = Reason::none;
   progress_ = 1.0;
   mark_changed();
   if (hold_finished_) {
@@ -147,7 +141,7 @@ void Task::succeed(std::string info) {
   }
 }
 
-void Task::fail(std::string_view why, std::string info) {
+void Task::fail(Reason why, std::string info) {
   if (state_ != State::PERFORMING_TASK) return;
   end_run(why, std::move(info), last_now_);
   state_ = State::ERROR;
@@ -185,8 +179,28 @@ void Task::clear_results() {
   }
 }
 
-std::string Task::parameter(std::string_view key, std::string_view fallback) const {
-  return parameter_or(request_.info.parameters, key, fallback);
+const ParameterDeclaration& Task::declared(std::string_view name) const {
+  const ParameterDeclaration* declaration = declaration_.find(name);
+  if (!declaration) {
+    throw Misuse("the " + declaration_.type + " task reads parameter '" + std::string(name) +
+                           "' without declaring it in provided_parameters()");
+  }
+  return *declaration;
+}
+
+expected<std::string, Refusal> Task::parameter_text(std::string_view name) const {
+  const ParameterDeclaration& declaration = declared(name);
+  if (const std::string* value = find_parameter(request_.info.parameters, name)) return *value;
+  if (declaration.required || (declaration.default_value.empty() && declaration.type != ParameterType::text)) {
+    return refuse(Reason::bad_request, "the " + declaration_.type + " task needs parameter '" + std::string(name) +
+                                           "' (" + declaration.description + ")");
+  }
+  return declaration.default_value;
+}
+
+std::string Task::parameter(std::string_view name, std::string_view fallback) const {
+  (void)declared(name);
+  return parameter_or(request_.info.parameters, name, fallback);
 }
 
 void Task::begin(const StartTask& request, double now) {
@@ -196,21 +210,26 @@ void Task::begin(const StartTask& request, double now) {
   state_ = State::PERFORMING_TASK;
   status_ = Status::RUNNING;
   info_.clear();
-  reason_.clear();
+  reason_ = Reason::none;
   progress_ = 0.0;
   results_.clear();
   started_at_ = now;
   last_now_ = now;
   timeout_ = requested_timeout(request.info).value_or(configured_timeout_);
-  hold_finished_ = is_true(parameter_or(request.info.parameters, "hold_finished"));
+  hold_finished_ = is_true(find_parameter(request.info.parameters, "hold_finished"));
   mark_changed();
+  if (auto fits = check_request(declaration_, request.info); !fits) {
+    end_run(fits.error().reason, fits.error().info, now);
+    state_ = State::ERROR;
+    return;
+  }
   run_hook_safely(now, true);
 }
 
 // Ends a run that did not succeed: actuators are halted first, then the outcome is recorded.
-void Task::end_run(std::string_view why, std::string info, double now) {
+void Task::end_run(Reason why, std::string info, double now) {
   status_ = Status::ERROR;
-  reason_ = std::string(why);
+  reason_ = why;
   info_ = std::move(info);
   mark_changed();
   try {
@@ -251,9 +270,11 @@ void Task::run_hook_safely(double now, bool starting) {
     } else {
       on_update(now);
     }
+  } catch (const Misuse&) {
+    throw;  // a programming error in the task, not a failure of the run: the code must change
   } catch (const std::exception& error) {
     if (state_ == State::PERFORMING_TASK) {
-      end_run(reason::internal_error, std::string("the skill failed: ") + error.what(), now);
+      end_run(Reason::internal_error, std::string("the skill failed: ") + error.what(), now);
       state_ = State::ERROR;
     }
   }

@@ -41,8 +41,8 @@ TEST(TaskRegistry, LvalueArgumentsAreKeptByReference) {
 TEST(TaskRegistry, RefusesDuplicateAndEmptyTypes) {
   TaskRegistry registry;
   registry.add<testing::ScriptedTask>("talk");
-  EXPECT_THROW(registry.add<testing::ScriptedTask>("talk"), std::invalid_argument);
-  EXPECT_THROW(registry.add<testing::ScriptedTask>(""), std::invalid_argument);
+  EXPECT_THROW(registry.add<testing::ScriptedTask>("talk"), Misuse);
+  EXPECT_THROW(registry.add<testing::ScriptedTask>(""), Misuse);
 }
 
 }  // namespace

@@ -42,12 +42,12 @@ TEST_F(Server, UnknownTypeIsAnsweredWithUnknownTask) {
   EXPECT_EQ(statuses[0].request_id, 11u);
   EXPECT_EQ(statuses[0].type, "fly");
   EXPECT_EQ(statuses[0].status, Status::ERROR);
-  EXPECT_EQ(statuses[0].reason, "unknown_task");
+  EXPECT_EQ(statuses[0].reason, Reason::unknown_task);
   server.handle(StopTask{12, "fly"});
   server.handle(CheckTaskStatus{"fly"});
   statuses = server.take_statuses();
   ASSERT_EQ(statuses.size(), 2u);
-  EXPECT_EQ(statuses[1].reason, "unknown_task");
+  EXPECT_EQ(statuses[1].reason, Reason::unknown_task);
 }
 
 TEST_F(Server, StartIsAnsweredAndProgressPublishedUntilSuccess) {
@@ -99,7 +99,7 @@ TEST_F(Server, BusyTaskRefusesASecondStartAndKeepsTheFirst) {
   auto statuses = server.take_statuses();
   ASSERT_EQ(statuses.size(), 1u);
   EXPECT_EQ(statuses[0].request_id, 2u);
-  EXPECT_EQ(statuses[0].reason, "busy");
+  EXPECT_EQ(statuses[0].reason, Reason::busy);
   EXPECT_EQ(server.status_of("navigate").request_id, 1u);
   EXPECT_EQ(server.status_of("navigate").status, Status::RUNNING);
 }
@@ -109,7 +109,7 @@ TEST_F(Server, StopIsAnsweredWithStopped) {
   server.handle(StopTask{1, "navigate"});
   auto statuses = server.take_statuses();
   ASSERT_EQ(statuses.size(), 2u);
-  EXPECT_EQ(statuses[1].reason, "stopped");
+  EXPECT_EQ(statuses[1].reason, Reason::stopped);
   EXPECT_EQ(statuses[1].state, State::READY);
 }
 
@@ -117,7 +117,7 @@ TEST_F(Server, RestartWithoutEarlierRunIsRefused) {
   server.handle(RestartTask{3, "talk"});
   auto statuses = server.take_statuses();
   ASSERT_EQ(statuses.size(), 1u);
-  EXPECT_EQ(statuses[0].reason, "nothing_to_restart");
+  EXPECT_EQ(statuses[0].reason, Reason::nothing_to_restart);
 }
 
 TEST_F(Server, TimeoutFromConfigIsReported) {
@@ -128,7 +128,7 @@ TEST_F(Server, TimeoutFromConfigIsReported) {
   ASSERT_FALSE(statuses.empty());
   EXPECT_EQ(statuses.back().status, Status::ERROR);
   EXPECT_EQ(statuses.back().state, State::ERROR);
-  EXPECT_EQ(statuses.back().reason, "timeout");
+  EXPECT_EQ(statuses.back().reason, Reason::timeout);
 }
 
 TEST_F(Server, DecoratorFillsRobotState) {

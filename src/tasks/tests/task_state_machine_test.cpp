@@ -10,7 +10,7 @@ using testing::start_request;
 
 class StateMachine : public ::testing::Test {
  protected:
-  StateMachine() { task.configure("scripted", 10.0); }
+  StateMachine() { task.configure(TaskDeclaration{"scripted", ScriptedTask::provided_parameters()}, 10.0); }
   ScriptedTask task{1.0};
 };
 
@@ -47,7 +47,7 @@ TEST_F(StateMachine, SuccessInsideStartIsReadyAtOnce) {
 
 TEST_F(StateMachine, CleanupThatTakesStepsStaysCleaningUp) {
   ScriptedTask slow(1.0, 2);
-  slow.configure("slow", 0.0);
+  slow.configure(TaskDeclaration{"slow", ScriptedTask::provided_parameters()}, 0.0);
   ASSERT_TRUE(slow.start(start_request(1, "slow"), 0.0));
   slow.update(1.0);
   EXPECT_EQ(slow.state(), State::CLEANING_UP);
@@ -85,7 +85,7 @@ TEST_F(StateMachine, FailureGoesToErrorWithReasonAndHalts) {
   task.update(1.0);
   EXPECT_EQ(task.state(), State::ERROR);
   EXPECT_EQ(task.outcome(), Status::ERROR);
-  EXPECT_EQ(task.reason(), "grasp_failed");
+  EXPECT_EQ(task.reason(), Reason::grasp_failed);
   EXPECT_EQ(task.aborts, 1);
   EXPECT_FALSE(task.status().info.empty());
 }
@@ -97,7 +97,7 @@ TEST_F(StateMachine, ErrorStaysUntilStopThenReadyKeepingTheReason) {
   EXPECT_EQ(task.state(), State::ERROR);
   task.stop({3, "scripted"}, 6.0);
   EXPECT_EQ(task.state(), State::READY);
-  EXPECT_EQ(task.reason(), "not_found");
+  EXPECT_EQ(task.reason(), Reason::not_found);
   EXPECT_EQ(task.cleanups, 1);
 }
 
@@ -106,7 +106,7 @@ TEST_F(StateMachine, StartWhileInErrorCleansUpAndStarts) {
   task.update(1.0);
   ASSERT_TRUE(task.start(start_request(4, "scripted"), 2.0));
   EXPECT_EQ(task.state(), State::PERFORMING_TASK);
-  EXPECT_EQ(task.reason(), "");
+  EXPECT_EQ(task.reason(), Reason::none);
   task.update(3.0);
   EXPECT_EQ(task.outcome(), Status::SUCCESS);
 }
@@ -117,19 +117,19 @@ TEST_F(StateMachine, TimeoutEndsAFrozenTaskInError) {
   EXPECT_EQ(task.state(), State::PERFORMING_TASK);
   task.update(10.0);
   EXPECT_EQ(task.state(), State::ERROR);
-  EXPECT_EQ(task.reason(), "timeout");
+  EXPECT_EQ(task.reason(), Reason::timeout);
   EXPECT_EQ(task.aborts, 1);
 }
 
 TEST_F(StateMachine, RequestTimeoutParameterOverridesConfig) {
   ASSERT_TRUE(task.start(start_request(5, "scripted", "", {{"freeze", "true"}, {"timeout", "2"}}), 0.0));
   task.update(2.0);
-  EXPECT_EQ(task.reason(), "timeout");
+  EXPECT_EQ(task.reason(), Reason::timeout);
 }
 
 TEST_F(StateMachine, UntimedTaskNeverTimesOut) {
   ScriptedTask untimed;
-  untimed.configure("untimed", 0.0);
+  untimed.configure(TaskDeclaration{"untimed", ScriptedTask::provided_parameters()}, 0.0);
   ASSERT_TRUE(untimed.start(start_request(1, "untimed", "", {{"freeze", "true"}}), 0.0));
   untimed.update(1e6);
   EXPECT_EQ(untimed.state(), State::PERFORMING_TASK);
@@ -141,7 +141,7 @@ TEST_F(StateMachine, StopWhileRunningAbortsCleansUpAndReportsStopped) {
   task.stop({6, "scripted"}, 0.6);
   EXPECT_EQ(task.state(), State::READY);
   EXPECT_EQ(task.outcome(), Status::ERROR);
-  EXPECT_EQ(task.reason(), "stopped");
+  EXPECT_EQ(task.reason(), Reason::stopped);
   EXPECT_EQ(task.aborts, 1);
   EXPECT_EQ(task.cleanups, 1);
   task.update(5.0);
@@ -190,7 +190,7 @@ TEST_F(StateMachine, RestartAfterErrorAndAfterSuccess) {
   EXPECT_EQ(task.state(), State::PERFORMING_TASK);
   EXPECT_EQ(task.status().request_id, 1u);
   ScriptedTask other;
-  other.configure("other", 0.0);
+  other.configure(TaskDeclaration{"other", ScriptedTask::provided_parameters()}, 0.0);
   ASSERT_TRUE(other.start(start_request(1, "other", "instant"), 0.0));
   ASSERT_TRUE(other.restart({2, "other"}, 1.0));
   EXPECT_EQ(other.starts, 2);
@@ -203,7 +203,7 @@ TEST_F(StateMachine, RestartWithoutAnyRequestIsRefused) {
 
 TEST_F(StateMachine, StartDuringSlowCleanupWaitsForIt) {
   ScriptedTask slow(1.0, 2);
-  slow.configure("slow", 0.0);
+  slow.configure(TaskDeclaration{"slow", ScriptedTask::provided_parameters()}, 0.0);
   ASSERT_TRUE(slow.start(start_request(1, "slow"), 0.0));
   slow.update(1.0);
   ASSERT_TRUE(slow.start(start_request(2, "slow"), 1.05));
@@ -217,7 +217,7 @@ TEST_F(StateMachine, StartDuringSlowCleanupWaitsForIt) {
 
 TEST_F(StateMachine, StopCancelsAPendingStart) {
   ScriptedTask slow(1.0, 2);
-  slow.configure("slow", 0.0);
+  slow.configure(TaskDeclaration{"slow", ScriptedTask::provided_parameters()}, 0.0);
   ASSERT_TRUE(slow.start(start_request(1, "slow"), 0.0));
   slow.update(1.0);
   ASSERT_TRUE(slow.start(start_request(2, "slow"), 1.05));
@@ -231,7 +231,7 @@ TEST_F(StateMachine, StopCancelsAPendingStart) {
 TEST_F(StateMachine, SkillThatThrowsEndsInErrorNotACrash) {
   ASSERT_TRUE(task.start(start_request(1, "scripted", "throw"), 0.0));
   EXPECT_EQ(task.state(), State::ERROR);
-  EXPECT_EQ(task.reason(), "internal_error");
+  EXPECT_EQ(task.reason(), Reason::internal_error);
   EXPECT_NE(task.status().info.find("broken skill"), std::string::npos);
 }
 

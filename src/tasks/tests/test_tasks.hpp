@@ -14,6 +14,11 @@ class ScriptedTask : public Task {
   explicit ScriptedTask(double work = 1.0, int cleanup_steps = 0)
       : work_(work), cleanup_steps_(cleanup_steps) {}
 
+  static ParameterList provided_parameters() {
+    return {{"freeze", ParameterType::boolean, "false", "never report an outcome"},
+            {"fail", ParameterType::text, "", "the wire string of the reason to fail with after the work"}};
+  }
+
   int starts = 0;
   int aborts = 0;
   int cleanups = 0;  // cleanup hook calls
@@ -29,12 +34,12 @@ class ScriptedTask : public Task {
     if (info.text == "throw") throw std::runtime_error("broken skill");
   }
   void on_update(double now) override {
-    if (parameter("freeze") == "true") return;
-    std::string failure = parameter("fail");
+    if (parameter<bool>("freeze").value_or(false)) return;
+    std::string failure = parameter<std::string>("fail").value_or("");
     set_progress(work_ > 0 ? (now - begun_) / work_ : 1.0);
     if (now - begun_ >= work_) {
       if (!failure.empty()) {
-        fail(failure, "failed as asked");
+        fail(parse_reason(failure).value_or(Reason::internal_error), "failed as asked");
       } else {
         set_result("answer", "42");
         succeed("done");

@@ -5,10 +5,13 @@
 // Nothing here has behaviour beyond small lookup helpers.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
+
+#include "errand/common/expected.hpp"
 
 namespace errand::tasks {
 
@@ -90,6 +93,56 @@ struct CheckTaskStatus {
   bool operator==(const CheckTaskStatus&) const = default;
 };
 
+// Why a task failed: a closed vocabulary shared by every errand skill side and planner. Each
+// reason has a fixed wire string (to_string / parse_reason), the one a transport carries. A
+// skill that fails picks the nearest reason and says the details in TaskStatus::info; a new
+// reason is a change to this list, its wire string and the planner's recovery for it.
+enum class Reason : std::uint8_t {
+  none,                // no failure (status is not ERROR)
+  timeout,             // no outcome within the timeout
+  stopped,             // a StopTask ended the run
+  unknown_task,        // no skill serves this type
+  bad_request,         // a field or parameter the type needs is missing or wrong
+  busy,                // the task is already running another request
+  unreachable,         // no path to the target
+  not_found,           // the object, person or place is not there
+  grasp_failed,        // the grasp did not hold the object
+  hand_full,           // grab while already holding something
+  hand_empty,          // place/deliver with nothing held
+  not_placeable,       // the target cannot hold objects
+  out_of_reach,        // the robot is not where it can see or reach it
+  wrong_object,        // the hand holds something else than asked
+  person_lost,         // follow/guide lost the person
+  no_answer,           // nothing heard or no known answer
+  nothing_to_restart,  // RestartTask for a task never started
+  internal_error,      // a skill threw unexpectedly, or sent a reason outside this list
+};
+
+// The wire string of a reason ("" for none).
+[[nodiscard]] constexpr std::string_view to_string(Reason reason) {
+  switch (reason) {
+    case Reason::none: return "";
+    case Reason::timeout: return "timeout";
+    case Reason::stopped: return "stopped";
+    case Reason::unknown_task: return "unknown_task";
+    case Reason::bad_request: return "bad_request";
+    case Reason::busy: return "busy";
+    case Reason::unreachable: return "unreachable";
+    case Reason::not_found: return "not_found";
+    case Reason::grasp_failed: return "grasp_failed";
+    case Reason::hand_full: return "hand_full";
+    case Reason::hand_empty: return "hand_empty";
+    case Reason::not_placeable: return "not_placeable";
+    case Reason::out_of_reach: return "out_of_reach";
+    case Reason::wrong_object: return "wrong_object";
+    case Reason::person_lost: return "person_lost";
+    case Reason::no_answer: return "no_answer";
+    case Reason::nothing_to_restart: return "nothing_to_restart";
+    case Reason::internal_error: return "internal_error";
+  }
+  return "internal_error";
+}
+
 // The outcome of the latest request of a task.
 enum class Status { NOT_STARTED, RUNNING, ERROR, SUCCESS };
 
@@ -102,8 +155,8 @@ struct TaskStatus {
   TaskType type;
   Status status = Status::NOT_STARTED;
   State state = State::READY;
-  std::string info;    // a sentence for a person: what happened
-  std::string reason;  // machine-readable code when status is ERROR (see reason:: below)
+  std::string info;              // a sentence for a person: what happened
+  Reason reason = Reason::none;  // why, when status is ERROR
   double progress = 0.0;  // 0..1
   std::vector<Parameter> results;
   Pose robot_pose;
@@ -119,26 +172,43 @@ using TaskRequest = std::variant<StartTask, StopTask, RestartTask, CheckTaskStat
 // The type a request is addressed to ("" for a CheckTaskStatus asking every task).
 [[nodiscard]] const TaskType& request_type(const TaskRequest& request);
 
-// Reason codes every errand skill side uses. The set is open; these are the agreed ones.
+// The reason with this wire string; nullopt for a string outside the vocabulary.
+[[nodiscard]] std::optional<Reason> parse_reason(std::string_view wire);
+
+// The wire strings by name, for code that keeps reasons as text beside reasons of its own
+// (the planner's step records also say "skipped", "alternative", ...).
 namespace reason {
-inline constexpr std::string_view timeout = "timeout";            // no outcome within the timeout
-inline constexpr std::string_view stopped = "stopped";            // a StopTask ended the run
-inline constexpr std::string_view unknown_task = "unknown_task";  // no skill serves this type
-inline constexpr std::string_view bad_request = "bad_request";    // a field the type needs is missing or wrong
-inline constexpr std::string_view busy = "busy";                  // the task is already running another request
-inline constexpr std::string_view unreachable = "unreachable";    // no path to the target
-inline constexpr std::string_view not_found = "not_found";        // the object, person or place is not there
-inline constexpr std::string_view grasp_failed = "grasp_failed";  // the grasp did not hold the object
-inline constexpr std::string_view hand_full = "hand_full";        // grab while already holding something
-inline constexpr std::string_view hand_empty = "hand_empty";      // place/deliver with nothing held
-inline constexpr std::string_view not_placeable = "not_placeable";  // the target cannot hold objects
-inline constexpr std::string_view out_of_reach = "out_of_reach";  // the robot is not where it can see or reach it
-inline constexpr std::string_view wrong_object = "wrong_object";  // the hand holds something else than asked
-inline constexpr std::string_view person_lost = "person_lost";    // follow/guide lost the person
-inline constexpr std::string_view no_answer = "no_answer";        // nothing heard or no known answer
-inline constexpr std::string_view nothing_to_restart = "nothing_to_restart";
-inline constexpr std::string_view internal_error = "internal_error";  // a skill threw unexpectedly
+inline constexpr std::string_view timeout = to_string(Reason::timeout);
+inline constexpr std::string_view stopped = to_string(Reason::stopped);
+inline constexpr std::string_view unknown_task = to_string(Reason::unknown_task);
+inline constexpr std::string_view bad_request = to_string(Reason::bad_request);
+inline constexpr std::string_view busy = to_string(Reason::busy);
+inline constexpr std::string_view unreachable = to_string(Reason::unreachable);
+inline constexpr std::string_view not_found = to_string(Reason::not_found);
+inline constexpr std::string_view grasp_failed = to_string(Reason::grasp_failed);
+inline constexpr std::string_view hand_full = to_string(Reason::hand_full);
+inline constexpr std::string_view hand_empty = to_string(Reason::hand_empty);
+inline constexpr std::string_view not_placeable = to_string(Reason::not_placeable);
+inline constexpr std::string_view out_of_reach = to_string(Reason::out_of_reach);
+inline constexpr std::string_view wrong_object = to_string(Reason::wrong_object);
+inline constexpr std::string_view person_lost = to_string(Reason::person_lost);
+inline constexpr std::string_view no_answer = to_string(Reason::no_answer);
+inline constexpr std::string_view nothing_to_restart = to_string(Reason::nothing_to_restart);
+inline constexpr std::string_view internal_error = to_string(Reason::internal_error);
 }  // namespace reason
+
+// Why something could not be done: a reason and a sentence for a person. The error half of
+// every errand::expected<T, Refusal> in the task and skill code.
+struct Refusal {
+  Reason reason = Reason::internal_error;
+  std::string info;
+  bool operator==(const Refusal&) const = default;
+};
+
+// A refusal as the unexpected value of an expected<T, Refusal>.
+[[nodiscard]] inline tl::unexpected<Refusal> refuse(Reason reason, std::string info) {
+  return tl::unexpected<Refusal>(Refusal{reason, std::move(info)});
+}
 
 [[nodiscard]] std::string_view to_string(Status status);
 [[nodiscard]] std::string_view to_string(State state);

@@ -26,6 +26,8 @@ class SkillServer {
   explicit SkillServer(const TaskRegistry& registry, const TaskConfig& config = {});
 
   [[nodiscard]] std::vector<TaskType> served_types() const;
+  // The served types with their declared parameters, in registration order.
+  [[nodiscard]] std::vector<TaskDeclaration> served_tasks() const;
   [[nodiscard]] bool serves(std::string_view type) const;
 
   // Handles one request at the time of the latest update (or `now` when given).

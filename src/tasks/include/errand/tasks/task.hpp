@@ -17,16 +17,25 @@
 // at once: called on stop, timeout, restart and failure) and on_cleanup (bring the robot back to
 // its rest pose; may take several updates).
 //
+// Parameters: a task type declares the parameters it reads (a static provided_parameters(), see
+// parameters.hpp; the registry hands them to configure). A StartTask whose parameters do not
+// fit the declaration is refused with reason bad_request before on_start runs, and on_start
+// reads them typed with parameter<T>(name). Asking for a parameter the type never declared is
+// a programming error: errand::Misuse.
+//
 // The status of a task in READY keeps the outcome of its latest request (SUCCESS, or ERROR with a
 // reason), so a late CheckTaskStatus still learns what happened; NOT_STARTED means never started.
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
+#include <type_traits>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "errand/tasks/messages.hpp"
+#include "errand/tasks/parameters.hpp"
 
 namespace errand::tasks {
 
@@ -37,9 +46,10 @@ class Task {
   Task(const Task&) = delete;
   Task& operator=(const Task&) = delete;
 
-  // Set once by the skill server: the type this task serves and its timeout in seconds
+  // Set once by the skill server: the type this task serves with its declared parameters, and
+  // its timeout in seconds
   // (<= 0: untimed). A StartTask parameter "timeout" overrides the timeout for that request.
-  void configure(TaskType type, double timeout_seconds);
+  void configure(TaskDeclaration declaration, double timeout_seconds);
 
   // The generic messages (thesis 3.2.4). `now` is the skill side's clock.
   // start returns false when the request was refused (reason "busy"); the task is unchanged.
@@ -52,10 +62,11 @@ class Task {
 
   // The current status (stamp, robot_pose and holding are left for the server to fill).
   [[nodiscard]] TaskStatus status() const;
-  [[nodiscard]] const TaskType& type() const { return type_; }
+  [[nodiscard]] const TaskType& type() const { return declaration_.type; }
+  [[nodiscard]] const TaskDeclaration& declaration() const { return declaration_; }
   [[nodiscard]] State state() const { return state_; }
   [[nodiscard]] Status outcome() const { return status_; }
-  [[nodiscard]] const std::string& reason() const { return reason_; }
+  [[nodiscard]] Reason reason() const { return reason_; }
   [[nodiscard]] double timeout() const { return timeout_; }
   [[nodiscard]] bool has_pending_start() const { return pending_.has_value(); }
 
@@ -75,7 +86,8 @@ class Task {
 
   // For concrete tasks, while PERFORMING_TASK:
   void succeed(std::string info);
-  void fail(std::string_view reason, std::string info);
+  void fail(Reason reason, std::string info);
+  void fail(const Refusal& why) { fail(why.reason, why.info); }
   void set_progress(double progress);
   void set_info(std::string info);
   void set_result(std::string_view key, std::string value);  // replaces the first with this key
@@ -83,20 +95,42 @@ class Task {
   void clear_results();
 
   [[nodiscard]] const TaskInfo& info() const { return request_.info; }
-  [[nodiscard]] std::string parameter(std::string_view key, std::string_view fallback = "") const;
+  // The value of a declared parameter: the request's, else the declaration's default. Refused
+  // (bad_request and a sentence) when it is missing without a default or not of type T (long,
+  // int, double, bool or std::string).
+  template <class T>
+  [[nodiscard]] expected<T, Refusal> parameter(std::string_view name) const {
+    auto text = parameter_text(name);
+    if (!text) return tl::unexpected(text.error());
+    if constexpr (std::is_same_v<T, std::string>) {
+      return *text;
+    } else if constexpr (std::is_same_v<T, bool>) {
+      return parse_boolean(name, *text);
+    } else if constexpr (std::is_integral_v<T>) {
+      return parse_integer(name, *text).map([](long value) { return static_cast<T>(value); });
+    } else {
+      static_assert(std::is_floating_point_v<T>, "parameter<T>: T is long, int, double, bool or std::string");
+      return parse_number(name, *text).map([](double value) { return static_cast<T>(value); });
+    }
+  }
+  // A declared text parameter, or `fallback` when the request does not give one.
+  [[nodiscard]] std::string parameter(std::string_view name, std::string_view fallback) const;
   [[nodiscard]] std::uint64_t request_id() const { return request_.request_id; }
   [[nodiscard]] double started_at() const { return started_at_; }
   [[nodiscard]] bool performing() const { return state_ == State::PERFORMING_TASK; }
 
  private:
   void begin(const StartTask& request, double now);
-  void end_run(std::string_view reason, std::string info, double now);
+  void end_run(Reason reason, std::string info, double now);
+  // The request's text of a declared parameter, else its default; Misuse if undeclared.
+  [[nodiscard]] expected<std::string, Refusal> parameter_text(std::string_view name) const;
+  [[nodiscard]] const ParameterDeclaration& declared(std::string_view name) const;
   void enter_cleanup(double now);
   void step_cleanup(double now);
   void run_hook_safely(double now, bool starting);
   void mark_changed() { changed_ = true; }
 
-  TaskType type_;
+  TaskDeclaration declaration_;
   double configured_timeout_ = 0.0;
   double timeout_ = 0.0;
   State state_ = State::READY;
@@ -105,7 +139,7 @@ class Task {
   bool has_request_ = false;
   std::optional<StartTask> pending_;
   std::string info_;
-  std::string reason_;
+  Reason reason_ = Reason::none;
   double progress_ = 0.0;
   std::vector<Parameter> results_;
   double started_at_ = 0.0;
