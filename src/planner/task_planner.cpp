@@ -103,6 +103,7 @@ void TaskPlanner::learn_types(double /*now*/) {
   for (auto& type : endpoint_.served_types()) {
     if (std::find(served_types_.begin(), served_types_.end(), type) == served_types_.end()) served_types_.push_back(type);
   }
+  served_tasks_ = endpoint_.served_tasks();
 }
 
 void TaskPlanner::make_plan(double now) {
@@ -154,7 +155,7 @@ void TaskPlanner::step(double now) {
 void TaskPlanner::observe_robot(const TaskStatus& status) {
   if (status.type.empty()) return;
   heard_anything_ = true;
-  if (status.reason != tasks::reason::unknown_task &&
+  if (status.reason != tasks::Reason::unknown_task &&
       std::find(served_types_.begin(), served_types_.end(), status.type) == served_types_.end()) {
     served_types_.push_back(status.type);
   }
@@ -189,8 +190,8 @@ void TaskPlanner::handle_status(const TaskStatus& status, double now) {
       succeed(status, now);
       return;
     case Status::ERROR:
-      if (!status.info.empty()) emit(EventKind::status, now, &running.step, status.info, status.reason);
-      fail_attempt(status.reason.empty() ? std::string(tasks::reason::internal_error) : status.reason,
+      if (!status.info.empty()) emit(EventKind::status, now, &running.step, status.info, std::string(tasks::to_string(status.reason)));
+      fail_attempt(std::string(tasks::to_string(status.reason == tasks::Reason::none ? tasks::Reason::internal_error : status.reason)),
                    status.info.empty() ? "the " + readable(status.type) + " task failed" : status.info, now);
       return;
     case Status::RUNNING:
@@ -363,6 +364,12 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
       return refuse("nothing_observed", "I have nothing to tell: the " + readable(tasks::parameter_or(info.parameters, "report")) + " did not succeed");
     }
     info.text = observation_text(step);
+  }
+  // The step against its type's declared parameters: a request the skill would refuse is not sent.
+  if (const auto* declared = tasks::find_declaration(served_tasks_, info.type)) {
+    if (auto fits = tasks::check_request(*declared, info); !fits) {
+      return refuse(std::string(tasks::reason::bad_request), fits.error().info);
+    }
   }
   return true;
 }

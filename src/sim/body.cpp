@@ -271,15 +271,15 @@ const world::Person* RobotBody::find_person(const tasks::PersonDescription& desc
 
 bool RobotBody::reachable(world::Point2 point) const { return !reachable_ || reachable_->contains(point); }
 
-std::optional<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& info, Refusal& why) {
+Expected<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& info) {
   // Goals are chosen among the cells the robot can get to from where it stands now.
   if (!planner().empty()) reachable_ = planner().reachable_from(pose_.position());
-  auto goal = resolve_goal_point(info, why);
+  auto goal = resolve_goal_point(info);
   reachable_.reset();
   return goal;
 }
 
-std::optional<NavigationGoal> RobotBody::resolve_goal_point(const tasks::TaskInfo& info, Refusal& why) {
+Expected<NavigationGoal> RobotBody::resolve_goal_point(const tasks::TaskInfo& info) {
   auto x = number(info.parameters, "x");
   auto y = number(info.parameters, "y");
   if (x && y) return NavigationGoal{{*x, *y}, "", "the pose (" + std::to_string(*x) + ", " + std::to_string(*y) + ")"};
@@ -288,19 +288,16 @@ std::optional<NavigationGoal> RobotBody::resolve_goal_point(const tasks::TaskInf
     if (info.person.me && !world_.person(operator_id)) return NavigationGoal{operator_position(), "", "you"};
     const world::Person* person = find_person(info.person);
     if (!person) {
-      why = {std::string(tasks::reason::not_found), "there is nobody like that in this home"};
-      return std::nullopt;
+      return tasks::refuse(tasks::Reason::not_found, "there is nobody like that in this home");
     }
     auto spot = free_point_near_person(*person);
     if (!spot) {
-      why = {std::string(tasks::reason::unreachable), "I cannot get next to " + person->name + " from here"};
-      return std::nullopt;
+      return tasks::refuse(tasks::Reason::unreachable, "I cannot get next to " + person->name + " from here");
     }
     return NavigationGoal{*spot, person->id, person->name.empty() ? person->id : person->name};
   }
   if (word.empty()) {
-    why = {std::string(tasks::reason::bad_request), "no place to go was given"};
-    return std::nullopt;
+    return tasks::refuse(tasks::Reason::bad_request, "no place to go was given");
   }
   if (same_name(word, "me")) {
     return NavigationGoal{free_point_near(operator_position(), config_.reach, "").value_or(operator_position()), "", "you"};
@@ -331,12 +328,10 @@ std::optional<NavigationGoal> RobotBody::resolve_goal_point(const tasks::TaskInf
     description = found->name;
     if (point) return NavigationGoal{*point, found->id, description};
   } else {
-    why = {std::string(tasks::reason::not_found), "there is no place called '" + word + "' in this home"};
-    return std::nullopt;
+    return tasks::refuse(tasks::Reason::not_found, "there is no place called '" + word + "' in this home");
   }
   if (!point) {
-    why = {std::string(tasks::reason::unreachable), "I cannot get to " + description + " from here"};
-    return std::nullopt;
+    return tasks::refuse(tasks::Reason::unreachable, "I cannot get to " + description + " from here");
   }
   return NavigationGoal{*point, id, description};
 }
@@ -357,7 +352,7 @@ std::optional<std::vector<world::Point2>> RobotBody::plan(world::Point2 from, wo
   return path;
 }
 
-bool RobotBody::drive_to(const NavigationGoal& goal, Refusal& why, bool with_faults) {
+Expected<void> RobotBody::drive_to(const NavigationGoal& goal, bool with_faults) {
   stop_base();
   arrived_ = false;
   travelled_ = 0.0;
@@ -365,27 +360,24 @@ bool RobotBody::drive_to(const NavigationGoal& goal, Refusal& why, bool with_fau
   for (const auto& target : faults_.unreachable_targets) {
     if (!with_faults) break;
     if (!goal.target_id.empty() && (target == goal.target_id || same_name(target, world_.name_of(goal.target_id)))) {
-      why = {std::string(tasks::reason::unreachable), goal.description + " cannot be reached"};
-      return false;
+      return tasks::refuse(tasks::Reason::unreachable, goal.description + " cannot be reached");
     }
   }
   if (with_faults && chance(faults_.unreachable_rate)) {
-    why = {std::string(tasks::reason::unreachable), "the way to " + goal.description + " is blocked"};
-    return false;
+    return tasks::refuse(tasks::Reason::unreachable, "the way to " + goal.description + " is blocked");
   }
   auto path = plan(pose_.position(), goal.point);
   if (!path) {
-    why = {std::string(tasks::reason::unreachable), "there is no way to " + goal.description};
-    return false;
+    return tasks::refuse(tasks::Reason::unreachable, "there is no way to " + goal.description);
   }
   path_length_ = path_length_of(*path);
   if (path_length_ <= config_.goal_tolerance) {
     arrived_ = true;
-    return true;
+    return {};
   }
   path_ = std::move(*path);
   next_waypoint_ = 1;
-  return true;
+  return {};
 }
 
 // --- Arm -----------------------------------------------------------------------------------
@@ -578,11 +570,10 @@ double RobotBody::distance_to_person(const world::Person& person) const {
 
 // --- People --------------------------------------------------------------------------------
 
-bool RobotBody::walk_person_to(const std::string& person_id, world::Point2 goal, Refusal& why) {
+Expected<void> RobotBody::walk_person_to(const std::string& person_id, world::Point2 goal) {
   const world::Person* person = world_.person(person_id);
   if (!person) {
-    why = {std::string(tasks::reason::not_found), "that person is not here"};
-    return false;
+    return tasks::refuse(tasks::Reason::not_found, "that person is not here");
   }
   auto path = plan(person->position.position(), goal);
   if (!path && !planner().empty()) {
@@ -603,11 +594,10 @@ bool RobotBody::walk_person_to(const std::string& person_id, world::Point2 goal,
     }
   }
   if (!path) {
-    why = {std::string(tasks::reason::unreachable), person->name + " cannot get there"};
-    return false;
+    return tasks::refuse(tasks::Reason::unreachable, person->name + " cannot get there");
   }
   walks_[person_id] = Walk{std::move(*path), 1};
-  return true;
+  return {};
 }
 
 void RobotBody::stop_people() {

@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "errand/common/atomic_file.hpp"
+#include "errand/common/yaml_location.hpp"
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
@@ -25,9 +26,7 @@ YAML::Node parse(std::string_view text, const std::string& file) {
     if (!root.IsNull() && !root.IsMap()) throw LoadError(where(file, root), "expected a map of settings");
     return root;
   } catch (const YAML::Exception& error) {
-    throw LoadError({file, static_cast<std::size_t>(error.mark.line + 1),
-                     static_cast<std::size_t>(error.mark.column + 1)},
-                    error.msg);
+    throw LoadError(yaml_location(file, error.mark), error.msg);
   }
 }
 

@@ -14,8 +14,7 @@ world::Pose2D default_start(RobotBody& body) {
   if (rooms.empty()) return {};
   tasks::TaskInfo info;
   info.location = rooms.front().id;
-  Refusal why;
-  auto goal = body.resolve_goal(info, why);
+  auto goal = body.resolve_goal(info);
   world::Point2 point = goal ? goal->point : world::interior_point(rooms.front().outline);
   return {point.x, point.y, 0.0};
 }
@@ -75,7 +74,7 @@ void SimulatedRobot::add_operator() {
 
 void SimulatedRobot::connect(transport::Transport& transport) {
   endpoint_ = transport.skill_endpoint();
-  endpoint_->announce(server_->served_types());
+  endpoint_->announce(server_->served_tasks());
 }
 
 void SimulatedRobot::update(double now) {

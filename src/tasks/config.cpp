@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "errand/common/atomic_file.hpp"
+#include "errand/common/yaml_location.hpp"
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
 #include "errand/tasks/config_yaml.hpp"
@@ -37,9 +38,7 @@ TaskConfig parse_task_config(std::string_view yaml_text, const std::string& file
   try {
     root = YAML::Load(std::string(yaml_text));
   } catch (const YAML::Exception& error) {
-    throw LoadError({file_name, static_cast<std::size_t>(error.mark.line + 1),
-                     static_cast<std::size_t>(error.mark.column + 1)},
-                    error.msg);
+    throw LoadError(yaml_location(file_name, error.mark), error.msg);
   }
   TaskConfig config;
   if (root.IsNull()) return config;

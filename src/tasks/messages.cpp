@@ -1,5 +1,7 @@
 #include "errand/tasks/messages.hpp"
 
+#include <ostream>
+
 namespace errand::tasks {
 
 const TaskType& request_type(const TaskRequest& request) {
@@ -13,6 +15,8 @@ const TaskType& request_type(const TaskRequest& request) {
       },
       request);
 }
+
+std::ostream& operator<<(std::ostream& out, Reason reason) { return out << to_string(reason); }
 
 std::optional<Reason> parse_reason(std::string_view wire) {
   for (int code = 0; code <= static_cast<int>(Reason::internal_error); ++code) {

@@ -198,6 +198,8 @@ expected<std::string, Refusal> Task::parameter_text(std::string_view name) const
   return declaration.default_value;
 }
 
+std::string Task::parameter(std::string_view name) const { return parameter_text(name).value_or(""); }
+
 std::string Task::parameter(std::string_view name, std::string_view fallback) const {
   (void)declared(name);
   return parameter_or(request_.info.parameters, name, fallback);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -16,7 +17,7 @@ struct InProcessTransport::Bus {
   };
   struct SkillInbox {
     std::deque<TaskRequest> requests;
-    std::vector<TaskType> announced;
+    std::vector<TaskDeclaration> announced;
   };
 
   std::mutex mutex;
@@ -61,8 +62,21 @@ class InProcessPlanner final : public PlannerEndpoint {
   std::vector<TaskType> served_types() const override {
     std::lock_guard lock(bus_->mutex);
     std::set<TaskType> types;
-    for (const auto& skill : bus_->skills) types.insert(skill->announced.begin(), skill->announced.end());
+    for (const auto& skill : bus_->skills) {
+      for (const auto& task : skill->announced) types.insert(task.type);
+    }
     return {types.begin(), types.end()};
+  }
+
+  std::vector<TaskDeclaration> served_tasks() const override {
+    std::lock_guard lock(bus_->mutex);
+    std::map<TaskType, TaskDeclaration> served;
+    for (const auto& skill : bus_->skills) {
+      for (const auto& task : skill->announced) served.emplace(task.type, task);
+    }
+    std::vector<TaskDeclaration> sorted;
+    for (auto& [type, task] : served) sorted.push_back(std::move(task));
+    return sorted;
   }
 
  private:
@@ -95,9 +109,10 @@ class InProcessSkills final : public SkillEndpoint {
     for (auto& planner : bus_->planners) planner->statuses.push_back(status);
   }
 
-  void announce(const std::vector<TaskType>& types) override {
+  using SkillEndpoint::announce;
+  void announce(const std::vector<TaskDeclaration>& tasks) override {
     std::lock_guard lock(bus_->mutex);
-    inbox_->announced = types;
+    inbox_->announced = tasks;
   }
 
  private:

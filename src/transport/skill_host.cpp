@@ -4,7 +4,7 @@ namespace errand::transport {
 
 SkillHost::SkillHost(tasks::SkillServer& server, SkillEndpoint& endpoint)
     : server_(server), endpoint_(endpoint) {
-  endpoint_.announce(server_.served_types());
+  endpoint_.announce(server_.served_tasks());
 }
 
 void SkillHost::step(double now) {

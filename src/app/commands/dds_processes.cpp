@@ -200,10 +200,11 @@ class TypeFilter final : public errand::transport::Transport {
     void publish(const TaskStatus& status) override {
       if (allowed_.count(status.type) != 0) inner_->publish(status);
     }
-    void announce(const std::vector<TaskType>& types) override {
-      std::vector<TaskType> offered;
-      for (const auto& type : types) {
-        if (allowed_.count(type) != 0) offered.push_back(type);
+    using errand::transport::SkillEndpoint::announce;
+    void announce(const std::vector<errand::tasks::TaskDeclaration>& tasks) override {
+      std::vector<errand::tasks::TaskDeclaration> offered;
+      for (const auto& task : tasks) {
+        if (allowed_.count(task.type) != 0) offered.push_back(task);
       }
       inner_->announce(offered);
     }

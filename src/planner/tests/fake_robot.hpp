@@ -314,7 +314,7 @@ class FakeSkills final : public transport::PlannerEndpoint {
     message.type = task.info.type;
     message.status = status;
     message.state = state;
-    message.reason = reason;
+    message.reason = reason.empty() ? tasks::Reason::none : tasks::parse_reason(reason).value_or(tasks::Reason::internal_error);
     message.info = reason.empty() ? "" : task.info.type + " failed: " + reason;
     message.results = std::move(results);
     message.robot_pose = pose_;

@@ -14,13 +14,16 @@ namespace errand::sim {
 class AnswerTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"kind", tasks::ParameterType::text, "question", "what is answered: question or quiz"}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
     answered_ = false;
     question_.clear();
     const world::Person* person = nearest_matching_person(body(), "", info.person);
-    if (!info.person.empty() && !person) return fail(tasks::reason::not_found, "I do not see the person to answer");
+    if (!info.person.empty() && !person) return fail(tasks::Reason::not_found, "I do not see the person to answer");
     if (auto scripted = body().next_heard()) {
       question_ = *scripted;
     } else if (person && !person->answers.empty()) {
@@ -32,11 +35,11 @@ class AnswerTask : public SimTask {
       std::advance(it, static_cast<long>(body().pick(body().config().answers.size())));
       question_ = it->first;
     } else {
-      return fail(tasks::reason::no_answer, "nobody asked me anything");
+      return fail(tasks::Reason::no_answer, "nobody asked me anything");
     }
     set_result("question", question_);
     busy_for(body().config().listen_time, now);
-    set_info("listening to the " + parameter("kind", "question"));
+    set_info("listening to the " + parameter("kind"));
   }
 
   void step(double now) override {
@@ -46,7 +49,7 @@ class AnswerTask : public SimTask {
     auto known = body().config().answers.find(normalize_question(question_));
     if (known == body().config().answers.end()) {
       body().say("Sorry, I do not know the answer to that.");
-      return fail(tasks::reason::no_answer, "I do not know the answer to '" + question_ + "'");
+      return fail(tasks::Reason::no_answer, "I do not know the answer to '" + question_ + "'");
     }
     body().say(known->second);
     set_result("answer", known->second);

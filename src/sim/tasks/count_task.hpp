@@ -22,19 +22,22 @@ inline std::string plural_of(const world::World& world, const std::string& categ
 class CountTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"what", tasks::ParameterType::text, "", "objects or persons; default: persons when a person is described, else objects"}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
     const std::string what = normalize_name(parameter("what", info.person.empty() ? "objects" : "persons"));
     persons_ = what == "persons" || what == "people" || what == "person";
     if (!persons_ && what != "objects" && what != "object") {
-      return fail(tasks::reason::bad_request, "I can count objects or persons, not '" + what + "'");
+      return fail(tasks::Reason::bad_request, "I can count objects or persons, not '" + what + "'");
     }
     bool unknown = false;
     place_ = detail::inspected_place(body(), info.location.empty() ? info.person.at : info.location, unknown);
-    if (unknown) return fail(tasks::reason::not_found, "there is no place called '" + info.location + "'");
+    if (unknown) return fail(tasks::Reason::not_found, "there is no place called '" + info.location + "'");
     if (!body().can_inspect(place_)) {
-      return fail(tasks::reason::out_of_reach, "I cannot see the " + body().world().name_of(place_) + " from here");
+      return fail(tasks::Reason::out_of_reach, "I cannot see the " + body().world().name_of(place_) + " from here");
     }
     busy_for(body().config().perception_time, now);
     set_info("counting");

@@ -14,6 +14,10 @@ namespace errand::sim {
 class DeliverTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"x", tasks::ParameterType::number, "", "a map pose to deliver to, metres (with y), instead of a location"},
+            {"y", tasks::ParameterType::number, "", "a map pose to deliver to, metres (with x)"}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double) override {
@@ -21,9 +25,9 @@ class DeliverTask : public SimTask {
     person_.clear();
     location_.clear();
     keep_in_hand_ = false;
-    if (body().held_object().empty()) return fail(tasks::reason::hand_empty, "my hand is empty");
+    if (body().held_object().empty()) return fail(tasks::Reason::hand_empty, "my hand is empty");
     if (!holds_requested(body(), info)) {
-      return fail(tasks::reason::wrong_object, "I am holding the " +
+      return fail(tasks::Reason::wrong_object, "I am holding the " +
                                                    detail::display_name(body().world(), body().held_object()) +
                                                    ", not " + detail::wanted(info));
     }
@@ -36,9 +40,9 @@ class DeliverTask : public SimTask {
       keep_in_hand_ = location && !location->placeable;
       if (location && !keep_in_hand_) location_ = location->id;
     }
-    Refusal why;
-    auto goal = body().resolve_goal(where, why);
-    if (!goal || !body().drive_to(*goal, why)) return refuse(why);
+    auto goal = body().resolve_goal(where);
+    if (!goal) return refuse(goal.error());
+    if (auto driving = body().drive_to(*goal); !driving) return refuse(driving.error());
     if (!info.person.empty()) person_ = goal->target_id.empty() ? "operator" : goal->target_id;
     destination_ = goal->description;
     set_info("bringing it to " + destination_);
@@ -50,7 +54,7 @@ class DeliverTask : public SimTask {
       if (!body().arrived()) return;
       const world::Person* person = body().world().person(person_);
       if (person && body().distance_to_person(*person) > body().config().reach + body().config().goal_tolerance) {
-        return fail(tasks::reason::person_lost, person->name + " is no longer here");
+        return fail(tasks::Reason::person_lost, person->name + " is no longer here");
       }
       if (keep_in_hand_) {
         set_result("object_id", body().held_object());

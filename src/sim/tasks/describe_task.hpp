@@ -15,16 +15,19 @@ namespace errand::sim {
 class DescribeTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"property", tasks::ParameterType::text, "", "what to describe: the biggest, lightest, ... object, or a person's pose, gesture, ..."}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
     property_ = normalize_name(parameter("property"));
-    if (!measure(property_)) return fail(tasks::reason::bad_request, "I cannot tell the '" + property_ + "' object");
+    if (!measure(property_)) return fail(tasks::Reason::bad_request, "I cannot tell the '" + property_ + "' object");
     bool unknown = false;
     place_ = detail::inspected_place(body(), info.location, unknown);
-    if (unknown) return fail(tasks::reason::not_found, "there is no place called '" + info.location + "'");
+    if (unknown) return fail(tasks::Reason::not_found, "there is no place called '" + info.location + "'");
     if (!body().can_inspect(place_)) {
-      return fail(tasks::reason::out_of_reach, "I cannot see the " + body().world().name_of(place_) + " from here");
+      return fail(tasks::Reason::out_of_reach, "I cannot see the " + body().world().name_of(place_) + " from here");
     }
     busy_for(body().config().perception_time, now);
     set_info("looking for the " + property_ + " object");
@@ -46,7 +49,7 @@ class DescribeTask : public SimTask {
         best_value = *value;
       }
     }
-    if (!best) return fail(tasks::reason::not_found, "I see nothing I can compare here");
+    if (!best) return fail(tasks::Reason::not_found, "I see nothing I can compare here");
     set_result("object_id", best->id);
     set_result("object_name", best->name);
     set_result("property", property_);

@@ -16,9 +16,9 @@ class FindObjectTask : public SimTask {
   void begin(const tasks::TaskInfo& info, double now) override {
     bool unknown = false;
     place_ = detail::inspected_place(body(), info.location, unknown);
-    if (unknown) return fail(tasks::reason::not_found, "there is no place called '" + info.location + "'");
+    if (unknown) return fail(tasks::Reason::not_found, "there is no place called '" + info.location + "'");
     if (!body().can_inspect(place_)) {
-      return fail(tasks::reason::out_of_reach, "I cannot see the " + body().world().name_of(place_) + " from here");
+      return fail(tasks::Reason::out_of_reach, "I cannot see the " + body().world().name_of(place_) + " from here");
     }
     busy_for(body().config().perception_time, now);
     set_info("looking for " + detail::wanted(info));
@@ -28,7 +28,7 @@ class FindObjectTask : public SimTask {
     set_progress(action_progress(now));
     if (busy(now)) return;
     const world::Object* found = body().recognise_object(body().look_at_objects(place_), info().object, info().category);
-    if (!found) return fail(tasks::reason::not_found, "I did not find " + detail::wanted(info()));
+    if (!found) return fail(tasks::Reason::not_found, "I did not find " + detail::wanted(info()));
     for (auto& result : detail::object_results(body().world(), *found)) set_result(result.key, result.value);
     succeed("I found the " + found->name);
   }

@@ -39,11 +39,11 @@ class PersonLookingTask : public SimTask {
     const std::string& word = !info.person.at.empty() ? info.person.at : info.location;
     place_ = detail::inspected_place(body(), word, unknown);
     if (unknown) {
-      fail(tasks::reason::not_found, "there is no place called '" + word + "'");
+      fail(tasks::Reason::not_found, "there is no place called '" + word + "'");
       return false;
     }
     if (!body().can_inspect(place_)) {
-      fail(tasks::reason::out_of_reach, "I cannot see the " + body().world().name_of(place_) + " from here");
+      fail(tasks::Reason::out_of_reach, "I cannot see the " + body().world().name_of(place_) + " from here");
       return false;
     }
     busy_for(body().config().perception_time, now);
@@ -51,7 +51,7 @@ class PersonLookingTask : public SimTask {
   }
   const world::Person* look(const tasks::PersonDescription& description) {
     const world::Person* person = nearest_matching_person(body(), place_, description);
-    if (!person) fail(tasks::reason::not_found, "I did not find the person");
+    if (!person) fail(tasks::Reason::not_found, "I did not find the person");
     return person;
   }
 

@@ -14,6 +14,10 @@ namespace errand::sim {
 class FollowTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"from", tasks::ParameterType::text, "", "room or location where the person to follow is"},
+            {"to", tasks::ParameterType::text, "", "where the person walks; empty: until told to stop"}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
@@ -21,18 +25,20 @@ class FollowTask : public SimTask {
     open_ended_ = false;
     const world::Person* person = nearest_matching_person(body(), body().place_id(parameter("from")), info.person);
     if (!person) person = nearest_matching_person(body(), "", info.person);
-    if (!person) return fail(tasks::reason::not_found, "I do not see the person to follow");
+    if (!person) return fail(tasks::Reason::not_found, "I do not see the person to follow");
     person_ = person->id;
-    Refusal why;
     std::string to = parameter("to");
     if (to.empty()) to = choose_room(person->id);
     open_ended_ = parameter("to").empty();
     tasks::TaskInfo destination;
     destination.location = to;
-    auto goal = to.empty() ? std::optional<NavigationGoal>() : body().resolve_goal(destination, why);
-    if (!to.empty() && !goal) return refuse(why);
-    if (goal && !body().walk_person_to(person_, goal->point, why)) return refuse(why);
-    if (goal && !body().drive_to(*goal, why)) return refuse(why);  // the fault draw for this run
+    if (!to.empty()) {
+      auto goal = body().resolve_goal(destination);
+      if (!goal) return refuse(goal.error());
+      if (auto walking = body().walk_person_to(person_, goal->point); !walking) return refuse(walking.error());
+      // The fault draw for this run.
+      if (auto driving = body().drive_to(*goal); !driving) return refuse(driving.error());
+    }
     body().stop_base();
     last_plan_ = now - 10.0;
     set_result("person_id", person_);
@@ -41,9 +47,9 @@ class FollowTask : public SimTask {
 
   void step(double now) override {
     const world::Person* person = body().world().person(person_);
-    if (!person) return fail(tasks::reason::person_lost, "I lost the person");
+    if (!person) return fail(tasks::Reason::person_lost, "I lost the person");
     const double gap = body().distance_to_person(*person);
-    if (gap > 10.0) return fail(tasks::reason::person_lost, "I lost " + detail::display_name(body().world(), person_));
+    if (gap > 10.0) return fail(tasks::Reason::person_lost, "I lost " + detail::display_name(body().world(), person_));
     const bool walking = body().person_walking(person_);
     if (!walking && gap <= body().config().follow_distance + body().config().reach) {
       body().stop_base();
@@ -59,9 +65,8 @@ class FollowTask : public SimTask {
       last_plan_ = now;
       tasks::TaskInfo target;
       target.person.name = person_;  // by id: the person tracker knows whom it tracks
-      Refusal why;
       // Faults are drawn once, when following starts; the tracker's re-plans are not new tries.
-      if (auto goal = body().resolve_goal(target, why)) (void)body().drive_to(*goal, why, false);
+      if (auto goal = body().resolve_goal(target)) (void)body().drive_to(*goal, false);
     }
     if (gap <= body().config().follow_distance) body().stop_base();
   }

@@ -12,20 +12,23 @@ namespace errand::sim {
 class GrabTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"from", tasks::ParameterType::text, "", "the location to grab from, when the task has no location"}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
     target_.clear();
     if (!body().held_object().empty()) {
-      return fail(tasks::reason::hand_full, "I am already holding the " +
+      return fail(tasks::Reason::hand_full, "I am already holding the " +
                                                 detail::display_name(body().world(), body().held_object()));
     }
     bool unknown = false;
     const std::string from = info.location.empty() ? parameter("from") : info.location;
     place_ = detail::inspected_place(body(), from, unknown);
-    if (unknown) return fail(tasks::reason::not_found, "there is no place called '" + from + "'");
+    if (unknown) return fail(tasks::Reason::not_found, "there is no place called '" + from + "'");
     if (!body().can_inspect(place_)) {
-      return fail(tasks::reason::out_of_reach, "I cannot reach the " + body().world().name_of(place_) + " from here");
+      return fail(tasks::Reason::out_of_reach, "I cannot reach the " + body().world().name_of(place_) + " from here");
     }
     busy_for(body().config().perception_time, now);
     set_info("looking for " + detail::wanted(info));
@@ -39,7 +42,7 @@ class GrabTask : public SimTask {
     if (target_.empty()) return choose_object(now);
     if (body().chance(body().faults().grasp_failure_rate)) {
       body().set_arm(ArmState::extended);
-      return fail(tasks::reason::grasp_failed, "the " + detail::display_name(body().world(), target_) + " slipped");
+      return fail(tasks::Reason::grasp_failed, "the " + detail::display_name(body().world(), target_) + " slipped");
     }
     body().hold(target_);
     body().set_arm(ArmState::extended);
@@ -51,9 +54,9 @@ class GrabTask : public SimTask {
  private:
   void choose_object(double now) {
     const world::Object* found = body().recognise_object(body().look_at_objects(place_), info().object, info().category);
-    if (!found) return fail(tasks::reason::not_found, "I did not find " + detail::wanted(info()));
+    if (!found) return fail(tasks::Reason::not_found, "I did not find " + detail::wanted(info()));
     if (!body().can_inspect(found->placement.location)) {
-      return fail(tasks::reason::out_of_reach, "the " + found->name + " is out of my reach");
+      return fail(tasks::Reason::out_of_reach, "the " + found->name + " is out of my reach");
     }
     target_ = found->id;
     body().set_arm(ArmState::moving);

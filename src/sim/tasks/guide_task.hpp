@@ -12,18 +12,22 @@ namespace errand::sim {
 class GuideTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"from", tasks::ParameterType::text, "", "room or location where the person to guide is"},
+            {"to", tasks::ParameterType::text, "", "where to guide them, when the task has no location"}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double) override {
     const world::Person* person = nearest_matching_person(body(), body().place_id(parameter("from")), info.person);
     if (!person) person = nearest_matching_person(body(), "", info.person);
-    if (!person) return fail(tasks::reason::not_found, "I do not see the person to guide");
+    if (!person) return fail(tasks::Reason::not_found, "I do not see the person to guide");
     person_ = person->id;
     tasks::TaskInfo destination;
     destination.location = info.location.empty() ? parameter("to") : info.location;
-    Refusal why;
-    auto goal = body().resolve_goal(destination, why);
-    if (!goal || !body().drive_to(*goal, why)) return refuse(why);
+    auto goal = body().resolve_goal(destination);
+    if (!goal) return refuse(goal.error());
+    if (auto driving = body().drive_to(*goal); !driving) return refuse(driving.error());
     body().escort(person_);
     destination_ = goal->description;
     set_result("person_id", person_);

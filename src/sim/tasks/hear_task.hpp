@@ -34,7 +34,7 @@ class HearTask : public SimTask {
       set_result("heard", *heard);
       return succeed("I heard: " + *heard);
     }
-    if (now - waited_from_ >= body().config().hear_wait) return fail(tasks::reason::no_answer, "I heard nothing");
+    if (now - waited_from_ >= body().config().hear_wait) return fail(tasks::Reason::no_answer, "I heard nothing");
     busy_for(body().config().listen_time, now);
   }
 

@@ -19,7 +19,7 @@ class LearnTask : public SimTask {
     learning_person_ = info.object.empty() && info.category.empty();
     name_ = learning_person_ ? (info.person.name.empty() ? info.text : info.person.name)
                              : (info.object.empty() ? info.text : info.object);
-    if (learning_person_ && name_.empty()) return fail(tasks::reason::bad_request, "whose name should I learn?");
+    if (learning_person_ && name_.empty()) return fail(tasks::Reason::bad_request, "whose name should I learn?");
     busy_for(2.0 * body().config().perception_time, now);
     set_info("learning " + (name_.empty() ? std::string("it") : name_));
   }
@@ -37,7 +37,7 @@ class LearnTask : public SimTask {
       id = object->id;
       if (name_.empty()) name_ = object->name;
     }
-    if (id.empty()) return fail(tasks::reason::not_found, "there is nothing in front of me to learn");
+    if (id.empty()) return fail(tasks::Reason::not_found, "there is nothing in front of me to learn");
     body().remember(id, name_);
     set_result("id", id);
     set_result("learned_name", name_);

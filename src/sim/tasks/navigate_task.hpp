@@ -11,12 +11,15 @@ namespace errand::sim {
 class NavigateTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"x", tasks::ParameterType::number, "", "a map pose to drive to, metres (with y), instead of a location"},
+            {"y", tasks::ParameterType::number, "", "a map pose to drive to, metres (with x)"}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double) override {
-    Refusal why;
-    auto goal = body().resolve_goal(info, why);
-    if (!goal) return refuse(why);
+    auto goal = body().resolve_goal(info);
+    if (!goal) return refuse(goal.error());
     // Rooms are areas, not points (thesis 3.2.3): a robot already in the room, or already
     // within reach of the location, is there.
     const bool room = body().world().room(goal->target_id) != nullptr;
@@ -26,7 +29,7 @@ class NavigateTask : public SimTask {
       set_result("room", body().room_id());
       return succeed("I am already at " + goal->description);
     }
-    if (!body().drive_to(*goal, why)) return refuse(why);
+    if (auto driving = body().drive_to(*goal); !driving) return refuse(driving.error());
     destination_ = goal->description;
     set_info("going to " + destination_);
   }

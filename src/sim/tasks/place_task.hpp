@@ -18,30 +18,34 @@ inline bool holds_requested(RobotBody& body, const tasks::TaskInfo& info) {
 class PlaceTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"on", tasks::ParameterType::text, "", "the location to put the object on, when the task has no location"},
+            {"relation", tasks::ParameterType::text, "", "on or in; default: what the location allows"}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
-    if (body().held_object().empty()) return fail(tasks::reason::hand_empty, "my hand is empty");
+    if (body().held_object().empty()) return fail(tasks::Reason::hand_empty, "my hand is empty");
     if (!holds_requested(body(), info)) {
-      return fail(tasks::reason::wrong_object, "I am holding the " + detail::display_name(body().world(), body().held_object()) +
+      return fail(tasks::Reason::wrong_object, "I am holding the " + detail::display_name(body().world(), body().held_object()) +
                                                    ", not " + detail::wanted(info));
     }
     const std::string word = info.location.empty() ? parameter("on") : info.location;
     const world::Location* location = body().world().location(body().place_id(word));
-    if (!location) return fail(tasks::reason::not_found, "there is no place called '" + word + "' to put it on");
+    if (!location) return fail(tasks::Reason::not_found, "there is no place called '" + word + "' to put it on");
     const std::string relation_word = parameter("relation");
     auto relation = relation_word.empty() ? std::optional<world::Relation>() : world::relation_from_string(relation_word);
-    if (!relation && !relation_word.empty()) return fail(tasks::reason::bad_request, "relation must be on or in");
+    if (!relation && !relation_word.empty()) return fail(tasks::Reason::bad_request, "relation must be on or in");
     if (!relation && !location->volumes.empty()) {
       relation = location->has_volume(world::Relation::on) ? world::Relation::on : location->volumes.front();
     }
     if (!relation) relation = world::Relation::on;
     if (!location->placeable || (!location->volumes.empty() && !location->has_volume(*relation))) {
-      return fail(tasks::reason::not_placeable, "nothing can be put " + std::string(world::to_string(*relation)) +
+      return fail(tasks::Reason::not_placeable, "nothing can be put " + std::string(world::to_string(*relation)) +
                                                     " the " + location->name);
     }
     if (!body().can_inspect(location->id)) {
-      return fail(tasks::reason::out_of_reach, "the " + location->name + " is out of my reach");
+      return fail(tasks::Reason::out_of_reach, "the " + location->name + " is out of my reach");
     }
     location_ = location->id;
     relation_ = *relation;

@@ -27,7 +27,7 @@ class RecognizeTask : public SimTask {
     if (busy(now)) return;
     if (person_) {
       const world::Person* person = nearest_matching_person(body(), "", info().person);
-      if (!person) return fail(tasks::reason::not_found, "I do not recognise anybody here");
+      if (!person) return fail(tasks::Reason::not_found, "I do not recognise anybody here");
       for (auto& result : detail::person_results(body(), *person, !info().person.name.empty())) {
         set_result(result.key == "person_id" ? "id" : result.key, result.value);
       }
@@ -35,7 +35,7 @@ class RecognizeTask : public SimTask {
       return succeed(name.empty() ? "I see someone I have not learned yet" : "This is " + name);
     }
     const world::Object* object = body().recognise_object(body().look_at_objects(""), info().object, info().category);
-    if (!object) return fail(tasks::reason::not_found, "I do not see " + detail::wanted(info()));
+    if (!object) return fail(tasks::Reason::not_found, "I do not see " + detail::wanted(info()));
     std::string name = body().learned_name(object->id);
     set_result("id", object->id);
     set_result("name", name.empty() ? object->name : name);

@@ -48,6 +48,9 @@ inline std::string topic_sentence(const SimConfig& config, const std::string& to
 class TalkTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"topic", tasks::ParameterType::text, "", "what to say something about when there is no text: time, date, day, a joke, ..."}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
@@ -55,9 +58,9 @@ class TalkTask : public SimTask {
     const std::string topic = parameter("topic");
     if (sentence.empty() && !topic.empty()) {
       sentence = topic_sentence(body().config(), topic, now);
-      if (sentence.empty()) return fail(tasks::reason::bad_request, "I know nothing to say about '" + topic + "'");
+      if (sentence.empty()) return fail(tasks::Reason::bad_request, "I know nothing to say about '" + topic + "'");
     }
-    if (sentence.empty()) return fail(tasks::reason::bad_request, "nothing to say was given");
+    if (sentence.empty()) return fail(tasks::Reason::bad_request, "nothing to say was given");
     body().say(sentence);
     set_result("said", sentence);
     busy_for(body().speech_duration(sentence), now);

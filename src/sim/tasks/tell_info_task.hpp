@@ -12,12 +12,15 @@ namespace errand::sim {
 class TellInfoTask : public PersonLookingTask {
  public:
   using PersonLookingTask::PersonLookingTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"info", tasks::ParameterType::text, "", "what to tell about the person found: name, pose, gesture, ..."}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
     what_ = normalize_name(parameter("info"));
     if (what_ != "name" && what_ != "pose" && what_ != "gesture") {
-      return fail(tasks::reason::bad_request, "I can tell a name, a pose or a gesture, not '" + what_ + "'");
+      return fail(tasks::Reason::bad_request, "I can tell a name, a pose or a gesture, not '" + what_ + "'");
     }
     if (start_looking(info, now)) set_info("looking at the person");
   }

@@ -28,7 +28,7 @@ TEST(Faults, EveryGraspFailsAtRateOne) {
   h.go("table");
   auto status = h.run(grab_coke());
   EXPECT_EQ(status.status, Status::ERROR);
-  EXPECT_EQ(status.reason, "grasp_failed");
+  EXPECT_EQ(status.reason, tasks::Reason::grasp_failed);
   EXPECT_TRUE(h.robot.held_object().empty());
   EXPECT_EQ(h.robot.ground_truth().object("coke")->placement.location, "table");
   // Stopping the failed task cleans up: the arm comes home.
@@ -45,7 +45,7 @@ TEST(Faults, TransientGraspFailuresGiveWayToARetry) {
   do {
     status = h.run(grab_coke());
     ++tries;
-  } while (status.reason == "grasp_failed" && tries < 30);
+  } while (status.reason == tasks::Reason::grasp_failed && tries < 30);
   EXPECT_EQ(status.status, Status::SUCCESS);
   EXPECT_EQ(h.robot.held_object(), "coke");
 }
@@ -54,11 +54,11 @@ TEST(Faults, UnreachableTargetsAndRates) {
   Harness h(with_faults({.unreachable_targets = {"living room"}}));
   auto go = task("navigate");
   go.location = "living_room";
-  EXPECT_EQ(h.run(go).reason, "unreachable");
+  EXPECT_EQ(h.run(go).reason, tasks::Reason::unreachable);
   go.location = "bedroom";
   EXPECT_EQ(h.run(go).status, Status::SUCCESS);
   Harness always(with_faults({.unreachable_rate = 1.0}));
-  EXPECT_EQ(always.run(go).reason, "unreachable");
+  EXPECT_EQ(always.run(go).reason, tasks::Reason::unreachable);
 }
 
 TEST(Faults, PerceptionMissesEverythingAtRateOne) {
@@ -66,7 +66,7 @@ TEST(Faults, PerceptionMissesEverythingAtRateOne) {
   h.go("table");
   auto find = task("find_object");
   find.object = "coke";
-  EXPECT_EQ(h.run(find).reason, "not_found");
+  EXPECT_EQ(h.run(find).reason, tasks::Reason::not_found);
   auto count = with(task("count"), "what", "objects");
   count.location = "table";
   EXPECT_EQ(result(h.run(count), "count"), "0");
@@ -93,7 +93,7 @@ TEST(Faults, FrozenSkillNeverReportsAndTheTimeoutEndsIt) {
   h.run_for(1.0);
   auto status = h.robot.server().status_of("navigate");
   EXPECT_EQ(status.state, tasks::State::ERROR);
-  EXPECT_EQ(status.reason, "timeout");
+  EXPECT_EQ(status.reason, tasks::Reason::timeout);
   EXPECT_EQ(h.room(), "kitchen");
   // Other tasks are not frozen.
   EXPECT_EQ(h.run(with(task("talk"), "topic", "time")).status, Status::SUCCESS);
@@ -112,12 +112,12 @@ std::vector<std::string> series(std::uint64_t seed) {
   for (int i = 0; i < 12; ++i) {
     auto status = h.run(go);
     auto grab = h.run(grab_coke());
-    outcomes.push_back(status.reason + "/" + grab.reason + "/" + h.robot.held_object() + "/" +
+    outcomes.push_back(std::string(tasks::to_string(status.reason)) + "/" + std::string(tasks::to_string(grab.reason)) + "/" + h.robot.held_object() + "/" +
                        std::to_string(h.robot.robot_pose().x));
     if (!h.robot.held_object().empty()) {
       auto place = task("place");
       place.location = "table";
-      outcomes.push_back(h.run(place).reason);
+      outcomes.push_back(std::string(tasks::to_string(h.run(place).reason)));
     }
   }
   return outcomes;

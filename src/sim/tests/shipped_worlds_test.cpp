@@ -25,14 +25,14 @@ TEST_P(ShippedWorld, EveryRoomAndLocationIsReachable) {
     auto info = task("navigate");
     info.location = room.name;
     auto status = h.run(info);
-    EXPECT_EQ(status.status, tasks::Status::SUCCESS) << room.id << ": " << status.reason << " " << status.info;
+    EXPECT_EQ(status.status, tasks::Status::SUCCESS) << room.id << ": " << tasks::to_string(status.reason) << " " << status.info;
     EXPECT_EQ(h.room(), room.id);
   }
   for (const auto& location : h.robot.ground_truth().semantic().locations) {
     auto info = task("navigate");
     info.location = location.id;
     auto status = h.run(info);
-    EXPECT_EQ(status.status, tasks::Status::SUCCESS) << location.id << ": " << status.reason << " " << status.info;
+    EXPECT_EQ(status.status, tasks::Status::SUCCESS) << location.id << ": " << tasks::to_string(status.reason) << " " << status.info;
     if (status.status == tasks::Status::SUCCESS) {
       EXPECT_TRUE(h.robot.body().can_inspect(location.id)) << location.id;
     }
@@ -56,12 +56,12 @@ TEST_P(ShippedWorld, EveryObjectOnALocationCanBeFetchedAndPutBack) {
     grab.object = object.id;
     grab.location = location;
     auto status = h.run(grab);
-    ASSERT_EQ(status.status, tasks::Status::SUCCESS) << object.id << ": " << status.reason << " " << status.info;
+    ASSERT_EQ(status.status, tasks::Status::SUCCESS) << object.id << ": " << tasks::to_string(status.reason) << " " << status.info;
     auto place = task("place");
     place.location = location;
     place = with(place, "relation", world::to_string(object.placement.relation));
     status = h.run(place);
-    ASSERT_EQ(status.status, tasks::Status::SUCCESS) << object.id << ": " << status.reason << " " << status.info;
+    ASSERT_EQ(status.status, tasks::Status::SUCCESS) << object.id << ": " << tasks::to_string(status.reason) << " " << status.info;
     EXPECT_EQ(h.robot.ground_truth().object(object.id)->placement.location, location);
     ++fetched;
   }
@@ -84,11 +84,11 @@ TEST_P(ShippedWorld, EveryPersonCanBeFoundGreetedAndGuidedToTheOperator) {
     auto go = task("navigate");
     go.person.name = person.name;
     auto status = h.run(go);
-    ASSERT_EQ(status.status, tasks::Status::SUCCESS) << person.id << ": " << status.reason << " " << status.info;
+    ASSERT_EQ(status.status, tasks::Status::SUCCESS) << person.id << ": " << tasks::to_string(status.reason) << " " << status.info;
     auto find = task("find_person");
     find.person.name = person.name;
     status = h.run(find);
-    ASSERT_EQ(status.status, tasks::Status::SUCCESS) << person.id << ": " << status.reason << " " << status.info;
+    ASSERT_EQ(status.status, tasks::Status::SUCCESS) << person.id << ": " << tasks::to_string(status.reason) << " " << status.info;
     EXPECT_EQ(result(status, "person_id"), person.id);
     auto greet = task("greet");
     greet.person.name = person.name;
@@ -100,7 +100,7 @@ TEST_P(ShippedWorld, EveryPersonCanBeFoundGreetedAndGuidedToTheOperator) {
   guide.person.name = last.name;
   guide.location = h.robot.ground_truth().room_of("operator")->id;
   auto status = h.run(guide);
-  ASSERT_EQ(status.status, tasks::Status::SUCCESS) << status.reason << " " << status.info;
+  ASSERT_EQ(status.status, tasks::Status::SUCCESS) << tasks::to_string(status.reason) << " " << status.info;
   EXPECT_EQ(h.robot.ground_truth().room_of(last.id)->id, guide.location);
 }
 

@@ -91,8 +91,8 @@ TEST(Navigate, UnknownPlaceIsNotFoundAndMissingTargetIsABadRequest) {
   Harness h;
   auto info = task("navigate");
   info.location = "garage";
-  EXPECT_EQ(h.run(info).reason, "not_found");
-  EXPECT_EQ(h.run(task("navigate")).reason, "bad_request");
+  EXPECT_EQ(h.run(info).reason, tasks::Reason::not_found);
+  EXPECT_EQ(h.run(task("navigate")).reason, tasks::Reason::bad_request);
 }
 
 TEST(Navigate, ClosedDoorMakesThePathGoAnotherWay) {
@@ -121,7 +121,7 @@ TEST(Navigate, AllDoorsClosedIsUnreachable) {
   info.location = "cabinet";
   auto status = h.run(info);
   EXPECT_EQ(status.status, Status::ERROR);
-  EXPECT_EQ(status.reason, "unreachable");
+  EXPECT_EQ(status.reason, tasks::Reason::unreachable);
   EXPECT_EQ(h.room(), "kitchen");
 }
 
@@ -143,11 +143,11 @@ TEST(FindObject, FailsWithNotFoundAndOutOfReach) {
   Harness h;
   auto info = task("find_object");
   info.object = "sponge";
-  EXPECT_EQ(h.run(info).reason, "not_found");  // not in the kitchen
+  EXPECT_EQ(h.run(info).reason, tasks::Reason::not_found);  // not in the kitchen
   info.location = "cabinet";
-  EXPECT_EQ(h.run(info).reason, "out_of_reach");  // the cabinet is in the living room
+  EXPECT_EQ(h.run(info).reason, tasks::Reason::out_of_reach);  // the cabinet is in the living room
   info.location = "attic";
-  EXPECT_EQ(h.run(info).reason, "not_found");
+  EXPECT_EQ(h.run(info).reason, tasks::Reason::not_found);
 }
 
 TEST(FindObject, SeesTheGroundTruthNotTheMap) {
@@ -173,7 +173,7 @@ TEST(Grab, TakesTheObjectAndRefusesASecondOne) {
   EXPECT_EQ(status.holding, "milk");
   EXPECT_EQ(h.robot.arm(), ArmState::home);  // cleanup retracted the arm
   info.object = "coke";
-  EXPECT_EQ(h.run(info).reason, "hand_full");
+  EXPECT_EQ(h.run(info).reason, tasks::Reason::hand_full);
   EXPECT_EQ(h.robot.ground_truth().object("coke")->placement.location, "table");
 }
 
@@ -183,11 +183,11 @@ TEST(Grab, FailsAwayFromTheObject) {
   info.object = "coke";
   info.location = "table";
   h.robot.set_robot_pose({4.5, 3.5, 0});
-  EXPECT_EQ(h.run(info).reason, "out_of_reach");
+  EXPECT_EQ(h.run(info).reason, tasks::Reason::out_of_reach);
   info.location = "";
-  EXPECT_EQ(h.run(info).reason, "out_of_reach");  // seen in the room, but too far to grasp
+  EXPECT_EQ(h.run(info).reason, tasks::Reason::out_of_reach);  // seen in the room, but too far to grasp
   info.object = "sponge";
-  EXPECT_EQ(h.run(info).reason, "not_found");
+  EXPECT_EQ(h.run(info).reason, tasks::Reason::not_found);
   EXPECT_TRUE(h.robot.held_object().empty());
 }
 
@@ -214,24 +214,24 @@ TEST(Place, FailureReasons) {
   Harness h;
   auto place = task("place");
   place.location = "table";
-  EXPECT_EQ(h.run(place).reason, "hand_empty");
+  EXPECT_EQ(h.run(place).reason, tasks::Reason::hand_empty);
   h.go("table");
   auto grab = task("grab");
   grab.object = "coke";
   ASSERT_EQ(h.run(grab).status, Status::SUCCESS);
   place.object = "milk";
-  EXPECT_EQ(h.run(place).reason, "wrong_object");
+  EXPECT_EQ(h.run(place).reason, tasks::Reason::wrong_object);
   place.object = "coke";
   place.location = "sofa";
-  EXPECT_EQ(h.run(place).reason, "not_found");
+  EXPECT_EQ(h.run(place).reason, tasks::Reason::not_found);
   place.location = "cabinet";
-  EXPECT_EQ(h.run(place).reason, "out_of_reach");
+  EXPECT_EQ(h.run(place).reason, tasks::Reason::out_of_reach);
   h.go("plant");
   place.location = "plant";
-  EXPECT_EQ(h.run(place).reason, "not_placeable");
+  EXPECT_EQ(h.run(place).reason, tasks::Reason::not_placeable);
   h.go("shelf");
   place.location = "shelf";
-  EXPECT_EQ(h.run(with(place, "relation", "on")).reason, "not_placeable");  // the shelf holds things in it
+  EXPECT_EQ(h.run(with(place, "relation", "on")).reason, tasks::Reason::not_placeable);  // the shelf holds things in it
   EXPECT_EQ(h.run(place).status, Status::SUCCESS);
   EXPECT_EQ(h.robot.ground_truth().object("coke")->placement.relation, world::Relation::in);
 }
@@ -281,13 +281,13 @@ TEST(Deliver, FailureReasons) {
   Harness h;
   auto deliver = task("deliver");
   deliver.person.name = "Jane";
-  EXPECT_EQ(h.run(deliver).reason, "hand_empty");
+  EXPECT_EQ(h.run(deliver).reason, tasks::Reason::hand_empty);
   h.go("table");
   auto grab = task("grab");
   grab.object = "coke";
   ASSERT_EQ(h.run(grab).status, Status::SUCCESS);
   deliver.person.name = "Zoe";
-  EXPECT_EQ(h.run(deliver).reason, "not_found");
+  EXPECT_EQ(h.run(deliver).reason, tasks::Reason::not_found);
 }
 
 // "bring it to the plant": carried there, and with nothing to put it on, kept in the hand.
@@ -310,7 +310,7 @@ TEST(FindPerson, ByGestureInTheRoom) {
   auto find = task("find_person");
   find.person.gesture = "waving";
   find.person.at = "living room";
-  EXPECT_EQ(h.run(find).reason, "out_of_reach");  // the robot is in the kitchen
+  EXPECT_EQ(h.run(find).reason, tasks::Reason::out_of_reach);  // the robot is in the kitchen
   h.go("living room");
   auto status = h.run(find);
   ASSERT_EQ(status.status, Status::SUCCESS) << status.info;
@@ -322,7 +322,7 @@ TEST(FindPerson, ByGestureInTheRoom) {
   find.person.clothing_garment = "shirt";
   EXPECT_EQ(result(h.run(find), "person_id"), "jane");
   find.person.clothing_color = "black";
-  EXPECT_EQ(h.run(find).reason, "not_found");
+  EXPECT_EQ(h.run(find).reason, tasks::Reason::not_found);
 }
 
 TEST(Greet, SaysHelloToThePerson) {
@@ -334,7 +334,7 @@ TEST(Greet, SaysHelloToThePerson) {
   ASSERT_EQ(status.status, Status::SUCCESS) << status.info;
   EXPECT_TRUE(said(h.robot, "Hello Jane"));
   greet.person.name = "Bob";
-  EXPECT_EQ(h.run(greet).reason, "not_found");
+  EXPECT_EQ(h.run(greet).reason, tasks::Reason::not_found);
 }
 
 TEST(Follow, FollowsThePersonToTheirDestination) {
@@ -362,7 +362,7 @@ TEST(Follow, WithoutDestinationRunsUntilStopped) {
   h.robot.server().handle(tasks::StopTask{0, "follow"}, h.now);
   h.step();
   status = h.robot.server().status_of("follow");
-  EXPECT_EQ(status.reason, "stopped");
+  EXPECT_EQ(status.reason, tasks::Reason::stopped);
   EXPECT_EQ(status.state, tasks::State::READY);
   EXPECT_FALSE(h.robot.base_moving());
   EXPECT_FALSE(h.robot.body().person_walking("jane"));
@@ -382,7 +382,7 @@ TEST(Follow, NobodyToFollow) {
   Harness h;
   auto follow = task("follow");
   follow.person.name = "Jane";
-  EXPECT_EQ(h.run(follow).reason, "not_found");
+  EXPECT_EQ(h.run(follow).reason, tasks::Reason::not_found);
 }
 
 TEST(Guide, ThePersonArrivesWithTheRobot) {
@@ -398,7 +398,7 @@ TEST(Guide, ThePersonArrivesWithTheRobot) {
   const auto* jane = h.robot.ground_truth().person("jane");
   EXPECT_LE(world::distance(jane->position.position(), h.robot.robot_pose().position()), 1.1);
   guide.location = "garage";
-  EXPECT_EQ(h.run(guide).reason, "not_found");
+  EXPECT_EQ(h.run(guide).reason, tasks::Reason::not_found);
 }
 
 TEST(Talk, SaysTextAndTopics) {
@@ -415,8 +415,8 @@ TEST(Talk, SaysTextAndTopics) {
   EXPECT_EQ(result(status, "said"), "Tomorrow is July 2, 2026.");
   status = h.run(with(task("talk"), "topic", "weekday"));
   EXPECT_EQ(result(status, "said"), "Today is Wednesday.");
-  EXPECT_EQ(h.run(with(task("talk"), "topic", "weather")).reason, "bad_request");
-  EXPECT_EQ(h.run(task("talk")).reason, "bad_request");
+  EXPECT_EQ(h.run(with(task("talk"), "topic", "weather")).reason, tasks::Reason::bad_request);
+  EXPECT_EQ(h.run(task("talk")).reason, tasks::Reason::bad_request);
 }
 
 TEST(Answer, AnswersTheQuestionAskedFromTheAnswerSet) {
@@ -428,9 +428,9 @@ TEST(Answer, AnswersTheQuestionAskedFromTheAnswerSet) {
   EXPECT_EQ(result(status, "answer"), "Seoul");
   EXPECT_TRUE(said(h.robot, "Seoul"));
   h.robot.script_answers({"What is the meaning of life?"});
-  EXPECT_EQ(h.run(answer).reason, "no_answer");
+  EXPECT_EQ(h.run(answer).reason, tasks::Reason::no_answer);
   answer.person.name = "Jane";
-  EXPECT_EQ(h.run(answer).reason, "not_found");  // Jane is in the living room
+  EXPECT_EQ(h.run(answer).reason, tasks::Reason::not_found);  // Jane is in the living room
 }
 
 TEST(Count, CountsWhatPerceptionSeesAndSaysIt) {
@@ -450,7 +450,7 @@ TEST(Count, CountsWhatPerceptionSeesAndSaysIt) {
   auto people = with(task("count"), "what", "persons");
   people.person.pose = "standing";
   EXPECT_EQ(result(h.run(people), "count"), "1");
-  EXPECT_EQ(h.run(with(task("count"), "what", "cars")).reason, "bad_request");
+  EXPECT_EQ(h.run(with(task("count"), "what", "cars")).reason, tasks::Reason::bad_request);
 }
 
 TEST(Describe, FindsTheExtremeFromSizesAndWeights) {
@@ -464,9 +464,9 @@ TEST(Describe, FindsTheExtremeFromSizesAndWeights) {
   EXPECT_EQ(result(status, "object_id"), "milk");
   EXPECT_TRUE(said(h.robot, "heaviest drink at the table is the milk"));
   EXPECT_EQ(result(h.run(with(task("describe"), "property", "smallest")), "object_id"), "coke");
-  EXPECT_EQ(h.run(with(task("describe"), "property", "prettiest")).reason, "bad_request");
+  EXPECT_EQ(h.run(with(task("describe"), "property", "prettiest")).reason, tasks::Reason::bad_request);
   describe.category = "cleaning supply";
-  EXPECT_EQ(h.run(describe).reason, "not_found");
+  EXPECT_EQ(h.run(describe).reason, tasks::Reason::not_found);
 }
 
 TEST(TellInfo, TellsNamePoseAndGesture) {
@@ -479,7 +479,7 @@ TEST(TellInfo, TellsNamePoseAndGesture) {
   EXPECT_EQ(result(status, "value"), "Jane");
   EXPECT_TRUE(said(h.robot, "The person's name is Jane."));
   EXPECT_EQ(result(h.run(with(task("tell_info"), "info", "gesture")), "value"), "waving");
-  EXPECT_EQ(h.run(with(task("tell_info"), "info", "age")).reason, "bad_request");
+  EXPECT_EQ(h.run(with(task("tell_info"), "info", "age")).reason, tasks::Reason::bad_request);
 }
 
 TEST(LearnRecognize, ARememberedNameIsRecognisedLater) {
@@ -496,7 +496,7 @@ TEST(LearnRecognize, ARememberedNameIsRecognisedLater) {
   EXPECT_EQ(result(status, "id"), "jane");
   status = h.run(recognize);
   EXPECT_EQ(result(status, "name"), "Janet");
-  EXPECT_EQ(h.run(task("learn")).reason, "bad_request");
+  EXPECT_EQ(h.run(task("learn")).reason, tasks::Reason::bad_request);
   h.go("cabinet");
   auto object = task("recognize");
   object.category = "cleaning supply";
@@ -512,7 +512,7 @@ TEST(Hear, TakesScriptedAnswersAndWaitsForTheExpectedOne) {
   ASSERT_EQ(status.status, Status::SUCCESS);
   EXPECT_EQ(result(status, "heard"), "yes please");
   EXPECT_EQ(result(status, "ignored"), "no thanks");
-  EXPECT_EQ(h.run(task("hear")).reason, "no_answer");
+  EXPECT_EQ(h.run(task("hear")).reason, tasks::Reason::no_answer);
 }
 
 TEST(Hear, AskedPersonAnswersFromTheirOwnAnswers) {
@@ -531,7 +531,7 @@ TEST(Transport, UnknownTaskTypesAreAnsweredUnknownTask) {
   h.step();
   auto statuses = planner->receive();
   ASSERT_EQ(statuses.size(), 1u);
-  EXPECT_EQ(statuses[0].reason, "unknown_task");
+  EXPECT_EQ(statuses[0].reason, tasks::Reason::unknown_task);
 }
 
 }  // namespace

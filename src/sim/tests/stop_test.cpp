@@ -70,7 +70,7 @@ TEST_P(StopAtAnyMoment, LeavesTheRobotClean) {
   auto status = h.robot.server().status_of(info.type);
   EXPECT_EQ(status.state, tasks::State::READY);
   if (was_running) {
-    EXPECT_EQ(status.reason, "stopped");
+    EXPECT_EQ(status.reason, tasks::Reason::stopped);
   }
   EXPECT_FALSE(h.robot.base_moving());
   EXPECT_EQ(h.robot.arm(), ArmState::home);

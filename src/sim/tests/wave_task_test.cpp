@@ -33,12 +33,29 @@ TEST(WaveTask, WavesThenBringsTheArmHome) {
 
 TEST(WaveTask, RefusedWithAFullHandOrABadCount) {
   Harness h;
-  EXPECT_EQ(h.run(with(task("wave"), "times", "0")).reason, "bad_request");
+  EXPECT_EQ(h.run(with(task("wave"), "times", "0")).reason, tasks::Reason::bad_request);
+  for (const char* wrong : {"three", "3 times", "2.5", ""}) {
+    auto refused = h.run(with(task("wave"), "times", wrong));
+    EXPECT_EQ(refused.reason, tasks::Reason::bad_request) << wrong;
+    EXPECT_NE(refused.info.find("'times' must be a whole number"), std::string::npos) << refused.info;
+    EXPECT_EQ(h.robot.arm(), ArmState::home) << "a refused request never moves the arm";
+  }
   h.go("table");
   auto grab = task("grab");
   grab.object = "coke";
   ASSERT_EQ(h.run(grab).status, tasks::Status::SUCCESS);
-  EXPECT_EQ(h.run(task("wave")).reason, "hand_full");
+  EXPECT_EQ(h.run(task("wave")).reason, tasks::Reason::hand_full);
+}
+
+TEST(WaveTask, DeclaresItsParameterAndTheServerAnnouncesIt) {
+  Harness h;
+  const auto served = h.robot.served_tasks();
+  const auto* wave = tasks::find_declaration(served, "wave");
+  ASSERT_NE(wave, nullptr);
+  ASSERT_EQ(wave->parameters.size(), 1u);
+  EXPECT_EQ(wave->parameters[0].name, "times");
+  EXPECT_EQ(wave->parameters[0].type, tasks::ParameterType::integer);
+  EXPECT_EQ(wave->parameters[0].default_value, "3");
 }
 
 }  // namespace

@@ -66,14 +66,14 @@ bool is_terminal(const TaskStatus& status) {
   return status.status == tasks::Status::SUCCESS || status.status == tasks::Status::ERROR;
 }
 
-TaskStatus error_status(std::uint64_t request_id, const TaskType& type, std::string_view reason,
+TaskStatus error_status(std::uint64_t request_id, const TaskType& type, tasks::Reason reason,
                         std::string info) {
   TaskStatus status;
   status.request_id = request_id;
   status.type = type;
   status.status = tasks::Status::ERROR;
   status.state = tasks::State::ERROR;
-  status.reason = std::string(reason);
+  status.reason = reason;
   status.info = std::move(info);
   return status;
 }
@@ -157,7 +157,9 @@ struct DdsPlannerEndpoint::Impl {
     served_reader.take([&](ServedTasks served, const dds_sample_info_t& info) {
       Server& server = servers[info.publication_handle];
       server.info.name = served.server;
-      server.info.types = served.types;
+      server.info.types.clear();
+      for (const auto& task : served.tasks) server.info.types.push_back(task.type);
+      server.info.tasks = std::move(served.tasks);
       server.info.alive = true;
       if (!server.participant) {
         if (auto* endpoint = dds_get_matched_publication_data(served_reader.handle(), info.publication_handle)) {
@@ -242,7 +244,7 @@ struct DdsPlannerEndpoint::Impl {
   // True when no live server serves `type`; answers the request with "unknown_task" then.
   bool refuse_unserved(std::uint64_t local_id, const TaskType& type) {
     if (live_types().count(type) != 0) return false;
-    synthesized.push_back(error_status(local_id, type, tasks::reason::unknown_task,
+    synthesized.push_back(error_status(local_id, type, tasks::Reason::unknown_task,
                                        "no skill server on " + shared->options.ros_namespace +
                                            " serves '" + type + "'"));
     return true;
@@ -322,6 +324,24 @@ std::vector<TaskType> DdsPlannerEndpoint::served_types() const {
   return {types.begin(), types.end()};
 }
 
+std::vector<TaskDeclaration> DdsPlannerEndpoint::served_tasks() const {
+  impl_->refresh();
+  auto types = impl_->live_types();
+  std::vector<TaskDeclaration> served;
+  for (const auto& type : types) {
+    TaskDeclaration declaration{type, {}};
+    for (const auto& [handle, server] : impl_->servers) {
+      if (!server.info.alive || !server.info.ready) continue;
+      if (const auto* found = tasks::find_declaration(server.info.tasks, type)) {
+        declaration = *found;
+        break;
+      }
+    }
+    served.push_back(std::move(declaration));
+  }
+  return served;
+}
+
 std::vector<ServerInfo> DdsPlannerEndpoint::servers() const {
   impl_->refresh();
   std::vector<ServerInfo> servers;
@@ -392,8 +412,9 @@ class DdsSkillEndpoint final : public SkillEndpoint {
     heartbeat();
   }
 
-  void announce(const std::vector<TaskType>& types) override {
-    announced_ = types;
+  using SkillEndpoint::announce;
+  void announce(const std::vector<TaskDeclaration>& tasks) override {
+    announced_ = tasks;
     write_announcement();
   }
 
@@ -403,13 +424,13 @@ class DdsSkillEndpoint final : public SkillEndpoint {
 
   bool serves(const TaskType& type) const {
     if (!announced_ || type.empty()) return true;
-    return std::find(announced_->begin(), announced_->end(), type) != announced_->end();
+    return tasks::find_declaration(*announced_, type) != nullptr;
   }
 
   void write_announcement() {
     ServedTasks served;
     served.server = options().name;
-    served.types = *announced_;
+    served.tasks = *announced_;
     served.stamp = std::chrono::duration<double>(SteadyClock::now().time_since_epoch()).count();
     served_writer_.write(served);
     last_heartbeat_ = SteadyClock::now();
@@ -430,7 +451,7 @@ class DdsSkillEndpoint final : public SkillEndpoint {
   Reader<CheckTaskStatus> check_reader_;
   Writer<TaskStatus> status_writer_;
   Writer<ServedTasks> served_writer_;
-  std::optional<std::vector<TaskType>> announced_;
+  std::optional<std::vector<TaskDeclaration>> announced_;
   SteadyClock::time_point last_heartbeat_{};
 };
 

@@ -87,6 +87,17 @@ tasks::Status status_from_wire(uint8_t value, const tasks::TaskStatus& context) 
   return static_cast<tasks::Status>(value);
 }
 
+// A reason outside errand's closed vocabulary (a foreign skill server's own string) still ends
+// the request: it becomes internal_error, and the string is kept in the info for the person.
+void reason_from_wire(const std::string& wire, tasks::TaskStatus& status) {
+  if (auto reason = tasks::parse_reason(wire)) {
+    status.reason = *reason;
+    return;
+  }
+  status.reason = tasks::Reason::internal_error;
+  status.info += (status.info.empty() ? "" : " ") + std::string("(reason '") + wire + "' is not one errand knows)";
+}
+
 tasks::State state_from_wire(uint8_t value, const tasks::TaskStatus& context) {
   if (value > static_cast<uint8_t>(tasks::State::FINISHED)) {
     throw BadMessage("TaskStatus of request " + std::to_string(context.request_id) + " (" +
@@ -130,7 +141,7 @@ void to_wire(const tasks::TaskStatus& message, errand_msgs_msg_dds__TaskStatus_&
   out.status = static_cast<uint8_t>(message.status);
   out.state = static_cast<uint8_t>(message.state);
   out.info = dup(message.info);
-  out.reason = dup(message.reason);
+  out.reason = dup(std::string(tasks::to_string(message.reason)));
   out.progress = message.progress;
   to_wire(message.results, out.results);
   out.robot_pose = {message.robot_pose.x, message.robot_pose.y, message.robot_pose.theta};
@@ -140,11 +151,31 @@ void to_wire(const tasks::TaskStatus& message, errand_msgs_msg_dds__TaskStatus_&
 
 void to_wire(const ServedTasks& message, errand_msgs_msg_dds__ServedTasks_& out) {
   out.server = dup(message.server);
-  auto count = static_cast<uint32_t>(message.types.size());
+  auto count = static_cast<uint32_t>(message.tasks.size());
   out.types._maximum = out.types._length = count;
   out.types._release = true;
   out.types._buffer = count == 0 ? nullptr : static_cast<char**>(dds_alloc(count * sizeof(char*)));
-  for (uint32_t i = 0; i < count; ++i) out.types._buffer[i] = dup(message.types[i]);
+  for (uint32_t i = 0; i < count; ++i) out.types._buffer[i] = dup(message.tasks[i].type);
+  uint32_t parameters = 0;
+  for (const auto& task : message.tasks) parameters += static_cast<uint32_t>(task.parameters.size());
+  out.parameters._maximum = out.parameters._length = parameters;
+  out.parameters._release = true;
+  out.parameters._buffer =
+      parameters == 0 ? nullptr
+                      : static_cast<errand_msgs_msg_dds__ParameterDeclaration_*>(
+                            dds_alloc(parameters * sizeof(errand_msgs_msg_dds__ParameterDeclaration_)));
+  uint32_t next = 0;
+  for (const auto& task : message.tasks) {
+    for (const auto& parameter : task.parameters) {
+      auto& wire = out.parameters._buffer[next++];
+      wire.task = dup(task.type);
+      wire.name = dup(parameter.name);
+      wire.type = static_cast<uint8_t>(parameter.type);
+      wire.default_value = dup(parameter.default_value);
+      wire.description = dup(parameter.description);
+      wire.required = parameter.required;
+    }
+  }
   out.stamp = message.stamp;
 }
 
@@ -173,7 +204,7 @@ tasks::TaskStatus from_wire(const errand_msgs_msg_dds__TaskStatus_& in) {
   status.status = status_from_wire(in.status, status);
   status.state = state_from_wire(in.state, status);
   status.info = text_of(in.info);
-  status.reason = text_of(in.reason);
+  reason_from_wire(text_of(in.reason), status);
   status.progress = in.progress;
   status.results = from_wire(in.results);
   status.robot_pose = {in.robot_pose.x, in.robot_pose.y, in.robot_pose.theta};
@@ -185,7 +216,21 @@ tasks::TaskStatus from_wire(const errand_msgs_msg_dds__TaskStatus_& in) {
 ServedTasks from_wire(const errand_msgs_msg_dds__ServedTasks_& in) {
   ServedTasks served;
   served.server = text_of(in.server);
-  for (uint32_t i = 0; i < in.types._length; ++i) served.types.push_back(text_of(in.types._buffer[i]));
+  for (uint32_t i = 0; i < in.types._length; ++i) served.tasks.push_back({text_of(in.types._buffer[i]), {}});
+  for (uint32_t i = 0; i < in.parameters._length; ++i) {
+    const auto& wire = in.parameters._buffer[i];
+    const std::string task = text_of(wire.task);
+    auto owner = std::find_if(served.tasks.begin(), served.tasks.end(), [&](const auto& t) { return t.type == task; });
+    if (owner == served.tasks.end()) {
+      throw BadMessage("ServedTasks of " + served.server + ": a parameter of '" + task + "', a type it does not serve");
+    }
+    if (wire.type > static_cast<uint8_t>(tasks::ParameterType::boolean)) {
+      throw BadMessage("ServedTasks of " + served.server + ": parameter '" + text_of(wire.name) + "' of '" + task +
+                       "' has unknown type " + std::to_string(wire.type));
+    }
+    owner->parameters.push_back({text_of(wire.name), static_cast<tasks::ParameterType>(wire.type),
+                                 text_of(wire.default_value), text_of(wire.description), wire.required});
+  }
   served.stamp = in.stamp;
   return served;
 }

@@ -63,8 +63,8 @@ TEST(InProcessTransport, ServedTypesAreTheUnionOfAnnouncements) {
   auto planner = transport.planner_endpoint();
   auto arm = transport.skill_endpoint();
   auto base = transport.skill_endpoint();
-  arm->announce({"grab", "place"});
-  base->announce({"navigate", "grab"});
+  arm->announce(std::vector<TaskType>{"grab", "place"});
+  base->announce(std::vector<TaskType>{"navigate", "grab"});
   EXPECT_EQ(planner->served_types(), (std::vector<TaskType>{"grab", "navigate", "place"}));
   base.reset();  // a server that goes away no longer serves its types
   EXPECT_EQ(planner->served_types(), (std::vector<TaskType>{"grab", "place"}));

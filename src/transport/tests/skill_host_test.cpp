@@ -12,7 +12,7 @@ namespace {
 class TalkTask : public tasks::Task {
  protected:
   void on_start(const tasks::TaskInfo& info, double now) override {
-    if (info.text.empty()) fail(tasks::reason::bad_request, "nothing to say");
+    if (info.text.empty()) fail(tasks::Reason::bad_request, "nothing to say");
     done_at_ = now + static_cast<double>(info.text.size()) / 10.0;
   }
   void on_update(double now) override {
@@ -58,14 +58,14 @@ TEST(SkillHost, PlannerTalksToSkillsThroughTheTransport) {
   host.step(1.0);
   statuses = planner->receive();
   ASSERT_FALSE(statuses.empty());
-  EXPECT_EQ(statuses.back().reason, "bad_request");
+  EXPECT_EQ(statuses.back().reason, tasks::Reason::bad_request);
 
   start.info.type = "dance";
   planner->send(start);
   host.step(1.1);
   statuses = planner->receive();
   ASSERT_EQ(statuses.size(), 1u);
-  EXPECT_EQ(statuses[0].reason, "unknown_task");
+  EXPECT_EQ(statuses[0].reason, tasks::Reason::unknown_task);
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ auto receive_at_least(Endpoint& endpoint, std::size_t count) {
 void expect_contract_conversation(Transport& planner_side, Transport& skill_side) {
   auto skills = skill_side.skill_endpoint();
   auto planner = planner_side.planner_endpoint();
-  skills->announce({"navigate", "grab"});
+  skills->announce(std::vector<TaskType>{"navigate", "grab"});
   ASSERT_TRUE(eventually([&] {
     (void)skills->receive();  // a skill loop runs meanwhile: heartbeats
     return planner->served_types() == std::vector<TaskType>{"grab", "navigate"};
@@ -118,7 +118,7 @@ TEST(DdsTransport, EveryPlannerEndpointSeesEveryStatus) {
   auto planner = planner_process.planner_endpoint();
   auto monitor = monitor_process.planner_endpoint();
   auto skills = skill_process.skill_endpoint();
-  skills->announce({"say"});
+  skills->announce(std::vector<TaskType>{"say"});
   ASSERT_TRUE(eventually([&] {
     (void)skills->receive();
     return planner->served_types() == std::vector<TaskType>{"say"} && !monitor->served_types().empty();
@@ -146,7 +146,7 @@ TEST(DdsTransport, RequestsForTypesNobodyServesAreAnsweredAtOnce) {
   ASSERT_EQ(statuses.size(), 1u);
   EXPECT_EQ(statuses[0].request_id, 9u);
   EXPECT_EQ(statuses[0].status, Status::ERROR);
-  EXPECT_EQ(statuses[0].reason, reason::unknown_task);
+  EXPECT_EQ(statuses[0].reason, tasks::Reason::unknown_task);
   EXPECT_NE(statuses[0].info.find("'fly'"), std::string::npos) << statuses[0].info;
 }
 
@@ -158,8 +158,8 @@ TEST(DdsTransport, EachServerReceivesOnlyTheRequestsForItsTypes) {
   auto planner = planner_process.planner_endpoint();
   auto base = base_process.skill_endpoint();
   auto arm = arm_process.skill_endpoint();
-  base->announce({"navigate"});
-  arm->announce({"grab"});
+  base->announce(std::vector<TaskType>{"navigate"});
+  arm->announce(std::vector<TaskType>{"grab"});
   ASSERT_TRUE(eventually([&] {
     (void)base->receive();
     (void)arm->receive();
@@ -184,7 +184,7 @@ TEST(DdsTransport, AServerThatLeavesEndsItsOpenRequests) {
   auto planner = planner_process.planner_endpoint();
   auto skill_process = std::make_unique<DdsTransport>(options_for(46, "robot1"));
   auto skills = skill_process->skill_endpoint();
-  skills->announce({"navigate"});
+  skills->announce(std::vector<TaskType>{"navigate"});
   ASSERT_TRUE(eventually([&] {
     (void)skills->receive();
     return !planner->served_types().empty();
@@ -208,7 +208,7 @@ TEST(DdsTransport, AServerWhoseLoopFreezesIsLostWhenItsLeaseRunsOut) {
   DdsTransport skill_process(options_for(47, "robot1", /*lease=*/0.6));
   auto planner = planner_process.dds_planner_endpoint();
   auto skills = skill_process.skill_endpoint();
-  skills->announce({"grab"});
+  skills->announce(std::vector<TaskType>{"grab"});
   ASSERT_TRUE(eventually([&] {
     (void)skills->receive();
     return !planner->served_types().empty();
@@ -252,8 +252,8 @@ TEST(DdsTransport, TwoRobotsOnOneDomainDoNotHearEachOther) {
   auto planner2 = robot2_planner.planner_endpoint();
   auto skills1 = robot1_skills.skill_endpoint();
   auto skills2 = robot2_skills.skill_endpoint();
-  skills1->announce({"navigate"});
-  skills2->announce({"say"});
+  skills1->announce(std::vector<TaskType>{"navigate"});
+  skills2->announce(std::vector<TaskType>{"say"});
   ASSERT_TRUE(eventually([&] {
     (void)skills1->receive();
     (void)skills2->receive();
@@ -274,7 +274,7 @@ TEST(DdsTransport, ARestartedPlannerSeesTheTaskItsPreviousRunLeftRunning) {
   testing::use_loopback_config();
   DdsTransport skill_process(options_for(49, "robot1"));
   auto skills = skill_process.skill_endpoint();
-  skills->announce({"navigate"});
+  skills->announce(std::vector<TaskType>{"navigate"});
   std::uint64_t left_running = 0;
   {
     DdsTransport first_run(options_for(49, "robot1"));

@@ -31,7 +31,7 @@ TaskStatus full_status() {
   status.status = Status::ERROR;
   status.state = State::CLEANING_UP;
   status.info = "I could not find the cup — ünïcode survives";
-  status.reason = "not_found";
+  status.reason = tasks::Reason::not_found;
   status.progress = 0.375;
   status.results = {{"object_id", "cup_1"}, {"object_id", "cup_2"}, {"count", "2"}};
   status.robot_pose = {1.5, -2.25, 3.0};
@@ -56,10 +56,42 @@ TEST(WireConversion, EveryMessageRoundTripsThroughItsCType) {
   EXPECT_EQ(through_c(CheckTaskStatus{"say"}), CheckTaskStatus{"say"});
   EXPECT_EQ(through_c(full_status()), full_status());
   EXPECT_EQ(through_c(TaskStatus{}), TaskStatus{});
-  ServedTasks served{"host/12/sim", {"navigate", "grab"}, 3.5};
+  ServedTasks served{"host/12/sim",
+                     {{"navigate", {{"x", tasks::ParameterType::number, "", "metres", false}}},
+                      {"grab", {{"from", tasks::ParameterType::text, "", "where", false},
+                                {"force", tasks::ParameterType::integer, "3", "newtons", true}}}},
+                     3.5};
   EXPECT_EQ(through_c(served), served);
   EXPECT_EQ(through_c(ServedTasks{}), ServedTasks{});
   EXPECT_EQ(through_c(StringMessage{"go to the kitchen"}), StringMessage{"go to the kitchen"});
+}
+
+TEST(WireConversion, EveryReasonTravelsAsItsWireStringAndAForeignOneBecomesInternalError) {
+  for (int code = 0; code <= static_cast<int>(tasks::Reason::internal_error); ++code) {
+    TaskStatus status = full_status();
+    status.reason = static_cast<tasks::Reason>(code);
+    EXPECT_EQ(through_c(status), status) << code;
+  }
+  OwnedSample<Wire<TaskStatus>::CType> sample(Wire<TaskStatus>::descriptor());
+  to_wire(full_status(), sample.get());
+  dds_string_free(sample.get().reason);
+  sample.get().reason = dds_string_dup("gripper_on_fire");
+  TaskStatus foreign = from_wire(sample.get());
+  EXPECT_EQ(foreign.reason, tasks::Reason::internal_error);
+  EXPECT_NE(foreign.info.find("'gripper_on_fire'"), std::string::npos) << foreign.info;
+}
+
+TEST(WireConversion, AServedTasksWhoseParameterNamesATypeItDoesNotServeIsRefused) {
+  ServedTasks served{"host/12/sim", {{"grab", {{"from", tasks::ParameterType::text, "", "where", false}}}}, 1.0};
+  OwnedSample<Wire<ServedTasks>::CType> sample(Wire<ServedTasks>::descriptor());
+  to_wire(served, sample.get());
+  dds_string_free(sample.get().parameters._buffer[0].task);
+  sample.get().parameters._buffer[0].task = dds_string_dup("navigate");
+  EXPECT_THROW((void)from_wire(sample.get()), BadMessage);
+  dds_string_free(sample.get().parameters._buffer[0].task);
+  sample.get().parameters._buffer[0].task = dds_string_dup("grab");
+  sample.get().parameters._buffer[0].type = 9;
+  EXPECT_THROW((void)from_wire(sample.get()), BadMessage);
 }
 
 TEST(WireConversion, EveryStatusAndStateValueRoundTrips) {
@@ -140,7 +172,11 @@ TEST(WireOverDds, EveryMessageRoundTripsBetweenParticipants) {
   EXPECT_EQ(round_trip(RestartTask{8, "grab"}, "restart_task"), (RestartTask{8, "grab"}));
   EXPECT_EQ(round_trip(CheckTaskStatus{"say"}, "check_task_status"), CheckTaskStatus{"say"});
   EXPECT_EQ(round_trip(full_status(), "task_status"), full_status());
-  ServedTasks served{"host/12/sim", {"navigate", "grab"}, 3.5};
+  ServedTasks served{"host/12/sim",
+                     {{"navigate", {{"x", tasks::ParameterType::number, "", "metres", false}}},
+                      {"grab", {{"from", tasks::ParameterType::text, "", "where", false},
+                                {"force", tasks::ParameterType::integer, "3", "newtons", true}}}},
+                     3.5};
   EXPECT_EQ(round_trip(served, "served_tasks"), served);
   EXPECT_EQ(round_trip(StringMessage{"go to the kitchen"}, "command"), StringMessage{"go to the kitchen"});
 }

@@ -135,6 +135,7 @@ class TaskPlanner {
   Report report_;
   std::vector<PlannerEvent> events_;
   std::vector<tasks::TaskType> served_types_;
+  std::vector<tasks::TaskDeclaration> served_tasks_;  // with their declared parameters
   double discovery_deadline_ = 0.0;
   bool heard_anything_ = false;
 

@@ -39,11 +39,10 @@ struct NavigationGoal {
   std::string description;  // for messages: "the kitchen", "Jane"
 };
 
-// Why something could not be done: a reason code of tasks::reason and a sentence.
-struct Refusal {
-  std::string reason;
-  std::string info;
-};
+// Why something could not be done: a tasks::Reason and a sentence.
+using tasks::Refusal;
+template <class T>
+using Expected = expected<T, Refusal>;
 
 class RobotBody {
  public:
@@ -61,10 +60,10 @@ class RobotBody {
   // Where a target is: a room, a location, a door, an object (where it stands), a person (by
   // id, name or description), "me", or a pose given as parameters x, y. Fails with not_found
   // or unreachable.
-  [[nodiscard]] std::optional<NavigationGoal> resolve_goal(const tasks::TaskInfo& info, Refusal& why);
+  [[nodiscard]] Expected<NavigationGoal> resolve_goal(const tasks::TaskInfo& info);
   // Plans a path to the goal and starts driving; fails with "unreachable" (no path, a closed
   // door in the way, or the fault config when `with_faults`).
-  [[nodiscard]] bool drive_to(const NavigationGoal& goal, Refusal& why, bool with_faults = true);
+  [[nodiscard]] Expected<void> drive_to(const NavigationGoal& goal, bool with_faults = true);
   [[nodiscard]] bool driving() const { return !path_.empty(); }
   [[nodiscard]] bool arrived() const { return arrived_; }
   [[nodiscard]] double path_length() const { return path_length_; }
@@ -113,7 +112,7 @@ class RobotBody {
   // --- People ---------------------------------------------------------------------------
   // Makes the person walk along a path at the people speed (follow) or stay at the robot's
   // side (guide: they follow the robot).
-  [[nodiscard]] bool walk_person_to(const std::string& person_id, world::Point2 goal, Refusal& why);
+  [[nodiscard]] Expected<void> walk_person_to(const std::string& person_id, world::Point2 goal);
   void escort(const std::string& person_id) { escorted_ = person_id; }
   void stop_people();
   [[nodiscard]] bool person_walking(const std::string& person_id) const;
@@ -156,7 +155,7 @@ class RobotBody {
     std::size_t next = 0;
   };
   const GridPlanner& planner();
-  [[nodiscard]] std::optional<NavigationGoal> resolve_goal_point(const tasks::TaskInfo& info, Refusal& why);
+  [[nodiscard]] Expected<NavigationGoal> resolve_goal_point(const tasks::TaskInfo& info);
   [[nodiscard]] bool reachable(world::Point2 point) const;
   [[nodiscard]] std::optional<std::vector<world::Point2>> plan(world::Point2 from, world::Point2 to);
   [[nodiscard]] std::optional<world::Point2> free_point_near_person(const world::Person& person);

@@ -33,7 +33,7 @@ class SimTask : public tasks::Task {
   [[nodiscard]] bool busy(double now) const { return now < action_end_; }
   // How far the current action is, 0..1.
   [[nodiscard]] double action_progress(double now) const;
-  void refuse(const Refusal& why) { fail(why.reason, why.info); }
+  void refuse(const Refusal& why) { fail(why); }
   // Brings the arm home over the config's retract time; true once it is home.
   [[nodiscard]] bool retract_arm(double now);
 

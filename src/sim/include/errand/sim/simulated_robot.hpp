@@ -66,6 +66,7 @@ class SimulatedRobot {
   void update(double now);
 
   [[nodiscard]] std::vector<tasks::TaskType> served_types() const { return server_->served_types(); }
+  [[nodiscard]] std::vector<tasks::TaskDeclaration> served_tasks() const { return server_->served_tasks(); }
   [[nodiscard]] tasks::SkillServer& server() { return *server_; }
 
   // --- For referees and tests -----------------------------------------------------------

@@ -9,15 +9,12 @@
 #include <string_view>
 
 #include "errand/common/error.hpp"
+#include "errand/common/yaml_location.hpp"
 
 namespace errand::tasks::config_yaml {
 
 // Where a YAML node stands in its file, 1-based (0 when yaml-cpp does not know).
-inline SourceLocation where(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  return {file, mark.line >= 0 ? static_cast<std::size_t>(mark.line) + 1 : 0,
-          mark.column >= 0 ? static_cast<std::size_t>(mark.column) + 1 : 0};
-}
+inline SourceLocation where(const std::string& file, const YAML::Node& node) { return yaml_location(file, node); }
 
 // yaml-cpp parses flow collections recursively; a few thousand nested brackets overflow the
 // stack. No errand config nests deeper than a handful of levels, so deeper input is refused.

@@ -5,6 +5,7 @@
 // Nothing here has behaviour beyond small lookup helpers.
 
 #include <cstdint>
+#include <iosfwd>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -115,6 +116,7 @@ enum class Reason : std::uint8_t {
   person_lost,         // follow/guide lost the person
   no_answer,           // nothing heard or no known answer
   nothing_to_restart,  // RestartTask for a task never started
+  skill_server_lost,   // the skill server running the task stopped answering (died or froze)
   internal_error,      // a skill threw unexpectedly, or sent a reason outside this list
 };
 
@@ -138,6 +140,7 @@ enum class Reason : std::uint8_t {
     case Reason::person_lost: return "person_lost";
     case Reason::no_answer: return "no_answer";
     case Reason::nothing_to_restart: return "nothing_to_restart";
+    case Reason::skill_server_lost: return "skill_server_lost";
     case Reason::internal_error: return "internal_error";
   }
   return "internal_error";
@@ -172,6 +175,9 @@ using TaskRequest = std::variant<StartTask, StopTask, RestartTask, CheckTaskStat
 // The type a request is addressed to ("" for a CheckTaskStatus asking every task).
 [[nodiscard]] const TaskType& request_type(const TaskRequest& request);
 
+// Writes the wire string (for logs and test messages).
+std::ostream& operator<<(std::ostream& out, Reason reason);
+
 // The reason with this wire string; nullopt for a string outside the vocabulary.
 [[nodiscard]] std::optional<Reason> parse_reason(std::string_view wire);
 
@@ -194,6 +200,7 @@ inline constexpr std::string_view wrong_object = to_string(Reason::wrong_object)
 inline constexpr std::string_view person_lost = to_string(Reason::person_lost);
 inline constexpr std::string_view no_answer = to_string(Reason::no_answer);
 inline constexpr std::string_view nothing_to_restart = to_string(Reason::nothing_to_restart);
+inline constexpr std::string_view skill_server_lost = to_string(Reason::skill_server_lost);
 inline constexpr std::string_view internal_error = to_string(Reason::internal_error);
 }  // namespace reason
 

@@ -113,7 +113,10 @@ class Task {
       return parse_number(name, *text).map([](double value) { return static_cast<T>(value); });
     }
   }
-  // A declared text parameter, or `fallback` when the request does not give one.
+  // A declared parameter's text: the request's, else the declared default (else "").
+  [[nodiscard]] std::string parameter(std::string_view name) const;
+  // A declared parameter's text, or `fallback` when the request does not give one (a default
+  // that depends on the request).
   [[nodiscard]] std::string parameter(std::string_view name, std::string_view fallback) const;
   [[nodiscard]] std::uint64_t request_id() const { return request_.request_id; }
   [[nodiscard]] double started_at() const { return started_at_; }

@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "errand/tasks/messages.hpp"
+#include "errand/tasks/parameters.hpp"
 
 namespace errand::transport {
 
+using tasks::TaskDeclaration;
 using tasks::TaskRequest;
 using tasks::TaskStatus;
 using tasks::TaskType;
@@ -25,6 +27,14 @@ class PlannerEndpoint {
   [[nodiscard]] virtual std::vector<TaskStatus> receive() = 0;
   // Every task type some skill server has announced, sorted, without duplicates.
   [[nodiscard]] virtual std::vector<TaskType> served_types() const = 0;
+  // The announced types with their declared parameters, sorted by type; when two servers serve
+  // one type, the first announcement's parameters count. An endpoint that learns type names
+  // only gives declarations without parameters.
+  [[nodiscard]] virtual std::vector<TaskDeclaration> served_tasks() const {
+    std::vector<TaskDeclaration> served;
+    for (auto& type : served_types()) served.push_back({type, {}});
+    return served;
+  }
 };
 
 class SkillEndpoint {
@@ -33,8 +43,14 @@ class SkillEndpoint {
   // The requests received since the last call, oldest first.
   [[nodiscard]] virtual std::vector<TaskRequest> receive() = 0;
   virtual void publish(const TaskStatus& status) = 0;
-  // Replaces this endpoint's announcement of the types it serves.
-  virtual void announce(const std::vector<TaskType>& types) = 0;
+  // Replaces this endpoint's announcement of the types it serves, with their parameters.
+  virtual void announce(const std::vector<TaskDeclaration>& tasks) = 0;
+  // The same for types without declared parameters.
+  void announce(const std::vector<TaskType>& types) {
+    std::vector<TaskDeclaration> tasks;
+    for (const auto& type : types) tasks.push_back({type, {}});
+    announce(tasks);
+  }
 };
 
 class Transport {

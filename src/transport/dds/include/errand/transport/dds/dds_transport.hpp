@@ -28,7 +28,7 @@
 namespace errand::transport::dds {
 
 // A request was open on a skill server whose liveliness lease ran out (it died or froze).
-inline constexpr std::string_view skill_server_lost = "skill_server_lost";
+inline constexpr tasks::Reason skill_server_lost = tasks::Reason::skill_server_lost;
 
 struct DdsOptions {
   std::optional<std::uint32_t> domain;  // unset: ROS_DOMAIN_ID, else 0
@@ -42,6 +42,7 @@ struct DdsOptions {
 struct ServerInfo {
   std::string name;
   std::vector<TaskType> types;
+  std::vector<tasks::TaskDeclaration> tasks;  // the types with their declared parameters
   bool alive = false;  // its lease has not run out
   bool ready = false;  // it has matched all of this planner's request topics
 };
@@ -55,6 +56,7 @@ class DdsPlannerEndpoint final : public PlannerEndpoint {
   void send(const TaskRequest& request) override;
   [[nodiscard]] std::vector<TaskStatus> receive() override;
   [[nodiscard]] std::vector<TaskType> served_types() const override;
+  [[nodiscard]] std::vector<TaskDeclaration> served_tasks() const override;
 
   // Every skill server heard of on this namespace, alive or not.
   [[nodiscard]] std::vector<ServerInfo> servers() const;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "errand/tasks/messages.hpp"
+#include "errand/tasks/parameters.hpp"
 #include "errand_msgs/msg/CheckTaskStatus.h"
 #include "errand_msgs/msg/RestartTask.h"
 #include "errand_msgs/msg/ServedTasks.h"
@@ -29,7 +30,7 @@ class BadMessage : public std::runtime_error {
 // Which task types one skill server serves, sent as its heartbeat (errand_msgs/ServedTasks).
 struct ServedTasks {
   std::string server;  // "<host>/<pid>/<name>": tells servers apart in messages to people
-  std::vector<std::string> types;
+  std::vector<tasks::TaskDeclaration> tasks;
   double stamp = 0.0;
   bool operator==(const ServedTasks&) const = default;
 };
