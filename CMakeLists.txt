@@ -3,7 +3,10 @@ project(errand VERSION 0.1.0 LANGUAGES C CXX)
 
 # errand: turn what a person says into tasks a service robot carries out.
 # One library per module under src/<module>/; a module depends only on modules below it:
-#   common < knowledge < world < arena < language < tasks < transport < sim | planner < app
+#   common < knowledge < world < arena < language < voice < tasks < transport < transport_dds
+#          < sim | planner < simulation < studio < app
+# errand_check_module_order() makes the configure step fail when a module links one at its own
+# level or above (sim and planner never know each other: they meet through task messages).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,18 +47,19 @@ include(GoogleTest)
 include(cmake/errand.cmake)
 
 # Modules in dependency order. Each adds its library, its tests and its fuzz targets.
+set(ERRAND_MODULE_LEVELS common knowledge world arena language voice tasks transport transport_dds
+    "sim|planner" simulation studio)
 foreach(module common knowledge world arena language voice tasks transport sim planner simulation studio app)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt")
-    add_subdirectory(src/${module})
-  endif()
+  add_subdirectory(src/${module})
   # The DDS transport (Cyclone DDS, ROS 2 naming) is its own library beside the in-process one.
-  if(module STREQUAL "transport" AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/transport/dds/CMakeLists.txt")
+  if(module STREQUAL "transport")
     add_subdirectory(src/transport/dds)
   endif()
 endforeach()
 
-if(ERRAND_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+if(ERRAND_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(fuzz)
 add_subdirectory(tests)
+errand_check_module_order()

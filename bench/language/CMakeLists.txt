@@ -1,4 +1,2 @@
 # The parser's speed: commands per second, and the time to build the lexicon.
-if(TARGET errand_language)
-  errand_benchmark(language SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/parser_bench.cpp DEPENDS errand::language nlohmann_json::nlohmann_json)
-endif()
+errand_benchmark(language SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/parser_bench.cpp DEPENDS errand::language nlohmann_json::nlohmann_json)

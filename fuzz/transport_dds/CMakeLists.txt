@@ -1,5 +1,3 @@
 # libFuzzer target of the DDS transport: the JSON and plain-text messages of the command channel.
-if(TARGET errand_transport_dds)
-  errand_fuzzer(transport_dds_command_channel SOURCE command_channel_fuzzer.cpp DEPENDS errand::transport_dds
-    CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/command_channel RUNS 20000)
-endif()
+errand_fuzzer(transport_dds_command_channel SOURCE command_channel_fuzzer.cpp DEPENDS errand::transport_dds
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/command_channel RUNS 20000)

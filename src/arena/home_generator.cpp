@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "errand/common/atomic_file.hpp"
+#include "errand/common/yaml_location.hpp"
 #include "errand/common/data_dir.hpp"
 #include "errand/common/text.hpp"
 
@@ -16,8 +17,7 @@ namespace errand::arena {
 namespace {
 
 [[noreturn]] void fail(const std::string& file, const YAML::Node& node, const std::string& reason) {
-  std::size_t line = node.IsDefined() && node.Mark().line >= 0 ? static_cast<std::size_t>(node.Mark().line) + 1 : 0;
-  throw LoadError(SourceLocation{file, line, 0}, reason);
+  throw LoadError(yaml_line(file, node), reason);
 }
 
 std::string text(const YAML::Node& node, const std::string& file, const char* what) {
@@ -72,7 +72,7 @@ GeneratorVocabulary read_vocabulary(std::string_view yaml, const std::string& fi
   try {
     root = YAML::Load(std::string(yaml));
   } catch (const YAML::ParserException& error) {
-    throw LoadError(SourceLocation{file, static_cast<std::size_t>(error.mark.line) + 1, 0}, error.msg);
+    throw LoadError(yaml_line(file, error.mark), error.msg);
   }
   if (!root.IsMap()) throw LoadError(SourceLocation{file, 1, 0}, "expected a mapping with rooms: and object_categories:");
   GeneratorVocabulary vocabulary;
@@ -136,8 +136,7 @@ GeneratorVocabulary parse_generator_vocabulary(std::string_view yaml, const std:
   try {
     return read_vocabulary(yaml, file, knowledge);
   } catch (const YAML::Exception& error) {
-    throw LoadError(SourceLocation{file, error.mark.line >= 0 ? static_cast<std::size_t>(error.mark.line) + 1 : 0, 0},
-                    error.msg);
+    throw LoadError(yaml_line(file, error.mark), error.msg);
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "errand/arena/random.hpp"
 #include "errand/common/atomic_file.hpp"
+#include "errand/common/yaml_location.hpp"
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
@@ -15,8 +16,7 @@ namespace errand::arena {
 namespace {
 
 [[noreturn]] void fail(const std::string& file, const YAML::Node& node, const std::string& reason) {
-  std::size_t line = node.IsDefined() && node.Mark().line >= 0 ? static_cast<std::size_t>(node.Mark().line) + 1 : 0;
-  throw LoadError(SourceLocation{file, line, 0}, reason);
+  throw LoadError(yaml_line(file, node), reason);
 }
 
 double number(const YAML::Node& node, const std::string& file, const std::string& what) {
@@ -77,7 +77,7 @@ PropertyTable read_property_table(std::string_view yaml, const std::string& file
   try {
     root = YAML::Load(std::string(yaml));
   } catch (const YAML::ParserException& error) {
-    throw LoadError(SourceLocation{file, static_cast<std::size_t>(error.mark.line) + 1, 0}, error.msg);
+    throw LoadError(yaml_line(file, error.mark), error.msg);
   }
   if (!root.IsMap()) throw LoadError(SourceLocation{file, 1, 0}, "expected a mapping with objects: and furniture:");
   PropertyTable table;
@@ -138,8 +138,7 @@ PropertyTable parse_property_table(std::string_view yaml, const std::string& fil
     return read_property_table(yaml, file);
   } catch (const YAML::Exception& error) {
     // A value of the wrong shape deep inside (a list where a name belongs).
-    throw LoadError(SourceLocation{file, error.mark.line >= 0 ? static_cast<std::size_t>(error.mark.line) + 1 : 0, 0},
-                    error.msg);
+    throw LoadError(yaml_line(file, error.mark), error.msg);
   }
 }
 

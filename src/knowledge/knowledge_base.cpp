@@ -21,7 +21,7 @@
 #include "errand/common/data_dir.hpp"
 #include "errand/common/text.hpp"
 #include "errand/knowledge/inflection.hpp"
-#include "utf8.hpp"
+#include "errand/common/utf8.hpp"
 
 namespace errand::knowledge {
 
@@ -88,7 +88,7 @@ void for_each_text(const CategorySpec& spec, Visit visit) {
 
 void validate_spec(const CategorySpec& spec) {
   for_each_text(spec, [&](const std::string& text) {
-    if (!detail::is_valid_utf8(text)) throw LoadError(spec.where, "a category's text is not valid UTF-8");
+    if (!is_valid_utf8(text)) throw LoadError(spec.where, "a category's text is not valid UTF-8");
   });
   if (normalize_name(spec.name).empty()) {
     throw LoadError(spec.where, "a category needs a non-empty name");

@@ -11,7 +11,8 @@
 
 #include "errand/common/atomic_file.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
-#include "utf8.hpp"
+#include "errand/common/utf8.hpp"
+#include "errand/common/yaml_location.hpp"
 
 namespace errand::knowledge {
 
@@ -143,9 +144,7 @@ class Reader {
   [[noreturn]] void fail(NodeId at, const std::string& reason) const { throw LoadError(where(at), reason); }
 
   SourceLocation where(NodeId id) const {
-    const auto& mark = node(id).mark;
-    if (mark.is_null()) return {file_};
-    return {file_, static_cast<std::size_t>(mark.line) + 1, static_cast<std::size_t>(mark.column) + 1};
+    return yaml_location(file_, node(id).mark);
   }
 
   const std::string& take(NodeId id) {
@@ -258,7 +257,7 @@ class Reader {
 }  // namespace
 
 std::vector<CategorySpec> parse_knowledge_yaml(std::string_view yaml, std::string_view file_name) {
-  if (auto bad = detail::first_invalid_utf8(yaml); bad != yaml.size()) {
+  if (auto bad = first_invalid_utf8(yaml); bad != yaml.size()) {
     auto before = yaml.substr(0, bad);
     auto line = static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n')) + 1;
     auto line_start = before.rfind('\n');
@@ -271,12 +270,7 @@ std::vector<CategorySpec> parse_knowledge_yaml(std::string_view yaml, std::strin
     YAML::Parser parser(in);
     parser.HandleNextDocument(document);
   } catch (const YAML::Exception& error) {
-    SourceLocation where{std::string(file_name)};
-    if (!error.mark.is_null()) {
-      where.line = static_cast<std::size_t>(error.mark.line) + 1;
-      where.column = static_cast<std::size_t>(error.mark.column) + 1;
-    }
-    throw LoadError(where, "not valid YAML: " + error.msg);
+    throw LoadError(yaml_location(std::string(file_name), error.mark), "not valid YAML: " + error.msg);
   }
   return Reader(document, std::string(file_name), yaml.size() + 64).read_document();
 }

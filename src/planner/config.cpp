@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "errand/common/atomic_file.hpp"
+#include "errand/common/yaml_location.hpp"
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
 
@@ -15,11 +16,7 @@ double PlannerConfig::timeout_for(const std::string& type) const {
 
 namespace {
 
-SourceLocation where(const std::string& source, const YAML::Node& node) {
-  auto mark = node.Mark();
-  return {source, mark.line < 0 ? 0 : static_cast<std::size_t>(mark.line) + 1,
-          mark.column < 0 ? 0 : static_cast<std::size_t>(mark.column) + 1};
-}
+SourceLocation where(const std::string& source, const YAML::Node& node) { return yaml_location(source, node); }
 
 template <typename T>
 T read_scalar(const std::string& source, const YAML::Node& node, const std::string& key) {
@@ -52,8 +49,7 @@ PlannerConfig parse_planner_config(const std::string& text, const std::string& s
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& error) {
-    throw LoadError({source, static_cast<std::size_t>(error.mark.line + 1), static_cast<std::size_t>(error.mark.column + 1)},
-                    error.msg);
+    throw LoadError(yaml_location(source, error.mark), error.msg);
   }
   PlannerConfig config;
   if (root.IsNull()) return config;

@@ -11,19 +11,13 @@
 #include <vector>
 
 #include "errand/common/error.hpp"
+#include "errand/common/utf8.hpp"
+#include "errand/common/yaml_location.hpp"
 
 namespace errand::world::detail {
 
-inline SourceLocation where(const YAML::Mark& mark, const std::string& file) {
-  SourceLocation location{file, 0, 0};
-  if (!mark.is_null()) {
-    location.line = static_cast<std::size_t>(mark.line) + 1;
-    location.column = static_cast<std::size_t>(mark.column) + 1;
-  }
-  return location;
-}
-
-inline SourceLocation where(const YAML::Node& node, const std::string& file) { return where(node.Mark(), file); }
+inline SourceLocation where(const YAML::Mark& mark, const std::string& file) { return yaml_location(file, mark); }
+inline SourceLocation where(const YAML::Node& node, const std::string& file) { return yaml_location(file, node); }
 
 [[noreturn]] inline void fail(const YAML::Node& node, const std::string& file, const std::string& reason) {
   throw LoadError(where(node, file), reason);
@@ -32,22 +26,8 @@ inline SourceLocation where(const YAML::Node& node, const std::string& file) { r
 // YAML files are UTF-8; other bytes would be changed to U+FFFD when errand writes the file
 // back, so they are refused where they are.
 inline void require_utf8(std::string_view text, const std::string& file) {
-  std::size_t line = 1;
-  for (std::size_t i = 0; i < text.size();) {
-    auto byte = static_cast<unsigned char>(text[i]);
-    std::size_t length = byte < 0x80 ? 1 : (byte >> 5) == 0x6 ? 2 : (byte >> 4) == 0xE ? 3 : (byte >> 3) == 0x1E ? 4 : 0;
-    bool valid = length > 0 && i + length <= text.size();
-    std::uint32_t code = length == 1 ? byte : length == 2 ? byte & 0x1F : length == 3 ? byte & 0x0F : byte & 0x07;
-    for (std::size_t k = 1; valid && k < length; ++k) {
-      auto next = static_cast<unsigned char>(text[i + k]);
-      valid = (next & 0xC0) == 0x80;
-      code = (code << 6) | (next & 0x3F);
-    }
-    static constexpr std::uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
-    valid = valid && code >= smallest[length] && code <= 0x10FFFF && !(code >= 0xD800 && code <= 0xDFFF);
-    if (!valid) throw LoadError({file, line, 0}, "the file is not valid UTF-8");
-    if (byte == '\n') ++line;
-    i += length;
+  if (auto bad = first_invalid_utf8(text); bad != text.size()) {
+    throw LoadError({file, line_of_offset(text, bad), 0}, "the file is not valid UTF-8");
   }
 }
 

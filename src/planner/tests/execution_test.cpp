@@ -74,6 +74,26 @@ TEST(Execution, LogsEveryKindOfEvent) {
   }
 }
 
+TEST(Execution, AStepThatDoesNotFitItsTypesDeclaredParametersIsNeverSent) {
+  Fixture f;
+  f.skills.declarations = {{"talk", {{"volume", tasks::ParameterType::integer, "", "how loud", true}}}};
+  const auto& report = f.run_frames({Frame{.task = "talk", .text = "hello"}});
+  ASSERT_EQ(report.frames.size(), 1u);
+  EXPECT_EQ(report.frames[0].outcome, Outcome::failed);
+  EXPECT_EQ(report.frames[0].reason, "bad_request");
+  EXPECT_NE(report.frames[0].message.find("needs parameter 'volume'"), std::string::npos) << report.frames[0].message;
+  const auto types = f.skills.started_types();
+  EXPECT_EQ(std::count(types.begin(), types.end(), "talk"), 0) << "no StartTask the skill would refuse";
+}
+
+TEST(Execution, AStepThatFitsItsTypesDeclaredParametersIsSent) {
+  Fixture f;
+  f.skills.declarations = {{"talk", {{"volume", tasks::ParameterType::integer, "5", "how loud", false}}}};
+  const auto& report = f.run_frames({Frame{.task = "talk", .text = "hello"}});
+  ASSERT_EQ(report.frames.size(), 1u);
+  EXPECT_EQ(report.frames[0].outcome, Outcome::done);
+}
+
 TEST(Execution, SkipsNavigationWhenAlreadyInTheRoom) {
   Fixture f;
   const auto& report = f.run_frames({Frame{.task = "navigate", .to = "kitchen"}});

@@ -176,6 +176,16 @@ class FakeSkills final : public transport::PlannerEndpoint {
     return out;
   }
   std::vector<tasks::TaskType> served_types() const override { return types_; }
+  // The served types with the parameters `declarations` gives them (none for the others).
+  std::vector<tasks::TaskDeclaration> served_tasks() const override {
+    std::vector<tasks::TaskDeclaration> served;
+    for (const auto& type : types_) {
+      const auto* declared = tasks::find_declaration(declarations, type);
+      served.push_back(declared ? *declared : tasks::TaskDeclaration{type, {}});
+    }
+    return served;
+  }
+  std::vector<tasks::TaskDeclaration> declarations;
 
   void script(const std::string& type, std::vector<Behaviour> runs) {
     for (auto& run : runs) scripts_[type].push_back(std::move(run));

@@ -1,11 +1,12 @@
 #pragma once
-// UTF-8 validation for knowledge text: errand writes knowledge files back (to_yaml), and bytes
-// that are not UTF-8 would come back altered, so they are refused when loading.
+// UTF-8 validation, in one place for every errand loader: errand writes knowledge and world files
+// back, and bytes that are not UTF-8 would come back altered (U+FFFD), so they are refused when
+// loading, where they are.
 
 #include <cstddef>
 #include <string_view>
 
-namespace errand::knowledge::detail {
+namespace errand {
 
 // The offset of the first byte that does not start a valid UTF-8 sequence (overlong forms,
 // surrogates and code points above U+10FFFF are invalid), or text.size() when all is valid.
@@ -43,4 +44,11 @@ inline std::size_t first_invalid_utf8(std::string_view text) {
 
 inline bool is_valid_utf8(std::string_view text) { return first_invalid_utf8(text) == text.size(); }
 
-}  // namespace errand::knowledge::detail
+// The 1-based line of a byte offset.
+inline std::size_t line_of_offset(std::string_view text, std::size_t offset) {
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) line += text[i] == '\n' ? 1 : 0;
+  return line;
+}
+
+}  // namespace errand
