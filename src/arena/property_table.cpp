@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "errand/arena/random.hpp"
+#include "errand/common/random.hpp"
 #include "errand/common/atomic_file.hpp"
 #include "errand/common/yaml_location.hpp"
 #include "errand/common/data_dir.hpp"

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-#include "errand/arena/random.hpp"
+#include "errand/common/random.hpp"
 #include "errand/world/geometry.hpp"
 
 namespace errand::arena {
