@@ -1,5 +1,7 @@
 #include "errand/tasks/messages.hpp"
 
+#include <ostream>
+
 namespace errand::tasks {
 
 const TaskType& request_type(const TaskRequest& request) {
@@ -12,6 +14,16 @@ const TaskType& request_type(const TaskRequest& request) {
         }
       },
       request);
+}
+
+std::ostream& operator<<(std::ostream& out, Reason reason) { return out << to_string(reason); }
+
+std::optional<Reason> parse_reason(std::string_view wire) {
+  for (int code = 0; code <= static_cast<int>(Reason::internal_error); ++code) {
+    const auto reason = static_cast<Reason>(code);
+    if (to_string(reason) == wire) return reason;
+  }
+  return std::nullopt;
 }
 
 std::string_view to_string(Status status) {

@@ -41,11 +41,11 @@ class PersonLookingTask : public SimTask {
     const std::string& word = !info.person.at.empty() ? info.person.at : info.location;
     place_ = detail::inspected_place(body(), word, unknown);
     if (unknown) {
-      fail(tasks::reason::not_found, "there is no place called '" + word + "'");
+      fail(tasks::Reason::not_found, "there is no place called '" + word + "'");
       return false;
     }
     if (!body().can_inspect(place_)) {
-      fail(tasks::reason::out_of_reach, "I cannot see the " + body().world().name_of(place_) + " from here");
+      fail(tasks::Reason::out_of_reach, "I cannot see the " + body().world().name_of(place_) + " from here");
       return false;
     }
     busy_for(body().config().perception_time, now);
@@ -53,7 +53,7 @@ class PersonLookingTask : public SimTask {
   }
   const world::Person* look(const tasks::PersonDescription& description) {
     const world::Person* person = nearest_matching_person(body(), place_, description);
-    if (!person) fail(tasks::reason::not_found, "I did not find the person");
+    if (!person) fail(tasks::Reason::not_found, "I did not find the person");
     return person;
   }
 
@@ -88,10 +88,13 @@ class FindPersonTask : public PersonLookingTask {
  private:
   void start_approach() {
     const world::Person* person = body().world().person(person_id_);
-    Refusal why;
-    if (person == nullptr || !body().approach_person(*person, why)) {
+    if (person == nullptr) {
       person_id_.clear();
-      return refuse(why.reason.empty() ? Refusal{std::string(tasks::reason::person_lost), "the person is gone"} : why);
+      return fail(tasks::Reason::person_lost, "the person is gone");
+    }
+    if (auto going = body().approach_person(*person); !going) {
+      person_id_.clear();
+      return refuse(going.error());
     }
     set_info("going up to the person");
   }
@@ -115,7 +118,7 @@ class FindPersonTask : public PersonLookingTask {
       return start_approach();
     }
     person_id_.clear();
-    fail(tasks::reason::person_lost, "the person walked away before I got to them");
+    fail(tasks::Reason::person_lost, "the person walked away before I got to them");
   }
 
   std::string person_id_;

@@ -53,11 +53,10 @@ struct NavigationGoal {
   std::string description;  // for messages: "the kitchen", "Jane"
 };
 
-// Why something could not be done: a reason code of tasks::reason and a sentence.
-struct Refusal {
-  std::string reason;
-  std::string info;
-};
+// Why something could not be done: a tasks::Reason and a sentence.
+using tasks::Refusal;
+template <class T>
+using Expected = expected<T, Refusal>;
 
 class RobotBody {
  public:
@@ -75,10 +74,10 @@ class RobotBody {
   // Where a target is: a room, a location, a door, an object (where it stands), a person (by
   // id, name or description), "me", or a pose given as parameters x, y. Fails with not_found
   // or unreachable.
-  [[nodiscard]] std::optional<NavigationGoal> resolve_goal(const tasks::TaskInfo& info, Refusal& why);
+  [[nodiscard]] Expected<NavigationGoal> resolve_goal(const tasks::TaskInfo& info);
   // Plans a path to the goal and starts driving; fails with "unreachable" (no path, a closed
   // door in the way, or the fault config when `with_faults`).
-  [[nodiscard]] bool drive_to(const NavigationGoal& goal, Refusal& why, bool with_faults = true);
+  [[nodiscard]] Expected<void> drive_to(const NavigationGoal& goal, bool with_faults = true);
   [[nodiscard]] bool driving() const { return !path_.empty(); }
   [[nodiscard]] bool arrived() const { return arrived_; }
   [[nodiscard]] double path_length() const { return path_length_; }
@@ -86,7 +85,7 @@ class RobotBody {
   void stop_base();
   // Drives to a free spot within reach of the person (in their room when there is one);
   // face() then turns the robot towards them.
-  [[nodiscard]] bool approach_person(const world::Person& person, Refusal& why);
+  [[nodiscard]] Expected<void> approach_person(const world::Person& person);
   void face(world::Point2 point);
   // After a drive to a person (or the operator): turn to them.
   void face_target(const NavigationGoal& goal);
@@ -137,7 +136,7 @@ class RobotBody {
   // --- People ---------------------------------------------------------------------------
   // Makes the person walk along a path at the people speed (follow) or stay at the robot's
   // side (guide: they follow the robot).
-  [[nodiscard]] bool walk_person_to(const std::string& person_id, world::Point2 goal, Refusal& why);
+  [[nodiscard]] Expected<void> walk_person_to(const std::string& person_id, world::Point2 goal);
   void escort(const std::string& person_id) { escorted_ = person_id; }
   void stop_people();
   [[nodiscard]] bool person_walking(const std::string& person_id) const;
@@ -188,7 +187,7 @@ class RobotBody {
     std::size_t next = 0;
   };
   const GridPlanner& planner();
-  [[nodiscard]] std::optional<NavigationGoal> resolve_goal_point(const tasks::TaskInfo& info, Refusal& why);
+  [[nodiscard]] Expected<NavigationGoal> resolve_goal_point(const tasks::TaskInfo& info);
   [[nodiscard]] bool reachable(world::Point2 point) const;
   [[nodiscard]] bool open_doors_on_the_way(world::Point2 to, double& delay);
   void maybe_walk_away(const NavigationGoal& goal);
