@@ -3,7 +3,7 @@ project(errand VERSION 0.1.0 LANGUAGES C CXX)
 
 # errand: turn what a person says into tasks a service robot carries out.
 # One library per module under src/<module>/; a module depends only on modules below it:
-#   common < knowledge < world < arena < language < tasks < transport < sim | planner < app
+#   common < knowledge < world < arena < frames < language < tasks < transport < sim | planner < app
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,7 +44,7 @@ include(GoogleTest)
 include(cmake/errand.cmake)
 
 # Modules in dependency order. Each adds its library, its tests and its fuzz targets.
-foreach(module common knowledge world arena language voice tasks transport sim planner simulation studio app)
+foreach(module common knowledge world arena frames language voice tasks transport sim planner simulation studio app)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt")
     add_subdirectory(src/${module})
   endif()

@@ -6,7 +6,7 @@ set(language_sources
   src/parser.cpp
   src/json.cpp
   src/world_vocabulary_files.cpp)
-set(language_dependencies errand::common yaml-cpp nlohmann_json::nlohmann_json)
+set(language_dependencies errand::frames errand::common yaml-cpp nlohmann_json::nlohmann_json)
 # vocabulary_from_world needs the world and knowledge modules; it is built once they exist.
 if(TARGET errand_world AND TARGET errand_knowledge AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/world_vocabulary.cpp)
   list(APPEND language_sources src/world_vocabulary.cpp)

@@ -6,50 +6,6 @@
 
 namespace errand::language {
 
-nlohmann::ordered_json to_json(const PersonRef& person) {
-  if (person.me) return "me";
-  nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  if (!person.name.empty()) out["name"] = person.name;
-  if (!person.gesture.empty()) out["gesture"] = person.gesture;
-  if (!person.pose.empty()) out["pose"] = person.pose;
-  if (person.clothing) {
-    nlohmann::ordered_json clothing = nlohmann::ordered_json::object();
-    if (!person.clothing->color.empty()) clothing["color"] = person.clothing->color;
-    if (!person.clothing->garment.empty()) clothing["garment"] = person.clothing->garment;
-    out["clothing"] = clothing;
-  }
-  if (!person.at.empty()) out["at"] = person.at;
-  return out;
-}
-
-nlohmann::ordered_json to_json(const Frame& frame) {
-  nlohmann::ordered_json out;
-  out["task"] = frame.task;
-  auto text = [&](const char* key, const std::string& value) {
-    if (!value.empty()) out[key] = value;
-  };
-  text("object", frame.object);
-  text("category", frame.category);
-  if (frame.person) out["person"] = to_json(*frame.person);
-  text("what", frame.what);
-  text("property", frame.property);
-  text("info", frame.info);
-  if (frame.about) out["about"] = to_json(*frame.about);
-  text("kind", frame.kind);
-  text("topic", frame.topic);
-  text("text", frame.text);
-  text("at", frame.at);
-  text("from", frame.from);
-  text("on", frame.on);
-  if (frame.to_person) out["to"] = to_json(*frame.to_person);
-  else text("to", frame.to);
-  if (!frame.otherwise.empty()) {
-    auto& steps = out["otherwise"] = nlohmann::ordered_json::array();
-    for (const auto& step : frame.otherwise) steps.push_back(to_json(step));
-  }
-  return out;
-}
-
 nlohmann::ordered_json to_json(const ParseResult& result) {
   nlohmann::ordered_json out;
   out["text"] = result.text;
@@ -118,11 +74,18 @@ void describe_frame(std::ostringstream& out, const Frame& frame, int depth) {
   };
   field("object", frame.object);
   field("category", frame.category);
+  if (frame.quantity == Frame::all) out << " quantity=all";
+  else if (frame.quantity >= 2) out << " quantity=" << frame.quantity;
+  field("pick", frame.pick);
+  field("except", frame.except);
   if (frame.person) out << " person=" << person(*frame.person);
+  if (frame.wait_for) out << " for=" << person(*frame.wait_for);
+  if (frame.seconds > 0) out << " seconds=" << frame.seconds;
   field("what", frame.what);
   field("property", frame.property);
   field("info", frame.info);
   if (frame.about) out << " about=" << person(*frame.about);
+  else if (frame.about_thing) out << " about=" << to_json(*frame.about_thing).dump();
   field("kind", frame.kind);
   field("topic", frame.topic);
   if (!frame.text.empty()) out << " text=\"" << frame.text << '"';
@@ -131,6 +94,7 @@ void describe_frame(std::ostringstream& out, const Frame& frame, int depth) {
   field("on", frame.on);
   if (frame.to_person) out << " to=" << person(*frame.to_person);
   else field("to", frame.to);
+  if (frame.condition) out << " condition";
   out << '\n';
   for (std::size_t i = 0; i < frame.otherwise.size(); ++i) {
     out << std::string(static_cast<std::size_t>(depth + 1) * 3, ' ') << "otherwise " << i + 1 << ". ";

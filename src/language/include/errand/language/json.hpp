@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "errand/frames/json.hpp"
 #include "errand/language/frame.hpp"
 
 namespace errand::language {
@@ -13,8 +14,8 @@ namespace errand::language {
 // {"text", "ok", "steps", ["error"], ["question"], ["corrections"], ["unknown_words"]}; each step
 // holds only the fields its frame has. PERSON is an object or the string "me".
 [[nodiscard]] nlohmann::ordered_json to_json(const ParseResult& result);
-[[nodiscard]] nlohmann::ordered_json to_json(const Frame& frame);
-[[nodiscard]] nlohmann::ordered_json to_json(const PersonRef& person);
+// Frames and persons: the frames contract's JSON (errand/frames/json.hpp).
+using frames::to_json;
 
 // True when got matches expected by the spec's rules. When not and why is given, *why says the
 // first difference ("step 2: field 'to': expected \"me\", got \"kitchen\"").
