@@ -96,8 +96,11 @@ int evaluate(const Parser& parser, const std::string& corpus_path, bool json) {
     std::fprintf(stderr, "error: cannot read %s\n", corpus_path.c_str());
     return 2;
   }
+  // "acted on a wrong understanding": the parser said ok but its steps are not the expected
+  // ones, or it said ok where the robot should have asked back. Worse than a refusal, which
+  // at least asks; counted apart from plain misses.
   struct Tally {
-    std::size_t total = 0, passed = 0;
+    std::size_t total = 0, passed = 0, acted_wrong = 0;
   };
   std::map<std::string, Tally> by_type;
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
@@ -112,50 +115,64 @@ int evaluate(const Parser& parser, const std::string& corpus_path, bool json) {
       std::fprintf(stderr, "error: %s:%zu: a corpus line needs \"text\" and \"expected\"\n", corpus_path.c_str(), number);
       return 2;
     }
-    std::string type = input.value("type", std::string("(none)"));
+    // GPSR corpora say "type", everyday-request corpora "phenomenon".
+    std::string type = input.contains("type") && input["type"].is_string() ? input["type"].get<std::string>()
+                       : input.contains("phenomenon") && input["phenomenon"].is_string()
+                           ? input["phenomenon"].get<std::string>()
+                           : std::string("(none)");
     auto result = parser.parse(input["text"].get<std::string>());
     auto got = errand::language::to_json(result);
     std::string why;
-    bool expect_ok = input.value("ok", true);
+    bool expect_ok = !input.contains("ok") || !input["ok"].is_boolean() || input["ok"].get<bool>();
     bool pass = expect_ok ? (result.ok && errand::language::json_matches(input["expected"], got["steps"], &why))
                           : !result.ok;
     if (!pass && why.empty()) why = expect_ok ? "not understood: " + result.error : "expected not to be understood";
+    bool acted_wrong = !pass && result.ok;
     auto& tally = by_type[type];
     ++tally.total;
+    if (acted_wrong) ++tally.acted_wrong;
     if (pass) {
       ++tally.passed;
     } else {
       failures.push_back({{"id", input.value("id", std::to_string(number))}, {"type", type}, {"text", input["text"]},
-                          {"expected", input["expected"]}, {"got", got["steps"]}, {"why", why}});
+                          {"expected", input["expected"]}, {"got", got["steps"]}, {"why", why},
+                          {"acted_on_wrong", acted_wrong}});
     }
   }
-  std::size_t total = 0, passed = 0;
+  std::size_t total = 0, passed = 0, acted_wrong = 0;
   for (const auto& [type, tally] : by_type) {
     total += tally.total;
     passed += tally.passed;
+    acted_wrong += tally.acted_wrong;
   }
+  auto share = [](std::size_t part, std::size_t whole) {
+    return whole == 0 ? 0.0 : static_cast<double>(part) / static_cast<double>(whole);
+  };
   if (json) {
     nlohmann::ordered_json report;
     report["corpus"] = corpus_path;
     report["total"] = total;
     report["passed"] = passed;
-    report["accuracy"] = total == 0 ? 0.0 : static_cast<double>(passed) / static_cast<double>(total);
+    report["accuracy"] = share(passed, total);
+    report["acted_on_wrong"] = acted_wrong;
+    report["acted_on_wrong_rate"] = share(acted_wrong, total);
     auto& types = report["types"] = nlohmann::ordered_json::object();
     for (const auto& [type, tally] : by_type)
-      types[type] = {{"total", tally.total}, {"passed", tally.passed},
-                     {"accuracy", static_cast<double>(tally.passed) / static_cast<double>(tally.total)}};
+      types[type] = {{"total", tally.total}, {"passed", tally.passed}, {"accuracy", share(tally.passed, tally.total)},
+                     {"acted_on_wrong", tally.acted_wrong}};
     report["failures"] = failures;
     std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
-    std::printf("%-32s %7s %7s %9s\n", "type", "passed", "total", "accuracy");
+    std::printf("%-32s %7s %7s %9s %11s\n", "type", "passed", "total", "accuracy", "acted wrong");
     for (const auto& [type, tally] : by_type)
-      std::printf("%-32s %7zu %7zu %8.1f%%\n", type.c_str(), tally.passed, tally.total,
-                  100.0 * static_cast<double>(tally.passed) / static_cast<double>(tally.total));
-    std::printf("%-32s %7zu %7zu %8.1f%%\n", "all", passed, total,
-                total == 0 ? 0.0 : 100.0 * static_cast<double>(passed) / static_cast<double>(total));
+      std::printf("%-32s %7zu %7zu %8.1f%% %11zu\n", type.c_str(), tally.passed, tally.total,
+                  100.0 * share(tally.passed, tally.total), tally.acted_wrong);
+    std::printf("%-32s %7zu %7zu %8.1f%% %11zu\n", "all", passed, total, 100.0 * share(passed, total), acted_wrong);
+    std::printf("acted on a wrong understanding: %zu of %zu (%.1f%%)\n", acted_wrong, total,
+                100.0 * share(acted_wrong, total));
     for (const auto& failure : failures) {
-      std::printf("\nFAIL %s [%s] %s\n  expected: %s\n  got:      %s\n  why:      %s\n",
-                  failure["id"].get<std::string>().c_str(), failure["type"].get<std::string>().c_str(),
+      std::printf("\n%s %s [%s] %s\n  expected: %s\n  got:      %s\n  why:      %s\n",
+                  failure["acted_on_wrong"].get<bool>() ? "WRONG" : "FAIL", failure["id"].get<std::string>().c_str(), failure["type"].get<std::string>().c_str(),
                   failure["text"].get<std::string>().c_str(), failure["expected"].dump().c_str(),
                   failure["got"].dump().c_str(), failure["why"].get<std::string>().c_str());
     }
