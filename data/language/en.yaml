@@ -7,28 +7,33 @@
 # Verb classes. The parser knows what each class means; add words to a class freely.
 verbs:
   navigate: [go, navigate, move, drive, walk, head, proceed, travel, "make your way", "get yourself",
-             going, "head over", "go over", "come"]
+             going, "head over", "go over", "come", gone, went, been, "come back", "get back"]
   find: [find, locate, "look for", "search for", "seek", "spot", "look around for", "search the room for",
-         "try to find", finding, locating, "look out for", "find out where", detect, "check for"]
-  meet: [meet, "meet with", "go meet", "meet up with", meeting, approach, "go up to", "walk up to", "come up to"]
+         "try to find", finding, locating, "look out for", "find out where", detect, "check for",
+         found, located, see, spot, "look around", "looked for", "searched for"]
+  meet: [meet, "meet with", "go meet", "meet up with", meeting, met, approach, "go up to", "walk up to", "come up to"]
   grab: [take, grab, grasp, grip, get, fetch, "pick up", collect, retrieve, obtain, "pick", taking,
-         grabbing, fetching, getting, "get hold of", "take hold of"]
+         grabbing, fetching, getting, "get hold of", "take hold of", took, taken, grabbed, got, fetched,
+         "picked up", collected, clear, "clear away"]
   bring: [bring, deliver, give, hand, carry, serve, "hand over", "pass", bringing, delivering,
-          giving, "bring over", "bring back", return]
+          giving, "bring over", "bring back", return, brought, delivered, gave, given, handed, carried, served]
   want: ["i want", "i need", "i would like", "id like", "i wish to have", "i would love"]
   place: [put, place, set, release, drop, leave, "put down", "set down", store, placing, putting,
-          "put away"]
+          "put away", placed, stored, dropped]
   greet: [greet, salute, "say hello to", "say hi to", "introduce yourself to", "introduce yourself",
-          "present yourself to", "present yourself", "wave to", "wave at", "greeting"]
-  follow: [follow, "go after", "walk behind", "walk after", trail, following, "come after", "tail"]
+          "present yourself to", "present yourself", "wave to", "wave at", "greeting", greeted, "said hello to",
+          saluted, "introduced yourself to"]
+  follow: [follow, "go after", "walk behind", "walk after", trail, following, "come after", "tail", followed]
   guide: [guide, escort, lead, take, bring, accompany, "show the way", guiding, escorting, leading,
-          taking, accompanying, conduct, usher, walk]
+          taking, accompanying, conduct, usher, walk, guided, escorted, led, took, accompanied]
   talk: [say, tell, speak, talk, state, inform, report, "let know", announce, telling, saying, share, "find out"]
-  answer: [answer, "respond to", "reply to", respond, reply, answering, "solve"]
+  answer: [answer, "respond to", "reply to", respond, reply, answering, "solve", answered]
   count: [count, counting]
-  hear: [hear, listen, "listen to", "wait for"]
+  hear: [hear, listen, "listen to"]
   stop: [stop, abort, halt, cancel, "stop everything"]
   continue: [continue, resume, "go on", "carry on", "keep going"]
+  # Version 2: wait for a person ("wait until Jane comes") or for a time ("wait 30 seconds").
+  wait: [wait, "hang on", "hold on", stay, "wait around", remain, waiting, "stay put"]
 
 # Tasks whose frame is just the task and one person or object: add a task here to get
 # {"task": <task>, "person": ...} or {"task": <task>, "object": ...} with no code change.
@@ -48,15 +53,14 @@ prepositions:
 
 pronouns:
   it: [it, "that one", "this one"]
-  person: [them, him, her, they, "that person", "this person", "the same person"]
+  person: [them, him, her, they, he, she, "that person", "this person", "the same person"]
   me: [me, myself, "to me", "us", "the operator", "the user"]
   here: [here, "in front of you", "in front of the robot", "right here"]
   there: [there, "that place", "that spot", "over there"]
   self: [yourself, you]
 
 words:
-  article: [the, a, an, some, any, one, these, those, my, their, his, your, another, "a single", "an available",
-            every, each, all]
+  article: [the, a, an, some, any, one, these, those, my, their, his, your, another, "a single", "an available"]
   filler: [please, kindly, now, quickly, "right now", robot, "hey robot", "ok robot", "okay robot", hey,
            "could you", "can you", "would you", "will you", "could you please", "can you please",
            "would you please", "would you kindly", "i would like you to", "id like you to",
@@ -67,11 +71,15 @@ words:
            "make sure to", "make sure you", "try to", "i", "go and",
            "exactly", "currently", "located",
            "actually", "immediately",
-           "again", "back", "pls", "thanks", "thank you", "it is", "its", "available", "up"]
+           "again", "back", "pls", "thanks", "thank you", "available", "up",
+           um, uh, erm, hmm, well, oh, so, okay, ok, "though", still, left, "right now", "for us", "tonight",
+           "do you know", "any idea", "id like to know", "i would like to know", "i want to know",
+           "i wonder", "can you check", check, "you can", "you could", "you are able to", "youre able to",
+           "that instead", "instead", "we", "do you"]
   connective: [and, then, "and then", "after that", afterwards, afterward, next, finally, "once done",
                "when done", "after which", "once you have done that", "when you are done", "lastly",
                also, plus, "followed by", "and after that", "then please", "once finished",
-               "subsequently", "once youve done that", "after this", "and finally", "and also"]
+               "subsequently", "once youve done that", "after this", "and finally", "and also", but, "but also"]
   person_noun: [person, someone, somebody, man, woman, guy, lady, individual, human, guest, visitor,
                 anyone, anybody, whoever, "the one", "people", persons, men, women, guests,
                 individuals, humans, visitors, folks, "everyone", "everybody", "ones", "kid",
@@ -85,15 +93,35 @@ words:
              "that has", "who have", has, have, having,
              "somewhere", "while", "being"]
   count: ["how many", "the number of", "number of", "how much", "the amount of", "count of"]
-  condition: [if, "in case", "should", "when", "whenever", "unless", once, "as soon as", "after you", "when you",
-              "once you", "after you have", "once you have", "when you have"]
+  condition: [if, "in case", "should", "check if", "check whether", "see if", "see whether", "if you see",
+              "if you find", "in case you find"]
   negation: [cannot, cant, "can not", "are unable to", "fail to", "dont", "do not", "couldnt", "could not",
              not, "are not able to", "arent able to", "unable to", "fails to", "doesnt", "does not",
-             "no", "wont", "is not", "isnt", "there is no", "theres no"]
-  otherwise: [otherwise, "or else", "if not", else, instead, "if that fails", "if you cant",
+             "no", "wont", "is not", "isnt", "there is no", "theres no", "dont bother", "dont bother to",
+             "do not bother", "no need to", "theres no need to", "there is no need to", "you dont have to",
+             "dont have to", "you do not have to", "you dont need to", "dont need to", "never"]
+  otherwise: [otherwise, "or else", "if not", else, "if that fails", "if you cant",
               "if you cannot", "failing that", "if it fails", "if this fails", "if that is not possible",
               "if it is not possible", "if not possible", "alternatively", "if you can not"]
-  number: [two, three, four, five, six, seven, eight, nine, ten, "1", "2", "3", "4", "5"]
+  # Version 2 (docs/language.md). A correction replaces what was said just before in the same
+  # role ("bring me the coke, no, the pepsi"); "except" names what must not be chosen.
+  correction: ["no", sorry, "i mean", "i meant", actually, rather, "or rather", "make that", "make it",
+               "no wait", "wait no", "sorry i mean", "no sorry", oops, "scratch that", "correction",
+               "or actually", "no no", "not that", "change that to"]
+  except: ["but not", except, "except for", "anything but", "just not", "other than", "apart from",
+           "excluding", "anything except", "but no", "only not", "any but", "but never"]
+  # Word order: "but first X" and "before that, X" happen before what was said; "before X, Y"
+  # puts Y first; "after you X", "once you X" put X first.
+  first: ["but first", "but before that", "before that", "but before", "first though"]
+  before: [before, "before you", "before youve", "before you have"]
+  after: ["after you", "after youve", "after you have", "after youre", "once you", "once youve", "once youre",
+          "once you have", "once you are", "when you", "when youve", "when youre", "when you have", "as soon as",
+          "as soon as you", "as soon as youve", "whenever you", "after having", "when", once, whenever]
+  # Wait until a person comes: the words for coming, and those for the operator coming back.
+  arrival: [comes, arrives, "shows up", "turns up", "gets here", "gets there", "comes back", "returns", "is back",
+            "is here", "appears", "come", "arrive", "show up", "gets back", "walks in", "comes in"]
+  arrival_me: ["i come", "i come back", "im back", "i am back", "i return", "i get back", "i arrive", "i get here",
+               "i am here", "im here", "i call you", "i tell you", "i get there"]
   # Never taken for a misheard name: ordinary words that happen to be close to one.
   known_words: [waiting, being, living, lounge, dining, kitchen, bring, give, bottle, please, carefully, politely, nearby, near, there, where, when,
                 while, kind, room, spot, area, place, table, cool, look, book, good, food, moving, making,
@@ -106,7 +134,11 @@ words:
                 sure, thanks, thank, you, yourself, let, lets, know, want, need, like, would, could,
                 should, shall, will, must, may, might, can, cant, cannot, also, every, each, all, both,
                 either, neither, other, others, another, same, different, front, back, behind,
-                beside, inside, outside, top, bottom, side, them, they, those, these, this, that]
+                beside, inside, outside, top, bottom, side, them, they, those, these, this, that,
+                gone, done, went, been, seen, had, has, have, having, did, does, do, doing, was, were, are, is,
+                youve, youre, ive, im, weve, were, theyre, theyve, id, youd, hes, shes, thats, whats, wheres,
+                dont, doesnt, didnt, isnt, arent, wasnt, wont, cant, shouldnt, wouldnt, couldnt, need, needs,
+                bother, touch, open, close, turn, cook, clean, wash, make, switch, call, play, buy, order, fix]
 
 properties:
   biggest: [biggest, "the biggest"]
@@ -124,6 +156,64 @@ info:
 answer_kinds:
   question: [question, questions, "question of", "inquiry"]
   quiz: [quiz, quizzes, "quiz question", riddle, trivia]
+
+# Version 2: how many things ("both cups", "all the drinks"): "all" or a whole number >= 2.
+quantities:
+  all: [all, "all the", "all of the", every, each, "all of", "every single", "each of the", "each and every"]
+  "2": [both, "both of", "both the", "both of the", "a couple of", "a couple", "a pair of", couple]
+  "3": ["a few"]
+
+# Numbers said as words (digits are read as numbers too).
+numbers:
+  "1": ["a single"]
+  "2": [two]
+  "3": [three]
+  "4": [four]
+  "5": [five]
+  "6": [six]
+  "7": [seven]
+  "8": [eight]
+  "9": [nine]
+  "10": [ten]
+  "11": [eleven]
+  "12": [twelve]
+  "15": [fifteen]
+  "20": [twenty]
+  "30": [thirty]
+  "40": [forty]
+  "45": [forty five]
+  "50": [fifty]
+  "60": [sixty]
+  "90": [ninety]
+
+# Units of time for "wait 30 seconds", "wait a minute and a half".
+durations:
+  second: [second, seconds, sec, secs]
+  minute: [minute, minutes, min, mins]
+  hour: [hour, hours]
+  half: ["and a half", "half"]
+
+# Questions the robot answers (tell_info): where a thing or person is, what is on a place, and
+# whether a thing or person is somewhere. "is" and "are" ask about presence only at the start of
+# a question ("is Jane in the kitchen?").
+asking:
+  location: [where, wheres, "where is", "where are", "where can i find", "where i can find", "where did i put",
+             "where did i leave", "where do i find", "where could i find", "where can we find", "where to find",
+             "where we can find", "where did you see", "where you saw", "where is located", "the location of",
+             "where might i find", "where would i find", "where have i put", "where i put", "where i left",
+             "where did we put", "where do we keep", "where we keep", "where he can find", "where she can find",
+             "where they can find", "where you can find", "where can he find", "where can she find"]
+  contents: ["whats on", "what is on", "whats in", "what is in", "what is there on", "what is there in",
+             "whats there on", "whats there in", "what have we got in", "what have we got on", "what do we have in",
+             "what do we have on", "whats inside", "what is inside", "what is lying on", "what is on top of",
+             "whats on top of", "what can be found on", "what can be found in", "what is sitting on", "what things are on",
+             "what things are in", "what objects are on", "what objects are in", "what items are on",
+             "what items are in", "what is stored in", "whats stored in", "what lies on", "what there is on",
+             "what there is in", "what is currently on", "what is currently in"]
+  presence: ["is there", "are there", "is there any", "are there any", "is there a", "is there an", "do we have",
+             "do we have any", "do we still have", "do you see", "do you see any", "whether", "whether there is",
+             "whether theres", "whether there are", "whether there is any", "whether there are any", "is", "are",
+             "is there still", "are there still", "do we have a", "can you see", "have we got", "have we got any"]
 
 # Extra ways to say knowledge-base attributes (the knowledge base lists the usual ones).
 # "their" in a phrase also matches "his", "her", "the" and nothing.
@@ -201,6 +291,13 @@ questions:
   tell_info.about: "Whom should I tell about?"
   task.person_or_object: "Whom or what do you mean?"
   hear.text: "What should I listen for?"
+  wait.what: "Whom should I wait for, or for how long?"
+  ask.about: "What do you want to know about?"
+  unknown_word: "I do not know '{thing}'. What do you mean?"
+  unknown_task: "I cannot do that. What else should I do?"
+  person_by_person: "I can only find a person by their name, look or place. Where is {thing}?"
+  reference: "Which one do you mean by '{thing}'?"
+  did_you_mean: "Did you mean '{thing}'?"
   none: "What should I do?"
 
 # The shapes commands are usually said in: what the robot listens for first (docs/voice.md). These

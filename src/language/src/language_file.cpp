@@ -53,6 +53,23 @@ std::map<std::string, std::vector<std::string>> phrase_map(const std::filesystem
   return out;
 }
 
+// A map whose keys are whole numbers of at least `low` (or "all" when allowed).
+std::map<std::string, std::vector<std::string>> number_map(const std::filesystem::path& file, const YAML::Node& node,
+                                                           const std::string& what, long low, bool all_allowed) {
+  auto out = phrase_map(file, node, what, {});
+  for (const auto& item : node) {
+    const auto& key = item.first.Scalar();
+    if (all_allowed && key == "all") continue;
+    bool digits = !key.empty() && key.size() <= 6 &&
+                  std::all_of(key.begin(), key.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+    if (!digits || std::stol(key) < low)
+      fail(file, item.first,
+           "key '" + key + "' in " + what + " must be a whole number" + (low > 0 ? " >= " + std::to_string(low) : "") +
+               (all_allowed ? " or 'all'" : ""));
+  }
+  return out;
+}
+
 // A character of a spoken rule's name: lower case, digits and _.
 bool is_rule_name_char(char c) {
   return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_';
@@ -126,12 +143,14 @@ LanguageFile load_language_file(const std::filesystem::path& file) {
   if (!root.IsMap()) fail(file, root, "a language file must be a map");
   LanguageFile language;
   static const std::vector<std::string> verb_classes{"navigate", "find", "meet", "grab", "bring", "want", "place", "greet",
-                                                     "follow", "guide", "talk", "answer", "count", "hear", "stop", "continue"};
+                                                     "follow", "guide", "talk", "answer", "count", "hear", "stop", "continue",
+                                                     "wait"};
   static const std::vector<std::string> roles{"to", "from", "on", "at", "of", "with", "for"};
   static const std::vector<std::string> pronouns{"it", "person", "me", "here", "there", "self"};
   static const std::vector<std::string> word_roles{"article", "filler", "connective", "person_noun", "person_plural", "object_noun",
                                                    "wearing", "relative", "count", "condition", "negation", "otherwise",
-                                                   "number", "known_words"};
+                                                   "number", "known_words", "correction", "except", "first",
+                                                   "before", "after", "arrival", "arrival_me"};
   static const std::vector<std::string> infos{"name", "pose", "gesture"};
   static const std::vector<std::string> kinds{"question", "quiz"};
   for (const auto& item : root) {
@@ -145,6 +164,10 @@ LanguageFile load_language_file(const std::filesystem::path& file) {
     else if (key == "properties") language.properties = phrase_map(file, node, key, {});
     else if (key == "info") language.info = phrase_map(file, node, key, infos);
     else if (key == "answer_kinds") language.answer_kinds = phrase_map(file, node, key, kinds);
+    else if (key == "quantities") language.quantities = number_map(file, node, key, 2, true);
+    else if (key == "numbers") language.numbers = number_map(file, node, key, 0, false);
+    else if (key == "durations") language.durations = phrase_map(file, node, key, {"second", "minute", "hour", "half"});
+    else if (key == "asking") language.asking = phrase_map(file, node, key, {"location", "contents", "presence"});
     else if (key == "attribute_phrases") {
       if (!node.IsMap()) fail(file, node, "attribute_phrases must be a map");
       for (const auto& kind : node) {

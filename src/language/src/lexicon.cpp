@@ -223,6 +223,7 @@ Lexicon::Lexicon(const Vocabulary& vocabulary, const LanguageFile& language) : q
   }
   for (const auto& object : vocabulary.objects) {
     Meaning meaning;
+    meaning.kind = WordKind::object;
     meaning.category = normalize_name(object.category);
     auto name = normalize_name(object.name);
     auto space = name.find(' ');
@@ -235,6 +236,15 @@ Lexicon::Lexicon(const Vocabulary& vocabulary, const LanguageFile& language) : q
       }
     }
     entity(WordKind::object, object.name, object.synonyms, meaning);
+    // "two apples", "both peaches": an object said in the plural, for quantities.
+    Meaning plural = meaning;
+    plural.value = normalize_name(object.name);
+    plural.plural = true;
+    if (!name.empty() && name.back() != 's') add(english_plural(name), plural, true);
+    for (const auto& synonym : object.synonyms) {
+      auto said = normalize_name(synonym);
+      if (!said.empty() && said.back() != 's') add(english_plural(said), plural, true);
+    }
   }
 
   auto words = [&](WordKind kind, const std::map<std::string, std::vector<std::string>>& lists, bool correctable) {
@@ -252,11 +262,18 @@ Lexicon::Lexicon(const Vocabulary& vocabulary, const LanguageFile& language) : q
   words(WordKind::property, language.properties, true);
   words(WordKind::info, language.info, true);
   words(WordKind::answer_kind, language.answer_kinds, true);
+  words(WordKind::quantity, language.quantities, false);
+  words(WordKind::number, language.numbers, false);
+  words(WordKind::duration, language.durations, false);
+  words(WordKind::ask, language.asking, false);
   static const std::vector<std::pair<std::string, WordKind>> roles{
       {"article", WordKind::article},         {"filler", WordKind::filler},       {"connective", WordKind::connective},
       {"person_noun", WordKind::person_noun}, {"object_noun", WordKind::object_noun}, {"wearing", WordKind::wearing},
       {"relative", WordKind::relative},       {"count", WordKind::count},         {"condition", WordKind::condition},
-      {"negation", WordKind::negation},       {"otherwise", WordKind::otherwise}, {"number", WordKind::number}};
+      {"negation", WordKind::negation},       {"otherwise", WordKind::otherwise}, {"number", WordKind::number},
+      {"correction", WordKind::correction},   {"except", WordKind::except},       {"first", WordKind::order},
+      {"before", WordKind::order},            {"after", WordKind::order},         {"arrival", WordKind::arrival},
+      {"arrival_me", WordKind::arrival}};
   std::unordered_map<std::string, bool> plural_person;
   if (auto plurals = language.words.find("person_plural"); plurals != language.words.end())
     for (const auto& phrase : plurals->second) plural_person[phrase] = true;
@@ -267,6 +284,8 @@ Lexicon::Lexicon(const Vocabulary& vocabulary, const LanguageFile& language) : q
       Meaning meaning;
       meaning.kind = kind;
       meaning.value = phrase;
+      if (kind == WordKind::order) meaning.value = role;
+      if (kind == WordKind::arrival) meaning.value = role == "arrival_me" ? "me" : "";
       meaning.plural = kind == WordKind::person_noun && plural_person.count(phrase) > 0;
       add(phrase, meaning, false);
     }

@@ -8,6 +8,8 @@
 #include "errand/language/parser.hpp"
 
 #include <algorithm>
+#include <deque>
+#include <map>
 #include <optional>
 
 #include "errand/common/text.hpp"
@@ -42,6 +44,17 @@ struct Item {
     return nullptr;
   }
   [[nodiscard]] bool has(WordKind kind) const { return get(kind) != nullptr; }
+  [[nodiscard]] const std::string& value(WordKind kind) const {
+    static const std::string none;
+    const auto* meaning = get(kind);
+    return meaning == nullptr ? none : meaning->value;
+  }
+  // A number said in words or digits ("thirty", "30"); -1 when the item is none.
+  [[nodiscard]] long number() const {
+    const auto* meaning = get(WordKind::number);
+    if (meaning == nullptr || meaning->value.empty() || meaning->value.size() > 6) return -1;
+    return std::stol(meaning->value);
+  }
   [[nodiscard]] bool unknown() const { return meanings == nullptr && !comma && !full_stop; }
   [[nodiscard]] bool boundary() const { return comma || full_stop; }
   [[nodiscard]] bool is_place() const { return has(WordKind::room) || has(WordKind::location); }
@@ -50,7 +63,8 @@ struct Item {
   }
   // Words that only hold a sentence together: skipped wherever they stand.
   [[nodiscard]] bool is_glue() const {
-    return has(WordKind::article) || has(WordKind::filler) || has(WordKind::relative) || has(WordKind::number);
+    return has(WordKind::article) || has(WordKind::filler) || has(WordKind::relative) || has(WordKind::number) ||
+           has(WordKind::quantity) || has(WordKind::arrival);
   }
 };
 
@@ -68,6 +82,8 @@ struct Arg {
   Place place;             // place
   std::string value;       // topic id, info, property, answer kind
   const Item* item = nullptr;
+  int quantity = Frame::one;  // thing: "two apples", "all the drinks"
+  bool restricts = false;     // place: said of the thing before it ("the apple that is on the counter")
 };
 
 struct Clause {
@@ -82,11 +98,24 @@ struct Clause {
   bool otherwise = false;
   bool ends_sentence = false;
   mutable bool words_are_text = false;  // set when the clause's words are what to say or hear
+  // Version 2.
+  bool declined = false;         // "don't bring me the coke": said not to be done
+  std::string order;             // "first", "before", "after": when this clause happens
+  std::string except;            // "but not the milk": the object not to choose
+  std::string ask;               // "location", "contents", "presence": a question
+  std::size_t ask_item = 0;      // where the question word is
+  std::string pick;              // "the heaviest drink": the property to pick by
+  long seconds = 0;              // "wait 30 seconds"
+  bool arrival_me = false;       // "until I come back"
+  std::vector<std::string> slot_unknown;  // unknown words where a name had to be
+  std::string person_by_person;  // "the person next to Jane": a person placed by another one
 };
 
 struct Context {
   std::string object, category;   // latest object step
   bool object_grabbed = false;    // the latest object step holds it (grab), so "bring it" needs no grab
+  int quantity = Frame::one;      // of the latest object step: "them" after "two apples" is two
+  Place object_from;              // where the latest grab took it from
   std::optional<PersonRef> person;
   Place place;
 };
@@ -118,6 +147,10 @@ class Run {
  private:
   friend class ClauseBuilder;
   void make_items(const std::vector<std::string>& words);
+  [[nodiscard]] bool explained(const std::string& word) const;
+  void apply_corrections();
+  bool apply_correction(std::size_t marker, std::size_t& resume);
+  [[nodiscard]] int slot_kind(std::size_t i) const;
   std::vector<Clause> make_clauses();
   bool connective_ends_clause(std::size_t i) const;
   bool continues_person(std::size_t i) const;
@@ -139,7 +172,31 @@ class Run {
   std::vector<Item> items_;
   std::vector<std::string> words_;
   bool failed_ = false;
+  std::string person_by_person_;  // "next to jane": a person said to be where another person is
+  std::deque<std::vector<Meaning>> made_meanings_;  // numbers said in digits
+  std::map<std::string, WordCorrection> unsure_;    // word -> a name it may be, too unsure to take
+  bool declined_ = false;                           // a request said not to be done
 };
+
+// A fuzzy correction below this confidence is asked back ("Did you mean ...?"), not taken.
+constexpr double sure_correction = 0.75;
+
+// True when an unknown word is an ordinary form of a word errand knows ("greeted", "cups",
+// "gone" for "go"): such a word is not a misheard name, so it is never corrected to one.
+bool Run::explained(const std::string& word) const {
+  auto known = [&](const std::string& stem) { return stem.size() >= 2 && lexicon_.word_id(stem) >= 0; };
+  auto ends = [&](const char* suffix) {
+    std::string_view tail(suffix);
+    return word.size() > tail.size() + 1 && word.compare(word.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  auto cut = [&](std::size_t n) { return word.substr(0, word.size() - n); };
+  if (ends("ing") && (known(cut(3)) || known(cut(3) + "e"))) return true;
+  if (ends("ed") && (known(cut(2)) || known(cut(1)))) return true;
+  if (ends("es") && known(cut(2))) return true;
+  if (ends("s") && known(cut(1))) return true;
+  if (ends("ly") && known(cut(2))) return true;
+  return false;
+}
 
 void Run::make_items(const std::vector<std::string>& words) {
   std::vector<int> ids;
@@ -160,13 +217,26 @@ void Run::make_items(const std::vector<std::string>& words) {
   int attempts = 0;
   for (auto& word : words_) {
     int id = (word == "," || word == ".") ? -1 : lexicon_.word_id(word);
-    if (id < 0 && word != "," && word != "." && attempts < 32) {
+    bool digits = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (id < 0 && !digits && word.size() > 3 && word.back() == 's') {
+      // "charlies question": a name with its possessive "'s" (the apostrophe is dropped).
+      auto stem = word.substr(0, word.size() - 1);
+      if (lexicon_.correctable(stem)) {
+        word = stem;
+        id = lexicon_.word_id(word);
+      }
+    }
+    if (id < 0 && !digits && word != "," && word != "." && attempts < 32 && !explained(word)) {
       ++attempts;
       if (auto fix = lexicon_.correct(word)) {
-        result_.corrections.push_back({word, fix->word, fix->confidence});
-        result_.confidence = std::min(result_.confidence, fix->confidence);
-        word = fix->word;
-        id = lexicon_.word_id(word);
+        if (fix->confidence < sure_correction) {
+          unsure_[word] = *fix;  // asked back if the word is where a name must be
+        } else {
+          result_.corrections.push_back({word, fix->word, fix->confidence});
+          result_.confidence = std::min(result_.confidence, fix->confidence);
+          word = fix->word;
+          id = lexicon_.word_id(word);
+        }
       }
     }
     ids.push_back(id);
@@ -174,9 +244,19 @@ void Run::make_items(const std::vector<std::string>& words) {
   for (std::size_t pos = 0; pos < words_.size();) {
     Item item;
     item.begin = pos;
-    if (words_[pos] == "," || words_[pos] == ".") {
-      item.comma = words_[pos] == ",";
+    const auto& word = words_[pos];
+    bool digits = !word.empty() && word.size() <= 6 && ids[pos] < 0 &&
+                  std::all_of(word.begin(), word.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (word == "," || word == ".") {
+      item.comma = word == ",";
       item.full_stop = !item.comma;
+      item.end = pos + 1;
+    } else if (digits) {
+      Meaning number;
+      number.kind = WordKind::number;
+      number.value = std::to_string(std::stol(word));
+      made_meanings_.push_back({number});
+      item.meanings = &made_meanings_.back();
       item.end = pos + 1;
     } else {
       auto match = lexicon_.longest_match(ids, pos);
@@ -189,6 +269,102 @@ void Run::make_items(const std::vector<std::string>& words) {
     }
     pos = item.end;
     items_.push_back(std::move(item));
+  }
+  apply_corrections();
+}
+
+// What role a word fills, for matching a correction to what it corrects: 1 a thing, 2 a place,
+// 3 a person, 4 a topic, 5 a number, 6 a gesture, 7 a pose, 8 clothing, 9 a property; 0 none.
+int Run::slot_kind(std::size_t i) const {
+  const auto& item = items_[i];
+  if (item.is_thing() && !item.has(WordKind::person_name)) return 1;
+  if (item.is_place() && !item.has(WordKind::person_name)) return 2;
+  if (item.has(WordKind::person_name) || item.has(WordKind::person_noun)) return 3;
+  if (item.has(WordKind::topic)) return 4;
+  if (item.number() >= 0) return 5;
+  if (item.has(WordKind::gesture)) return 6;
+  if (item.has(WordKind::pose)) return 7;
+  if (item.has(WordKind::color) || item.has(WordKind::garment)) return 8;
+  if (item.has(WordKind::property)) return 9;
+  return 0;
+}
+
+// "bring me the coke, no, the pepsi": the words after a correction marker replace the latest
+// words of the same role before it ("from the cabinet. No, from the refrigerator"), so the
+// command reads as if said right the first time. Returns false when nothing matches.
+bool Run::apply_correction(std::size_t marker, std::size_t& resume) {
+  const std::size_t n = items_.size();
+  std::size_t r0 = marker;
+  while (r0 < n && (items_[r0].has(WordKind::correction) || items_[r0].comma)) ++r0;
+  std::size_t r1 = r0;
+  while (r1 < n && !items_[r1].boundary() && !items_[r1].has(WordKind::correction) &&
+         !(items_[r1].has(WordKind::connective) && !items_[r1].has(WordKind::verb)))
+    ++r1;
+  // The replacement's head: its first word with a role, after articles, prepositions and "not".
+  std::size_t head = r0, preposition = n;
+  while (head < r1 && slot_kind(head) == 0) {
+    const auto& item = items_[head];
+    if (item.has(WordKind::preposition) && preposition == n) preposition = head;
+    bool skippable = item.is_glue() || item.has(WordKind::preposition) || item.has(WordKind::negation) ||
+                     item.has(WordKind::except) || item.has(WordKind::pronoun);
+    if (!skippable) return false;
+    ++head;
+  }
+  if (head >= r1) return false;
+  int kind = slot_kind(head);
+  auto preposition_before = [&](std::size_t t) -> std::size_t {
+    std::size_t k = t;
+    while (k > 0 && items_[k - 1].is_glue() && !items_[k - 1].has(WordKind::preposition)) --k;
+    return k > 0 && items_[k - 1].has(WordKind::preposition) ? k - 1 : n;
+  };
+  std::size_t target = n, fallback = n;
+  for (std::size_t t = marker; t-- > 0;) {
+    if (slot_kind(t) != kind) continue;
+    if (fallback == n) fallback = t;
+    if (preposition == n) break;
+    auto p = preposition_before(t);
+    if (p != n && items_[p].value(WordKind::preposition) == items_[preposition].value(WordKind::preposition)) {
+      target = t;
+      break;
+    }
+  }
+  if (target == n) target = fallback;
+  if (target == n) return false;
+  // The replacement says the whole phrase again ("five minutes, make that two minutes"): the
+  // words after the target that match the replacement's words after its head go too.
+  std::size_t target_end = target + 1;
+  for (std::size_t k = head + 1; k < r1 && target_end < marker; ++k, ++target_end) {
+    const auto& said = items_[k];
+    const auto& old = items_[target_end];
+    bool same = (said.has(WordKind::duration) && old.has(WordKind::duration)) ||
+                (slot_kind(k) != 0 && slot_kind(k) == slot_kind(target_end));
+    if (!same) break;
+  }
+  std::size_t target_begin = target, replacement_begin = head;
+  if (preposition != n) {
+    auto p = preposition_before(target);
+    if (p != n) target_begin = p;
+    replacement_begin = preposition;
+  }
+  std::size_t kept_end = marker;
+  if (kept_end > target_end && items_[kept_end - 1].boundary()) --kept_end;  // the pause before "no"
+  std::vector<Item> spliced;
+  spliced.reserve(n);
+  for (std::size_t i = 0; i < target_begin; ++i) spliced.push_back(items_[i]);
+  for (std::size_t i = replacement_begin; i < r1; ++i) spliced.push_back(items_[i]);
+  for (std::size_t i = target_end; i < kept_end; ++i) spliced.push_back(items_[i]);
+  for (std::size_t i = r1; i < n; ++i) spliced.push_back(items_[i]);
+  items_ = std::move(spliced);
+  resume = std::max<std::size_t>(1, target_begin);
+  return true;
+}
+
+void Run::apply_corrections() {
+  // Each correction removes at least its marker, so this ends after at most one pass per item.
+  for (std::size_t m = 1; m < items_.size();) {
+    std::size_t resume = m + 1;
+    if (items_[m].has(WordKind::correction) && items_[m - 1].boundary()) apply_correction(m, resume);
+    m = resume;
   }
 }
 
@@ -280,10 +456,19 @@ std::size_t Run::parse_person(std::size_t i, std::size_t end, PersonRef& person,
         i = parse_clothing(i + 1, end, person);
         continue;
       }
-      if (role != "at" || !person.at.empty()) break;
+      // "sitting on the sofa", "is on the sofa": where a person is, said with "on".
+      bool on_place = role == "on" && i > 0 && (items_[i - 1].has(WordKind::pose) || items_[i - 1].has(WordKind::relative));
+      if ((role != "at" && !on_place) || !person.at.empty()) break;
       Place place;
       auto next = parse_place_after(i + 1, end, place);
-      if (next == std::string::npos) break;
+      if (next == std::string::npos) {
+        // "the person next to Jane": errand finds people by name, look or place, not by others.
+        auto j = skip_glue(i + 1, end);
+        if (role == "at" && head && j < end && (items_[j].has(WordKind::person_name) || items_[j].has(WordKind::person_noun)) &&
+            person_by_person_.empty())
+          person_by_person_ = item.surface + " " + items_[j].surface;
+        break;
+      }
       person.at = place;
       i = next;
     } else if (head && item.is_place() && person.at.empty() && !item.has(WordKind::person_name)) {
@@ -301,7 +486,8 @@ std::size_t Run::parse_person(std::size_t i, std::size_t end, PersonRef& person,
       while (j < end && (items_[j].is_glue() || items_[j].comma)) ++j;
       if (j >= end) break;
       const auto& next = items_[j];
-      bool located = next.has(WordKind::preposition) && next.get(WordKind::preposition)->value == "at" &&
+      const auto& role = next.value(WordKind::preposition);
+      bool located = next.has(WordKind::preposition) && (role == "at" || (role == "on" && item.has(WordKind::relative))) &&
                      person.at.empty() && j + 1 < end;
       bool modifier = next.has(WordKind::gesture) || next.has(WordKind::pose) || next.has(WordKind::wearing) || located ||
                       (!head && (next.has(WordKind::person_noun) || next.has(WordKind::person_name)));
@@ -328,16 +514,91 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
     role = Role::none;
   };
   bool have_person = false;
+  long number = -1;                 // a number said before its noun or unit
+  int quantity = Frame::one;        // "both", "all the"
+  long last_unit = 0;               // seconds of the latest unit, for "and a half"
+  bool excepting = false;           // after "but not": the next thing is not to be chosen
+  bool restricting = false;         // after "the apple that is": a place said of that thing
+  std::size_t restricted_thing = 0;  // args index of that thing
+  auto take_quantity = [&] {
+    int taken = quantity != Frame::one ? quantity : (number >= 2 ? static_cast<int>(std::min<long>(number, 1000)) : Frame::one);
+    quantity = Frame::one;
+    number = -1;
+    return taken;
+  };
   while (i < end) {
     const auto& item = items_[i];
     if (item.unknown()) {
       clause.unknown.push_back(item.surface);
+      // A word errand does not know where a name had to be: right after the verb, an article, a
+      // preposition or a number ("bring me the cup from the garden", "a sandwich").
+      bool slot = i == clause.first && clause.verb != nullptr;
+      if (i > clause.first) {
+        const auto& before = items_[i - 1];
+        slot = slot || before.has(WordKind::article) || before.has(WordKind::preposition) || before.has(WordKind::quantity) ||
+               before.number() >= 0 || before.has(WordKind::color) || before.has(WordKind::except) ||
+               (before.has(WordKind::pronoun) && before.value(WordKind::pronoun) == "me");
+      }
+      if (slot) clause.slot_unknown.push_back(item.surface);
       ++i;
       continue;
     }
     if (item.has(WordKind::negation)) {
       clause.negated = true;
       ++i;
+      continue;
+    }
+    if (item.has(WordKind::except)) {
+      excepting = true;
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::ask) && clause.ask.empty() && item.surface != "is" && item.surface != "are") {
+      clause.ask = item.value(WordKind::ask);
+      clause.ask_item = i;
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::arrival) && !item.is_thing() && !item.is_place()) {
+      if (item.value(WordKind::arrival) == "me") clause.arrival_me = true;
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::duration)) {
+      const auto& unit = item.value(WordKind::duration);
+      if (unit == "half") {
+        clause.seconds += last_unit / 2;
+      } else {
+        last_unit = unit == "hour" ? 3600 : unit == "minute" ? 60 : 1;
+        clause.seconds = std::min<long>(clause.seconds + (number >= 0 ? number : 1) * last_unit, 24L * 3600);
+      }
+      number = -1;
+      ++i;
+      continue;
+    }
+    if (item.number() >= 0 && !item.is_thing() && !item.is_place()) {
+      long value = item.number();
+      // "twenty five": tens then units make one number.
+      number = (number >= 20 && number % 10 == 0 && value < 10) ? number + value : value;
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::quantity) && !item.is_thing()) {
+      const auto& value = item.value(WordKind::quantity);
+      quantity = value == "all" ? Frame::all : std::stoi(value);
+      ++i;
+      continue;
+    }
+    if (item.has(WordKind::relative) && !clause.args.empty() && clause.args.back().kind == ArgKind::thing &&
+        clause.args.back().first_item + 1 == i) {
+      restricting = true;  // "the apple that is on the counter"
+      restricted_thing = clause.args.size() - 1;
+      ++i;
+      continue;
+    }
+    if (restricting && (item.has(WordKind::pose) || item.has(WordKind::gesture)) && !item.has(WordKind::person_name) &&
+        !item.has(WordKind::person_noun)) {
+      ++i;  // "the shirt that is lying on the bed": how the thing lies, not a person
       continue;
     }
     if (item.has(WordKind::topic) && (item.end - item.begin > 1 || verb_is("talk") || !item.is_thing())) {
@@ -398,9 +659,18 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       push(arg, at);
       continue;
     }
+    if (item.is_thing() && excepting) {
+      excepting = false;
+      const auto* object = item.get(WordKind::object);
+      clause.except = object != nullptr ? object->value : item.value(WordKind::category);
+      if (clause.except.empty()) clause.slot_unknown.push_back(item.surface);  // "but not anything"
+      ++i;
+      continue;
+    }
     if (item.is_thing()) {
       Arg arg;
       arg.kind = ArgKind::thing;
+      arg.quantity = take_quantity();
       if (const auto* object = item.get(WordKind::object)) {
         arg.object = object->value;
         arg.category = object->category;
@@ -414,6 +684,7 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
           clause.args.back().category.empty() && (!arg.category.empty() || !arg.object.empty())) {
         clause.args.back().object = arg.object;  // "something to drink", "a food item"
         clause.args.back().category = arg.object.empty() ? arg.category : "";
+        if (arg.quantity != Frame::one) clause.args.back().quantity = arg.quantity;
         role = Role::none;
         ++i;
         continue;
@@ -428,6 +699,8 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       arg.kind = ArgKind::place;
       std::size_t at = i;
       i = parse_place_after(i, end, arg.place);
+      arg.restricts = restricting && restricted_thing + 1 == clause.args.size();
+      restricting = false;
       push(arg, at);
       continue;
     }
@@ -436,6 +709,7 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       Arg arg;
       std::size_t at = i;
       ++i;
+      arg.quantity = take_quantity();  // "both of them"
       if (value == "it") {
         arg.kind = ArgKind::it;
       } else if (value == "person") {
@@ -461,6 +735,7 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       ++i;
       continue;
     }
+    if (!item.is_glue()) restricting = false;
     if (item.has(WordKind::color) || item.has(WordKind::garment)) {
       // "the one in red" without a person word: still a person described by clothes.
       Arg arg;
@@ -497,6 +772,12 @@ bool Run::connective_ends_clause(std::size_t i) const {
     if (item.has(WordKind::connective) || item.has(WordKind::filler) ||
         (item.has(WordKind::pronoun) && item.get(WordKind::pronoun)->value == "self") || item.has(WordKind::relative))
       continue;
+    // "... and the pose of the person at the counter": a new question after an article.
+    std::size_t k = j;
+    while (k < items_.size() && items_[k].has(WordKind::article) && !items_[k].is_thing()) ++k;
+    if (k < items_.size() && k > j && items_[k].has(WordKind::info) && k + 1 < items_.size() &&
+        items_[k + 1].has(WordKind::preposition) && items_[k + 1].value(WordKind::preposition) == "of")
+      return true;
     return item.has(WordKind::info) || item.has(WordKind::property);
   }
   return true;
@@ -528,7 +809,17 @@ std::vector<Clause> Run::make_clauses() {
         continue;
       }
       if (item.has(WordKind::condition) && !item.has(WordKind::verb)) { clause.condition = true; continue; }
-      if (item.has(WordKind::negation)) { clause.negated = true; continue; }
+      if (item.has(WordKind::order) && !item.has(WordKind::verb)) { clause.order = item.value(WordKind::order); continue; }
+      if (item.has(WordKind::ask) && clause.ask.empty() && !item.has(WordKind::verb)) {
+        clause.ask = item.value(WordKind::ask);  // "where is", "is there", and "is" at a question's start
+        clause.ask_item = j;
+        continue;
+      }
+      if (item.has(WordKind::negation)) {
+        clause.negated = true;
+        if (!clause.condition && !clause.otherwise) clause.declined = true;  // "don't bring me the coke"
+        continue;
+      }
       if (item.has(WordKind::pronoun) && item.get(WordKind::pronoun)->value == "self" && !item.has(WordKind::verb)) continue;
       if ((item.has(WordKind::filler) || item.has(WordKind::relative)) && !item.has(WordKind::verb) && !item.is_place() &&
           !item.is_thing() && !item.has(WordKind::topic) && !item.has(WordKind::count))
@@ -554,6 +845,12 @@ std::vector<Clause> Run::make_clauses() {
       if (item.boundary()) break;
       if (item.has(WordKind::connective) && !item.has(WordKind::verb) && connective_ends_clause(end)) break;
       if (item.has(WordKind::otherwise) || (item.has(WordKind::condition) && !item.has(WordKind::verb))) break;
+      if (item.has(WordKind::order) && !item.has(WordKind::verb) && end > j) break;  // "grab the coke after you ..."
+      bool waits = std::find(clause.verb_classes.begin(), clause.verb_classes.end(), "wait") != clause.verb_classes.end();
+      if (waits && item.has(WordKind::arrival)) {
+        ++end;  // "wait until I come back": coming is how the wait ends, not a new task
+        continue;
+      }
       bool after_glue = end > j && (items_[end - 1].has(WordKind::article) || items_[end - 1].has(WordKind::preposition));
       if ((item.has(WordKind::verb) || item.has(WordKind::simple_task)) && !after_glue &&
           !item.has(WordKind::person_name) && !item.is_thing() && !item.is_place() && clause.verb != nullptr) {
@@ -636,17 +933,32 @@ class ClauseBuilder {
   }
   // The person a clause is about (not "me"); a person verb said without one means the latest.
   const Arg* person(std::initializer_list<Role> roles = {}) const {
-    const Arg* arg = find(ArgKind::person, roles);
-    if (arg != nullptr && arg->person_pronoun && !context_.person && thing() == &implicit_it_) return nullptr;
-    return arg;
+    bool them_is_thing = !context_.person && thing() == &implicit_it_;
+    for (const auto& arg : clause_.args) {
+      if (arg.kind != ArgKind::person) continue;
+      if (roles.size() != 0 && std::find(roles.begin(), roles.end(), arg.role) == roles.end()) continue;
+      if (arg.person_pronoun && them_is_thing) continue;  // "bring them to Axel": them are the things
+      return &arg;
+    }
+    return nullptr;
+  }
+  // "put them in the dishwasher": "them" read as a person took the place as where they are.
+  Place place_of_them() const {
+    if (thing() != &implicit_it_) return {};
+    for (const auto& arg : clause_.args)
+      if (arg.kind == ArgKind::person && arg.person_pronoun && !arg.person.at.empty()) return arg.person.at;
+    return {};
   }
   const Arg* implicit_person() const {
     if (!context_.person) return nullptr;
     return &implicit_them_;
   }
-  Place place(std::initializer_list<Role> roles) const {
+  // The first place said in one of roles; restricted says whether a place said of a thing
+  // ("the cup that is on the table") may be it.
+  Place place(std::initializer_list<Role> roles, bool restricted = true) const {
     for (const auto& arg : clause_.args) {
       if (roles.size() != 0 && std::find(roles.begin(), roles.end(), arg.role) == roles.end()) continue;
+      if (arg.restricts && !restricted) continue;
       if (arg.kind == ArgKind::place) return arg.place;
       if (arg.kind == ArgKind::here) return "here";
       if (arg.kind == ArgKind::there) return context_.place.empty() ? "there" : context_.place;
@@ -674,17 +986,29 @@ class ClauseBuilder {
       if (context_.object.empty() && context_.category.empty()) return false;
       frame.object = context_.object;
       frame.category = context_.category;
+      frame.quantity = arg.quantity != Frame::one ? arg.quantity : context_.quantity;
       return true;
     }
     frame.object = arg.object;
     frame.category = arg.category;
+    frame.quantity = arg.quantity;
     return !frame.object.empty() || !frame.category.empty();
+  }
+  // What to pick by and what not to choose, said with the thing ("the heaviest drink, but not
+  // the milk"); only for a thing newly named in this clause.
+  void choose(const Arg& arg, Frame& frame) const {
+    if (arg.kind != ArgKind::thing) return;
+    if (const Arg* property = find(ArgKind::property)) frame.pick = property->value;
+    frame.except = clause_.except;
   }
   void emit(Frame frame) {
     if (!frame.object.empty() || !frame.category.empty()) {
       context_.object = frame.object;
       context_.category = frame.category;
       context_.object_grabbed = frame.task == "grab";
+      context_.quantity = frame.quantity;
+      if (frame.task == "grab") context_.object_from = frame.from;
+      else if (frame.task == "find_object") context_.object_from.clear();
     }
     auto note_person = [&](const std::optional<PersonRef>& person) {
       if (person && !person->me && has_identity(*person)) context_.person = *person;
@@ -693,6 +1017,7 @@ class ClauseBuilder {
     note_person(frame.person);
     note_person(frame.to_person);
     note_person(frame.about);
+    note_person(frame.wait_for);
     for (const Place* place : {&frame.to, &frame.at, &frame.from, &frame.on})
       if (!place->empty() && *place != "me" && *place != "here") context_.place = *place;
     if (frame.person && !frame.person->at.empty()) context_.place = frame.person->at;
@@ -715,6 +1040,9 @@ class ClauseBuilder {
   void tell_info();
   void simple_task();
   void hear();
+  void wait();
+  void ask();
+  void test();
   // Grab of a newly named object (or of "it" when it was only found), then deliver to a recipient.
   void grab_then(const Arg& thing_arg, const Place& from, bool deliver, std::optional<PersonRef> to_person, Place to_place);
   std::string said_text(std::size_t first, std::size_t last) const;
@@ -777,6 +1105,7 @@ void ClauseBuilder::find_target(bool people_only) {
       return;
     }
     frame.at = place({Role::at, Role::on, Role::none, Role::from});
+    choose(*what, frame);
     emit(std::move(frame));
     return;
   }
@@ -793,8 +1122,10 @@ void ClauseBuilder::grab_then(const Arg& thing_arg, const Place& from, bool deli
   }
   bool already_held = thing_arg.kind == ArgKind::it && context_.object_grabbed;
   std::string object = grab.object, category = grab.category;
+  int quantity = grab.quantity;
+  choose(thing_arg, grab);
   if (!already_held || !deliver) {
-    grab.from = from;
+    grab.from = from.empty() && thing_arg.kind == ArgKind::it ? context_.object_from : from;
     emit(grab);
   }
   if (!deliver) return;
@@ -802,6 +1133,7 @@ void ClauseBuilder::grab_then(const Arg& thing_arg, const Place& from, bool deli
   frame.task = "deliver";
   frame.object = object;
   frame.category = category;
+  frame.quantity = quantity;
   if (to_person) frame.to_person = to_person;
   else frame.to = to_place;
   emit(std::move(frame));
@@ -833,6 +1165,8 @@ void ClauseBuilder::fetch(bool delivers) {
     return;
   }
   Place from = place({Role::from, Role::at, Role::on});
+  for (const auto& arg : clause_.args)
+    if (arg.kind == ArgKind::place && arg.restricts) from = arg.place;  // "the apple that is on the counter"
   // "take plate tv stand": a place said right after the object, its preposition dropped.
   if (from.empty() && !delivers) {
     for (const auto& arg : clause_.args)
@@ -854,7 +1188,8 @@ void ClauseBuilder::fetch(bool delivers) {
 
 void ClauseBuilder::put() {
   const Arg* what = thing();
-  if (what == nullptr && !place({Role::on, Role::at, Role::to, Role::none}).empty()) what = implicit_thing();
+  if (what == nullptr && (!place({Role::on, Role::at, Role::to, Role::none}).empty() || !place_of_them().empty()))
+    what = implicit_thing();
   if (what == nullptr) {
     missing("place.object", "object");
     return;
@@ -865,17 +1200,24 @@ void ClauseBuilder::put() {
     missing("place.object", "object");
     return;
   }
-  Place on = place({Role::on, Role::at, Role::to, Role::none});
+  Place on = place({Role::on, Role::at, Role::to, Role::none}, false);
+  if (on.empty()) on = place_of_them();
   if (on.empty()) {
     missing("place.on", "place", frame.object.empty() ? "the " + frame.category : "the " + frame.object);
     return;
   }
-  if (what->kind == ArgKind::thing) {  // "put the cup on the table": take it first
+  // "put the cup on the table": take it first; "find the cup and put it on the table" too.
+  if (what->kind == ArgKind::thing || !context_.object_grabbed) {
     Frame grab;
     grab.task = "grab";
     grab.object = frame.object;
     grab.category = frame.category;
+    grab.quantity = frame.quantity;
     grab.from = place({Role::from});
+    for (const auto& arg : clause_.args)
+      if (arg.kind == ArgKind::place && arg.restricts) grab.from = arg.place;
+    if (what->kind != ArgKind::thing && grab.from.empty()) grab.from = context_.object_from;
+    choose(*what, grab);
     emit(std::move(grab));
   }
   frame.on = on;
@@ -979,6 +1321,12 @@ void ClauseBuilder::describe() {
     if (frame.category.empty()) frame.object = what->object;
   }
   frame.at = place({Role::at, Role::on, Role::none, Role::from});
+  // "how many dishes are on the table and what the biggest one is": the same things, same place.
+  bool follows_count = !out_.empty() && (out_.back().task == "count" || out_.back().task == "describe");
+  if (frame.at.empty() && follows_count) {
+    frame.at = out_.back().at;
+    if (frame.category.empty() && frame.object.empty()) frame.category = out_.back().category;
+  }
   if (frame.at.empty()) {
     missing("describe.at", "place");
     return;
@@ -1118,8 +1466,107 @@ void ClauseBuilder::hear() {
   emit(std::move(frame));
 }
 
+// "wait for me at the entrance", "wait until Jane comes", "wait here for two minutes".
+void ClauseBuilder::wait() {
+  Frame frame;
+  frame.task = "wait";
+  frame.seconds = static_cast<int>(clause_.seconds);
+  if (const Arg* who = person()) {
+    PersonRef target = resolve(*who);
+    frame.at = target.at;  // "wait for Jane at the entrance": where to wait
+    target.at.clear();
+    frame.wait_for = target;
+  } else if (find(ArgKind::me) != nullptr || clause_.arrival_me) {
+    frame.wait_for = operator_ref();
+  }
+  if (frame.at.empty()) frame.at = place({Role::at, Role::on, Role::none, Role::from});
+  if (frame.at == "here") frame.at.clear();  // where the robot is
+  if (!frame.wait_for && frame.seconds <= 0) {
+    missing("wait.what", "whom or how long to wait for");
+    return;
+  }
+  emit(std::move(frame));
+}
+
+// A question the robot answers: where a thing or person is, what is on a place, whether a
+// thing or person is somewhere. Told to the person named before the question, else the operator.
+void ClauseBuilder::ask() {
+  Frame frame;
+  frame.task = "tell_info";
+  frame.info = clause_.ask;
+  const Arg* to = nullptr;
+  const Arg* about_person = nullptr;
+  const Arg* about_thing = nullptr;
+  for (const auto& arg : clause_.args) {
+    bool before = arg.first_item < clause_.ask_item;
+    if (arg.kind == ArgKind::person) {
+      if (before) {
+        if (to == nullptr) to = &arg;  // "tell Jane where the cornflakes are"
+      } else if (about_person == nullptr && arg.role != Role::for_) {
+        about_person = &arg;
+      } else if (to == nullptr) {
+        to = &arg;
+      }
+    } else if ((arg.kind == ArgKind::thing || arg.kind == ArgKind::it) && about_thing == nullptr && !before) {
+      about_thing = &arg;
+    }
+  }
+  Place at = place({Role::at, Role::on, Role::none, Role::from, Role::to});
+  if (at == "here") at.clear();
+  if (frame.info == "contents") {
+    if (at.empty()) {
+      missing("ask.about", "place");
+      return;
+    }
+    frame.about_thing = ThingRef{"", "", at};
+  } else if (about_person != nullptr && (about_thing == nullptr || about_person->first_item < about_thing->first_item)) {
+    PersonRef target = resolve(*about_person);
+    if (target.at.empty()) target.at = at;
+    frame.about = target;
+  } else if (about_thing != nullptr) {
+    Frame thing;
+    if (!resolve_thing(*about_thing, thing)) {
+      missing("ask.about", "object ('" + about_thing->item->surface + "' refers to nothing)");
+      return;
+    }
+    frame.about_thing = ThingRef{thing.object, thing.object.empty() ? thing.category : "", at};
+  } else {
+    missing("ask.about", "what the question is about");
+    return;
+  }
+  frame.to_person = to != nullptr ? resolve(*to) : operator_ref();
+  std::string object = frame.about_thing ? frame.about_thing->object : "";
+  std::string category = frame.about_thing ? frame.about_thing->category : "";
+  emit(std::move(frame));
+  if (!object.empty() || !category.empty()) {  // "where is the coke? bring it to me"
+    context_.object = object;
+    context_.category = category;
+    context_.object_grabbed = false;
+    context_.quantity = Frame::one;
+    context_.object_from.clear();
+  }
+}
+
+// The test of "if there is a coke in the kitchen", "if Jane is in the kitchen": looking for it.
+void ClauseBuilder::test() {
+  const Arg* who = person();
+  const Arg* what = thing();
+  if (who != nullptr && (what == nullptr || who->first_item < what->first_item)) return find_target(true);
+  if (what != nullptr) return find_target(false);
+  missing("find.target", "object or person");
+}
+
 void ClauseBuilder::build() {
   if (!clause_.simple_task.empty() && clause_.verb_classes.empty()) return simple_task();
+  bool informs = find(ArgKind::count) || find(ArgKind::property) || find(ArgKind::info);
+  bool asks = !clause_.ask.empty() && !informs &&
+              (clause_.verb_classes.empty() || clause_.verb_classes.front() == "talk");
+  if (asks && clause_.condition) return test();
+  if (asks) return ask();
+  if (clause_.verb_classes.empty() && clause_.condition && (person() != nullptr || thing() != nullptr)) return test();
+  if (clause_.verb_classes.empty() && !clause_.order.empty() && !place({}).empty() && person() == nullptr &&
+      thing() == nullptr)
+    return navigate();  // "once you are in the kitchen, ..."
   if (clause_.verb_classes.empty()) {
     // No verb: a question ("how many drinks are on the shelf?") or the previous verb's arguments.
     if (find(ArgKind::count) || find(ArgKind::property) || find(ArgKind::info) || find(ArgKind::topic)) return inform();
@@ -1154,6 +1601,7 @@ void ClauseBuilder::build() {
   if (first == "answer") return answer();
   if (first == "count") return count();
   if (first == "hear") return hear();
+  if (first == "wait") return wait();
   if (first == "stop" || first == "continue") {
     Frame frame;
     frame.task = first;
@@ -1216,26 +1664,127 @@ ParseResult Run::parse() {
     return informed && only_me && clause.unknown.empty();
   };
   std::vector<Frame>& steps = result_.steps;
+  // Word order: where the frames of the sentence's clauses begin, so that "but first X" and
+  // "after you X" can move X before the clause said ahead of it, and "before X, Y" X after Y.
+  bool sentence_start = true;
+  std::size_t previous_start = 0;   // frames of the latest clause built in this sentence
+  bool have_previous = false;
+  std::optional<std::pair<std::size_t, std::size_t>> later;  // frames to move to the sentence's end
+  std::string pending_order;
+  auto end_sentence = [&] {
+    if (later) std::rotate(steps.begin() + static_cast<std::ptrdiff_t>(later->first),
+                           steps.begin() + static_cast<std::ptrdiff_t>(later->second), steps.end());
+    later.reset();
+    sentence_start = true;
+    have_previous = false;
+  };
+  auto note_unknown = [&](const Clause& clause) {
+    if (clause.words_are_text) return;
+    for (const auto& word : clause.unknown) result_.unknown_words.push_back(word);
+    for (const auto& word : clause.slot_unknown) {
+      // A dropped word where a name had to be would make the robot act on a guess: ask instead.
+      failed_ = true;
+      auto unsure = unsure_.find(word);
+      std::string error = unsure != unsure_.end() ? "unsure of '" + word + "' (perhaps '" + unsure->second.word + "')"
+                                                  : "unknown word '" + word + "'";
+      result_.error += (result_.error.empty() ? "" : "; ") + error;
+      if (result_.question.empty())
+        result_.question = unsure != unsure_.end() ? lexicon_.question("did_you_mean", unsure->second.word)
+                                                   : lexicon_.question("unknown_word", word);
+    }
+  };
   for (std::size_t c = 0; c < clauses.size(); ++c) {
     Clause& clause = clauses[c];
+    if (!clause.ends_sentence && c + 1 == clauses.size()) clause.ends_sentence = true;
+    struct SentenceEnd {
+      const Clause& clause;
+      decltype(end_sentence)& done;
+      ~SentenceEnd() {
+        if (clause.ends_sentence) done();
+      }
+    } sentence_end{clause, end_sentence};
+    if (clause.order.empty() && !pending_order.empty()) clause.order = pending_order;
+    pending_order.clear();
+    // "but before that, tell me the time": the order word said alone is for the next clause.
+    if (clause.verb == nullptr && clause.simple_task.empty() && clause.args.empty() && clause.unknown.empty() &&
+        !clause.order.empty() && !clause.ends_sentence) {
+      pending_order = clause.order;
+      continue;
+    }
     // A bare "go" before another clause ("go and find the cup") adds nothing.
     if (clause.verb != nullptr && clause.args.empty() && clause.verb_classes.size() == 1 &&
         clause.verb_classes.front() == "navigate" && c + 1 < clauses.size() && clause.unknown.empty())
       continue;
     bool alternative = clause.otherwise || (clause.condition && clause.negated);
-    if (clause.verb == nullptr && clause.simple_task.empty() && !alternative && c + 1 < clauses.size() &&
-        only_places_or_people(clause)) {
+    bool verbless = clause.verb == nullptr && clause.simple_task.empty();
+    // "..., but not the seaweed", "Not the milk, though.": what the latest choice must not be.
+    bool only_one_thing = clause.args.size() == 1 && clause.args.front().kind == ArgKind::thing;
+    if (verbless && !alternative && (!clause.except.empty() || (clause.negated && only_one_thing)) &&
+        clause.ask.empty()) {
+      std::string except = !clause.except.empty() ? clause.except : clause.args.front().object;
+      auto chooser = std::find_if(steps.rbegin(), steps.rend(),
+                                  [](const Frame& f) { return f.task == "grab" || f.task == "find_object"; });
+      if (chooser != steps.rend() && !except.empty() && (clause.except.empty() || clause.args.empty())) {
+        chooser->except = except;
+        note_unknown(clause);
+        continue;
+      }
+    }
+    if (clause.declined && !alternative) {
+      // "don't bring me the coke": no step, but what it named can still be "it" later.
+      std::vector<Frame> not_done;
+      bool was_failed = failed_;
+      auto error = result_.error;
+      auto question = result_.question;
+      ClauseBuilder(*this, clause, context, not_done).build();  // what it would not do need not be clear
+      failed_ = was_failed;
+      result_.error = error;
+      result_.question = question;
+      context.object_grabbed = false;
+      declined_ = true;
+      continue;
+    }
+    if (verbless && !alternative && c + 1 < clauses.size() && clause.order.empty() && clause.ask.empty() &&
+        !clause.condition && only_places_or_people(clause)) {
       // "From the tv stand, follow Morgan to the kitchen": these arguments belong to the next clause.
       auto& next = clauses[c + 1];
       next.args.insert(next.args.begin(), clause.args.begin(), clause.args.end());
       continue;
     }
-    if (!alternative && clause.condition && repeats_last_step(clause, context, steps)) continue;  // "once you find it"
+    if (verbless && !alternative && c + 1 < clauses.size() && clause.unknown.empty() && clause.order.empty() &&
+        clause.ask.empty() && !clause.condition && !clause.args.empty() && clause.args.front().kind == ArgKind::thing) {
+      // "The milk that is in the refrigerator, could you bring it to me?": the thing is "it".
+      auto& next = clauses[c + 1];
+      auto it = std::find_if(next.args.begin(), next.args.end(), [](const Arg& arg) { return arg.kind == ArgKind::it; });
+      if (it != next.args.end()) {
+        auto at = next.args.erase(it);
+        next.args.insert(at, clause.args.begin(), clause.args.end());
+        continue;
+      }
+    }
+    bool prerequisite = clause.condition || clause.order == "after";
+    if (!alternative && prerequisite && repeats_last_step(clause, context, steps)) continue;  // "once you find it"
     if (!alternative && says_nothing_more(clause, steps)) continue;  // "what is the pose of ...? tell me"
     if (!alternative) {
+      std::size_t start = steps.size();
       ClauseBuilder(*this, clause, context, steps).build();
-      if (!clause.words_are_text)
-        for (const auto& word : clause.unknown) result_.unknown_words.push_back(word);
+      note_unknown(clause);
+      if (clause.condition && steps.size() > start) steps[start].condition = true;  // the step that tests
+      bool moves_ahead = clause.order == "after" || clause.order == "first";
+      if (moves_ahead && have_previous && steps.size() > start) {
+        // "grab the coke after you go to the kitchen", "..., but first take the coke".
+        std::rotate(steps.begin() + static_cast<std::ptrdiff_t>(previous_start),
+                    steps.begin() + static_cast<std::ptrdiff_t>(start), steps.end());
+        if (later && later->first >= previous_start) later.reset();
+        start = previous_start;
+      } else if (clause.order == "before" && sentence_start && !clause.ends_sentence && steps.size() > start) {
+        later = std::make_pair(start, steps.size());  // "before you go to the bedroom, grab the towel"
+      }
+      if (steps.size() > start || !have_previous) {
+        previous_start = start;
+        have_previous = steps.size() > start;
+      }
+      sentence_start = false;
       continue;
     }
     // A condition or alternative: "if you cannot find the cup, bring a glass", "..., otherwise ...".
@@ -1257,19 +1806,21 @@ ParseResult Run::parse() {
       }
       ++next;
     } else if (!steps.empty()) {
-      anchor = &steps.back();
+      // "If X, Y; otherwise Z": Z is what to do when the test of X fails.
+      auto test = std::find_if(steps.rbegin(), steps.rend(), [](const Frame& f) { return f.condition; });
+      anchor = test != steps.rend() ? &*test : &steps.back();
       if (clause.verb == nullptr && clause.args.empty()) ++next;  // "otherwise," on its own
     }
     std::vector<Frame> otherwise;
     Context branch = context;
+    branch.object_grabbed = false;  // the alternative runs instead: nothing after the test was taken
     bool stop = clause.ends_sentence && next > c;
     for (; next < clauses.size() && !stop; ++next) {
       Clause alt = clauses[next];
       if (next == c && alt.otherwise) alt.otherwise = false;
       alt.condition = false;
       ClauseBuilder(*this, alt, branch, otherwise).build();
-      if (!alt.words_are_text)
-        for (const auto& word : alt.unknown) result_.unknown_words.push_back(word);
+      note_unknown(alt);
       stop = alt.ends_sentence;
     }
     if (anchor != nullptr) {
@@ -1277,7 +1828,19 @@ ParseResult Run::parse() {
     } else {
       for (auto& frame : otherwise) steps.push_back(std::move(frame));
     }
+    if (next > c + 1 && clauses[next - 1].ends_sentence && !clause.ends_sentence) end_sentence();
     c = next - 1;
+  }
+  if (!person_by_person_.empty()) {
+    failed_ = true;
+    result_.error += std::string(result_.error.empty() ? "" : "; ") + "cannot tell who is '" + person_by_person_ +
+                     "': people are found by name, look or place";
+    if (result_.question.empty()) result_.question = lexicon_.question("person_by_person", "them");
+  }
+  if (steps.empty() && !failed_ && declined_) {
+    // "don't go to the kitchen": nothing to do, and that is what was asked.
+    result_.ok = true;
+    return std::move(result_);
   }
   if (steps.empty() && !failed_) {
     failed_ = true;

@@ -26,6 +26,11 @@ struct LanguageFile {
   // Extra phrases for knowledge-base attributes: kind ("gesture", "pose", "topic", "color") ->
   // id -> phrases. Ids the vocabulary does not have are ignored.
   std::map<std::string, std::map<std::string, std::vector<std::string>>> attribute_phrases;
+  // Version 2 (everyday requests, docs/language.md):
+  std::map<std::string, std::vector<std::string>> quantities;  // "all" or a number >= 2 -> phrases ("both")
+  std::map<std::string, std::vector<std::string>> numbers;     // a whole number -> words ("two", "thirty")
+  std::map<std::string, std::vector<std::string>> durations;   // "second", "minute", "hour", "half" -> words
+  std::map<std::string, std::vector<std::string>> asking;      // "location", "contents", "presence" -> phrases
   std::map<std::string, std::string> questions;  // slot -> question asked back, "{object}" filled in
   // The shapes commands are usually said in, for the speech grammar (docs/voice.md): rule name ->
   // alternatives, each words, {rule} references and [optional parts]. "command" is the top rule.

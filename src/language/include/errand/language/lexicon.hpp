@@ -46,7 +46,15 @@ enum class WordKind : std::uint8_t {
   condition,     // "if"
   negation,      // "cannot"
   otherwise,     // "otherwise", "or else"
-  number,
+  number,        // value: the number ("2", "30")
+  // Version 2: everyday requests.
+  quantity,      // value: "all" or a number >= 2 ("both", "a couple of", "every")
+  duration,      // value: "second", "minute", "hour", "half" ("and a half")
+  ask,           // value: "location", "contents", "presence" ("where is", "what is on", "is there")
+  correction,    // "no", "sorry", "i mean": what follows replaces what was said before
+  except,        // "but not", "except": the object after it must not be chosen
+  order,         // value: "first" ("but first"), "before", "after" ("once you", "after you")
+  arrival,       // value: "" ("comes", "shows up") or "me" ("i come back", "im back")
 };
 
 struct Meaning {
