@@ -72,7 +72,7 @@ categories:
     parents: [pose]
     plural: lying
     synonyms: [lying down, lying person, lying people, person lying, who is lying, that is lying, lies,
-               laying, laying down, lying on the floor, lying on the bed, reclining]
+               laying, laying down, lying on the floor, reclining]
 
   # Garments (command-frames values); people say them in the singular and the plural
   - name: garment

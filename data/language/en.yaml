@@ -90,6 +90,7 @@ words:
   wearing: [wearing, "dressed in", wears, "who wears", "that wears", "clad in", "who has on",
             "that has on", "sporting", "having on", "who is wearing", "wear"]
   relative: [who, that, which, whos, thats, "who is", "that is", is, are, "who are", "that are", "who has",
+             "which is", "which are",
              "that has", "who have", has, have, having,
              "somewhere", "while", "being"]
   count: ["how many", "the number of", "number of", "how much", "the amount of", "count of"]

@@ -923,7 +923,10 @@ class ClauseBuilder {
     // "grab the drinks and bring them to me": "them" is the object when no person was named.
     if (!context_.person && (!context_.object.empty() || !context_.category.empty()))
       for (const auto& arg : clause_.args)
-        if (arg.kind == ArgKind::person && arg.person_pronoun) return &implicit_it_;
+        if (arg.kind == ArgKind::person && arg.person_pronoun) {
+          implicit_it_.quantity = arg.quantity;  // "both of them"
+          return &implicit_it_;
+        }
     return nullptr;
   }
   // The latest object, for a verb said without its object ("take cup, give Michael").
@@ -1051,7 +1054,7 @@ class ClauseBuilder {
   const Clause& clause_;
   Context& context_;
   std::vector<Frame>& out_;
-  Arg implicit_it_ = implicit(ArgKind::it);
+  mutable Arg implicit_it_ = implicit(ArgKind::it);
   Arg implicit_them_ = implicit(ArgKind::person);
 };
 
