@@ -117,7 +117,7 @@ words:
   before: [before, "before you", "before youve", "before you have"]
   after: ["after you", "after youve", "after you have", "after youre", "once you", "once youve", "once youre",
           "once you have", "once you are", "when you", "when youve", "when youre", "when you have", "as soon as",
-          "as soon as you", "as soon as youve", "whenever you", "after having", "when", once, whenever]
+          "as soon as you", "as soon as youve", "whenever you", "after having", "when", once, whenever, after]
   # Wait until a person comes: the words for coming, and those for the operator coming back.
   arrival: [comes, arrives, "shows up", "turns up", "gets here", "gets there", "comes back", "returns", "is back",
             "is here", "appears", "come", "arrive", "show up", "gets back", "walks in", "comes in"]

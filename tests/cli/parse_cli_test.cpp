@@ -92,4 +92,40 @@ TEST(EvalParse, ReportsAccuracyPerTypeAndFailures) {
   std::filesystem::remove(corpus);
 }
 
+// Acting on a wrong understanding (ok but wrong steps, or ok where the robot should have asked)
+// is counted apart from refusing: a refusal asks back, a wrong action does not.
+TEST(EvalParse, CountsActingOnAWrongUnderstandingApartFromRefusals) {
+  auto corpus = temp_file("acted.jsonl");
+  std::ofstream(corpus)
+      << R"({"id":"right","phenomenon":"plain","text":"Go to the kitchen","ok":true,"expected":[{"task":"navigate","to":"kitchen"}]})" "\n"
+      << R"({"id":"wrong","phenomenon":"plain","text":"Go to the bedroom","ok":true,"expected":[{"task":"navigate","to":"kitchen"}]})" "\n"
+      << R"({"id":"refused","phenomenon":"refuse","text":"Bring me the unicorn","ok":false,"expected":[]})" "\n"
+      << R"({"id":"not-refused","phenomenon":"refuse","text":"Go to the kitchen","ok":false,"expected":[]})" "\n"
+      << R"({"id":"asked","phenomenon":"plain","text":"Bring me the unicorn","ok":true,"expected":[{"task":"grab"}]})" "\n";
+  auto json = run_errand({"eval", "parse", "--world", world_arg(), "--corpus", corpus.string(), "--json"});
+  EXPECT_EQ(json.exit_code, 1);
+  auto report = nlohmann::json::parse(json.out);
+  EXPECT_EQ(report["total"], 5);
+  EXPECT_EQ(report["passed"], 2);  // right, refused
+  EXPECT_EQ(report["acted_on_wrong"], 2);  // wrong, not-refused; "asked" is a miss, not a wrong act
+  EXPECT_EQ(report["types"]["refuse"]["acted_on_wrong"], 1);
+  EXPECT_EQ(report["types"]["plain"]["total"], 3);
+  auto text = run_errand({"eval", "parse", "--world", world_arg(), "--corpus", corpus.string()});
+  EXPECT_NE(text.out.find("acted on a wrong understanding: 2 of 5"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("WRONG not-refused"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("FAIL asked"), std::string::npos) << text.out;
+  std::filesystem::remove(corpus);
+}
+
+TEST(ParseCommand, VersionTwoFramesInJson) {
+  auto result = run_errand({"parse", "--world", world_arg(), "--json", "bring me both cups from the counter, but not the plate"});
+  auto json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["steps"][0]["quantity"], 2) << result.out;
+  auto wait = run_errand({"parse", "--world", world_arg(), "--json", "wait here for a minute and a half"});
+  EXPECT_EQ(nlohmann::json::parse(wait.out)["steps"], nlohmann::json::parse(R"([{"task":"wait","seconds":90}])")) << wait.out;
+  auto refused = run_errand({"parse", "--world", world_arg(), "--json", "bring me the cup from the garden"});
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_EQ(nlohmann::json::parse(refused.out)["ok"], false) << refused.out;
+}
+
 }  // namespace

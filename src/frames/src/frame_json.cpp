@@ -1,5 +1,6 @@
 #include "errand/frames/json.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -128,8 +129,11 @@ int whole_number(const nlohmann::json& json, const char* key, long long low, lon
           std::to_string(high));
     return static_cast<int>(value);
   }
-  if (json.is_number_unsigned() ? json.get<unsigned long long>() > static_cast<unsigned long long>(high)
-                                : (json.get<long long>() < low || json.get<long long>() > high))
+  bool outside = json.is_number_unsigned()
+                     ? json.get<unsigned long long>() > static_cast<unsigned long long>(high) ||
+                           json.get<unsigned long long>() < static_cast<unsigned long long>(std::max(low, 0LL))
+                     : (json.get<long long>() < low || json.get<long long>() > high);
+  if (outside)
     bad(std::string("field '") + key + "' must be a whole number from " + std::to_string(low) + " to " +
         std::to_string(high));
   return static_cast<int>(json.get<long long>());

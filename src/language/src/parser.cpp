@@ -8,7 +8,7 @@
 #include "errand/language/parser.hpp"
 
 #include <algorithm>
-#include <deque>
+#include <list>
 #include <map>
 #include <optional>
 
@@ -150,6 +150,14 @@ class Run {
   [[nodiscard]] bool explained(const std::string& word) const;
   void apply_corrections();
   bool apply_correction(std::size_t marker, std::size_t& resume);
+  bool retell_tail(std::size_t marker, std::size_t r0, std::size_t r1, std::size_t& resume);
+  // After a correction: where the rest of the command goes on. "..., sorry, their right arm, in
+  // the living room": the pause before a preposition goes, so the place still belongs to it.
+  [[nodiscard]] std::size_t rest_after(std::size_t r1) const {
+    bool continues = r1 + 1 < items_.size() && items_[r1].comma && items_[r1 + 1].has(WordKind::preposition) &&
+                     !items_[r1 + 1].has(WordKind::verb);
+    return continues ? r1 + 1 : r1;
+  }
   [[nodiscard]] int slot_kind(std::size_t i) const;
   std::vector<Clause> make_clauses();
   bool connective_ends_clause(std::size_t i) const;
@@ -173,7 +181,9 @@ class Run {
   std::vector<std::string> words_;
   bool failed_ = false;
   std::string person_by_person_;  // "next to jane": a person said to be where another person is
-  std::deque<std::vector<Meaning>> made_meanings_;  // numbers said in digits
+  // Numbers said in digits; a list, so that items keep pointing at them, and nothing is
+  // allocated for the many commands without digits.
+  std::list<std::vector<Meaning>> made_meanings_;
   std::map<std::string, WordCorrection> unsure_;    // word -> a name it may be, too unsure to take
   bool declined_ = false;                           // a request said not to be done
 };
@@ -307,10 +317,10 @@ bool Run::apply_correction(std::size_t marker, std::size_t& resume) {
     if (item.has(WordKind::preposition) && preposition == n) preposition = head;
     bool skippable = item.is_glue() || item.has(WordKind::preposition) || item.has(WordKind::negation) ||
                      item.has(WordKind::except) || item.has(WordKind::pronoun);
-    if (!skippable) return false;
+    if (!skippable) return retell_tail(marker, r0, r1, resume);
     ++head;
   }
-  if (head >= r1) return false;
+  if (head >= r1) return retell_tail(marker, r0, r1, resume);
   int kind = slot_kind(head);
   auto preposition_before = [&](std::size_t t) -> std::size_t {
     std::size_t k = t;
@@ -353,10 +363,44 @@ bool Run::apply_correction(std::size_t marker, std::size_t& resume) {
   for (std::size_t i = 0; i < target_begin; ++i) spliced.push_back(items_[i]);
   for (std::size_t i = replacement_begin; i < r1; ++i) spliced.push_back(items_[i]);
   for (std::size_t i = target_end; i < kept_end; ++i) spliced.push_back(items_[i]);
-  for (std::size_t i = r1; i < n; ++i) spliced.push_back(items_[i]);
+  for (std::size_t i = rest_after(r1); i < n; ++i) spliced.push_back(items_[i]);
   items_ = std::move(spliced);
   resume = std::max<std::size_t>(1, target_begin);
   return true;
+}
+
+// "raising their left arm, sorry, their right arm": the correction says the end of an earlier
+// phrase again. The earlier phrase with its last words replaced must be a phrase errand knows.
+bool Run::retell_tail(std::size_t marker, std::size_t r0, std::size_t r1, std::size_t& resume) {
+  std::vector<std::string> said;
+  for (std::size_t i = r0; i < r1; ++i)
+    for (const auto& word : split_words(items_[i].surface)) said.push_back(word);
+  if (said.empty() || said.size() > 6) return false;
+  for (std::size_t t = marker; t-- > 0;) {
+    if (items_[t].meanings == nullptr || items_[t].boundary()) continue;
+    auto words = split_words(items_[t].surface);
+    if (words.size() <= said.size() || words.back() != said.back()) continue;
+    std::vector<int> ids;
+    for (std::size_t k = 0; k < words.size() - said.size(); ++k) ids.push_back(lexicon_.word_id(words[k]));
+    for (const auto& word : said) ids.push_back(lexicon_.word_id(word));
+    auto match = lexicon_.longest_match(ids, 0);
+    if (match.length != static_cast<int>(ids.size()) || match.meanings == nullptr) continue;
+    Item retold = items_[t];
+    retold.meanings = match.meanings;
+    retold.surface.clear();
+    for (std::size_t k = 0; k < ids.size(); ++k) retold.surface += (k == 0 ? "" : " ") + lexicon_.word(ids[k]);
+    std::vector<Item> spliced;
+    for (std::size_t i = 0; i < t; ++i) spliced.push_back(items_[i]);
+    spliced.push_back(std::move(retold));
+    std::size_t kept_end = marker;
+    if (kept_end > t + 1 && items_[kept_end - 1].boundary()) --kept_end;
+    for (std::size_t i = t + 1; i < kept_end; ++i) spliced.push_back(items_[i]);
+    for (std::size_t i = rest_after(r1); i < items_.size(); ++i) spliced.push_back(items_[i]);
+    items_ = std::move(spliced);
+    resume = std::max<std::size_t>(1, t);
+    return true;
+  }
+  return false;
 }
 
 void Run::apply_corrections() {
@@ -464,7 +508,7 @@ std::size_t Run::parse_person(std::size_t i, std::size_t end, PersonRef& person,
       if (next == std::string::npos) {
         // "the person next to Jane": errand finds people by name, look or place, not by others.
         auto j = skip_glue(i + 1, end);
-        if (role == "at" && head && j < end && (items_[j].has(WordKind::person_name) || items_[j].has(WordKind::person_noun)) &&
+        if (role == "at" && j < end && (items_[j].has(WordKind::person_name) || items_[j].has(WordKind::person_noun)) &&
             person_by_person_.empty())
           person_by_person_ = item.surface + " " + items_[j].surface;
         break;
@@ -537,7 +581,8 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
         const auto& before = items_[i - 1];
         slot = slot || before.has(WordKind::article) || before.has(WordKind::preposition) || before.has(WordKind::quantity) ||
                before.number() >= 0 || before.has(WordKind::color) || before.has(WordKind::except) ||
-               (before.has(WordKind::pronoun) && before.value(WordKind::pronoun) == "me");
+               (before.has(WordKind::pronoun) && before.value(WordKind::pronoun) == "me") ||
+               ((before.is_place() || before.is_thing()) && !before.has(WordKind::object_noun));  // "kitchen table"
       }
       if (slot) clause.slot_unknown.push_back(item.surface);
       ++i;
@@ -929,6 +974,16 @@ class ClauseBuilder {
         }
     return nullptr;
   }
+  // Things named after the first one in the same clause ("the cup and the plate").
+  std::vector<const Arg*> more_things(const Arg& first) const {
+    std::vector<const Arg*> more;
+    if (first.kind != ArgKind::thing) return more;
+    for (const auto& arg : clause_.args)
+      if (&arg != &first && arg.kind == ArgKind::thing && arg.first_item > first.first_item &&
+          (!arg.object.empty() || !arg.category.empty()))
+        more.push_back(&arg);
+    return more;
+  }
   // The latest object, for a verb said without its object ("take cup, give Michael").
   const Arg* implicit_thing() const {
     if (context_.object.empty() && context_.category.empty()) return nullptr;
@@ -1187,6 +1242,8 @@ void ClauseBuilder::fetch(bool delivers) {
   bool deliver = delivers || to_person.has_value() || !to_place.empty();
   if (deliver && !to_person && to_place.empty()) to_person = operator_ref();  // "bring the cup"
   grab_then(*what, from, deliver, to_person, to_place);
+  // "bring me the apple and the peach": each thing named, in turn, never only the first.
+  for (const Arg* other : more_things(*what)) grab_then(*other, from, deliver, to_person, to_place);
 }
 
 void ClauseBuilder::put() {
@@ -1225,6 +1282,18 @@ void ClauseBuilder::put() {
   }
   frame.on = on;
   emit(std::move(frame));
+  for (const Arg* other : more_things(*what)) {  // "put the cup and the plate in the sink"
+    Frame grab;
+    grab.task = "grab";
+    resolve_thing(*other, grab);
+    grab.from = place({Role::from});
+    Frame put_down;
+    put_down.task = "place";
+    resolve_thing(*other, put_down);
+    put_down.on = on;
+    emit(std::move(grab));
+    emit(std::move(put_down));
+  }
 }
 
 void ClauseBuilder::person_task(const char* task) {
@@ -1453,6 +1522,7 @@ void ClauseBuilder::simple_task() {
     PersonRef target;
     for (const auto& word : clause_.unknown) target.name += (target.name.empty() ? "" : " ") + word;
     frame.person = target;
+    clause_.words_are_text = true;  // the unknown words are the name, not dropped
     run_.result_.confidence = std::min(run_.result_.confidence, 0.5);
   } else {
     missing("task.person_or_object", "person or object");
@@ -1687,6 +1757,7 @@ ParseResult Run::parse() {
     for (const auto& word : clause.slot_unknown) {
       // A dropped word where a name had to be would make the robot act on a guess: ask instead.
       failed_ = true;
+      if (result_.error.find("'" + word + "'") != std::string::npos) continue;  // already said
       auto unsure = unsure_.find(word);
       std::string error = unsure != unsure_.end() ? "unsure of '" + word + "' (perhaps '" + unsure->second.word + "')"
                                                   : "unknown word '" + word + "'";
@@ -1793,7 +1864,7 @@ ParseResult Run::parse() {
     // A condition or alternative: "if you cannot find the cup, bring a glass", "..., otherwise ...".
     Frame* anchor = nullptr;
     std::size_t next = c;
-    if (clause.condition && clause.negated && clause.verb != nullptr) {
+    if (clause.condition && clause.negated && (clause.verb != nullptr || !clause.args.empty())) {
       std::vector<Frame> tried;
       Context probe = context;
       ClauseBuilder(*this, clause, probe, tried).build();
@@ -1838,7 +1909,7 @@ ParseResult Run::parse() {
     failed_ = true;
     result_.error += std::string(result_.error.empty() ? "" : "; ") + "cannot tell who is '" + person_by_person_ +
                      "': people are found by name, look or place";
-    if (result_.question.empty()) result_.question = lexicon_.question("person_by_person", "them");
+    if (result_.question.empty()) result_.question = lexicon_.question("person_by_person", "that person");
   }
   if (steps.empty() && !failed_ && declined_) {
     // "don't go to the kitchen": nothing to do, and that is what was asked.
