@@ -214,7 +214,9 @@ asking:
   presence: ["is there", "are there", "is there any", "are there any", "is there a", "is there an", "do we have",
              "do we have any", "do we still have", "do you see", "do you see any", "whether", "whether there is",
              "whether theres", "whether there are", "whether there is any", "whether there are any", "is", "are",
-             "is there still", "are there still", "do we have a", "can you see", "have we got", "have we got any"]
+             "is there still", "are there still", "do we have a", "can you see", "have we got", "have we got any",
+             "let me know if", "let me know whether", "tell me if", "can you tell me if", "could you tell me if",
+             "find out if", "find out whether"]
 
 # Extra ways to say knowledge-base attributes (the knowledge base lists the usual ones).
 # "their" in a phrase also matches "his", "her", "the" and nothing.

@@ -1586,6 +1586,10 @@ void ClauseBuilder::ask() {
   }
   Place at = place({Role::at, Role::on, Role::none, Role::from, Role::to});
   if (at == "here") at.clear();
+  // "is there anything on the counter?": a question about what is there.
+  bool anything = about_thing != nullptr && about_thing->kind == ArgKind::thing && about_thing->object.empty() &&
+                  about_thing->category.empty();
+  if (anything && about_person == nullptr && !at.empty()) frame.info = "contents";
   if (frame.info == "contents") {
     if (at.empty()) {
       missing("ask.about", "place");
@@ -1878,6 +1882,7 @@ ParseResult Run::parse() {
         context = probe;
         anchor = &steps.back();
       }
+      if (anchor != nullptr) anchor->condition = true;  // the step that tests; otherwise when it fails
       ++next;
     } else if (!steps.empty()) {
       // "If X, Y; otherwise Z": Z is what to do when the test of X fails.
