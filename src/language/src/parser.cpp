@@ -107,6 +107,7 @@ struct Clause {
   std::string pick;              // "the heaviest drink": the property to pick by
   long seconds = 0;              // "wait 30 seconds"
   bool arrival_me = false;       // "until I come back"
+  bool arrives = false;          // "when Jane arrives"
   std::vector<std::string> slot_unknown;  // unknown words where a name had to be
   std::string person_by_person;  // "the person next to Jane": a person placed by another one
 };
@@ -321,6 +322,7 @@ bool Run::apply_correction(std::size_t marker, std::size_t& resume) {
     ++head;
   }
   if (head >= r1) return retell_tail(marker, r0, r1, resume);
+  const std::size_t first_head = head;
   int kind = slot_kind(head);
   auto preposition_before = [&](std::size_t t) -> std::size_t {
     std::size_t k = t;
@@ -339,6 +341,19 @@ bool Run::apply_correction(std::size_t marker, std::size_t& resume) {
     }
   }
   if (target == n) target = fallback;
+  if (target == n && kind == 5) {
+    // "bring me a coke. No wait, two cokes": a number that corrects the thing it counts.
+    std::size_t counted = head + 1;
+    while (counted < r1 && slot_kind(counted) == 0 && items_[counted].is_glue()) ++counted;
+    if (counted < r1 && slot_kind(counted) == 1) {
+      for (std::size_t t = marker; t-- > 0;)
+        if (slot_kind(t) == 1) {
+          target = t;
+          break;
+        }
+      head = counted;  // the thing is what the replacement's words after the number match
+    }
+  }
   if (target == n) return false;
   // The replacement says the whole phrase again ("five minutes, make that two minutes"): the
   // words after the target that match the replacement's words after its head go too.
@@ -350,7 +365,7 @@ bool Run::apply_correction(std::size_t marker, std::size_t& resume) {
                 (slot_kind(k) != 0 && slot_kind(k) == slot_kind(target_end));
     if (!same) break;
   }
-  std::size_t target_begin = target, replacement_begin = head;
+  std::size_t target_begin = target, replacement_begin = std::min(head, first_head);
   if (preposition != n) {
     auto p = preposition_before(target);
     if (p != n) target_begin = p;
@@ -407,7 +422,11 @@ void Run::apply_corrections() {
   // Each correction removes at least its marker, so this ends after at most one pass per item.
   for (std::size_t m = 1; m < items_.size();) {
     std::size_t resume = m + 1;
-    if (items_[m].has(WordKind::correction) && items_[m - 1].boundary()) apply_correction(m, resume);
+    // After a pause, or (speech has no commas) right after a name or number it may correct.
+    const auto& before = items_[m - 1];
+    bool after_said = slot_kind(m - 1) != 0 || before.has(WordKind::duration);
+    if (items_[m].has(WordKind::correction) && !items_[m].has(WordKind::verb) && (before.boundary() || after_said))
+      apply_correction(m, resume);
     m = resume;
   }
 }
@@ -606,6 +625,7 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
     }
     if (item.has(WordKind::arrival) && !item.is_thing() && !item.is_place()) {
       if (item.value(WordKind::arrival) == "me") clause.arrival_me = true;
+      clause.arrives = true;
       ++i;
       continue;
     }
@@ -1641,6 +1661,8 @@ void ClauseBuilder::build() {
   if (asks && clause_.condition) return test();
   if (asks) return ask();
   if (clause_.verb_classes.empty() && clause_.condition && (person() != nullptr || thing() != nullptr)) return test();
+  if (clause_.verb_classes.empty() && !clause_.order.empty() && clause_.arrives && (person() || clause_.arrival_me))
+    return wait();  // "when Jane arrives, greet her": wait for her first
   if (clause_.verb_classes.empty() && !clause_.order.empty() && !place({}).empty() && person() == nullptr &&
       thing() == nullptr)
     return navigate();  // "once you are in the kitchen, ..."

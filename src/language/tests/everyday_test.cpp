@@ -68,6 +68,11 @@ TEST(Wait, ForAPersonOrForATime) {
   expect_refused("wait");  // for whom, or how long?
 }
 
+TEST(Wait, WhenSomeoneArrivesIsWaitingForThem) {
+  EXPECT_EQ(exactly("when Adel comes, tell him the time"),
+            json(R"([{"task":"wait","for":{"name":"adel"}},{"task":"talk","topic":"time","to":{"name":"adel"}}])").dump());
+}
+
 TEST(Questions, WhereWhatAndWhether) {
   EXPECT_EQ(exactly("where are the instant noodles"),
             json(R"([{"task":"tell_info","info":"location","about":{"object":"instant noodles"},"to":"me"}])").dump());
@@ -102,6 +107,16 @@ TEST(Corrections, TheLastWordInTheSameRoleWins) {
   EXPECT_EQ(exactly("follow Axel to the bedroom, I mean to the exit"),
             json(R"([{"task":"follow","person":{"name":"axel"},"to":"exit"}])").dump());
   EXPECT_EQ(exactly("wait 20 seconds, no, make it 40"), json(R"([{"task":"wait","seconds":40}])").dump());
+}
+
+TEST(Corrections, HeardWithoutCommasAndNumbersThatCorrectTheirThing) {
+  // Speech has no commas: "no" right after a name still corrects it, never fetches both.
+  EXPECT_EQ(exactly("take the fork no the spoon to the sink"),
+            json(R"([{"task":"grab","object":"spoon"},{"task":"deliver","object":"spoon","to":"sink"}])").dump());
+  EXPECT_EQ(exactly("bring me a lemon. no wait, three lemons"),
+            json(R"([{"task":"grab","object":"lemon","quantity":3},{"task":"deliver","object":"lemon","quantity":3,"to":"me"}])").dump());
+  // A correction marker with nothing of its role before it changes nothing.
+  EXPECT_EQ(exactly("sorry, go to the kitchen"), json(R"([{"task":"navigate","to":"kitchen"}])").dump());
 }
 
 TEST(Corrections, LongContradictoryRequestsEndInBoundedTimeWithTheLastWord) {
