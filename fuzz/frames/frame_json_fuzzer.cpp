@@ -14,9 +14,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     auto frames = json.is_array() ? errand::frames::frames_from_json(json)
                                   : std::vector<errand::frames::Frame>{errand::frames::frame_from_json(json)};
-    nlohmann::json written = nlohmann::json::array();
+    nlohmann::ordered_json written = nlohmann::ordered_json::array();
     for (const auto& frame : frames) written.push_back(errand::frames::to_json(frame));
-    if (errand::frames::frames_from_json(written) != frames) std::abort();  // the JSON lost something
+    auto reread = errand::frames::frames_from_json(nlohmann::json::parse(written.dump()));
+    if (reread != frames) std::abort();  // the JSON lost something
   } catch (const std::invalid_argument&) {
   }
   return 0;

@@ -1,8 +1,8 @@
-#include "errand/frames/json.hpp"
-
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+
+#include "errand/frames/json.hpp"
 
 namespace errand::frames {
 
@@ -40,8 +40,10 @@ nlohmann::ordered_json to_json(const Frame& frame) {
   };
   text("object", frame.object);
   text("category", frame.category);
-  if (frame.quantity == Frame::all) out["quantity"] = "all";
-  else if (frame.quantity >= 2) out["quantity"] = frame.quantity;
+  if (frame.quantity == Frame::all)
+    out["quantity"] = "all";
+  else if (frame.quantity >= 2)
+    out["quantity"] = frame.quantity;
   text("pick", frame.pick);
   text("except", frame.except);
   if (frame.person) out["person"] = to_json(*frame.person);
@@ -50,16 +52,20 @@ nlohmann::ordered_json to_json(const Frame& frame) {
   text("what", frame.what);
   text("property", frame.property);
   text("info", frame.info);
-  if (frame.about) out["about"] = to_json(*frame.about);
-  else if (frame.about_thing) out["about"] = to_json(*frame.about_thing);
+  if (frame.about)
+    out["about"] = to_json(*frame.about);
+  else if (frame.about_thing)
+    out["about"] = to_json(*frame.about_thing);
   text("kind", frame.kind);
   text("topic", frame.topic);
   text("text", frame.text);
   text("at", frame.at);
   text("from", frame.from);
   text("on", frame.on);
-  if (frame.to_person) out["to"] = to_json(*frame.to_person);
-  else text("to", frame.to);
+  if (frame.to_person)
+    out["to"] = to_json(*frame.to_person);
+  else
+    text("to", frame.to);
   if (frame.condition) out["condition"] = true;
   if (!frame.otherwise.empty()) {
     auto& steps = out["otherwise"] = nlohmann::ordered_json::array();
@@ -94,7 +100,8 @@ std::string text_field(const nlohmann::json& json, const char* key) {
 PersonRef person_from_json(const nlohmann::json& json, const char* key) {
   PersonRef person;
   if (json.is_string()) {
-    if (json.get<std::string>() != "me") bad(std::string("field '") + key + "' must be a person object or \"me\"");
+    if (json.get<std::string>() != "me")
+      bad(std::string("field '") + key + "' must be a person object or \"me\"");
     person.me = true;
     return person;
   }
@@ -129,10 +136,11 @@ int whole_number(const nlohmann::json& json, const char* key, long long low, lon
           std::to_string(high));
     return static_cast<int>(value);
   }
-  bool outside = json.is_number_unsigned()
-                     ? json.get<unsigned long long>() > static_cast<unsigned long long>(high) ||
-                           json.get<unsigned long long>() < static_cast<unsigned long long>(std::max(low, 0LL))
-                     : (json.get<long long>() < low || json.get<long long>() > high);
+  bool outside =
+      json.is_number_unsigned()
+          ? json.get<unsigned long long>() > static_cast<unsigned long long>(high) ||
+                json.get<unsigned long long>() < static_cast<unsigned long long>(std::max(low, 0LL))
+          : (json.get<long long>() < low || json.get<long long>() > high);
   if (outside)
     bad(std::string("field '") + key + "' must be a whole number from " + std::to_string(low) + " to " +
         std::to_string(high));
@@ -156,11 +164,13 @@ Frame frame_at_depth(const nlohmann::json& json, int depth) {
   frame.info = text_field(json, "info");
   if (const auto* about = field(json, "about")) {
     // About a thing when it names one, or a place's contents; otherwise about a person.
-    bool thing = about->is_object() && (field(*about, "object") != nullptr || field(*about, "category") != nullptr ||
-                                        frame.info == "contents");
-    if (thing) frame.about_thing = ThingRef{text_field(*about, "object"), text_field(*about, "category"),
-                                            text_field(*about, "at")};
-    else frame.about = person_from_json(*about, "about");
+    bool thing = about->is_object() && (field(*about, "object") != nullptr ||
+                                        field(*about, "category") != nullptr || frame.info == "contents");
+    if (thing)
+      frame.about_thing =
+          ThingRef{text_field(*about, "object"), text_field(*about, "category"), text_field(*about, "at")};
+    else
+      frame.about = person_from_json(*about, "about");
   }
   frame.at = text_field(json, "at");
   frame.from = text_field(json, "from");
@@ -176,7 +186,8 @@ Frame frame_at_depth(const nlohmann::json& json, int depth) {
       bad("field 'to' must be a place or a person");
     }
   }
-  if (const auto* to_person = field(json, "to_person")) frame.to_person = person_from_json(*to_person, "to_person");
+  if (const auto* to_person = field(json, "to_person"))
+    frame.to_person = person_from_json(*to_person, "to_person");
   if (frame.to_person) frame.to.clear();  // one "to": a person when one is given
   frame.topic = text_field(json, "topic");
   frame.text = text_field(json, "text");
@@ -194,7 +205,8 @@ Frame frame_at_depth(const nlohmann::json& json, int depth) {
   frame.pick = text_field(json, "pick");
   frame.except = text_field(json, "except");
   if (const auto* wait_for = field(json, "for")) frame.wait_for = person_from_json(*wait_for, "for");
-  if (const auto* seconds = field(json, "seconds")) frame.seconds = whole_number(*seconds, "seconds", 1, max_seconds);
+  if (const auto* seconds = field(json, "seconds"))
+    frame.seconds = whole_number(*seconds, "seconds", 1, max_seconds);
   if (const auto* condition = field(json, "condition")) {
     if (!condition->is_boolean()) bad("field 'condition' must be true or false");
     frame.condition = condition->get<bool>();

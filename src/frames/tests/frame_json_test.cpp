@@ -46,7 +46,8 @@ TEST(FrameJson, QuestionsAboutThingsPlacesAndPeopleRoundTrip) {
   location.about_thing = ThingRef{.object = "coke"};
   location.to_person = PersonRef{.me = true};
   EXPECT_EQ(round_trip(location), location);
-  EXPECT_EQ(to_json(location).dump(), R"({"task":"tell_info","info":"location","about":{"object":"coke"},"to":"me"})");
+  EXPECT_EQ(to_json(location).dump(),
+            R"({"task":"tell_info","info":"location","about":{"object":"coke"},"to":"me"})");
 
   Frame contents;
   contents.task = "tell_info";
@@ -80,12 +81,14 @@ TEST(FrameJson, VersionOneFramesKeepTheirShape) {
 
 TEST(FrameJson, QuantityIsTwoOrMoreOrAll) {
   EXPECT_EQ(frame_from_json(parse(R"({"task":"grab","object":"cup","quantity":2})")).quantity, 2);
-  EXPECT_EQ(frame_from_json(parse(R"({"task":"grab","object":"cup","quantity":"all"})")).quantity, Frame::all);
+  EXPECT_EQ(frame_from_json(parse(R"({"task":"grab","object":"cup","quantity":"all"})")).quantity,
+            Frame::all);
   EXPECT_EQ(frame_from_json(parse(R"({"task":"grab","object":"cup","quantity":4.0})")).quantity, 4);
-  for (const char* bad : {R"({"task":"grab","quantity":1})", R"({"task":"grab","quantity":0})",
-                          R"({"task":"grab","quantity":-3})", R"({"task":"grab","quantity":2.5})",
-                          R"({"task":"grab","quantity":"some"})", R"({"task":"grab","quantity":true})",
-                          R"({"task":"grab","quantity":1e30})", R"({"task":"grab","quantity":18446744073709551615})"}) {
+  for (const char* bad :
+       {R"({"task":"grab","quantity":1})", R"({"task":"grab","quantity":0})",
+        R"({"task":"grab","quantity":-3})", R"({"task":"grab","quantity":2.5})",
+        R"({"task":"grab","quantity":"some"})", R"({"task":"grab","quantity":true})",
+        R"({"task":"grab","quantity":1e30})", R"({"task":"grab","quantity":18446744073709551615})"}) {
     try {
       (void)frame_from_json(parse(bad));
       ADD_FAILURE() << "accepted " << bad;

@@ -4,6 +4,7 @@
 // check that the robot asks back instead of acting on a guess.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "test_support.hpp"
@@ -28,13 +29,24 @@ void expect_refused(const std::string& text) {
 }
 
 TEST(Quantities, NumbersAndQuantityWordsGoOnEveryStepOfTheThing) {
-  EXPECT_EQ(exactly("fetch three forks and put them in the dishwasher"),
-            json(R"([{"task":"grab","object":"fork","quantity":3},{"task":"place","object":"fork","quantity":3,"on":"dishwasher"}])").dump());
-  EXPECT_EQ(mismatch(incheon(), "i need 2 plates", R"([{"task":"grab","object":"plate","quantity":2},{"task":"deliver","object":"plate","quantity":2,"to":"me"}])"), "");
+  EXPECT_EQ(
+      exactly("fetch three forks and put them in the dishwasher"),
+      json(
+          R"([{"task":"grab","object":"fork","quantity":3},{"task":"place","object":"fork","quantity":3,"on":"dishwasher"}])")
+          .dump());
+  EXPECT_EQ(
+      mismatch(
+          incheon(), "i need 2 plates",
+          R"([{"task":"grab","object":"plate","quantity":2},{"task":"deliver","object":"plate","quantity":2,"to":"me"}])"),
+      "");
   EXPECT_EQ(mismatch(incheon(), "take every drink off the cabinet",
-                     R"([{"task":"grab","category":"drink","quantity":"all","from":"cabinet"}])"), "");
-  EXPECT_EQ(mismatch(incheon(), "bring Axel a pair of lemons",
-                     R"([{"task":"grab","object":"lemon","quantity":2},{"task":"deliver","object":"lemon","quantity":2,"to":{"name":"axel"}}])"), "");
+                     R"([{"task":"grab","category":"drink","quantity":"all","from":"cabinet"}])"),
+            "");
+  EXPECT_EQ(
+      mismatch(
+          incheon(), "bring Axel a pair of lemons",
+          R"([{"task":"grab","object":"lemon","quantity":2},{"task":"deliver","object":"lemon","quantity":2,"to":{"name":"axel"}}])"),
+      "");
 }
 
 TEST(Quantities, OneThingHasNoQuantity) {
@@ -46,17 +58,23 @@ TEST(Quantities, OneThingHasNoQuantity) {
 TEST(PickAndExcept, SuperlativeAndExclusionGoOnTheChoosingStep) {
   EXPECT_EQ(exactly("give Jules the lightest fruit from the counter, but not the lemon"),
             json(R"([{"task":"grab","category":"fruit","pick":"lightest","except":"lemon","from":"counter"},)"
-                 R"({"task":"deliver","category":"fruit","to":{"name":"jules"}}])").dump());
+                 R"({"task":"deliver","category":"fruit","to":{"name":"jules"}}])")
+                .dump());
   EXPECT_EQ(mismatch(incheon(), "look for a snack apart from the seaweed on the shelf",
-                     R"([{"task":"find_object","category":"snack","except":"seaweed","at":"shelf"}])"), "");
+                     R"([{"task":"find_object","category":"snack","except":"seaweed","at":"shelf"}])"),
+            "");
 }
 
 TEST(Restrictive, APlaceSaidOfTheThingIsWhereItIsTakenFrom) {
-  EXPECT_EQ(exactly("put the fork that is on the counter on the dinner table"),
-            json(R"([{"task":"grab","object":"fork","from":"counter"},{"task":"place","object":"fork","on":"dinner table"}])").dump());
+  EXPECT_EQ(
+      exactly("put the fork that is on the counter on the dinner table"),
+      json(
+          R"([{"task":"grab","object":"fork","from":"counter"},{"task":"place","object":"fork","on":"dinner table"}])")
+          .dump());
   // Without the restricting clause the only place is where it goes.
   EXPECT_EQ(exactly("put the fork on the dinner table"),
-            json(R"([{"task":"grab","object":"fork"},{"task":"place","object":"fork","on":"dinner table"}])").dump());
+            json(R"([{"task":"grab","object":"fork"},{"task":"place","object":"fork","on":"dinner table"}])")
+                .dump());
 }
 
 TEST(Wait, ForAPersonOrForATime) {
@@ -64,26 +82,35 @@ TEST(Wait, ForAPersonOrForATime) {
             json(R"([{"task":"wait","for":{"name":"adel"},"at":"coat rack"}])").dump());
   EXPECT_EQ(exactly("hold on for 3 minutes"), json(R"([{"task":"wait","seconds":180}])").dump());
   EXPECT_EQ(exactly("wait an hour and a half"), json(R"([{"task":"wait","seconds":5400}])").dump());
-  EXPECT_EQ(exactly("wait at the exit until i get back"), json(R"([{"task":"wait","for":"me","at":"exit"}])").dump());
+  EXPECT_EQ(exactly("wait at the exit until i get back"),
+            json(R"([{"task":"wait","for":"me","at":"exit"}])").dump());
   expect_refused("wait");  // for whom, or how long?
 }
 
 TEST(Wait, WhenSomeoneArrivesIsWaitingForThem) {
-  EXPECT_EQ(exactly("when Adel comes, tell him the time"),
-            json(R"([{"task":"wait","for":{"name":"adel"}},{"task":"talk","topic":"time","to":{"name":"adel"}}])").dump());
+  EXPECT_EQ(
+      exactly("when Adel comes, tell him the time"),
+      json(R"([{"task":"wait","for":{"name":"adel"}},{"task":"talk","topic":"time","to":{"name":"adel"}}])")
+          .dump());
 }
 
 TEST(Questions, WhereWhatAndWhether) {
   EXPECT_EQ(exactly("where are the instant noodles"),
-            json(R"([{"task":"tell_info","info":"location","about":{"object":"instant noodles"},"to":"me"}])").dump());
+            json(R"([{"task":"tell_info","info":"location","about":{"object":"instant noodles"},"to":"me"}])")
+                .dump());
   EXPECT_EQ(exactly("tell Axel where Robin is"),
-            json(R"([{"task":"tell_info","info":"location","about":{"name":"robin"},"to":{"name":"axel"}}])").dump());
+            json(R"([{"task":"tell_info","info":"location","about":{"name":"robin"},"to":{"name":"axel"}}])")
+                .dump());
   EXPECT_EQ(exactly("what is inside the dishwasher"),
             json(R"([{"task":"tell_info","info":"contents","about":{"at":"dishwasher"},"to":"me"}])").dump());
-  EXPECT_EQ(exactly("is there a lemon on the counter"),
-            json(R"([{"task":"tell_info","info":"presence","about":{"object":"lemon","at":"counter"},"to":"me"}])").dump());
-  EXPECT_EQ(exactly("is Axel in the laundry"),
-            json(R"([{"task":"tell_info","info":"presence","about":{"name":"axel","at":"laundry"},"to":"me"}])").dump());
+  EXPECT_EQ(
+      exactly("is there a lemon on the counter"),
+      json(R"([{"task":"tell_info","info":"presence","about":{"object":"lemon","at":"counter"},"to":"me"}])")
+          .dump());
+  EXPECT_EQ(
+      exactly("is Axel in the laundry"),
+      json(R"([{"task":"tell_info","info":"presence","about":{"name":"axel","at":"laundry"},"to":"me"}])")
+          .dump());
   expect_refused("what is on the");  // no place
 }
 
@@ -102,8 +129,9 @@ TEST(Order, StepsFollowWhatMustHappenFirst) {
 }
 
 TEST(Corrections, TheLastWordInTheSameRoleWins) {
-  EXPECT_EQ(exactly("take the fork to the sink, sorry, the knife"),
-            json(R"([{"task":"grab","object":"knife"},{"task":"deliver","object":"knife","to":"sink"}])").dump());
+  EXPECT_EQ(
+      exactly("take the fork to the sink, sorry, the knife"),
+      json(R"([{"task":"grab","object":"knife"},{"task":"deliver","object":"knife","to":"sink"}])").dump());
   EXPECT_EQ(exactly("follow Axel to the bedroom, I mean to the exit"),
             json(R"([{"task":"follow","person":{"name":"axel"},"to":"exit"}])").dump());
   EXPECT_EQ(exactly("wait 20 seconds, no, make it 40"), json(R"([{"task":"wait","seconds":40}])").dump());
@@ -111,10 +139,14 @@ TEST(Corrections, TheLastWordInTheSameRoleWins) {
 
 TEST(Corrections, HeardWithoutCommasAndNumbersThatCorrectTheirThing) {
   // Speech has no commas: "no" right after a name still corrects it, never fetches both.
-  EXPECT_EQ(exactly("take the fork no the spoon to the sink"),
-            json(R"([{"task":"grab","object":"spoon"},{"task":"deliver","object":"spoon","to":"sink"}])").dump());
-  EXPECT_EQ(exactly("bring me a lemon. no wait, three lemons"),
-            json(R"([{"task":"grab","object":"lemon","quantity":3},{"task":"deliver","object":"lemon","quantity":3,"to":"me"}])").dump());
+  EXPECT_EQ(
+      exactly("take the fork no the spoon to the sink"),
+      json(R"([{"task":"grab","object":"spoon"},{"task":"deliver","object":"spoon","to":"sink"}])").dump());
+  EXPECT_EQ(
+      exactly("bring me a lemon. no wait, three lemons"),
+      json(
+          R"([{"task":"grab","object":"lemon","quantity":3},{"task":"deliver","object":"lemon","quantity":3,"to":"me"}])")
+          .dump());
   // A correction marker with nothing of its role before it changes nothing.
   EXPECT_EQ(exactly("sorry, go to the kitchen"), json(R"([{"task":"navigate","to":"kitchen"}])").dump());
 }
@@ -124,36 +156,42 @@ TEST(Corrections, LongContradictoryRequestsEndInBoundedTimeWithTheLastWord) {
   for (int i = 0; i < 120; ++i) text += i % 2 == 0 ? ", no, the pepsi" : ", no, the coke";
   auto result = incheon().parse(text);
   ASSERT_TRUE(result.ok) << result.error;
-  EXPECT_EQ(steps(result), json(R"([{"task":"grab","object":"coke"},{"task":"deliver","object":"coke","to":"me"}])"));
+  EXPECT_EQ(steps(result),
+            json(R"([{"task":"grab","object":"coke"},{"task":"deliver","object":"coke","to":"me"}])"));
 }
 
 TEST(Negation, WhatIsSaidNotToBeDoneGivesNoStep) {
-  EXPECT_EQ(exactly("don't take the soju, take the milk"), json(R"([{"task":"grab","object":"milk"}])").dump());
+  EXPECT_EQ(exactly("don't take the soju, take the milk"),
+            json(R"([{"task":"grab","object":"milk"}])").dump());
   EXPECT_EQ(exactly("do not follow Jules"), "[]");
   EXPECT_TRUE(incheon().parse("do not follow Jules").ok);
   // "it" after a negated request is what that request named.
-  EXPECT_EQ(exactly("don't bring me the sponge, put it on the shelf"),
-            json(R"([{"task":"grab","object":"sponge"},{"task":"place","object":"sponge","on":"shelf"}])").dump());
+  EXPECT_EQ(
+      exactly("don't bring me the sponge, put it on the shelf"),
+      json(R"([{"task":"grab","object":"sponge"},{"task":"place","object":"sponge","on":"shelf"}])").dump());
 }
 
 TEST(Conditions, TheTestCarriesConditionAndTheAlternative) {
-  EXPECT_EQ(exactly("if Axel is at the entrance, greet him, otherwise go to the kitchen"),
-            json(R"([{"task":"find_person","person":{"name":"axel","at":"entrance"},"condition":true,)"
-                 R"("otherwise":[{"task":"navigate","to":"kitchen"}]},{"task":"greet","person":{"name":"axel"}}])").dump());
+  EXPECT_EQ(
+      exactly("if Axel is at the entrance, greet him, otherwise go to the kitchen"),
+      json(R"([{"task":"find_person","person":{"name":"axel","at":"entrance"},"condition":true,)"
+           R"("otherwise":[{"task":"navigate","to":"kitchen"}]},{"task":"greet","person":{"name":"axel"}}])")
+          .dump());
   EXPECT_EQ(mismatch(incheon(), "if there is a sponge at the sink, bring it to me",
                      R"([{"task":"find_object","object":"sponge","at":"sink","condition":true},)"
-                     R"({"task":"grab","object":"sponge"},{"task":"deliver","object":"sponge","to":"me"}])"), "");
+                     R"({"task":"grab","object":"sponge"},{"task":"deliver","object":"sponge","to":"me"}])"),
+            "");
 }
 
 TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
-  expect_refused("bring me the remote control");   // an object the world does not have
+  expect_refused("bring me the remote control");    // an object the world does not have
   expect_refused("take the cup from the balcony");  // a place it does not have, in the from slot
   expect_refused("bring me a pepsi and a pizza");   // one known, one not: not half of it
   expect_refused("wash the dishes");                // no skill washes
   expect_refused("switch off the lights");
-  expect_refused("greet the man beside Robin");     // people are not found by other people
-  expect_refused("give it to Jane");                // "it" refers to nothing
-  expect_refused("guide them to the exit");         // "them" refers to no one
+  expect_refused("greet the man beside Robin");  // people are not found by other people
+  expect_refused("give it to Jane");             // "it" refers to nothing
+  expect_refused("guide them to the exit");      // "them" refers to no one
   expect_refused("put them in the dishwasher");
 }
 
@@ -172,6 +210,40 @@ TEST(MisheardNames, VerbFormsAreNotTakenForNames) {
 TEST(VersionOne, EverythingRefusedBeforeIsStillRefused) {
   for (const char* text : {"bring me something", "go to", "", "follow", "put the cup", "count the"})
     EXPECT_FALSE(incheon().parse(text).ok) << text;
+}
+
+}  // namespace
+}  // namespace errand::language::testing
+
+namespace errand::language::testing {
+namespace {
+
+// errand's own everyday requests (data/corpora/everyday-extra.jsonl, phrasings not in the shared
+// dev corpus): every line right, and above all none acted on a wrong understanding.
+TEST(EverydayCorpus, EveryOwnRequestIsRightAndNoneActsWrong) {
+  std::ifstream in(corpora() / "everyday-extra.jsonl");
+  ASSERT_TRUE(in.good());
+  std::size_t total = 0, refusals = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    auto record = nlohmann::json::parse(line);
+    ++total;
+    auto result = incheon().parse(record["text"].get<std::string>());
+    std::string why;
+    if (!record["ok"].get<bool>()) {
+      ++refusals;
+      EXPECT_FALSE(result.ok) << record["id"] << " acted on a wrong understanding: " << record["text"]
+                              << " -> " << steps(result).dump();
+      EXPECT_FALSE(result.question.empty()) << record["id"];
+      continue;
+    }
+    EXPECT_TRUE(result.ok && json_matches(record["expected"], steps(result), &why))
+        << record["id"] << " " << record["text"] << "\n  got " << steps(result).dump() << "\n  " << why
+        << result.error;
+  }
+  EXPECT_GE(total, 40u);
+  EXPECT_GE(refusals, 8u);
 }
 
 }  // namespace

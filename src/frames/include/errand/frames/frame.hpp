@@ -61,26 +61,26 @@ struct Frame {
   std::string category;  // knowledge-base singular category ("cleaning supply")
   std::optional<PersonRef> person;
 
-  Place at;    // find_object, count, describe, wait
-  Place from;  // grab, follow, guide
-  Place to;    // navigate, follow, guide, deliver (to a place)
-  Place on;    // place
+  Place at;                            // find_object, count, describe, wait
+  Place from;                          // grab, follow, guide
+  Place to;                            // navigate, follow, guide, deliver (to a place)
+  Place on;                            // place
   std::optional<PersonRef> to_person;  // deliver to a person, talk to a person, tell_info to
 
-  std::string topic;     // talk
-  std::string text;      // talk ("say ..."), hear (expected answer)
-  std::string kind;      // answer: "question" or "quiz"
-  std::string what;      // count: "objects" or "persons"
-  std::string property;  // describe: "biggest", "heaviest", ...
-  std::string info;      // tell_info: "name", "pose", "gesture", "location", "contents", "presence"
-  std::optional<PersonRef> about;       // tell_info about a person
+  std::string topic;               // talk
+  std::string text;                // talk ("say ..."), hear (expected answer)
+  std::string kind;                // answer: "question" or "quiz"
+  std::string what;                // count: "objects" or "persons"
+  std::string property;            // describe: "biggest", "heaviest", ...
+  std::string info;                // tell_info: "name", "pose", "gesture", "location", "contents", "presence"
+  std::optional<PersonRef> about;  // tell_info about a person
   std::optional<ThingRef> about_thing;  // tell_info about a thing or a place (JSON "about" too)
 
-  int quantity = one;   // one, all, or a whole number >= 2
-  std::string pick;     // grab, find_object: a property superlative ("heaviest")
-  std::string except;   // grab, find_object: an object that must not be chosen
+  int quantity = one;                 // one, all, or a whole number >= 2
+  std::string pick;                   // grab, find_object: a property superlative ("heaviest")
+  std::string except;                 // grab, find_object: an object that must not be chosen
   std::optional<PersonRef> wait_for;  // wait: until this person comes (JSON "for")
-  int seconds = 0;      // wait: for this long; 0 when not said
+  int seconds = 0;                    // wait: for this long; 0 when not said
 
   // This step tests something ("if you find ...", "if Jane is in the kitchen"): when it fails,
   // the rest of the command is not run, and otherwise (if any) is run instead.
