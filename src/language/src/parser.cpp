@@ -595,7 +595,8 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       clause.unknown.push_back(item.surface);
       // A word errand does not know where a name had to be: right after the verb, an article, a
       // preposition or a number ("bring me the cup from the garden", "a sandwich").
-      bool slot = i == clause.first && clause.verb != nullptr;
+      // Or first in a clause without a verb: where the verb had to be ("charge yourself").
+      bool slot = i == clause.first && (clause.verb != nullptr || clause.simple_task.empty());
       if (i > clause.first) {
         const auto& before = items_[i - 1];
         slot = slot || before.has(WordKind::article) || before.has(WordKind::preposition) || before.has(WordKind::quantity) ||
@@ -801,6 +802,13 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       continue;
     }
     if (!item.is_glue()) restricting = false;
+    if (item.has(WordKind::color) && !item.has(WordKind::garment) && role != Role::at && role != Role::with &&
+        (i + 1 >= end || !items_[i + 1].has(WordKind::garment))) {
+      // "bring me an orange": a colour alone is no one's clothes and no thing errand knows.
+      clause.slot_unknown.push_back(item.surface);
+      ++i;
+      continue;
+    }
     if (item.has(WordKind::color) || item.has(WordKind::garment)) {
       // "the one in red" without a person word: still a person described by clothes.
       Arg arg;
@@ -1820,7 +1828,7 @@ ParseResult Run::parse() {
     // "..., but not the seaweed", "Not the milk, though.": what the latest choice must not be.
     bool only_one_thing = clause.args.size() == 1 && clause.args.front().kind == ArgKind::thing;
     if (verbless && !alternative && (!clause.except.empty() || (clause.negated && only_one_thing)) &&
-        clause.ask.empty()) {
+        clause.ask.empty() && clause.unknown.empty()) {
       std::string except = !clause.except.empty() ? clause.except : clause.args.front().object;
       auto chooser = std::find_if(steps.rbegin(), steps.rend(),
                                   [](const Frame& f) { return f.task == "grab" || f.task == "find_object"; });
