@@ -438,6 +438,12 @@ std::size_t Run::parse_place_after(std::size_t i, std::size_t end, Place& place)
     if (meaning == nullptr) meaning = items_[i].get(WordKind::room);
     place = meaning->value;
     ++i;
+    // "the kitchen shelf": a room naming a location right after it; the location says where.
+    if (i < end && meaning->kind == WordKind::room && items_[i].has(WordKind::location) &&
+        !items_[i].has(WordKind::person_name)) {
+      place = items_[i].get(WordKind::location)->value;
+      ++i;
+    }
     // "the table in the kitchen": the location says where; its room adds nothing.
     std::size_t j = i;
     if (j < end && items_[j].has(WordKind::preposition) && items_[j].get(WordKind::preposition)->value == "at") {

@@ -193,6 +193,13 @@ TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("give it to Jane");             // "it" refers to nothing
   expect_refused("guide them to the exit");      // "them" refers to no one
   expect_refused("put them in the dishwasher");
+  expect_refused("bring me a purple");         // a colour alone is no thing and no one's clothes
+  expect_refused("recharge yourself");         // an unknown word where the verb must be
+  expect_refused("take the knife from the kitchen drawer");  // "kitchen" + an unknown word is no place
+}
+
+TEST(Restrictive, ARoomBeforeALocationNamesTheLocation) {
+  EXPECT_EQ(exactly("take the knife from the kitchen shelf"), json(R"([{"task":"grab","object":"knife","from":"shelf"}])").dump());
 }
 
 TEST(Refusals, UnknownWordsOutsideSlotsDoNotRefuse) {
