@@ -75,7 +75,8 @@ words:
            um, uh, erm, hmm, well, oh, so, okay, ok, "though", still, left, "right now", "for us", "tonight",
            "do you know", "any idea", "id like to know", "i would like to know", "i want to know",
            "i wonder", "can you check", check, "you can", "you could", "you are able to", "youre able to",
-           "that instead", "instead", "we", "do you", theres, "there was", "there were"]
+           "that instead", "instead", "we", "do you", theres, "there was", "there were",
+           "dont forget to", "do not forget to", "remember to", "be sure to", "never forget to"]
   connective: [and, then, "and then", "after that", afterwards, afterward, next, finally, "once done",
                "when done", "after which", "once you have done that", "when you are done", "lastly",
                also, plus, "followed by", "and after that", "then please", "once finished",

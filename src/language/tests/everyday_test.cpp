@@ -164,6 +164,8 @@ TEST(Negation, WhatIsSaidNotToBeDoneGivesNoStep) {
   EXPECT_EQ(exactly("don't take the soju, take the milk"),
             json(R"([{"task":"grab","object":"milk"}])").dump());
   EXPECT_EQ(exactly("do not follow Jules"), "[]");
+  // "don't forget to" asks for it: a step, not a refusal to act.
+  EXPECT_EQ(exactly("don't forget to greet Jules"), json(R"([{"task":"greet","person":{"name":"jules"}}])").dump());
   EXPECT_TRUE(incheon().parse("do not follow Jules").ok);
   // "it" after a negated request is what that request named.
   EXPECT_EQ(
