@@ -3,7 +3,7 @@ project(errand VERSION 0.1.0 LANGUAGES C CXX)
 
 # errand: turn what a person says into tasks a service robot carries out.
 # One library per module under src/<module>/; a module depends only on modules below it:
-#   common < knowledge < world < arena < language < voice < tasks < transport < transport_dds
+#   common < knowledge < world < arena < frames < language < voice < tasks < transport < transport_dds
 #          < sim | planner < simulation < referee < studio < app
 # errand_check_module_order() makes the configure step fail when a module links one at its own
 # level or above (sim and planner never know each other: they meet through task messages).
@@ -47,9 +47,9 @@ include(GoogleTest)
 include(cmake/errand.cmake)
 
 # Modules in dependency order. Each adds its library, its tests and its fuzz targets.
-set(ERRAND_MODULE_LEVELS common knowledge world arena language voice tasks transport transport_dds
+set(ERRAND_MODULE_LEVELS common knowledge world arena frames language voice tasks transport transport_dds
     "sim|planner" simulation referee studio)
-foreach(module common knowledge world arena language voice tasks transport sim planner simulation referee studio app)
+foreach(module common knowledge world arena frames language voice tasks transport sim planner simulation referee studio app)
   add_subdirectory(src/${module})
   # The DDS transport (Cyclone DDS, ROS 2 naming) is its own library beside the in-process one.
   if(module STREQUAL "transport")

@@ -1,8 +1,8 @@
 # errand_planner: verifies and completes task frames against the robot's map and knowledge, runs
 # them through the transport, recovers from failures and reports (docs/planner.md).
 errand_module(planner
-  SOURCES config.cpp describe.cpp events.cpp frame_json.cpp plan_builder.cpp report.cpp task_planner.cpp world_map_view.cpp
-  DEPENDS errand::tasks errand::transport errand::language errand::world errand::knowledge errand::common
+  SOURCES config.cpp describe.cpp events.cpp plan_builder.cpp report.cpp task_planner.cpp world_map_view.cpp
+  DEPENDS errand::frames errand::tasks errand::transport errand::language errand::world errand::knowledge errand::common
           yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 
 file(GLOB planner_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
