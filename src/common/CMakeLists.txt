@@ -1,8 +1,8 @@
 errand_module(common
-  SOURCES error.cpp text.cpp atomic_file.cpp data_dir.cpp
+  SOURCES error.cpp text.cpp atomic_file.cpp data_dir.cpp progress.cpp
   DEPENDS fmt::fmt)
 target_compile_definitions(errand_common PRIVATE ERRAND_BUILT_DATA_DIR="${ERRAND_SOURCE_DATA_DIR}")
 
 errand_tests(common
-  SOURCES tests/text_test.cpp tests/atomic_file_test.cpp
+  SOURCES tests/text_test.cpp tests/atomic_file_test.cpp tests/progress_test.cpp
   DEPENDS errand::common)
