@@ -18,6 +18,7 @@
 #include "command_registry.hpp"
 #include "simulation_run.hpp"
 #include "errand/common/error.hpp"
+#include "errand/common/progress.hpp"
 #include "errand/common/text.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
 #include "errand/language/language_file.hpp"
@@ -25,6 +26,7 @@
 #include "errand/language/world_vocabulary.hpp"
 #include "errand/planner/frame_json.hpp"
 #include "errand/planner/task_planner.hpp"
+#include "errand/report/report.hpp"
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/world/world_folder.hpp"
 
@@ -608,6 +610,8 @@ struct EvalOptions {
   std::string config;
   double min_rate = 0.0;
   std::size_t limit = 0;
+  bool quiet = false;
+  std::string report;  // HTML report file
 };
 
 EvalOptions& options() {
@@ -731,14 +735,19 @@ int run_eval(const EvalOptions& o) {
   std::string line;
   std::size_t line_number = 0;
   auto started = std::chrono::steady_clock::now();
+  auto lines = errand::count_lines(o.corpus);
+  errand::Progress progress("eval run", o.limit > 0 ? std::min(o.limit, lines) : lines, o.quiet || o.trace);
+  errand::report::RunRecorder report(o.report, o.corpus);
   // Every command gets its line in --json, whatever became of it (not understood, the referee
   // could not set it up, or it ran).
   auto record = [&](CommandOutcome outcome) {
+    Json out = {{"id", outcome.id}, {"type", outcome.type}, {"ok", outcome.ok}, {"reason", outcome.reason}, {"sim_time", outcome.sim_time}};
     if (o.json) {
-      Json out = {{"id", outcome.id}, {"ok", outcome.ok}, {"reason", outcome.reason}};
       std::printf("%s\n", out.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
       std::fflush(stdout);
     }
+    report.add(out);
+    progress.step(outcome.ok);
     outcomes.push_back(std::move(outcome));
   };
   while (std::getline(in, line)) {
@@ -815,11 +824,14 @@ int run_eval(const EvalOptions& o) {
     ok += outcome.ok ? 1 : 0;
   }
   double rate = outcomes.empty() ? 0.0 : static_cast<double>(ok) / static_cast<double>(outcomes.size());
+  progress.finish();
+  Json types = Json::object();
+  for (const auto& [type, counts] : by_type) types[type] = {{"ok", counts.first}, {"total", counts.second}};
+  Json summary = {{"summary", true}, {"total", outcomes.size()}, {"ok", ok}, {"rate", rate},
+                  {"faults", o.faults}, {"seconds", seconds}, {"by_type", types}};
+  report.add(summary);
+  report.write();
   if (o.json) {
-    Json types = Json::object();
-    for (const auto& [type, counts] : by_type) types[type] = {{"ok", counts.first}, {"total", counts.second}};
-    Json summary = {{"summary", true}, {"total", outcomes.size()}, {"ok", ok}, {"rate", rate},
-                    {"faults", o.faults}, {"seconds", seconds}, {"by_type", types}};
     std::printf("%s\n", summary.dump().c_str());
   } else {
     std::printf("%-32s %6s %6s %7s\n", "command type", "ok", "total", "rate");
@@ -854,6 +866,8 @@ void setup(CLI::App& root, int& exit_code) {
   command->add_option("--min-rate", o.min_rate, "Exit 1 when fewer than this share of commands succeed (0..1)")
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--limit", o.limit, "Only the first N commands");
+  command->add_flag("--quiet", o.quiet, "No progress on standard error");
+  command->add_option("--report", o.report, "Also write an HTML report (one self-contained file) of the run");
   command->callback([&exit_code] { exit_code = run_eval(options()); });
 }
 

@@ -18,10 +18,12 @@
 #include "command_registry.hpp"
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
+#include "errand/common/progress.hpp"
 #include "errand/language/json.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/lexicon.hpp"
 #include "errand/language/world_vocabulary.hpp"
+#include "errand/report/report.hpp"
 #include "errand/voice/audio.hpp"
 #include "errand/voice/audio_device.hpp"
 #include "errand/voice/capture.hpp"
@@ -60,6 +62,8 @@ struct ListenOptions {
   double misfit_limit = errand::voice::RecognizerOptions{}.shapes_misfit_limit;
   double clauses_margin = errand::voice::RecognizerOptions{}.clauses_margin;
   bool keep_listening = false;
+  bool quiet = false;
+  std::string report;  // HTML report file (eval listen)
 };
 
 std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
@@ -144,7 +148,7 @@ int listen_file(Listener& listener, const ListenOptions& options) {
 
 // JSON lines with a "wav" field (relative to IN's folder) to one result line each; other fields
 // are copied. A line that cannot be read, or whose WAV cannot, gets an error result naming it.
-int listen_jsonl(Listener& listener, const std::string& in_path, const std::string& out_path) {
+int listen_jsonl(Listener& listener, const std::string& in_path, const std::string& out_path, bool quiet) {
   std::ifstream in(in_path, std::ios::binary);
   if (!in) {
     std::fprintf(stderr, "error: cannot read %s\n", in_path.c_str());
@@ -159,6 +163,7 @@ int listen_jsonl(Listener& listener, const std::string& in_path, const std::stri
   std::string line;
   std::size_t number = 0;
   bool all_ok = true;
+  errand::Progress progress("listen", errand::count_lines(in_path), quiet);
   while (std::getline(in, line)) {
     ++number;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -184,6 +189,7 @@ int listen_jsonl(Listener& listener, const std::string& in_path, const std::stri
         all_ok = false;
       }
     }
+    progress.step(record.value("ok", false) && !record.contains("error"));
     auto text = record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     std::fwrite(text.data(), 1, text.size(), out);
   }
@@ -265,6 +271,7 @@ int evaluate(Listener& listener, const ListenOptions& options) {
   errand::voice::Synthesizer synthesizer;
   std::map<std::string, Tally> by_voice;
   Json failures = Json::array();
+  errand::Progress progress("eval listen", commands.size() * voices.size(), options.quiet);
   for (const auto& voice : voices) {
     auto& tally = by_voice[voice];
     errand::voice::VoiceSettings settings;
@@ -282,6 +289,7 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       std::vector<std::string> heard;
       for (const auto& w : understanding.hearing.words) heard.push_back(w.word);
       ++tally.commands;
+      progress.step(right);
       tally.frames_right += right ? 1 : 0;
       tally.empty += understanding.hearing.empty() ? 1 : 0;
       tally.ask_backs += understanding.ask_back.needed() ? 1 : 0;
@@ -310,7 +318,9 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     all.audio_seconds += t.audio_seconds;
     all.cpu_seconds += t.cpu_seconds;
   }
-  if (options.json) {
+  progress.finish();
+  errand::report::RunRecorder recorder(options.report, options.corpus);
+  if (options.json || recorder.enabled()) {
     Json report;
     report["corpus"] = options.corpus;
     report["speed"] = options.speed;
@@ -320,8 +330,11 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     for (const auto& [voice, t] : by_voice) per_voice[voice] = tally_json(t);
     report["all"] = tally_json(all);
     report["failures"] = failures;
-    std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
-  } else {
+    recorder.add(report);
+    recorder.write();
+    if (options.json) std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+  }
+  if (!options.json) {
     std::printf("%-18s %8s %8s %7s %6s %6s %6s %6s %6s\n", "voice", "commands", "frames", "WER", "empty", "ask", "wrong",
                 "lm", "RTF");
     auto row = [](const std::string& name, const Tally& t) {
@@ -401,6 +414,7 @@ void setup(CLI::App& root, int& exit_code) {
   listen->add_flag("--keep-listening", options->keep_listening, "Without a file: one result per utterance until interrupted");
   listen->add_option("--jsonl", options->jsonl, "IN OUT: every JSON line of IN with a \"wav\" field (relative to IN's folder) to OUT ('-': standard output)")
       ->expected(2);
+  listen->add_flag("--quiet", options->quiet, "No progress on standard error (--jsonl)");
   listen->callback([options, &exit_code] {
     errand::app::guarded(exit_code, [&] {
       if (options->file.empty() && options->jsonl.empty()) return listen_device(*options, options->keep_listening);
@@ -409,7 +423,7 @@ void setup(CLI::App& root, int& exit_code) {
         return 2;
       }
       auto listener = make_listener(*options);
-      if (!options->jsonl.empty()) return listen_jsonl(*listener, options->jsonl[0], options->jsonl[1]);
+      if (!options->jsonl.empty()) return listen_jsonl(*listener, options->jsonl[0], options->jsonl[1], options->quiet);
       return listen_file(*listener, *options);
     });
   });
@@ -427,6 +441,8 @@ void setup(CLI::App& root, int& exit_code) {
   eval_listen->add_option("--limit", options->limit, "Evaluate a fixed sample of this many commands (default: all)");
   eval_listen->add_flag("--failures", options->show_failures, "List the commands whose frames were wrong");
   eval_listen->add_flag("--json", options->json, "Print the report as JSON");
+  eval_listen->add_flag("--quiet", options->quiet, "No progress on standard error");
+  eval_listen->add_option("--report", options->report, "Also write an HTML report (one self-contained file)");
   eval_listen->callback([options, &exit_code] {
     errand::app::guarded(exit_code, [&] {
       auto listener = make_listener(*options);

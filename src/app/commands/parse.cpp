@@ -11,10 +11,12 @@
 #include "command_errors.hpp"
 #include "command_registry.hpp"
 #include "errand/common/error.hpp"
+#include "errand/common/progress.hpp"
 #include "errand/language/json.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/parser.hpp"
 #include "errand/language/world_vocabulary.hpp"
+#include "errand/report/report.hpp"
 
 namespace {
 
@@ -27,6 +29,8 @@ struct ParseOptions {
   bool json = false;
   std::vector<std::string> jsonl;
   std::string corpus;
+  bool quiet = false;
+  std::string report;  // HTML report file (eval parse)
 };
 
 std::unique_ptr<Parser> make_parser(const ParseOptions& options) {
@@ -42,7 +46,7 @@ void add_world_options(CLI::App* command, ParseOptions& options) {
 
 // Reads JSON lines with a "text" field, writes one result per line in order; other fields of the
 // input (such as "id") are copied. A malformed line gets an error result naming its line.
-int parse_jsonl(const Parser& parser, const std::string& in_path, const std::string& out_path) {
+int parse_jsonl(const Parser& parser, const std::string& in_path, const std::string& out_path, bool quiet) {
   std::ifstream in(in_path, std::ios::binary);
   if (!in) {
     std::fprintf(stderr, "error: cannot read %s\n", in_path.c_str());
@@ -57,6 +61,7 @@ int parse_jsonl(const Parser& parser, const std::string& in_path, const std::str
   std::size_t number = 0;
   bool all_ok = true;
   std::string buffer;
+  errand::Progress progress("parse", errand::count_lines(in_path), quiet);
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -78,6 +83,7 @@ int parse_jsonl(const Parser& parser, const std::string& in_path, const std::str
         if (key != "text" && !parsed.contains(key)) record[key] = value;
       for (auto& [key, value] : parsed.items()) record[key] = value;
     }
+    progress.step(record.value("ok", false));
     buffer += record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     buffer += '\n';
     if (buffer.size() > (1 << 16)) {
@@ -90,7 +96,7 @@ int parse_jsonl(const Parser& parser, const std::string& in_path, const std::str
   return all_ok ? 0 : 1;
 }
 
-int evaluate(const Parser& parser, const std::string& corpus_path, bool json) {
+int evaluate(const Parser& parser, const std::string& corpus_path, bool json, const ParseOptions& options) {
   std::ifstream in(corpus_path, std::ios::binary);
   if (!in) {
     std::fprintf(stderr, "error: cannot read %s\n", corpus_path.c_str());
@@ -103,6 +109,7 @@ int evaluate(const Parser& parser, const std::string& corpus_path, bool json) {
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
   std::string line;
   std::size_t number = 0;
+  errand::Progress progress("eval parse", errand::count_lines(corpus_path), options.quiet);
   while (std::getline(in, line)) {
     ++number;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -122,6 +129,7 @@ int evaluate(const Parser& parser, const std::string& corpus_path, bool json) {
     if (!pass && why.empty()) why = expect_ok ? "not understood: " + result.error : "expected not to be understood";
     auto& tally = by_type[type];
     ++tally.total;
+    progress.step(pass);
     if (pass) {
       ++tally.passed;
     } else {
@@ -134,7 +142,9 @@ int evaluate(const Parser& parser, const std::string& corpus_path, bool json) {
     total += tally.total;
     passed += tally.passed;
   }
-  if (json) {
+  progress.finish();
+  errand::report::RunRecorder recorder(options.report, corpus_path);
+  if (json || recorder.enabled()) {
     nlohmann::ordered_json report;
     report["corpus"] = corpus_path;
     report["total"] = total;
@@ -145,8 +155,11 @@ int evaluate(const Parser& parser, const std::string& corpus_path, bool json) {
       types[type] = {{"total", tally.total}, {"passed", tally.passed},
                      {"accuracy", static_cast<double>(tally.passed) / static_cast<double>(tally.total)}};
     report["failures"] = failures;
-    std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
-  } else {
+    recorder.add(report);
+    recorder.write();
+    if (json) std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+  }
+  if (!json) {
     std::printf("%-32s %7s %7s %9s\n", "type", "passed", "total", "accuracy");
     for (const auto& [type, tally] : by_type)
       std::printf("%-32s %7zu %7zu %8.1f%%\n", type.c_str(), tally.passed, tally.total,
@@ -171,6 +184,7 @@ void setup(CLI::App& root, int& exit_code) {
   parse->add_flag("--json", options->json, "Print the frames as the command-frames spec's JSON");
   parse->add_option("--jsonl", options->jsonl, "IN OUT: parse every JSON line of IN (field \"text\"), write results to OUT ('-': standard output)")
       ->expected(2);
+  parse->add_flag("--quiet", options->quiet, "No progress on standard error (--jsonl)");
   parse->callback([options, &exit_code] {
     errand::app::guarded(exit_code, [&] {
       if (options->jsonl.empty() && options->text.empty()) {
@@ -178,7 +192,7 @@ void setup(CLI::App& root, int& exit_code) {
         return 2;
       }
       auto parser = make_parser(*options);
-      if (!options->jsonl.empty()) return parse_jsonl(*parser, options->jsonl[0], options->jsonl[1]);
+      if (!options->jsonl.empty()) return parse_jsonl(*parser, options->jsonl[0], options->jsonl[1], options->quiet);
       auto result = parser->parse(options->text);
       if (options->json) {
         std::printf("%s\n", errand::language::to_json(result).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
@@ -194,8 +208,10 @@ void setup(CLI::App& root, int& exit_code) {
   add_world_options(eval_parse, *options);
   eval_parse->add_option("--corpus", options->corpus, "Corpus file (JSON lines)")->required();
   eval_parse->add_flag("--json", options->json, "Print the report as JSON");
+  eval_parse->add_flag("--quiet", options->quiet, "No progress on standard error");
+  eval_parse->add_option("--report", options->report, "Also write an HTML report (one self-contained file)");
   eval_parse->callback([options, &exit_code] {
-    errand::app::guarded(exit_code, [&] { return evaluate(*make_parser(*options), options->corpus, options->json); });
+    errand::app::guarded(exit_code, [&] { return evaluate(*make_parser(*options), options->corpus, options->json, *options); });
   });
 }
 

@@ -1,0 +1,1 @@
+errand_benchmark(common SOURCES progress_bench.cpp DEPENDS errand::common)

@@ -1,0 +1,167 @@
+// Browser tests of errand's evaluation reports: each HTML file errand wrote, opened from disk in
+// headless Chromium as a person would double-click it. Started by tests/e2e/report.sh, which
+// writes the reports into REPORT_DIR.
+import assert from 'node:assert/strict';
+import { existsSync, mkdirSync, rmSync, statSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { dirname, resolve } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+const { chromium } = createRequire(resolve(root, 'web/package.json'))('playwright-core');
+const dir = process.env.REPORT_DIR;
+if (!dir) {
+  console.error('report e2e: set REPORT_DIR (tests/e2e/report.sh does)');
+  process.exit(2);
+}
+const profile = process.env.REPORT_PROFILE ?? resolve(dir, 'profile');
+rmSync(profile, { recursive: true, force: true });
+mkdirSync(profile, { recursive: true });
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+  headless: true,
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+    '--disable-sync', '--no-first-run'],
+  viewport: { width: 1400, height: 1000 },
+  deviceScaleFactor: 1,
+});
+
+const problems = [];
+async function open(name) {
+  const page = await context.newPage();
+  page.on('pageerror', (error) => problems.push(`${name}: ${error.message}`));
+  page.on('console', (message) => { if (message.type() === 'error') problems.push(`${name}: ${message.text()}`); });
+  // A report loads nothing: every request but the file itself is a failure.
+  page.on('request', (request) => {
+    if (!request.url().startsWith('file:') && !request.url().startsWith('data:')) problems.push(`${name}: fetched ${request.url()}`);
+  });
+  const started = Date.now();
+  await page.goto(pathToFileURL(resolve(dir, name)).href);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
+  return { page, ms: Date.now() - started };
+}
+
+// How many pixels each chart of the page has painted (a blank canvas has none).
+async function chartPixels(page) {
+  return page.$$eval('.chart canvas', (canvases) => canvases.map((canvas) => {
+    const { width, height } = canvas;
+    const data = canvas.getContext('2d').getImageData(0, 0, width, height).data;
+    let painted = 0;
+    for (let i = 3; i < data.length; i += 4) if (data[i] > 0) painted += 1;
+    return { chart: canvas.parentElement.dataset.chart, painted };
+  }));
+}
+
+async function assertChartsDrawn(page, names) {
+  const charts = await chartPixels(page);
+  for (const name of names) {
+    const chart = charts.find((c) => c.chart === name);
+    assert.ok(chart, `no chart ${name} (charts: ${charts.map((c) => c.chart).join(', ')})`);
+    assert.ok(chart.painted > 500, `chart ${name} is blank (${chart.painted} pixels)`);
+  }
+}
+
+const model = (page) => page.evaluate(() => JSON.parse(document.getElementById('errand-report-data').textContent));
+
+const tests = [];
+const test = (name, body) => tests.push({ name, body });
+
+test('an eval run report draws its charts and lists every failing command with its reason', async () => {
+  const { page } = await open('run.html');
+  const data = await model(page);
+  assert.equal(data.kind, 'eval run');
+  await assertChartsDrawn(page, ['by-type', 'sim-time', ...(data.failures.length ? ['reasons'] : [])]);
+  assert.ok(data.failures.length > 0, 'the run with faults has failing commands');
+  assert.equal(await page.locator('#failures details.failure').count(), data.failures.length);
+  // A reason links to its failing commands: only those stay listed.
+  const reason = data.reasons[0];
+  await page.locator(`#reasons a[data-reason="${reason.reason.replace(/"/g, '\\"')}"]`).click();
+  assert.equal(await page.locator('#failures details.failure:not(.hidden)').count(), reason.count);
+  // Opening a failing command shows its command text and what the referee said.
+  const first = page.locator('#failures details.failure:not(.hidden)').first();
+  await first.locator('summary').click();
+  const text = await first.innerText();
+  const failure = data.failures[reason.failures[0]];
+  assert.ok(text.includes(failure.id), text);
+  assert.ok(text.includes(failure.reason || failure.class), text);
+  if (process.env.REPORT_SCREENSHOTS) {
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.screenshot({ path: resolve(root, 'docs/images/report.png'), fullPage: false });
+  }
+  await page.close();
+});
+
+test('a comparison shows both runs per type and what got better and worse, command by command', async () => {
+  const { page } = await open('compare.html');
+  const data = await model(page);
+  assert.equal(data.kind, 'compare');
+  await assertChartsDrawn(page, ['by-type']);
+  assert.equal(await page.locator('#worse-table tbody tr').count(), data.worse.length);
+  assert.equal(await page.locator('#better-table tbody tr').count(), data.better.length);
+  assert.ok(data.worse.length + data.better.length > 0, 'the two runs differ somewhere');
+  if (data.worse.length > 0) {
+    assert.ok((await page.locator('#worse-table').innerText()).includes(data.worse[0].id));
+  }
+  if (process.env.REPORT_SCREENSHOTS) {
+    await page.screenshot({ path: resolve(root, 'docs/images/report-compare.png'), fullPage: false });
+  }
+  await page.close();
+});
+
+test('an eval gpsr report draws the score distribution and the items per test', async () => {
+  const { page } = await open('gpsr.html');
+  await assertChartsDrawn(page, ['distribution', 'items']);
+  assert.equal(await page.locator('#tests tbody tr').count(), 30);
+  await page.close();
+});
+
+test('an eval listen report draws WER and frame accuracy per voice and noise level', async () => {
+  const { page } = await open('listen.html');
+  await assertChartsDrawn(page, ['voices']);
+  assert.ok((await page.locator('#voices').innerText()).includes('-45 dB'));
+  assert.ok(await page.locator('#failures details.failure').count() > 0);
+  await page.close();
+});
+
+test('a run cut short says so and shows the commands before the cut', async () => {
+  const { page } = await open('cut.html');
+  const notes = await page.locator('#notes').innerText();
+  assert.ok(notes.includes('cut short'), notes);
+  assert.ok(notes.includes('no summary line'), notes);
+  await assertChartsDrawn(page, ['by-type']);
+  await page.close();
+});
+
+if (existsSync(resolve(dir, 'big.html'))) {
+  test('figures: a report of 10 000 commands', async () => {
+    const times = [];
+    for (let i = 0; i < 3; i += 1) {
+      const { page, ms } = await open('big.html');
+      times.push(ms);
+      await page.close();
+    }
+    times.sort((a, b) => a - b);
+    const megabytes = statSync(resolve(dir, 'big.html')).size / 1e6;
+    console.log(`report of 10 000 commands: ${megabytes.toFixed(2)} MB, opens in ${times[1]} ms (median of 3: ${times.join(', ')} ms)`);
+  });
+}
+
+let passed = 0;
+let failed = 0;
+for (const { name, body } of tests) {
+  try {
+    await body();
+    passed += 1;
+    console.log(`ok   ${name}`);
+  } catch (error) {
+    failed += 1;
+    console.log(`FAIL ${name}\n     ${error.stack ?? error}`);
+  }
+}
+if (problems.length > 0) {
+  failed += 1;
+  console.log(`FAIL the pages had errors or fetched something:\n     ${problems.join('\n     ')}`);
+}
+await context.close();
+console.log(`${passed} passed, ${failed} failed`);
+process.exit(failed === 0 ? 0 : 1);
