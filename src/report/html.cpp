@@ -26,8 +26,20 @@ std::string escape_html(std::string_view text) {
 
 // JSON inside <script type="application/json">: "<" only ever appears inside strings, where
 // \u003c means the same, so no "</script>" in the data can end the element.
+// Every command's outcome ("commands") is for comparisons, not drawn: it stays out of the page.
 std::string embeddable_json(const Json& model) {
-  auto text = model.dump(-1, ' ', false, Json::error_handler_t::replace);
+  std::string text;
+  if (model.is_object()) {
+    text = "{";
+    for (const auto& [key, value] : model.items()) {
+      if (key == "commands") continue;
+      if (text.size() > 1) text += ',';
+      text += Json(key).dump() + ":" + value.dump(-1, ' ', false, Json::error_handler_t::replace);
+    }
+    text += "}";
+  } else {
+    text = model.dump(-1, ' ', false, Json::error_handler_t::replace);
+  }
   std::string out;
   out.reserve(text.size() + text.size() / 64);
   for (char c : text) {

@@ -215,14 +215,14 @@ Json summarize_eval_run(const RunFile& run) {
   }
   if (total == 0) add_note(model, "no command lines (records with \"id\" and \"ok\"): nothing to show per command");
   if (without_type > 0)
-    add_note(model, std::to_string(without_type) + " commands have no \"type\" (an older errand): they are counted under \"(no type)\"");
+    add_note(model, std::to_string(without_type) + " commands have no \"type\": they are counted under \"(no type)\"");
   if (without_time > 0 && total > 0)
     add_note(model, std::to_string(without_time) + " commands have no \"sim_time\": simulated time per type is " +
                         (without_time == total ? std::string("not shown") : std::string("from the others only")));
   if (without_oracle == total && total > 0)
     add_note(model, "no \"oracle_time\": simulated time is not compared with an oracle");
   if (without_text > 0)
-    add_note(model, std::to_string(without_text) + " failing commands have no \"text\" (an older errand): they are listed by id");
+    add_note(model, std::to_string(without_text) + " failing commands have no \"text\": they are listed by id");
   if (without_details > 0)
     add_note(model, std::to_string(without_details) + " failing commands have no plan or event log (`eval run --details` records them)");
   if (other > 0) add_note(model, std::to_string(other) + " records are neither a command nor the summary: left out");

@@ -72,13 +72,16 @@ test('an eval run report draws its charts and lists every failing command with i
   assert.equal(data.kind, 'eval run');
   await assertChartsDrawn(page, ['by-type', 'sim-time', ...(data.failures.length ? ['reasons'] : [])]);
   assert.ok(data.failures.length > 0, 'the run with faults has failing commands');
-  assert.equal(await page.locator('#failures details.failure').count(), data.failures.length);
+  assert.ok((await page.locator('#failures h2').innerText()).includes(`(${data.failures.length})`));
+  assert.equal(await page.locator('#failures details.failure').count(), Math.min(200, data.failures.length));
   // A reason links to its failing commands: only those stay listed.
   const reason = data.reasons[0];
   await page.locator(`#reasons a[data-reason="${reason.reason.replace(/"/g, '\\"')}"]`).click();
-  assert.equal(await page.locator('#failures details.failure:not(.hidden)').count(), reason.count);
+  assert.equal(await page.locator('#failures details.failure').count(), Math.min(200, reason.count));
+  const ids = await page.locator('#failures details.failure').evaluateAll((nodes) => nodes.map((n) => n.dataset.id));
+  assert.deepEqual(ids, reason.failures.slice(0, 200).map((index) => data.failures[index].id));
   // Opening a failing command shows its command text and what the referee said.
-  const first = page.locator('#failures details.failure:not(.hidden)').first();
+  const first = page.locator('#failures details.failure').first();
   await first.locator('summary').click();
   const text = await first.innerText();
   const failure = data.failures[reason.failures[0]];
@@ -86,7 +89,9 @@ test('an eval run report draws its charts and lists every failing command with i
   assert.ok(text.includes(failure.reason || failure.class), text);
   if (process.env.REPORT_SCREENSHOTS) {
     await page.evaluate(() => window.scrollTo(0, 0));
-    await page.screenshot({ path: resolve(root, 'docs/images/report.png'), fullPage: false });
+    const height = await page.evaluate(() => document.body.scrollHeight);
+    await page.screenshot({ path: resolve(root, 'docs/images/report.png'), fullPage: true,
+      clip: { x: 0, y: 0, width: 1400, height: Math.min(height, 2600) } });
   }
   await page.close();
 });
@@ -103,7 +108,9 @@ test('a comparison shows both runs per type and what got better and worse, comma
     assert.ok((await page.locator('#worse-table').innerText()).includes(data.worse[0].id));
   }
   if (process.env.REPORT_SCREENSHOTS) {
-    await page.screenshot({ path: resolve(root, 'docs/images/report-compare.png'), fullPage: false });
+    const height = await page.evaluate(() => document.body.scrollHeight);
+    await page.screenshot({ path: resolve(root, 'docs/images/report-compare.png'), fullPage: true,
+      clip: { x: 0, y: 0, width: 1400, height: Math.min(height, 2200) } });
   }
   await page.close();
 });
@@ -135,14 +142,20 @@ test('a run cut short says so and shows the commands before the cut', async () =
 if (existsSync(resolve(dir, 'big.html'))) {
   test('figures: a report of 10 000 commands', async () => {
     const times = [];
-    for (let i = 0; i < 3; i += 1) {
+    const ready = [];
+    const draws = [];
+    for (let i = 0; i < 5; i += 1) {
       const { page, ms } = await open('big.html');
       times.push(ms);
+      ready.push(Number(await page.evaluate(() => document.body.dataset.readyAt)));
+      draws.push(Number(await page.evaluate(() => document.body.dataset.drawMs)));
       await page.close();
     }
-    times.sort((a, b) => a - b);
+    const median = (list) => [...list].sort((a, b) => a - b)[2];
     const megabytes = statSync(resolve(dir, 'big.html')).size / 1e6;
-    console.log(`report of 10 000 commands: ${megabytes.toFixed(2)} MB, opens in ${times[1]} ms (median of 3: ${times.join(', ')} ms)`);
+    console.log(`report of 10 000 commands: ${megabytes.toFixed(2)} MB; drawn ${median(ready)} ms after navigation starts `
+      + `(median of 5: ${ready.join(', ')} ms; drawing ${median(draws)} ms of it); ${median(times)} ms with opening the tab `
+      + `(${times.join(', ')} ms)`);
   });
 }
 

@@ -113,34 +113,51 @@ function failureItem(failure: Failure): HTMLElement {
   return node;
 }
 
+// The failing commands, a page at a time: a run of 10 000 commands may fail thousands, and the
+// report must open at once.
+const failuresPerPage = 200;
+
 function failingCommands(parent: HTMLElement, failures: Failure[]): (reason: Reason | null) => void {
   const node = section(parent, `Failing commands (${failures.length})`, 'failures');
   const filter = element('div', { class: 'label', id: 'failure-filter' });
   const list = element('div', { id: 'failure-list' });
-  node.append(filter, list);
-  const items = failures.map(failureItem);
-  list.append(...items);
-  return (reason) => {
-    const shown = reason ? new Set(reason.failures) : null;
-    items.forEach((item, index) => item.classList.toggle('hidden', shown !== null && !shown.has(index)));
+  const more = element('button', { id: 'more-failures', class: 'hidden' });
+  node.append(filter, list, more);
+  let shown: number[] = failures.map((_, index) => index);
+  let drawn = 0;
+  const drawMore = () => {
+    const next = shown.slice(drawn, drawn + failuresPerPage);
+    list.append(...next.map((index) => failureItem(failures[index])));
+    drawn += next.length;
+    more.textContent = `show ${Math.min(failuresPerPage, shown.length - drawn)} more of ${shown.length - drawn}`;
+    more.classList.toggle('hidden', drawn >= shown.length);
+  };
+  more.addEventListener('click', drawMore);
+  const show = (reason: Reason | null) => {
+    shown = reason ? reason.failures : failures.map((_, index) => index);
+    drawn = 0;
+    list.replaceChildren();
+    drawMore();
     filter.replaceChildren();
     if (reason) {
       const all = element('a', { href: '#failures' }, 'show all');
-      all.addEventListener('click', (event) => { event.preventDefault(); showAll(); });
+      all.addEventListener('click', (event) => { event.preventDefault(); show(null); });
       filter.append(`${reason.count} commands failing with “${reason.reason}” — `, all);
       node.scrollIntoView();
     }
-    function showAll() {
-      items.forEach((item) => item.classList.remove('hidden'));
-      filter.replaceChildren();
-    }
   };
+  show(null);
+  return show;
 }
 
 function runMeta(model: RunModel): string[] {
   const lines = [`${model.source}`];
   const run = model.run ?? {};
-  const parts = Object.entries(run).map(([k, v]) => `${k.replace(/_/g, ' ')} ${typeof v === 'object' ? JSON.stringify(v) : v}`);
+  const shown = (key: string, value: unknown) => {
+    if (key === 'seconds' && typeof value === 'number') return `ran ${value.toFixed(1)} s`;
+    return `${key.replace(/_/g, ' ')} ${typeof value === 'object' ? JSON.stringify(value) : value}`;
+  };
+  const parts = Object.entries(run).map(([key, value]) => shown(key, value));
   if (parts.length) lines.push(parts.join(' · '));
   if (model.corpus) lines.push(`corpus ${model.corpus}`);
   return lines;
@@ -306,6 +323,7 @@ function drawCompare(root: HTMLElement, model: CompareModel): void {
 }
 
 function start(): void {
+  const started = performance.now();
   const data = document.getElementById('errand-report-data');
   const root = document.getElementById('report');
   if (!data || !root) return;
@@ -318,6 +336,9 @@ function start(): void {
     root.append(element('main', {}, element('section', { class: 'notes' }, `This report could not be drawn: ${error}`)));
   }
   document.body.dataset.charts = `${chartCount()}`;
+  document.body.dataset.drawMs = `${Math.round(performance.now() - started)}`;
+  // Milliseconds from the start of navigation (opening the file) until the report is drawn.
+  document.body.dataset.readyAt = `${Math.round(performance.now())}`;
   document.body.dataset.ready = 'true';
 }
 
