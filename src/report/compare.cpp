@@ -41,6 +41,16 @@ std::vector<Item> items_of(const Json& model, RunKind kind) {
       add(key, std::move(entry));
     }
   }
+  // An id a run repeats (a corpus with a duplicate line) is told apart by its turn, the same way
+  // in both runs.
+  std::map<std::string, std::size_t> seen;
+  for (auto& item : items) {
+    auto turn = ++seen[item.id];
+    if (turn > 1) {
+      item.id += " (" + std::to_string(turn) + ")";
+      item.entry["id"] = item.id;
+    }
+  }
   return items;
 }
 

@@ -34,7 +34,8 @@ std::string embeddable_json(const Json& model) {
     for (const auto& [key, value] : model.items()) {
       if (key == "commands") continue;
       if (text.size() > 1) text += ',';
-      text += Json(key).dump() + ":" + value.dump(-1, ' ', false, Json::error_handler_t::replace);
+      text += Json(key).dump(-1, ' ', false, Json::error_handler_t::replace) + ":" +
+              value.dump(-1, ' ', false, Json::error_handler_t::replace);
     }
     text += "}";
   } else {
@@ -133,7 +134,8 @@ void RunRecorder::add(const Json& record) {
 }
 
 void RunRecorder::add(const nlohmann::json& record) {
-  if (enabled()) run_.records.push_back(Json::parse(record.dump()));
+  // Text that is not UTF-8 (a misheard byte) becomes U+FFFD rather than losing the record.
+  if (enabled()) run_.records.push_back(Json::parse(record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
 }
 
 void RunRecorder::write() const {

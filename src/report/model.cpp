@@ -354,8 +354,10 @@ Json summarize_eval_gpsr(const RunFile& run) {
 }  // namespace
 
 std::string reason_class(std::string_view reason_view, std::string_view cause) {
-  if (!cause.empty()) return std::string(cause);
-  std::string reason(reason_view);
+  if (!cause.empty()) return std::string(cause.substr(0, 120));
+  // The start of a reason says its class; std::regex recurses per character, so a reason of
+  // any length must not reach it whole.
+  std::string reason(reason_view.substr(0, 300));
   if (reason.empty()) return "(no reason given)";
   auto starts = [&](std::string_view prefix) { return reason.rfind(prefix, 0) == 0; };
   if (starts("not understood")) return "not understood";

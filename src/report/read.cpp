@@ -46,7 +46,12 @@ RunFile parse_run(std::string_view text, std::string source) {
   auto whole = Json::parse(text, nullptr, false);
   if (!whole.is_discarded() && (whole.is_object() || whole.is_array())) {
     if (whole.is_array()) {
-      for (auto& value : whole) run.records.push_back(std::move(value));
+      std::size_t others = 0;
+      for (auto& value : whole) {
+        if (value.is_object()) run.records.push_back(std::move(value));
+        else ++others;
+      }
+      if (others > 0) run.problems.push_back(std::to_string(others) + " items of the file's list are not objects, left out");
     } else {
       run.records.push_back(std::move(whole));
     }

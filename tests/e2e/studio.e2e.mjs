@@ -2,7 +2,7 @@
 // would (clicks on the map, typing in the panels), against a running `errand serve`.
 // Started by tests/e2e/run.sh, which provides STUDIO_URL and a throw-away copy of the world.
 import assert from 'node:assert/strict';
-import { mkdirSync, rmSync } from 'node:fs';
+import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -106,6 +106,34 @@ test('runs a command and watches the robot finish it', async () => {
     await page.screenshot({ path: screenshot });
     console.log(`studio e2e: wrote ${screenshot}`);
   }
+  await page.close();
+});
+
+test('opens an evaluation run and replays a failed command on the map', async () => {
+  const page = await openStudio();
+  if (await page.isDisabled('#run-command')) throw new Error('commands are not available in this build');
+  const room = await page.evaluate(() => { const { rooms } = window.studio.editor.layers; return rooms[rooms.length - 1].name; });
+  const run = resolve(profile, 'run.jsonl');
+  writeFileSync(run, [
+    JSON.stringify({ id: 'dev-1', type: 'goToLoc', text: `go to the ${room}`, ok: false, reason: 'reported done, but the robot is not there' }),
+    JSON.stringify({ id: 'dev-2', ok: true, reason: '' }),
+    JSON.stringify({ id: 'dev-3', ok: false, reason: 'not understood' }),
+    JSON.stringify({ summary: true, total: 3, ok: 1 }),
+    '{"id": "dev-4", "ok": fa',
+  ].join('\n'));
+  await page.setInputFiles('#results-file', run);
+  await page.waitForSelector('#results-list li');
+  assert.equal(await page.locator('#results-list li').count(), 2);
+  const summary = await page.textContent('#results-summary');
+  assert.ok(summary.includes('2 of 3 commands failed') && summary.includes('line 5'), summary);
+  assert.ok(await page.isDisabled('#results-list li[data-id="dev-3"] button'), 'a command without its text cannot be replayed');
+  await page.click('#results-list li[data-id="dev-1"] button');
+  assert.equal(await page.inputValue('#command-text'), `go to the ${room}`);
+  await page.waitForFunction(() => window.studio.commands.robot !== null, null, { timeout: 30000 });
+  await page.waitForFunction(() => ['finished', 'failed', 'cancelled'].includes(document.body.dataset.run), null, { timeout: 120000 });
+  assert.equal(await page.evaluate(() => document.body.dataset.run), 'finished', await page.textContent('#run-status'));
+  const trail = await page.evaluate(() => window.studio.commands.robot.trail.length);
+  assert.ok(trail > 1, `the robot's path is drawn (${trail} points)`);
   await page.close();
 });
 

@@ -148,6 +148,12 @@ export class CommandPanel {
     }
   }
 
+  // Runs a command given from elsewhere (a failed command of an evaluation, from the results).
+  async runText(text: string): Promise<void> {
+    this.input.value = text;
+    await this.start();
+  }
+
   async stop(): Promise<void> {
     if (!this.run) return;
     try {

@@ -1,6 +1,7 @@
 // errand studio: annotate a world's semantic map and watch the robot carry out commands.
 import { ApiError, fetchImage, request } from './api';
 import { CommandPanel } from './commands';
+import { ResultsPanel } from './results';
 import { Editor, type Tool } from './editor';
 import { Inspector } from './inspector';
 import { Interaction } from './interaction';
@@ -237,7 +238,9 @@ export function selectEntity(selection: Selection): void {
   interaction.focus(selection);
 }
 
+const results = new ResultsPanel(byId('results-panel'), (text) => void commands.runText(text));
+
 // For the browser tests and the developer console: the page's state, read-only by convention.
-(window as unknown as { studio: unknown }).studio = { editor, view, interaction, commands };
+(window as unknown as { studio: unknown }).studio = { editor, view, interaction, commands, results };
 
 void start();
