@@ -57,7 +57,9 @@ struct Capture : benchmark::ConsoleReporter {
   std::map<std::string, double> seconds;
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
-    for (const auto& run : runs) seconds[run.benchmark_name()] = run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+    for (const auto& run : runs)
+      seconds[run.benchmark_name()] =
+          run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
   }
 };
 
@@ -75,9 +77,10 @@ int main(int argc, char** argv) {
   double run = commands * per_command;
   double redraws = run * 8 + 2;
   double cost = commands * step + redraws * redraw;
-  std::printf("\nprogress over an eval run of %.0f commands at %.1f ms each (%.1f s, %.0f redraws): "
-              "%.0f ns per step, %.1f us per redraw, %.4f%% of the run\n",
-              commands, per_command * 1000, run, redraws, step * 1e9, redraw * 1e6, 100.0 * cost / run);
+  std::printf(
+      "\nprogress over an eval run of %.0f commands at %.1f ms each (%.1f s, %.0f redraws): "
+      "%.0f ns per step, %.1f us per redraw, %.4f%% of the run\n",
+      commands, per_command * 1000, run, redraws, step * 1e9, redraw * 1e6, 100.0 * cost / run);
   benchmark::Shutdown();
   return 0;
 }

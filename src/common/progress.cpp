@@ -50,7 +50,8 @@ std::string format_progress(const ProgressState& state) {
   line += std::string("  ") + text + "  elapsed " + format_duration(state.elapsed_seconds);
   if (state.total > 0 && state.done < state.total) {
     line += "  ETA ";
-    line += rate > 0 ? format_duration(static_cast<double>(state.total - state.done) / rate) : std::string("?");
+    line +=
+        rate > 0 ? format_duration(static_cast<double>(state.total - state.done) / rate) : std::string("?");
   }
   if (state.counted > 0) {
     line += "  ok " + percent(static_cast<double>(state.succeeded) / static_cast<double>(state.counted));

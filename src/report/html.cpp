@@ -14,11 +14,20 @@ std::string escape_html(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -96,19 +105,24 @@ std::string render_html(const Json& model) {
   html.reserve(detail::page_script().size() + 4096);
   html += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   // No network: the page may load nothing but what it carries.
-  html += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src 'unsafe-inline'; "
-          "style-src 'unsafe-inline'; img-src data:\">\n";
-  html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" + escape_html(title) + "</title>\n";
+  html +=
+      "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src "
+      "'unsafe-inline'; "
+      "style-src 'unsafe-inline'; img-src data:\">\n";
+  html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" +
+          escape_html(title) + "</title>\n";
   html += "<style>";
   html += styles;
   html += "</style>\n</head>\n<body data-kind=\"" + escape_html(kind) + "\">\n";
-  html += "<div id=\"report\"><header><h1>" + escape_html(title) + "</h1></header><main><section id=\"no-script\">";
+  html += "<div id=\"report\"><header><h1>" + escape_html(title) +
+          "</h1></header><main><section id=\"no-script\">";
   if (has_page_script()) {
     html += "This report draws itself with JavaScript: allow scripts for this file to see it.";
   } else {
-    html += "This errand was built without the report page's script (web/node_modules was missing: run "
-            "<code>npm ci --prefix web</code> and build errand again). The report's data is in this file "
-            "(the element errand-report-data) but cannot be drawn.";
+    html +=
+        "This errand was built without the report page's script (web/node_modules was missing: run "
+        "<code>npm ci --prefix web</code> and build errand again). The report's data is in this file "
+        "(the element errand-report-data) but cannot be drawn.";
   }
   html += "</section></main></div>\n";
   html += "<script type=\"application/json\" id=\"errand-report-data\">";
@@ -123,7 +137,9 @@ std::string render_html(const Json& model) {
   return html;
 }
 
-void write_report(const std::filesystem::path& path, const Json& model) { write_file_atomically(path, render_html(model)); }
+void write_report(const std::filesystem::path& path, const Json& model) {
+  write_file_atomically(path, render_html(model));
+}
 
 RunRecorder::RunRecorder(std::filesystem::path path, std::string source) : path_(std::move(path)) {
   run_.source = source.empty() ? path_.string() : std::move(source);
@@ -135,7 +151,9 @@ void RunRecorder::add(const Json& record) {
 
 void RunRecorder::add(const nlohmann::json& record) {
   // Text that is not UTF-8 (a misheard byte) becomes U+FFFD rather than losing the record.
-  if (enabled()) run_.records.push_back(Json::parse(record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
+  if (enabled())
+    run_.records.push_back(
+        Json::parse(record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
 }
 
 void RunRecorder::write() const {

@@ -80,9 +80,11 @@ Json rank_reasons(const Json& failures) {
     entry.push_back(i);
   }
   Json reasons = Json::array();
-  for (auto& [name, indexes] : by_class) reasons.push_back({{"reason", name}, {"count", indexes.size()}, {"failures", indexes}});
-  std::stable_sort(reasons.begin(), reasons.end(),
-                   [](const Json& a, const Json& b) { return a["count"].get<std::size_t>() > b["count"].get<std::size_t>(); });
+  for (auto& [name, indexes] : by_class)
+    reasons.push_back({{"reason", name}, {"count", indexes.size()}, {"failures", indexes}});
+  std::stable_sort(reasons.begin(), reasons.end(), [](const Json& a, const Json& b) {
+    return a["count"].get<std::size_t>() > b["count"].get<std::size_t>();
+  });
   return reasons;
 }
 
@@ -99,8 +101,9 @@ void add_note(Json& model, std::string note) { model["notes"].push_back(std::mov
 
 const std::set<std::string>& run_fields() {
   static const std::set<std::string> fields = {
-      "id", "type", "text", "ok", "reason", "cause", "judged_from", "trivial", "sim_time", "oracle_time", "frames_done",
-      "frames_total", "checks", "parse", "expected", "plan", "events", "line", "error"};
+      "id",       "type",     "text",        "ok",          "reason",       "cause",  "judged_from",
+      "trivial",  "sim_time", "oracle_time", "frames_done", "frames_total", "checks", "parse",
+      "expected", "plan",     "events",      "line",        "error"};
   return fields;
 }
 
@@ -115,7 +118,8 @@ Json summarize_eval_run(const RunFile& run) {
   Json failures = Json::array();
   Json commands = Json::array();
   std::set<std::string> extra;
-  std::size_t without_type = 0, without_time = 0, without_oracle = 0, without_text = 0, without_details = 0, other = 0;
+  std::size_t without_type = 0, without_time = 0, without_oracle = 0, without_text = 0, without_details = 0,
+              other = 0;
   std::size_t ok = 0;
   for (const auto& record : run.records) {
     if (bool_of(record, "summary").value_or(false)) {
@@ -140,13 +144,21 @@ Json summarize_eval_run(const RunFile& run) {
     ++tally.total;
     tally.ok += *passed ? 1 : 0;
     ok += *passed ? 1 : 0;
-    if (sim_time) tally.sim.push_back(*sim_time);
-    else ++without_time;
-    if (oracle_time) tally.oracle.push_back(*oracle_time);
-    else ++without_oracle;
+    if (sim_time)
+      tally.sim.push_back(*sim_time);
+    else
+      ++without_time;
+    if (oracle_time)
+      tally.oracle.push_back(*oracle_time);
+    else
+      ++without_oracle;
     std::string id = text_of(record, "id");
-    commands.push_back({{"id", id}, {"type", type}, {"ok", *passed}, {"text", text_of(record, "text")},
-                        {"reason", text_of(record, "reason")}, {"cause", text_of(record, "cause")}});
+    commands.push_back({{"id", id},
+                        {"type", type},
+                        {"ok", *passed},
+                        {"text", text_of(record, "text")},
+                        {"reason", text_of(record, "reason")},
+                        {"cause", text_of(record, "cause")}});
     if (*passed) continue;
     if (text_of(record, "text").empty()) ++without_text;
     Json failure = {{"id", id},
@@ -175,15 +187,22 @@ Json summarize_eval_run(const RunFile& run) {
     failures.push_back(std::move(failure));
   }
   std::size_t total = commands.size();
-  model["totals"] = {{"total", total}, {"ok", ok}, {"rate", total == 0 ? 0.0 : static_cast<double>(ok) / static_cast<double>(total)}};
-  const Json* summary_types = summary.is_object() && summary.contains("by_type") && summary["by_type"].is_object()
-                                  ? &summary["by_type"] : nullptr;
+  model["totals"] = {{"total", total},
+                     {"ok", ok},
+                     {"rate", total == 0 ? 0.0 : static_cast<double>(ok) / static_cast<double>(total)}};
+  const Json* summary_types =
+      summary.is_object() && summary.contains("by_type") && summary["by_type"].is_object()
+          ? &summary["by_type"]
+          : nullptr;
   Json type_rows = Json::array();
   bool oracle_any = false;
   for (const auto& [type, tally] : types) {
-    Json row = {{"type", type}, {"ok", tally.ok}, {"total", tally.total},
+    Json row = {{"type", type},
+                {"ok", tally.ok},
+                {"total", tally.total},
                 {"rate", static_cast<double>(tally.ok) / static_cast<double>(tally.total)},
-                {"p50", number_or_null(percentile(tally.sim, 0.5))}, {"p95", number_or_null(percentile(tally.sim, 0.95))},
+                {"p50", number_or_null(percentile(tally.sim, 0.5))},
+                {"p95", number_or_null(percentile(tally.sim, 0.95))},
                 {"oracle_p50", number_or_null(percentile(tally.oracle, 0.5))},
                 {"oracle_p95", number_or_null(percentile(tally.oracle, 0.95))}};
     // Figures only the summary line has (records without times): taken from it.
@@ -206,26 +225,34 @@ Json summarize_eval_run(const RunFile& run) {
       if (summary.contains(key)) model["run"][key] = summary[key];
     auto said_total = number_of(summary, "total");
     if (said_total && static_cast<std::size_t>(*said_total) != total) {
-      add_note(model, "the summary counts " + std::to_string(static_cast<std::size_t>(*said_total)) + " commands but the file has " +
-                          std::to_string(total) + " command lines: some are missing; figures are from the lines present");
+      add_note(model, "the summary counts " + std::to_string(static_cast<std::size_t>(*said_total)) +
+                          " commands but the file has " + std::to_string(total) +
+                          " command lines: some are missing; figures are from the lines present");
     }
   } else if (total > 0) {
-    add_note(model, "no summary line: the run did not finish or the file is cut short; figures are from the " +
-                        std::to_string(total) + " command lines present");
+    add_note(model,
+             "no summary line: the run did not finish or the file is cut short; figures are from the " +
+                 std::to_string(total) + " command lines present");
   }
-  if (total == 0) add_note(model, "no command lines (records with \"id\" and \"ok\"): nothing to show per command");
+  if (total == 0)
+    add_note(model, "no command lines (records with \"id\" and \"ok\"): nothing to show per command");
   if (without_type > 0)
-    add_note(model, std::to_string(without_type) + " commands have no \"type\": they are counted under \"(no type)\"");
+    add_note(model, std::to_string(without_type) +
+                        " commands have no \"type\": they are counted under \"(no type)\"");
   if (without_time > 0 && total > 0)
-    add_note(model, std::to_string(without_time) + " commands have no \"sim_time\": simulated time per type is " +
-                        (without_time == total ? std::string("not shown") : std::string("from the others only")));
+    add_note(model,
+             std::to_string(without_time) + " commands have no \"sim_time\": simulated time per type is " +
+                 (without_time == total ? std::string("not shown") : std::string("from the others only")));
   if (without_oracle == total && total > 0)
     add_note(model, "no \"oracle_time\": simulated time is not compared with an oracle");
   if (without_text > 0)
-    add_note(model, std::to_string(without_text) + " failing commands have no \"text\": they are listed by id");
+    add_note(model,
+             std::to_string(without_text) + " failing commands have no \"text\": they are listed by id");
   if (without_details > 0)
-    add_note(model, std::to_string(without_details) + " failing commands have no plan or event log (`eval run --details` records them)");
-  if (other > 0) add_note(model, std::to_string(other) + " records are neither a command nor the summary: left out");
+    add_note(model, std::to_string(without_details) +
+                        " failing commands have no plan or event log (`eval run --details` records them)");
+  if (other > 0)
+    add_note(model, std::to_string(other) + " records are neither a command nor the summary: left out");
   if (!extra.empty()) add_note(model, "fields this report does not show: " + listed(extra));
   return model;
 }
@@ -239,18 +266,24 @@ Json summarize_eval_parse(const RunFile& run) {
     add_note(model, "no eval parse report in the file");
     return model;
   }
-  if (run.records.size() > 1) add_note(model, "the file holds " + std::to_string(run.records.size()) + " reports: the last is shown");
+  if (run.records.size() > 1)
+    add_note(model, "the file holds " + std::to_string(run.records.size()) + " reports: the last is shown");
   auto total = number_of(*report, "total").value_or(0);
   auto passed = number_of(*report, "passed").value_or(0);
-  model["totals"] = {{"total", total}, {"ok", passed}, {"rate", number_of(*report, "accuracy").value_or(total > 0 ? passed / total : 0)}};
+  model["totals"] = {{"total", total},
+                     {"ok", passed},
+                     {"rate", number_of(*report, "accuracy").value_or(total > 0 ? passed / total : 0)}};
   model["corpus"] = text_of(*report, "corpus");
   Json types = Json::array();
   if (report->contains("types") && (*report)["types"].is_object()) {
     for (const auto& [type, tally] : (*report)["types"].items()) {
       auto type_total = number_of(tally, "total").value_or(0);
       auto type_passed = number_of(tally, "passed").value_or(0);
-      types.push_back({{"type", type}, {"ok", type_passed}, {"total", type_total},
-                       {"rate", number_of(tally, "accuracy").value_or(type_total > 0 ? type_passed / type_total : 0)}});
+      types.push_back(
+          {{"type", type},
+           {"ok", type_passed},
+           {"total", type_total},
+           {"rate", number_of(tally, "accuracy").value_or(type_total > 0 ? type_passed / type_total : 0)}});
     }
   } else {
     add_note(model, "no \"types\": accuracy per command type is not shown");
@@ -260,8 +293,12 @@ Json summarize_eval_parse(const RunFile& run) {
   if (report->contains("failures") && (*report)["failures"].is_array()) {
     for (const auto& failure : (*report)["failures"]) {
       auto why = text_of(failure, "why");
-      failures.push_back({{"id", text_of(failure, "id")}, {"type", text_of(failure, "type")}, {"text", text_of(failure, "text")},
-                          {"reason", why}, {"class", reason_class(why)}, {"expected", value_or_null(failure, "expected")},
+      failures.push_back({{"id", text_of(failure, "id")},
+                          {"type", text_of(failure, "type")},
+                          {"text", text_of(failure, "text")},
+                          {"reason", why},
+                          {"class", reason_class(why)},
+                          {"expected", value_or_null(failure, "expected")},
                           {"parse", value_or_null(failure, "got")}});
     }
   } else {
@@ -292,15 +329,21 @@ Json summarize_eval_listen(const RunFile& run) {
     if (record.contains("all")) {
       auto commands = number_of(record["all"], "commands").value_or(0);
       total += commands;
-      right += number_of(record["all"], "frames_right").value_or(commands * number_of(record["all"], "frame_accuracy").value_or(0));
+      right += number_of(record["all"], "frames_right")
+                   .value_or(commands * number_of(record["all"], "frame_accuracy").value_or(0));
     }
     if (record.contains("failures") && record["failures"].is_array()) {
       for (const auto& failure : record["failures"]) {
         auto why = text_of(failure, "why");
-        failures.push_back({{"id", text_of(failure, "id")}, {"voice", text_of(failure, "voice")}, {"noise_db", noise},
-                            {"text", text_of(failure, "text")}, {"heard", text_of(failure, "heard")},
-                            {"heard_by", text_of(failure, "heard_by")}, {"ask_back", text_of(failure, "ask_back")},
-                            {"reason", why}, {"class", reason_class(why.empty() ? "not understood" : why)}});
+        failures.push_back({{"id", text_of(failure, "id")},
+                            {"voice", text_of(failure, "voice")},
+                            {"noise_db", noise},
+                            {"text", text_of(failure, "text")},
+                            {"heard", text_of(failure, "heard")},
+                            {"heard_by", text_of(failure, "heard_by")},
+                            {"ask_back", text_of(failure, "ask_back")},
+                            {"reason", why},
+                            {"class", reason_class(why.empty() ? "not understood" : why)}});
       }
     }
   }
@@ -326,28 +369,41 @@ Json summarize_eval_gpsr(const RunFile& run) {
     }
     if (!record.contains("test")) continue;
     auto score = number_of(record, "score");
-    if (score) scores.push_back(*score);
-    else ++without_score;
+    if (score)
+      scores.push_back(*score);
+    else
+      ++without_score;
     Json items = record.contains("items") && record["items"].is_object() ? record["items"] : Json::object();
     for (const auto& [name, _] : items.items())
-      if (std::find(item_names.begin(), item_names.end(), name) == item_names.end()) item_names.push_back(name);
-    tests.push_back({{"test", record["test"]}, {"score", number_or_null(score)}, {"items", items},
-                     {"commands", value_or_null(record, "commands")}, {"sim_time", number_or_null(number_of(record, "sim_time"))}});
+      if (std::find(item_names.begin(), item_names.end(), name) == item_names.end())
+        item_names.push_back(name);
+    tests.push_back({{"test", record["test"]},
+                     {"score", number_or_null(score)},
+                     {"items", items},
+                     {"commands", value_or_null(record, "commands")},
+                     {"sim_time", number_or_null(number_of(record, "sim_time"))}});
   }
   double mean = 0;
   for (double s : scores) mean += s;
   if (!scores.empty()) mean /= static_cast<double>(scores.size());
-  model["scores"] = {{"tests", tests.size()}, {"mean", scores.empty() ? Json(nullptr) : Json(mean)},
-                     {"p10", number_or_null(percentile(scores, 0.1))},
-                     {"worst", scores.empty() ? Json(nullptr) : Json(*std::min_element(scores.begin(), scores.end()))},
-                     {"best", scores.empty() ? Json(nullptr) : Json(*std::max_element(scores.begin(), scores.end()))},
-                     {"max_possible", number_or_null(number_of(summary, "max_possible"))}};
+  model["scores"] = {
+      {"tests", tests.size()},
+      {"mean", scores.empty() ? Json(nullptr) : Json(mean)},
+      {"p10", number_or_null(percentile(scores, 0.1))},
+      {"worst", scores.empty() ? Json(nullptr) : Json(*std::min_element(scores.begin(), scores.end()))},
+      {"best", scores.empty() ? Json(nullptr) : Json(*std::max_element(scores.begin(), scores.end()))},
+      {"max_possible", number_or_null(number_of(summary, "max_possible"))}};
   model["tests"] = std::move(tests);
   model["item_names"] = item_names;
   model["summary"] = summary;
-  if (summary.is_null()) add_note(model, "no summary line: the run did not finish or the file is cut short; figures are from the tests present");
-  if (summary.is_object() && !number_of(summary, "max_possible")) add_note(model, "no \"max_possible\" in the summary: scores are not shown against the maximum");
-  if (without_score > 0) add_note(model, std::to_string(without_score) + " tests have no \"score\": left out of the distribution");
+  if (summary.is_null())
+    add_note(model,
+             "no summary line: the run did not finish or the file is cut short; figures are from the tests "
+             "present");
+  if (summary.is_object() && !number_of(summary, "max_possible"))
+    add_note(model, "no \"max_possible\" in the summary: scores are not shown against the maximum");
+  if (without_score > 0)
+    add_note(model, std::to_string(without_score) + " tests have no \"score\": left out of the distribution");
   return model;
 }
 
@@ -363,14 +419,17 @@ std::string reason_class(std::string_view reason_view, std::string_view cause) {
   if (starts("not understood")) return "not understood";
   if (starts("referee could not set the world up")) return "referee could not set the world up";
   if (starts("reported done, but ")) {
-    if (reason.find("expected the robot to say") != std::string::npos) return "reported done, but did not say what was asked";
-    if (reason.find("expected the robot to hold") != std::string::npos) return "reported done, but does not hold what was asked";
+    if (reason.find("expected the robot to say") != std::string::npos)
+      return "reported done, but did not say what was asked";
+    if (reason.find("expected the robot to hold") != std::string::npos)
+      return "reported done, but does not hold what was asked";
     if (reason.find(" handed to ") != std::string::npos) return "reported done, but did not hand it over";
     if (reason.find(" taken to ") != std::string::npos) return "reported done, but the person is not there";
     return "reported done, but the world is not as asked";
   }
   // eval parse / eval listen: "[2].object: expected \"cup\", got \"mug\"", "missing 'to' ...".
-  static const std::regex mismatch(R"(^((?:\[\d+\]\.)?)([A-Za-z_][\w.]*?)?\.?:? ?(expected|missing) ('[^']*'|\S+)?.*)");
+  static const std::regex mismatch(
+      R"(^((?:\[\d+\]\.)?)([A-Za-z_][\w.]*?)?\.?:? ?(expected|missing) ('[^']*'|\S+)?.*)");
   std::smatch match;
   if (reason.find("items, got") != std::string::npos) return "wrong number of task frames";
   if (std::regex_match(reason, match, mismatch)) {
@@ -390,18 +449,24 @@ std::string reason_class(std::string_view reason_view, std::string_view cause) {
 
 Json summarize(const RunFile& run) {
   switch (detect_kind(run)) {
-    case RunKind::eval_run: return summarize_eval_run(run);
-    case RunKind::eval_parse: return summarize_eval_parse(run);
-    case RunKind::eval_listen: return summarize_eval_listen(run);
-    case RunKind::eval_gpsr: return summarize_eval_gpsr(run);
-    case RunKind::unknown: break;
+    case RunKind::eval_run:
+      return summarize_eval_run(run);
+    case RunKind::eval_parse:
+      return summarize_eval_parse(run);
+    case RunKind::eval_listen:
+      return summarize_eval_listen(run);
+    case RunKind::eval_gpsr:
+      return summarize_eval_gpsr(run);
+    case RunKind::unknown:
+      break;
   }
   Json model = new_model(run, RunKind::unknown);
   std::set<std::string> fields;
   for (const auto& record : run.records)
     for (const auto& [key, _] : record.items()) fields.insert(key);
   add_note(model, std::to_string(run.records.size()) +
-                      " records that no errand eval command writes (not eval run, parse, listen or gpsr): nothing can be shown" +
+                      " records that no errand eval command writes (not eval run, parse, listen or gpsr): "
+                      "nothing can be shown" +
                       (fields.empty() ? std::string() : "; their fields: " + listed(fields)));
   return model;
 }

@@ -25,11 +25,16 @@ bool has(const Json& record, const char* key) { return record.is_object() && rec
 
 std::string_view to_string(RunKind kind) {
   switch (kind) {
-    case RunKind::eval_run: return "eval run";
-    case RunKind::eval_parse: return "eval parse";
-    case RunKind::eval_listen: return "eval listen";
-    case RunKind::eval_gpsr: return "eval gpsr";
-    case RunKind::unknown: break;
+    case RunKind::eval_run:
+      return "eval run";
+    case RunKind::eval_parse:
+      return "eval parse";
+    case RunKind::eval_listen:
+      return "eval listen";
+    case RunKind::eval_gpsr:
+      return "eval gpsr";
+    case RunKind::unknown:
+      break;
   }
   return "unknown";
 }
@@ -48,10 +53,14 @@ RunFile parse_run(std::string_view text, std::string source) {
     if (whole.is_array()) {
       std::size_t others = 0;
       for (auto& value : whole) {
-        if (value.is_object()) run.records.push_back(std::move(value));
-        else ++others;
+        if (value.is_object())
+          run.records.push_back(std::move(value));
+        else
+          ++others;
       }
-      if (others > 0) run.problems.push_back(std::to_string(others) + " items of the file's list are not objects, left out");
+      if (others > 0)
+        run.problems.push_back(std::to_string(others) +
+                               " items of the file's list are not objects, left out");
     } else {
       run.records.push_back(std::move(whole));
     }
@@ -78,16 +87,20 @@ RunFile parse_run(std::string_view text, std::string source) {
     if (record.is_discarded()) {
       ++bad;
       last_bad = number;
-      note(run, skipped, "line " + std::to_string(number) + ": not JSON (" + std::to_string(line.size()) + " characters), left out");
+      note(run, skipped,
+           "line " + std::to_string(number) + ": not JSON (" + std::to_string(line.size()) +
+               " characters), left out");
     } else if (!record.is_object()) {
-      note(run, skipped, "line " + std::to_string(number) + ": a JSON " + std::string(record.type_name()) +
-                             ", not an object, left out");
+      note(run, skipped,
+           "line " + std::to_string(number) + ": a JSON " + std::string(record.type_name()) +
+               ", not an object, left out");
     } else {
       run.records.push_back(std::move(record));
     }
     if (end == text.size()) break;
   }
-  if (skipped > 0) run.problems.push_back("and " + std::to_string(skipped) + " more lines that could not be read");
+  if (skipped > 0)
+    run.problems.push_back("and " + std::to_string(skipped) + " more lines that could not be read");
   if (bad > 0 && last_bad == number && text.back() != '\n') {
     run.problems.push_back("the last line is cut short: the run was stopped or the file is truncated");
   }
@@ -97,8 +110,8 @@ RunFile parse_run(std::string_view text, std::string source) {
       auto ignored = Json::parse(text);
       (void)ignored;
     } catch (const Json::parse_error& error) {
-      run.problems.push_back("the file is one JSON document that cannot be read past byte " + std::to_string(error.byte) +
-                             " (cut short or damaged)");
+      run.problems.push_back("the file is one JSON document that cannot be read past byte " +
+                             std::to_string(error.byte) + " (cut short or damaged)");
     }
   }
   return run;
@@ -115,8 +128,10 @@ RunFile read_run(const std::filesystem::path& path) {
 RunKind detect_kind(const RunFile& run) {
   std::size_t run_lines = 0, gpsr_lines = 0;
   for (const auto& record : run.records) {
-    if (has(record, "voices") || (has(record, "all") && has(record["all"], "word_error_rate"))) return RunKind::eval_listen;
-    if (has(record, "accuracy") && (has(record, "types") || has(record, "failures"))) return RunKind::eval_parse;
+    if (has(record, "voices") || (has(record, "all") && has(record["all"], "word_error_rate")))
+      return RunKind::eval_listen;
+    if (has(record, "accuracy") && (has(record, "types") || has(record, "failures")))
+      return RunKind::eval_parse;
     if (has(record, "test") && (has(record, "score") || has(record, "items"))) ++gpsr_lines;
     if (has(record, "summary") && (has(record, "max_possible") || has(record, "p10"))) ++gpsr_lines;
     if (has(record, "id") && has(record, "ok")) ++run_lines;

@@ -24,11 +24,14 @@ std::string read_text(const fs::path& path) {
   return text.str();
 }
 
-fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("errand_report_cli_" + std::to_string(::getpid()) + "_" + name); }
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / ("errand_report_cli_" + std::to_string(::getpid()) + "_" + name);
+}
 
 TEST(ReportCli, EvalRunWritesAReportAndKeepsProgressOutOfRedirectedOutput) {
   auto report = temp("run.html");
-  auto result = run_errand({"eval", "run", "--corpus", corpus().string(), "--limit", "12", "--json", "--report", report.string()});
+  auto result = run_errand(
+      {"eval", "run", "--corpus", corpus().string(), "--limit", "12", "--json", "--report", report.string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   // Standard error is a file here: no progress line, and standard output is pure JSON lines.
   EXPECT_EQ(result.err.find('\r'), std::string::npos) << result.err;
@@ -55,10 +58,11 @@ TEST(ReportCli, ProgressShowsOnATerminal) {
   // `script` runs errand with a pseudo-terminal as its standard error.
   if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
   auto log = temp("tty.log");
-  std::string command = "script -qec " +
-                        errand::testing::shell_quote(errand::testing::shell_quote(ERRAND_EXECUTABLE) + " eval parse --corpus " +
-                                                     errand::testing::shell_quote(corpus().string()) + " >/dev/null") +
-                        " " + errand::testing::shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
+  std::string command =
+      "script -qec " +
+      errand::testing::shell_quote(errand::testing::shell_quote(ERRAND_EXECUTABLE) + " eval parse --corpus " +
+                                   errand::testing::shell_quote(corpus().string()) + " >/dev/null") +
+      " " + errand::testing::shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
   (void)std::system(command.c_str());
   auto text = read_text(log);
   EXPECT_NE(text.find("\reval parse  "), std::string::npos) << text.substr(0, 400);
@@ -66,7 +70,8 @@ TEST(ReportCli, ProgressShowsOnATerminal) {
   EXPECT_NE(text.find(" ok "), std::string::npos);
   // --quiet: nothing.
   command = "script -qec " +
-            errand::testing::shell_quote(errand::testing::shell_quote(ERRAND_EXECUTABLE) + " eval parse --quiet --corpus " +
+            errand::testing::shell_quote(errand::testing::shell_quote(ERRAND_EXECUTABLE) +
+                                         " eval parse --quiet --corpus " +
                                          errand::testing::shell_quote(corpus().string()) + " >/dev/null") +
             " " + errand::testing::shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
   (void)std::system(command.c_str());
@@ -76,7 +81,8 @@ TEST(ReportCli, ProgressShowsOnATerminal) {
 
 TEST(ReportCli, EvalParseReport) {
   auto report = temp("parse.html");
-  auto result = run_errand({"eval", "parse", "--corpus", corpus().string(), "--report", report.string(), "--quiet"});
+  auto result =
+      run_errand({"eval", "parse", "--corpus", corpus().string(), "--report", report.string(), "--quiet"});
   EXPECT_NE(result.exit_code, 2) << result.err;
   EXPECT_NE(read_text(report).find("\"kind\":\"eval parse\""), std::string::npos);
   fs::remove(report);

@@ -48,8 +48,9 @@ void print_rows(const char* title, const Json& rows, std::size_t listed) {
   for (const auto& row : rows) {
     if (shown++ == listed) break;
     std::string text = row.value("text", "");
-    std::printf("  %s%s%s\n    A: %s\n    B: %s\n", row["id"].get<std::string>().c_str(), text.empty() ? "" : ": ", text.c_str(),
-                outcome_of(row["a"]).c_str(), outcome_of(row["b"]).c_str());
+    std::printf("  %s%s%s\n    A: %s\n    B: %s\n", row["id"].get<std::string>().c_str(),
+                text.empty() ? "" : ": ", text.c_str(), outcome_of(row["a"]).c_str(),
+                outcome_of(row["b"]).c_str());
   }
 }
 
@@ -76,11 +77,12 @@ int run_compare(const CompareOptions& o) {
     std::printf("%s\n", model.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
     return 0;
   }
-  std::printf("%s compared\n  A: %s\n  B: %s\n", model["of"].get<std::string>().c_str(), totals_line(model["a"]).c_str(),
-              totals_line(model["b"]).c_str());
+  std::printf("%s compared\n  A: %s\n  B: %s\n", model["of"].get<std::string>().c_str(),
+              totals_line(model["a"]).c_str(), totals_line(model["b"]).c_str());
   for (const auto& note : model["notes"]) std::printf("  note: %s\n", note.get<std::string>().c_str());
   for (const char* side : {"a", "b"})
-    for (const auto& note : model[side]["notes"]) std::printf("  note (%s): %s\n", side, note.get<std::string>().c_str());
+    for (const auto& note : model[side]["notes"])
+      std::printf("  note (%s): %s\n", side, note.get<std::string>().c_str());
   if (!model["types"].empty()) {
     std::printf("\n%-32s %8s %8s %8s\n", "type", "A", "B", "change");
     for (const auto& row : model["types"]) {
@@ -91,13 +93,15 @@ int run_compare(const CompareOptions& o) {
         std::snprintf(text, sizeof text, format, value);
         return std::string(text);
       };
-      std::printf("%-32s %8s %8s %8s\n", row["type"].get<std::string>().c_str(), a < 0 ? "-" : cell("%.1f%%", a).c_str(),
-                  b < 0 ? "-" : cell("%.1f%%", b).c_str(), a < 0 || b < 0 ? "" : cell("%+.1f", b - a).c_str());
+      std::printf("%-32s %8s %8s %8s\n", row["type"].get<std::string>().c_str(),
+                  a < 0 ? "-" : cell("%.1f%%", a).c_str(), b < 0 ? "-" : cell("%.1f%%", b).c_str(),
+                  a < 0 || b < 0 ? "" : cell("%+.1f", b - a).c_str());
     }
   }
   print_rows("got worse", model["worse"], o.listed);
   print_rows("got better", model["better"], o.listed);
-  if (!model["changed"].empty()) print_rows("failing in both, for another reason", model["changed"], o.listed);
+  if (!model["changed"].empty())
+    print_rows("failing in both, for another reason", model["changed"], o.listed);
   print_only("only in A", model["only_a"], o.listed);
   print_only("only in B", model["only_b"], o.listed);
   return 0;
@@ -106,24 +110,30 @@ int run_compare(const CompareOptions& o) {
 void setup(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<CompareOptions>();
   auto& eval = errand::app::subcommand_group(root, "eval", "Measure errand against corpora and scenarios");
-  auto* command = eval.add_subcommand("compare", "Compare two evaluation runs command by command: what got better, what got worse");
-  command->add_option("a", options->a, "The first run (JSON of eval run / parse / listen / gpsr --json)")->required();
+  auto* command = eval.add_subcommand(
+      "compare", "Compare two evaluation runs command by command: what got better, what got worse");
+  command->add_option("a", options->a, "The first run (JSON of eval run / parse / listen / gpsr --json)")
+      ->required();
   command->add_option("b", options->b, "The second run, of the same kind")->required();
-  command->add_option("--report", options->report, "Also write the comparison as one self-contained HTML file");
+  command->add_option("--report", options->report,
+                      "Also write the comparison as one self-contained HTML file");
   command->add_option("--list", options->listed, "How many commands each list shows (default 20)");
   command->add_flag("--json", options->json, "Print the comparison as JSON");
-  command->callback([options, &exit_code] { errand::app::guarded(exit_code, [&] { return run_compare(*options); }); });
+  command->callback(
+      [options, &exit_code] { errand::app::guarded(exit_code, [&] { return run_compare(*options); }); });
 
   auto report_input = std::make_shared<std::string>();
   auto report_output = std::make_shared<std::string>();
   auto* report = eval.add_subcommand("report", "Write the HTML report of an evaluation run saved as JSON");
-  report->add_option("run", *report_input, "The run (JSON of eval run / parse / listen / gpsr --json)")->required();
+  report->add_option("run", *report_input, "The run (JSON of eval run / parse / listen / gpsr --json)")
+      ->required();
   report->add_option("-o,--output", *report_output, "The HTML file to write")->required();
   report->callback([report_input, report_output, &exit_code] {
     errand::app::guarded(exit_code, [&] {
       auto model = errand::report::summarize(errand::report::read_run(*report_input));
       errand::report::write_report(*report_output, model);
-      for (const auto& note : model["notes"]) std::fprintf(stderr, "note: %s\n", note.get<std::string>().c_str());
+      for (const auto& note : model["notes"])
+        std::fprintf(stderr, "note: %s\n", note.get<std::string>().c_str());
       return model["kind"] == "unknown" ? 2 : 0;
     });
   });

@@ -21,7 +21,8 @@ std::string read_all(std::FILE* file) {
 
 TEST(Progress, LineShowsDoneTotalRateElapsedEtaAndSuccess) {
   errand::ProgressState state{"eval run", 500, 2000, 400, 500, 10.0};
-  EXPECT_EQ(errand::format_progress(state), "eval run  500/2000  25.0%  50/s  elapsed 0:10  ETA 0:30  ok 80.0%");
+  EXPECT_EQ(errand::format_progress(state),
+            "eval run  500/2000  25.0%  50/s  elapsed 0:10  ETA 0:30  ok 80.0%");
 }
 
 TEST(Progress, UnknownTotalHasNoPercentageOrEta) {

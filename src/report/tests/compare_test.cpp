@@ -47,12 +47,14 @@ TEST(Compare, BetterWorseAndChangedCommandByCommand) {
 }
 
 TEST(Compare, RunsOverDifferentCorporaListTheCommandsTheyDoNotShare) {
-  auto model = compare(parse_run(run_a, "a.jsonl"), parse_run(R"({"id":"9","ok":true,"reason":""})", "b.jsonl"));
+  auto model =
+      compare(parse_run(run_a, "a.jsonl"), parse_run(R"({"id":"9","ok":true,"reason":""})", "b.jsonl"));
   EXPECT_EQ(model["only_a"].size(), 5U);
   EXPECT_EQ(ids(model["only_b"]), std::vector<std::string>{"9"});
   EXPECT_EQ(model["shared"], 0);
   bool said = false;
-  for (const auto& note : model["notes"]) said |= note.get<std::string>().find("do not share") != std::string::npos;
+  for (const auto& note : model["notes"])
+    said |= note.get<std::string>().find("do not share") != std::string::npos;
   EXPECT_TRUE(said);
 }
 
@@ -64,16 +66,19 @@ TEST(Compare, SameRunHasNothingBetterOrWorse) {
 }
 
 TEST(Compare, GpsrTestsByScore) {
-  auto model = compare(parse_run("{\"test\":1,\"score\":10,\"items\":{}}\n{\"test\":2,\"score\":50,\"items\":{}}\n", "a"),
-                       parse_run("{\"test\":1,\"score\":30,\"items\":{}}\n{\"test\":2,\"score\":40,\"items\":{}}\n", "b"));
+  auto model = compare(
+      parse_run("{\"test\":1,\"score\":10,\"items\":{}}\n{\"test\":2,\"score\":50,\"items\":{}}\n", "a"),
+      parse_run("{\"test\":1,\"score\":30,\"items\":{}}\n{\"test\":2,\"score\":40,\"items\":{}}\n", "b"));
   EXPECT_EQ(ids(model["better"]), std::vector<std::string>{"test 1"});
   EXPECT_EQ(ids(model["worse"]), std::vector<std::string>{"test 2"});
   EXPECT_DOUBLE_EQ(model["worse"][0]["change"].get<double>(), -10.0);
 }
 
 TEST(Compare, ParseRunsCompareTheirFailures) {
-  auto a = R"({"total":3,"passed":1,"accuracy":0.33,"types":{},"failures":[{"id":"1","why":"x"},{"id":"2","why":"y"}]})";
-  auto b = R"({"total":3,"passed":2,"accuracy":0.66,"types":{},"failures":[{"id":"2","why":"y"},{"id":"3","why":"z"}]})";
+  auto a =
+      R"({"total":3,"passed":1,"accuracy":0.33,"types":{},"failures":[{"id":"1","why":"x"},{"id":"2","why":"y"}]})";
+  auto b =
+      R"({"total":3,"passed":2,"accuracy":0.66,"types":{},"failures":[{"id":"2","why":"y"},{"id":"3","why":"z"}]})";
   auto model = compare(parse_run(a, "a"), parse_run(b, "b"));
   EXPECT_EQ(ids(model["better"]), std::vector<std::string>{"1"});
   EXPECT_EQ(ids(model["worse"]), std::vector<std::string>{"3"});
@@ -81,7 +86,8 @@ TEST(Compare, ParseRunsCompareTheirFailures) {
 }
 
 TEST(Compare, RunsOfDifferentKindsAreRefused) {
-  EXPECT_THROW((void)compare(parse_run(run_a, "a"), parse_run("{\"test\":1,\"score\":3,\"items\":{}}", "g")), std::invalid_argument);
+  EXPECT_THROW((void)compare(parse_run(run_a, "a"), parse_run("{\"test\":1,\"score\":3,\"items\":{}}", "g")),
+               std::invalid_argument);
   EXPECT_THROW((void)compare(parse_run(run_a, "a"), parse_run("{\"x\":1}", "x")), std::invalid_argument);
 }
 

@@ -13,7 +13,8 @@ using errand::report::parse_run;
 using errand::report::render_html;
 using errand::report::summarize;
 
-const char* run = R"({"id":"1","type":"bring","text":"bring </script><script>alert(1)</script>","ok":false,"reason":"not understood"}
+const char* run =
+    R"({"id":"1","type":"bring","text":"bring </script><script>alert(1)</script>","ok":false,"reason":"not understood"}
 {"summary":true,"total":1,"ok":0,"by_type":{}}
 )";
 
@@ -25,7 +26,7 @@ TEST(Html, CarriesItsDataAndScriptAndLoadsNothing) {
   EXPECT_NE(html.find("default-src 'none'"), std::string::npos);
   if (errand::report::has_page_script()) {
     EXPECT_NE(html.find("errand-report-data"), html.rfind("errand-report-data"));  // the script reads it
-    EXPECT_GT(html.size(), 50000U);  // Chart.js is inline
+    EXPECT_GT(html.size(), 50000U);                                                // Chart.js is inline
   } else {
     EXPECT_NE(html.find("npm ci"), std::string::npos);
   }

@@ -14,8 +14,9 @@ using errand::report::RunKind;
 using errand::report::summarize;
 
 bool has_note(const Json& model, const std::string& words) {
-  return std::any_of(model["notes"].begin(), model["notes"].end(),
-                     [&](const Json& note) { return note.get<std::string>().find(words) != std::string::npos; });
+  return std::any_of(model["notes"].begin(), model["notes"].end(), [&](const Json& note) {
+    return note.get<std::string>().find(words) != std::string::npos;
+  });
 }
 
 // Today's eval run --json: only id, ok and reason, then a summary.
@@ -27,7 +28,8 @@ const char* old_run = R"run({"id":"c1","ok":true,"reason":""}
 )run";
 
 // The contract's eval run lines (docs: /work/helpers/eval-contract.md).
-const char* new_run = R"({"id":"a","type":"bring","text":"bring me a cup","ok":true,"reason":"","cause":"","sim_time":10,"oracle_time":8,"frames_done":2,"frames_total":2}
+const char* new_run =
+    R"({"id":"a","type":"bring","text":"bring me a cup","ok":true,"reason":"","cause":"","sim_time":10,"oracle_time":8,"frames_done":2,"frames_total":2}
 {"id":"b","type":"bring","text":"bring me a plate","ok":false,"reason":"could not find the plate","cause":"not_found","sim_time":30,"oracle_time":9,"frames_done":1,"frames_total":2,"parse":[{"task":"find_object"}],"plan":["find plate"],"events":["looked at the table"],"future_field":1}
 {"id":"c","type":"greet","text":"greet Mike","ok":false,"reason":"x","cause":"not_found","sim_time":5,"oracle_time":4}
 {"id":"d","type":"greet","text":"greet Anna","ok":true,"reason":"","sim_time":7,"oracle_time":null}
@@ -36,11 +38,14 @@ const char* new_run = R"({"id":"a","type":"bring","text":"bring me a cup","ok":t
 
 TEST(DetectKind, TellsEachEvalCommandApart) {
   EXPECT_EQ(detect_kind(parse_run(old_run, "r")), RunKind::eval_run);
-  EXPECT_EQ(detect_kind(parse_run(R"({"corpus":"c","total":1,"passed":1,"accuracy":1,"types":{},"failures":[]})", "p")),
+  EXPECT_EQ(detect_kind(parse_run(
+                R"({"corpus":"c","total":1,"passed":1,"accuracy":1,"types":{},"failures":[]})", "p")),
             RunKind::eval_parse);
-  EXPECT_EQ(detect_kind(parse_run(R"({"corpus":"c","voices":{"en-us":{}},"all":{"word_error_rate":0.1}})", "l")),
-            RunKind::eval_listen);
-  EXPECT_EQ(detect_kind(parse_run("{\"test\":1,\"score\":40,\"items\":{}}\n{\"summary\":true,\"mean\":40,\"p10\":40}\n", "g")),
+  EXPECT_EQ(
+      detect_kind(parse_run(R"({"corpus":"c","voices":{"en-us":{}},"all":{"word_error_rate":0.1}})", "l")),
+      RunKind::eval_listen);
+  EXPECT_EQ(detect_kind(parse_run(
+                "{\"test\":1,\"score\":40,\"items\":{}}\n{\"summary\":true,\"mean\":40,\"p10\":40}\n", "g")),
             RunKind::eval_gpsr);
 }
 
@@ -55,9 +60,12 @@ TEST(DetectKind, SaysUnknownForOtherFiles) {
 
 TEST(ReasonClass, GroupsReasonsWithoutTheNamesInThem) {
   EXPECT_EQ(reason_class("not understood: unknown word 'zorp'"), "not understood");
-  EXPECT_EQ(reason_class("referee could not set the world up: no object 'x' can be put there"), "referee could not set the world up");
-  EXPECT_EQ(reason_class("reported done, but expected the robot to say the name (Mike)"), "reported done, but did not say what was asked");
-  EXPECT_EQ(reason_class("reported done, but expected the cup handed to Mike, but nobody holds it"), "reported done, but did not hand it over");
+  EXPECT_EQ(reason_class("referee could not set the world up: no object 'x' can be put there"),
+            "referee could not set the world up");
+  EXPECT_EQ(reason_class("reported done, but expected the robot to say the name (Mike)"),
+            "reported done, but did not say what was asked");
+  EXPECT_EQ(reason_class("reported done, but expected the cup handed to Mike, but nobody holds it"),
+            "reported done, but did not hand it over");
   EXPECT_EQ(reason_class("take the cup: failed (the cup is not there)"), "not carried out: failed");
   EXPECT_EQ(reason_class("[2].object: expected \"cup\", got \"mug\""), "wrong object");
   EXPECT_EQ(reason_class("[1].missing 'to' (expected \"kitchen\")"), "missing 'to'");
@@ -66,7 +74,8 @@ TEST(ReasonClass, GroupsReasonsWithoutTheNamesInThem) {
   EXPECT_EQ(reason_class(""), "(no reason given)");
   // Different things under one reason are one class; different reasons are not.
   EXPECT_EQ(reason_class("not understood: a"), reason_class("not understood: b"));
-  EXPECT_NE(reason_class("not understood: a"), reason_class("reported done, but expected the robot to say a"));
+  EXPECT_NE(reason_class("not understood: a"),
+            reason_class("reported done, but expected the robot to say a"));
 }
 
 TEST(SummarizeRun, OldRecordsShowWhatTheyHaveAndSayWhatIsMissing) {
@@ -123,7 +132,8 @@ TEST(SummarizeRun, TruncatedRunSaysItAndKeepsTheCommandsBefore) {
 }
 
 TEST(SummarizeRun, SummaryCountingMoreThanTheFileHasIsSaid) {
-  auto model = summarize(parse_run("{\"id\":\"a\",\"ok\":true}\n{\"summary\":true,\"total\":3,\"by_type\":{}}\n", "x"));
+  auto model = summarize(
+      parse_run("{\"id\":\"a\",\"ok\":true}\n{\"summary\":true,\"total\":3,\"by_type\":{}}\n", "x"));
   EXPECT_TRUE(has_note(model, "counts 3 commands but the file has 1"));
 }
 
@@ -143,7 +153,8 @@ TEST(SummarizeParse, TypesAndFailuresFromTheReport) {
   "failures": [
     {"id": "2", "type": "bring", "text": "bring the cup", "expected": [], "got": [], "why": "[1].object: expected \"cup\", got \"mug\""},
     {"id": "3", "type": "greet", "text": "greet him", "expected": [], "got": [], "why": "not understood: no verb"}]
-})", "parse.json"));
+})",
+                                   "parse.json"));
   EXPECT_EQ(model["kind"], "eval parse");
   EXPECT_EQ(model["types"].size(), 2U);
   EXPECT_DOUBLE_EQ(model["types"][0]["rate"].get<double>(), 0.5);
@@ -170,12 +181,13 @@ TEST(SummarizeListen, VoicesWithTheirNoiseLevel) {
 }
 
 TEST(SummarizeGpsr, ScoresItemsAndDistribution) {
-  auto model = summarize(parse_run(R"({"test":1,"score":100,"items":{"understood":50,"done":50},"commands":["a"],"sim_time":60}
+  auto model = summarize(
+      parse_run(R"({"test":1,"score":100,"items":{"understood":50,"done":50},"commands":["a"],"sim_time":60}
 {"test":2,"score":20,"items":{"understood":20,"done":0},"commands":["b"],"sim_time":70}
 {"test":3,"score":60,"items":{"understood":40,"asked":20},"commands":["c"],"sim_time":80}
 {"summary":true,"mean":60,"p10":20,"worst":20,"max_possible":150}
 )",
-                                   "gpsr.jsonl"));
+                "gpsr.jsonl"));
   EXPECT_EQ(model["kind"], "eval gpsr");
   EXPECT_EQ(model["tests"].size(), 3U);
   EXPECT_EQ(model["item_names"], Json::array({"understood", "done", "asked"}));
@@ -187,7 +199,8 @@ TEST(SummarizeGpsr, ScoresItemsAndDistribution) {
 }
 
 TEST(SummarizeGpsr, WithoutSummaryItIsSaid) {
-  auto model = summarize(parse_run("{\"test\":1,\"score\":10,\"items\":{}}\n{\"test\":2,\"items\":{}}\n", "g"));
+  auto model =
+      summarize(parse_run("{\"test\":1,\"score\":10,\"items\":{}}\n{\"test\":2,\"items\":{}}\n", "g"));
   EXPECT_TRUE(has_note(model, "no summary line"));
   EXPECT_TRUE(has_note(model, "1 tests have no \"score\""));
 }

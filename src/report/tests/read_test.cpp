@@ -35,7 +35,8 @@ TEST(ReadRun, TruncatedLastLineIsSaidAndTheRestKept) {
 }
 
 TEST(ReadRun, BadLinesInTheMiddleAreNamedNotFatal) {
-  auto run = parse_run("{\"id\":\"a\",\"ok\":true}\nnot json\n[1,2]\n{\"id\":\"c\",\"ok\":true}\n", "bad.jsonl");
+  auto run =
+      parse_run("{\"id\":\"a\",\"ok\":true}\nnot json\n[1,2]\n{\"id\":\"c\",\"ok\":true}\n", "bad.jsonl");
   EXPECT_EQ(run.records.size(), 2U);
   ASSERT_EQ(run.problems.size(), 2U);
   EXPECT_NE(run.problems[0].find("line 2: not JSON"), std::string::npos);

@@ -23,7 +23,7 @@ enum class RunKind { eval_run, eval_parse, eval_listen, eval_gpsr, unknown };
 
 // Every JSON value of a run file, in order, and what could not be read.
 struct RunFile {
-  std::string source;                 // the path (or a label) the records came from
+  std::string source;  // the path (or a label) the records came from
   std::vector<Json> records;
   std::vector<std::string> problems;  // "line 38: not JSON (...)": shown in the report's notes
 };
