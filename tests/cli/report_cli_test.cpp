@@ -43,7 +43,9 @@ TEST(ReportCli, EvalRunWritesAReportAndKeepsProgressOutOfRedirectedOutput) {
     ++count;
     if (!record.contains("summary")) {
       EXPECT_TRUE(record.contains("type"));
-      EXPECT_TRUE(record.contains("sim_time"));
+      if (record["ok"].get<bool>()) {
+        EXPECT_TRUE(record.contains("sim_time"));  // it ran
+      }
     }
   }
   EXPECT_EQ(count, 13U);

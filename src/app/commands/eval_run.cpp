@@ -741,7 +741,8 @@ int run_eval(const EvalOptions& o) {
   // Every command gets its line in --json, whatever became of it (not understood, the referee
   // could not set it up, or it ran).
   auto record = [&](CommandOutcome outcome) {
-    Json out = {{"id", outcome.id}, {"type", outcome.type}, {"ok", outcome.ok}, {"reason", outcome.reason}, {"sim_time", outcome.sim_time}};
+    Json out = {{"id", outcome.id}, {"type", outcome.type}, {"ok", outcome.ok}, {"reason", outcome.reason}};
+    if (outcome.sim_time > 0) out["sim_time"] = outcome.sim_time;  // none when it never ran
     if (o.json) {
       std::printf("%s\n", out.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
       std::fflush(stdout);
