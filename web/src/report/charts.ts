@@ -60,7 +60,8 @@ export function barChart(parent: HTMLElement, spec: BarChart): HTMLCanvasElement
           stacked: spec.stacked,
           beginAtZero: true,
           max: spec.percent && !spec.stacked ? 1 : undefined,
-          ticks: { callback: (value) => format(value) },
+          // Counts are whole: no 0.2-command ticks.
+          ticks: { callback: (value) => format(value), precision: spec.percent ? undefined : 0 },
           title: { display: !!(spec.horizontal ? spec.xTitle : spec.yTitle), text: (spec.horizontal ? spec.xTitle : spec.yTitle) ?? '' },
         },
         [categoryAxis]: {
