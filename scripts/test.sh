@@ -10,6 +10,8 @@ jobs="$(nproc)"
 ctest --test-dir build --output-on-failure -j"$jobs"
 # The web studio driven in headless Chromium (playwright-core), against the release build.
 ./tests/e2e/run.sh build
+# Evaluation reports and comparisons opened from disk in headless Chromium.
+./tests/e2e/report.sh build
 
 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DERRAND_SANITIZE=ON -DERRAND_FUZZ=ON -DERRAND_BENCH=OFF
