@@ -6,8 +6,8 @@ add_executable(errand main.cpp command_registry.cpp ${command_sources})
 target_include_directories(errand PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(errand PRIVATE
   errand::common errand::knowledge errand::world errand::arena errand::language errand::voice errand::tasks
-  errand::transport errand::transport_dds errand::sim errand::planner errand::simulation errand::referee errand::studio
-  CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+  errand::transport errand::transport_dds errand::sim errand::planner errand::simulation errand::referee errand::report
+  errand::studio CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 set_target_properties(errand PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # Command-line tests run the real executable (tests/cli/*.sh or gtest programs that call it).

@@ -17,6 +17,7 @@
 #include "command_registry.hpp"
 #include "simulation_run.hpp"
 #include "errand/common/error.hpp"
+#include "errand/common/progress.hpp"
 #include "errand/common/text.hpp"
 #include "errand/language/json.hpp"
 #include "errand/language/language_file.hpp"
@@ -24,6 +25,7 @@
 #include "errand/language/world_vocabulary.hpp"
 #include "errand/planner/frame_json.hpp"
 #include "errand/referee/evaluation.hpp"
+#include "errand/report/report.hpp"
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/world/world_folder.hpp"
 
@@ -46,6 +48,8 @@ struct EvalOptions {
   std::string config;
   double min_rate = 0.0;
   std::size_t limit = 0;
+  bool quiet = false;
+  std::string report;  // HTML report file
 };
 
 EvalOptions& options() {
@@ -228,7 +232,8 @@ struct TypeFigures {
   std::vector<double> times, oracle_times;
 };
 
-int summarise(const EvalOptions& o, const std::vector<CommandOutcome>& outcomes, double seconds) {
+int summarise(const EvalOptions& o, const std::vector<CommandOutcome>& outcomes, double seconds,
+              errand::report::RunRecorder& report) {
   std::map<std::string, TypeFigures> by_type;
   std::map<std::string, std::size_t> causes;
   std::size_t ok = 0, counted = 0, trivial = 0, from_parse = 0;
@@ -259,16 +264,18 @@ int summarise(const EvalOptions& o, const std::vector<CommandOutcome>& outcomes,
     return Json{{"p50", percentile(figures.times, 0.5)}, {"p95", percentile(figures.times, 0.95)},
                 {"oracle_p50", percentile(figures.oracle_times, 0.5)}, {"oracle_p95", percentile(figures.oracle_times, 0.95)}};
   };
+  Json types = Json::object();
+  for (const auto& [type, figures] : by_type) {
+    types[type] = {{"ok", figures.ok}, {"total", figures.total}};
+    const Json times = times_of(figures);
+    for (const auto& [key, value] : times.items()) types[type][key] = value;
+  }
+  Json summary = {{"summary", true}, {"total", counted}, {"ok", ok}, {"rate", rate}, {"trivial", trivial},
+                  {"judged_from", judged_from}, {"faults", o.faults}, {"scramble", o.scramble}, {"seconds", seconds},
+                  {"time", times_of(all)}, {"by_type", types}, {"causes", causes}};
+  report.add(summary);
+  report.write();
   if (o.json) {
-    Json types = Json::object();
-    for (const auto& [type, figures] : by_type) {
-      types[type] = {{"ok", figures.ok}, {"total", figures.total}};
-      const Json times = times_of(figures);
-      for (const auto& [key, value] : times.items()) types[type][key] = value;
-    }
-    Json summary = {{"summary", true}, {"total", counted}, {"ok", ok}, {"rate", rate}, {"trivial", trivial},
-                    {"judged_from", judged_from}, {"faults", o.faults}, {"scramble", o.scramble}, {"seconds", seconds},
-                    {"time", times_of(all)}, {"by_type", types}, {"causes", causes}};
     std::printf("%s\n", summary.dump().c_str());
   } else {
     std::printf("%-24s %6s %6s %7s %8s %8s %9s\n", "command type", "ok", "total", "rate", "p50 s", "p95 s", "oracle p50");
@@ -307,21 +314,30 @@ int run_eval(const EvalOptions& o) {
   std::string line;
   std::size_t line_number = 0;
   auto started = std::chrono::steady_clock::now();
+  auto lines = errand::count_lines(o.corpus);
+  errand::Progress progress("eval run", o.limit > 0 ? std::min(o.limit, lines) : lines, o.quiet || o.trace);
+  errand::report::RunRecorder report(o.report, o.corpus);
   while (std::getline(in, line)) {
     ++line_number;
     if (errand::trim(line).empty()) continue;
     if (o.limit > 0 && outcomes.size() >= o.limit) break;
     auto outcome = evaluation.evaluate(line, line_number);
-    // Every command gets its line in --json, whatever became of it.
-    if (o.json) {
-      std::printf("%s\n", line_json(outcome).dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
-      std::fflush(stdout);
+    // Every command gets its line in --json and in the report, whatever became of it.
+    if (o.json || report.enabled()) {
+      auto out = line_json(outcome);
+      if (o.json) {
+        std::printf("%s\n", out.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
+        std::fflush(stdout);
+      }
+      report.add(out);
     }
+    progress.step(outcome.ok);
     outcome.line = Json();
     outcomes.push_back(std::move(outcome));
   }
+  progress.finish();
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return summarise(o, outcomes, seconds);
+  return summarise(o, outcomes, seconds, report);
 }
 
 void setup(CLI::App& root, int& exit_code) {
@@ -344,6 +360,8 @@ void setup(CLI::App& root, int& exit_code) {
   command->add_option("--min-rate", o.min_rate, "Exit 1 when fewer than this share of commands succeed (0..1)")
       ->check(CLI::Range(0.0, 1.0));
   command->add_option("--limit", o.limit, "Only the first N commands");
+  command->add_flag("--quiet", o.quiet, "No progress on standard error");
+  command->add_option("--report", o.report, "Also write an HTML report (one self-contained file) of the run");
   command->callback([&exit_code] { exit_code = run_eval(options()); });
 }
 
