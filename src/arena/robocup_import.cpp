@@ -45,7 +45,8 @@ std::string room_category(const std::string& name, const KnowledgeBase& knowledg
 
 // Where each location stands: from the rooms file, else inferred. Returns the room index per
 // location row, or no_room for a door of the home.
-std::vector<std::size_t> rooms_of_locations(const ArenaSource& source, const std::vector<std::string>& categories,
+std::vector<std::size_t> rooms_of_locations(const ArenaSource& source,
+                                            const std::vector<std::string>& categories,
                                             const KnowledgeBase& knowledge, const PropertyTable& properties,
                                             std::vector<Diagnostic>& notes) {
   const auto& rows = source.locations.rows;
@@ -72,9 +73,10 @@ std::vector<std::size_t> rooms_of_locations(const ArenaSource& source, const std
     }
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if (rooms[i] == no_room && !is_door(i)) {
-        notes.push_back(note(id_from_name(rows[i].name), "location_made_home_door",
-                             "'" + rows[i].name + "' is in no room of the rooms file, so it became a door of the home",
-                             {source.locations_file, rows[i].line, 0}));
+        notes.push_back(
+            note(id_from_name(rows[i].name), "location_made_home_door",
+                 "'" + rows[i].name + "' is in no room of the rooms file, so it became a door of the home",
+                 {source.locations_file, rows[i].line, 0}));
       }
     }
     return rooms;
@@ -131,6 +133,24 @@ std::vector<std::size_t> rooms_of_locations(const ArenaSource& source, const std
   return rooms;
 }
 
+// A name with diacritics ("Gabriëlle") is kept as written; its plain spelling becomes a synonym,
+// so that "Gabrielle", typed or heard, finds it too.
+template <typename Entity>
+void add_plain_spelling(Entity& entity) {
+  std::string plain = without_diacritics(entity.name);
+  if (plain == entity.name) return;
+  bool known = std::any_of(entity.synonyms.begin(), entity.synonyms.end(),
+                           [&](const std::string& synonym) { return same_name(synonym, plain); });
+  if (!known) entity.synonyms.push_back(plain);
+}
+
+void add_plain_spellings(world::SemanticMap& map) {
+  for (auto& room : map.rooms) add_plain_spelling(room);
+  for (auto& location : map.locations) add_plain_spelling(location);
+  for (auto& object : map.objects) add_plain_spelling(object);
+  for (auto& person : map.people) add_plain_spelling(person);
+}
+
 }  // namespace
 
 std::string location_category(std::string_view name, bool placeable, const KnowledgeBase& knowledge) {
@@ -140,7 +160,8 @@ std::string location_category(std::string_view name, bool placeable, const Knowl
   for (std::size_t from = 0; from < words.size(); ++from) {
     auto id = knowledge.find(join_words(words, from));
     if (!id) continue;
-    bool furniture_like = artifact && knowledge.is_a(*id, *artifact) && !(grippable && knowledge.is_a(*id, *grippable));
+    bool furniture_like =
+        artifact && knowledge.is_a(*id, *artifact) && !(grippable && knowledge.is_a(*id, *grippable));
     if (furniture_like || is_a(knowledge, *id, "doorway")) return knowledge.name(*id);
   }
   return placeable ? name_of(knowledge, "SurfaceArtifact", "surface_artifact")
@@ -150,7 +171,7 @@ std::string location_category(std::string_view name, bool placeable, const Knowl
 ArenaRecipe arena_recipe(const ArenaSource& source, const KnowledgeBase& default_knowledge,
                          const PropertyTable& properties) {
   ArenaRecipe result;
-  result.notes = source.locations.repairs;
+  result.notes = source.warnings;
   const auto& rows = source.locations.rows;
   const std::string grippable = name_of(default_knowledge, "GrippableObject", "grippable_object");
 
@@ -162,7 +183,8 @@ ArenaRecipe arena_recipe(const ArenaSource& source, const KnowledgeBase& default
     category_of_class[&object_class] = name;
     std::vector<std::string> places;
     for (const auto& row : rows) {
-      if (!row.category.empty() && find_class(source.classes, row.category) == &object_class) places.push_back(row.name);
+      if (!row.category.empty() && find_class(source.classes, row.category) == &object_class)
+        places.push_back(row.name);
     }
     result.recipe.category_places[name] = places;
     if (auto existing = default_knowledge.find_by_name(name)) {
@@ -190,13 +212,15 @@ ArenaRecipe arena_recipe(const ArenaSource& source, const KnowledgeBase& default
 
   HomeRecipe& recipe = result.recipe;
   recipe.name = source.name;
-  for (const auto& room : source.rooms) recipe.rooms.push_back({room.name, room_category(room.name, knowledge), {}});
+  for (const auto& room : source.rooms)
+    recipe.rooms.push_back({room.name, room_category(room.name, knowledge), {}});
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rooms[i] == no_room) {
       recipe.home_doors.push_back(rows[i].name);
       continue;
     }
-    recipe.rooms[rooms[i]].furniture.push_back({rows[i].name, rows[i].name, categories[i], rows[i].placeable});
+    recipe.rooms[rooms[i]].furniture.push_back(
+        {rows[i].name, rows[i].name, categories[i], rows[i].placeable});
   }
   for (const auto& object_class : source.classes) {
     for (const auto& object : object_class.objects) {
@@ -215,12 +239,15 @@ HomeWorld import_robocup(const ArenaSource& source, const KnowledgeBase& default
   options.seed = 1;
   options.grow_rooms_to_fit = true;
   BuiltHome built = build_home(arena.recipe, knowledge, properties, options);
-  HomeWorld home{std::move(built.map), std::move(built.grid), std::move(arena.categories), std::move(arena.notes)};
+  HomeWorld home{std::move(built.map), std::move(built.grid), std::move(arena.categories),
+                 std::move(arena.notes)};
   home.notes.insert(home.notes.end(), built.notes.begin(), built.notes.end());
+  add_plain_spellings(home.map);
   return home;
 }
 
-HomeWorld import_robocup(const std::filesystem::path& folder, const std::optional<std::filesystem::path>& rooms_file) {
+HomeWorld import_robocup(const std::filesystem::path& folder,
+                         const std::optional<std::filesystem::path>& rooms_file) {
   ArenaSource source = load_arena_source(folder, rooms_file);
   return import_robocup(source, KnowledgeBase::load_default(), default_property_table());
 }

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "errand/common/atomic_file.hpp"
@@ -39,28 +40,68 @@ std::vector<ObjectClass> real_classes() { return parse_objects(real("objects/obj
 
 TEST(NamesFile, ReadsTheRealFile) {
   auto names = parse_names(real("names/names.md"), "names.md");
-  EXPECT_THAT(names_of(names), ::testing::ElementsAre("Adel", "Angel", "Axel", "Charlie", "Jane", "Jules", "Morgan",
-                                                      "Paris", "Robin", "Simone"));
+  EXPECT_THAT(names_of(names), ::testing::ElementsAre("Adel", "Angel", "Axel", "Charlie", "Jane", "Jules",
+                                                      "Morgan", "Paris", "Robin", "Simone"));
   EXPECT_EQ(names.front().line, 4u);
 }
 
-TEST(NamesFile, RejectsADuplicateWithBothLines) {
-  auto error = load_error([] { (void)parse_names("## Names\n| Names |\n| --- |\n| Jane |\n| Bob |\n| jane |\n", "n.md"); });
-  EXPECT_EQ(error.where().file, "n.md");
-  EXPECT_EQ(error.where().line, 6u);
-  EXPECT_THAT(error.reason(), HasSubstr("line 4"));
+// The one warning with this code, or a failure.
+const Diagnostic& warning(const std::vector<Diagnostic>& warnings, const std::string& code) {
+  static const Diagnostic none{};
+  auto it =
+      std::find_if(warnings.begin(), warnings.end(), [&](const Diagnostic& d) { return d.code == code; });
+  if (it == warnings.end()) {
+    ADD_FAILURE() << "no warning " << code;
+    return none;
+  }
+  EXPECT_EQ(it->severity, Severity::warning);
+  return *it;
 }
 
-TEST(NamesFile, RejectsAnEmptyNameCellAndARowWithoutHeader) {
-  EXPECT_EQ(load_error([] { (void)parse_names("| Names |\n| --- |\n| Jane |\n|  |\n", "n.md"); }).where().line, 4u);
+TEST(NamesFile, KeepsANameListedTwiceOnceWithAWarningWithBothLines) {
+  std::vector<Diagnostic> warnings;
+  auto names = parse_names("## Names\n| Names |\n| --- |\n| Jane |\n| Bob |\n| jane |\n", "n.md", &warnings);
+  EXPECT_THAT(names_of(names), ::testing::ElementsAre("Jane", "Bob"));
+  ASSERT_EQ(warnings.size(), 1u);
+  const auto& twice = warning(warnings, "duplicate_name");
+  EXPECT_EQ(twice.where.file, "n.md");
+  EXPECT_EQ(twice.where.line, 6u);
+  EXPECT_THAT(twice.message, HasSubstr("line 4"));
+}
+
+TEST(NamesFile, SkipsEmptyAndPlaceholderRowsAndExtraCellsWithWarnings) {
+  std::vector<Diagnostic> warnings;
+  auto names = parse_names("| Names |\n| --- |\n| Jane |\n|  |\n| - |\n| Ann | Doe |\n", "n.md", &warnings);
+  EXPECT_THAT(names_of(names), ::testing::ElementsAre("Jane", "Ann"));
+  ASSERT_EQ(warnings.size(), 3u);
+  EXPECT_EQ(warnings[0].where.line, 4u);
+  EXPECT_EQ(warnings[1].where.line, 5u);
+  EXPECT_EQ(warnings[2].code, "extra_column");
+  EXPECT_EQ(warnings[2].where.line, 6u);
+  // A person's name keeps its capitals; without a sink the warnings are dropped, not thrown.
+  EXPECT_NO_THROW((void)parse_names("| Names |\n| --- |\n| Jane |\n|  |\n", "n.md"));
+}
+
+TEST(NamesFile, RejectsWhatIsNoTableOrNoName) {
   EXPECT_EQ(load_error([] { (void)parse_names("## Names\n| Jane |\nBob\n", "n.md"); }).where().line, 2u);
-  EXPECT_THAT(load_error([] { (void)parse_names("## Names\nno table here\n", "n.md"); }).reason(), HasSubstr("no table"));
-  EXPECT_EQ(load_error([] { (void)parse_names("| Names |\n| --- |\n| Ja[ne |\n", "n.md"); }).where().line, 3u);
-  EXPECT_EQ(load_error([] { (void)parse_names("| Names |\n| --- |\n| Jane | Doe |\n", "n.md"); }).where().line, 3u);
+  EXPECT_THAT(load_error([] { (void)parse_names("## Names\nno table here\n", "n.md"); }).reason(),
+              HasSubstr("no table"));
+  EXPECT_EQ(load_error([] { (void)parse_names("| Names |\n| --- |\n| Ja[ne |\n", "n.md"); }).where().line,
+            3u);
+  EXPECT_THAT(load_error([] { (void)parse_names("| Names |\n| --- |\n| - |\n", "n.md"); }).reason(),
+              HasSubstr("lists no person"));
+}
+
+TEST(RoomNamesFile, CapitalsAreReadInLowerCaseWithAWarning) {
+  std::vector<Diagnostic> warnings;
+  auto rooms = parse_room_names("| Name |\n| --- |\n| Living Room  |\n| kitchen |\n", "r.md", &warnings);
+  EXPECT_THAT(names_of(rooms), ::testing::ElementsAre("living room", "kitchen"));
+  EXPECT_EQ(warning(warnings, "name_lowercased").where.line, 3u);
 }
 
 TEST(NamesFile, ASecondTableIsAnError) {
-  auto error = load_error([] { (void)parse_names("| N |\n| - |\n| Jane |\n\n| N |\n| - |\n| Bob |\n", "n.md"); });
+  auto error =
+      load_error([] { (void)parse_names("| N |\n| - |\n| Jane |\n\n| N |\n| - |\n| Bob |\n", "n.md"); });
   EXPECT_EQ(error.where().line, 5u);
 }
 
@@ -99,12 +140,17 @@ TEST(ObjectsFile, RejectsMalformedHeadingsAndStrayTables) {
   auto heading = load_error([&] { (void)parse_objects(std::string("# Class dishes\n") + table, "o.md"); });
   EXPECT_EQ(heading.where().line, 1u);
   EXPECT_THAT(heading.reason(), HasSubstr("Class plural (singular)"));
-  EXPECT_EQ(load_error([&] { (void)parse_objects(std::string("# Objects\n") + table, "o.md"); }).where().line, 3u);
-  EXPECT_EQ(load_error([&] { (void)parse_objects(std::string("# Class a (b)\n") + table + "\n# Class c (d)\n" + table, "o.md"); })
-                .where()
-                .line,
-            11u);
-  EXPECT_EQ(load_error([&] { (void)parse_objects(std::string("# Class a (b)\n") + table + "\n# Class b (e)\n", "o.md"); })
+  EXPECT_EQ(load_error([&] { (void)parse_objects(std::string("# Objects\n") + table, "o.md"); }).where().line,
+            3u);
+  std::vector<Diagnostic> warnings;
+  auto classes =
+      parse_objects(std::string("# Class a (b)\n") + table + "\n# Class c (d)\n" + table, "o.md", &warnings);
+  EXPECT_EQ(classes[1].objects.size(), 0u);  // the cup stays in the class that lists it first
+  EXPECT_EQ(warning(warnings, "duplicate_name").where.line, 11u);
+  EXPECT_THAT(warning(warnings, "duplicate_name").message, HasSubstr("class 'a'"));
+  EXPECT_EQ(load_error([&] {
+              (void)parse_objects(std::string("# Class a (b)\n") + table + "\n# Class b (e)\n", "o.md");
+            })
                 .where()
                 .line,
             7u);
@@ -138,8 +184,9 @@ TEST(LocationsFile, ReadsTheRealFileAndRepairsRow13) {
 
 TEST(LocationsFile, RejectsTextAfterTheMarkThatIsNoCategory) {
   auto error = load_error([] {
-    (void)parse_locations("| N | Name | Cat |\n| - | - | - |\n| 1 | sofa (p) |\n| 2 | cooking table (p) garden tools |\n",
-                          "l.md", real_classes());
+    (void)parse_locations(
+        "| N | Name | Cat |\n| - | - | - |\n| 1 | sofa (p) |\n| 2 | cooking table (p) garden tools |\n",
+        "l.md", real_classes());
   });
   EXPECT_EQ(error.where().file, "l.md");
   EXPECT_EQ(error.where().line, 4u);
@@ -147,16 +194,52 @@ TEST(LocationsFile, RejectsTextAfterTheMarkThatIsNoCategory) {
   EXPECT_THAT(error.reason(), HasSubstr("'|' missing"));
 }
 
-TEST(LocationsFile, RejectsBadNumbersDuplicatesAndUnknownCategories) {
+TEST(LocationsFile, PublishedFlawsAreWarningsWithTheirLines) {
   auto parse = [](const std::string& rows) {
-    return load_error([&] { (void)parse_locations("| N | Name | Cat |\n| - | - | - |\n" + rows, "l.md", real_classes()); });
+    return parse_locations("| N | Name | Cat |\n| - | - | - |\n" + rows, "l.md", real_classes());
   };
-  EXPECT_EQ(parse("| 1 | sofa |\n| x | bed |\n").where().line, 4u);
-  EXPECT_EQ(parse("| 1 | sofa |\n| 1 | bed |\n").where().line, 4u);
-  EXPECT_EQ(parse("| 1 | sofa |\n| 2 | Sofa (p) |\n").where().line, 4u);
-  EXPECT_THAT(parse("| 1 | sofa (p) | unicorns |\n").reason(), HasSubstr("unicorns"));
-  EXPECT_EQ(parse("| 1 |\n").where().line, 3u);
-  EXPECT_EQ(parse("| 1 | sofa | drinks | extra |\n").where().line, 3u);
+  auto only = [](const LocationTable& table, const char* code, std::size_t line) {
+    ASSERT_EQ(table.repairs.size(), 1u) << table.repairs.front().message;
+    EXPECT_EQ(table.repairs.front().code, code);
+    EXPECT_EQ(table.repairs.front().where.file, "l.md");
+    EXPECT_EQ(table.repairs.front().where.line, line);
+  };
+  only(parse("| 1 | sofa |\n| x | bed |\n"), "bad_number", 4);
+  only(parse("| 1 | sofa |\n| 1 | bed |\n"), "duplicate_number", 4);
+  only(parse("| 1 | sofa |\n| 4 | - |\n| 5 | bed |\n"), "placeholder_row", 4);
+  only(parse("| 1 | sofa |\n| 4 |  |\n"), "placeholder_row", 4);
+  only(parse("| 1 | sofa |\n| 4 |\n"), "placeholder_row", 4);
+  only(parse("| 1 | sofa | drinks | extra |\n"), "extra_column", 3);
+  auto unicorns = parse("| 1 | sofa (p) | unicorns |\n");
+  only(unicorns, "unknown_category", 3);
+  EXPECT_THAT(unicorns.repairs.front().message, HasSubstr("unicorns"));
+  EXPECT_EQ(unicorns.rows.front().category, "");
+  EXPECT_TRUE(unicorns.rows.front().placeable);
+  // The same location twice: one location, with what both rows say.
+  auto twice = parse("| 1 | sofa |\n| 2 | Sofa (p) | drinks |\n");
+  ASSERT_EQ(twice.rows.size(), 1u);
+  EXPECT_TRUE(twice.rows.front().placeable);
+  EXPECT_EQ(twice.rows.front().category, "drinks");
+  EXPECT_EQ(warning(twice.repairs, "duplicate_name").where.line, 4u);
+  EXPECT_EQ(warning(twice.repairs, "name_lowercased").where.line, 4u);
+  // Capitals and trailing spaces: "TV table" is the location "tv table".
+  auto tv = parse("| 7 | TV table (p)   | drinks |\n");
+  EXPECT_EQ(tv.rows.front().name, "tv table");
+  only(tv, "name_lowercased", 3);
+  // A table of placeholders only lists nothing: that is an error.
+  EXPECT_THAT(load_error([&] { (void)parse("| 4 | - |\n"); }).reason(), HasSubstr("lists no locations"));
+}
+
+TEST(Diacritics, AreTakenOffForThePlainSpellingOnly) {
+  EXPECT_EQ(without_diacritics("Gabri\xc3\xabl"
+                               "le"),
+            "Gabrielle");
+  EXPECT_EQ(without_diacritics("M\xc3\xbcller Stra\xc3\x9f"
+                               "e \xc3\x86sir"),
+            "Muller Strasse AEsir");
+  EXPECT_EQ(without_diacritics("Jane"), "Jane");
+  EXPECT_EQ(without_diacritics("caf\xc3\xa9 \xc3\x97"), "cafe \xc3\x97");  // a sign stays as it is
+  EXPECT_EQ(without_diacritics("\xc3"), "\xc3");                           // a cut sequence too
 }
 
 TEST(RoomsFile, ReadsTheRealFileInOrder) {
@@ -168,13 +251,23 @@ TEST(RoomsFile, ReadsTheRealFileInOrder) {
 }
 
 TEST(RoomsFile, ReportsBadJsonAndDoublePlacementsWithLines) {
-  EXPECT_EQ(load_error([] { (void)parse_location_rooms("{\n \"rooms\": {\n  \"a\": [\"x\",]\n}}", "r.json"); }).where().line, 3u);
-  auto twice = load_error([] { (void)parse_location_rooms("{\"rooms\": {\n\"a\": [\"sofa\"],\n\"b\": [\"sofa\"]}}", "r.json"); });
+  EXPECT_EQ(
+      load_error([] { (void)parse_location_rooms("{\n \"rooms\": {\n  \"a\": [\"x\",]\n}}", "r.json"); })
+          .where()
+          .line,
+      3u);
+  auto twice = load_error(
+      [] { (void)parse_location_rooms("{\"rooms\": {\n\"a\": [\"sofa\"],\n\"b\": [\"sofa\"]}}", "r.json"); });
   EXPECT_EQ(twice.where().line, 3u);
   EXPECT_THAT(twice.reason(), HasSubstr("twice"));
   EXPECT_EQ(load_error([] { (void)parse_location_rooms("[1]", "r.json"); }).where().line, 1u);
-  EXPECT_EQ(load_error([] { (void)parse_location_rooms("{\"rooms\": {\n\"a\": \"sofa\"}}", "r.json"); }).where().line, 2u);
-  EXPECT_EQ(load_error([] { (void)parse_location_rooms("{\"rooms\": {\n\"a\": [\n3]}}", "r.json"); }).where().line, 2u);
+  EXPECT_EQ(load_error([] { (void)parse_location_rooms("{\"rooms\": {\n\"a\": \"sofa\"}}", "r.json"); })
+                .where()
+                .line,
+            2u);
+  EXPECT_EQ(
+      load_error([] { (void)parse_location_rooms("{\"rooms\": {\n\"a\": [\n3]}}", "r.json"); }).where().line,
+      2u);
 }
 
 TEST(ArenaFolder, LoadsIncheonAndChecksTheRoomsFileAgainstTheOtherFiles) {
@@ -189,6 +282,41 @@ TEST(ArenaFolder, LoadsIncheonAndChecksTheRoomsFileAgainstTheOtherFiles) {
 TEST(ArenaFolder, AMissingFileIsNamed) {
   auto error = load_error([] { (void)load_arena_source(incheon / "maps", std::nullopt); });
   EXPECT_THAT(std::string(error.what()), HasSubstr("names.md"));
+  // Each of the four files, on its own.
+  auto copy = std::filesystem::temp_directory_path() / "errand_arena_missing_file";
+  for (const char* file :
+       {"names/names.md", "maps/room_names.md", "maps/location_names.md", "objects/objects.md"}) {
+    std::filesystem::remove_all(copy);
+    std::filesystem::copy(incheon, copy, std::filesystem::copy_options::recursive);
+    std::filesystem::remove(copy / file);
+    auto missing = load_error([&] { (void)load_arena_source(copy, std::nullopt); });
+    EXPECT_THAT(missing.reason(), HasSubstr("has no " + std::filesystem::path(file).filename().string()));
+  }
+  std::filesystem::remove_all(copy);
+}
+
+TEST(ArenaFolder, EindhovenLoadsAsPublishedWithWarningsOnly) {
+  auto folder = std::filesystem::path(ERRAND_SOURCE_DIR) / "data/arenas/eindhoven2024";
+  auto source = load_arena_source(folder, folder / "location_rooms.json");
+  EXPECT_EQ(source.people.size(), 19u);  // Robin once
+  EXPECT_EQ(source.rooms.size(), 4u);
+  EXPECT_EQ(source.locations.rows.size(), 16u);
+  const auto& robin = warning(source.warnings, "duplicate_name");
+  EXPECT_THAT(robin.where.file, HasSubstr("names.md"));
+  EXPECT_EQ(robin.where.line, 23u);
+  EXPECT_THAT(robin.message, HasSubstr("Robin"));
+  const auto& tv = warning(source.warnings, "name_lowercased");
+  EXPECT_THAT(tv.where.file, HasSubstr("location_names.md"));
+  EXPECT_EQ(tv.where.line, 10u);
+  const auto& toys = warning(source.warnings, "unknown_category");
+  EXPECT_EQ(toys.where.line, 10u);
+  EXPECT_THAT(toys.message, HasSubstr("toys"));
+  EXPECT_TRUE(std::any_of(source.people.begin(), source.people.end(), [](const NamedRow& p) {
+    return p.name ==
+           "Gabri\xc3\xabl"
+           "le";
+  }));
+  for (const auto& w : source.warnings) EXPECT_EQ(w.severity, Severity::warning) << w.message;
 }
 
 TEST(ArenaFolder, TheSecondArenaLoadsWithTheSameCode) {

@@ -23,9 +23,9 @@ const knowledge::KnowledgeBase& default_knowledge() {
 }
 
 const HomeWorld& incheon() {
-  static const HomeWorld home = import_robocup(
-      load_arena_source(arenas / "incheon2026", arenas / "incheon2026/location_rooms.json"), default_knowledge(),
-      default_property_table());
+  static const HomeWorld home =
+      import_robocup(load_arena_source(arenas / "incheon2026", arenas / "incheon2026/location_rooms.json"),
+                     default_knowledge(), default_property_table());
   return home;
 }
 
@@ -67,7 +67,9 @@ TEST(LocationCategory, LastWordsNameTheCategory) {
   EXPECT_EQ(location_category("umbrella stand", false, kb), "other_furniture");
 }
 
-TEST(IncheonImport, TheWorldValidatesWithoutErrors) { EXPECT_TRUE(errors_of(incheon()).empty()) << describe(errors_of(incheon())); }
+TEST(IncheonImport, TheWorldValidatesWithoutErrors) {
+  EXPECT_TRUE(errors_of(incheon()).empty()) << describe(errors_of(incheon()));
+}
 
 TEST(IncheonImport, CountsMatchTheArenaFiles) {
   const auto& map = incheon().map;
@@ -83,7 +85,8 @@ TEST(IncheonImport, CountsMatchTheArenaFiles) {
 
 TEST(IncheonImport, Row13IsReportedAsARepair) {
   const auto& notes = incheon().notes;
-  auto repair = std::find_if(notes.begin(), notes.end(), [](const Diagnostic& d) { return d.code == "missing_column_separator"; });
+  auto repair = std::find_if(notes.begin(), notes.end(),
+                             [](const Diagnostic& d) { return d.code == "missing_column_separator"; });
   ASSERT_NE(repair, notes.end());
   EXPECT_EQ(repair->where.line, 16u);
   EXPECT_THAT(repair->where.file, ::testing::EndsWith("location_names.md"));
@@ -115,7 +118,8 @@ TEST(IncheonImport, LocationsStandInsideTheirRoomAndHomeDoorsOnTheOuterWall) {
   EXPECT_EQ(location(home, "coat rack").room, "bedroom");
   for (const auto& l : home.map.locations) {
     if (l.room.empty()) continue;
-    for (const auto& corner : l.footprint) EXPECT_TRUE(world::covers(room(home, l.room).outline, corner)) << l.id;
+    for (const auto& corner : l.footprint)
+      EXPECT_TRUE(world::covers(room(home, l.room).outline, corner)) << l.id;
   }
   for (const char* name : {"entrance", "exit"}) {
     const auto& door = location(home, name);
@@ -135,9 +139,11 @@ TEST(IncheonImport, DoorsLieOnTheWallTheirRoomsShare) {
   for (const auto& door : home.map.doors) {
     ASSERT_EQ(door.passage.size(), 2u);
     for (const auto& id : {door.room_a, door.room_b}) {
-      for (const auto& point : door.passage) EXPECT_LT(world::distance_to_boundary(room(home, id).outline, point), 1e-9);
+      for (const auto& point : door.passage)
+        EXPECT_LT(world::distance_to_boundary(room(home, id).outline, point), 1e-9);
     }
-    world::Point2 middle{(door.passage[0].x + door.passage[1].x) / 2, (door.passage[0].y + door.passage[1].y) / 2};
+    world::Point2 middle{(door.passage[0].x + door.passage[1].x) / 2,
+                         (door.passage[0].y + door.passage[1].y) / 2};
     EXPECT_EQ(home.grid.state_at(middle), world::CellState::free) << door.id;
   }
 }
@@ -192,8 +198,9 @@ TEST(IncheonImport, PeopleStandInRoomsOnFreeGroundWithLooks) {
 }
 
 TEST(IncheonImport, ImportingTwiceGivesTheSameWorld) {
-  auto again = import_robocup(load_arena_source(arenas / "incheon2026", arenas / "incheon2026/location_rooms.json"),
-                              default_knowledge(), default_property_table());
+  auto again =
+      import_robocup(load_arena_source(arenas / "incheon2026", arenas / "incheon2026/location_rooms.json"),
+                     default_knowledge(), default_property_table());
   EXPECT_EQ(again.map, incheon().map);
   EXPECT_EQ(again.grid, incheon().grid);
 }
@@ -224,6 +231,40 @@ TEST(OakridgeImport, TheSecondArenaImportsWithTheSameCode) {
   EXPECT_EQ(location(home, "bookcase").category, "bookshelf");
   // Stationery has no location of its own: its objects still lie on placeable furniture.
   for (const auto& o : home.map.objects) EXPECT_TRUE(location(home, o.placement.location).placeable) << o.id;
+}
+
+TEST(EindhovenImport, ThePublishedFilesImportWithWarningsOnly) {
+  auto home = import_robocup(
+      load_arena_source(arenas / "eindhoven2024", arenas / "eindhoven2024/location_rooms.json"),
+      default_knowledge(), default_property_table());
+  EXPECT_TRUE(errors_of(home).empty()) << describe(errors_of(home));
+  EXPECT_EQ(home.map.rooms.size(), 4u);
+  EXPECT_EQ(home.map.people.size(), 19u);
+  EXPECT_EQ(location(home, "tv table").name, "tv table");
+  EXPECT_EQ(location(home, "tv table").room, "living_room");
+  // The flaws of the files are among the notes, with file and line.
+  auto noted = [&](const char* code, const char* file, std::size_t line) {
+    return std::any_of(home.notes.begin(), home.notes.end(), [&](const Diagnostic& d) {
+      return d.code == code && d.where.file.find(file) != std::string::npos && d.where.line == line;
+    });
+  };
+  EXPECT_TRUE(noted("duplicate_name", "names.md", 23));
+  EXPECT_TRUE(noted("name_lowercased", "location_names.md", 10));
+  EXPECT_TRUE(noted("unknown_category", "location_names.md", 10));
+  // Gabriëlle keeps her name, and "Gabrielle" finds her too.
+  auto gabrielle = std::find_if(home.map.people.begin(), home.map.people.end(), [](const world::Person& p) {
+    return p.name ==
+           "Gabri\xc3\xabl"
+           "le";
+  });
+  ASSERT_NE(gabrielle, home.map.people.end());
+  EXPECT_THAT(gabrielle->synonyms, ::testing::Contains("Gabrielle"));
+  // Names without diacritics get no synonym.
+  for (const auto& person : home.map.people) {
+    if (person.name == "Robin") {
+      EXPECT_TRUE(person.synonyms.empty());
+    }
+  }
 }
 
 }  // namespace

@@ -5,9 +5,14 @@
 // (objects/objects.md, "# Class plural (singular)" sections), plus the JSON file that says which
 // room each location stands in. '_' in a name means a space ("hand_towel" is "hand towel").
 //
-// Every reader takes the text and the file name to report: malformed input throws
-// errand::LoadError with file, line and reason. Problems that can be repaired without guessing
-// (a missing '|' before a known category) are repaired and reported as warnings.
+// Every reader takes the text and the file name to report. The files are read as the organisers
+// publish them, flaws and all: each flaw that has one meaning is repaired and reported as a
+// warning with file and line, never a refusal. Placeholder and empty rows ("| 4 | - |") are
+// skipped; a name listed twice is kept once (location rows are merged); rooms, locations and
+// objects written with capitals are read in lower case ("TV table" is "tv table"); diacritics
+// stay as written ("Gabriëlle"); an unknown category is dropped; extra cells are ignored. Only
+// what is truly ambiguous or not a table at all throws errand::LoadError (file, line, reason):
+// text after "(p)" that names no category, a second table, a row without a header.
 
 #include <cstddef>
 #include <filesystem>
@@ -63,9 +68,13 @@ struct LocationTable {
   std::vector<Diagnostic> repairs;  // warnings with file and line
 };
 
-[[nodiscard]] std::vector<NamedRow> parse_names(std::string_view text, const std::string& file);
-[[nodiscard]] std::vector<NamedRow> parse_room_names(std::string_view text, const std::string& file);
-[[nodiscard]] std::vector<ObjectClass> parse_objects(std::string_view text, const std::string& file);
+// The warnings go to `warnings` when it is given.
+[[nodiscard]] std::vector<NamedRow> parse_names(std::string_view text, const std::string& file,
+                                                std::vector<Diagnostic>* warnings = nullptr);
+[[nodiscard]] std::vector<NamedRow> parse_room_names(std::string_view text, const std::string& file,
+                                                     std::vector<Diagnostic>* warnings = nullptr);
+[[nodiscard]] std::vector<ObjectClass> parse_objects(std::string_view text, const std::string& file,
+                                                     std::vector<Diagnostic>* warnings = nullptr);
 
 // `classes` are the object classes of the same arena: a row that lacks the '|' between the name
 // and the category ("| 13 | cooking table (p) cleaning supplies |") is repaired when the text
@@ -75,10 +84,16 @@ struct LocationTable {
 
 [[nodiscard]] std::vector<RoomPlacement> parse_location_rooms(std::string_view text, const std::string& file);
 
+// The name with the Latin letters' diacritics taken off ("Gabriëlle" -> "Gabrielle", "Müller"
+// -> "Muller", "ß" -> "ss"); other text as it is. errand keeps the name as written and adds this
+// as a synonym, so that people who speak or type it without the marks are understood.
+[[nodiscard]] std::string without_diacritics(std::string_view name);
+
 // The class a category as written in location_names.md refers to: its plural or singular name,
 // or a plural made by adding "s" or "es" to either ("foods" for the class "food"). Names are
 // compared with errand::same_name.
-[[nodiscard]] const ObjectClass* find_class(const std::vector<ObjectClass>& classes, std::string_view category);
+[[nodiscard]] const ObjectClass* find_class(const std::vector<ObjectClass>& classes,
+                                            std::string_view category);
 
 // Everything read from one arena folder.
 struct ArenaSource {
@@ -91,10 +106,12 @@ struct ArenaSource {
   std::string locations_file;                  // the paths as reported in errors
   std::string rooms_file;
   std::string objects_file;
+  std::vector<Diagnostic> warnings;  // every file's flaws, with file and line (locations.repairs too)
 };
 
 // Reads names/names.md, maps/room_names.md, maps/location_names.md and objects/objects.md under
-// `folder`, and `rooms_file` when given. Throws LoadError for a missing or malformed file.
+// `folder`, and `rooms_file` when given. Throws LoadError naming a missing file, and for a file
+// whose meaning is ambiguous.
 [[nodiscard]] ArenaSource load_arena_source(const std::filesystem::path& folder,
                                             const std::optional<std::filesystem::path>& rooms_file);
 
