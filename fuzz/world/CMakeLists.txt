@@ -6,3 +6,5 @@ errand_fuzzer(world_semantic SOURCE semantic_fuzzer.cpp DEPENDS errand::world
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/semantic RUNS 20000)
 errand_fuzzer(world_image SOURCE image_fuzzer.cpp DEPENDS errand::world
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/image RUNS 20000)
+errand_fuzzer(world_segmentation SOURCE segmentation_fuzzer.cpp DEPENDS errand::world
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/segmentation RUNS 20000)

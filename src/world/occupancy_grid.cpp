@@ -12,18 +12,24 @@ namespace errand::world {
 
 const char* to_string(MapMode mode) {
   switch (mode) {
-    case MapMode::trinary: return "trinary";
-    case MapMode::scale: return "scale";
-    case MapMode::raw: return "raw";
+    case MapMode::trinary:
+      return "trinary";
+    case MapMode::scale:
+      return "scale";
+    case MapMode::raw:
+      return "raw";
   }
   return "trinary";
 }
 
 const char* to_string(CellState state) {
   switch (state) {
-    case CellState::free: return "free";
-    case CellState::occupied: return "occupied";
-    case CellState::unknown: return "unknown";
+    case CellState::free:
+      return "free";
+    case CellState::occupied:
+      return "occupied";
+    case CellState::unknown:
+      return "unknown";
   }
   return "unknown";
 }
@@ -68,9 +74,15 @@ CellState OccupancyGrid::state(CellIndex cell) const {
 
 void OccupancyGrid::set_state(CellIndex cell, CellState state) {
   switch (state) {
-    case CellState::free: set_value(cell, free_cell); break;
-    case CellState::occupied: set_value(cell, occupied_cell); break;
-    case CellState::unknown: set_value(cell, unknown_cell); break;
+    case CellState::free:
+      set_value(cell, free_cell);
+      break;
+    case CellState::occupied:
+      set_value(cell, occupied_cell);
+      break;
+    case CellState::unknown:
+      set_value(cell, unknown_cell);
+      break;
   }
 }
 
@@ -143,8 +155,8 @@ class PgmHeader {
 
   // After maxval, P5 has exactly one white-space byte before the samples.
   void single_space() {
-    if (pos_ >= bytes_.size() || !(bytes_[pos_] == ' ' || bytes_[pos_] == '\t' || bytes_[pos_] == '\n' ||
-                                   bytes_[pos_] == '\r')) {
+    if (pos_ >= bytes_.size() ||
+        !(bytes_[pos_] == ' ' || bytes_[pos_] == '\t' || bytes_[pos_] == '\n' || bytes_[pos_] == '\r')) {
       fail("PGM header: expected white space after maxval");
     }
     ++pos_;
@@ -204,7 +216,8 @@ Image decode_pgm(std::string_view bytes, const std::string& file) {
 Image decode_image(std::string_view bytes, const std::string& file) {
   static constexpr std::string_view png_signature = "\x89PNG\r\n\x1a\n";
   if (bytes.substr(0, png_signature.size()) == png_signature) return decode_png(bytes, file);
-  if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '2' || bytes[1] == '5')) return decode_pgm(bytes, file);
+  if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '2' || bytes[1] == '5'))
+    return decode_pgm(bytes, file);
   throw LoadError({file, 0, 0}, "unsupported map image: errand reads PGM (P2, P5) and PNG");
 }
 
@@ -236,13 +249,18 @@ OccupancyGrid grid_from_image(const Image& image, const MapMetadata& metadata) {
       std::int8_t cell = unknown_cell;
       switch (metadata.mode) {
         case MapMode::trinary:
-          if (metadata.occupied_thresh < occupancy) cell = occupied_cell;
-          else if (occupancy < metadata.free_thresh) cell = free_cell;
+          if (metadata.occupied_thresh < occupancy)
+            cell = occupied_cell;
+          else if (occupancy < metadata.free_thresh)
+            cell = free_cell;
           break;
         case MapMode::scale:
-          if (alpha < max_value) cell = unknown_cell;
-          else if (metadata.occupied_thresh < occupancy) cell = occupied_cell;
-          else if (occupancy < metadata.free_thresh) cell = free_cell;
+          if (alpha < max_value)
+            cell = unknown_cell;
+          else if (metadata.occupied_thresh < occupancy)
+            cell = occupied_cell;
+          else if (occupancy < metadata.free_thresh)
+            cell = free_cell;
           else {
             double scaled = std::rint((occupancy - metadata.free_thresh) /
                                       (metadata.occupied_thresh - metadata.free_thresh) * 100.0);
@@ -272,7 +290,8 @@ MapMetadata parse_map_yaml(std::string_view text, const std::string& file) {
     MapMetadata metadata;
     metadata.image = fields.required_string("image");
     metadata.resolution = fields.required_number("resolution");
-    if (!(metadata.resolution > 0.0)) detail::fail(fields.get("resolution"), file, "'resolution' must be positive");
+    if (!(metadata.resolution > 0.0))
+      detail::fail(fields.get("resolution"), file, "'resolution' must be positive");
     YAML::Node origin = fields.required("origin");
     if (!origin.IsSequence() || origin.size() != 3) {
       detail::fail(origin, file, "'origin' must be a list of 3 numbers [x, y, yaw]");
@@ -284,20 +303,38 @@ MapMetadata parse_map_yaml(std::string_view text, const std::string& file) {
     YAML::Node negate = fields.required("negate");
     int negate_number = 0;
     bool negate_flag = false;
-    if (negate.IsScalar() && YAML::convert<int>::decode(negate, negate_number)) metadata.negate = negate_number != 0;
-    else if (negate.IsScalar() && YAML::convert<bool>::decode(negate, negate_flag)) metadata.negate = negate_flag;
-    else detail::fail(negate, file, "'negate' must be 0 or 1");
+    if (negate.IsScalar() && YAML::convert<int>::decode(negate, negate_number))
+      metadata.negate = negate_number != 0;
+    else if (negate.IsScalar() && YAML::convert<bool>::decode(negate, negate_flag))
+      metadata.negate = negate_flag;
+    else
+      detail::fail(negate, file, "'negate' must be 0 or 1");
     metadata.occupied_thresh = fields.required_number("occupied_thresh");
     metadata.free_thresh = fields.required_number("free_thresh");
     if (!(0.0 <= metadata.free_thresh && metadata.free_thresh < metadata.occupied_thresh &&
           metadata.occupied_thresh <= 1.0)) {
-      detail::fail(fields.get("free_thresh"), file, "thresholds need 0 <= free_thresh < occupied_thresh <= 1");
+      detail::fail(fields.get("free_thresh"), file,
+                   "thresholds need 0 <= free_thresh < occupied_thresh <= 1");
+    }
+    for (const char* key : {"width", "height"}) {
+      auto value = fields.optional_number(key);
+      if (!value) continue;
+      if (!(*value >= 1.0 && *value <= 1e9 && std::floor(*value) == *value)) {
+        detail::fail(fields.get(key), file, std::string("'") + key + "' must be a whole number of pixels");
+      }
+      (std::string_view(key) == "width" ? metadata.width : metadata.height) =
+          static_cast<std::size_t>(*value);
+      metadata.size_line = detail::where(fields.get(key), file).line;
     }
     std::string mode = fields.string("mode", "trinary");
-    if (mode == "trinary") metadata.mode = MapMode::trinary;
-    else if (mode == "scale") metadata.mode = MapMode::scale;
-    else if (mode == "raw") metadata.mode = MapMode::raw;
-    else detail::fail(fields.get("mode"), file, "'mode' must be trinary, scale or raw, not '" + mode + "'");
+    if (mode == "trinary")
+      metadata.mode = MapMode::trinary;
+    else if (mode == "scale")
+      metadata.mode = MapMode::scale;
+    else if (mode == "raw")
+      metadata.mode = MapMode::raw;
+    else
+      detail::fail(fields.get("mode"), file, "'mode' must be trinary, scale or raw, not '" + mode + "'");
     return metadata;
   } catch (const YAML::Exception& error) {
     throw LoadError(detail::where(error.mark, file), error.msg);
@@ -312,8 +349,10 @@ std::string to_map_yaml(const MapMetadata& metadata) {
   bool plain = !(metadata.image.empty() || metadata.image == "~" || metadata.image == "null" ||
                  metadata.image == "Null" || metadata.image == "NULL");
   out << YAML::Key << "image" << YAML::Value;
-  if (plain) out << metadata.image;
-  else out << YAML::DoubleQuoted << metadata.image;
+  if (plain)
+    out << metadata.image;
+  else
+    out << YAML::DoubleQuoted << metadata.image;
   out << YAML::Key << "mode" << YAML::Value << to_string(metadata.mode);
   out << YAML::Key << "resolution" << YAML::Value << metadata.resolution;
   out << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginSeq << metadata.origin.x
@@ -329,7 +368,25 @@ OccupancyGrid load_map(const std::filesystem::path& yaml_file, MapMetadata& meta
   metadata = parse_map_yaml(read_file(yaml_file), yaml_file.string());
   std::filesystem::path image_path = metadata.image;
   if (image_path.is_relative()) image_path = yaml_file.parent_path() / image_path;
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(image_path, error)) {
+    std::string why = std::filesystem::exists(image_path, error) ? "is not a file" : "does not exist";
+    std::string relative = std::filesystem::path(metadata.image).is_relative()
+                               ? " (a relative image path is read from the folder of " +
+                                     yaml_file.filename().string() + ", as map_server does)"
+                               : "";
+    throw LoadError({yaml_file.string(), 0, 0},
+                    "the map image " + image_path.string() + " " + why + relative);
+  }
   Image image = decode_image(read_file(image_path), image_path.string());
+  if ((metadata.width && *metadata.width != image.width) ||
+      (metadata.height && *metadata.height != image.height)) {
+    throw LoadError({yaml_file.string(), metadata.size_line, 0},
+                    "the image " + image_path.string() + " is " + std::to_string(image.width) + " x " +
+                        std::to_string(image.height) + " pixels, but the yaml says " +
+                        (metadata.width ? std::to_string(*metadata.width) : std::string("?")) + " x " +
+                        (metadata.height ? std::to_string(*metadata.height) : std::string("?")));
+  }
   return grid_from_image(image, metadata);
 }
 
@@ -375,8 +432,10 @@ std::string encode_map_image(const OccupancyGrid& grid, MapMode mode) {
       switch (mode) {
         case MapMode::trinary: {
           unsigned char gray = 205;
-          if (0 <= cell && cell <= free_limit) gray = 254;
-          else if (occupied_limit <= cell && cell <= 100) gray = 0;
+          if (0 <= cell && cell <= free_limit)
+            gray = 254;
+          else if (occupied_limit <= cell && cell <= 100)
+            gray = 0;
           pixels[at] = gray;
           break;
         }
@@ -397,8 +456,10 @@ std::string encode_map_image(const OccupancyGrid& grid, MapMode mode) {
   return pgm(width, height, pixels);
 }
 
-void save_map(const OccupancyGrid& grid, const std::filesystem::path& yaml_file, const MapSaveOptions& options) {
-  if (grid.empty()) throw std::invalid_argument("cannot save an empty occupancy grid as " + yaml_file.string());
+void save_map(const OccupancyGrid& grid, const std::filesystem::path& yaml_file,
+              const MapSaveOptions& options) {
+  if (grid.empty())
+    throw std::invalid_argument("cannot save an empty occupancy grid as " + yaml_file.string());
   MapMetadata metadata;
   metadata.image = options.image_name.empty()
                        ? yaml_file.stem().string() + (options.mode == MapMode::scale ? ".png" : ".pgm")

@@ -415,7 +415,9 @@ Point2 corner_point(const OccupancyGrid& grid, double gx, double gy) {
   double s = std::sin(grid.origin().yaw);
   double x = gx * grid.resolution();
   double y = gy * grid.resolution();
-  return {grid.origin().x + c * x - s * y, grid.origin().y + s * x + c * y};
+  // Rounded to a micrometre, so that semantic.yaml reads 4.65, not 4.6500000000000021.
+  auto tidy = [](double v) { return std::round(v * 1e6) / 1e6; };
+  return {tidy(grid.origin().x + c * x - s * y), tidy(grid.origin().y + s * x + c * y)};
 }
 
 std::string area_text(double square_metres) {

@@ -25,13 +25,18 @@ enum class MapMode { trinary, scale, raw };
 
 // The contents of a Nav2 map.yaml.
 struct MapMetadata {
-  std::string image{};  // as written in the file: relative to the yaml file's folder, or absolute
+  std::string image{};       // as written in the file: relative to the yaml file's folder, or absolute
   double resolution = 0.05;  // metres per cell
-  Pose2D origin{};             // pose of the lower-left cell's corner in the map frame
+  Pose2D origin{};           // pose of the lower-left cell's corner in the map frame
   bool negate = false;
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;  // ROS 1 map_saver's value: 205 (unknown) stays unknown
   MapMode mode = MapMode::trinary;
+  // Not part of Nav2's format, but written by some tools beside it: the image's size in pixels.
+  // When given, the image must have this size.
+  std::optional<std::size_t> width{};
+  std::optional<std::size_t> height{};
+  std::size_t size_line = 0;  // the line of width or height in the file, for errors
 };
 
 enum class CellState { free, occupied, unknown };
@@ -105,7 +110,7 @@ struct Image {
   std::size_t width = 0;
   std::size_t height = 0;
   int channels = 1;
-  unsigned max_value = 255;  // largest sample value: 255, 65535, or a PGM's maxval
+  unsigned max_value = 255;              // largest sample value: 255, 65535, or a PGM's maxval
   std::vector<std::uint16_t> samples{};  // width * height * channels, row-major from the top
 };
 
@@ -122,7 +127,9 @@ struct Image {
 // Turns image pixels into cells as nav2_map_server's loadMapFromFile does.
 [[nodiscard]] OccupancyGrid grid_from_image(const Image& image, const MapMetadata& metadata);
 
-// Loads map.yaml and its image (path relative to the yaml file's folder).
+// Loads map.yaml and its image. As map_server does, a relative image path is read from the yaml
+// file's folder; an image that does not exist, cannot be decoded or has another size than the
+// yaml's width and height throws a LoadError naming it.
 [[nodiscard]] OccupancyGrid load_map(const std::filesystem::path& yaml_file);
 // Loads map.yaml and also returns its metadata.
 [[nodiscard]] OccupancyGrid load_map(const std::filesystem::path& yaml_file, MapMetadata& metadata);
