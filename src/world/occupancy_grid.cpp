@@ -324,7 +324,7 @@ MapMetadata parse_map_yaml(std::string_view text, const std::string& file) {
       }
       (std::string_view(key) == "width" ? metadata.width : metadata.height) =
           static_cast<std::size_t>(*value);
-      metadata.size_line = detail::where(fields.get(key), file).line;
+      if (metadata.size_line == 0) metadata.size_line = detail::where(fields.get(key), file).line;
     }
     std::string mode = fields.string("mode", "trinary");
     if (mode == "trinary")
