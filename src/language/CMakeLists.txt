@@ -5,6 +5,7 @@ set(language_sources
   src/lexicon.cpp
   src/parser.cpp
   src/json.cpp
+  src/generator.cpp
   src/world_vocabulary_files.cpp)
 set(language_dependencies errand::common yaml-cpp nlohmann_json::nlohmann_json)
 # vocabulary_from_world needs the world and knowledge modules; it is built once they exist.
@@ -24,5 +25,9 @@ target_link_libraries(errand_map_corpus PRIVATE errand::language)
 
 file(GLOB language_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
 if(language_test_sources)
-  errand_tests(language SOURCES ${language_test_sources} DEPENDS errand::language)
+  # The generator's tests parse back commands of a procedural home (errand::arena).
+  if(NOT TARGET errand_arena)
+    list(FILTER language_test_sources EXCLUDE REGEX "generator_test.cpp$")
+  endif()
+  errand_tests(language SOURCES ${language_test_sources} DEPENDS errand::language $<TARGET_NAME_IF_EXISTS:errand_arena>)
 endif()
