@@ -6,7 +6,7 @@ if(TARGET errand_language)
   list(APPEND planner_dependencies errand::language)
 endif()
 errand_module(planner
-  SOURCES config.cpp describe.cpp events.cpp frame_json.cpp plan_builder.cpp report.cpp task_planner.cpp world_map_view.cpp
+  SOURCES config.cpp describe.cpp events.cpp frame_json.cpp interleave.cpp plan_builder.cpp report.cpp task_planner.cpp world_map_view.cpp
   DEPENDS ${planner_dependencies})
 if(NOT TARGET errand_language)
   # The frames are plain data in a header; the parser library may not be built yet.

@@ -1,0 +1,55 @@
+#pragma once
+// Interleaving several commands given at once (the GPSR test's "consecutively"): one schedule
+// for all of them, a scheduling step before the plan is built. It keeps each command's own order
+// and what depends on what (an object is held from its grab until its delivery; a person the
+// robot found stays with the steps about "them"), the robot has one hand, and while it carries an
+// object for one command it may do another command's steps that need no hand on the way. It
+// chooses an interleaved order only when, on the planner's map, it saves travel against doing the
+// commands one after another; otherwise the schedule is the commands in the order given.
+//
+//   auto schedule = interleave(commands, map, "living room");
+//   auto frames = scheduled_frames(schedule, commands);  // one frame list for TaskPlanner::start
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "errand/language/frame.hpp"
+#include "errand/planner/map_view.hpp"
+
+namespace errand::planner {
+
+struct InterleaveOptions {
+  // Orders are searched exhaustively up to this many movable blocks in all (three GPSR commands
+  // have at most 6); beyond it the commands run in the order given.
+  std::size_t max_blocks = 12;
+};
+
+struct ScheduledFrame {
+  std::size_t command = 0;  // index into the commands given
+  std::size_t frame = 0;    // index into that command's frames
+};
+
+struct Schedule {
+  std::vector<ScheduledFrame> order;
+  bool interleaved = false;   // the order mixes commands (it is not their plain concatenation)
+  double estimated_cost = 0;  // room-to-room travel on the map, in room hops (nearest-first rank)
+  double one_after_another_cost = 0;
+  std::string why;  // why it interleaved or not, for the report and the studio
+};
+
+// Builds the schedule; `operator_room` is where "me" is and where the robot returns at the end.
+[[nodiscard]] Schedule interleave(const std::vector<std::vector<language::Frame>>& commands,
+                                  const MapView& map, const std::string& operator_room,
+                                  const InterleaveOptions& options = {});
+
+// The frames of all commands in the schedule's order.
+[[nodiscard]] std::vector<language::Frame> scheduled_frames(
+    const Schedule& schedule, const std::vector<std::vector<language::Frame>>& commands);
+
+// "1.1 grab (command 1), 2.1 find_person (command 2), 1.2 deliver (command 1)": the order as the
+// report and the studio show it.
+[[nodiscard]] std::string describe_order(const Schedule& schedule,
+                                         const std::vector<std::vector<language::Frame>>& commands);
+
+}  // namespace errand::planner

@@ -1,0 +1,132 @@
+// Interleaving several commands: it keeps each command's order, never carries two things, takes
+// the way that saves travel, and says no when nothing is saved.
+#include "errand/planner/interleave.hpp"
+
+#include <gtest/gtest.h>
+
+#include "fake_robot.hpp"
+
+namespace errand::planner::testing {
+namespace {
+
+using language::Frame;
+using language::PersonRef;
+
+Frame grab(std::string object, std::string from) {
+  return Frame{.task = "grab", .object = object, .from = from};
+}
+Frame deliver_to_me(std::string object) {
+  return Frame{.task = "deliver", .object = object, .to_person = PersonRef{.me = true}};
+}
+Frame find_person(std::string name, std::string at) {
+  return Frame{.task = "find_person", .person = PersonRef{.name = name, .at = at}};
+}
+Frame talk(std::string topic) { return Frame{.task = "talk", .topic = topic}; }
+
+// True when every command's frames come in their own order and each frame exactly once.
+bool keeps_each_order(const Schedule& schedule, const std::vector<std::vector<Frame>>& commands) {
+  std::vector<std::size_t> next(commands.size(), 0);
+  for (const auto& step : schedule.order) {
+    if (step.frame != next[step.command]) return false;
+    ++next[step.command];
+  }
+  for (std::size_t c = 0; c < commands.size(); ++c)
+    if (next[c] != commands[c].size()) return false;
+  return true;
+}
+
+// True when no second object is picked up before the first is put down.
+bool one_hand(const std::vector<Frame>& frames) {
+  bool holding = false;
+  for (const auto& frame : frames) {
+    if (frame.task == "grab") {
+      if (holding) return false;
+      holding = true;
+    }
+    if (frame.task == "deliver" || frame.task == "place") holding = false;
+  }
+  return true;
+}
+
+TEST(Interleave, DoesWhatIsOnTheWayWhileCarrying) {
+  FakeMap map;
+  // The operator is in the living room; the cola and Robin are in the kitchen.
+  std::vector<std::vector<Frame>> commands{{grab("cola", "cabinet"), deliver_to_me("cola")},
+                                           {find_person("robin", "kitchen"), talk("time")}};
+  auto schedule = interleave(commands, map, "living room");
+  EXPECT_TRUE(schedule.interleaved) << schedule.why;
+  EXPECT_LT(schedule.estimated_cost, schedule.one_after_another_cost);
+  EXPECT_TRUE(keeps_each_order(schedule, commands));
+  auto frames = scheduled_frames(schedule, commands);
+  ASSERT_EQ(frames.size(), 4u);
+  EXPECT_EQ(frames[0].task, "grab");
+  EXPECT_EQ(frames[1].task, "find_person");
+  EXPECT_EQ(frames[2].task, "talk");
+  EXPECT_EQ(frames[3].task, "deliver") << "the cola is delivered only afterwards";
+  EXPECT_EQ(describe_order(schedule, commands), "1.1 grab, 2.1 find_person, 2.2 talk, 1.2 deliver");
+}
+
+TEST(Interleave, NeverCarriesTwoThings) {
+  FakeMap map;
+  std::vector<std::vector<Frame>> commands{{grab("cola", "cabinet"), deliver_to_me("cola")},
+                                           {grab("plate", "bed"), deliver_to_me("plate")},
+                                           {find_person("robin", "bedroom"), talk("time")}};
+  auto schedule = interleave(commands, map, "living room");
+  EXPECT_TRUE(keeps_each_order(schedule, commands));
+  EXPECT_TRUE(one_hand(scheduled_frames(schedule, commands)));
+}
+
+TEST(Interleave, SaysNoWhenNothingIsSaved) {
+  FakeMap map;
+  // Everything happens in the operator's room: no order saves travel.
+  std::vector<std::vector<Frame>> commands{{grab("plate", "tv stand"), deliver_to_me("plate")},
+                                           {find_person("jane", "sofa"), talk("time")}};
+  auto schedule = interleave(commands, map, "living room");
+  EXPECT_FALSE(schedule.interleaved);
+  EXPECT_EQ(schedule.why, "no interleaved order saves travel");
+  EXPECT_EQ(describe_order(schedule, commands), "1.1 grab, 1.2 deliver, 2.1 find_person, 2.2 talk")
+      << "the commands in the order given";
+}
+
+TEST(Interleave, SaysNoWhenAlreadyInTheBestOrder) {
+  FakeMap map;
+  // Robin's command first, then the fetch: interleaving would not shorten the way.
+  std::vector<std::vector<Frame>> commands{{find_person("robin", "bedroom"), talk("time")},
+                                           {find_person("jane", "sofa"), talk("date")}};
+  auto schedule = interleave(commands, map, "living room");
+  EXPECT_FALSE(schedule.interleaved) << "person commands stay whole: " << describe_order(schedule, commands);
+}
+
+TEST(Interleave, OneCommandIsNotInterleaved) {
+  FakeMap map;
+  std::vector<std::vector<Frame>> commands{{grab("cola", "cabinet"), deliver_to_me("cola")}};
+  auto schedule = interleave(commands, map, "living room");
+  EXPECT_FALSE(schedule.interleaved);
+  EXPECT_EQ(schedule.order.size(), 2u);
+}
+
+TEST(Interleave, TooManyStepsRunInTheOrderGiven) {
+  FakeMap map;
+  std::vector<std::vector<Frame>> commands{{grab("cola", "cabinet"), deliver_to_me("cola")},
+                                           {find_person("robin", "bedroom"), talk("time")}};
+  InterleaveOptions options;
+  options.max_blocks = 2;
+  auto schedule = interleave(commands, map, "living room", options);
+  EXPECT_FALSE(schedule.interleaved);
+  EXPECT_TRUE(keeps_each_order(schedule, commands));
+}
+
+TEST(Interleave, ThePersonFoundStaysWithWhatIsDoneWithThem) {
+  FakeMap map;
+  std::vector<std::vector<Frame>> commands{{find_person("robin", "bedroom"), talk("time")},
+                                           {grab("cola", "cabinet"), deliver_to_me("cola")}};
+  auto schedule = interleave(commands, map, "living room");
+  auto frames = scheduled_frames(schedule, commands);
+  for (std::size_t i = 0; i + 1 < frames.size(); ++i)
+    if (frames[i].task == "find_person") {
+      EXPECT_EQ(frames[i + 1].task, "talk");
+    }
+}
+
+}  // namespace
+}  // namespace errand::planner::testing
