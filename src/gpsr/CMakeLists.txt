@@ -1,6 +1,8 @@
 # errand_gpsr: the RoboCup@Home GPSR test on the simulated robot (`errand eval gpsr`): the 2026
 # score sheet (pure logic) and the run of a whole test.
-errand_module(gpsr SOURCES score_sheet.cpp DEPENDS errand::common)
+errand_module(gpsr SOURCES score_sheet.cpp gpsr_test.cpp
+  DEPENDS errand::simulation errand::planner errand::sim errand::language errand::world errand::knowledge errand::common
+          nlohmann_json::nlohmann_json)
 
 file(GLOB gpsr_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
 if(gpsr_test_sources)
