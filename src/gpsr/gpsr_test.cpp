@@ -152,7 +152,23 @@ TestResult run_gpsr_test(const world::World& map, std::shared_ptr<const knowledg
   TestResult test;
   test.delivery = options.delivery;
   const double radius = 0.3;
-  auto point = instruction_place(map, options.instruction_point, seed, radius);
+
+  // 0. The referee sets the arena up for all three commands before the test.
+  std::vector<Frame> expected;
+  std::vector<std::size_t> expected_offset;
+  for (const auto* command : commands) {
+    expected_offset.push_back(expected.size());
+    expected.insert(expected.end(), command->expected.begin(), command->expected.end());
+  }
+  auto scenario = judge.set_up(expected, seed);
+  Place point;
+  if (options.instruction_point.empty() && scenario->start_pose) {
+    auto room = map.room_at(scenario->start_pose->position());
+    point = {room != nullptr ? (room->name.empty() ? room->id : room->name) : std::string("start"),
+             *scenario->start_pose};
+  } else {
+    point = instruction_place(map, options.instruction_point, seed, radius);
+  }
   test.instruction_point = point.name;
 
   // 1. The door opens; the robot drives from the entrance to the instruction point.
@@ -199,9 +215,9 @@ TestResult run_gpsr_test(const world::World& map, std::shared_ptr<const knowledg
     }
     if (!result.acted_on.empty()) {
       std::string why;
-      auto expected = frames_json(command.expected);
+      auto meant = frames_json(command.expected);
       auto got = frames_json(result.acted_on);
-      result.outcome.understood = language::json_matches(expected, got, &why);
+      result.outcome.understood = language::json_matches(meant, got, &why);
       if (!result.outcome.understood)
         result.outcome.why_not_understood = "understood otherwise: " + why;
       else
@@ -214,20 +230,12 @@ TestResult run_gpsr_test(const world::World& map, std::shared_ptr<const knowledg
     test.commands.push_back(std::move(result));
   }
 
-  // 3. The referee sets the world up for every command the robot acts on.
+  // 3. The robot carries out what it understood and returns to the instruction point.
   std::vector<std::size_t> acting;  // indexes of commands with frames to run
-  std::vector<Frame> expected;
-  std::vector<std::size_t> expected_offset;
-  for (std::size_t i = 0; i < test.commands.size(); ++i) {
-    if (test.commands[i].acted_on.empty()) continue;
-    acting.push_back(i);
-    expected_offset.push_back(expected.size());
-    const auto& frames = test.commands[i].command->expected;
-    expected.insert(expected.end(), frames.begin(), frames.end());
-  }
+  for (std::size_t i = 0; i < test.commands.size(); ++i)
+    if (!test.commands[i].acted_on.empty()) acting.push_back(i);
   double time_left = options.rules.time_limit - test.entry_time - test.listening_time;
   if (!acting.empty()) {
-    auto scenario = judge.set_up(expected, seed);
     if (!scenario->problem.empty()) {
       test.problem = "the referee could not set the world up: " + scenario->problem;
     } else {
@@ -272,18 +280,22 @@ TestResult run_gpsr_test(const world::World& map, std::shared_ptr<const knowledg
       auto result = run(frames, time_left);
       test.run_time = result.sim_time;
       test.time_ran_out = result.time_limit_reached;
+      // Judged from what was meant: a command not understood is judged too, and scores nothing.
       auto checks = judge.judge(*scenario, expected, frames, result);
-      for (std::size_t a = 0; a < acting.size(); ++a) {
-        auto& command = test.commands[acting[a]];
-        std::size_t total = command.command->expected.size(), done = 0;
+      for (auto a : acting) {
+        auto& command = test.commands[a];
+        std::size_t total = 0, done = 0;
         std::string failure;
-        for (std::size_t f = 0; f < total; ++f) {
+        for (std::size_t f = 0; f < command.command->expected.size(); ++f) {
           std::size_t at = expected_offset[a] + f;
+          if (at < checks.size() && !checks[at].checked) continue;
+          ++total;
           bool ok = at < checks.size() && checks[at].done;
           done += ok ? 1 : 0;
           if (!ok && failure.empty()) failure = at < checks.size() ? checks[at].failure : "not checked";
         }
         command.frames_done = done;
+        command.frames_checked = total;
         command.outcome.share_solved =
             total == 0 ? 0.0 : static_cast<double>(done) / static_cast<double>(total);
         command.outcome.why_not_solved = failure;
@@ -332,7 +344,7 @@ Json to_json(const TestResult& result) {
                         {"understood", command.outcome.understood},
                         {"rephrasings", command.outcome.rephrasings},
                         {"frames_done", command.frames_done},
-                        {"frames_total", command.command->expected.size()},
+                        {"frames_total", command.frames_checked},
                         {"ran_out_of_time", command.ran_out_of_time},
                         {"why", command.outcome.understood ? command.outcome.why_not_solved
                                                            : command.outcome.why_not_understood}});

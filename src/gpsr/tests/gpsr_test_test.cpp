@@ -41,7 +41,7 @@ class ReportJudge final : public Judge {
   std::vector<FrameCheck> judge(const Scenario&, const std::vector<language::Frame>& expected,
                                 const std::vector<language::Frame>&,
                                 const simulation::SimulationResult& result) override {
-    std::vector<FrameCheck> checks(expected.size(), FrameCheck{false, "not reported done"});
+    std::vector<FrameCheck> checks(expected.size(), FrameCheck{false, true, "not reported done"});
     judged_with = expected.size();
     if (everything_done)
       for (auto& check : checks) check.done = true;
@@ -118,7 +118,7 @@ TEST(GpsrTest, NotUnderstoodScoresZeroForThatCommandAndTheTestGoesOn) {
   EXPECT_FALSE(result.commands[0].outcome.understood);
   EXPECT_EQ(result.commands[0].outcome.share_solved, 0.0);
   EXPECT_FALSE(result.commands[0].outcome.why_not_understood.empty());
-  EXPECT_EQ(judge.set_up_with, 2u) << "only the commands the robot acts on are set up";
+  EXPECT_EQ(judge.set_up_with, 4u) << "the arena is set up for every command, understood or not";
   EXPECT_TRUE(result.commands[1].outcome.understood);
   EXPECT_EQ(result.sheet.items.back().points, 0) << "no bonus with a command not done";
 }

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,17 +76,21 @@ struct Scenario {
   world::World truth;
   std::vector<std::string> heard;  // what people say when the robot listens (answers)
   std::string problem;             // non-empty: the world could not be set up, and why
+  // Where the referee has the operator wait (the instruction point when none is announced).
+  std::optional<world::Pose2D> start_pose;
 };
 
 struct FrameCheck {
   bool done = false;
+  bool checked = true;  // false: nothing could be checked for this frame (left out of the share)
   std::string failure;  // why not, when not done
 };
 
 class Judge {
  public:
   virtual ~Judge() = default;
-  // Sets the world up for the expected frames (all of a test's commands, one after another).
+  // Sets the world up for the expected frames of all of a test's commands, one after another
+  // (the arena is set up for every command, whatever the robot will understand).
   virtual std::unique_ptr<Scenario> set_up(const std::vector<language::Frame>& expected,
                                            std::uint64_t seed) = 0;
   // One check per expected frame.
@@ -98,7 +103,7 @@ class Judge {
 struct GpsrOptions {
   Delivery delivery = Delivery::consecutive;  // how the robot asks for its commands
   bool interleave = true;                     // let the planner interleave consecutive commands
-  std::string instruction_point;              // a room or location; "" picks one per test
+  std::string instruction_point;              // a room or location; "" lets the referee pick one per test
   ScoreRules rules;
   sim::SimOptions sim;
   planner::PlannerConfig planner;
@@ -114,6 +119,7 @@ struct CommandResult {
   std::vector<language::Frame> acted_on;
   CommandOutcome outcome;
   std::size_t frames_done = 0;
+  std::size_t frames_checked = 0;  // the expected frames the referee could check
   bool ran_out_of_time = false;
 };
 
