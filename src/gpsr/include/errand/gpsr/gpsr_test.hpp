@@ -111,6 +111,9 @@ struct GpsrOptions {
   double plan_seconds = 4.0;      // showing the plan
   double door_seconds = 2.0;      // the door opening before the robot may move
   bool custom_operator = false;
+  // Also run the same commands one by one on the same world when the robot did not interleave
+  // (for the time saved; the bonus needs it only when it did).
+  bool measure_one_by_one = false;
 };
 
 struct CommandResult {

@@ -51,7 +51,7 @@ struct GeneratedCommand {
 struct GeneratorOptions {
   // The first phrases of each word list of the language file a command may use (verbs,
   // prepositions, ...); 0: all. The language file lists the usual words first.
-  std::size_t phrases_per_list = 4;
+  std::size_t phrases_per_list = 2;
   // Command kinds to generate ("goToLoc", ...); empty: every kind.
   std::set<std::string> kinds;
   std::string id_prefix = "gen";
