@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <functional>
 #include <stdexcept>
 
 #include "errand/common/data_dir.hpp"
@@ -562,6 +563,27 @@ CommandGenerator::CommandGenerator(const Vocabulary& vocabulary, const LanguageF
                 "spoken." + name + " '" + alternative.shape + "' has no meaning in the frames file");
     }
   }
+
+  // The GPSR shapes nest a few levels deep; a rule that refers to itself would never end.
+  std::map<std::string, int> state;  // 1: being visited, 2: done
+  std::function<void(const std::string&)> visit = [&](const std::string& name) {
+    auto rule = impl.rules.find(name);
+    if (rule == impl.rules.end() || state[name] == 2) return;
+    if (state[name] == 1)
+      throw LoadError({impl.meanings.file.string(), 0, 0},
+                      "spoken rule '" + name + "' refers to itself: commands would never end");
+    state[name] = 1;
+    for (const auto& alternative : rule->second.alternatives) {
+      std::vector<Item> flat = alternative.items;
+      for (std::size_t i = 0; i < flat.size(); ++i) {
+        auto inner = flat[i].inner;
+        flat.insert(flat.end(), inner.begin(), inner.end());
+        if (flat[i].kind == Item::Kind::reference) visit(flat[i].text);
+      }
+    }
+    state[name] = 2;
+  };
+  for (const auto& [name, _] : impl.rules) visit(name);
 
   impl.prune();
   std::set<std::string> known_kinds;

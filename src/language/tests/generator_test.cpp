@@ -200,3 +200,26 @@ TEST(ShapeMeanings, AWrongMeaningIsCaughtByTheParseBack) {
 
 }  // namespace
 }  // namespace errand::language::testing
+
+namespace errand::language::testing {
+namespace {
+
+TEST(Generator, RefusesSpokenRulesThatReferToThemselves) {
+  auto language = english();
+  language.spoken["there_next"].push_back("{v_find} {a} {thing} and {there_next}");
+  auto frames_file = meanings();
+  ShapeMeaning endless;
+  endless.frames =
+      nlohmann::ordered_json::parse(R"([{"task": "find_object", "<<": "{thing}"}, "{there_next}"])");
+  frames_file.rules["there_next"]["{v_find} {a} {thing} and {there_next}"] = endless;
+  try {
+    CommandGenerator generator(vocabulary_for_world(source_dir() / "data" / "worlds" / "incheon2026"),
+                               language, frames_file);
+    FAIL() << "a rule that refers to itself must be refused";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("refers to itself"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace errand::language::testing

@@ -1,0 +1,2 @@
+a:
+  pick_by_next_word: vowel

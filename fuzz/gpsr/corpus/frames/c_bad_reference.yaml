@@ -1,0 +1,2 @@
+command:
+  "{v_navigate} to the {place} then {there_next}": {type: x, frames: [{task: navigate, to: "{nowhere}"}]}
