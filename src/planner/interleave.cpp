@@ -27,12 +27,35 @@ struct Block {
   bool puts_down = false;           // starts with the object held by the block before
   bool needs_hand = false;
   std::string entry_room, exit_room;  // empty: wherever the robot is
+  std::string entry_place, exit_place;
 };
 
 class Rooms {
  public:
-  Rooms(const MapView& map, std::string operator_room)
-      : map_(map), operator_room_(std::move(operator_room)) {}
+  Rooms(const MapView& map, std::string operator_room, PlaceDistance places)
+      : map_(map), operator_room_(std::move(operator_room)), places_(std::move(places)) {}
+
+  // The place a frame takes the robot to ("me" for the operator), or "" when it stays.
+  static std::string place_of(const Frame& frame) {
+    for (const auto* place : {&frame.to, &frame.on, &frame.from, &frame.at})
+      if (!place->empty()) return *place;
+    if (frame.to_person) {
+      if (frame.to_person->me) return "me";
+      if (!frame.to_person->at.empty()) return frame.to_person->at;
+    }
+    if (frame.person && !frame.person->at.empty()) return frame.person->at;
+    return {};
+  }
+
+  // Travel between the places of two blocks' ends: the distance function's when it knows,
+  // else room ranks.
+  double between(const std::string& from_place, const std::string& from_room, const std::string& to_place,
+                 const std::string& to_room) const {
+    if (places_ && !from_place.empty() && !to_place.empty()) {
+      if (auto d = places_(from_place, to_place)) return *d;
+    }
+    return distance(from_room, to_room);
+  }
 
   // The room a frame takes the robot to, or "" when it stays where it is.
   std::string of(const Frame& frame) const {
@@ -71,6 +94,7 @@ class Rooms {
  private:
   const MapView& map_;
   std::string operator_room_;
+  PlaceDistance places_;
   mutable std::map<std::string, std::map<std::string, double>> ranks_;
 };
 
@@ -92,8 +116,12 @@ std::vector<std::vector<Block>> split(const std::vector<std::vector<Frame>>& com
         block.needs_hand = block.needs_hand || uses_hand(frames[f]);
         auto room = rooms.of(frames[f]);
         if (room.empty()) continue;
-        if (block.entry_room.empty()) block.entry_room = room;
+        if (block.entry_room.empty()) {
+          block.entry_room = room;
+          block.entry_place = Rooms::place_of(frames[f]);
+        }
         block.exit_room = room;
+        block.exit_place = Rooms::place_of(frames[f]);
       }
       blocks[c].push_back(block);
       start = i + 1;
@@ -125,12 +153,13 @@ struct Search {
 
   // Tries every order that keeps each command's blocks in order and never picks up a second
   // object (or puts one down for another command) while one is held.
-  void run(double cost, const std::string& room, std::optional<std::size_t> holding) {
+  void run(double cost, const std::string& room, const std::string& place,
+           std::optional<std::size_t> holding) {
     if (cost > best_cost) return;
     if (current.size() == total) {
       // Of orders that travel as little, one that interleaves is preferred: it is what the
       // test rewards, at no cost in time.
-      double finished = cost + rooms.distance(room, rooms.operator_room());
+      double finished = cost + rooms.between(place, room, "me", rooms.operator_room());
       bool is_mixed = mixed(current);
       if (finished < best_cost || (finished == best_cost && is_mixed && !best_mixed)) {
         best_cost = finished;
@@ -147,13 +176,12 @@ struct Search {
       std::optional<std::size_t> after = holding;
       if (block.puts_down) after.reset();
       if (block.picks_up) after = c;
-      double step =
-          rooms.distance(room, block.entry_room) + rooms.distance(block.entry_room, block.exit_room);
-      const std::string& exit =
-          block.exit_room.empty() ? (block.entry_room.empty() ? room : block.entry_room) : block.exit_room;
+      double step = rooms.between(place, room, block.entry_place, block.entry_room) +
+                    rooms.between(block.entry_place, block.entry_room, block.exit_place, block.exit_room);
+      bool moves = !block.exit_room.empty();
       ++next[c];
       current.push_back(&block);
-      run(cost + step, exit, after);
+      run(cost + step, moves ? block.exit_room : room, moves ? block.exit_place : place, after);
       current.pop_back();
       --next[c];
     }
@@ -162,22 +190,23 @@ struct Search {
 
 double cost_of(const std::vector<const Block*>& order, const Rooms& rooms) {
   double cost = 0;
-  std::string room = rooms.operator_room();
+  std::string room = rooms.operator_room(), place = "me";
   for (const auto* block : order) {
-    cost += rooms.distance(room, block->entry_room) + rooms.distance(block->entry_room, block->exit_room);
-    if (!block->exit_room.empty())
+    cost += rooms.between(place, room, block->entry_place, block->entry_room) +
+            rooms.between(block->entry_place, block->entry_room, block->exit_place, block->exit_room);
+    if (!block->exit_room.empty()) {
       room = block->exit_room;
-    else if (!block->entry_room.empty())
-      room = block->entry_room;
+      place = block->exit_place;
+    }
   }
-  return cost + rooms.distance(room, rooms.operator_room());
+  return cost + rooms.between(place, room, "me", rooms.operator_room());
 }
 
 }  // namespace
 
 Schedule interleave(const std::vector<std::vector<Frame>>& commands, const MapView& map,
                     const std::string& operator_room, const InterleaveOptions& options) {
-  Rooms rooms(map, operator_room);
+  Rooms rooms(map, operator_room, options.distance);
   auto blocks = split(commands, rooms);
   std::vector<const Block*> in_order;
   for (const auto& command : blocks)
@@ -199,7 +228,7 @@ Schedule interleave(const std::vector<std::vector<Frame>>& commands, const MapVi
                   {},
                   schedule.one_after_another_cost,
                   in_order.size()};
-    search.run(0.0, operator_room, std::nullopt);
+    search.run(0.0, operator_room, "me", std::nullopt);
     // Only a strictly shorter order is worth the change: ties keep the commands as given.
     if (!search.best.empty() && search.best_cost < schedule.one_after_another_cost) {
       chosen = search.best;

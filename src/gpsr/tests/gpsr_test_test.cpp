@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "errand/common/error.hpp"
@@ -45,10 +46,11 @@ class ReportJudge final : public Judge {
     judged_with = expected.size();
     if (everything_done)
       for (auto& check : checks) check.done = true;
-    (void)result;
+    last_report = result.report.to_text();
     return checks;
   }
   std::size_t set_up_with = 0, judged_with = 0;
+  std::string last_report;
   bool everything_done = true;
 };
 
@@ -102,6 +104,8 @@ TEST(GpsrTest, ThreeUnderstoodCommandsScoreWhatTheRefereeFoundDone) {
   int expected = 3 * (80 + 100 + 250 - 50);
   if (result.interleaved && result.run_time < result.one_by_one_time) expected += 200;
   EXPECT_EQ(result.sheet.total, expected) << to_table(result, 1);
+  if (std::getenv("ERRAND_GPSR_DEBUG"))
+    std::printf("%s\n%s\n", to_table(result, 1).c_str(), judge.last_report.c_str());
 }
 
 TEST(GpsrTest, NotUnderstoodScoresZeroForThatCommandAndTheTestGoesOn) {

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+
 #include "fake_robot.hpp"
 
 namespace errand::planner::testing {
@@ -126,6 +129,43 @@ TEST(Interleave, ThePersonFoundStaysWithWhatIsDoneWithThem) {
     if (frames[i].task == "find_person") {
       EXPECT_EQ(frames[i + 1].task, "talk");
     }
+}
+
+// Places on a line, in metres: the FakeMap's x coordinates, the operator on the sofa.
+std::optional<double> metres(const std::string& from, const std::string& to) {
+  static const std::map<std::string, double> x{
+      {"me", 1},        {"sofa", 1}, {"tv stand", 4},   {"living room", 2.5}, {"cabinet", 6},  {"counter", 8},
+      {"kitchen", 7.5}, {"bed", 12}, {"bedroom", 12.5}, {"desk", 17},         {"office", 17.5}};
+  auto a = x.find(from), b = x.find(to);
+  if (a == x.end() || b == x.end()) return std::nullopt;
+  return std::abs(a->second - b->second);
+}
+
+TEST(Interleave, MetresDecideWhereRoomRanksTie) {
+  FakeMap map;
+  // The cola on the cabinet, Robin by the counter further in: in room ranks every order ties,
+  // in metres talking to Robin while carrying the cola saves the walk back and forth.
+  std::vector<std::vector<Frame>> commands{{grab("cola", "cabinet"), deliver_to_me("cola")},
+                                           {find_person("robin", "counter"), talk("time")}};
+  InterleaveOptions options;
+  options.distance = metres;
+  auto schedule = interleave(commands, map, "living room", options);
+  EXPECT_TRUE(schedule.interleaved) << schedule.why;
+  EXPECT_EQ(describe_order(schedule, commands), "1.1 grab, 2.1 find_person, 2.2 talk, 1.2 deliver");
+  EXPECT_NEAR(schedule.one_after_another_cost, 5 + 5 + 7 + 7, 1e-9);
+  EXPECT_NEAR(schedule.estimated_cost, 5 + 2 + 7, 1e-9);
+}
+
+TEST(Interleave, MetresSayNoWhenTheDetourIsLonger) {
+  FakeMap map;
+  // The plate on the far desk, Jane on the sofa by the operator: talking to Jane on the way back
+  // with the plate saves nothing over handing the plate over first.
+  std::vector<std::vector<Frame>> commands{{grab("plate", "desk"), deliver_to_me("plate")},
+                                           {find_person("jane", "sofa"), talk("time")}};
+  InterleaveOptions options;
+  options.distance = metres;
+  auto schedule = interleave(commands, map, "living room", options);
+  EXPECT_FALSE(schedule.interleaved) << describe_order(schedule, commands);
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 //   auto frames = scheduled_frames(schedule, commands);  // one frame list for TaskPlanner::start
 
 #include <cstddef>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +21,13 @@
 
 namespace errand::planner {
 
+// How far apart two places are (rooms or locations by name, "me" for the operator), in any unit;
+// nullopt when it does not know.
+using PlaceDistance = std::function<std::optional<double>(const std::string& from, const std::string& to)>;
+
 struct InterleaveOptions {
+  // Travel between places; without it, the rank of rooms on the map (nearest first) stands in.
+  PlaceDistance distance;
   // Orders are searched exhaustively up to this many movable blocks in all (three GPSR commands
   // have at most 6); beyond it the commands run in the order given.
   std::size_t max_blocks = 12;
@@ -33,7 +41,7 @@ struct ScheduledFrame {
 struct Schedule {
   std::vector<ScheduledFrame> order;
   bool interleaved = false;   // the order mixes commands (it is not their plain concatenation)
-  double estimated_cost = 0;  // room-to-room travel on the map, in room hops (nearest-first rank)
+  double estimated_cost = 0;  // travel of the order: options.distance's unit, else room ranks
   double one_after_another_cost = 0;
   std::string why;  // why it interleaved or not, for the report and the studio
 };
