@@ -203,13 +203,18 @@ TestResult run_gpsr_test(const world::World& map, std::shared_ptr<const knowledg
     for (std::size_t w = 0; w < wordings.size(); ++w) {
       auto attempt = front_end.hear(wordings[w], seed * 1000003 + i * 101 + w);
       test.listening_time += say * static_cast<double>(word_count(wordings[w]));
-      if (!attempt.ask_back && attempt.parse.ok) {
+      bool confirmed = !attempt.confirm || language::json_matches(frames_json(command.expected),
+                                                                  frames_json(attempt.parse.steps));
+      if (attempt.confirm) test.listening_time += say * 6;  // "Did you say ...?" "Yes." / "No."
+      if (!attempt.ask_back && attempt.parse.ok && confirmed) {
         result.text_acted_on = wordings[w];
         result.acted_on = attempt.parse.steps;
         result.outcome.rephrasings = static_cast<int>(w);
         break;
       }
-      result.outcome.why_not_understood = attempt.parse.ok ? "asked back" : attempt.parse.error;
+      result.outcome.why_not_understood = !attempt.parse.ok  ? attempt.parse.error
+                                          : attempt.ask_back ? "asked back"
+                                                             : "the operator said no to what the robot heard";
       test.listening_time += say * 4;  // "Could you say it in other words?"
       if (w + 1 == wordings.size()) result.outcome.rephrasings = static_cast<int>(w);
     }

@@ -81,7 +81,9 @@ class SpokenFrontEnd final : public errand::gpsr::FrontEnd {
     auto understanding = listener_.listen(audio);
     errand::gpsr::Attempt attempt;
     attempt.parse = understanding.parse;
-    attempt.ask_back = understanding.ask_back.needed();
+    using Reason = errand::voice::AskBack::Reason;
+    attempt.confirm = understanding.ask_back.reason == Reason::unsure_name;
+    attempt.ask_back = understanding.ask_back.needed() && !attempt.confirm;
     attempt.heard = understanding.hearing.text;
     return attempt;
   }

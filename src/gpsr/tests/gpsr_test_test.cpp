@@ -144,6 +144,40 @@ TEST(GpsrTest, ARephrasingIsAskedForAndCosts30) {
   EXPECT_EQ(result.sheet.items[0].points, 50);
 }
 
+// Hears every text right, but is unsure of the names and asks "Did you say ...?" first.
+class UnsureFrontEnd final : public FrontEnd {
+ public:
+  explicit UnsureFrontEnd(const language::Parser& parser) : parser_(parser) {}
+  Attempt hear(const std::string& text, std::uint64_t) override {
+    Attempt attempt;
+    attempt.parse = parser_.parse(text);
+    attempt.confirm = true;
+    return attempt;
+  }
+  [[nodiscard]] bool bypasses_speech() const override { return false; }
+
+ private:
+  const language::Parser& parser_;
+};
+
+TEST(GpsrTest, AConfirmationIsNoRephrasingButANoIsOne) {
+  auto& world = incheon();
+  // The first wording means another object: the operator says no, and rephrases.
+  std::vector<GpsrCommand> commands{
+      command("Bring me a pringles from the sofa", bring_coke, {"Bring me a coke from the sofa"}),
+      command("Say the time to the waving person in the kitchen", tell_time),
+      command("Lead Jules from the coffee table to the tv stand", guide_jules)};
+  std::vector<const GpsrCommand*> pointers{&commands[0], &commands[1], &commands[2]};
+  UnsureFrontEnd unsure(world.parser);
+  ReportJudge judge;
+  auto result =
+      run_gpsr_test(world.loaded.world, world.loaded.knowledge, pointers, unsure, judge, fast_options(), 4);
+  EXPECT_EQ(result.commands[0].outcome.rephrasings, 1);
+  EXPECT_TRUE(result.commands[0].outcome.understood);
+  EXPECT_EQ(result.commands[1].outcome.rephrasings, 0) << "a yes costs nothing";
+  EXPECT_FALSE(result.commands[1].outcome.bypassed_speech);
+}
+
 TEST(GpsrTest, UnknownInstructionPointIsRefused) {
   auto& world = incheon();
   std::vector<GpsrCommand> commands{command("Bring me a coke from the sofa", bring_coke)};

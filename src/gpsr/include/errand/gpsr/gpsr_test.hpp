@@ -48,7 +48,10 @@ struct GpsrCommand {
 struct Attempt {
   language::ParseResult parse;
   bool ask_back = false;  // the robot would ask instead of acting (asks for a rephrasing)
-  std::string heard;      // the words heard ("" for text)
+  // The robot asks "Did you say the sponge?" before acting: the operator says yes when what it
+  // understood is what was meant, else the robot asks for a rephrasing.
+  bool confirm = false;
+  std::string heard;  // the words heard ("" for text)
 };
 
 class FrontEnd {
