@@ -44,7 +44,7 @@ include(GoogleTest)
 include(cmake/errand.cmake)
 
 # Modules in dependency order. Each adds its library, its tests and its fuzz targets.
-foreach(module common knowledge world arena language voice tasks transport sim planner simulation gpsr studio app)
+foreach(module common knowledge world arena language voice tasks transport sim planner simulation referee gpsr studio app)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt")
     add_subdirectory(src/${module})
   endif()

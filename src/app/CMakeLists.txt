@@ -5,7 +5,7 @@ file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands
 add_executable(errand main.cpp command_registry.cpp ${command_sources})
 target_include_directories(errand PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(app_dependencies errand::common CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
-foreach(module knowledge world arena language voice tasks transport transport_dds sim planner simulation gpsr studio)
+foreach(module knowledge world arena language voice tasks transport transport_dds sim planner simulation referee gpsr studio)
   if(TARGET errand_${module})
     list(APPEND app_dependencies errand::${module})
   endif()
