@@ -48,8 +48,8 @@ include(cmake/errand.cmake)
 
 # Modules in dependency order. Each adds its library, its tests and its fuzz targets.
 set(ERRAND_MODULE_LEVELS common knowledge world arena frames language voice tasks transport transport_dds
-    "sim|planner" simulation referee report studio)
-foreach(module common knowledge world arena frames language voice tasks transport sim planner simulation referee report studio app)
+    "sim|planner" simulation referee "report|gpsr" studio)
+foreach(module common knowledge world arena frames language voice tasks transport sim planner simulation referee report gpsr studio app)
   add_subdirectory(src/${module})
   # The DDS transport (Cyclone DDS, ROS 2 naming) is its own library beside the in-process one.
   if(module STREQUAL "transport")

@@ -1,7 +1,7 @@
 # errand_planner: verifies and completes task frames against the robot's map and knowledge, runs
 # them through the transport, recovers from failures and reports (docs/planner.md).
 errand_module(planner
-  SOURCES config.cpp describe.cpp events.cpp plan_builder.cpp report.cpp task_planner.cpp world_map_view.cpp
+  SOURCES config.cpp describe.cpp events.cpp interleave.cpp plan_builder.cpp report.cpp task_planner.cpp world_map_view.cpp
   DEPENDS errand::frames errand::tasks errand::transport errand::language errand::world errand::knowledge errand::common
           yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 
