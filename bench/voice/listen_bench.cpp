@@ -1,11 +1,14 @@
 // Recognition speed on one core: the real-time factor over a handful of commands synthesized by
-// espeak-ng (the goal is <= 0.1): the default (spoken shapes, phone loop, word confidences),
-// without confidences, with the clause grammar only, and for reworded commands (which the clause
-// grammar hears too); and the time to build the command grammar of a world. Figures go into
+// espeak-ng (the goal is <= 0.1): the default (spoken shapes, phone loop, word confidences, the
+// language model with its n-best list when the shapes do not fit), without confidences, with the
+// clause grammar only, for reworded commands, and for generator, reworded and everyday commands
+// in each voice errand is measured in (en-us, en-gb, en-us+f3); and the time to build the command
+// grammar of a world. Figures go into
 // docs/performance.md ("Voice").
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,11 +31,31 @@ const errand::language::LanguageFile& language() {
   return instance;
 }
 
-std::vector<errand::voice::Audio> synthesize(const std::vector<const char*>& texts) {
+std::vector<errand::voice::Audio> synthesize(const std::vector<const char*>& texts, const std::string& voice = "en-us") {
   std::vector<errand::voice::Audio> spoken;
   errand::voice::Synthesizer synthesizer;
-  for (const char* text : texts) spoken.push_back(synthesizer.synthesize(text));
+  errand::voice::VoiceSettings settings;
+  settings.voice = voice;
+  for (const char* text : texts) spoken.push_back(synthesizer.synthesize(text, settings));
   return spoken;
+}
+
+// Generator commands, reworded commands and everyday requests in one voice: what a robot hears
+// in a GPSR test, for the real-time factor of every voice errand is measured in.
+const std::vector<errand::voice::Audio>& mixed_commands(const std::string& voice) {
+  static std::map<std::string, std::vector<errand::voice::Audio>> by_voice;
+  auto& audio = by_voice[voice];
+  if (audio.empty())
+    audio = synthesize({"Take a plate from the tv stand and deliver it to Robin in the bedroom",
+                        "Tell me how many fabrics there are on the dinner table",
+                        "Meet Angel at the dishwasher then look for them in the laundry",
+                        "Could you please take a plate from the tv stand and give it to Robin who is in the bedroom",
+                        "Hey robot, follow the person who is waving in the kitchen",
+                        "Once you are in the kitchen, grab a spoon and bring it to me",
+                        "Where is the sponge?",
+                        "Wait for me at the entrance, then bring me a coke"},
+                       voice);
+  return audio;
 }
 
 const std::vector<errand::voice::Audio>& commands() {
@@ -89,6 +112,13 @@ BENCHMARK(BM_RecogniseCommands)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RecogniseCommandsWithoutConfidence)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RecogniseCommandsClauseGrammarOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RecogniseRewordedCommands)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_RecogniseEveryVoice(benchmark::State& state, const char* voice) {
+  recognise(state, Setup::defaults, mixed_commands(voice));
+}
+BENCHMARK_CAPTURE(BM_RecogniseEveryVoice, en_us, "en-us")->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_RecogniseEveryVoice, en_gb, "en-gb")->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_RecogniseEveryVoice, en_us_f3, "en-us+f3")->Unit(benchmark::kMillisecond)->Iterations(2);
 
 void BM_MakeGrammar(benchmark::State& state) {
   for (auto _ : state) {

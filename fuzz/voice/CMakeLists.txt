@@ -4,3 +4,6 @@ errand_fuzzer(voice_wav SOURCE wav_fuzzer.cpp DEPENDS errand::voice
 # ... and the language file's spoken shapes, loaded and made into the speech grammar.
 errand_fuzzer(voice_spoken SOURCE spoken_fuzzer.cpp DEPENDS errand::voice
   CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/spoken RUNS 20000)
+# ... and the language model's templates of everyday wording, loaded and sampled into sentences.
+errand_fuzzer(voice_templates SOURCE templates_fuzzer.cpp DEPENDS errand::voice
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/templates RUNS 5000)

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "errand/voice/audio.hpp"
 #include "run_errand.hpp"
 
 namespace {
@@ -143,6 +144,54 @@ TEST_F(ErrandListen, WithoutAFileOrDeviceItSaysSo) {
   auto result = run_errand({"listen"});
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("capture device"), std::string::npos) << result.err;
+}
+
+// The device path with no sound card: ALSA's `file` plugin over its `null` device is a capture
+// device whose samples come from a raw file (and silence after it), so `errand listen` without a
+// WAV opens the capture device, cuts the utterance with voice activity detection and recognises
+// it, as on a robot. ALSA_CONFIG_PATH points ALSA at a configuration of the test's own, which
+// needs no kernel module.
+TEST_F(ErrandListen, ListensOnACaptureDeviceBackedByAFile) {
+  auto wav = spoken("device.wav", "Go to the kitchen");
+  if (wav.empty()) GTEST_SKIP() << "espeak-ng's program is not installed";
+  if (!fs::exists("/usr/share/alsa/alsa.conf")) GTEST_SKIP() << "ALSA's configuration is not installed";
+  // The raw samples at 16 kHz (errand's WAV reader resamples espeak-ng's 22 kHz), then a second
+  // of silence from the null device after the file's end.
+  auto raw = scratch("device.raw");
+  auto audio = errand::voice::read_wav(wav);
+  std::ofstream(raw, std::ios::binary)
+      .write(reinterpret_cast<const char*>(audio.samples.data()), static_cast<std::streamsize>(audio.samples.size() * 2));
+  auto config = scratch("asound.conf");
+  std::ofstream(config) << "</usr/share/alsa/alsa.conf>\n"
+                        << "pcm.errand_test_capture {\n  type file\n  slave.pcm \"null\"\n  file \"/dev/null\"\n"
+                        << "  infile \"" << raw.string() << "\"\n  format \"raw\"\n}\n";
+  ::setenv("ALSA_CONFIG_PATH", config.c_str(), 1);
+  ::setenv("ERRAND_SOUND_DEVICE", "errand_test_capture", 1);
+  auto result = run_errand({"listen", "--json"});
+  ::unsetenv("ALSA_CONFIG_PATH");
+  ::unsetenv("ERRAND_SOUND_DEVICE");
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  auto record = nlohmann::json::parse(result.out);
+  EXPECT_EQ(record["steps"][0]["task"], "navigate") << result.out;
+  EXPECT_EQ(record["steps"][0]["to"], "kitchen") << result.out;
+  EXPECT_NE(result.err.find("errand_test_capture"), std::string::npos) << result.err;
+}
+
+// ... and a capture device that cannot be opened (its file is missing) is a clear error naming
+// the device, exit 1, never a crash or a wait.
+TEST_F(ErrandListen, ACaptureDeviceThatCannotOpenIsAClearError) {
+  if (!fs::exists("/usr/share/alsa/alsa.conf")) GTEST_SKIP() << "ALSA's configuration is not installed";
+  auto config = scratch("asound_bad.conf");
+  std::ofstream(config) << "</usr/share/alsa/alsa.conf>\n"
+                        << "pcm.errand_test_missing {\n  type file\n  slave.pcm \"null\"\n  file \"/dev/null\"\n"
+                        << "  infile \"" << scratch("no_such.raw").string() << "\"\n  format \"raw\"\n}\n";
+  ::setenv("ALSA_CONFIG_PATH", config.c_str(), 1);
+  ::setenv("ERRAND_SOUND_DEVICE", "errand_test_missing", 1);
+  auto result = run_errand({"listen", "--json"});
+  ::unsetenv("ALSA_CONFIG_PATH");
+  ::unsetenv("ERRAND_SOUND_DEVICE");
+  EXPECT_EQ(result.exit_code, 1) << result.out << result.err;
+  EXPECT_NE(result.err.find("errand_test_missing"), std::string::npos) << result.err;
 }
 
 TEST_F(ErrandListen, EvalListenReportsAccuracyAndRealTimeFactorPerVoice) {

@@ -60,6 +60,14 @@ struct ListenOptions {
   double misfit_limit = errand::voice::RecognizerOptions{}.shapes_misfit_limit;
   double clauses_margin = errand::voice::RecognizerOptions{}.clauses_margin;
   bool keep_listening = false;
+  bool no_everyday_model = false;
+  bool clauses_with_model = false;
+  std::string templates;
+  double meaning_margin = errand::voice::ListenerOptions{}.meaning_margin;
+  std::size_t nbest = errand::voice::RecognizerOptions{}.nbest;
+  double name_threshold = errand::voice::ListenerOptions{}.name_confidence_threshold;
+  double min_agreement = errand::voice::ListenerOptions{}.min_agreement;
+  bool act_on_misfit_shapes = false;
 };
 
 std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
@@ -71,6 +79,14 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
   if (options.rewordings == "none") listener_options.rewordings.clear();
   listener_options.grammar.phrases_per_list = options.phrases_per_list;
   listener_options.grammar.shapes = !options.no_shapes;
+  listener_options.everyday_model = !options.no_everyday_model;
+  if (!options.templates.empty()) listener_options.model.templates = options.templates == "none" ? "" : options.templates;
+  listener_options.meaning_margin = options.meaning_margin;
+  listener_options.min_agreement = options.min_agreement;
+  listener_options.act_on_misfit_shapes = options.act_on_misfit_shapes;
+  listener_options.name_confidence_threshold = options.name_threshold;
+  listener_options.recognizer.nbest = options.nbest;
+  listener_options.recognizer.clauses_with_model = options.clauses_with_model;
   listener_options.recognizer.shapes_misfit_limit = options.misfit_limit;
   listener_options.recognizer.clauses_margin = options.clauses_margin;
   if (options.padding >= 0) listener_options.recognizer.padding_seconds = options.padding;
@@ -104,6 +120,17 @@ Json to_json(const Understanding& understanding) {
     words.push_back({{"word", w.word}, {"confidence", std::round(w.confidence * 1000) / 1000},
                      {"start", std::round(w.start * 100) / 100}, {"end", std::round(w.end * 100) / 100}});
   record["heard_by"] = heard_by(understanding.hearing.by);
+  if (!understanding.hearing.alternatives.empty()) {
+    record["hypothesis"] = understanding.hearing.chosen;
+    auto& alternatives = record["alternatives"] = Json::array();
+    for (const auto& alternative : understanding.hearing.alternatives) {
+      double least = 1.0;
+      for (const auto& w : alternative.words) least = std::min(least, w.confidence);
+      alternatives.push_back({{"heard", alternative.text}, {"heard_by", heard_by(alternative.by)},
+                              {"score_per_frame", std::round(alternative.score_per_frame * 10) / 10},
+                              {"least_confidence", std::round(least * 1000) / 1000}});
+    }
+  }
   if (understanding.hearing.shapes_misfit != 0.0)
     record["shapes_misfit"] = std::round(understanding.hearing.shapes_misfit * 10) / 10;
   record["ask_back"] = {{"reason", errand::voice::to_string(understanding.ask_back.reason)},
@@ -213,6 +240,11 @@ std::vector<std::string> spoken_words(const std::string& text) {
 
 struct Tally {
   std::size_t commands = 0, frames_right = 0, empty = 0, ask_backs = 0, wrong_acted = 0, by_fallback = 0;
+  // Requests to refuse (ok: false lines), how many were refused or asked about; commands whose
+  // words came from another hypothesis than the recogniser's best.
+  std::size_t refusals = 0, refused_right = 0, rescored = 0;
+  // Commands the parser gets right from their text, and how many of those speech gets right.
+  std::size_t text_right = 0, right_where_text_right = 0;
   std::size_t reference_words = 0, word_errors = 0;
   double audio_seconds = 0, cpu_seconds = 0;
 };
@@ -226,7 +258,13 @@ Json tally_json(const Tally& t) {
           {"empty_results", t.empty},
           {"ask_backs", t.ask_backs},
           {"acted_on_wrong_frames", t.wrong_acted},
-          {"heard_by_fallback", t.by_fallback},
+          {"heard_by_language_model", t.by_fallback},
+          {"to_refuse", t.refusals},
+          {"refused_or_asked", t.refused_right},
+          {"acted_on_wrongly_ratio", ratio(static_cast<double>(t.wrong_acted), static_cast<double>(t.commands))},
+          {"rescored", t.rescored},
+          {"right_from_text", t.text_right},
+          {"right_where_text_right", t.right_where_text_right},
           {"audio_seconds", t.audio_seconds},
           {"real_time_factor", ratio(t.cpu_seconds, t.audio_seconds)}};
 }
@@ -240,6 +278,7 @@ int evaluate(Listener& listener, const ListenOptions& options) {
   struct Command {
     std::string id, text;
     nlohmann::json expected;
+    bool ok = true;  // false: a request errand must refuse or ask about, never act on
   };
   std::vector<Command> commands;
   std::string line;
@@ -248,12 +287,15 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     ++number;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     auto input = nlohmann::json::parse(line, nullptr, false);
+    bool refusal = input.is_object() && input.contains("ok") && input["ok"].is_boolean() && !input["ok"].get<bool>();
     if (input.is_discarded() || !input.is_object() || !input.contains("text") || !input["text"].is_string() ||
-        !input.contains("expected")) {
-      std::fprintf(stderr, "error: %s:%zu: a corpus line needs \"text\" and \"expected\"\n", options.corpus.c_str(), number);
+        (!input.contains("expected") && !refusal)) {
+      std::fprintf(stderr, "error: %s:%zu: a corpus line needs \"text\" and \"expected\" (or \"ok\": false)\n",
+                   options.corpus.c_str(), number);
       return 2;
     }
-    commands.push_back({input.value("id", std::to_string(number)), input["text"].get<std::string>(), input["expected"]});
+    commands.push_back({input.value("id", std::to_string(number)), input["text"].get<std::string>(),
+                        input.value("expected", nlohmann::json::array()), !refusal});
   }
   // A fixed sample for a seed: the same commands on every run and machine.
   if (options.limit > 0 && options.limit < commands.size()) {
@@ -277,15 +319,28 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       auto understanding = listener.listen(audio);
       auto got = errand::language::to_json(understanding.parse);
       std::string why;
-      bool right = understanding.parse.ok && errand::language::json_matches(command.expected, got["steps"], &why);
+      const bool acted = understanding.parse.ok && !understanding.ask_back.needed();
+      // A request errand cannot serve is right when it is refused or asked about, never acted on.
+      bool right = command.ok ? understanding.parse.ok && errand::language::json_matches(command.expected, got["steps"], &why)
+                              : !acted;
+      if (!command.ok && acted) why = "acted on a request to refuse";
       auto reference = spoken_words(command.text);
       std::vector<std::string> heard;
       for (const auto& w : understanding.hearing.words) heard.push_back(w.word);
+      // What the parser makes of the same words as text: the most speech can reach.
+      auto from_text = errand::language::to_json(listener.parser().parse(command.text));
+      bool text_right = command.ok ? from_text["ok"].get<bool>() && errand::language::json_matches(command.expected, from_text["steps"])
+                                   : !from_text["ok"].get<bool>();
+      tally.text_right += text_right ? 1 : 0;
+      tally.right_where_text_right += text_right && right ? 1 : 0;
       ++tally.commands;
       tally.frames_right += right ? 1 : 0;
       tally.empty += understanding.hearing.empty() ? 1 : 0;
       tally.ask_backs += understanding.ask_back.needed() ? 1 : 0;
-      tally.wrong_acted += !right && !understanding.ask_back.needed() ? 1 : 0;
+      tally.wrong_acted += !right && acted ? 1 : 0;
+      tally.refusals += command.ok ? 0 : 1;
+      tally.refused_right += !command.ok && right ? 1 : 0;
+      tally.rescored += understanding.hearing.chosen > 0 ? 1 : 0;
       tally.by_fallback += understanding.hearing.by == errand::voice::HeardBy::language_model ? 1 : 0;
       tally.reference_words += reference.size();
       tally.word_errors += word_errors(reference, heard);
@@ -305,6 +360,11 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     all.ask_backs += t.ask_backs;
     all.wrong_acted += t.wrong_acted;
     all.by_fallback += t.by_fallback;
+    all.refusals += t.refusals;
+    all.refused_right += t.refused_right;
+    all.rescored += t.rescored;
+    all.text_right += t.text_right;
+    all.right_where_text_right += t.right_where_text_right;
     all.reference_words += t.reference_words;
     all.word_errors += t.word_errors;
     all.audio_seconds += t.audio_seconds;
@@ -322,13 +382,15 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     report["failures"] = failures;
     std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
-    std::printf("%-18s %8s %8s %7s %6s %6s %6s %6s %6s\n", "voice", "commands", "frames", "WER", "empty", "ask", "wrong",
-                "lm", "RTF");
+    std::printf("%-18s %8s %8s %7s %6s %6s %6s %7s %6s %6s %9s %10s\n", "voice", "commands", "frames", "WER", "empty", "ask",
+                "wrong", "wrong%", "lm", "RTF", "refused", "text/spoken");
     auto row = [](const std::string& name, const Tally& t) {
-      std::printf("%-18s %8zu %7.1f%% %6.1f%% %6zu %6zu %6zu %6zu %6.3f\n", name.c_str(), t.commands,
-                  t.commands == 0 ? 0.0 : 100.0 * static_cast<double>(t.frames_right) / static_cast<double>(t.commands),
-                  t.reference_words == 0 ? 0.0 : 100.0 * static_cast<double>(t.word_errors) / static_cast<double>(t.reference_words),
-                  t.empty, t.ask_backs, t.wrong_acted, t.by_fallback, t.audio_seconds == 0 ? 0.0 : t.cpu_seconds / t.audio_seconds);
+      auto percent = [](std::size_t a, std::size_t b) { return b == 0 ? 0.0 : 100.0 * static_cast<double>(a) / static_cast<double>(b); };
+      std::printf("%-18s %8zu %7.1f%% %6.1f%% %6zu %6zu %6zu %6.1f%% %6zu %6.3f %4zu/%-4zu %4zu/%-4zu\n", name.c_str(), t.commands,
+                  percent(t.frames_right, t.commands), percent(t.word_errors, t.reference_words), t.empty, t.ask_backs,
+                  t.wrong_acted, percent(t.wrong_acted, t.commands), t.by_fallback,
+                  t.audio_seconds == 0 ? 0.0 : t.cpu_seconds / t.audio_seconds, t.refused_right, t.refusals, t.text_right,
+                  t.right_where_text_right);
     };
     for (const auto& [voice, t] : by_voice) row(voice, t);
     if (by_voice.size() > 1) row("all", all);
@@ -359,6 +421,22 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
                       "Also hear the clause grammar when the shapes fit this much worse than a phone loop (score per frame, default 24)");
   command->add_option("--clauses-margin", options.clauses_margin,
                       "Take the clause grammar's words when they fit this much better than the shapes' (score per frame, default 2)");
+  command->add_flag("--no-everyday-model", options.no_everyday_model,
+                    "Listen with the old fallback model (grammar samples, only when no grammar reaches its end) instead of "
+                    "the language model of what people say");
+  command->add_option("--templates", options.templates,
+                      "Templates of everyday wording for the language model (default: data/voice/said.yaml; 'none' for none)");
+  command->add_option("--meaning-margin", options.meaning_margin,
+                      "Take an n-best hypothesis that parses into grounded frames when it scores at most this much lower per "
+                      "frame than the best (default 40)");
+  command->add_option("--min-agreement", options.min_agreement,
+                      "Ask again unless this share of the n-best hypotheses that make frames mean the same (default 0.6)");
+  command->add_flag("--act-on-misfit-shapes", options.act_on_misfit_shapes,
+                    "Act on a spoken shape that fits the audio badly when the language model makes no command (default: ask again)");
+  command->add_option("--nbest", options.nbest, "Different hypotheses kept from the language model's n-best list (default 10)");
+  command->add_flag("--clauses-with-model", options.clauses_with_model, "Also hear the clause grammar when the language model is heard");
+  command->add_option("--name-threshold", options.name_threshold,
+                      "Confirm a world name heard with a lower confidence before acting (default 0.35)");
   command->add_option("--decoder", options.decoder, "pocketsphinx setting over errand's own, as -FLAG=VALUE (e.g. -beam=1e-40)");
 }
 

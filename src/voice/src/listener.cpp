@@ -2,9 +2,12 @@
 #include "errand/voice/listener.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 
+#include "errand/language/json.hpp"
 #include "errand/language/lexicon.hpp"
 
 namespace errand::voice {
@@ -25,6 +28,8 @@ std::string to_string(AskBack::Reason reason) {
     case AskBack::Reason::none: return "none";
     case AskBack::Reason::nothing_heard: return "nothing_heard";
     case AskBack::Reason::unsure_name: return "unsure_name";
+    case AskBack::Reason::unsure_names: return "unsure_names";
+    case AskBack::Reason::unsure_meaning: return "unsure_meaning";
     case AskBack::Reason::missing_slot: return "missing_slot";
     case AskBack::Reason::not_understood: return "not_understood";
   }
@@ -44,6 +49,9 @@ AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& par
   const language::Correction* unsure = nullptr;
   for (const auto& correction : parse.corrections)
     if (unsure == nullptr || correction.confidence < unsure->confidence) unsure = &correction;
+  std::set<std::string> unsure_names;
+  for (const auto& correction : parse.corrections) unsure_names.insert(correction.taken_for);
+  if (unsure_names.size() > 1 && !parse.steps.empty()) return repeat(AskBack::Reason::unsure_names);
   if (unsure != nullptr && !parse.steps.empty()) {
     ask.reason = AskBack::Reason::unsure_name;
     ask.word = unsure->taken_for;
@@ -79,7 +87,7 @@ std::vector<std::string> corpus_sentences(const std::filesystem::path& jsonl) {
     if (record.is_discarded() || !record.is_object() || !record.contains("text") || !record["text"].is_string()) continue;
     std::string sentence;
     for (const auto& token : language::tokenize(record["text"].get<std::string>()))
-      if (token != ",") sentence += (sentence.empty() ? "" : " ") + token;
+      if (token != "," && token != ".") sentence += (sentence.empty() ? "" : " ") + token;
     if (!sentence.empty()) sentences.push_back(std::move(sentence));
   }
   return sentences;
@@ -90,16 +98,102 @@ Listener::Listener(const language::Vocabulary& vocabulary, const language::Langu
     : language_(language),
       parser_(vocabulary, language),
       grammar_(make_speech_grammar(vocabulary, language, options.grammar)),
-      threshold_(options.name_confidence_threshold) {
+      threshold_(options.name_confidence_threshold),
+      meaning_margin_(options.meaning_margin),
+      min_agreement_(options.min_agreement),
+      act_on_misfit_shapes_(options.act_on_misfit_shapes) {
   RecognizerOptions recognizer_options = options.recognizer;
-  if (!options.rewordings.empty()) {
+  if (options.everyday_model && recognizer_options.fallback) {
+    auto sources = options.model;
+    sources.rewordings = options.rewordings;
+    recognizer_options.model_key = language_model_key(sources);
+    // Called only while the recogniser is made, and only when its model is not cached.
+    recognizer_options.model_sentences = [&vocabulary, &language, sources] {
+      return language_model_sentences(vocabulary, language, sources);
+    };
+  } else if (!options.rewordings.empty()) {
     auto more = corpus_sentences(options.rewordings);
     recognizer_options.extra_sentences.insert(recognizer_options.extra_sentences.end(), more.begin(), more.end());
   }
   recognizer_ = std::make_unique<Recognizer>(grammar_, recognizer_options);
 }
 
-Understanding Listener::listen(const Audio& audio) { return understand(recognizer_->recognize(audio)); }
+Understanding Listener::listen(const Audio& audio) { return understand_best(recognizer_->recognize(audio)); }
+
+namespace {
+
+// 2: frames that can be acted on with no word guessed; 1: frames, with a word guessed (a
+// correction); 0: no frames.
+int groundedness(const language::ParseResult& parse) {
+  if (!parse.ok || parse.steps.empty()) return 0;
+  return parse.corrections.empty() ? 2 : 1;
+}
+
+}  // namespace
+
+Understanding Listener::understand_best(Hearing hearing) const {
+  if (hearing.alternatives.size() < 2) return understand(std::move(hearing));
+  auto alternatives = std::move(hearing.alternatives);
+  hearing.alternatives.clear();
+  const double best_score = alternatives.front().score_per_frame;
+  const HeardBy best_by = alternatives.front().by;
+  struct Way {
+    std::size_t index;
+    Understanding understanding;
+    int grounded;
+    std::string frames;  // the steps as JSON, to compare meanings
+  };
+  std::vector<Way> ways;
+  for (std::size_t i = 0; i < alternatives.size(); ++i) {
+    const auto& alternative = alternatives[i];
+    // Scores compare within one search only.
+    if (alternative.by == best_by && best_score - alternative.score_per_frame > meaning_margin_) continue;
+    Hearing heard = hearing;
+    heard.words = alternative.words;
+    heard.text = alternative.text;
+    heard.by = alternative.by;
+    heard.chosen = i;
+    auto understanding = understand(std::move(heard));
+    int grounded = groundedness(understanding.parse);
+    std::string frames;
+    for (const auto& step : understanding.parse.steps) frames += language::to_json(step).dump() + "\n";
+    ways.push_back({i, std::move(understanding), grounded, std::move(frames)});
+  }
+  // The best search's first hypothesis with grounded frames and no guessed word, else its first
+  // with frames at all, else another search's (a shape that did not fit), else its best words.
+  auto pick = [&](auto accept) -> Way* {
+    for (auto& way : ways)
+      if (accept(way)) return &way;
+    return nullptr;
+  };
+  Way* chosen = pick([&](const Way& w) { return w.understanding.hearing.by == best_by && w.grounded == 2; });
+  if (chosen == nullptr) chosen = pick([&](const Way& w) { return w.understanding.hearing.by == best_by && w.grounded == 1; });
+  bool other_search = false;
+  if (chosen == nullptr) {
+    chosen = pick([&](const Way& w) { return w.understanding.hearing.by != best_by && w.grounded > 0; });
+    other_search = chosen != nullptr;
+  }
+  if (chosen == nullptr) chosen = &ways.front();
+  auto understanding = std::move(chosen->understanding);
+  if (!understanding.ask_back.needed() && chosen->grounded > 0) {
+    // How many of the best search's hypotheses with frames mean the same: a meaning only some of
+    // them give is a guess, and so are the words of a shape that fits the audio badly.
+    std::size_t with_frames = 0, same = 0;
+    for (const auto& way : ways)
+      if (way.understanding.hearing.by == best_by && way.grounded > 0) {
+        ++with_frames;
+        same += way.frames == chosen->frames ? 1 : 0;
+      }
+    bool unsure = other_search ? !act_on_misfit_shapes_
+                               : with_frames > 0 && static_cast<double>(same) < min_agreement_ * static_cast<double>(with_frames);
+    if (unsure) {
+      understanding.ask_back.reason = AskBack::Reason::unsure_meaning;
+      understanding.ask_back.question = question_or(language_, "repeat", "Please repeat the command.");
+    }
+  }
+  understanding.hearing.alternatives = std::move(alternatives);
+  return understanding;
+}
 
 Understanding Listener::understand(Hearing hearing) const {
   Understanding understanding;

@@ -137,31 +137,47 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
       padding_seconds_(options.padding_seconds),
       shapes_misfit_limit_(options.shapes_misfit_limit),
       clauses_margin_(options.clauses_margin) {
+  clauses_with_model_ = options.clauses_with_model;
+  nbest_ = options.nbest;
   auto model = options.acoustic_model.empty() ? default_acoustic_model() : options.acoustic_model;
   auto dictionary_file = options.dictionary.empty() ? default_pronunciation_dictionary() : options.dictionary;
   if (!std::filesystem::exists(model / "mdef"))
     throw RecognizerError("no pocketsphinx acoustic model in " + model.string() +
                           " (install pocketsphinx-en-us or set ERRAND_SPEECH_MODEL)");
-  // Grammar words first; words of extra sentences only where a pronunciation exists.
-  std::vector<std::string> missing;
-  auto grammar_words = grammar.words();
-  std::set<std::string> all_words(grammar_words.begin(), grammar_words.end());
-  for (const auto& w : sentence_words(options.extra_sentences)) all_words.insert(w);
-  std::vector<std::string> word_list(all_words.begin(), all_words.end());
-
+  // The model's sentences are made only when the model or dictionary is not cached yet (the cache
+  // folder's name covers the grammar, the sentences' sources and how many are sampled).
   std::string key_text = grammar.key + "\n" + dictionary_file.string() + "\n";
   for (const auto& sentence : options.extra_sentences) key_text += sentence + "\n";
   key_text += std::to_string(options.sampled_sentences) + (options.fallback ? "+lm" : "");
+  if (options.model_sentences) key_text += "\nmodel " + options.model_key;
   cache_folder_ = (options.cache_dir.empty() ? default_cache_dir() : options.cache_dir) / "voice" / stable_hash(key_text);
   auto dict_path = cache_folder_ / "words.dict";
   auto missing_path = cache_folder_ / "unpronounceable.txt";
-  auto arpa_path = cache_folder_ / "fallback.arpa";
+  auto arpa_path = cache_folder_ / (options.model_sentences ? "said.arpa" : "fallback.arpa");
   std::error_code error;
   std::filesystem::create_directories(cache_folder_, error);
   if (error) throw RecognizerError("cannot create the cache folder " + cache_folder_.string() + ": " + error.message());
 
-  // The whole pronunciation dictionary is read only when this grammar's own is not cached yet.
-  if (!std::filesystem::exists(dict_path) || !std::filesystem::exists(missing_path)) {
+  std::vector<std::string> model_sentences;
+  bool sentences_made = false;
+  auto make_sentences = [&] {
+    if (sentences_made || !options.fallback) return;
+    model_sentences = options.model_sentences ? options.model_sentences() : grammar.sample(options.sampled_sentences, 1);
+    model_sentences.insert(model_sentences.end(), options.extra_sentences.begin(), options.extra_sentences.end());
+    sentences_made = true;
+  };
+  const bool model_cached = !options.fallback || std::filesystem::exists(arpa_path);
+
+  // Grammar words first; words of the model's sentences only where a pronunciation exists. The
+  // whole pronunciation dictionary is read only when this grammar's own is not cached yet.
+  std::vector<std::string> missing;
+  auto grammar_words = grammar.words();
+  if (!std::filesystem::exists(dict_path) || !std::filesystem::exists(missing_path) || !model_cached) {
+    make_sentences();
+    std::set<std::string> all_words(grammar_words.begin(), grammar_words.end());
+    for (const auto& w : sentence_words(model_sentences)) all_words.insert(w);
+    for (const auto& w : sentence_words(options.extra_sentences)) all_words.insert(w);
+    std::vector<std::string> word_list(all_words.begin(), all_words.end());
     PronunciationDictionary known(dictionary_file);
     auto entries = pronunciation_entries(word_list, known, &missing);
     std::string missing_text;
@@ -177,20 +193,18 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
     if (missing_set.contains(w)) unpronounceable_.push_back(w);
   SpeechGrammar listened = grammar.without_words(missing_set);
 
-  std::set<std::string> pronounceable;
-  for (const auto& w : word_list)
-    if (!missing_set.contains(w)) pronounceable.insert(w);
-  // The sentences are sampled only to make a model that is not cached yet (the cache folder's
-  // name covers the grammar, the extra sentences and how many are sampled).
-  if (options.fallback && std::filesystem::exists(arpa_path)) {
+  if (options.fallback && model_cached) {
     has_fallback_ = true;
   } else if (options.fallback) {
-    auto fallback_sentences = grammar.sample(options.sampled_sentences, 1);
-    fallback_sentences.insert(fallback_sentences.end(), options.extra_sentences.begin(), options.extra_sentences.end());
-    fallback_sentences = sentences_within(fallback_sentences, pronounceable);
-    has_fallback_ = !fallback_sentences.empty();
-    if (has_fallback_) write_file_atomically(arpa_path, make_arpa_model(fallback_sentences));
+    // A sentence with a word nothing can pronounce is left out: the model holds dictionary words only.
+    std::set<std::string> pronounceable;
+    for (const auto& w : sentence_words(model_sentences))
+      if (!missing_set.contains(w)) pronounceable.insert(w);
+    model_sentences = sentences_within(model_sentences, pronounceable);
+    has_fallback_ = !model_sentences.empty();
+    if (has_fallback_) write_file_atomically(arpa_path, make_arpa_model(model_sentences));
   }
+  model_first_ = has_fallback_ && static_cast<bool>(options.model_sentences);
 
   auto settings = default_settings();
   for (const auto& [flag, value] : options.decoder_settings) settings[flag] = value;
@@ -245,19 +259,22 @@ namespace {
 // span the middle of its segment. Grammar searches give no per-segment posterior of their own.
 // The lattice of a grammar search does not always link the last word to its end; a last word
 // the lattice gives nothing for keeps confidence 1 rather than being taken for a mishearing.
-void add_posteriors(ps_decoder_t* ps, cmd_ln_t* config, std::vector<HeardWord>& words, int frame_rate) {
+// With the language model (lm), its scores take part, as in the search itself.
+struct LatticeNode {
+  std::string word;
+  int start, last_end;
+  double posterior;
+};
+
+std::vector<LatticeNode> lattice_posteriors(ps_decoder_t* ps, cmd_ln_t* config, ngram_model_t* lm) {
+  std::vector<LatticeNode> nodes;
   ps_lattice_t* dag = ps_get_lattice(ps);
-  if (dag == nullptr || words.empty()) return;
+  if (dag == nullptr) return nodes;
   float32 ascale = cmd_ln_float32_r(config, "-ascale");
-  ps_lattice_bestpath(dag, nullptr, 1.0f, ascale);
-  ps_lattice_posterior(dag, nullptr, ascale);
+  float32 ratio = lm == nullptr ? 1.0f : cmd_ln_float32_r(config, "-bestpathlw") / cmd_ln_float32_r(config, "-lw");
+  ps_lattice_bestpath(dag, lm, ratio, ascale);
+  ps_lattice_posterior(dag, lm, ascale);
   logmath_t* logmath = ps_get_logmath(ps);
-  struct Node {
-    std::string word;
-    int start, last_end;
-    double posterior;
-  };
-  std::vector<Node> nodes;
   for (ps_latnode_iter_t* it = ps_latnode_iter(dag); it != nullptr; it = ps_latnode_iter_next(it)) {
     ps_latnode_t* node = ps_latnode_iter_node(it);
     int16 first_end = 0, last_end = 0;
@@ -267,6 +284,11 @@ void add_posteriors(ps_decoder_t* ps, cmd_ln_t* config, std::vector<HeardWord>& 
     if (!std::isfinite(posterior)) posterior = 0.0;
     nodes.push_back({word_of(ps_latnode_baseword(dag, node)), start, last_end, posterior});
   }
+  return nodes;
+}
+
+void apply_posteriors(const std::vector<LatticeNode>& nodes, std::vector<HeardWord>& words, int frame_rate) {
+  if (nodes.empty()) return;
   for (std::size_t i = 0; i < words.size(); ++i) {
     auto& word = words[i];
     int middle = static_cast<int>((word.start + word.end) / 2.0 * frame_rate);
@@ -276,6 +298,74 @@ void add_posteriors(ps_decoder_t* ps, cmd_ln_t* config, std::vector<HeardWord>& 
     word.confidence = std::clamp(sum, 0.0, 1.0);
     if (i + 1 == words.size() && sum == 0.0) word.confidence = 1.0;
   }
+}
+
+void add_posteriors(ps_decoder_t* ps, cmd_ln_t* config, std::vector<HeardWord>& words, int frame_rate) {
+  if (words.empty()) return;
+  apply_posteriors(lattice_posteriors(ps, config, nullptr), words, frame_rate);
+}
+
+// The words of a segmentation, without silences and fillers; frees the iterator.
+std::vector<HeardWord> segment_words(ps_seg_t* seg, int frame_rate) {
+  std::vector<HeardWord> words;
+  for (; seg != nullptr; seg = ps_seg_next(seg)) {
+    std::string word = word_of(ps_seg_word(seg));
+    if (is_filler(word)) continue;
+    int start = 0, end = 0;
+    ps_seg_frames(seg, &start, &end);
+    words.push_back({word, 1.0, static_cast<double>(start) / frame_rate, static_cast<double>(end + 1) / frame_rate});
+  }
+  return words;
+}
+
+// Word confidences of an n-best list: the share of the list's hypotheses that hear the same word
+// over the middle of its time. The n-gram search's lattice posteriors come out of Debian's
+// pocketsphinx 5prealpha unusable (overflowed, every word 0), so the list is the measure: a name
+// half the list hears otherwise is a guess. With one hypothesis every word keeps 1.
+void agreement_confidences(std::vector<Hypothesis>& hypotheses) {
+  if (hypotheses.size() < 2) return;
+  for (auto& hypothesis : hypotheses)
+    for (auto& word : hypothesis.words) {
+      double middle = (word.start + word.end) / 2.0;
+      std::size_t agree = 0;
+      for (const auto& other : hypotheses)
+        agree += std::any_of(other.words.begin(), other.words.end(), [&](const HeardWord& w) {
+                   return w.word == word.word && w.start <= middle && middle <= w.end;
+                 })
+                     ? 1
+                     : 0;
+      word.confidence = static_cast<double>(agree) / static_cast<double>(hypotheses.size());
+    }
+}
+
+std::string text_of(const std::vector<HeardWord>& words) {
+  std::string text;
+  for (const auto& word : words) text += (text.empty() ? "" : " ") + word.word;
+  return text;
+}
+
+// Up to `count` different word sequences of the last search's n-best list (A* over its lattice),
+// best first. pocketsphinx lists the same words many times over with other timings or fillers;
+// only so many entries are read, so a long lattice cannot take long.
+std::vector<Hypothesis> nbest_hypotheses(ps_decoder_t* ps, int frame_rate, std::size_t count, double frames) {
+  std::vector<Hypothesis> hypotheses;
+  std::set<std::string> seen;
+  ps_nbest_t* nbest = ps_nbest(ps);
+  for (std::size_t read = 0; nbest != nullptr && hypotheses.size() < count && read < 8 * count; ++read) {
+    nbest = ps_nbest_next(nbest);
+    if (nbest == nullptr) break;
+    int32 score = 0;
+    if (ps_nbest_hyp(nbest, &score) == nullptr) continue;
+    Hypothesis hypothesis;
+    hypothesis.words = segment_words(ps_nbest_seg(nbest), frame_rate);
+    hypothesis.text = text_of(hypothesis.words);
+    hypothesis.by = HeardBy::language_model;
+    hypothesis.score_per_frame = frames > 0 ? score / frames : 0.0;
+    if (hypothesis.words.empty() || !seen.insert(hypothesis.text).second) continue;
+    hypotheses.push_back(std::move(hypothesis));
+  }
+  if (nbest != nullptr) ps_nbest_free(nbest);
+  return hypotheses;
 }
 
 // Runs one search over the samples and collects its words with their posteriors.
@@ -291,18 +381,7 @@ std::vector<HeardWord> run_search(ps_decoder_t* ps, cmd_ln_t* config, const char
   const char* hyp = ps_get_hyp(ps, &score);
   if (path_score != nullptr) *path_score = score;
   if (hyp == nullptr || *hyp == '\0') return words;
-  for (ps_seg_t* seg = ps_seg_iter(ps); seg != nullptr; seg = ps_seg_next(seg)) {
-    std::string word = word_of(ps_seg_word(seg));
-    if (is_filler(word)) continue;
-    int start = 0, end = 0;
-    ps_seg_frames(seg, &start, &end);
-    HeardWord heard;
-    heard.word = word;
-    heard.confidence = 1.0;
-    heard.start = static_cast<double>(start) / frame_rate;
-    heard.end = static_cast<double>(end + 1) / frame_rate;
-    words.push_back(std::move(heard));
-  }
+  words = segment_words(ps_seg_iter(ps), frame_rate);
   if (confidence) add_posteriors(ps, config, words, frame_rate);
   return words;
 }
@@ -337,11 +416,41 @@ void Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples
     hearing.shapes_misfit = (phones_score - shapes_score) / frames;
     if (hearing.shapes_misfit <= shapes_misfit_limit_) return;
   }
+  if (model_first_) {
+    hear_model(samples, frame_rate, hearing);
+    if (!clauses_with_model_ || hearing.by != HeardBy::language_model) return;
+    shapes_score = static_cast<int>(hearing.alternatives.front().score_per_frame * frames);
+  }
   auto clauses = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate, word_confidence_, &clauses_score);
   if (!clauses.empty() && (hearing.words.empty() || (clauses_score - shapes_score) / frames > clauses_margin_)) {
+    if (model_first_) hearing.alternatives.insert(hearing.alternatives.begin(), {clauses, text_of(clauses), HeardBy::grammar, clauses_score / frames});
     hearing.words = std::move(clauses);
     hearing.by = HeardBy::grammar;
   }
+}
+
+// The language model with its n-best list, each hypothesis with word posteriors from the model's
+// lattice. Words the spoken shapes heard (a shape that did not fit) stay as the last alternative.
+void Recognizer::hear_model(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing) {
+  const double frames = static_cast<double>(samples.size()) / recognition_sample_rate * frame_rate;
+  int score = 0;
+  auto best = run_search(decoder_->ps, decoder_->config, fallback_search, samples, frame_rate, false, &score);
+  if (best.empty()) return;
+  auto alternatives = nbest_hypotheses(decoder_->ps, frame_rate, nbest_, frames);
+  // The search's own best path first. Its score is not on the n-best list's scale (the A* search
+  // over the lattice scores language and acoustics its own way): it takes the list's best score.
+  auto text = text_of(best);
+  if (alternatives.empty() || alternatives.front().text != text) {
+    double top = alternatives.empty() ? score / frames : alternatives.front().score_per_frame;
+    std::erase_if(alternatives, [&](const Hypothesis& h) { return h.text == text; });
+    alternatives.insert(alternatives.begin(), {best, text, HeardBy::language_model, top});
+  }
+  if (word_confidence_) agreement_confidences(alternatives);
+  if (!hearing.words.empty())
+    alternatives.push_back({hearing.words, text_of(hearing.words), hearing.by, 0.0});
+  hearing.words = alternatives.front().words;
+  hearing.by = HeardBy::language_model;
+  hearing.alternatives = std::move(alternatives);
 }
 
 Hearing Recognizer::recognize(const Audio& audio) {
@@ -376,17 +485,19 @@ Hearing Recognizer::recognize(const Audio& audio) {
     // broader clause grammar hears what they do not fit.
     if (has_shapes_) {
       hear_shapes_or_clauses(samples, frame_rate, hearing);
+    } else if (model_first_) {
+      hear_model(samples, frame_rate, hearing);
     } else {
       hearing.words = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate, word_confidence_);
       if (!hearing.words.empty()) hearing.by = HeardBy::grammar;
     }
-    if (hearing.words.empty() && has_fallback_) {
+    if (hearing.words.empty() && has_fallback_ && !model_first_) {
       hearing.words = run_search(decoder_->ps, decoder_->config, fallback_search, samples, frame_rate, word_confidence_);
       if (!hearing.words.empty()) hearing.by = HeardBy::language_model;
     }
   }
   hearing.cpu_seconds = thread_cpu_seconds() - started;
-  for (const auto& word : hearing.words) hearing.text += (hearing.text.empty() ? "" : " ") + word.word;
+  hearing.text = text_of(hearing.words);
   return hearing;
 }
 

@@ -14,13 +14,18 @@
 #include "errand/language/language_file.hpp"
 #include "errand/language/parser.hpp"
 #include "errand/language/vocabulary.hpp"
+#include "errand/voice/language_model.hpp"
 #include "errand/voice/recognizer.hpp"
 #include "errand/voice/speech_grammar.hpp"
 
 namespace errand::voice {
 
 struct AskBack {
-  enum class Reason { none, nothing_heard, unsure_name, missing_slot, not_understood };
+  // unsure_names: more than one name heard with a low confidence, so the robot asks for the
+  // command again (in other words) rather than confirming each guess.
+  // unsure_meaning: the words make a command, but the recogniser's other hypotheses mostly mean
+  // something else (or only a shape that fits the audio badly made one): asked again.
+  enum class Reason { none, nothing_heard, unsure_name, unsure_names, unsure_meaning, missing_slot, not_understood };
   Reason reason = Reason::none;
   std::string question;  // what the robot says; empty when it may act
   std::string word;      // unsure_name: the name it is not sure of
@@ -40,9 +45,23 @@ struct ListenerOptions {
   RecognizerOptions recognizer;
   // World names heard with a lower posterior are confirmed before acting.
   double name_confidence_threshold = 0.35;
-  // Rewordings of commands for the fallback n-gram model (JSON lines with a "text" field, e.g.
+  // Rewordings of commands for the n-gram model (JSON lines with a "text" field, e.g.
   // data/corpora/rewordings.jsonl); missing file: none.
   std::filesystem::path rewordings;
+  // The language model of what people say (language_model.hpp), heard when the spoken shapes do
+  // not fit, its n-best list checked against meaning. Off: the old fallback model of grammar
+  // samples, heard only when no grammar reaches its end.
+  bool everyday_model = true;
+  LanguageModelSources model = with_default_templates();
+  // A hypothesis of the n-best list that parses into grounded frames is taken over the best one
+  // when its path score per frame is at most this much lower (pocketsphinx's log units).
+  double meaning_margin = 40.0;
+  // The taken hypothesis's frames must be those of at least this share of the n-best hypotheses
+  // that make frames; else the robot asks for the command again.
+  double min_agreement = 0.6;
+  // Act on the words of a spoken shape that fits the audio badly when the language model's
+  // hypotheses make no command (else ask for the command again).
+  bool act_on_misfit_shapes = false;
 };
 
 // The ask-back decision for a parse of heard words. The questions come from the language file
@@ -60,6 +79,9 @@ class Listener {
   [[nodiscard]] Understanding listen(const Audio& audio);
   // Understanding of words already heard (by this listener's recogniser or any other).
   [[nodiscard]] Understanding understand(Hearing hearing) const;
+  // Of a hearing's alternatives, the first that parses into grounded frames (ok, no guessed word)
+  // within meaning_margin of the best; else the first that parses at all; else the best.
+  [[nodiscard]] Understanding understand_best(Hearing hearing) const;
 
   [[nodiscard]] const SpeechGrammar& grammar() const { return grammar_; }
   [[nodiscard]] Recognizer& recognizer() { return *recognizer_; }
@@ -71,6 +93,9 @@ class Listener {
   SpeechGrammar grammar_;
   std::unique_ptr<Recognizer> recognizer_;
   double threshold_;
+  double meaning_margin_;
+  double min_agreement_;
+  bool act_on_misfit_shapes_;
 };
 
 // The "text" of every JSON line of a file (rewordings for the n-gram model), tokenised as the

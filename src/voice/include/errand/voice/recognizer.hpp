@@ -7,6 +7,7 @@
 // was said.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -26,6 +27,17 @@ struct RecognizerOptions {
   bool fallback = true;
   std::vector<std::string> extra_sentences;
   std::size_t sampled_sentences = 20000;
+  // The language model's own sentences (language_model_sentences: generator shapes, clauses,
+  // everyday templates, rewordings) instead of sampled_sentences of the grammar. Called only when
+  // the model is not cached yet; model_key names what they are made of in the cache folder's hash.
+  // With a model made of them, it is heard whenever the spoken shapes do not fit the audio, and
+  // its n-best list is kept for the listener to check against meaning (Hearing::alternatives).
+  std::function<std::vector<std::string>()> model_sentences;
+  std::string model_key;
+  // Also hear the clause grammar when the model is heard (more CPU; docs/voice.md has figures).
+  bool clauses_with_model = false;
+  // Different word sequences kept from the model's n-best list.
+  std::size_t nbest = 10;
   // A faint noise floor (dBFS) mixed into every utterance before recognition; nothing when
   // not below 0. pocketsphinx's noise and silence estimation was made for real microphones,
   // which always have a floor: on audio that is digitally clean (synthesized, or a quiet
@@ -71,6 +83,16 @@ struct HeardWord {
 // Which search heard the words: the spoken shapes, the broader clause grammar or the n-gram model.
 enum class HeardBy { nothing, shapes, grammar, language_model };
 
+// One way of hearing an utterance: words with their confidences and how well they fit the audio.
+struct Hypothesis {
+  std::vector<HeardWord> words;
+  std::string text;
+  HeardBy by = HeardBy::nothing;
+  // pocketsphinx path score per 10 ms frame (log base 1.0001, acoustic and language model);
+  // comparable between hypotheses of one search only.
+  double score_per_frame = 0.0;
+};
+
 struct Hearing {
   std::vector<HeardWord> words;
   std::string text;  // the words, space-separated
@@ -80,6 +102,11 @@ struct Hearing {
   // How much worse than a free phone loop the spoken shapes fit the audio (path score per frame;
   // 0 when the shapes heard nothing).
   double shapes_misfit = 0.0;
+  // The language model's n-best list, best first (the first is `words`), then the spoken shapes'
+  // words when they were heard but did not fit; empty when only one search heard anything.
+  std::vector<Hypothesis> alternatives;
+  // Which alternative a listener took (0: the recogniser's own best).
+  std::size_t chosen = 0;
   [[nodiscard]] bool empty() const { return words.empty(); }
 };
 
@@ -112,11 +139,15 @@ class Recognizer {
  private:
   struct Decoder;
   void hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
+  void hear_model(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
   std::unique_ptr<Decoder> decoder_;
   std::filesystem::path cache_folder_;
   std::vector<std::string> unpronounceable_;
   bool has_fallback_ = false;
   bool has_shapes_ = false;
+  bool model_first_ = false;
+  bool clauses_with_model_ = false;
+  std::size_t nbest_ = 10;
   double noise_floor_db_ = 0.0;
   bool word_confidence_ = true;
   double speech_threshold_db_ = -45.0;

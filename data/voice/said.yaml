@@ -1,0 +1,195 @@
+# How people say commands to a service robot when they do not use the RoboCup@Home generator's
+# shapes: polite openings, several requests in one breath, "before ..." and "once you're in ...",
+# corrections ("no, the pepsi"), negations, waiting, questions about where things are and what is
+# on a place, conditions. errand samples sentences of these templates, filled with the world's
+# names, into the language model it listens with (docs/voice.md), beside the generator's shapes
+# and the reworded commands. The notation is the language file's `spoken` section (words,
+# {rule} and [optional parts]); a {rule} is a rule below, a spoken rule of the language file
+# (thing, place, a, described_person, ...), a usual world list (room, location, placement,
+# object, category, categories, name, topic, property, ...) or a language-file list (v_grab,
+# p_to, w_filler, ...). Contractions are spelled without the apostrophe, as the parser reads
+# them ("youre", "thats"). Only "said" is sampled; "command" is what every spoken section needs.
+spoken:
+  command: ["{said}"]
+  said:
+    - "[{said_open}] {said_request} [{said_close}]"
+    - "[{said_open}] {said_request} [{said_close}]"
+    - "[{said_open}] {said_request} {said_then} {said_request} [{said_close}]"
+    - "[{said_open}] {said_request} {said_then} {said_request} {said_then} {said_request}"
+    - "[{said_open}] {said_move} {said_then} {said_request} [{said_then} {said_request}]"
+    - "{said_once} [{said_open}] {said_request} [{said_then} {said_request}]"
+    - "[{said_open}] {said_request} {said_once}"
+    - "{said_request} but first {said_request}"
+    - "{said_request} but before that {said_request}"
+    - "first {said_request} then {said_request}"
+    - "{said_request} {said_correction}"
+    - "[{said_open}] {said_negated}"
+    - "{said_question}"
+    - "[{said_open}] {said_except}"
+    - "{said_wait}"
+    - "if {said_condition} [{said_open}] {said_request} [{said_otherwise}]"
+    - "[{said_open}] {said_restricted}"
+  said_open: [please, "could you", "could you please", "can you", "can you please", "would you",
+              "would you please", "i need you to", "i want you to", "hey robot", "robot", "um",
+              "okay", "go ahead and", "id like you to", "would you mind", "just"]
+  said_close: [please, "thank you", thanks, "for me", now, "right now", "if you can", "please thanks"]
+  said_then: [and, then, "and then", "after that", "then please", "and also", next, "once done",
+              "when youre done", "afterwards", "and finally"]
+  said_the: [the, a, an, some, my, "the same", any]
+  said_move:
+    - "{v_navigate} to the {place}"
+    - "{v_navigate} [over] to the {place}"
+    - "head to the {room}"
+  said_request:
+    - "{v_navigate} to the {place}"
+    - "{v_grab} {said_the} {thing}"
+    - "{v_grab} {said_the} {thing} from the {placement}"
+    - "{v_grab} {said_the} {object} {p_from} the {placement}"
+    - "pick up {said_the} {object} [from the {placement}]"
+    - "{v_grab} it"
+    - "{v_bring} me {said_the} {thing}"
+    - "{v_bring} me {said_the} {thing} from the {placement}"
+    - "get me {said_the} {thing} [from the {placement}]"
+    - "{v_bring} {said_the} {object} to {said_person}"
+    - "{v_bring} {said_person} {said_the} {object}"
+    - "{v_bring} it to {said_person}"
+    - "{v_bring} it to me"
+    - "{v_bring} it [back] to me"
+    - "{v_place} {said_the} {object} on the {placement}"
+    - "{v_place} {said_the} {object} in the {placement}"
+    - "{v_place} it on the {placement}"
+    - "{v_place} it in the {placement}"
+    - "{v_find} {said_the} {thing} in the {room}"
+    - "{v_find} {said_the} {thing} [on the {placement}]"
+    - "{v_find} {said_person}"
+    - "{v_greet} {said_person}"
+    - "{v_greet} them"
+    - "{v_follow} {said_person} [to the {place}]"
+    - "{v_follow} them [to the {place}]"
+    - "{v_guide} {said_person} to the {place}"
+    - "{v_guide} {said_person} from the {location} to the {place}"
+    - "{v_guide} them to the {place}"
+    - "{v_talk} me {topic}"
+    - "{v_talk} {said_person} {topic}"
+    - "{v_talk} them {topic}"
+    - "{v_talk} {topic} to {said_person}"
+    - "{v_answer} {said_persons} {answer_kind}"
+    - "{v_answer} the {answer_kind} of {said_person}"
+    - "{v_talk} me how many {categories} there are on the {placement}"
+    - "how many {categories} are there on the {placement}"
+    - "count the {categories} on the {placement}"
+    - "count the people in the {room} who are wearing {color} {garments}"
+    - "{v_talk} me the {info} of {said_person}"
+    - "what is the {property} {thing} on the {placement}"
+    - "{v_talk} me what the {property} {category} on the {placement} is"
+    - "{v_bring} me the {property} {category} [on the {placement}]"
+    - "{v_bring} me {said_number} {object} [from the {placement}]"
+    - "{v_place} {said_number} {object} on the {placement}"
+    - "{v_place} all the {categories} [from the {placement}] in the {placement}"
+  said_number: [two, three, four, "a couple of", both, all, "all the"]
+  said_person:
+    - "{name}"
+    - "{name} in the {room}"
+    - "{name} at the {location}"
+    - "{name} who is in the {room}"
+    - "the {described_person} in the {room}"
+    - "the person {in_room_or_at_location}"
+    - "the {clothed_person}"
+    - "the person in the {room} who is {gesture_phrase}"
+    - "whoever is {pose_word} in the {room}"
+    - "someone {pose_word} in the {room}"
+    - "the person {gesture_phrase}"
+    - "me"
+    - "him"
+    - "her"
+  said_persons: ["their", "his", "her", "the"]
+  said_once:
+    - "once youre in the {room}"
+    - "once you are at the {location}"
+    - "when you get to the {place}"
+    - "after youve gone to the {place}"
+    - "before you go to the {place}"
+    - "after you {said_request}"
+    - "once youve {said_done}"
+    - "before {said_doing}"
+  said_done:
+    - "found {said_person}"
+    - "greeted {said_person}"
+    - "put the {object} on the {placement}"
+    - "taken the {object}"
+    - "gone to the {place}"
+  said_doing:
+    - "bringing me {said_the} {object}"
+    - "going to the {place}"
+    - "you go to the {place}"
+    - "you {said_request}"
+  said_correction:
+    - "no the {object}"
+    - "no wait the {object}"
+    - "no wait to {name}"
+    - "sorry i mean the {place}"
+    - "i mean the {placement}"
+    - "actually make that the {placement}"
+    - "actually make it {said_number}"
+    - "no wait make it three"
+    - "no i mean {name}"
+  said_negated:
+    - "dont {said_request}"
+    - "dont {said_request} {said_request} instead"
+    - "{said_request} but dont {said_request}"
+    - "{said_request} but dont bother {said_doing_plain}"
+    - "dont {v_follow} me just wait here [until im back]"
+  said_doing_plain: ["greeting anyone", "greeting {name}", "going to the {place}", "bringing it"]
+  said_except:
+    - "{v_bring} me any {category} except the {object}"
+    - "{v_bring} me {a} {category} from the {placement} but not the {object}"
+    - "{v_bring} me the {property} {category} on the {placement} not the {object} though"
+    - "{v_grab} any {category} [from the {placement}] except [for] the {object}"
+  said_restricted:
+    - "{v_bring} me the {object} thats on the {placement}"
+    - "{v_bring} me the {object} that is in the {placement}"
+    - "{v_place} the {object} thats on the {placement} in the {placement}"
+    - "{v_place} the {object} thats on the {placement} on the {placement}"
+    - "{v_bring} {name} the {object} thats on the {placement}"
+    - "the {object} thats in the {placement} could you bring it to me"
+  said_wait:
+    - "wait for me at the {location}"
+    - "wait for {name} in the {room}"
+    - "wait in the {room} until {name} comes"
+    - "wait [right] here [for {said_number} minutes]"
+    - "wait here until im back"
+    - "wait {said_number} seconds and then {said_request}"
+    - "wait for {name} at the {location} then {said_request}"
+  said_question:
+    - "where is the {object}"
+    - "wheres the {object}"
+    - "where is {name}"
+    - "do you know where {name} is"
+    - "do you know where the {object} is"
+    - "where can i find {a} {thing}"
+    - "where did i put the {object}"
+    - "um where did i put the {object}"
+    - "whats on the {placement}"
+    - "what is on the {placement}"
+    - "whats in the {placement}"
+    - "what is there on the {placement}"
+    - "could you tell me what is on the {placement}"
+    - "tell me whats in the {placement}"
+    - "is there {a} {object} on the {placement}"
+    - "is there {a} {object} in the {room}"
+    - "is there any {object} in the {placement}"
+    - "are there any {categories} on the {placement}"
+    - "is {name} in the {room}"
+    - "is anyone {pose_word} on the {placement}"
+    - "is someone in the {room}"
+  said_condition:
+    - "there is {a} {object} in the {room}"
+    - "theres {a} {object} on the {placement}"
+    - "theres {a} {object} in the {placement}"
+    - "{name} is in the {room}"
+    - "you see {a} {described_person} in the {room}"
+    - "you find the {object}"
+  said_otherwise:
+    - "otherwise {said_request}"
+    - "otherwise just {said_request}"
+    - "if not {said_request}"

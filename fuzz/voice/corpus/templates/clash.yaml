@@ -1,0 +1,3 @@
+spoken:
+  command: ["go"]
+  place: ["{room}"]

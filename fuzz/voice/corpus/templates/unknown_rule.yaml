@@ -1,0 +1,3 @@
+spoken:
+  command: ["{said}"]
+  said: ["{thing} [and {nowhere}]"]
