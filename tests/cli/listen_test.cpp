@@ -11,6 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "errand/voice/audio.hpp"
 #include "run_errand.hpp"
@@ -155,12 +156,15 @@ TEST_F(ErrandListen, ListensOnACaptureDeviceBackedByAFile) {
   auto wav = spoken("device.wav", "Go to the kitchen");
   if (wav.empty()) GTEST_SKIP() << "espeak-ng's program is not installed";
   if (!fs::exists("/usr/share/alsa/alsa.conf")) GTEST_SKIP() << "ALSA's configuration is not installed";
-  // The raw samples at 16 kHz (errand's WAV reader resamples espeak-ng's 22 kHz), then a second
-  // of silence from the null device after the file's end.
+  // The raw samples at 16 kHz (errand's WAV reader resamples espeak-ng's 22 kHz) after a second
+  // of silence, as a microphone hears the room before someone speaks (the voice activity
+  // detection measures the noise floor first); the null device gives silence after the file.
   auto raw = scratch("device.raw");
   auto audio = errand::voice::read_wav(wav);
+  std::vector<std::int16_t> samples(16000, 0);
+  samples.insert(samples.end(), audio.samples.begin(), audio.samples.end());
   std::ofstream(raw, std::ios::binary)
-      .write(reinterpret_cast<const char*>(audio.samples.data()), static_cast<std::streamsize>(audio.samples.size() * 2));
+      .write(reinterpret_cast<const char*>(samples.data()), static_cast<std::streamsize>(samples.size() * 2));
   auto config = scratch("asound.conf");
   std::ofstream(config) << "</usr/share/alsa/alsa.conf>\n"
                         << "pcm.errand_test_capture {\n  type file\n  slave.pcm \"null\"\n  file \"/dev/null\"\n"

@@ -63,6 +63,7 @@ struct ListenOptions {
   bool no_everyday_model = false;
   bool clauses_with_model = false;
   std::string templates;
+  std::size_t model_phrases = errand::voice::LanguageModelSources{}.phrases_per_list;
   double meaning_margin = errand::voice::ListenerOptions{}.meaning_margin;
   std::size_t nbest = errand::voice::RecognizerOptions{}.nbest;
   double name_threshold = errand::voice::ListenerOptions{}.name_confidence_threshold;
@@ -82,6 +83,7 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
   listener_options.everyday_model = !options.no_everyday_model;
   if (!options.templates.empty()) listener_options.model.templates = options.templates == "none" ? "" : options.templates;
   listener_options.meaning_margin = options.meaning_margin;
+  listener_options.model.phrases_per_list = options.model_phrases;
   listener_options.min_agreement = options.min_agreement;
   listener_options.act_on_misfit_shapes = options.act_on_misfit_shapes;
   listener_options.name_confidence_threshold = options.name_threshold;
@@ -426,11 +428,13 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
                     "the language model of what people say");
   command->add_option("--templates", options.templates,
                       "Templates of everyday wording for the language model (default: data/voice/said.yaml; 'none' for none)");
+  command->add_option("--model-phrases-per-list", options.model_phrases,
+                      "Phrases of each language-file list the language model's templates use (default 10)");
   command->add_option("--meaning-margin", options.meaning_margin,
                       "Take an n-best hypothesis that parses into grounded frames when it scores at most this much lower per "
                       "frame than the best (default 40)");
   command->add_option("--min-agreement", options.min_agreement,
-                      "Ask again unless this share of the n-best hypotheses that make frames mean the same (default 0.6)");
+                      "Ask again unless this share of the n-best hypotheses that make frames mean the same (default 0.8)");
   command->add_flag("--act-on-misfit-shapes", options.act_on_misfit_shapes,
                     "Act on a spoken shape that fits the audio badly when the language model makes no command (default: ask again)");
   command->add_option("--nbest", options.nbest, "Different hypotheses kept from the language model's n-best list (default 10)");

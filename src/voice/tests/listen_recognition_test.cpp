@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "errand/language/json.hpp"
@@ -27,6 +28,9 @@ std::unique_ptr<Listener> make_listener(const std::string& world_name) {
   ListenerOptions options;
   options.recognizer.cache_dir = test_cache();
   options.recognizer.sampled_sentences = 2000;  // a small fallback model keeps the test quick
+  options.model.shape_sentences = 3000;          // ... and so does a small language model
+  options.model.clause_sentences = 1000;
+  options.model.template_sentences = 6000;
   return std::make_unique<Listener>(language::vocabulary_for_world(world(world_name)),
                                     language::load_language_file(language::default_language_file()), options);
 }
@@ -74,13 +78,18 @@ TEST_F(Listening, SpokenCommandsBecomeTheirFrames) {
   EXPECT_GT(go.hearing.cpu_seconds, 0.0);
 }
 
-TEST_F(Listening, ARewordedCommandIsHeardByTheClauseGrammarNotForcedIntoAShape) {
+TEST_F(Listening, ARewordedCommandIsHeardByTheLanguageModelNotForcedIntoAShape) {
   // No spoken shape starts with "please" or says "who is in": the shapes' best sentence fits
-  // this audio far worse than a phone loop does, so the clause grammar hears it.
+  // this audio far worse than a phone loop does, so the language model hears it, and its n-best
+  // list is kept with the shapes' words last.
   auto reworded = incheon_->listen(speak("Please take the plate from the tv stand and then give it to Robin who is in the bedroom"));
-  EXPECT_EQ(reworded.hearing.by, HeardBy::grammar) << reworded.hearing.text;
+  EXPECT_EQ(reworded.hearing.by, HeardBy::language_model) << reworded.hearing.text;
+  ASSERT_GE(reworded.hearing.alternatives.size(), 2u);
+  EXPECT_EQ(reworded.hearing.alternatives.back().by, HeardBy::shapes);
+  EXPECT_TRUE(reworded.parse.ok) << reworded.hearing.text;
   EXPECT_GT(reworded.hearing.shapes_misfit, 24.0) << reworded.hearing.text;
-  EXPECT_EQ(reworded.hearing.text.rfind("please take the plate from", 0), 0u) << reworded.hearing.text;
+  ASSERT_FALSE(reworded.parse.steps.empty()) << reworded.hearing.text;
+  EXPECT_EQ(reworded.parse.steps.front().task, "grab") << reworded.hearing.text;
   // The generator's wording of the same command fits a shape well.
   auto usual = incheon_->listen(speak("Take a plate from the tv stand and deliver it to Robin in the bedroom"));
   EXPECT_EQ(usual.hearing.by, HeardBy::shapes);
@@ -164,6 +173,72 @@ TEST_F(Listening, AMissingSlotAsksTheParsersQuestion) {
   EXPECT_FALSE(understanding.parse.ok);
   ASSERT_TRUE(understanding.ask_back.needed());
   EXPECT_FALSE(understanding.ask_back.question.empty());
+}
+
+
+namespace {
+Hypothesis said(const std::string& text, double score, HeardBy by = HeardBy::language_model) {
+  Hypothesis hypothesis;
+  hypothesis.text = text;
+  hypothesis.by = by;
+  hypothesis.score_per_frame = score;
+  std::istringstream in(text);
+  double at = 0;
+  for (std::string w; in >> w; at += 0.3) hypothesis.words.push_back({w, 1.0, at, at + 0.3});
+  return hypothesis;
+}
+Hearing heard_as(std::vector<Hypothesis> alternatives) {
+  Hearing hearing;
+  hearing.words = alternatives.front().words;
+  hearing.text = alternatives.front().text;
+  hearing.by = alternatives.front().by;
+  hearing.alternatives = std::move(alternatives);
+  return hearing;
+}
+}  // namespace
+
+// The n-best list is checked against meaning: a hypothesis with grounded frames beats a better
+// scored one without ...
+TEST_F(Listening, AHypothesisThatMakesGroundedFramesBeatsOneThatDoesNot) {
+  auto understanding = incheon_->understand_best(heard_as({said("go to the the", -80), said("go to the kitchen", -81)}));
+  EXPECT_EQ(understanding.hearing.chosen, 1u) << understanding.hearing.text;
+  EXPECT_TRUE(understanding.parse.ok);
+  EXPECT_FALSE(understanding.ask_back.needed()) << understanding.ask_back.question;
+}
+
+// ... but not one whose score is far below the best (the margin), nor words nobody agrees on.
+TEST_F(Listening, MeaningsTheHypothesesDisagreeOnAreAskedAgain) {
+  auto far = incheon_->understand_best(heard_as({said("go to tick the", -80), said("go to the kitchen", -500)}));
+  EXPECT_EQ(far.hearing.chosen, 0u);
+  EXPECT_FALSE(far.parse.ok);
+  EXPECT_TRUE(far.ask_back.needed());
+
+  auto split = incheon_->understand_best(heard_as({said("go to the kitchen", -80), said("go to the bedroom", -80.5),
+                                                   said("go to the bathroom", -81), said("go to the bedroom please", -81)}));
+  EXPECT_EQ(split.ask_back.reason, AskBack::Reason::unsure_meaning) << split.hearing.text;
+
+  auto agreed = incheon_->understand_best(heard_as({said("go to the kitchen", -80), said("please go to the kitchen", -80.5),
+                                                    said("go to the kitchen now", -81)}));
+  EXPECT_FALSE(agreed.ask_back.needed()) << agreed.ask_back.question;
+  EXPECT_TRUE(agreed.parse.ok);
+}
+
+// A shape that fits the audio badly is never acted on when the language model makes no command.
+TEST_F(Listening, AMisfitShapeAloneIsAskedAgainNotActedOn) {
+  auto understanding =
+      incheon_->understand_best(heard_as({said("tick tock the", -80), said("go to the kitchen", 0, HeardBy::shapes)}));
+  EXPECT_TRUE(understanding.ask_back.needed());
+  EXPECT_EQ(understanding.ask_back.reason, AskBack::Reason::unsure_meaning);
+}
+
+// Two unsure names: the robot asks for the command again instead of confirming guesses one by one.
+TEST_F(Listening, TwoUnsureNamesAskForTheCommandAgain) {
+  auto hearing = heard_as({said("bring the sponge to the kitchen", -80)});
+  hearing.alternatives.clear();
+  for (auto& w : hearing.words)
+    if (w.word == "sponge" || w.word == "kitchen") w.confidence = 0.1;
+  auto understanding = incheon_->understand(hearing);
+  EXPECT_EQ(understanding.ask_back.reason, AskBack::Reason::unsure_names) << understanding.ask_back.question;
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ struct ListenerOptions {
   double meaning_margin = 40.0;
   // The taken hypothesis's frames must be those of at least this share of the n-best hypotheses
   // that make frames; else the robot asks for the command again.
-  double min_agreement = 0.6;
+  double min_agreement = 0.8;
   // Act on the words of a spoken shape that fits the audio badly when the language model's
   // hypotheses make no command (else ask for the command again).
   bool act_on_misfit_shapes = false;
