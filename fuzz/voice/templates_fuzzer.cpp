@@ -22,14 +22,15 @@ const errand::language::Vocabulary& vocabulary() {
   return instance;
 }
 const errand::language::LanguageFile& language() {
-  static const auto instance = errand::language::load_language_file(std::string(ERRAND_SOURCE_DIR) + "/data/language/en.yaml");
+  static const auto instance =
+      errand::language::load_language_file(std::string(ERRAND_SOURCE_DIR) + "/data/language/en.yaml");
   return instance;
 }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const auto path =
-      std::filesystem::temp_directory_path() / ("errand_fuzz_templates_" + std::to_string(::getpid()) + ".yaml");
+  static const auto path = std::filesystem::temp_directory_path() /
+                           ("errand_fuzz_templates_" + std::to_string(::getpid()) + ".yaml");
   std::ofstream(path, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   errand::voice::LanguageModelSources sources;

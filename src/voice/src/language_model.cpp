@@ -54,8 +54,8 @@ std::string language_model_key(const LanguageModelSources& sources) {
   std::string key = "lm2\n";
   if (!sources.templates.empty()) key += file_text(sources.templates) + "\n";
   if (!sources.rewordings.empty()) key += file_text(sources.rewordings) + "\n";
-  for (auto n : {sources.shape_sentences, sources.clause_sentences, sources.template_sentences, sources.rewording_weight,
-                 sources.phrases_per_list})
+  for (auto n : {sources.shape_sentences, sources.clause_sentences, sources.template_sentences,
+                 sources.rewording_weight, sources.phrases_per_list})
     key += std::to_string(n) + " ";
   key += std::to_string(sources.seed);
   return stable_hash(key);
@@ -76,12 +76,14 @@ std::vector<std::string> language_model_sentences(const language::Vocabulary& vo
   options.phrases_per_list = sources.phrases_per_list;
   auto grammar = make_speech_grammar(vocabulary, with_templates, options);
   std::vector<std::string> sentences;
-  if (!grammar.shaped_rule.empty()) add_samples(grammar, grammar.shaped_rule, sources.shape_sentences, sources.seed, sentences);
+  if (!grammar.shaped_rule.empty())
+    add_samples(grammar, grammar.shaped_rule, sources.shape_sentences, sources.seed, sentences);
   add_samples(grammar, grammar.top_rule, sources.clause_sentences, sources.seed + 1, sentences);
   add_samples(grammar, "s_said", sources.template_sentences, sources.seed + 2, sentences);
   if (!sources.rewordings.empty()) {
     auto reworded = corpus_sentences(sources.rewordings);
-    for (std::size_t i = 0; i < sources.rewording_weight; ++i) sentences.insert(sentences.end(), reworded.begin(), reworded.end());
+    for (std::size_t i = 0; i < sources.rewording_weight; ++i)
+      sentences.insert(sentences.end(), reworded.begin(), reworded.end());
   }
   return sentences;
 }

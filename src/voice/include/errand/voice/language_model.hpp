@@ -49,10 +49,11 @@ struct LanguageModelSources {
 // The sentences, tokenised as the parser tokenises commands (no punctuation). Throws LoadError
 // for a bad templates file, GrammarError for a template naming a rule errand does not know.
 [[nodiscard]] std::vector<std::string> language_model_sentences(const language::Vocabulary& vocabulary,
-                                                                 const language::LanguageFile& language,
-                                                                 const LanguageModelSources& sources);
+                                                                const language::LanguageFile& language,
+                                                                const LanguageModelSources& sources);
 
 // Templates of a file: its spoken rules (all but "command"). Throws LoadError with file and line.
-[[nodiscard]] std::map<std::string, std::vector<std::string>> load_templates(const std::filesystem::path& file);
+[[nodiscard]] std::map<std::string, std::vector<std::string>> load_templates(
+    const std::filesystem::path& file);
 
 }  // namespace errand::voice
