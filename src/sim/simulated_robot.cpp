@@ -130,7 +130,7 @@ void SimulatedRobot::record_status(const tasks::TaskStatus& status) {
   run->ended = body_->now();
   run->end_pose = body_->pose();
   run->succeeded = status.status == tasks::Status::SUCCESS;
-  run->reason = status.reason;
+  run->reason = std::string(tasks::to_string(status.reason));
   run->results = status.results;
   for (const auto& person : world_->semantic().people) run->people.emplace_back(person.id, person.position);
   finished_runs_.push_back(std::move(*run));
