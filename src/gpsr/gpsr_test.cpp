@@ -161,6 +161,7 @@ TestResult run_gpsr_test(const world::World& map, std::shared_ptr<const knowledg
     expected.insert(expected.end(), command->expected.begin(), command->expected.end());
   }
   auto scenario = judge.set_up(expected, seed);
+  scenario->command_starts = expected_offset;
   Place point;
   if (options.instruction_point.empty() && scenario->start_pose) {
     auto room = map.room_at(scenario->start_pose->position());

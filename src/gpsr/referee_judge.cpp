@@ -28,7 +28,7 @@ std::vector<FrameCheck> RefereeJudge::judge(const Scenario& scenario,
                                             const std::vector<language::Frame>& acted_on,
                                             const simulation::SimulationResult& result) {
   const auto& set_up = dynamic_cast<const RefereeScenario&>(scenario).set_up;
-  auto verdict = referee::judge(set_up, expected, acted_on, result, options_.reach);
+  auto verdict = referee::judge(set_up, expected, acted_on, result, options_.reach, scenario.command_starts);
   std::vector<FrameCheck> checks(expected.size(), FrameCheck{false, false, "not checked"});
   for (const auto& frame : verdict.frames) {
     if (frame.frame >= checks.size()) continue;

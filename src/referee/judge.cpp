@@ -85,16 +85,19 @@ RunRecord record_of(const Scenario& scenario, const simulation::SimulationResult
 }
 
 Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& meant,
-              const std::vector<language::Frame>& understood, const RunRecord& record, const std::string& planner_failure) {
+              const std::vector<language::Frame>& understood, const RunRecord& record, const std::string& planner_failure,
+              const std::vector<std::size_t>& command_starts) {
   Verdict verdict;
   for (const auto& fault : record.faults) {
     if (std::find(verdict.faults.begin(), verdict.faults.end(), fault.kind) == verdict.faults.end()) {
       verdict.faults.push_back(fault.kind);
     }
   }
-  // One verdict per frame: its check, in order, each counted from when the one before was done.
+  // One verdict per frame: its check, in order, each counted from when the one before was done
+  // (the one before in the same command, when several were given at once).
   double since = 0.0;
   for (std::size_t i = 0; i < meant.size(); ++i) {
+    if (std::find(command_starts.begin(), command_starts.end(), i) != command_starts.end()) since = 0.0;
     FrameVerdict frame{i, meant[i].task, true, false, {}, {}};
     for (const auto& check : scenario.checks) {
       if (check.frame != i) continue;
@@ -139,7 +142,8 @@ Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& mean
 }
 
 Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& meant,
-              const std::vector<language::Frame>& understood, const simulation::SimulationResult& result, double reach) {
+              const std::vector<language::Frame>& understood, const simulation::SimulationResult& result, double reach,
+              const std::vector<std::size_t>& command_starts) {
   std::string planner_failure;
   const auto& report = result.report;
   if (report.refused) planner_failure = "refused";
@@ -148,7 +152,7 @@ Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& mean
     if (!planner::counts_as_done(frame.outcome)) planner_failure = std::string(planner::to_string(frame.outcome));
   }
   if (result.time_limit_reached) planner_failure = "time_limit";
-  return judge(scenario, meant, understood, record_of(scenario, result, reach), planner_failure);
+  return judge(scenario, meant, understood, record_of(scenario, result, reach), planner_failure, command_starts);
 }
 
 }  // namespace errand::referee

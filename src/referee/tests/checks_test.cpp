@@ -5,6 +5,7 @@
 
 #include "../../sim/tests/test_home.hpp"
 #include "errand/referee/checks.hpp"
+#include "errand/referee/referee.hpp"
 
 namespace errand::referee {
 namespace {
@@ -195,6 +196,28 @@ TEST_F(Fixture, HearAndRecognizeNeedWhatWasReallySaidAndWhoWasReallyThere) {
   EXPECT_FALSE(judge_check(recognize_jane, record, 0.0).done) << "the wrong person";
   run("recognize", record.final_pose).results = {{"person_id", "jane"}};
   EXPECT_TRUE(judge_check(recognize_jane, record, 0.0).done);
+}
+
+// A GPSR test gives three commands at once and the robot may interleave them: each command's
+// checks hold in its own order, but the second command may be done before the first.
+TEST_F(Fixture, CommandsGivenAtOnceAreEachJudgedInTheirOwnOrder) {
+  Scenario scenario;
+  auto to_cabinet = check(CheckKind::reached_place);
+  to_cabinet.place_id = "cabinet";
+  to_cabinet.frame = 0;
+  auto to_bedroom = check(CheckKind::reached_place);
+  to_bedroom.place_id = "bedroom";
+  to_bedroom.frame = 1;
+  scenario.checks = {to_cabinet, to_bedroom};
+  std::vector<language::Frame> frames(2);
+  frames[0].task = frames[1].task = "navigate";
+  run("navigate", {3.0, 6.0, 0.0});  // the bedroom first
+  run("navigate", {8.5, 1.5, 0.0});  // then the cabinet
+  auto as_one_command = judge(scenario, frames, frames, record);
+  EXPECT_FALSE(as_one_command.solved) << "one command: the bedroom had to come after the cabinet";
+  auto as_two_commands = judge(scenario, frames, frames, record, {}, {0, 1});
+  EXPECT_TRUE(as_two_commands.solved) << as_two_commands.reason;
+  EXPECT_DOUBLE_EQ(as_two_commands.share_done(), 1.0);
 }
 
 TEST_F(Fixture, WhatHoldsBeforeTheRunIsFound) {

@@ -81,6 +81,9 @@ struct Scenario {
   std::string problem;             // non-empty: the world could not be set up, and why
   // Where the referee has the operator wait (the instruction point when none is announced).
   std::optional<world::Pose2D> start_pose;
+  // Where each command's frames begin in the expected frames of the test: the judge holds each
+  // command's checks in its own order, not the three commands in the order they were given.
+  std::vector<std::size_t> command_starts;
 };
 
 struct FrameCheck {

@@ -43,12 +43,16 @@ struct Verdict {
 [[nodiscard]] RunRecord record_of(const Scenario& scenario, const simulation::SimulationResult& result, double reach);
 
 // Judges a run: every check in frame order, then the cause of a failure.
+// `command_starts`: where each command of several given at once begins in `meant` (a GPSR test):
+// each command's checks hold in its own order, but commands may be interleaved with each other.
 [[nodiscard]] Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& meant,
                             const std::vector<language::Frame>& understood,
-                            const simulation::SimulationResult& result, double reach);
+                            const simulation::SimulationResult& result, double reach,
+                            const std::vector<std::size_t>& command_starts = {});
 // The same on a record made by hand (tests); `planner_failure` is the planner's own first failure, if any.
 [[nodiscard]] Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& meant,
                             const std::vector<language::Frame>& understood, const RunRecord& record,
-                            const std::string& planner_failure = {});
+                            const std::string& planner_failure = {},
+                            const std::vector<std::size_t>& command_starts = {});
 
 }  // namespace errand::referee
