@@ -166,15 +166,25 @@ void RobotBody::stop_base() {
 
 // The planning grid changes with the map and with doors opening or closing, not with people
 // or objects moving, so it is rebuilt only then.
-const GridPlanner& RobotBody::planner() {
+const GridPlanner& RobotBody::planner(const std::vector<std::string>& also_open) {
+  auto is_open = [&](const world::Door& door) {
+    return door.open || std::find(also_open.begin(), also_open.end(), door.id) != also_open.end();
+  };
   std::uint64_t key = world_.grid_revision() * 1000003u;
   for (const auto& door : world_.semantic().doors) {
-    key = key * 31u + (door.open ? 1u : 2u);
+    key = key * 31u + (is_open(door) ? 1u : 2u);
   }
-  if (key == planner_revision_) return planner_;
-  planner_ = GridPlanner(world_.grid(), config_.robot_radius);
+  for (auto it = planners_.begin(); it != planners_.end(); ++it) {
+    if (it->first != key) continue;
+    if (it != planners_.begin()) planners_.splice(planners_.begin(), planners_, it);
+    return planners_.front().second;
+  }
+  constexpr std::size_t kept_grids = 4;
+  if (planners_.size() >= kept_grids) planners_.pop_back();
+  planners_.emplace_front(key, GridPlanner(world_.grid(), config_.robot_radius));
+  GridPlanner& grid = planners_.front().second;
   for (const auto& door : world_.semantic().doors) {
-    if (door.open || door.passage.empty()) continue;
+    if (is_open(door) || door.passage.empty()) continue;
     world::Point2 a = door.passage.front();
     world::Point2 b = door.passage.back();
     if (door.passage.size() < 2 || world::distance(a, b) < 1e-6) {
@@ -197,10 +207,9 @@ const GridPlanner& RobotBody::planner() {
       a = {middle.x - std::cos(angle) * half, middle.y - std::sin(angle) * half};
       b = {middle.x + std::cos(angle) * half, middle.y + std::sin(angle) * half};
     }
-    planner_.block_segment(a, b);
+    grid.block_segment(a, b);
   }
-  planner_revision_ = key;
-  return planner_;
+  return grid;
 }
 
 std::optional<world::Point2> RobotBody::free_point_near(world::Point2 point, double max_distance,
@@ -292,9 +301,17 @@ const world::Person* RobotBody::find_person(const tasks::PersonDescription& desc
 
 bool RobotBody::reachable(world::Point2 point) const { return !reachable_ || reachable_->contains(point); }
 
+// The cells the robot can get to from where it stands, through the closed doors it can open
+// (it opens them on its way, see open_doors_on_the_way).
+// The world is not changed here (callers hold references into it).
+void RobotBody::mark_reachable_cells() {
+  if (planner().empty()) return;
+  reachable_ = planner(openable_doors_).reachable_from(pose_.position());
+}
+
 Expected<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& info) {
   // Goals are chosen among the cells the robot can get to from where it stands now.
-  if (!planner().empty()) reachable_ = planner().reachable_from(pose_.position());
+  mark_reachable_cells();
   auto goal = resolve_goal_point(info);
   reachable_.reset();
   return goal;
@@ -418,7 +435,7 @@ Expected<void> RobotBody::approach_person(const world::Person& person) {
     arrived_ = true;
     return {};
   }
-  if (!planner().empty()) reachable_ = planner().reachable_from(pose_.position());
+  mark_reachable_cells();
   auto spot = free_point_near_person(person);
   reachable_.reset();
   if (!spot) return tasks::refuse(tasks::Reason::unreachable, "I cannot get next to " + person.name + " from here");
@@ -763,6 +780,24 @@ void RobotBody::say(const std::string& text) {
   line.addressee = addressee_of_speech(line.addressee_distance);
   speech_log_.push_back(line);
   if (speech_output_) speech_output_(line);
+}
+
+void RobotBody::turn_to_listener(const tasks::PersonDescription& listener) {
+  if (listener.empty()) return;
+  tasks::PersonDescription who = listener;
+  who.at.clear();
+  std::optional<world::Point2> nearest;
+  double best = config_.speaking_distance;
+  auto consider = [&](world::Point2 where) {
+    double gap = world::distance(where, pose_.position());
+    if (gap > best) return;
+    best = gap;
+    nearest = where;
+  };
+  for (const auto& person : world_.semantic().people)
+    if (person_matches(person, who)) consider(person.position.position());
+  if (who.me && !world_.person(operator_id)) consider(start_position_);
+  if (nearest && world::distance(*nearest, pose_.position()) > 0.05) face(*nearest);
 }
 
 // Whom the robot speaks to: of the people within the speaking distance, the one it faces (a

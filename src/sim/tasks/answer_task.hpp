@@ -56,6 +56,7 @@ class AnswerTask : public SimTask {
       return fail(tasks::Reason::no_answer, "I do not know the answer to '" + question_ + "'");
     }
     asked_.clear();
+    body().turn_to_listener(info().person);  // the answer goes to whoever asked
     body().say(known->second);
     set_result("answer", known->second);
     answered_ = true;

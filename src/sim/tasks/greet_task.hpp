@@ -24,6 +24,7 @@ class GreetTask : public PersonLookingTask {
     std::string name = body().learned_name(person->id);
     if (name.empty()) name = info().person.name;
     const std::string greeting = name.empty() ? "Hello, nice to meet you." : "Hello " + name + ", nice to meet you.";
+    body().face(person->position.position());  // one greets the person one looks at
     body().say(greeting);
     set_result("person_id", person->id);
     set_result("said", greeting);

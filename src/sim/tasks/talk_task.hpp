@@ -61,6 +61,7 @@ class TalkTask : public SimTask {
       if (sentence.empty()) return fail(tasks::Reason::bad_request, "I know nothing to say about '" + topic + "'");
     }
     if (sentence.empty()) return fail(tasks::Reason::bad_request, "nothing to say was given");
+    body().turn_to_listener(info.person);
     body().say(sentence);
     set_result("said", sentence);
     busy_for(body().speech_duration(sentence), now);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "harness.hpp"
 
 namespace errand::sim::testing {
@@ -48,6 +50,26 @@ TEST(Faults, TransientGraspFailuresGiveWayToARetry) {
   } while (status.reason == tasks::Reason::grasp_failed && tries < 30);
   EXPECT_EQ(status.status, Status::SUCCESS);
   EXPECT_EQ(h.robot.held_object(), "coke");
+}
+
+TEST(Faults, ClosedDoorsTheRobotCanOpenAreOpenedOnTheWayAndLockedOnesShutIt) {
+  // Every door closed: the robot starts in the kitchen, shut in.
+  auto go = task("navigate");
+  go.location = "bedroom";
+  auto opened = [](const Harness& h) {
+    const auto& log = h.robot.fault_log();
+    return std::count_if(log.begin(), log.end(), [](const FaultEvent& e) { return e.kind == "door_opened"; });
+  };
+  Harness openable(with_faults({.closed_door_rate = 1.0, .openable_door_share = 1.0}));
+  auto status = openable.run(go);
+  EXPECT_EQ(status.status, Status::SUCCESS) << status.info;
+  EXPECT_GE(opened(openable), 1) << "the door on the way was opened";
+  EXPECT_EQ(openable.robot.ground_truth().room_at(openable.robot.robot_pose().position())->id, "bedroom");
+  Harness locked(with_faults({.closed_door_rate = 1.0, .openable_door_share = 0.0}));
+  status = locked.run(go);
+  EXPECT_EQ(status.status, Status::ERROR);
+  EXPECT_EQ(status.reason, tasks::Reason::unreachable);
+  EXPECT_EQ(opened(locked), 0);
 }
 
 TEST(Faults, UnreachableTargetsAndRates) {

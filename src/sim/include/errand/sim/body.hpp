@@ -11,6 +11,7 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <list>
 #include <optional>
 #include <random>
 #include <string>
@@ -148,6 +149,10 @@ class RobotBody {
 
   // --- Speech ---------------------------------------------------------------------------
   void say(const std::string& text);
+  // A robot turns to the person it talks to: the nearest within speaking distance who fits
+  // `listener` (the operator for "me"; where they were found does not matter now). Nothing
+  // happens when nobody near fits (the line then goes to whoever the robot faces).
+  void turn_to_listener(const tasks::PersonDescription& listener);
   [[nodiscard]] double speech_duration(const std::string& text) const;
   [[nodiscard]] const std::vector<SpeechLine>& speech_log() const { return speech_log_; }
   void set_speech_output(std::function<void(const SpeechLine&)> output) { speech_output_ = std::move(output); }
@@ -186,7 +191,8 @@ class RobotBody {
     std::vector<world::Point2> path;
     std::size_t next = 0;
   };
-  const GridPlanner& planner();
+  // The planning grid of the map with its doors as they are, and `also_open` open as well.
+  const GridPlanner& planner(const std::vector<std::string>& also_open = {});
   [[nodiscard]] Expected<NavigationGoal> resolve_goal_point(const tasks::TaskInfo& info);
   [[nodiscard]] bool reachable(world::Point2 point) const;
   [[nodiscard]] bool open_doors_on_the_way(world::Point2 to, double& delay);
@@ -200,6 +206,7 @@ class RobotBody {
   [[nodiscard]] std::optional<world::Point2> free_point_in_room(const world::Room& room);
   [[nodiscard]] std::optional<world::Point2> free_point_before(const world::Location& location);
   [[nodiscard]] const world::Person* find_person(const tasks::PersonDescription& description) const;
+  void mark_reachable_cells();
   [[nodiscard]] const world::Object* find_object_named(std::string_view word) const;
   void advance_base(double dt);
   void advance_people(double dt);
@@ -243,9 +250,10 @@ class RobotBody {
   std::vector<std::string> openable_doors_;    // closed doors the robot can open itself
   double door_delay_ = 0.0;                    // s the base waits while it opens doors on its path
 
-  GridPlanner planner_;
+  // Planning grids by map revision and door states, most recent first: a robot that opens doors
+  // on its way asks for the grid with them open and closed in turn (stable addresses: a list).
+  std::list<std::pair<std::uint64_t, GridPlanner>> planners_;
   std::optional<Reachability> reachable_;  // while resolve_goal runs: where the robot can get to
-  std::uint64_t planner_revision_ = ~std::uint64_t{0};
 };
 
 }  // namespace errand::sim
