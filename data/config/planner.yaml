@@ -13,6 +13,13 @@ step_timeouts:
   navigate: 300.0
   follow: 900.0
   guide: 900.0
+# Seconds a running step may report no change in progress or info before the planner takes it
+# for stuck (a frozen skill that still answers), stops it and tries again; 0 turns it off.
+stall_timeout: 30.0
+stall_timeouts:
+  follow: 0     # waits for the person as long as it takes
+  hear: 0       # waits for someone to speak
+  guide: 90.0   # waits for the person to keep up
 # Seconds to wait for a stopped task to report that it is ready again.
 stop_timeout: 5.0
 # The name a person learned without a name gets.

@@ -9,6 +9,11 @@
 
 namespace errand::planner {
 
+double PlannerConfig::stall_timeout_for(const std::string& type) const {
+  auto found = stall_timeouts.find(type);
+  return found == stall_timeouts.end() ? stall_timeout : found->second;
+}
+
 double PlannerConfig::timeout_for(const std::string& type) const {
   auto found = step_timeouts.find(type);
   return found == step_timeouts.end() ? step_timeout : found->second;
@@ -26,6 +31,13 @@ T read_scalar(const std::string& source, const YAML::Node& node, const std::stri
   } catch (const YAML::Exception&) {
     throw LoadError(where(source, node), "'" + key + "' has a value of the wrong type: '" + node.Scalar() + "'");
   }
+}
+
+// Seconds where 0 means "off".
+double read_seconds_or_off(const std::string& source, const YAML::Node& node, const std::string& key) {
+  auto value = read_scalar<double>(source, node, key);
+  if (!(value >= 0.0) || value > 1e7) throw LoadError(where(source, node), "'" + key + "' must be 0 (off) or a positive number of seconds");
+  return value;
 }
 
 double read_seconds(const std::string& source, const YAML::Node& node, const std::string& key) {
@@ -63,6 +75,7 @@ PlannerConfig parse_planner_config(const std::string& text, const std::string& s
     else if (key == "watchdog_timeout") config.watchdog_timeout = read_seconds(source, value, key);
     else if (key == "step_timeout") config.step_timeout = read_seconds(source, value, key);
     else if (key == "stop_timeout") config.stop_timeout = read_seconds(source, value, key);
+    else if (key == "stall_timeout") config.stall_timeout = read_seconds_or_off(source, value, key);
     else if (key == "default_learn_name") config.default_learn_name = read_scalar<std::string>(source, value, key);
     else if (key == "max_search_rooms") config.max_search_rooms = read_count(source, value, key, 1);
     else if (key == "max_candidates") config.max_candidates = read_count(source, value, key, 1);
@@ -73,6 +86,14 @@ PlannerConfig parse_planner_config(const std::string& text, const std::string& s
         if (!per_type.first.IsScalar()) throw LoadError(where(source, per_type.first), "task types must be plain names");
         config.step_timeouts[per_type.first.Scalar()] =
             read_seconds(source, per_type.second, "step_timeouts." + per_type.first.Scalar());
+      }
+    } else if (key == "stall_timeouts") {
+      if (value.IsNull()) continue;
+      if (!value.IsMap()) throw LoadError(where(source, value), "'stall_timeouts' must map task types to seconds");
+      for (const auto& per_type : value) {
+        if (!per_type.first.IsScalar()) throw LoadError(where(source, per_type.first), "task types must be plain names");
+        config.stall_timeouts[per_type.first.Scalar()] =
+            read_seconds_or_off(source, per_type.second, "stall_timeouts." + per_type.first.Scalar());
       }
     } else {
       throw LoadError(where(source, entry.first), "unknown key '" + key + "'");

@@ -196,6 +196,11 @@ void TaskPlanner::handle_status(const TaskStatus& status, double now) {
       return;
     case Status::RUNNING:
     case Status::NOT_STARTED:
+      if (status.progress != running.seen_progress || status.info != running.seen_info) {
+        running.seen_progress = status.progress;
+        running.seen_info = status.info;
+        running.last_change = now;
+      }
       if (status.progress >= running.last_progress + 0.25 || (status.progress >= 1.0 && running.last_progress < 1.0) ||
           (!status.info.empty() && status.info != running.last_info)) {
         running.last_progress = status.progress;
@@ -222,6 +227,14 @@ void TaskPlanner::check_watchdogs(double now) {
     request_stop(AfterStop::fail, std::string(tasks::reason::timeout),
                  "the " + readable(type) + " took longer than " + std::to_string(static_cast<int>(config_.timeout_for(type))) + " s",
                  now);
+    return;
+  }
+  if (double stall = config_.stall_timeout_for(type); stall > 0.0 && now - running.last_change > stall) {
+    // The skill answers but does nothing: a real robot's frozen driver. Stopping it and starting
+    // again costs seconds; waiting for its own timeout costs minutes.
+    emit(EventKind::decision, now, &running.step, "the " + readable(type) + " is stuck; stopping it to start it again", "stalled");
+    request_stop(AfterStop::retry, "stalled",
+                 "the " + readable(type) + " made no progress for " + std::to_string(static_cast<int>(stall)) + " s", now);
     return;
   }
   if (now - running.last_heard > config_.watchdog_timeout) {
@@ -381,6 +394,9 @@ void TaskPlanner::send_start(PlanStep step, double now) {
   running.attempts = 1 + step.prior_attempts;
   running.started = now;
   running.last_heard = now;
+  running.last_change = now;
+  running.seen_progress = -1.0;
+  running.seen_info.clear();
   running.next_check = now + config_.status_check_period;
   running.step = std::move(step);
   report_.steps[running.record].attempts = running.attempts;
@@ -543,6 +559,9 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
     running.request_id = next_request_id_++;
     running.started = now;
     running.last_heard = now;
+    running.last_change = now;
+    running.seen_progress = -1.0;
+    running.seen_info.clear();
     running.next_check = now + config_.status_check_period;
     running.last_progress = -1.0;
     report_.steps[running.record].attempts = running.attempts;

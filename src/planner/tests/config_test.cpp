@@ -9,7 +9,8 @@ namespace {
 TEST(PlannerConfig, ReadsEveryKey) {
   auto config = parse_planner_config(
       "max_retries: 4\nstatus_check_period: 0.5\nwatchdog_timeout: 3\nstep_timeout: 100\n"
-      "step_timeouts:\n  follow: 50\nstop_timeout: 1\ndefault_learn_name: guest\nmax_search_rooms: 2\nmax_candidates: 3\n",
+      "step_timeouts:\n  follow: 50\nstop_timeout: 1\ndefault_learn_name: guest\nmax_search_rooms: 2\nmax_candidates: 3\n"
+      "stall_timeout: 25\nstall_timeouts:\n  follow: 0\n",
       "test.yaml");
   EXPECT_EQ(config.max_retries, 4);
   EXPECT_DOUBLE_EQ(config.status_check_period, 0.5);
@@ -19,6 +20,8 @@ TEST(PlannerConfig, ReadsEveryKey) {
   EXPECT_EQ(config.default_learn_name, "guest");
   EXPECT_EQ(config.max_search_rooms, 2);
   EXPECT_EQ(config.max_candidates, 3);
+  EXPECT_DOUBLE_EQ(config.stall_timeout_for("grab"), 25.0);
+  EXPECT_DOUBLE_EQ(config.stall_timeout_for("follow"), 0.0) << "0 turns stall detection off for a type";
 }
 
 TEST(PlannerConfig, EmptyMeansDefaults) {
@@ -36,6 +39,8 @@ TEST(PlannerConfig, BadInputSaysWhatAndWhere) {
     EXPECT_NE(error.reason().find("watchdog_timeout"), std::string::npos);
   }
   EXPECT_THROW((void)parse_planner_config("max_retry: 2\n", "typo.yaml"), LoadError);
+  EXPECT_THROW((void)parse_planner_config("stall_timeout: -5\n", "stall.yaml"), LoadError);
+  EXPECT_THROW((void)parse_planner_config("stall_timeouts: 5\n", "stall.yaml"), LoadError);
   EXPECT_THROW((void)parse_planner_config("max_retries: many\n", "type.yaml"), LoadError);
   EXPECT_THROW((void)parse_planner_config("[1, 2", "broken.yaml"), LoadError);
   EXPECT_THROW((void)parse_planner_config("- a\n- b\n", "list.yaml"), LoadError);

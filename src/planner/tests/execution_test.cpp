@@ -134,6 +134,26 @@ TEST(Execution, AFrozenSkillTripsTheWatchdogAndNeverHangsThePlanner) {
   EXPECT_LT(report.ended, 200.0);
 }
 
+TEST(Execution, ASkillThatAnswersButMakesNoProgressIsStartedAgain) {
+  // A frozen driver still says PERFORMING_TASK: the watchdog never trips. Without stall
+  // detection the planner waits for the step's whole timeout; with it, it starts the step again.
+  auto run = [](double stall_timeout) {
+    Fixture f;
+    f.config.step_timeouts["navigate"] = 200.0;
+    f.config.stall_timeout = stall_timeout;
+    f.skills.script("navigate", {run_until_stopped(), succeed()});
+    const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
+    EXPECT_EQ(report.frames[0].outcome, Outcome::done) << report.to_text();
+    return std::pair{report.ended, f.has_decision("stalled")};
+  };
+  auto [ended_without, stalled_without] = run(0.0);
+  EXPECT_FALSE(stalled_without);
+  EXPECT_GE(ended_without, 200.0) << "without stall detection the step runs to its timeout";
+  auto [ended_with, stalled_with] = run(20.0);
+  EXPECT_TRUE(stalled_with);
+  EXPECT_LT(ended_with, 60.0);
+}
+
 TEST(Execution, APlannerSideStepTimeoutStopsASkillThatRunsForever) {
   Fixture f;
   f.config.step_timeouts["guide"] = 30.0;

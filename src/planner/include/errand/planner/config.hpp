@@ -20,6 +20,12 @@ struct PlannerConfig {
   // Planner-side limit on one step, in seconds, whatever the skill says; per type below.
   double step_timeout = 600.0;
   std::map<std::string, double> step_timeouts;  // type -> seconds
+  // Seconds a running step may go without any change in its progress or its info before the
+  // planner takes it for stalled (a skill frozen in PERFORMING_TASK), stops it and tries again;
+  // per type below, where 0 turns it off (a follow waits for the person as long as it takes).
+  // 0 here: no stall detection.
+  double stall_timeout = 0.0;
+  std::map<std::string, double> stall_timeouts;  // type -> seconds, 0 = never stalled
   // Seconds to wait for a stopped task to report that it is READY again.
   double stop_timeout = 5.0;
   // The name given to a person learned without one (thesis: a generic "User" name).
@@ -30,6 +36,7 @@ struct PlannerConfig {
   int max_candidates = 6;
 
   [[nodiscard]] double timeout_for(const std::string& type) const;
+  [[nodiscard]] double stall_timeout_for(const std::string& type) const;
 };
 
 // Reads a planner config file; throws errand::LoadError (file, line, reason) on bad input.

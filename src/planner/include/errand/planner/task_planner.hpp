@@ -80,6 +80,10 @@ class TaskPlanner {
     double next_check = 0.0;
     double last_progress = -1.0;
     std::string last_info;
+    // Stall detection: the latest progress and info the skill reported, and since when.
+    double seen_progress = -1.0;
+    std::string seen_info;
+    double last_change = 0.0;
   };
 
   struct FrameState {
