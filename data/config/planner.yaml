@@ -2,7 +2,7 @@
 # Times are in seconds of robot time (simulated time in `errand run`).
 
 # Restarts of a failed step (RestartTask) before the planner moves on or tries an alternative.
-max_retries: 2
+max_retries: 3
 # Seconds between CheckTaskStatus messages while a step runs.
 status_check_period: 1.0
 # Seconds without any TaskStatus for the running step before the planner stops waiting for it.

@@ -314,6 +314,21 @@ Expected<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& info) {
   mark_reachable_cells();
   auto goal = resolve_goal_point(info);
   reachable_.reset();
+  if (!goal && goal.error().reason == tasks::Reason::unreachable) {
+    // Say why: a door the robot cannot open shuts the way (the goal is reachable with it open).
+    std::vector<std::string> closed;
+    for (const auto& door : world_.semantic().doors)
+      if (!door.open) closed.push_back(door.id);
+    if (!closed.empty() && !planner().empty()) {
+      reachable_ = planner(closed).reachable_from(pose_.position());
+      auto behind_a_door = resolve_goal_point(info);
+      reachable_.reset();
+      if (behind_a_door) {
+        note_fault("door_closed", behind_a_door->description);
+        return tasks::refuse(tasks::Reason::unreachable, "a closed door shuts the way to " + behind_a_door->description);
+      }
+    }
+  }
   return goal;
 }
 

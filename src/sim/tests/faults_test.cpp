@@ -69,7 +69,11 @@ TEST(Faults, ClosedDoorsTheRobotCanOpenAreOpenedOnTheWayAndLockedOnesShutIt) {
   status = locked.run(go);
   EXPECT_EQ(status.status, Status::ERROR);
   EXPECT_EQ(status.reason, tasks::Reason::unreachable);
+  EXPECT_NE(status.info.find("closed door"), std::string::npos) << "it says why: " << status.info;
   EXPECT_EQ(opened(locked), 0);
+  const auto& log = locked.robot.fault_log();
+  EXPECT_TRUE(std::any_of(log.begin(), log.end(), [](const FaultEvent& e) { return e.kind == "door_closed"; }))
+      << "the referee names the locked door as the cause";
 }
 
 TEST(Faults, UnreachableTargetsAndRates) {
