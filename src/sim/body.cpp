@@ -801,6 +801,9 @@ void RobotBody::turn_to_listener(const tasks::PersonDescription& listener) {
   if (listener.empty()) return;
   tasks::PersonDescription who = listener;
   who.at.clear();
+  // "the person at the coffee table": only a place, which says nothing about who of the people
+  // near is meant; the robot keeps facing the one it found there.
+  if (who.empty()) return;
   std::optional<world::Point2> nearest;
   double best = config_.speaking_distance;
   auto consider = [&](world::Point2 where) {
