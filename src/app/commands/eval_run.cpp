@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fmt/format.h>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -278,11 +279,13 @@ int summarise(const EvalOptions& o, const std::vector<CommandOutcome>& outcomes,
   if (o.json) {
     std::printf("%s\n", summary.dump().c_str());
   } else {
-    std::printf("%-24s %6s %6s %7s %8s %8s %9s\n", "command type", "ok", "total", "rate", "p50 s", "p95 s", "oracle p50");
+    std::printf("%-24s %6s %6s %7s %8s %8s %10s\n", "command type", "ok", "total", "rate", "p50 s", "p95 s", "oracle p50");
     auto row = [&](const std::string& name, const TypeFigures& figures) {
-      std::printf("%-24s %6zu %6zu %6.1f%% %8.1f %8.1f %9.1f\n", name.c_str(), figures.ok, figures.total,
+      // Without --oracle there is no oracle time to show.
+      std::string oracle = figures.oracle_times.empty() ? "-" : fmt::format("{:.1f}", percentile(figures.oracle_times, 0.5));
+      std::printf("%-24s %6zu %6zu %6.1f%% %8.1f %8.1f %10s\n", name.c_str(), figures.ok, figures.total,
                   figures.total ? 100.0 * static_cast<double>(figures.ok) / static_cast<double>(figures.total) : 0.0,
-                  percentile(figures.times, 0.5), percentile(figures.times, 0.95), percentile(figures.oracle_times, 0.5));
+                  percentile(figures.times, 0.5), percentile(figures.times, 0.95), oracle.c_str());
     };
     for (const auto& [type, figures] : by_type) row(type, figures);
     row("all", all);
