@@ -2,7 +2,9 @@
 // received"), extended with person search, category candidates and the operator's place.
 
 #include <algorithm>
+#include <optional>
 #include <set>
+#include <variant>
 
 #include "errand/common/text.hpp"
 #include "errand/planner/plan.hpp"
@@ -646,6 +648,64 @@ class FramePlanner {
   std::vector<PlanStep> steps_;
 };
 
+// What of version 2 of the frames this planner cannot carry out faithfully yet, in words, or
+// nothing. Such a command is refused up front (the robot says what it cannot do) rather than
+// carried out without the part it would drop: bringing one apple for "two apples" is acting on a
+// misunderstanding.
+std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
+  const auto what = frame.object.empty() ? frame.category : frame.object;
+  if (frame.quantity == language::Frame::all) return "I cannot yet handle all the " + what + " at once";
+  if (!frame.pick.empty()) return "I cannot yet choose the " + frame.pick + " " + what + " myself";
+  if (!frame.except.empty()) return "I cannot yet leave out the " + frame.except + " when I choose";
+  if (frame.condition) return "I cannot yet make a step depend on what I find";
+  if (frame.task == "wait") return "I cannot wait for someone or for a time yet";
+  if (frame.task == "tell_info" && (frame.info == "location" || frame.info == "contents" || frame.info == "presence")) {
+    return "I cannot yet answer a question about " + (frame.info == "location" ? std::string("where things are")
+                                                       : frame.info == "contents" ? std::string("what is on a place")
+                                                                                   : std::string("whether something is there"));
+  }
+  if (frame.quantity >= 2 && frame.task != "grab" && frame.task != "deliver" && frame.task != "place") {
+    return "I cannot yet " + readable(frame.task) + " " + std::to_string(frame.quantity) + " things at once";
+  }
+  return std::nullopt;
+}
+
+// "Bring me two apples": the robot has one hand, so the grab and what puts the thing down (the
+// deliver or place carrying the same quantity), with the steps between, are carried out as many
+// times as asked. Returns the frames as the planner runs them, or why it cannot.
+std::variant<std::vector<language::Frame>, std::string> rounds_for_quantities(const std::vector<language::Frame>& frames) {
+  std::vector<language::Frame> out;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto& frame = frames[i];
+    if (frame.task != "grab" || frame.quantity < 2) {
+      if ((frame.task == "deliver" || frame.task == "place") && frame.quantity >= 2) {
+        return "I have one hand: tell me where to take each of the " + std::to_string(frame.quantity) + " first";
+      }
+      out.push_back(frame);
+      continue;
+    }
+    std::size_t end = i + 1;
+    while (end < frames.size() && !((frames[end].task == "deliver" || frames[end].task == "place") &&
+                                    frames[end].quantity == frame.quantity)) {
+      if (frames[end].task == "grab") break;
+      ++end;
+    }
+    if (end == frames.size() || frames[end].task == "grab") {
+      return "I have one hand and can carry one " + (frame.object.empty() ? frame.category : frame.object) +
+             " at a time: where shall I take each of them?";
+    }
+    for (int round = 0; round < frame.quantity; ++round) {
+      for (std::size_t k = i; k <= end; ++k) {
+        auto step = frames[k];
+        step.quantity = language::Frame::one;
+        out.push_back(std::move(step));
+      }
+    }
+    i = end;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<PlanStep> plan_frame(const language::Frame& frame, std::size_t frame_index, const MapView& map,
@@ -657,9 +717,17 @@ std::vector<PlanStep> plan_frame(const language::Frame& frame, std::size_t frame
   return steps;
 }
 
-Plan build_plan(const std::vector<language::Frame>& frames, const MapView& map, const PlanContext& context,
+Plan build_plan(const std::vector<language::Frame>& said, const MapView& map, const PlanContext& context,
                 const PlannerConfig& config) {
   Plan plan;
+  for (const auto& frame : said) {
+    if (auto why = not_carried_out_yet(frame)) plan.refusals.push_back(*why);
+  }
+  auto rounds = rounds_for_quantities(said);
+  if (const auto* why = std::get_if<std::string>(&rounds)) plan.refusals.push_back(*why);
+  const auto& frames = std::holds_alternative<std::vector<language::Frame>>(rounds)
+                           ? std::get<std::vector<language::Frame>>(rounds)
+                           : said;
   PlanningState state;
   state.robot = context.robot;
   for (std::size_t index = 0; index < frames.size(); ++index) {

@@ -113,6 +113,7 @@ CheckResult found(const Check& check, const RunRecord& record, double since) {
 
 CheckResult taken(const Check& check, const RunRecord& record, double since) {
   std::string wrong;
+  std::vector<std::string> taken_ids;  // different matching objects taken (for a count)
   for (const auto& run : record.skills) {
     if (!ran(run, "grab", since) || !run.succeeded) continue;
     const world::Object* object = reported_object(run, *record.before);
@@ -125,7 +126,11 @@ CheckResult taken(const Check& check, const RunRecord& record, double since) {
       wrong = "the robot took a " + object->name + " from elsewhere";
       continue;
     }
-    return done_at(run.ended);
+    if (std::find(taken_ids.begin(), taken_ids.end(), object->id) == taken_ids.end()) taken_ids.push_back(object->id);
+    if (static_cast<int>(taken_ids.size()) >= check.count) return done_at(run.ended);
+  }
+  if (!taken_ids.empty()) {
+    return not_done("the robot took " + std::to_string(taken_ids.size()) + " of the " + std::to_string(check.count) + " asked for");
   }
   return not_done(wrong.empty() ? "the robot never took " + check.what : wrong + ", not " + check.what);
 }
@@ -139,17 +144,23 @@ bool moved_by_robot(const RunRecord& record, const std::string& object_id) {
 
 CheckResult with_person(const Check& check, const RunRecord& record, double since) {
   std::string holders;
+  int handed = 0;
   for (const auto& object : record.after->semantic().objects) {
     if (!object_is(*record.after, object, check)) continue;
     std::string who = record.holder ? record.holder(object.id) : std::string();
     if (who.empty() || who == "robot") continue;
-    if (who == check.person.id || is_someone(*record.before, who, check.person, record.reach)) return done_at(since);
+    if (who == check.person.id || is_someone(*record.before, who, check.person, record.reach)) {
+      if (++handed >= check.count) return done_at(since);
+      continue;
+    }
     holders += (holders.empty() ? "" : ", ") + name_of(*record.after, who);
   }
+  if (handed > 0) return not_done(std::to_string(handed) + " of the " + std::to_string(check.count) + " asked for were handed over");
   return not_done("expected " + check.what + ", but " + (holders.empty() ? std::string("nobody holds it") : holders + " holds it"));
 }
 
 CheckResult on_place(const Check& check, const RunRecord& record, double since) {
+  int put = 0;
   for (const auto& object : record.after->semantic().objects) {
     if (!object_is(*record.after, object, check)) continue;
     if (record.holder && !record.holder(object.id).empty()) continue;
@@ -158,8 +169,9 @@ CheckResult on_place(const Check& check, const RunRecord& record, double since) 
     const world::Room* room = record.after->room_of(object.id);
     bool there = object.placement.location == check.place_id ||
                  (record.after->room(check.place_id) != nullptr && room != nullptr && room->id == check.place_id);
-    if (there) return done_at(since);
+    if (there && ++put >= check.count) return done_at(since);
   }
+  if (put > 0) return not_done(std::to_string(put) + " of the " + std::to_string(check.count) + " asked for were put there");
   return not_done("expected " + check.what);
 }
 

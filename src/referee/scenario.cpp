@@ -211,8 +211,24 @@ class ScenarioBuilder {
     return {};
   }
 
+  // Parts of version 2 of the frames the referee has no check for yet: the frame is reported as
+  // not checked (the line cannot pass), never judged as if the part were not there.
+  static std::string unchecked_part(const Frame& frame) {
+    if (frame.quantity == Frame::all) return "'all' of a kind";
+    if (!frame.pick.empty()) return "choosing the " + frame.pick;
+    if (!frame.except.empty()) return "leaving out the " + frame.except;
+    if (frame.condition || !frame.otherwise.empty()) return "a condition and what to do otherwise";
+    if (frame.task == "tell_info" && (frame.info == "location" || frame.info == "contents" || frame.info == "presence"))
+      return "the answer to a question about " + frame.info;
+    return {};
+  }
+
   std::string set_up(const Frame& frame) {
     const auto& task = frame.task;
+    if (auto part = unchecked_part(frame); !part.empty()) {
+      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): " + part + " is not checked yet");
+      return {};
+    }
     if (task == "navigate") return set_up_navigate(frame);
     if (task == "find_object" || task == "grab") return set_up_object_search(frame);
     if (task == "place") return set_up_place(frame);
@@ -254,9 +270,18 @@ class ScenarioBuilder {
       it_ = id;
       it_frame_ = frame;
     }
+    if (frame.quantity >= 2) {
+      // Where none was said: beside the first one.
+      std::string where = place.empty() ? current_place_ : place;
+      if (where.empty())
+        if (const auto* first = truth().object(it_)) where = truth().name_of(first->placement.location);
+      auto missing = ensure_more(frame, where, frame.quantity);
+      if (!missing.empty()) return missing;
+    }
     auto& check = add_check(grab ? CheckKind::object_taken : CheckKind::object_found, frame,
                             wanted(frame) + (place.empty() ? std::string() : " from the " + place));
     set_object(check, frame);
+    check.count = std::max(1, frame.quantity);
     check.place_id = place_id(place);
     if (grab) {
       holding_ = it_;
@@ -272,6 +297,7 @@ class ScenarioBuilder {
     if (!holding_.empty()) {
       auto& check = add_check(CheckKind::object_on_place, frame, "the " + truth().name_of(holding_) + " on the " + frame.on);
       set_object(check, holding_frame_);
+      check.count = std::max(1, holding_frame_.quantity);
       check.object_id = holding_;
       check.place_id = id;
     } else {
@@ -291,6 +317,7 @@ class ScenarioBuilder {
     if (frame.to_person && frame.to_person->me) {
       auto& check = add_check(CheckKind::object_with_person, frame, "the " + name + " handed to the operator");
       set_object(check, holding_frame_);
+      check.count = std::max(1, holding_frame_.quantity);
       check.object_id = holding_;
       check.person.id = "operator";
     } else if (frame.to_person) {
@@ -298,6 +325,7 @@ class ScenarioBuilder {
       if (id.empty()) return "nobody like " + describe(*frame.to_person) + " can be placed";
       auto& check = add_check(CheckKind::object_with_person, frame, "the " + name + " handed to " + describe(*frame.to_person));
       set_object(check, holding_frame_);
+      check.count = std::max(1, holding_frame_.quantity);
       check.object_id = holding_;
       check.person = someone(id, *frame.to_person);
     } else {
@@ -309,6 +337,7 @@ class ScenarioBuilder {
       auto& check = add_check(in_hand ? CheckKind::object_in_hand : CheckKind::object_on_place, frame,
                               "the " + name + (in_hand ? " carried to the " : " at the ") + frame.to);
       set_object(check, holding_frame_);
+      check.count = std::max(1, holding_frame_.quantity);
       check.object_id = holding_;
       check.place_id = id;
       current_place_ = frame.to;
@@ -541,6 +570,46 @@ class ScenarioBuilder {
   // The id of an object that matches, standing at the place (moved or added there when needed).
   // `unplaced`: the command said no place, so the referee may move the object away from where
   // the map has it (the robot must search).
+  // "two apples from the counter": as many different matching objects there as asked for (the
+  // first one ensure_object put there counts); others of the kind are moved there, or added.
+  std::string ensure_more(const Frame& frame, const std::string& place, int count) {
+    std::string location = place.empty() ? std::string{} : placeable_location_at(place);
+    if (location.empty()) return "no place to put " + std::to_string(count) + " of them";
+    auto matches = [&](const Object& object) { return object_matches(object, frame.object, frame.category); };
+    std::vector<std::string> there, elsewhere;
+    for (const auto& object : truth().semantic().objects) {
+      if (!matches(object)) continue;
+      (at_place(object, place) ? there : elsewhere).push_back(object.id);
+    }
+    while (static_cast<int>(there.size()) < count) {
+      world::ObjectPlacement placement;
+      placement.location = location;
+      placement.position = truth().position_of(location);
+      world::UpdateRequest update;
+      std::string id;
+      if (!elsewhere.empty()) {
+        id = elsewhere.back();
+        elsewhere.pop_back();
+        update.move_object(id, placement);
+      } else {
+        Object object;
+        id = "referee_object_" + std::to_string(++added_);
+        object.id = id;
+        object.name = frame.object.empty() ? frame.category : frame.object;
+        object.category = frame.category.empty() ? truth().category_of(frame.object) : frame.category;
+        if (object.category.empty()) object.category = "object";
+        object.size = world::Size3{0.1, 0.1, 0.1};
+        object.weight = 0.2;
+        object.placement = placement;
+        update.add(object);
+      }
+      if (!truth().apply(update).applied) return "no room for " + std::to_string(count) + " of them on the " + place;
+      there.push_back(id);
+    }
+    for (const auto& id : there) name_object(id);
+    return {};
+  }
+
   std::string ensure_object(const std::string& name, const std::string& category, const std::string& place, bool unplaced) {
     std::vector<const Object*> matching;
     for (const auto& object : truth().semantic().objects) {

@@ -188,6 +188,40 @@ TEST(Verification, AMissingTaskTypeRefusesThePlan) {
   EXPECT_NE(plan.refusals[0].find("'greet'"), std::string::npos);
 }
 
+// "Bring me two plates": one hand, so two rounds of taking one and handing it over.
+TEST(Verification, AQuantityBecomesAsManyRoundsAsAsked) {
+  FakeMap map;
+  Frame grab{.task = "grab", .object = "plate", .from = "tv stand", .quantity = 2};
+  Frame deliver{.task = "deliver", .object = "plate", .to_person = PersonRef{.me = true}, .quantity = 2};
+  auto plan = build_plan({grab, deliver}, map, context_in("kitchen"));
+  ASSERT_FALSE(plan.refused()) << plan.refusals.front();
+  EXPECT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "grab", "navigate", "deliver", "navigate", "grab",
+                                                      "navigate", "deliver"}));
+}
+
+// What the planner cannot carry out yet is refused with what it cannot do, never carried out
+// without that part (one apple for "all the apples", any drink for "the heaviest drink").
+TEST(Verification, PartsOfVersionTwoItCannotCarryOutAreRefusedNotDropped) {
+  FakeMap map;
+  auto refusal = [&](std::vector<Frame> frames) {
+    auto plan = build_plan(frames, map, context_in("kitchen"));
+    return plan.refused() ? plan.refusals.front() : std::string();
+  };
+  Frame deliver{.task = "deliver", .object = "plate", .to_person = PersonRef{.me = true}};
+  EXPECT_NE(refusal({Frame{.task = "grab", .object = "plate", .quantity = Frame::all}, deliver}).find("all"),
+            std::string::npos);
+  EXPECT_NE(refusal({Frame{.task = "grab", .category = "drink", .pick = "heaviest"}, deliver}).find("heaviest"),
+            std::string::npos);
+  EXPECT_NE(refusal({Frame{.task = "grab", .category = "drink", .except = "coke"}, deliver}).find("coke"),
+            std::string::npos);
+  EXPECT_FALSE(refusal({Frame{.task = "find_object", .object = "plate", .at = "kitchen", .condition = true}}).empty());
+  EXPECT_FALSE(refusal({Frame{.task = "tell_info", .info = "location"}}).empty());
+  EXPECT_FALSE(refusal({Frame{.task = "wait", .seconds = 60}}).empty());
+  EXPECT_NE(refusal({Frame{.task = "grab", .object = "plate", .quantity = 2}}).find("one hand"), std::string::npos)
+      << "two plates and nowhere to take them: one hand cannot hold both";
+  EXPECT_TRUE(refusal({Frame{.task = "grab", .object = "plate"}, deliver}).empty()) << "version 1 is not refused";
+}
+
 TEST(Verification, StepsAreNumberedInPlanOrder) {
   FakeMap map;
   Frame grab{.task = "grab", .object = "plate", .from = "tv stand"};

@@ -220,6 +220,29 @@ TEST_F(Fixture, CommandsGivenAtOnceAreEachJudgedInTheirOwnOrder) {
   EXPECT_DOUBLE_EQ(as_two_commands.share_done(), 1.0);
 }
 
+// "Two apples": one taken or handed over is not two.
+TEST_F(Fixture, ACountNeedsAsManyDifferentObjects) {
+  auto two_drinks = check(CheckKind::object_taken);
+  two_drinks.object_category = "drink";
+  two_drinks.place_id = "table";
+  two_drinks.count = 2;
+  run("grab", {1.5, 2.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_FALSE(judge_check(two_drinks, record, 0.0).done) << "one of two";
+  run("grab", {1.5, 2.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_FALSE(judge_check(two_drinks, record, 0.0).done) << "the same one twice";
+  run("grab", {1.5, 2.5, 0.0}).results = {{"object_id", "milk"}};
+  EXPECT_TRUE(judge_check(two_drinks, record, 0.0).done);
+
+  auto handed = check(CheckKind::object_with_person);
+  handed.object_category = "drink";
+  handed.person.id = "jane";
+  handed.count = 2;
+  holders["coke"] = "jane";
+  EXPECT_FALSE(judge_check(handed, record, 0.0).done) << "one of two handed over";
+  holders["milk"] = "jane";
+  EXPECT_TRUE(judge_check(handed, record, 0.0).done);
+}
+
 TEST_F(Fixture, WhatHoldsBeforeTheRunIsFound) {
   auto coke_on_table = check(CheckKind::object_on_place);
   coke_on_table.object_id = "coke";

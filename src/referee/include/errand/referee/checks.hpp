@@ -55,6 +55,8 @@ struct Check {
   std::string object_id;
   std::string object_name;
   std::string object_category;
+  // "two apples": how many different matching objects must be taken, handed over or put there.
+  int count = 1;
   std::string place_id;   // room, location or door
   Someone person;         // whom it concerns (delivered to, met, guided, spoken to)
   // said_to: a line that contains one of these phrases (compared without case and punctuation).
