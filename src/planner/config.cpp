@@ -54,6 +54,20 @@ int read_count(const std::string& source, const YAML::Node& node, const std::str
   return value;
 }
 
+// A map of task types to seconds ("step_timeouts:\n  navigate: 300"), each read by `read`.
+std::map<std::string, double> read_seconds_per_type(
+    const std::string& source, const YAML::Node& value, const std::string& key,
+    double (*read)(const std::string&, const YAML::Node&, const std::string&)) {
+  std::map<std::string, double> seconds;
+  if (value.IsNull()) return seconds;
+  if (!value.IsMap()) throw LoadError(where(source, value), "'" + key + "' must map task types to seconds");
+  for (const auto& per_type : value) {
+    if (!per_type.first.IsScalar()) throw LoadError(where(source, per_type.first), "task types must be plain names");
+    seconds[per_type.first.Scalar()] = read(source, per_type.second, key + "." + per_type.first.Scalar());
+  }
+  return seconds;
+}
+
 }  // namespace
 
 PlannerConfig parse_planner_config(const std::string& text, const std::string& source) {
@@ -79,23 +93,9 @@ PlannerConfig parse_planner_config(const std::string& text, const std::string& s
     else if (key == "default_learn_name") config.default_learn_name = read_scalar<std::string>(source, value, key);
     else if (key == "max_search_rooms") config.max_search_rooms = read_count(source, value, key, 1);
     else if (key == "max_candidates") config.max_candidates = read_count(source, value, key, 1);
-    else if (key == "step_timeouts") {
-      if (value.IsNull()) continue;
-      if (!value.IsMap()) throw LoadError(where(source, value), "'step_timeouts' must map task types to seconds");
-      for (const auto& per_type : value) {
-        if (!per_type.first.IsScalar()) throw LoadError(where(source, per_type.first), "task types must be plain names");
-        config.step_timeouts[per_type.first.Scalar()] =
-            read_seconds(source, per_type.second, "step_timeouts." + per_type.first.Scalar());
-      }
-    } else if (key == "stall_timeouts") {
-      if (value.IsNull()) continue;
-      if (!value.IsMap()) throw LoadError(where(source, value), "'stall_timeouts' must map task types to seconds");
-      for (const auto& per_type : value) {
-        if (!per_type.first.IsScalar()) throw LoadError(where(source, per_type.first), "task types must be plain names");
-        config.stall_timeouts[per_type.first.Scalar()] =
-            read_seconds_or_off(source, per_type.second, "stall_timeouts." + per_type.first.Scalar());
-      }
-    } else {
+    else if (key == "step_timeouts") config.step_timeouts = read_seconds_per_type(source, value, key, read_seconds);
+    else if (key == "stall_timeouts") config.stall_timeouts = read_seconds_per_type(source, value, key, read_seconds_or_off);
+    else {
       throw LoadError(where(source, entry.first), "unknown key '" + key + "'");
     }
   }

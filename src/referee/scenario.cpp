@@ -582,28 +582,13 @@ class ScenarioBuilder {
       (at_place(object, place) ? there : elsewhere).push_back(object.id);
     }
     while (static_cast<int>(there.size()) < count) {
-      world::ObjectPlacement placement;
-      placement.location = location;
-      placement.position = truth().position_of(location);
-      world::UpdateRequest update;
-      std::string id;
+      std::string moved;
       if (!elsewhere.empty()) {
-        id = elsewhere.back();
+        moved = elsewhere.back();
         elsewhere.pop_back();
-        update.move_object(id, placement);
-      } else {
-        Object object;
-        id = "referee_object_" + std::to_string(++added_);
-        object.id = id;
-        object.name = frame.object.empty() ? frame.category : frame.object;
-        object.category = frame.category.empty() ? truth().category_of(frame.object) : frame.category;
-        if (object.category.empty()) object.category = "object";
-        object.size = world::Size3{0.1, 0.1, 0.1};
-        object.weight = 0.2;
-        object.placement = placement;
-        update.add(object);
       }
-      if (!truth().apply(update).applied) return "no room for " + std::to_string(count) + " of them on the " + place;
+      auto id = put_object(frame.object, frame.category, location, moved);
+      if (id.empty()) return "no room for " + std::to_string(count) + " of them on the " + place;
       there.push_back(id);
     }
     for (const auto& id : there) name_object(id);
@@ -641,13 +626,20 @@ class ScenarioBuilder {
       }
       if (location.empty()) return {};
     }
+    auto id = put_object(name, category, location, matching.empty() ? std::string() : matching[random_() % matching.size()]->id);
+    if (!id.empty()) name_object(id);
+    return id;
+  }
+
+  // Puts the object `id` on `location`, or, with no id, a new object of that name or category
+  // (the referee's own, unknown to the map). Returns its id, or "" when the world refused.
+  std::string put_object(const std::string& name, const std::string& category, const std::string& location,
+                         std::string id) {
     world::ObjectPlacement placement;
     placement.location = location;
     placement.position = truth().position_of(location);
     world::UpdateRequest update;
-    std::string id;
-    if (!matching.empty()) {
-      id = matching[random_() % matching.size()]->id;
+    if (!id.empty()) {
       update.move_object(id, placement);
     } else {
       Object object;
@@ -661,9 +653,7 @@ class ScenarioBuilder {
       object.placement = placement;
       update.add(object);
     }
-    if (!truth().apply(update).applied) return {};
-    name_object(id);
-    return id;
+    return truth().apply(update).applied ? id : std::string();
   }
 
   // A free spot for a person near a point, inside the room when one is given.
