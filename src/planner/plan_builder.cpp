@@ -2,6 +2,7 @@
 // received"), extended with person search, category candidates and the operator's place.
 
 #include <algorithm>
+#include <cctype>
 #include <optional>
 #include <set>
 #include <variant>
@@ -569,6 +570,7 @@ class FramePlanner {
   // tell_info: look at the person it is about (the tell_info task finds them and learns the
   // name, pose or gesture), then tell the one it is for.
   void plan_tell_info(const language::Frame& frame) {
+    if (frame.info == "location") return plan_location_answer(frame);
     if (!frame.about || frame.about->empty()) {
       skip("tell_info", "no_person", "I was not told whom to tell about");
       return;
@@ -591,6 +593,46 @@ class FramePlanner {
     person_at_hand_.reset();
     auto recipient = frame.to_person ? *frame.to_person : operator_person();
     report_to(recipient, "tell_info", frame.info);
+  }
+
+  // "Where is the coke?", "do you know where Jane is?": answered from what the robot knows, and
+  // saying how it knows (its map, or where such things are usually kept), to the one who asked.
+  void plan_location_answer(const language::Frame& frame) {
+    std::string answer;
+    if (frame.about_thing && !(frame.about_thing->object.empty() && frame.about_thing->category.empty())) {
+      const auto& thing = *frame.about_thing;
+      const std::string name = thing.object.empty() ? thing.category : thing.object;
+      auto candidates = map_.object_candidates(name, thing.at);
+      auto usual = map_.usual_places(name);
+      if (!candidates.empty() && candidates.front().reason.find("usually") == std::string::npos) {
+        const auto& seen = candidates.front();
+        answer = "The " + seen.object + " is on the " + seen.location + ", as far as my map knows.";
+      } else if (!usual.empty()) {
+        answer = "I have not seen one, but " + name + " is usually kept on the " + usual.front() + ".";
+      } else {
+        answer = "I do not know where the " + name + " is.";
+      }
+    } else if (frame.about && !frame.about->name.empty()) {
+      auto where = map_.person_place(frame.about->name);
+      answer = where ? readable_name(frame.about->name) + " is at the " + *where + ", as far as my map knows."
+                     : "I do not know where " + readable_name(frame.about->name) + " is.";
+    } else if (frame.about && !frame.about->empty()) {
+      // Someone known only by looks: the map keeps people by name.
+      answer = "I do not know where " + describe_person(to_person_description(*frame.about)) + " is.";
+    } else {
+      skip("tell_info", "no_thing", "I was not told what to find out the place of");
+      return;
+    }
+    TaskInfo info;
+    info.type = "talk";
+    info.person = meet(frame.to_person ? *frame.to_person : operator_person(), "talk");
+    info.text = answer;
+    push(std::move(info), StepOrigin::command, "answers where from what I know");
+  }
+
+  static std::string readable_name(std::string name) {
+    if (!name.empty()) name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
+    return name;
   }
 
   void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key = "") {
@@ -659,10 +701,9 @@ std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
   if (!frame.except.empty()) return "I cannot yet leave out the " + frame.except + " when I choose";
   if (frame.condition) return "I cannot yet make a step depend on what I find";
   if (frame.task == "wait") return "I cannot wait for someone or for a time yet";
-  if (frame.task == "tell_info" && (frame.info == "location" || frame.info == "contents" || frame.info == "presence")) {
-    return "I cannot yet answer a question about " + (frame.info == "location" ? std::string("where things are")
-                                                       : frame.info == "contents" ? std::string("what is on a place")
-                                                                                   : std::string("whether something is there"));
+  if (frame.task == "tell_info" && (frame.info == "contents" || frame.info == "presence")) {
+    return "I cannot yet answer a question about " +
+           (frame.info == "contents" ? std::string("what is on a place") : std::string("whether something is there"));
   }
   if (frame.quantity >= 2 && frame.task != "grab" && frame.task != "deliver" && frame.task != "place") {
     return "I cannot yet " + readable(frame.task) + " " + std::to_string(frame.quantity) + " things at once";

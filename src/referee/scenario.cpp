@@ -218,7 +218,7 @@ class ScenarioBuilder {
     if (!frame.pick.empty()) return "choosing the " + frame.pick;
     if (!frame.except.empty()) return "leaving out the " + frame.except;
     if (frame.condition || !frame.otherwise.empty()) return "a condition and what to do otherwise";
-    if (frame.task == "tell_info" && (frame.info == "location" || frame.info == "contents" || frame.info == "presence"))
+    if (frame.task == "tell_info" && (frame.info == "contents" || frame.info == "presence"))
       return "the answer to a question about " + frame.info;
     return {};
   }
@@ -914,7 +914,40 @@ class ScenarioBuilder {
     return {};
   }
 
+  // "Where is the coke?": said to whoever asked, naming where it truly is (its location, or the
+  // room it is in). An answer from a stale map is wrong.
+  std::string set_up_location_question(const Frame& frame) {
+    std::string id, what;
+    if (frame.about_thing && !(frame.about_thing->object.empty() && frame.about_thing->category.empty())) {
+      const auto& thing = *frame.about_thing;
+      id = ensure_object(thing.object, thing.category, thing.at, thing.at.empty());
+      what = thing.object.empty() ? thing.category : thing.object;
+    } else if (frame.about) {
+      id = ensure_person(*frame.about);
+      what = describe(*frame.about);
+      if (what.rfind("the ", 0) == 0) what = what.substr(4);
+    } else {
+      return "nothing to tell the place of";
+    }
+    if (id.empty()) return "the " + what + " could not be put anywhere";
+    std::vector<std::string> phrases;
+    if (const auto* object = truth().object(id); object != nullptr && !object->placement.location.empty()) {
+      phrases.push_back(truth().name_of(object->placement.location));
+    }
+    if (const auto* person = truth().person(id); person != nullptr && !person->location.empty()) {
+      phrases.push_back(truth().name_of(person->location));
+    }
+    if (const auto* room = truth().room_of(id)) phrases.push_back(room->name.empty() ? room->id : room->name);
+    if (phrases.empty()) return "the " + what + " is nowhere to be named";
+    Someone who = recipient(frame);
+    auto& check = add_check(CheckKind::said_to, frame, "where the " + what + " is (" + phrases.front() + ") to " + describe_someone(who));
+    check.phrases = phrases;
+    check.person = who;
+    return {};
+  }
+
   std::string set_up_tell_info(const Frame& frame) {
+    if (frame.info == "location") return set_up_location_question(frame);
     if (!frame.about) return "nobody to tell about";
     auto about = ensure_person(*frame.about);
     auto* person = truth().person(about);

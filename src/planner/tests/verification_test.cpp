@@ -215,11 +215,32 @@ TEST(Verification, PartsOfVersionTwoItCannotCarryOutAreRefusedNotDropped) {
   EXPECT_NE(refusal({Frame{.task = "grab", .category = "drink", .except = "coke"}, deliver}).find("coke"),
             std::string::npos);
   EXPECT_FALSE(refusal({Frame{.task = "find_object", .object = "plate", .at = "kitchen", .condition = true}}).empty());
-  EXPECT_FALSE(refusal({Frame{.task = "tell_info", .info = "location"}}).empty());
+  EXPECT_FALSE(refusal({Frame{.task = "tell_info", .info = "contents"}}).empty());
   EXPECT_FALSE(refusal({Frame{.task = "wait", .seconds = 60}}).empty());
   EXPECT_NE(refusal({Frame{.task = "grab", .object = "plate", .quantity = 2}}).find("one hand"), std::string::npos)
       << "two plates and nowhere to take them: one hand cannot hold both";
   EXPECT_TRUE(refusal({Frame{.task = "grab", .object = "plate"}, deliver}).empty()) << "version 1 is not refused";
+}
+
+// "Where is the plate?" is answered from the map, saying so, to the one who asked; what the map
+// does not know is said not to be known, never guessed.
+TEST(Verification, AWhereQuestionIsAnsweredFromTheMapToWhoAsked) {
+  FakeMap map;
+  auto plan = build_plan({Frame{.task = "tell_info", .to_person = PersonRef{.me = true}, .info = "location",
+                                .about_thing = language::ThingRef{.object = "plate"}}},
+                         map, context_in("living room"));
+  ASSERT_FALSE(plan.refused());
+  ASSERT_FALSE(plan.steps.empty());
+  const auto& answer = plan.steps.back();
+  EXPECT_EQ(answer.info.type, "talk");
+  EXPECT_TRUE(answer.info.person.me);
+  EXPECT_NE(answer.info.text.find("tv stand"), std::string::npos) << answer.info.text;
+  EXPECT_NE(answer.info.text.find("map"), std::string::npos) << "it says how it knows: " << answer.info.text;
+  auto unknown = build_plan({Frame{.task = "tell_info", .to_person = PersonRef{.me = true}, .info = "location",
+                                   .about = PersonRef{.name = "nobody known"}}},
+                            map, context_in("living room"));
+  ASSERT_FALSE(unknown.steps.empty());
+  EXPECT_NE(unknown.steps.back().info.text.find("do not know"), std::string::npos) << unknown.steps.back().info.text;
 }
 
 TEST(Verification, StepsAreNumberedInPlanOrder) {

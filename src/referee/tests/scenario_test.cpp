@@ -4,6 +4,7 @@
 
 #include "../../sim/tests/test_home.hpp"
 #include "errand/planner/frame_json.hpp"
+#include "errand/referee/checks.hpp"
 #include "errand/referee/scenario.hpp"
 #include "errand/referee/scramble.hpp"
 
@@ -76,6 +77,31 @@ TEST(Scenario, AnAnswerIsAskedAndItsTrueAnswerChecked) {
   ASSERT_EQ(scenario.checks.size(), 1u);
   EXPECT_EQ(scenario.checks[0].phrases, std::vector<std::string>{"Seoul"});
   EXPECT_EQ(scenario.checks[0].person.id, "jane");
+}
+
+// "Where is the sponge?": the true place said to the one who asked; another place, or the right
+// place said to someone else, is no answer.
+TEST(Scenario, AWhereQuestionIsCheckedAgainstWhereTheThingTrulyIs) {
+  auto map = home_world();
+  auto scenario = set_up_scenario(
+      map, frames_of(R"([{"task": "tell_info", "info": "location", "about": {"object": "sponge"}, "to": "me"}])"), quiet());
+  ASSERT_TRUE(scenario.problem.empty()) << scenario.problem;
+  ASSERT_EQ(scenario.checks.size(), 1u);
+  const auto& check = scenario.checks[0];
+  EXPECT_EQ(check.kind, CheckKind::said_to);
+  EXPECT_EQ(check.person.id, "operator");
+  auto before = scenario.truth;
+  RunRecord record;
+  record.before = &before;
+  record.after = &scenario.truth;
+  record.reach = 1.2;
+  const std::string truly = scenario.truth.name_of(scenario.truth.object("sponge")->placement.location);
+  record.speech = {{5.0, "The sponge is on the bed", "operator", 1.0}};
+  EXPECT_FALSE(judge_check(check, record, 0.0).done) << "a wrong place";
+  record.speech = {{5.0, "The sponge is on the " + truly, "jane", 1.0}};
+  EXPECT_FALSE(judge_check(check, record, 0.0).done) << "said to someone else";
+  record.speech = {{5.0, "The sponge is on the " + truly, "operator", 1.0}};
+  EXPECT_TRUE(judge_check(check, record, 0.0).done);
 }
 
 TEST(Scenario, AFrameWithoutCheckSaysWhy) {
