@@ -571,6 +571,7 @@ class FramePlanner {
   // name, pose or gesture), then tell the one it is for.
   void plan_tell_info(const language::Frame& frame) {
     if (frame.info == "location") return plan_location_answer(frame);
+    if (frame.info == "presence") return plan_presence_answer(frame);
     if (!frame.about || frame.about->empty()) {
       skip("tell_info", "no_person", "I was not told whom to tell about");
       return;
@@ -628,6 +629,33 @@ class FramePlanner {
     info.person = meet(frame.to_person ? *frame.to_person : operator_person(), "talk");
     info.text = answer;
     push(std::move(info), StepOrigin::command, "answers where from what I know");
+  }
+
+  // "Is there milk in the refrigerator?", "is Jane in the kitchen?": go and count there (a look
+  // that finds none is an answer, not a failure), then tell whoever asked yes or no.
+  void plan_presence_answer(const language::Frame& frame) {
+    TaskInfo info;
+    info.type = "count";
+    std::string place;
+    if (frame.about_thing && !(frame.about_thing->object.empty() && frame.about_thing->category.empty())) {
+      info.object = frame.about_thing->object;
+      info.category = frame.about_thing->category;
+      place = frame.about_thing->at;
+      tasks::set_parameter(info.parameters, "what", "objects");
+    } else if (frame.about && !frame.about->empty()) {
+      info.person = to_person_description(*frame.about);
+      place = frame.about->at;
+      tasks::set_parameter(info.parameters, "what", "persons");
+    }
+    if (place.empty()) {
+      skip("tell_info", "no_place", "I was not told where to look");
+      return;
+    }
+    if (!go_to(place, "the question is about the " + place, "tell_info")) return;
+    info.location = resolve_place_name(place);
+    info.person.at = info.person.empty() ? std::string() : info.location;
+    push(std::move(info), StepOrigin::command, "to see whether it is there");
+    report_to(frame.to_person ? *frame.to_person : operator_person(), "count", "presence");
   }
 
   static std::string readable_name(std::string name) {
@@ -701,10 +729,7 @@ std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
   if (!frame.except.empty()) return "I cannot yet leave out the " + frame.except + " when I choose";
   if (frame.condition) return "I cannot yet make a step depend on what I find";
   if (frame.task == "wait") return "I cannot wait for someone or for a time yet";
-  if (frame.task == "tell_info" && (frame.info == "contents" || frame.info == "presence")) {
-    return "I cannot yet answer a question about " +
-           (frame.info == "contents" ? std::string("what is on a place") : std::string("whether something is there"));
-  }
+  if (frame.task == "tell_info" && frame.info == "contents") return "I cannot yet answer what is on a place";
   if (frame.quantity >= 2 && frame.task != "grab" && frame.task != "deliver" && frame.task != "place") {
     return "I cannot yet " + readable(frame.task) + " " + std::to_string(frame.quantity) + " things at once";
   }

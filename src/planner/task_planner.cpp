@@ -797,6 +797,22 @@ std::string TaskPlanner::observation_text(const PlanStep& step) const {
   const auto& results = observation_results_;
   const auto& seen = observation_info_;
   auto where = seen.location.empty() ? std::string("here") : "on the " + seen.location;
+  if (observation_type_ == "count" && tasks::parameter_or(step.info.parameters, "info") == "presence") {
+    // The answer to "is there ...?": none seen is "no", not a failure.
+    auto count = first_of(results, {"count", "number"});
+    bool persons = tasks::parameter_or(seen.parameters, "what") == "persons";
+    auto place = (persons ? "in the " : "on the ") + seen.location;
+    if (persons) {
+      auto who = seen.person;
+      who.at.clear();
+      auto named = describe_person(who);
+      if (count.empty() || count == "0") return "No, I did not see " + named + " " + place;
+      return "Yes, " + named + " is " + place;
+    }
+    std::string what = seen.object.empty() ? seen.category : seen.object;
+    if (count.empty() || count == "0") return "No, I did not see any " + what + " " + place;
+    return "Yes, there is " + (count == "1" ? "a " + what : count + " " + what) + " " + place;
+  }
   if (observation_type_ == "count") {
     auto count = first_of(results, {"count", "number"});
     if (count.empty()) count = "no";

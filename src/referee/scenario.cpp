@@ -218,7 +218,7 @@ class ScenarioBuilder {
     if (!frame.pick.empty()) return "choosing the " + frame.pick;
     if (!frame.except.empty()) return "leaving out the " + frame.except;
     if (frame.condition || !frame.otherwise.empty()) return "a condition and what to do otherwise";
-    if (frame.task == "tell_info" && (frame.info == "contents" || frame.info == "presence"))
+    if (frame.task == "tell_info" && frame.info == "contents")
       return "the answer to a question about " + frame.info;
     return {};
   }
@@ -946,8 +946,47 @@ class ScenarioBuilder {
     return {};
   }
 
+  // "Is there milk in the refrigerator?", "is Jane in the kitchen?": the referee makes the answer
+  // yes or no at random, and the robot must say that one to whoever asked.
+  std::string set_up_presence_question(const Frame& frame) {
+    const bool thing = frame.about_thing && !(frame.about_thing->object.empty() && frame.about_thing->category.empty());
+    if (!thing && !(frame.about && !frame.about->empty())) return "nothing to ask about";
+    const std::string place = thing ? frame.about_thing->at : frame.about->at;
+    const auto id = place_id(place);
+    if (id.empty()) return "unknown place '" + place + "'";
+    const bool present = random_() % 2 == 0;
+    if (thing) {
+      const auto& about = *frame.about_thing;
+      close_place(id);
+      if (present && ensure_object(about.object, about.category, place, false).empty()) {
+        return "nothing like that can be put on the " + place;
+      }
+      for (const auto& object : std::vector<Object>(truth().semantic().objects)) {
+        if (present || !object_matches(object, about.object, about.category) || !at_place(object, place)) continue;
+        if (!move_object_elsewhere(object.id, id)) return "the " + object.name + " cannot be taken away from the " + place;
+        name_object(object.id);
+      }
+    } else {
+      scenario_.described_places.push_back(id);
+      if (present && ensure_person(*frame.about).empty()) return "nobody like that can be placed at the " + place;
+      auto who = *frame.about;
+      who.at.clear();
+      for (const auto& person : std::vector<Person>(truth().semantic().people)) {
+        if (present || !fits(person, who) || !point_at_place(truth(), person.position.position(), id, options_.reach)) continue;
+        if (!move_person_elsewhere(person.id, id)) return person.name + " cannot be taken away from the " + place;
+        name_person(person.id);
+      }
+    }
+    Someone asker = recipient(frame);
+    auto& check = add_check(CheckKind::said_to, frame, std::string(present ? "yes" : "no") + ", said to " + describe_someone(asker));
+    check.phrases = {present ? "yes" : "no"};
+    check.person = asker;
+    return {};
+  }
+
   std::string set_up_tell_info(const Frame& frame) {
     if (frame.info == "location") return set_up_location_question(frame);
+    if (frame.info == "presence") return set_up_presence_question(frame);
     if (!frame.about) return "nobody to tell about";
     auto about = ensure_person(*frame.about);
     auto* person = truth().person(about);

@@ -338,6 +338,25 @@ TEST(Execution, ReportsCountsInWords) {
   EXPECT_EQ(starts.back().info.text, "There are 3 drinks on the counter");
 }
 
+// "Is there a plate on the counter?": the robot goes and counts; none seen is the answer "no",
+// not a failure, and the answer goes to whoever asked.
+TEST(Execution, APresenceQuestionIsAnsweredYesOrNoFromWhatTheRobotSaw) {
+  auto answer = [](const std::string& count) {
+    Fixture f;
+    f.skills.script("count", {succeed(1.0, {{"count", count}})});
+    const auto& report = f.run_frames({Frame{.task = "tell_info", .to_person = PersonRef{.me = true}, .info = "presence",
+                                             .about_thing = language::ThingRef{.object = "plate", .at = "counter"}}});
+    EXPECT_TRUE(report.carried_out) << report.to_text();
+    auto starts = f.skills.starts();
+    EXPECT_EQ(starts.front().info.location, "counter") << "it goes to look first";
+    EXPECT_EQ(starts.back().info.type, "talk");
+    EXPECT_TRUE(starts.back().info.person.me);
+    return starts.back().info.text;
+  };
+  EXPECT_EQ(answer("0"), "No, I did not see any plate on the counter");
+  EXPECT_EQ(answer("1"), "Yes, there is a plate on the counter");
+}
+
 TEST(Execution, AFailedObservationHasNothingToTell) {
   Fixture f;
   f.skills.script("describe", std::vector<Behaviour>(5, fail("not_found")));

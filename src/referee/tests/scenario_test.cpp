@@ -104,6 +104,35 @@ TEST(Scenario, AWhereQuestionIsCheckedAgainstWhereTheThingTrulyIs) {
   EXPECT_TRUE(judge_check(check, record, 0.0).done);
 }
 
+// "Is there a sponge on the table?": the referee makes the answer yes or no in the truth, and
+// only that answer, said to the one who asked, holds.
+TEST(Scenario, APresenceQuestionHasOneTrueAnswer) {
+  auto map = home_world();
+  int yes = 0, no = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    auto scenario = set_up_scenario(
+        map, frames_of(R"([{"task": "tell_info", "info": "presence", "about": {"object": "sponge", "at": "table"}, "to": "me"}])"),
+        quiet(false, seed));
+    ASSERT_TRUE(scenario.problem.empty()) << scenario.problem;
+    ASSERT_EQ(scenario.checks.size(), 1u);
+    const auto& check = scenario.checks[0];
+    ASSERT_EQ(check.phrases.size(), 1u);
+    bool there = scenario.truth.object("sponge")->placement.location == "table";
+    EXPECT_EQ(check.phrases[0], there ? "yes" : "no") << "the answer the truth gives";
+    (there ? yes : no) += 1;
+    auto before = scenario.truth;
+    RunRecord record;
+    record.before = &before;
+    record.after = &scenario.truth;
+    record.speech = {{5.0, there ? "No, I did not see any sponge on the table" : "Yes, there is a sponge on the table", "operator", 1.0}};
+    EXPECT_FALSE(judge_check(check, record, 0.0).done) << "the wrong answer";
+    record.speech = {{5.0, there ? "Yes, there is a sponge on the table" : "No, I did not see any sponge on the table", "operator", 1.0}};
+    EXPECT_TRUE(judge_check(check, record, 0.0).done);
+  }
+  EXPECT_GT(yes, 0);
+  EXPECT_GT(no, 0);
+}
+
 TEST(Scenario, AFrameWithoutCheckSaysWhy) {
   auto map = home_world();
   auto scenario = set_up_scenario(map, frames_of(R"([{"task": "deliver", "object": "coke", "to": "table"}])"), quiet());
