@@ -325,6 +325,12 @@ class FramePlanner {
     } else {
       plan_object_search(frame, "grab", frame.from);
     }
+    // "the heaviest drink", "a drink but not the coke": the grab itself chooses among what it sees.
+    for (auto& step : steps_) {
+      if (step.info.type != "grab" || step.frame != frame_) continue;
+      if (!frame.pick.empty()) tasks::set_parameter(step.info.parameters, "pick", frame.pick);
+      if (!frame.except.empty()) tasks::set_parameter(step.info.parameters, "except", frame.except);
+    }
     belief_.holding = frame.object.empty() ? frame.category : frame.object;
   }
 
@@ -725,8 +731,8 @@ class FramePlanner {
 std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
   const auto what = frame.object.empty() ? frame.category : frame.object;
   if (frame.quantity == language::Frame::all) return "I cannot yet handle all the " + what + " at once";
-  if (!frame.pick.empty()) return "I cannot yet choose the " + frame.pick + " " + what + " myself";
-  if (!frame.except.empty()) return "I cannot yet leave out the " + frame.except + " when I choose";
+  if (!frame.pick.empty() && frame.task != "grab") return "I cannot yet find the " + frame.pick + " " + what + " without taking it";
+  if (!frame.except.empty() && frame.task != "grab") return "I cannot yet leave out the " + frame.except + " when I only look";
   if (frame.condition) return "I cannot yet make a step depend on what I find";
   if (frame.task == "wait") return "I cannot wait for someone or for a time yet";
   if (frame.task == "tell_info" && frame.info == "contents") return "I cannot yet answer what is on a place";

@@ -111,6 +111,30 @@ CheckResult found(const Check& check, const RunRecord& record, double since) {
   return not_done(wrong.empty() ? "the robot never reported " + check.what : wrong + ", not " + check.what);
 }
 
+// The matching objects at the place at the start that `pick` makes the right ones (ties all).
+std::vector<std::string> best_by(const Check& check, const world::World& before) {
+  auto weight = [](const world::Object& o) { return o.weight; };
+  auto volume = [](const world::Object& o) { return o.size ? std::optional(o.size->volume()) : std::nullopt; };
+  auto thickness = [](const world::Object& o) { return o.size ? std::optional(o.size->thickness()) : std::nullopt; };
+  std::function<std::optional<double>(const world::Object&)> measure;
+  if (check.pick == "heaviest" || check.pick == "lightest") measure = weight;
+  else if (check.pick == "biggest" || check.pick == "largest" || check.pick == "smallest") measure = volume;
+  else if (check.pick == "thinnest") measure = thickness;
+  else return {};
+  const bool largest = check.pick == "heaviest" || check.pick == "biggest" || check.pick == "largest";
+  std::vector<std::pair<double, std::string>> measured;
+  for (const auto& object : before.semantic().objects) {
+    if (!object_is(before, object, check) || !object_was_at(before, object, check.place_id)) continue;
+    if (!check.except.empty() && same_name(object.name, check.except)) continue;
+    if (auto value = measure(object)) measured.emplace_back(largest ? -*value : *value, object.id);
+  }
+  std::sort(measured.begin(), measured.end());
+  std::vector<std::string> best;
+  for (const auto& [value, id] : measured)
+    if (value <= measured.front().first + 1e-9) best.push_back(id);
+  return best;
+}
+
 CheckResult taken(const Check& check, const RunRecord& record, double since) {
   std::string wrong;
   std::vector<std::string> taken_ids;  // different matching objects taken (for a count)
@@ -125,6 +149,17 @@ CheckResult taken(const Check& check, const RunRecord& record, double since) {
     if (!object_was_at(*record.before, *object, check.place_id)) {
       wrong = "the robot took a " + object->name + " from elsewhere";
       continue;
+    }
+    if (!check.except.empty() && same_name(object->name, check.except)) {
+      wrong = "the robot took the " + object->name + " it was told to leave";
+      continue;
+    }
+    if (!check.pick.empty()) {
+      auto best = best_by(check, *record.before);
+      if (std::find(best.begin(), best.end(), object->id) == best.end()) {
+        wrong = "the robot took the " + object->name + ", which is not the " + check.pick;
+        continue;
+      }
     }
     if (std::find(taken_ids.begin(), taken_ids.end(), object->id) == taken_ids.end()) taken_ids.push_back(object->id);
     if (static_cast<int>(taken_ids.size()) >= check.count) return done_at(run.ended);

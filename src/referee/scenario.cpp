@@ -215,8 +215,8 @@ class ScenarioBuilder {
   // not checked (the line cannot pass), never judged as if the part were not there.
   static std::string unchecked_part(const Frame& frame) {
     if (frame.quantity == Frame::all) return "'all' of a kind";
-    if (!frame.pick.empty()) return "choosing the " + frame.pick;
-    if (!frame.except.empty()) return "leaving out the " + frame.except;
+    if (!frame.pick.empty() && frame.task != "grab") return "finding the " + frame.pick;
+    if (!frame.except.empty() && frame.task != "grab") return "leaving out the " + frame.except;
     if (frame.condition || !frame.otherwise.empty()) return "a condition and what to do otherwise";
     if (frame.task == "tell_info" && frame.info == "contents")
       return "the answer to a question about " + frame.info;
@@ -278,10 +278,13 @@ class ScenarioBuilder {
       auto missing = ensure_more(frame, where, frame.quantity);
       if (!missing.empty()) return missing;
     }
+    if (auto problem = make_the_choice_matter(frame, place.empty() ? current_place_ : place); !problem.empty()) return problem;
     auto& check = add_check(grab ? CheckKind::object_taken : CheckKind::object_found, frame,
                             wanted(frame) + (place.empty() ? std::string() : " from the " + place));
     set_object(check, frame);
     check.count = std::max(1, frame.quantity);
+    check.pick = frame.pick;
+    check.except = frame.except;
     check.place_id = place_id(place);
     if (grab) {
       holding_ = it_;
@@ -570,6 +573,18 @@ class ScenarioBuilder {
   // The id of an object that matches, standing at the place (moved or added there when needed).
   // `unplaced`: the command said no place, so the referee may move the object away from where
   // the map has it (the robot must search).
+  // "The heaviest drink on the counter": another drink stands there too, lighter or heavier; "a
+  // drink but not the coke": the coke stands there too. Otherwise any choice would pass.
+  std::string make_the_choice_matter(const Frame& frame, const std::string& place) {
+    if (frame.pick.empty() && frame.except.empty()) return {};
+    if (place.empty()) return {};
+    if (!frame.except.empty() && ensure_object(frame.except, "", place, false).empty()) {
+      return "the " + frame.except + " cannot be put on the " + place;
+    }
+    if (!frame.pick.empty()) return ensure_more(frame, place, frame.except.empty() ? 2 : 3);
+    return {};
+  }
+
   // "two apples from the counter": as many different matching objects there as asked for (the
   // first one ensure_object put there counts); others of the kind are moved there, or added.
   std::string ensure_more(const Frame& frame, const std::string& place, int count) {

@@ -210,10 +210,18 @@ TEST(Verification, PartsOfVersionTwoItCannotCarryOutAreRefusedNotDropped) {
   Frame deliver{.task = "deliver", .object = "plate", .to_person = PersonRef{.me = true}};
   EXPECT_NE(refusal({Frame{.task = "grab", .object = "plate", .quantity = Frame::all}, deliver}).find("all"),
             std::string::npos);
-  EXPECT_NE(refusal({Frame{.task = "grab", .category = "drink", .pick = "heaviest"}, deliver}).find("heaviest"),
+  EXPECT_NE(refusal({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .pick = "heaviest"}}).find("heaviest"),
             std::string::npos);
-  EXPECT_NE(refusal({Frame{.task = "grab", .category = "drink", .except = "coke"}, deliver}).find("coke"),
+  EXPECT_NE(refusal({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .except = "coke"}}).find("coke"),
             std::string::npos);
+  EXPECT_TRUE(refusal({Frame{.task = "grab", .category = "drink", .pick = "heaviest", .except = "coke"}, deliver}).empty())
+      << "a grab chooses by itself";
+  auto plan = build_plan({Frame{.task = "grab", .category = "drink", .from = "counter", .pick = "heaviest", .except = "cola"}},
+                         map, context_in("kitchen"));
+  const auto& grab = plan.steps.back();
+  ASSERT_EQ(grab.info.type, "grab");
+  EXPECT_EQ(tasks::parameter_or(grab.info.parameters, "pick"), "heaviest");
+  EXPECT_EQ(tasks::parameter_or(grab.info.parameters, "except"), "cola");
   EXPECT_FALSE(refusal({Frame{.task = "find_object", .object = "plate", .at = "kitchen", .condition = true}}).empty());
   EXPECT_FALSE(refusal({Frame{.task = "tell_info", .info = "contents"}}).empty());
   EXPECT_FALSE(refusal({Frame{.task = "wait", .seconds = 60}}).empty());

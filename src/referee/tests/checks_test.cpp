@@ -220,6 +220,29 @@ TEST_F(Fixture, CommandsGivenAtOnceAreEachJudgedInTheirOwnOrder) {
   EXPECT_DOUBLE_EQ(as_two_commands.share_done(), 1.0);
 }
 
+// "The heaviest drink on the table, but not the milk": on the table stand a coke (0.35 kg) and
+// milk (1.05 kg).
+TEST_F(Fixture, APickOrAnExceptionNeedsTheRightOneOfThoseThere) {
+  auto heaviest = check(CheckKind::object_taken);
+  heaviest.object_category = "drink";
+  heaviest.place_id = "table";
+  heaviest.pick = "heaviest";
+  run("grab", {1.5, 2.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_FALSE(judge_check(heaviest, record, 0.0).done) << "a drink, but not the heaviest";
+  run("grab", {1.5, 2.5, 0.0}).results = {{"object_id", "milk"}};
+  EXPECT_TRUE(judge_check(heaviest, record, 0.0).done);
+  auto not_milk = heaviest;
+  not_milk.pick.clear();
+  not_milk.except = "milk";
+  record.skills.clear();
+  run("grab", {1.5, 2.5, 0.0}).results = {{"object_id", "milk"}};
+  EXPECT_FALSE(judge_check(not_milk, record, 0.0).done) << "the one it was told to leave";
+  auto heaviest_but_milk = not_milk;
+  heaviest_but_milk.pick = "heaviest";
+  run("grab", {1.5, 2.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_TRUE(judge_check(heaviest_but_milk, record, 0.0).done) << "the heaviest of what may be taken";
+}
+
 // "Two apples": one taken or handed over is not two.
 TEST_F(Fixture, ACountNeedsAsManyDifferentObjects) {
   auto two_drinks = check(CheckKind::object_taken);

@@ -22,7 +22,7 @@ class DescribeTask : public SimTask {
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
     property_ = normalize_name(parameter("property"));
-    if (!measure(property_)) return fail(tasks::Reason::bad_request, "I cannot tell the '" + property_ + "' object");
+    if (!detail::measure(property_)) return fail(tasks::Reason::bad_request, "I cannot tell the '" + property_ + "' object");
     bool unknown = false;
     place_ = detail::inspected_place(body(), info.location, unknown);
     if (unknown) return fail(tasks::Reason::not_found, "there is no place called '" + info.location + "'");
@@ -36,8 +36,8 @@ class DescribeTask : public SimTask {
   void step(double now) override {
     set_progress(action_progress(now));
     if (busy(now)) return;
-    auto value_of = measure(property_);
-    const bool largest = property_ == "biggest" || property_ == "largest" || property_ == "heaviest";
+    auto value_of = detail::measure(property_);
+    const bool largest = detail::largest_wins(property_);
     const world::Object* best = nullptr;
     double best_value = 0.0;
     for (const world::Object* object : body().look_at_objects(place_)) {
@@ -63,20 +63,6 @@ class DescribeTask : public SimTask {
   }
 
  private:
-  using Measure = std::function<std::optional<double>(const world::Object&)>;
-  static Measure measure(const std::string& property) {
-    if (property == "biggest" || property == "largest" || property == "smallest") {
-      return [](const world::Object& o) { return o.size ? std::optional(o.size->volume()) : std::nullopt; };
-    }
-    if (property == "heaviest" || property == "lightest") {
-      return [](const world::Object& o) { return o.weight; };
-    }
-    if (property == "thinnest") {
-      return [](const world::Object& o) { return o.size ? std::optional(o.size->thickness()) : std::nullopt; };
-    }
-    return nullptr;
-  }
-
   std::string property_;
   std::string place_;
 };

@@ -2,7 +2,9 @@
 // grab: takes an object (`object` or `category`) from a location or the robot's room
 // (`location`, or parameter "from"). Looks first (perception time), then grasps (arm time);
 // a grasp fails with the fault config's rate ("grasp_failed"). A second grab with a full hand
-// is refused ("hand_full"). Results: the object's, as find_object's.
+// is refused ("hand_full"). Parameter "pick" ("heaviest", "smallest", ...) takes the one of
+// those seen that the world's weights and sizes make it; "except" never takes an object of that
+// name. Results: the object's, as find_object's.
 
 #include "errand/sim/sim_task.hpp"
 #include "tasks/common.hpp"
@@ -13,7 +15,9 @@ class GrabTask : public SimTask {
  public:
   using SimTask::SimTask;
   static tasks::ParameterList provided_parameters() {
-    return {{"from", tasks::ParameterType::text, "", "the location to grab from, when the task has no location"}};
+    return {{"from", tasks::ParameterType::text, "", "the location to grab from, when the task has no location"},
+            {"pick", tasks::ParameterType::text, "", "a property superlative: the heaviest, lightest, biggest, smallest, thinnest one"},
+            {"except", tasks::ParameterType::text, "", "an object name never to take"}};
   }
 
  protected:
@@ -59,8 +63,32 @@ class GrabTask : public SimTask {
   }
 
  private:
+  // Of what is seen, the object to take: "except" left out, "pick" compared by its measure.
+  const world::Object* chosen(std::vector<const world::Object*> seen) {
+    const std::string except = parameter("except");
+    if (!except.empty()) {
+      std::erase_if(seen, [&](const world::Object* object) { return same_name(object->name, except); });
+    }
+    const std::string pick = normalize_name(parameter("pick"));
+    if (pick.empty()) return body().recognise_object(seen, info().object, info().category);
+    auto value_of = detail::measure(pick);
+    if (!value_of) return nullptr;
+    const world::Object* best = nullptr;
+    double best_value = 0.0;
+    for (const world::Object* object : seen) {
+      if (!body().object_matches(*object, info().object, info().category)) continue;
+      auto value = value_of(*object);
+      if (!value) continue;
+      if (!best || (detail::largest_wins(pick) ? *value > best_value : *value < best_value)) {
+        best = object;
+        best_value = *value;
+      }
+    }
+    return best;
+  }
+
   void choose_object(double now) {
-    const world::Object* found = body().recognise_object(body().look_at_objects(place_), info().object, info().category);
+    const world::Object* found = chosen(body().look_at_objects(place_));
     if (!found) return fail(tasks::Reason::not_found, "I did not find " + detail::wanted(info()));
     if (!body().can_inspect(found->placement.location)) {
       return fail(tasks::Reason::out_of_reach, "the " + found->name + " is out of my reach");

@@ -177,6 +177,26 @@ TEST(Grab, TakesTheObjectAndRefusesASecondOne) {
   EXPECT_EQ(h.robot.ground_truth().object("coke")->placement.location, "table");
 }
 
+// On the table: a coke (0.35 kg) and milk (1.05 kg), both drinks.
+TEST(Grab, PicksByTheWorldsWeightsAndLeavesWhatItIsToldTo) {
+  auto grab_drink = [](const std::string& pick, const std::string& except) {
+    Harness h;
+    h.go("table");
+    auto info = task("grab");
+    info.category = "drink";
+    info.location = "table";
+    if (!pick.empty()) tasks::set_parameter(info.parameters, "pick", pick);
+    if (!except.empty()) tasks::set_parameter(info.parameters, "except", except);
+    auto status = h.run(info);
+    return status.status == Status::SUCCESS ? h.robot.held_object() : "failed: " + status.info;
+  };
+  EXPECT_EQ(grab_drink("heaviest", ""), "milk");
+  EXPECT_EQ(grab_drink("lightest", ""), "coke");
+  EXPECT_EQ(grab_drink("", "milk"), "coke");
+  EXPECT_EQ(grab_drink("", "coke"), "milk");
+  EXPECT_EQ(grab_drink("heaviest", "milk"), "coke") << "the heaviest of what may be taken";
+}
+
 TEST(Grab, FailsAwayFromTheObject) {
   Harness h;
   auto info = task("grab");

@@ -57,6 +57,10 @@ struct Check {
   std::string object_category;
   // "two apples": how many different matching objects must be taken, handed over or put there.
   int count = 1;
+  // "the heaviest drink": the one taken must be the heaviest of the matching objects at the place
+  // at the start (any of them when several weigh the same); "but not the coke": never that one.
+  std::string pick;
+  std::string except;
   std::string place_id;   // room, location or door
   Someone person;         // whom it concerns (delivered to, met, guided, spoken to)
   // said_to: a line that contains one of these phrases (compared without case and punctuation).
