@@ -11,6 +11,7 @@ watchdog_timeout: 10.0
 step_timeout: 600.0
 step_timeouts:
   navigate: 300.0
+  wait: 900.0
   follow: 900.0
   guide: 900.0
 # Seconds a running step may report no change in progress or info before the planner takes it
@@ -19,6 +20,7 @@ stall_timeout: 30.0
 stall_timeouts:
   follow: 0     # waits for the person as long as it takes
   hear: 0       # waits for someone to speak
+  wait: 0       # waits as long as it was told to, or for the person
   guide: 90.0   # waits for the person to keep up
 # Seconds to wait for a stopped task to report that it is ready again.
 stop_timeout: 5.0

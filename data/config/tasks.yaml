@@ -22,3 +22,4 @@ timeouts:
   recognize: 60
   hear: 30
   wave: 20
+  wait: 900

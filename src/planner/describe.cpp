@@ -84,6 +84,7 @@ std::string describe_step(const tasks::TaskInfo& info) {
   if (type == "learn") return "learn " + (!info.object.empty() ? the(info.object) : person);
   if (type == "recognize") return "recognize " + (!info.object.empty() ? the(info.object) : (info.person.empty() ? std::string("the person in front of me") : person));
   if (type == "hear") return "listen for '" + info.text + "'";
+  if (type == "wait") return info.person.empty() ? "wait " + param("seconds") + " s" : "wait for " + (info.person.me ? std::string("you") : person);
   return readable(type) + (info.location.empty() ? std::string() : place_phrase("at", info.location));
 }
 
@@ -119,6 +120,14 @@ std::string describe_frame(const language::Frame& frame) {
     return "count the " + what + place_phrase("at", frame.at);
   }
   if (task == "describe") return "tell the " + frame.property + " " + (frame.category.empty() ? std::string("object") : frame.category) + place_phrase("on", frame.at);
+  if (task == "tell_info" && frame.about_thing) {
+    const auto& about = *frame.about_thing;
+    std::string what = !about.object.empty() ? the(about.object) : !about.category.empty() ? "a " + about.category : "what is there";
+    std::string question = frame.info == "location" ? "where " + what + " is" : "whether " + what + " is" + place_phrase("at", about.at);
+    return "tell " + question + " to " + person_of(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
+  }
+  if (task == "wait") return frame.wait_for ? "wait for " + person_of(frame.wait_for) + place_phrase("at", frame.at)
+                                            : "wait " + std::to_string(frame.seconds) + " s" + place_phrase("at", frame.at);
   if (task == "tell_info") return "tell the " + frame.info + " of " + person_of(frame.about) + " to " + person_of(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
   if (task == "learn") return "learn " + (!frame.object.empty() ? the(frame.object) : person_of(frame.person));
   if (task == "recognize") return "recognize " + (!frame.object.empty() ? the(frame.object) : person_of(frame.person));

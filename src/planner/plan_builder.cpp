@@ -91,6 +91,7 @@ class FramePlanner {
     else if (task == "learn") plan_learn(frame);
     else if (task == "recognize") plan_recognize(frame);
     else if (task == "hear") plan_hear(frame);
+    else if (task == "wait") plan_wait(frame);
     else if (task == "stop" || task == "continue") {
       skip(task, "interruption_in_command",
            "'" + task + "' interrupts a running command; said inside a command it has nothing to interrupt");
@@ -664,6 +665,28 @@ class FramePlanner {
     report_to(frame.to_person ? *frame.to_person : operator_person(), "count", "presence");
   }
 
+  // "Wait for me at the entrance", "wait here for two minutes": there first, then the wait
+  // itself; the person is not searched for, they come.
+  void plan_wait(const language::Frame& frame) {
+    if (!frame.at.empty() && !same_name(frame.at, "here") &&
+        !go_to(frame.at, "the wait is at the " + frame.at, "wait")) {
+      return;
+    }
+    TaskInfo info;
+    info.type = "wait";
+    if (frame.wait_for) {
+      info.person = to_person_description(*frame.wait_for);
+      info.person.at.clear();
+    } else if (frame.seconds > 0) {
+      tasks::set_parameter(info.parameters, "seconds", std::to_string(frame.seconds));
+    } else {
+      skip("wait", "no_wait", "I was not told whom or how long to wait for");
+      return;
+    }
+    push(std::move(info), StepOrigin::command, "");
+    if (frame.wait_for) person_at_hand_ = to_person_description(*frame.wait_for);
+  }
+
   static std::string readable_name(std::string name) {
     if (!name.empty()) name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
     return name;
@@ -734,7 +757,6 @@ std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
   if (!frame.pick.empty() && frame.task != "grab") return "I cannot yet find the " + frame.pick + " " + what + " without taking it";
   if (!frame.except.empty() && frame.task != "grab") return "I cannot yet leave out the " + frame.except + " when I only look";
   if (frame.condition) return "I cannot yet make a step depend on what I find";
-  if (frame.task == "wait") return "I cannot wait for someone or for a time yet";
   if (frame.task == "tell_info" && frame.info == "contents") return "I cannot yet answer what is on a place";
   if (frame.quantity >= 2 && frame.task != "grab" && frame.task != "deliver" && frame.task != "place") {
     return "I cannot yet " + readable(frame.task) + " " + std::to_string(frame.quantity) + " things at once";

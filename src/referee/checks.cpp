@@ -325,6 +325,31 @@ CheckResult heard(const Check& check, const RunRecord& record, double since) {
   return not_done("the robot never heard \"" + check.heard_text + "\"");
 }
 
+// A wait run that ended where it should (when a place was said): as long as said, or with the
+// person waited for standing within reach of the robot when it ended.
+CheckResult waited(const Check& check, const RunRecord& record, double since) {
+  std::string wrong;
+  for (const auto& run : record.skills) {
+    if (!ran(run, "wait", since) || !run.succeeded) continue;
+    if (!check.place_id.empty() && !point_at_place(*record.before, run.end_pose.position(), check.place_id, record.reach)) {
+      wrong = "the robot waited, but not at the " + name_of(*record.before, check.place_id);
+      continue;
+    }
+    if (check.person.empty()) {
+      if (run.ended - run.started + 0.5 >= check.seconds) return done_at(run.ended);
+      wrong = "the robot waited " + std::to_string(static_cast<int>(run.ended - run.started)) + " s, not " +
+              std::to_string(static_cast<int>(check.seconds)) + " s";
+      continue;
+    }
+    for (const auto& [id, pose] : run.people) {
+      bool meant = id == check.person.id || is_someone(*record.before, id, check.person, record.reach);
+      if (meant && world::distance(pose.position(), run.end_pose.position()) <= record.reach + 0.5) return done_at(run.ended);
+    }
+    wrong = "the robot stopped waiting before " + check.what + " came";
+  }
+  return not_done(wrong.empty() ? "the robot never waited for " + check.what : wrong);
+}
+
 CheckResult identified(const Check& check, const RunRecord& record, double since, std::string_view type) {
   std::string wrong;
   for (const auto& run : record.skills) {
@@ -360,6 +385,7 @@ const char* to_string(CheckKind kind) {
     case CheckKind::heard: return "heard";
     case CheckKind::learned: return "learned";
     case CheckKind::recognized: return "recognized";
+    case CheckKind::waited: return "waited";
   }
   return "?";
 }
@@ -423,6 +449,7 @@ CheckResult judge_check(const Check& check, const RunRecord& record, double sinc
     case CheckKind::heard: return heard(check, record, since);
     case CheckKind::learned: return identified(check, record, since, "learn");
     case CheckKind::recognized: return identified(check, record, since, "recognize");
+    case CheckKind::waited: return waited(check, record, since);
   }
   return not_done("unknown check");
 }

@@ -242,6 +242,7 @@ class ScenarioBuilder {
     if (task == "count") return set_up_count(frame);
     if (task == "describe") return set_up_describe(frame);
     if (task == "tell_info") return set_up_tell_info(frame);
+    if (task == "wait") return set_up_wait(frame);
     if (task == "stop" || task == "continue") return {};
     scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): no check for this task");
     return {};
@@ -996,6 +997,29 @@ class ScenarioBuilder {
     auto& check = add_check(CheckKind::said_to, frame, std::string(present ? "yes" : "no") + ", said to " + describe_someone(asker));
     check.phrases = {present ? "yes" : "no"};
     check.person = asker;
+    return {};
+  }
+
+  // "Wait for Jane at the entrance": Jane is somewhere else and comes; "wait here for two
+  // minutes": as long as said.
+  std::string set_up_wait(const Frame& frame) {
+    std::string place = frame.at.empty() || same_name(frame.at, "here") ? current_place_ : frame.at;
+    auto id = place.empty() ? std::string() : place_id(place);
+    if (frame.wait_for && !frame.wait_for->me) {
+      auto who = *frame.wait_for;
+      who.at.clear();
+      auto person = ensure_person(who);
+      if (person.empty()) return "nobody like " + describe(who) + " can be placed";
+      auto& check = add_check(CheckKind::waited, frame, describe(who));
+      check.person = someone(person, who);
+      check.place_id = id;
+      if (!id.empty()) (void)move_person_elsewhere(person, id);
+      return {};
+    }
+    auto& check = add_check(CheckKind::waited, frame, frame.wait_for ? "the operator" : std::to_string(frame.seconds) + " s");
+    if (frame.wait_for) check.person.id = "operator";
+    check.seconds = frame.seconds;
+    check.place_id = id;
     return {};
   }
 

@@ -19,6 +19,7 @@
 #include "tasks/recognize_task.hpp"
 #include "tasks/talk_task.hpp"
 #include "tasks/tell_info_task.hpp"
+#include "tasks/wait_task.hpp"
 #include "tasks/wave_task.hpp"
 
 namespace errand::sim {
@@ -42,6 +43,7 @@ void register_sim_tasks(tasks::TaskRegistry& registry, RobotBody& body) {
   registry.add<RecognizeTask>("recognize", body);
   registry.add<HearTask>("hear", body);
   registry.add<WaveTask>("wave", body);
+  registry.add<WaitTask>("wait", body);
 }
 
 }  // namespace errand::sim

@@ -243,6 +243,30 @@ TEST_F(Fixture, APickOrAnExceptionNeedsTheRightOneOfThoseThere) {
   EXPECT_TRUE(judge_check(heaviest_but_milk, record, 0.0).done) << "the heaviest of what may be taken";
 }
 
+TEST_F(Fixture, AWaitNeedsTheTimeThePlaceAndThePersonWhoCame) {
+  auto two_minutes = check(CheckKind::waited);
+  two_minutes.seconds = 120;
+  two_minutes.place_id = "kitchen";
+  auto& short_wait = run("wait", {2.0, 2.5, 0.0});
+  short_wait.ended = short_wait.started + 30;
+  EXPECT_FALSE(judge_check(two_minutes, record, 0.0).done) << "too short";
+  auto& elsewhere = run("wait", {3.0, 6.0, 0.0});
+  elsewhere.ended = elsewhere.started + 125;
+  EXPECT_FALSE(judge_check(two_minutes, record, 0.0).done) << "in the bedroom, not the kitchen";
+  auto& right = run("wait", {2.0, 2.5, 0.0});
+  right.ended = right.started + 121;
+  EXPECT_TRUE(judge_check(two_minutes, record, 0.0).done);
+
+  auto for_jane = check(CheckKind::waited);
+  for_jane.person.id = "jane";
+  record.skills.clear();
+  run("wait", {2.0, 2.5, 0.0});  // Jane is still at (7, 2.5)
+  EXPECT_FALSE(judge_check(for_jane, record, 0.0).done) << "she never came";
+  auto& came = run("wait", {6.5, 2.5, 0.0});
+  came.people = {{"jane", {7.0, 2.5, 0.0}}};
+  EXPECT_TRUE(judge_check(for_jane, record, 0.0).done);
+}
+
 // "Two apples": one taken or handed over is not two.
 TEST_F(Fixture, ACountNeedsAsManyDifferentObjects) {
   auto two_drinks = check(CheckKind::object_taken);

@@ -197,6 +197,28 @@ TEST(Grab, PicksByTheWorldsWeightsAndLeavesWhatItIsToldTo) {
   EXPECT_EQ(grab_drink("heaviest", "milk"), "coke") << "the heaviest of what may be taken";
 }
 
+TEST(Wait, LastsAsLongAsToldOrUntilThePersonComes) {
+  Harness h;
+  auto wait = task("wait");
+  tasks::set_parameter(wait.parameters, "seconds", "40");
+  double started = h.now;
+  auto status = h.run(wait);
+  ASSERT_EQ(status.status, Status::SUCCESS) << status.info;
+  EXPECT_GE(h.now - started, 40.0);
+  // Jane stands in the living room; waited for in the kitchen, she comes to the robot.
+  auto for_jane = task("wait");
+  for_jane.person.name = "Jane";
+  status = h.run(for_jane);
+  ASSERT_EQ(status.status, Status::SUCCESS) << status.info;
+  EXPECT_EQ(result(status, "person_id"), "jane");
+  const auto* jane = h.robot.ground_truth().person("jane");
+  EXPECT_LE(world::distance(jane->position.position(), h.robot.robot_pose().position()), 1.5);
+  EXPECT_EQ(h.robot.ground_truth().room_at(jane->position.position())->id, "kitchen");
+  tasks::TaskInfo too_long = task("wait");
+  tasks::set_parameter(too_long.parameters, "seconds", "0");
+  EXPECT_EQ(h.run(too_long).reason, tasks::Reason::bad_request);
+}
+
 TEST(Grab, FailsAwayFromTheObject) {
   Harness h;
   auto info = task("grab");

@@ -31,6 +31,7 @@ enum class CheckKind {
   heard,               // hear: the robot heard what the operator said
   learned,             // learn: the robot learned the right person or object
   recognized,          // recognize: the robot recognised the right person or object
+  waited,              // wait: the robot waited at the place, as long as said or until the person came
 };
 [[nodiscard]] const char* to_string(CheckKind kind);
 
@@ -57,6 +58,7 @@ struct Check {
   std::string object_category;
   // "two apples": how many different matching objects must be taken, handed over or put there.
   int count = 1;
+  double seconds = 0.0;  // waited: at least this long (when no person is waited for)
   // "the heaviest drink": the one taken must be the heaviest of the matching objects at the place
   // at the start (any of them when several weigh the same); "but not the coke": never that one.
   std::string pick;
