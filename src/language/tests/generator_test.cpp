@@ -4,6 +4,7 @@
 #include "errand/language/generator.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <set>
@@ -57,7 +58,7 @@ TEST(Generator, EveryIncheonCommandParsesBackToItsFrames) {
 }
 
 TEST(Generator, EveryProceduralHomeCommandParsesBackToItsFrames) {
-  auto folder = std::filesystem::temp_directory_path() / "errand-generator-test-home";
+  auto folder = std::filesystem::temp_directory_path() / ("errand-generator-test-home-" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   arena::GenerateOptions options;
   options.rooms = 40;
@@ -126,8 +127,11 @@ TEST(Generator, AWorldWithoutNamesLeavesOutTheKindsThatNeedThem) {
   EXPECT_EQ(parse_back(generator, parser, 300).size(), 0u);
 }
 
+// A file of this test's own: tests run in parallel processes, and two test runs may share /tmp.
 std::filesystem::path write(const std::string& name, const std::string& text) {
-  auto file = std::filesystem::temp_directory_path() / name;
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  auto file = std::filesystem::temp_directory_path() /
+              (std::string(test->name()) + "-" + std::to_string(::getpid()) + "-" + name);
   std::ofstream(file) << text;
   return file;
 }
