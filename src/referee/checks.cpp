@@ -9,7 +9,7 @@
 namespace errand::referee {
 namespace {
 
-constexpr double facing_tolerance = 1.05;  // rad (60 degrees) between the robot's heading and the person
+constexpr double facing_tolerance = 1.05;     // rad (60 degrees) between the robot's heading and the person
 constexpr double with_person_distance = 2.5;  // m: the robot is "with" a person it guides or follows
 
 // Lower case, letters, digits and spaces only: "It is 10:05." -> "it is 10 05".
@@ -103,7 +103,8 @@ CheckResult found(const Check& check, const RunRecord& record, double since) {
       continue;
     }
     if (!object_was_at(*record.before, *object, check.place_id)) {
-      wrong = "the robot reported a " + object->name + " that was not at the " + name_of(*record.before, check.place_id);
+      wrong = "the robot reported a " + object->name + " that was not at the " +
+              name_of(*record.before, check.place_id);
       continue;
     }
     return done_at(run.ended);
@@ -114,13 +115,21 @@ CheckResult found(const Check& check, const RunRecord& record, double since) {
 // The matching objects at the place at the start that `pick` makes the right ones (ties all).
 std::vector<std::string> best_by(const Check& check, const world::World& before) {
   auto weight = [](const world::Object& o) { return o.weight; };
-  auto volume = [](const world::Object& o) { return o.size ? std::optional(o.size->volume()) : std::nullopt; };
-  auto thickness = [](const world::Object& o) { return o.size ? std::optional(o.size->thickness()) : std::nullopt; };
+  auto volume = [](const world::Object& o) {
+    return o.size ? std::optional(o.size->volume()) : std::nullopt;
+  };
+  auto thickness = [](const world::Object& o) {
+    return o.size ? std::optional(o.size->thickness()) : std::nullopt;
+  };
   std::function<std::optional<double>(const world::Object&)> measure;
-  if (check.pick == "heaviest" || check.pick == "lightest") measure = weight;
-  else if (check.pick == "biggest" || check.pick == "largest" || check.pick == "smallest") measure = volume;
-  else if (check.pick == "thinnest") measure = thickness;
-  else return {};
+  if (check.pick == "heaviest" || check.pick == "lightest")
+    measure = weight;
+  else if (check.pick == "biggest" || check.pick == "largest" || check.pick == "smallest")
+    measure = volume;
+  else if (check.pick == "thinnest")
+    measure = thickness;
+  else
+    return {};
   const bool largest = check.pick == "heaviest" || check.pick == "biggest" || check.pick == "largest";
   std::vector<std::pair<double, std::string>> measured;
   for (const auto& object : before.semantic().objects) {
@@ -161,11 +170,13 @@ CheckResult taken(const Check& check, const RunRecord& record, double since) {
         continue;
       }
     }
-    if (std::find(taken_ids.begin(), taken_ids.end(), object->id) == taken_ids.end()) taken_ids.push_back(object->id);
+    if (std::find(taken_ids.begin(), taken_ids.end(), object->id) == taken_ids.end())
+      taken_ids.push_back(object->id);
     if (static_cast<int>(taken_ids.size()) >= check.count) return done_at(run.ended);
   }
   if (!taken_ids.empty()) {
-    return not_done("the robot took " + std::to_string(taken_ids.size()) + " of the " + std::to_string(check.count) + " asked for");
+    return not_done("the robot took " + std::to_string(taken_ids.size()) + " of the " +
+                    std::to_string(check.count) + " asked for");
   }
   return not_done(wrong.empty() ? "the robot never took " + check.what : wrong + ", not " + check.what);
 }
@@ -190,8 +201,11 @@ CheckResult with_person(const Check& check, const RunRecord& record, double sinc
     }
     holders += (holders.empty() ? "" : ", ") + name_of(*record.after, who);
   }
-  if (handed > 0) return not_done(std::to_string(handed) + " of the " + std::to_string(check.count) + " asked for were handed over");
-  return not_done("expected " + check.what + ", but " + (holders.empty() ? std::string("nobody holds it") : holders + " holds it"));
+  if (handed > 0)
+    return not_done(std::to_string(handed) + " of the " + std::to_string(check.count) +
+                    " asked for were handed over");
+  return not_done("expected " + check.what + ", but " +
+                  (holders.empty() ? std::string("nobody holds it") : holders + " holds it"));
 }
 
 CheckResult on_place(const Check& check, const RunRecord& record, double since) {
@@ -202,17 +216,21 @@ CheckResult on_place(const Check& check, const RunRecord& record, double since) 
     // Only an object the robot moved counts: one that stood there already proves nothing.
     if (object.id != check.object_id && !moved_by_robot(record, object.id)) continue;
     const world::Room* room = record.after->room_of(object.id);
-    bool there = object.placement.location == check.place_id ||
-                 (record.after->room(check.place_id) != nullptr && room != nullptr && room->id == check.place_id);
+    bool there =
+        object.placement.location == check.place_id ||
+        (record.after->room(check.place_id) != nullptr && room != nullptr && room->id == check.place_id);
     if (there && ++put >= check.count) return done_at(since);
   }
-  if (put > 0) return not_done(std::to_string(put) + " of the " + std::to_string(check.count) + " asked for were put there");
+  if (put > 0)
+    return not_done(std::to_string(put) + " of the " + std::to_string(check.count) +
+                    " asked for were put there");
   return not_done("expected " + check.what);
 }
 
 CheckResult in_hand(const Check& check, const RunRecord& record, double since) {
   const world::Object* held = record.held_object.empty() ? nullptr : record.after->object(record.held_object);
-  if (held == nullptr || !object_is(*record.after, *held, check)) return not_done("expected the robot to hold " + check.what);
+  if (held == nullptr || !object_is(*record.after, *held, check))
+    return not_done("expected the robot to hold " + check.what);
   if (!point_at_place(*record.after, record.final_pose.position(), check.place_id, record.reach + 1.0)) {
     return not_done("the robot holds it, but not at the " + name_of(*record.after, check.place_id));
   }
@@ -232,7 +250,8 @@ CheckResult met(const Check& check, const RunRecord& record, double since) {
     auto where = pose_in(run, *id);
     if (!where) continue;
     if (world::distance(where->position(), run.end_pose.position()) > record.reach + 0.5) {
-      wrong = "the robot stopped " + std::to_string(world::distance(where->position(), run.end_pose.position())).substr(0, 4) +
+      wrong = "the robot stopped " +
+              std::to_string(world::distance(where->position(), run.end_pose.position())).substr(0, 4) +
               " m from " + check.what;
       continue;
     }
@@ -255,10 +274,12 @@ bool before_the_robot(const sim::SkillRecord& run, const std::string& person_id,
 
 // The person a guide or follow run was about: the one the scenario placed, else anyone fitting,
 // or whoever stood before the robot.
-std::vector<std::string> candidates_of(const Check& check, const sim::SkillRecord& run, const RunRecord& record) {
+std::vector<std::string> candidates_of(const Check& check, const sim::SkillRecord& run,
+                                       const RunRecord& record) {
   std::vector<std::string> ids;
   for (const auto& [id, pose] : run.people) {
-    if (id == check.person.id || is_someone(*record.before, id, check.person, record.reach)) ids.push_back(id);
+    if (id == check.person.id || is_someone(*record.before, id, check.person, record.reach))
+      ids.push_back(id);
   }
   if (check.person.in_front) {
     std::string nearest;
@@ -282,7 +303,8 @@ CheckResult taken_to(const Check& check, const RunRecord& record, double since, 
     for (const auto& id : candidates_of(check, run, record)) {
       auto where = pose_in(run, id);
       if (!where) continue;
-      bool at_destination = check.place_id.empty() || point_at_place(*record.after, where->position(), check.place_id, record.reach);
+      bool at_destination = check.place_id.empty() ||
+                            point_at_place(*record.after, where->position(), check.place_id, record.reach);
       bool together = world::distance(where->position(), run.end_pose.position()) <= with_person_distance;
       if (at_destination && together) return done_at(run.ended);
       wrong = !at_destination ? check.what + " did not get to the " + name_of(*record.after, check.place_id)
@@ -297,8 +319,9 @@ CheckResult said(const Check& check, const RunRecord& record, double since) {
   for (const auto& line : record.speech) {
     if (line.time + 1e-9 < since) continue;
     auto phrases = check.phrases_at ? check.phrases_at(line.time) : check.phrases;
-    bool content = phrases.empty() ||
-                   std::any_of(phrases.begin(), phrases.end(), [&](const auto& phrase) { return says(line.text, phrase); });
+    bool content = phrases.empty() || std::any_of(phrases.begin(), phrases.end(), [&](const auto& phrase) {
+                     return says(line.text, phrase);
+                   });
     if (!content) continue;
     if (!check.person.empty()) {
       if (line.addressee.empty()) {
@@ -313,7 +336,8 @@ CheckResult said(const Check& check, const RunRecord& record, double since) {
     }
     return done_at(line.time);
   }
-  return not_done(wrong.empty() ? "expected the robot to say " + check.what : wrong + ", not to " + check.what);
+  return not_done(wrong.empty() ? "expected the robot to say " + check.what
+                                : wrong + ", not to " + check.what);
 }
 
 CheckResult heard(const Check& check, const RunRecord& record, double since) {
@@ -331,7 +355,8 @@ CheckResult waited(const Check& check, const RunRecord& record, double since) {
   std::string wrong;
   for (const auto& run : record.skills) {
     if (!ran(run, "wait", since) || !run.succeeded) continue;
-    if (!check.place_id.empty() && !point_at_place(*record.before, run.end_pose.position(), check.place_id, record.reach)) {
+    if (!check.place_id.empty() &&
+        !point_at_place(*record.before, run.end_pose.position(), check.place_id, record.reach)) {
       wrong = "the robot waited, but not at the " + name_of(*record.before, check.place_id);
       continue;
     }
@@ -343,7 +368,8 @@ CheckResult waited(const Check& check, const RunRecord& record, double since) {
     }
     for (const auto& [id, pose] : run.people) {
       bool meant = id == check.person.id || is_someone(*record.before, id, check.person, record.reach);
-      if (meant && world::distance(pose.position(), run.end_pose.position()) <= record.reach + 0.5) return done_at(run.ended);
+      if (meant && world::distance(pose.position(), run.end_pose.position()) <= record.reach + 0.5)
+        return done_at(run.ended);
     }
     wrong = "the robot stopped waiting before " + check.what + " came";
   }
@@ -356,7 +382,8 @@ CheckResult identified(const Check& check, const RunRecord& record, double since
     if (!ran(run, type, since) || !run.succeeded) continue;
     if (const std::string* id = run.result("person_id"); id && !check.person.empty()) {
       if (check.person.in_front && before_the_robot(run, *id, record.reach)) return done_at(run.ended);
-      if (is_someone(*record.before, *id, check.person, record.reach) || *id == check.person.id) return done_at(run.ended);
+      if (is_someone(*record.before, *id, check.person, record.reach) || *id == check.person.id)
+        return done_at(run.ended);
       wrong = "the robot took " + name_of(*record.before, *id) + " for " + check.what;
       continue;
     }
@@ -365,44 +392,64 @@ CheckResult identified(const Check& check, const RunRecord& record, double since
       wrong = "the robot took the " + object->name + " for " + check.what;
     }
   }
-  return not_done(wrong.empty() ? "the robot never " + std::string(type == "learn" ? "learned " : "recognised ") + check.what : wrong);
+  return not_done(wrong.empty() ? "the robot never " +
+                                      std::string(type == "learn" ? "learned " : "recognised ") + check.what
+                                : wrong);
 }
 
 }  // namespace
 
 const char* to_string(CheckKind kind) {
   switch (kind) {
-    case CheckKind::reached_place: return "reached_place";
-    case CheckKind::object_found: return "object_found";
-    case CheckKind::object_taken: return "object_taken";
-    case CheckKind::object_with_person: return "object_with_person";
-    case CheckKind::object_on_place: return "object_on_place";
-    case CheckKind::object_in_hand: return "object_in_hand";
-    case CheckKind::person_met: return "person_met";
-    case CheckKind::person_taken_to: return "person_taken_to";
-    case CheckKind::person_followed: return "person_followed";
-    case CheckKind::said_to: return "said_to";
-    case CheckKind::heard: return "heard";
-    case CheckKind::learned: return "learned";
-    case CheckKind::recognized: return "recognized";
-    case CheckKind::waited: return "waited";
+    case CheckKind::reached_place:
+      return "reached_place";
+    case CheckKind::object_found:
+      return "object_found";
+    case CheckKind::object_taken:
+      return "object_taken";
+    case CheckKind::object_with_person:
+      return "object_with_person";
+    case CheckKind::object_on_place:
+      return "object_on_place";
+    case CheckKind::object_in_hand:
+      return "object_in_hand";
+    case CheckKind::person_met:
+      return "person_met";
+    case CheckKind::person_taken_to:
+      return "person_taken_to";
+    case CheckKind::person_followed:
+      return "person_followed";
+    case CheckKind::said_to:
+      return "said_to";
+    case CheckKind::heard:
+      return "heard";
+    case CheckKind::learned:
+      return "learned";
+    case CheckKind::recognized:
+      return "recognized";
+    case CheckKind::waited:
+      return "waited";
   }
   return "?";
 }
 
 bool fits(const world::Person& person, const language::PersonRef& description) {
-  auto same = [](const std::string& want, const std::string& have) { return want.empty() || same_name(want, have); };
+  auto same = [](const std::string& want, const std::string& have) {
+    return want.empty() || same_name(want, have);
+  };
   bool clothing = !description.clothing;
   if (description.clothing) {
     for (const auto& worn : person.clothing) {
-      clothing |= same(description.clothing->color, worn.color) && same(description.clothing->garment, worn.garment);
+      clothing |=
+          same(description.clothing->color, worn.color) && same(description.clothing->garment, worn.garment);
     }
   }
   return same(description.name, person.name) && same(description.pose, person.pose) &&
          same(description.gesture, person.gesture) && clothing;
 }
 
-bool point_at_place(const world::World& truth, world::Point2 point, const std::string& place_id, double reach) {
+bool point_at_place(const world::World& truth, world::Point2 point, const std::string& place_id,
+                    double reach) {
   if (place_id.empty()) return false;
   if (truth.room(place_id) != nullptr) {
     const world::Room* room = truth.room_at(point);
@@ -413,7 +460,8 @@ bool point_at_place(const world::World& truth, world::Point2 point, const std::s
     const world::Room* room = truth.room_of(place_id);
     const world::Room* here = truth.room_at(point);
     if (room != nullptr && here != nullptr && room->id != here->id) return false;
-    if (!location->footprint.empty()) return world::distance_to_area(location->footprint, point) <= reach + 0.3;
+    if (!location->footprint.empty())
+      return world::distance_to_area(location->footprint, point) <= reach + 0.3;
     auto where = truth.position_of(place_id);
     return where && world::distance(*where, point) <= reach + 0.3;
   }
@@ -431,25 +479,40 @@ bool is_someone(const world::World& before, const std::string& person_id, const 
   const world::Person* person = before.person(person_id);
   if (person == nullptr || !fits(*person, *who.fits)) return false;
   if (who.at_place_id.empty()) return true;
-  return person->location == who.at_place_id || point_at_place(before, person->position.position(), who.at_place_id, reach);
+  return person->location == who.at_place_id ||
+         point_at_place(before, person->position.position(), who.at_place_id, reach);
 }
 
 CheckResult judge_check(const Check& check, const RunRecord& record, double since) {
   switch (check.kind) {
-    case CheckKind::reached_place: return reached(check, record, since);
-    case CheckKind::object_found: return found(check, record, since);
-    case CheckKind::object_taken: return taken(check, record, since);
-    case CheckKind::object_with_person: return with_person(check, record, since);
-    case CheckKind::object_on_place: return on_place(check, record, since);
-    case CheckKind::object_in_hand: return in_hand(check, record, since);
-    case CheckKind::person_met: return met(check, record, since);
-    case CheckKind::person_taken_to: return taken_to(check, record, since, true);
-    case CheckKind::person_followed: return taken_to(check, record, since, false);
-    case CheckKind::said_to: return said(check, record, since);
-    case CheckKind::heard: return heard(check, record, since);
-    case CheckKind::learned: return identified(check, record, since, "learn");
-    case CheckKind::recognized: return identified(check, record, since, "recognize");
-    case CheckKind::waited: return waited(check, record, since);
+    case CheckKind::reached_place:
+      return reached(check, record, since);
+    case CheckKind::object_found:
+      return found(check, record, since);
+    case CheckKind::object_taken:
+      return taken(check, record, since);
+    case CheckKind::object_with_person:
+      return with_person(check, record, since);
+    case CheckKind::object_on_place:
+      return on_place(check, record, since);
+    case CheckKind::object_in_hand:
+      return in_hand(check, record, since);
+    case CheckKind::person_met:
+      return met(check, record, since);
+    case CheckKind::person_taken_to:
+      return taken_to(check, record, since, true);
+    case CheckKind::person_followed:
+      return taken_to(check, record, since, false);
+    case CheckKind::said_to:
+      return said(check, record, since);
+    case CheckKind::heard:
+      return heard(check, record, since);
+    case CheckKind::learned:
+      return identified(check, record, since, "learn");
+    case CheckKind::recognized:
+      return identified(check, record, since, "recognize");
+    case CheckKind::waited:
+      return waited(check, record, since);
   }
   return not_done("unknown check");
 }

@@ -35,7 +35,8 @@ RefereedCommand referee_command(const Bench& bench, const std::vector<language::
   refereed.verdict = judge(refereed.scenario, meant, acted_on, *refereed.result, options.reach);
   if (bench.oracle) {
     // The same command with the truth as the robot's map: what not knowing the home costs.
-    refereed.oracle_time = simulate(bench, refereed.scenario, refereed.scenario.truth, acted_on, seed * 7919u + 1u, {}).sim_time;
+    refereed.oracle_time =
+        simulate(bench, refereed.scenario, refereed.scenario.truth, acted_on, seed * 7919u + 1u, {}).sim_time;
   }
   return refereed;
 }

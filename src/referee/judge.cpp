@@ -1,8 +1,7 @@
-#include "errand/referee/referee.hpp"
-
 #include <algorithm>
 
 #include "errand/language/json.hpp"
+#include "errand/referee/referee.hpp"
 
 namespace errand::referee {
 namespace {
@@ -24,8 +23,9 @@ std::string slot_of(const std::string& why, std::size_t frames) {
 
 // Faults in the order a referee blames them: the ones that stop a command outright first.
 int blame_rank(const std::string& kind) {
-  static const char* order[] = {"door_closed", "frozen", "walked_away", "misheard", "false_detection",
-                                "grasp_failed", "misclassified", "unreachable", "missed", "door_opened", "door_shut"};
+  static const char* order[] = {"door_closed",     "frozen",       "walked_away",   "misheard",
+                                "false_detection", "grasp_failed", "misclassified", "unreachable",
+                                "missed",          "door_opened",  "door_shut"};
   for (int i = 0; i < 11; ++i) {
     if (kind == order[i]) return i;
   }
@@ -34,8 +34,9 @@ int blame_rank(const std::string& kind) {
 
 std::string cause_of_failure(const Verdict& verdict, const std::string& planner_failure) {
   if (!verdict.faults.empty()) {
-    auto worst = *std::min_element(verdict.faults.begin(), verdict.faults.end(),
-                                   [](const auto& a, const auto& b) { return blame_rank(a) < blame_rank(b); });
+    auto worst =
+        *std::min_element(verdict.faults.begin(), verdict.faults.end(),
+                          [](const auto& a, const auto& b) { return blame_rank(a) < blame_rank(b); });
     if (worst != "door_opened" && worst != "door_shut") return "fault: " + worst;
   }
   if (!planner_failure.empty()) return "planner: " + planner_failure;
@@ -85,8 +86,8 @@ RunRecord record_of(const Scenario& scenario, const simulation::SimulationResult
 }
 
 Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& meant,
-              const std::vector<language::Frame>& understood, const RunRecord& record, const std::string& planner_failure,
-              const std::vector<std::size_t>& command_starts) {
+              const std::vector<language::Frame>& understood, const RunRecord& record,
+              const std::string& planner_failure, const std::vector<std::size_t>& command_starts) {
   Verdict verdict;
   for (const auto& fault : record.faults) {
     if (std::find(verdict.faults.begin(), verdict.faults.end(), fault.kind) == verdict.faults.end()) {
@@ -142,17 +143,19 @@ Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& mean
 }
 
 Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& meant,
-              const std::vector<language::Frame>& understood, const simulation::SimulationResult& result, double reach,
-              const std::vector<std::size_t>& command_starts) {
+              const std::vector<language::Frame>& understood, const simulation::SimulationResult& result,
+              double reach, const std::vector<std::size_t>& command_starts) {
   std::string planner_failure;
   const auto& report = result.report;
   if (report.refused) planner_failure = "refused";
   for (const auto& frame : report.frames) {
     if (!planner_failure.empty()) break;
-    if (!planner::counts_as_done(frame.outcome)) planner_failure = std::string(planner::to_string(frame.outcome));
+    if (!planner::counts_as_done(frame.outcome))
+      planner_failure = std::string(planner::to_string(frame.outcome));
   }
   if (result.time_limit_reached) planner_failure = "time_limit";
-  return judge(scenario, meant, understood, record_of(scenario, result, reach), planner_failure, command_starts);
+  return judge(scenario, meant, understood, record_of(scenario, result, reach), planner_failure,
+               command_starts);
 }
 
 }  // namespace errand::referee

@@ -12,7 +12,8 @@ namespace {
 using language::Frame;
 
 // Another name of the same kind, different from `now` (compared as names are).
-std::optional<std::string> other(const std::vector<std::string>& names, const std::string& now, std::mt19937_64& random) {
+std::optional<std::string> other(const std::vector<std::string>& names, const std::string& now,
+                                 std::mt19937_64& random) {
   std::vector<std::string> options;
   for (const auto& name : names) {
     if (!same_name(name, now)) options.push_back(name);
@@ -47,8 +48,8 @@ Vocabulary vocabulary_of(const world::World& world) {
 }
 
 // Places of the kind `now` names: rooms for a room, locations for a location.
-const std::vector<std::string>& places_like(const Vocabulary& words, const world::World& world, const std::string& now,
-                                            bool placeable) {
+const std::vector<std::string>& places_like(const Vocabulary& words, const world::World& world,
+                                            const std::string& now, bool placeable) {
   auto ref = world.find(now);
   if (ref && ref->kind == world::EntityKind::room) return words.rooms;
   return placeable ? words.placeable : words.locations;
@@ -72,7 +73,8 @@ void changes_of(Frame& frame, const Vocabulary& words, const world::World& world
         if (same_name(value, from)) value = *to;
       };
       for (auto& step : mutation.frames) {
-        for (auto* value : {&step.object, &step.category, &step.at, &step.from, &step.to, &step.on}) replace(*value);
+        for (auto* value : {&step.object, &step.category, &step.at, &step.from, &step.to, &step.on})
+          replace(*value);
         for (auto* person : {&step.person, &step.to_person, &step.about}) {
           if (*person) {
             replace((*person)->name);
@@ -94,13 +96,15 @@ void changes_of(Frame& frame, const Vocabulary& words, const world::World& world
   }
   static const std::vector<std::string> infos{"name", "pose", "gesture"};
   if (frame.task == "tell_info") change(&frame.info, &infos, "info");
-  static const std::vector<std::string> topics{"time", "date_today", "date_tomorrow", "team_name", "team_country", "weekday"};
+  static const std::vector<std::string> topics{"time",      "date_today",   "date_tomorrow",
+                                               "team_name", "team_country", "weekday"};
   if (frame.task == "talk" && !frame.topic.empty()) change(&frame.topic, &topics, "info");
 }
 
 }  // namespace
 
-std::optional<Mutation> mutate_one_slot(const std::vector<Frame>& frames, const world::World& world, std::mt19937_64& random) {
+std::optional<Mutation> mutate_one_slot(const std::vector<Frame>& frames, const world::World& world,
+                                        std::mt19937_64& random) {
   const Vocabulary words = vocabulary_of(world);
   std::vector<Frame> copy = frames;
   std::vector<std::function<std::optional<Mutation>()>> changes;

@@ -39,9 +39,12 @@ std::string describe(const PersonRef& person) {
 }
 
 bool agrees(const PersonRef& a, const PersonRef& b) {
-  auto same = [](const std::string& x, const std::string& y) { return x.empty() || y.empty() || same_name(x, y); };
-  bool clothing = !a.clothing || !b.clothing ||
-                  (same(a.clothing->color, b.clothing->color) && same(a.clothing->garment, b.clothing->garment));
+  auto same = [](const std::string& x, const std::string& y) {
+    return x.empty() || y.empty() || same_name(x, y);
+  };
+  bool clothing =
+      !a.clothing || !b.clothing ||
+      (same(a.clothing->color, b.clothing->color) && same(a.clothing->garment, b.clothing->garment));
   return same(a.name, b.name) && same(a.gesture, b.gesture) && same(a.pose, b.pose) && clothing;
 }
 
@@ -57,22 +60,27 @@ bool wears(const Person& person, const language::Clothing& clothing) {
 std::vector<std::string> topic_truth(const sim::SimConfig& config, const std::string& topic, double time) {
   using namespace std::chrono;
   const std::string key = readable(topic);
-  const int start = std::stoi(config.start_time.substr(0, 2)) * 60 + std::stoi(config.start_time.substr(3, 2));
+  const int start =
+      std::stoi(config.start_time.substr(0, 2)) * 60 + std::stoi(config.start_time.substr(3, 2));
   const year_month_day first{year{std::stoi(config.date.substr(0, 4))},
                              month{static_cast<unsigned>(std::stoi(config.date.substr(5, 2)))},
                              day{static_cast<unsigned>(std::stoi(config.date.substr(8, 2)))}};
-  static const char* months[] = {"january", "february", "march", "april", "may", "june", "july",
-                                 "august", "september", "october", "november", "december"};
-  static const char* weekdays[] = {"sunday", "monday", "tuesday", "wednesday", "thursday", "friday", "saturday"};
+  static const char* months[] = {"january", "february", "march",     "april",   "may",      "june",
+                                 "july",    "august",   "september", "october", "november", "december"};
+  static const char* weekdays[] = {"sunday",   "monday", "tuesday", "wednesday",
+                                   "thursday", "friday", "saturday"};
   auto clock = [&](long minutes) {
     char text[16];
     std::snprintf(text, sizeof text, "%02ld %02ld", (minutes / 60) % 24, minutes % 60);
     return std::string(text);
   };
   const long now = start + static_cast<long>(std::floor(time / 60.0));
-  auto date = [&](int days) { return year_month_day{sys_days{first} + std::chrono::days{now / (24 * 60) + days}}; };
+  auto date = [&](int days) {
+    return year_month_day{sys_days{first} + std::chrono::days{now / (24 * 60) + days}};
+  };
   auto spoken = [&](const year_month_day& d) {
-    return std::string(months[static_cast<unsigned>(d.month()) - 1]) + " " + std::to_string(static_cast<unsigned>(d.day()));
+    return std::string(months[static_cast<unsigned>(d.month()) - 1]) + " " +
+           std::to_string(static_cast<unsigned>(d.day()));
   };
   if (key == "time") return {clock(now), clock(now + 1)};  // said as the minute turns
   if (key == "date today") return {spoken(date(0))};
@@ -93,7 +101,8 @@ std::vector<std::string> topic_truth(const sim::SimConfig& config, const std::st
 
 class ScenarioBuilder {
  public:
-  ScenarioBuilder(const World& map, const RefereeOptions& options) : options_(options), random_(options.seed) {
+  ScenarioBuilder(const World& map, const RefereeOptions& options)
+      : options_(options), random_(options.seed) {
     scenario_.truth = map;
     for (const auto& person : map.semantic().people) {
       if (!person.name.empty()) name_pool_.push_back(person.name);
@@ -139,7 +148,8 @@ class ScenarioBuilder {
   }
 
   void name_object(const std::string& id) {
-    if (std::find(scenario_.named_objects.begin(), scenario_.named_objects.end(), id) == scenario_.named_objects.end()) {
+    if (std::find(scenario_.named_objects.begin(), scenario_.named_objects.end(), id) ==
+        scenario_.named_objects.end()) {
       scenario_.named_objects.push_back(id);
     }
   }
@@ -152,7 +162,8 @@ class ScenarioBuilder {
     }
   }
   void name_person(const std::string& id) {
-    if (std::find(scenario_.named_people.begin(), scenario_.named_people.end(), id) == scenario_.named_people.end()) {
+    if (std::find(scenario_.named_people.begin(), scenario_.named_people.end(), id) ==
+        scenario_.named_people.end()) {
       scenario_.named_people.push_back(id);
     }
   }
@@ -190,12 +201,14 @@ class ScenarioBuilder {
   std::string unknown_names(const Frame& frame) const {
     auto frame_no = "frame " + std::to_string(frame_ + 1) + ": ";
     for (const auto* place : {&frame.at, &frame.from, &frame.to, &frame.on}) {
-      if (!place->empty() && !same_name(*place, "me") && !same_name(*place, "here") && place_id(*place).empty()) {
+      if (!place->empty() && !same_name(*place, "me") && !same_name(*place, "here") &&
+          place_id(*place).empty()) {
         return frame_no + "unknown place '" + *place + "'";
       }
     }
     for (const auto* person : {&frame.person, &frame.to_person, &frame.about}) {
-      if (*person && !(*person)->at.empty() && !same_name((*person)->at, "here") && place_id((*person)->at).empty()) {
+      if (*person && !(*person)->at.empty() && !same_name((*person)->at, "here") &&
+          place_id((*person)->at).empty()) {
         return frame_no + "unknown place '" + (*person)->at + "'";
       }
     }
@@ -203,7 +216,8 @@ class ScenarioBuilder {
     if (!frame.object.empty()) {
       bool known = std::any_of(truth().semantic().objects.begin(), truth().semantic().objects.end(),
                                [&](const Object& object) { return same_name(object.name, frame.object); });
-      if (!known && !(knowledge && knowledge->find(frame.object))) return frame_no + "unknown object '" + frame.object + "'";
+      if (!known && !(knowledge && knowledge->find(frame.object)))
+        return frame_no + "unknown object '" + frame.object + "'";
     }
     if (!frame.category.empty() && knowledge && !knowledge->find(frame.category)) {
       return frame_no + "unknown category '" + frame.category + "'";
@@ -226,7 +240,8 @@ class ScenarioBuilder {
   std::string set_up(const Frame& frame) {
     const auto& task = frame.task;
     if (auto part = unchecked_part(frame); !part.empty()) {
-      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): " + part + " is not checked yet");
+      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): " + part +
+                                    " is not checked yet");
       return {};
     }
     if (task == "navigate") return set_up_navigate(frame);
@@ -244,7 +259,8 @@ class ScenarioBuilder {
     if (task == "tell_info") return set_up_tell_info(frame);
     if (task == "wait") return set_up_wait(frame);
     if (task == "stop" || task == "continue") return {};
-    scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): no check for this task");
+    scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task +
+                                  "): no check for this task");
     return {};
   }
 
@@ -266,8 +282,10 @@ class ScenarioBuilder {
     std::string place = grab ? frame.from : frame.at;
     bool refers_back = grab && place.empty() && !it_.empty() && matches_it(frame);
     if (!refers_back) {
-      auto id = ensure_object(frame.object, frame.category, place.empty() ? current_place_ : place, place.empty());
-      if (id.empty()) return "no object '" + (frame.object.empty() ? frame.category : frame.object) + "' can be put there";
+      auto id =
+          ensure_object(frame.object, frame.category, place.empty() ? current_place_ : place, place.empty());
+      if (id.empty())
+        return "no object '" + (frame.object.empty() ? frame.category : frame.object) + "' can be put there";
       it_ = id;
       it_frame_ = frame;
     }
@@ -279,7 +297,9 @@ class ScenarioBuilder {
       auto missing = ensure_more(frame, where, frame.quantity);
       if (!missing.empty()) return missing;
     }
-    if (auto problem = make_the_choice_matter(frame, place.empty() ? current_place_ : place); !problem.empty()) return problem;
+    if (auto problem = make_the_choice_matter(frame, place.empty() ? current_place_ : place);
+        !problem.empty())
+      return problem;
     auto& check = add_check(grab ? CheckKind::object_taken : CheckKind::object_found, frame,
                             wanted(frame) + (place.empty() ? std::string() : " from the " + place));
     set_object(check, frame);
@@ -291,7 +311,8 @@ class ScenarioBuilder {
       holding_ = it_;
       holding_frame_ = it_frame_;
     }
-    if (const auto* object = truth().object(it_)) current_place_ = truth().name_of(object->placement.location);
+    if (const auto* object = truth().object(it_))
+      current_place_ = truth().name_of(object->placement.location);
     return {};
   }
 
@@ -299,13 +320,15 @@ class ScenarioBuilder {
     auto id = place_id(frame.on);
     if (id.empty()) return "unknown place '" + frame.on + "'";
     if (!holding_.empty()) {
-      auto& check = add_check(CheckKind::object_on_place, frame, "the " + truth().name_of(holding_) + " on the " + frame.on);
+      auto& check = add_check(CheckKind::object_on_place, frame,
+                              "the " + truth().name_of(holding_) + " on the " + frame.on);
       set_object(check, holding_frame_);
       check.count = std::max(1, holding_frame_.quantity);
       check.object_id = holding_;
       check.place_id = id;
     } else {
-      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (place): nothing was taken to put down");
+      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) +
+                                    " (place): nothing was taken to put down");
     }
     holding_.clear();
     current_place_ = frame.on;
@@ -314,12 +337,14 @@ class ScenarioBuilder {
 
   std::string set_up_deliver(const Frame& frame) {
     if (holding_.empty()) {
-      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (deliver): nothing was taken to deliver");
+      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) +
+                                    " (deliver): nothing was taken to deliver");
       return {};
     }
     const std::string name = truth().name_of(holding_);
     if (frame.to_person && frame.to_person->me) {
-      auto& check = add_check(CheckKind::object_with_person, frame, "the " + name + " handed to the operator");
+      auto& check =
+          add_check(CheckKind::object_with_person, frame, "the " + name + " handed to the operator");
       set_object(check, holding_frame_);
       check.count = std::max(1, holding_frame_.quantity);
       check.object_id = holding_;
@@ -327,7 +352,8 @@ class ScenarioBuilder {
     } else if (frame.to_person) {
       auto id = ensure_person(*frame.to_person);
       if (id.empty()) return "nobody like " + describe(*frame.to_person) + " can be placed";
-      auto& check = add_check(CheckKind::object_with_person, frame, "the " + name + " handed to " + describe(*frame.to_person));
+      auto& check = add_check(CheckKind::object_with_person, frame,
+                              "the " + name + " handed to " + describe(*frame.to_person));
       set_object(check, holding_frame_);
       check.count = std::max(1, holding_frame_.quantity);
       check.object_id = holding_;
@@ -357,7 +383,8 @@ class ScenarioBuilder {
     // took the robot elsewhere first.
     bool in_front = frame.person && same_name(frame.person->at, "here");
     // "learn Susi": the robot gives the person before it that name (the thesis's learn).
-    if (task == "learn" && frame.person && !frame.person->me && !frame.person->name.empty() && frame.person->at.empty()) {
+    if (task == "learn" && frame.person && !frame.person->me && !frame.person->name.empty() &&
+        frame.person->at.empty()) {
       in_front = true;
     }
     if (in_front) return set_up_person_in_front(frame);
@@ -378,7 +405,8 @@ class ScenarioBuilder {
     Someone who = id.empty() ? Someone{} : someone(id, description);
     if (task == "find_person") {
       if (id.empty() || id == "operator") {
-        scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (find_person): whoever is in front of the robot");
+        scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) +
+                                      " (find_person): whoever is in front of the robot");
         return {};
       }
       add_check(CheckKind::person_met, frame, describe(description)).person = who;
@@ -391,18 +419,21 @@ class ScenarioBuilder {
       auto it = options_.sim.answers.begin();
       std::advance(it, static_cast<long>(random_() % options_.sim.answers.size()));
       scenario_.heard.push_back(it->first);
-      auto& check = add_check(CheckKind::said_to, frame, "the answer to \"" + it->first + "\" to " + describe(description));
+      auto& check = add_check(CheckKind::said_to, frame,
+                              "the answer to \"" + it->first + "\" to " + describe(description));
       check.phrases = {it->second};
       check.person = who.empty() ? Someone{"operator", std::nullopt, {}, false} : who;
     } else if (task == "follow" || task == "guide") {
       if (id.empty() || id == "operator") {
-        scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): nobody said to " + task);
+        scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task +
+                                      "): nobody said to " + task);
         return {};
       }
       std::string destination = same_name(frame.to, "me") ? std::string() : frame.to;
       if (task == "guide" && destination.empty()) return "a guide needs a destination";
-      auto& check = add_check(task == "guide" ? CheckKind::person_taken_to : CheckKind::person_followed, frame,
-                              describe(description) + (destination.empty() ? std::string() : " to the " + destination));
+      auto& check =
+          add_check(task == "guide" ? CheckKind::person_taken_to : CheckKind::person_followed, frame,
+                    describe(description) + (destination.empty() ? std::string() : " to the " + destination));
       check.person = who;
       check.place_id = place_id(destination);
       if (!destination.empty() && check.place_id.empty()) return "unknown place '" + destination + "'";
@@ -418,7 +449,8 @@ class ScenarioBuilder {
       } else if (!id.empty()) {
         add_check(kind, frame, describe(description)).person = who;
       } else {
-        scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): whoever is in front of the robot");
+        scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task +
+                                      "): whoever is in front of the robot");
       }
     }
     if (!id.empty() && id != "operator") {
@@ -438,10 +470,13 @@ class ScenarioBuilder {
       check.phrases = {"hello", "hi", "nice to meet you"};
       check.person = who;
     } else if (task == "learn" || task == "recognize" || task == "follow") {
-      auto kind = task == "learn" ? CheckKind::learned : task == "recognize" ? CheckKind::recognized : CheckKind::person_followed;
+      auto kind = task == "learn"       ? CheckKind::learned
+                  : task == "recognize" ? CheckKind::recognized
+                                        : CheckKind::person_followed;
       add_check(kind, frame, "the person in front of the robot").person = who;
     } else {
-      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task + "): whoever is in front of the robot");
+      scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + task +
+                                    "): whoever is in front of the robot");
     }
     current_person_ = {};
     front_person_ = true;
@@ -486,8 +521,10 @@ class ScenarioBuilder {
     }
     if (!current_person_.id.empty()) return someone(current_person_.id, current_person_.description);
     Someone who;
-    if (front_person_) who.in_front = true;
-    else who.id = "operator";
+    if (front_person_)
+      who.in_front = true;
+    else
+      who.id = "operator";
     return who;
   }
 
@@ -535,7 +572,8 @@ class ScenarioBuilder {
   std::string place_id(const std::string& word) const {
     if (word.empty()) return {};
     for (const auto& ref : truth().find_all(word)) {
-      if (ref.kind == EntityKind::room || ref.kind == EntityKind::location || ref.kind == EntityKind::door) return ref.id;
+      if (ref.kind == EntityKind::room || ref.kind == EntityKind::location || ref.kind == EntityKind::door)
+        return ref.id;
     }
     return {};
   }
@@ -546,7 +584,8 @@ class ScenarioBuilder {
   std::string placeable_location_at(const std::string& place) {
     auto id = place_id(place);
     if (id.empty()) return {};
-    if (const auto* location = truth().location(id); location != nullptr && location->placeable) return location->id;
+    if (const auto* location = truth().location(id); location != nullptr && location->placeable)
+      return location->id;
     const auto* place_room = truth().room(id) ? truth().room(id) : truth().room_of(id);
     if (place_room == nullptr) return {};
     std::vector<std::string> options;
@@ -611,7 +650,8 @@ class ScenarioBuilder {
     return {};
   }
 
-  std::string ensure_object(const std::string& name, const std::string& category, const std::string& place, bool unplaced) {
+  std::string ensure_object(const std::string& name, const std::string& category, const std::string& place,
+                            bool unplaced) {
     std::vector<const Object*> matching;
     for (const auto& object : truth().semantic().objects) {
       if (object_matches(object, name, category)) matching.push_back(&object);
@@ -620,7 +660,8 @@ class ScenarioBuilder {
       if (place.empty() || at_place(*object, place)) {
         std::string id = object->id;
         if (place.empty() && unplaced && options_.scramble &&
-            std::uniform_real_distribution<double>(0.0, 1.0)(random_) < options_.scrambling.named_move_share) {
+            std::uniform_real_distribution<double>(0.0, 1.0)(random_) <
+                options_.scrambling.named_move_share) {
           (void)move_object_somewhere(truth(), id, true, random_);
         }
         name_object(id);
@@ -642,7 +683,8 @@ class ScenarioBuilder {
       }
       if (location.empty()) return {};
     }
-    auto id = put_object(name, category, location, matching.empty() ? std::string() : matching[random_() % matching.size()]->id);
+    auto id = put_object(name, category, location,
+                         matching.empty() ? std::string() : matching[random_() % matching.size()]->id);
     if (!id.empty()) name_object(id);
     return id;
   }
@@ -680,7 +722,8 @@ class ScenarioBuilder {
     std::vector<const world::Location*> claimed;
     for (const auto& slot : people_) {
       const auto* location = truth().location(place_id(slot.description.at));
-      if (location != nullptr && !location->footprint.empty() && location->id != own_place) claimed.push_back(location);
+      if (location != nullptr && !location->footprint.empty() && location->id != own_place)
+        claimed.push_back(location);
     }
     auto at_claimed_place = [&](Point2 spot) {
       return std::any_of(claimed.begin(), claimed.end(), [&](const auto* location) {
@@ -708,7 +751,8 @@ class ScenarioBuilder {
   // is at), added when nobody fits. The same description later means the same person.
   std::string ensure_person(PersonRef description) {
     for (auto& slot : people_) {
-      if (agrees(slot.description, description) && (description.name.empty() || !slot.description.name.empty()) &&
+      if (agrees(slot.description, description) &&
+          (description.name.empty() || !slot.description.name.empty()) &&
           (description.at.empty() || slot_is_at(slot, description.at))) {
         return slot.id;
       }
@@ -764,14 +808,19 @@ class ScenarioBuilder {
         if (same_name(known.name, description.name)) existing = known.id;
       }
     }
-    if (!existing.empty()) person = *truth().person(existing);
-    else person.id = "referee_person_" + std::to_string(++added_);
+    if (!existing.empty())
+      person = *truth().person(existing);
+    else
+      person.id = "referee_person_" + std::to_string(++added_);
     person.name = !description.name.empty() ? description.name : person.name;
-    if (person.name.empty()) person.name = name_pool_.empty() ? "Alex" : name_pool_[random_() % name_pool_.size()];
+    if (person.name.empty())
+      person.name = name_pool_.empty() ? "Alex" : name_pool_[random_() % name_pool_.size()];
     static const char* poses[] = {"standing", "sitting"};
-    person.pose = !description.pose.empty() ? description.pose : (person.pose.empty() ? poses[random_() % 2] : person.pose);
+    person.pose = !description.pose.empty() ? description.pose
+                                            : (person.pose.empty() ? poses[random_() % 2] : person.pose);
     if (!description.gesture.empty()) person.gesture = description.gesture;
-    if (description.clothing) person.clothing = {{description.clothing->color, description.clothing->garment}};
+    if (description.clothing)
+      person.clothing = {{description.clothing->color, description.clothing->garment}};
     auto spot = free_spot_near(where, room_id, max_radius, id_of_place);
     person.position = world::Pose2D{spot.x, spot.y, 0.0};
     person.location = location_id;
@@ -793,10 +842,12 @@ class ScenarioBuilder {
     if (location == nullptr || location->footprint.empty()) return {};
     std::vector<std::pair<double, std::string>> present;  // (distance to the footprint, id)
     for (const auto& person : truth().semantic().people) {
-      bool taken = std::any_of(people_.begin(), people_.end(), [&](const PersonSlot& slot) { return slot.id == person.id; });
+      bool taken = std::any_of(people_.begin(), people_.end(),
+                               [&](const PersonSlot& slot) { return slot.id == person.id; });
       double distance = world::distance_to_area(location->footprint, person.position.position());
       bool there = person.location == location->id || distance <= options_.reach;
-      if (!taken && there && person.id != "operator" && fits(person, description)) present.emplace_back(distance, person.id);
+      if (!taken && there && person.id != "operator" && fits(person, description))
+        present.emplace_back(distance, person.id);
     }
     if (present.empty()) return {};
     std::sort(present.begin(), present.end());
@@ -814,9 +865,11 @@ class ScenarioBuilder {
   }
 
   bool near_any_location(Point2 spot) const {
-    return std::any_of(truth().semantic().locations.begin(), truth().semantic().locations.end(), [&](const auto& other) {
-      return !other.footprint.empty() && world::distance_to_area(other.footprint, spot) <= options_.reach + 0.3;
-    });
+    return std::any_of(truth().semantic().locations.begin(), truth().semantic().locations.end(),
+                       [&](const auto& other) {
+                         return !other.footprint.empty() &&
+                                world::distance_to_area(other.footprint, spot) <= options_.reach + 0.3;
+                       });
   }
 
   bool step_aside(const std::string& person_id, const world::Location& location, bool away_from_all) {
@@ -876,14 +929,17 @@ class ScenarioBuilder {
         const auto* room = truth().room_at(person.position.position());
         bool here = person.location == id || (room != nullptr && room->id == id);
         if (!truth().location(id) && !(room != nullptr && room->id == id)) here = false;
-        bool counted = here && (!frame.person || ((frame.person->pose.empty() || same_name(frame.person->pose, person.pose)) &&
-                                                  (frame.person->gesture.empty() || same_name(frame.person->gesture, person.gesture)) &&
-                                                  (!frame.person->clothing || wears(person, *frame.person->clothing))));
+        bool counted =
+            here && (!frame.person ||
+                     ((frame.person->pose.empty() || same_name(frame.person->pose, person.pose)) &&
+                      (frame.person->gesture.empty() || same_name(frame.person->gesture, person.gesture)) &&
+                      (!frame.person->clothing || wears(person, *frame.person->clothing))));
         count += counted ? 1 : 0;
         if (counted) name_person(person.id);
       }
     } else {
-      if (ensure_object(frame.object, frame.category, place, false).empty()) return "nothing to count can be put on the " + place;
+      if (ensure_object(frame.object, frame.category, place, false).empty())
+        return "nothing to count can be put on the " + place;
       for (const auto& object : truth().semantic().objects) {
         if (object_matches(object, frame.object, frame.category) && at_place(object, place)) {
           ++count;
@@ -891,7 +947,8 @@ class ScenarioBuilder {
         }
       }
     }
-    auto& check = add_check(CheckKind::said_to, frame, "the true count (" + std::to_string(count) + ") to the operator");
+    auto& check = add_check(CheckKind::said_to, frame,
+                            "the true count (" + std::to_string(count) + ") to the operator");
     check.phrases = {count == 1 ? "there is 1" : "there are " + std::to_string(count)};
     check.person.id = "operator";
     return {};
@@ -902,7 +959,8 @@ class ScenarioBuilder {
     auto location = placeable_location_at(place);
     if (location.empty()) return "no place '" + place + "' to look at";
     close_place(place_id(place));
-    if (ensure_object(frame.object, frame.category, place, false).empty()) return "nothing to compare can be put on the " + place;
+    if (ensure_object(frame.object, frame.category, place, false).empty())
+      return "nothing to compare can be put on the " + place;
     auto property = normalize_name(frame.property);
     bool largest = property == "biggest" || property == "largest" || property == "heaviest";
     auto measure = [&](const Object& object) -> std::optional<double> {
@@ -924,7 +982,8 @@ class ScenarioBuilder {
       }
     }
     if (best == nullptr) return "nothing measurable on the " + place;
-    auto& check = add_check(CheckKind::said_to, frame, "the " + frame.property + " is the " + best->name + ", to the operator");
+    auto& check = add_check(CheckKind::said_to, frame,
+                            "the " + frame.property + " is the " + best->name + ", to the operator");
     check.phrases = {"is the " + best->name};
     check.person.id = "operator";
     return {};
@@ -956,7 +1015,9 @@ class ScenarioBuilder {
     if (const auto* room = truth().room_of(id)) phrases.push_back(room->name.empty() ? room->id : room->name);
     if (phrases.empty()) return "the " + what + " is nowhere to be named";
     Someone who = recipient(frame);
-    auto& check = add_check(CheckKind::said_to, frame, "where the " + what + " is (" + phrases.front() + ") to " + describe_someone(who));
+    auto& check =
+        add_check(CheckKind::said_to, frame,
+                  "where the " + what + " is (" + phrases.front() + ") to " + describe_someone(who));
     check.phrases = phrases;
     check.person = who;
     return {};
@@ -965,7 +1026,8 @@ class ScenarioBuilder {
   // "Is there milk in the refrigerator?", "is Jane in the kitchen?": the referee makes the answer
   // yes or no at random, and the robot must say that one to whoever asked.
   std::string set_up_presence_question(const Frame& frame) {
-    const bool thing = frame.about_thing && !(frame.about_thing->object.empty() && frame.about_thing->category.empty());
+    const bool thing =
+        frame.about_thing && !(frame.about_thing->object.empty() && frame.about_thing->category.empty());
     if (!thing && !(frame.about && !frame.about->empty())) return "nothing to ask about";
     const std::string place = thing ? frame.about_thing->at : frame.about->at;
     const auto id = place_id(place);
@@ -978,23 +1040,30 @@ class ScenarioBuilder {
         return "nothing like that can be put on the " + place;
       }
       for (const auto& object : std::vector<Object>(truth().semantic().objects)) {
-        if (present || !object_matches(object, about.object, about.category) || !at_place(object, place)) continue;
-        if (!move_object_elsewhere(object.id, id)) return "the " + object.name + " cannot be taken away from the " + place;
+        if (present || !object_matches(object, about.object, about.category) || !at_place(object, place))
+          continue;
+        if (!move_object_elsewhere(object.id, id))
+          return "the " + object.name + " cannot be taken away from the " + place;
         name_object(object.id);
       }
     } else {
       scenario_.described_places.push_back(id);
-      if (present && ensure_person(*frame.about).empty()) return "nobody like that can be placed at the " + place;
+      if (present && ensure_person(*frame.about).empty())
+        return "nobody like that can be placed at the " + place;
       auto who = *frame.about;
       who.at.clear();
       for (const auto& person : std::vector<Person>(truth().semantic().people)) {
-        if (present || !fits(person, who) || !point_at_place(truth(), person.position.position(), id, options_.reach)) continue;
-        if (!move_person_elsewhere(person.id, id)) return person.name + " cannot be taken away from the " + place;
+        if (present || !fits(person, who) ||
+            !point_at_place(truth(), person.position.position(), id, options_.reach))
+          continue;
+        if (!move_person_elsewhere(person.id, id))
+          return person.name + " cannot be taken away from the " + place;
         name_person(person.id);
       }
     }
     Someone asker = recipient(frame);
-    auto& check = add_check(CheckKind::said_to, frame, std::string(present ? "yes" : "no") + ", said to " + describe_someone(asker));
+    auto& check = add_check(CheckKind::said_to, frame,
+                            std::string(present ? "yes" : "no") + ", said to " + describe_someone(asker));
     check.phrases = {present ? "yes" : "no"};
     check.person = asker;
     return {};
@@ -1016,7 +1085,8 @@ class ScenarioBuilder {
       if (!id.empty()) (void)move_person_elsewhere(person, id);
       return {};
     }
-    auto& check = add_check(CheckKind::waited, frame, frame.wait_for ? "the operator" : std::to_string(frame.seconds) + " s");
+    auto& check = add_check(CheckKind::waited, frame,
+                            frame.wait_for ? "the operator" : std::to_string(frame.seconds) + " s");
     if (frame.wait_for) check.person.id = "operator";
     check.seconds = frame.seconds;
     check.place_id = id;
@@ -1039,10 +1109,13 @@ class ScenarioBuilder {
       (void)truth().apply(update);
       person = truth().person(about);
     }
-    std::string value = frame.info == "name" ? person->name : frame.info == "pose" ? person->pose : person->gesture;
+    std::string value = frame.info == "name"   ? person->name
+                        : frame.info == "pose" ? person->pose
+                                               : person->gesture;
     if (value.empty()) return "the person has no " + frame.info + " to tell";
     Someone who = recipient(frame);  // may move people: `person` is not used after this
-    auto& check = add_check(CheckKind::said_to, frame, "the " + frame.info + " (" + readable(value) + ") to " + describe_someone(who));
+    auto& check = add_check(CheckKind::said_to, frame,
+                            "the " + frame.info + " (" + readable(value) + ") to " + describe_someone(who));
     check.phrases = {readable(value)};
     check.person = who;
     return {};
@@ -1054,7 +1127,8 @@ class ScenarioBuilder {
   void undo_what_holds_already() {
     for (const auto& check : scenario_.checks) {
       if (!holds_before_the_run(check, truth(), scenario_.start_pose, options_.reach)) continue;
-      if (check.kind == CheckKind::object_on_place) (void)move_object_elsewhere(check.object_id, check.place_id);
+      if (check.kind == CheckKind::object_on_place)
+        (void)move_object_elsewhere(check.object_id, check.place_id);
       // A person the command says is somewhere stays there ("from the cabinet to ...").
       if ((check.kind == CheckKind::person_taken_to || check.kind == CheckKind::person_followed) &&
           check.person.at_place_id.empty()) {
@@ -1115,7 +1189,8 @@ class ScenarioBuilder {
 
 }  // namespace
 
-Scenario set_up_scenario(const world::World& map, const std::vector<language::Frame>& frames, const RefereeOptions& options) {
+Scenario set_up_scenario(const world::World& map, const std::vector<language::Frame>& frames,
+                         const RefereeOptions& options) {
   return ScenarioBuilder(map, options).build(frames);
 }
 

@@ -26,7 +26,8 @@ std::vector<std::string> usual_locations(const world::World& truth, const std::s
   for (const auto& place : knowledge->usual_places(*id)) {
     for (const auto& ref : truth.find_all(place)) {
       if (ref.kind == world::EntityKind::location) {
-        if (const auto* location = truth.location(ref.id); location && location->placeable) locations.push_back(ref.id);
+        if (const auto* location = truth.location(ref.id); location && location->placeable)
+          locations.push_back(ref.id);
       } else if (ref.kind == world::EntityKind::room) {
         for (const auto& location : truth.semantic().locations) {
           const auto* room = truth.room_of(location.id);
@@ -53,10 +54,12 @@ bool put_on(world::World& truth, const std::string& object_id, const std::string
 }
 
 // A free spot somewhere in a room, for a person who walked elsewhere.
-std::optional<world::Point2> free_spot_in(const world::World& truth, const world::Room& room, std::mt19937_64& random) {
+std::optional<world::Point2> free_spot_in(const world::World& truth, const world::Room& room,
+                                          std::mt19937_64& random) {
   world::Box2 box = world::bounding_box(room.outline);
   for (int attempt = 0; attempt < 40; ++attempt) {
-    world::Point2 spot{box.min.x + uniform(random) * (box.max.x - box.min.x), box.min.y + uniform(random) * (box.max.y - box.min.y)};
+    world::Point2 spot{box.min.x + uniform(random) * (box.max.x - box.min.x),
+                       box.min.y + uniform(random) * (box.max.y - box.min.y)};
     if (!world::covers(room.outline, spot)) continue;
     if (truth.is_free(world::Pose2D{spot.x, spot.y, 0.0}, 0.35)) return spot;
   }
@@ -66,23 +69,26 @@ std::optional<world::Point2> free_spot_in(const world::World& truth, const world
 }  // namespace
 
 // Is the location closed to newcomers: itself, or in a room that is?
-bool closed(const world::World& truth, const std::string& location_id, const std::vector<std::string>& closed_places) {
+bool closed(const world::World& truth, const std::string& location_id,
+            const std::vector<std::string>& closed_places) {
   if (kept(closed_places, location_id)) return true;
   const world::Room* room = truth.room_of(location_id);
   return room != nullptr && kept(closed_places, room->id);
 }
 
-void drop_closed(const world::World& truth, std::vector<std::string>& locations, const std::vector<std::string>& closed_places) {
+void drop_closed(const world::World& truth, std::vector<std::string>& locations,
+                 const std::vector<std::string>& closed_places) {
   locations.erase(std::remove_if(locations.begin(), locations.end(),
                                  [&](const std::string& id) { return closed(truth, id, closed_places); }),
                   locations.end());
 }
 
-bool move_object_somewhere(world::World& truth, const std::string& object_id, bool usual, std::mt19937_64& random,
-                           const std::vector<std::string>& closed_places) {
+bool move_object_somewhere(world::World& truth, const std::string& object_id, bool usual,
+                           std::mt19937_64& random, const std::vector<std::string>& closed_places) {
   const world::Object* object = truth.object(object_id);
   if (object == nullptr) return false;
-  std::vector<std::string> options = usual ? usual_locations(truth, object->category) : std::vector<std::string>{};
+  std::vector<std::string> options =
+      usual ? usual_locations(truth, object->category) : std::vector<std::string>{};
   drop_closed(truth, options, closed_places);
   if (options.empty()) {
     options = placeable_locations(truth);
@@ -94,7 +100,8 @@ bool move_object_somewhere(world::World& truth, const std::string& object_id, bo
 }
 
 ScrambleReport scramble(world::World& truth, const std::vector<std::string>& keep_objects,
-                        const std::vector<std::string>& keep_people, const std::vector<std::string>& closed_places,
+                        const std::vector<std::string>& keep_people,
+                        const std::vector<std::string>& closed_places,
                         const std::vector<std::string>& described_places, const ScrambleOptions& options,
                         std::mt19937_64& random) {
   ScrambleReport report;
@@ -110,7 +117,8 @@ ScrambleReport scramble(world::World& truth, const std::vector<std::string>& kee
       update.remove(id);
       if (truth.apply(update).applied) ++report.gone_objects;
     } else if (draw < options.gone_share + options.move_share) {
-      if (move_object_somewhere(truth, id, uniform(random) < options.usual_place_share, random, closed_places)) {
+      if (move_object_somewhere(truth, id, uniform(random) < options.usual_place_share, random,
+                                closed_places)) {
         ++report.moved_objects;
       }
     }
@@ -150,10 +158,12 @@ ScrambleReport scramble(world::World& truth, const std::vector<std::string>& kee
     if (kept(closed_places, room.id) || kept(described_places, room.id)) continue;
     auto spot = free_spot_in(truth, room, random);
     if (!spot) continue;
-    bool near_described = std::any_of(described_places.begin(), described_places.end(), [&](const std::string& place) {
-      const world::Location* location = truth.location(place);
-      return location != nullptr && !location->footprint.empty() && world::distance_to_area(location->footprint, *spot) <= 2.5;
-    });
+    bool near_described =
+        std::any_of(described_places.begin(), described_places.end(), [&](const std::string& place) {
+          const world::Location* location = truth.location(place);
+          return location != nullptr && !location->footprint.empty() &&
+                 world::distance_to_area(location->footprint, *spot) <= 2.5;
+        });
     if (near_described) continue;
     world::UpdateRequest update;
     update.move_person(id, {spot->x, spot->y, uniform(random) * 6.283185307179586}, "");

@@ -10,13 +10,13 @@
 #include <string>
 
 #include "command_registry.hpp"
-#include "simulation_run.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
 #include "errand/language/json.hpp"
 #include "errand/planner/frame_json.hpp"
 #include "errand/referee/mutate.hpp"
 #include "errand/world/world_folder.hpp"
+#include "simulation_run.hpp"
 
 namespace {
 
@@ -57,7 +57,8 @@ int mutate_corpus(const MutateOptions& o) {
       for (const auto& frame : mutation->frames) expected.push_back(errand::language::to_json(frame));
       entry["expected"] = expected;
       entry["mutation"] = {{"slot", mutation->slot}, {"from", mutation->from}, {"to", mutation->to}};
-      std::fprintf(out, "%s\n", entry.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
+      std::fprintf(out, "%s\n",
+                   entry.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
       ++written;
     } catch (const std::exception& error) {
       std::fprintf(stderr, "%s:%zu: skipped: %s\n", o.corpus.c_str(), number, error.what());
@@ -71,11 +72,14 @@ int mutate_corpus(const MutateOptions& o) {
 
 void setup(CLI::App& root, int& exit_code) {
   auto& o = options();
-  auto& group = errand::app::subcommand_group(root, "eval", "Measure how well errand understands and carries out commands");
-  auto* command = group.add_subcommand("mutate", "Write a corpus whose expected frames differ from each text in one slot");
+  auto& group = errand::app::subcommand_group(root, "eval",
+                                              "Measure how well errand understands and carries out commands");
+  auto* command = group.add_subcommand(
+      "mutate", "Write a corpus whose expected frames differ from each text in one slot");
   command->add_option("--corpus", o.corpus, "JSON lines with text and expected frames")->required();
   command->add_option("--out", o.out, "Where to write it (default: standard output)");
-  command->add_option("--world", o.world, "World folder whose names the changed slots take (default: data/worlds/incheon2026)");
+  command->add_option("--world", o.world,
+                      "World folder whose names the changed slots take (default: data/worlds/incheon2026)");
   command->add_option("--seed", o.seed, "Seed of which slot changes to what");
   command->callback([&exit_code] { exit_code = mutate_corpus(options()); });
 }

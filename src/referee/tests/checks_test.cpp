@@ -1,10 +1,11 @@
 // Each check of the referee says "yes" to the right outcome and "no" to the wrong ones: the
 // wrong object, the wrong person, the wrong place, the wrong count, said to the wrong person
 // or to nobody, nothing done. The records are made by hand on the simulator's test home.
+#include "errand/referee/checks.hpp"
+
 #include <gtest/gtest.h>
 
 #include "../../sim/tests/test_home.hpp"
-#include "errand/referee/checks.hpp"
 #include "errand/referee/referee.hpp"
 
 namespace errand::referee {
@@ -69,7 +70,8 @@ TEST_F(Fixture, NavigateIsDoneOnlyWhereTheRobotReallyStood) {
   EXPECT_FALSE(judge_check(at_cabinet, record, 0.0).done) << "far from the location";
   run("navigate", {8.5, 1.5, 0.0});
   EXPECT_TRUE(judge_check(at_cabinet, record, 0.0).done);
-  EXPECT_FALSE(judge_check(inside_bedroom, record, 100.0).done) << "only what happened after the frames before counts";
+  EXPECT_FALSE(judge_check(inside_bedroom, record, 100.0).done)
+      << "only what happened after the frames before counts";
 }
 
 TEST_F(Fixture, FindObjectNeedsTheRightObjectReallyThere) {
@@ -118,14 +120,17 @@ TEST_F(Fixture, PlaceNeedsAnObjectTheRobotMovedAtThePlace) {
   sponge_on_table.object_name = "sponge";
   sponge_on_table.place_id = "table";
   EXPECT_FALSE(judge_check(sponge_on_table, record, 0.0).done) << "nothing done";
-  (void)after.apply(world::UpdateRequest().move_object("sponge", {"shelf", world::Relation::in, std::nullopt}));
+  (void)after.apply(
+      world::UpdateRequest().move_object("sponge", {"shelf", world::Relation::in, std::nullopt}));
   EXPECT_FALSE(judge_check(sponge_on_table, record, 0.0).done) << "the wrong place";
   auto a_drink_on_table = check(CheckKind::object_on_place);
   a_drink_on_table.object_id = "sponge";
   a_drink_on_table.object_category = "drink";
   a_drink_on_table.place_id = "table";
-  EXPECT_FALSE(judge_check(a_drink_on_table, record, 0.0).done) << "drinks that stood there already prove nothing";
-  (void)after.apply(world::UpdateRequest().move_object("sponge", {"table", world::Relation::on, std::nullopt}));
+  EXPECT_FALSE(judge_check(a_drink_on_table, record, 0.0).done)
+      << "drinks that stood there already prove nothing";
+  (void)after.apply(
+      world::UpdateRequest().move_object("sponge", {"table", world::Relation::on, std::nullopt}));
   EXPECT_TRUE(judge_check(sponge_on_table, record, 0.0).done);
 }
 
@@ -160,7 +165,9 @@ TEST_F(Fixture, SpokenChecksNeedTheTrueContentSaidToThePersonMeant) {
   EXPECT_FALSE(judge_check(count_to_me, record, 60.0).done) << "said before the frames it follows";
   auto time_to_jane = check(CheckKind::said_to);
   time_to_jane.person.id = "jane";
-  time_to_jane.phrases_at = [](double time) { return std::vector<std::string>{time < 60.0 ? "10 00" : "10 01"}; };
+  time_to_jane.phrases_at = [](double time) {
+    return std::vector<std::string>{time < 60.0 ? "10 00" : "10 01"};
+  };
   say("It is 10:00.", "jane", 70.0);
   EXPECT_FALSE(judge_check(time_to_jane, record, 0.0).done) << "a time that was not true when it was said";
   say("It is 10:01.", "jane", 75.0);

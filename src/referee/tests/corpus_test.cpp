@@ -74,11 +74,14 @@ TEST_F(Corpus, UnchangedCommandsAreSolved) {
     auto refereed = referee_command(bench(false), lines[i].expected, parsed.steps, i + 1);
     if (!refereed.verdict) continue;  // trivial
     ++judged;
-    if (refereed.verdict->solved) ++solved;
-    else failures.push_back(lines[i].text + ": " + refereed.verdict->reason);
+    if (refereed.verdict->solved)
+      ++solved;
+    else
+      failures.push_back(lines[i].text + ": " + refereed.verdict->reason);
   }
   ASSERT_GT(judged, 70u);
-  EXPECT_GE(static_cast<double>(solved), 0.97 * static_cast<double>(judged)) << ::testing::PrintToString(failures);
+  EXPECT_GE(static_cast<double>(solved), 0.97 * static_cast<double>(judged))
+      << ::testing::PrintToString(failures);
 }
 
 TEST_F(Corpus, ACommandMeantOtherwiseIsJudgedFailed) {
@@ -95,18 +98,24 @@ TEST_F(Corpus, ACommandMeantOtherwiseIsJudgedFailed) {
     ++mutated;
     failed += refereed.verdict->solved ? 0 : 1;
     EXPECT_EQ(refereed.verdict->cause.rfind("misunderstood: ", 0), 0u) << refereed.verdict->cause;
-    if (!refereed.verdict->checks_passed) ++outcome_caught;
-    else passed.push_back(lines[i].text + " [" + mutation->slot + " " + mutation->from + " -> " + mutation->to + "]");
+    if (!refereed.verdict->checks_passed)
+      ++outcome_caught;
+    else
+      passed.push_back(lines[i].text + " [" + mutation->slot + " " + mutation->from + " -> " + mutation->to +
+                       "]");
   }
   ASSERT_GT(mutated, 60u);
   EXPECT_EQ(failed, mutated);
   // The checks themselves, without comparing the parse, catch nearly every misunderstanding.
-  EXPECT_GE(static_cast<double>(outcome_caught), 0.9 * static_cast<double>(mutated)) << ::testing::PrintToString(passed);
+  EXPECT_GE(static_cast<double>(outcome_caught), 0.9 * static_cast<double>(mutated))
+      << ::testing::PrintToString(passed);
 }
 
 TEST(Misunderstanding, NamesTheSlotThatDiffers) {
-  auto meant = planner::frames_from_json(nlohmann::json::parse(R"([{"task": "grab", "object": "pepsi", "from": "cabinet"}])"));
-  auto understood = planner::frames_from_json(nlohmann::json::parse(R"([{"task": "grab", "object": "coke", "from": "cabinet"}])"));
+  auto meant = planner::frames_from_json(
+      nlohmann::json::parse(R"([{"task": "grab", "object": "pepsi", "from": "cabinet"}])"));
+  auto understood = planner::frames_from_json(
+      nlohmann::json::parse(R"([{"task": "grab", "object": "coke", "from": "cabinet"}])"));
   EXPECT_EQ(misunderstood_slot(meant, understood), "object");
   EXPECT_EQ(misunderstood_slot(meant, meant), std::nullopt);
   EXPECT_EQ(misunderstood_slot(meant, {}), "steps");

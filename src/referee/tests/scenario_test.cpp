@@ -1,11 +1,12 @@
 // The referee's set-up: what a command names is made true in the ground truth, nothing it asks
 // for holds before the robot moves, and the rest of the home is scrambled away from the map.
+#include "errand/referee/scenario.hpp"
+
 #include <gtest/gtest.h>
 
 #include "../../sim/tests/test_home.hpp"
 #include "errand/planner/frame_json.hpp"
 #include "errand/referee/checks.hpp"
-#include "errand/referee/scenario.hpp"
 #include "errand/referee/scramble.hpp"
 
 namespace errand::referee {
@@ -15,7 +16,9 @@ using language::Frame;
 using sim::testing::home_world;
 
 // Frames as the spec writes them.
-std::vector<Frame> frames_of(const char* json) { return planner::frames_from_json(nlohmann::json::parse(json)); }
+std::vector<Frame> frames_of(const char* json) {
+  return planner::frames_from_json(nlohmann::json::parse(json));
+}
 
 RefereeOptions quiet(bool scramble = false, std::uint64_t seed = 3) {
   RefereeOptions options;
@@ -42,7 +45,9 @@ TEST(Scenario, PutsWhatTheCommandNamesWhereItSays) {
 TEST(Scenario, TheRobotDoesNotStartWhereItIsSent) {
   auto map = home_world();
   for (const char* room : {"kitchen", "living room", "bedroom"}) {
-    auto scenario = set_up_scenario(map, frames_of(("[{\"task\": \"navigate\", \"to\": \"" + std::string(room) + "\"}]").c_str()), quiet());
+    auto scenario = set_up_scenario(
+        map, frames_of(("[{\"task\": \"navigate\", \"to\": \"" + std::string(room) + "\"}]").c_str()),
+        quiet());
     ASSERT_FALSE(scenario.trivial) << room;
     const auto* start = scenario.truth.room_at(scenario.start_pose.position());
     ASSERT_NE(start, nullptr);
@@ -53,7 +58,8 @@ TEST(Scenario, TheRobotDoesNotStartWhereItIsSent) {
 TEST(Scenario, APersonToBeGuidedIsNotAlreadyThere) {
   auto map = home_world();
   // Bob sits in the bedroom; guiding him to the bedroom must start elsewhere.
-  auto scenario = set_up_scenario(map, frames_of(R"([{"task": "guide", "person": {"name": "Bob"}, "to": "bedroom"}])"), quiet());
+  auto scenario = set_up_scenario(
+      map, frames_of(R"([{"task": "guide", "person": {"name": "Bob"}, "to": "bedroom"}])"), quiet());
   ASSERT_TRUE(scenario.problem.empty()) << scenario.problem;
   EXPECT_FALSE(scenario.trivial);
   const auto* bob = scenario.truth.person("bob");
@@ -63,15 +69,18 @@ TEST(Scenario, APersonToBeGuidedIsNotAlreadyThere) {
 
 TEST(Scenario, ACommandThatCannotBeMadeToMatterIsTrivial) {
   auto map = home_world();
-  auto frames = frames_of(R"([{"task": "guide", "person": {"name": "Bob", "at": "bedroom"}, "from": "bedroom", "to": "bedroom"}])");
+  auto frames = frames_of(
+      R"([{"task": "guide", "person": {"name": "Bob", "at": "bedroom"}, "from": "bedroom", "to": "bedroom"}])");
   auto scenario = set_up_scenario(map, frames, quiet());
   // Bob must stand in the bedroom and be taken to it: whatever the referee does, it holds.
-  EXPECT_TRUE(scenario.trivial || scenario.truth.room_at(scenario.truth.person("bob")->position.position())->id != "bedroom");
+  EXPECT_TRUE(scenario.trivial ||
+              scenario.truth.room_at(scenario.truth.person("bob")->position.position())->id != "bedroom");
 }
 
 TEST(Scenario, AnAnswerIsAskedAndItsTrueAnswerChecked) {
   auto map = home_world();
-  auto scenario = set_up_scenario(map, frames_of(R"([{"task": "answer", "kind": "question", "person": {"name": "Jane"}}])"), quiet());
+  auto scenario = set_up_scenario(
+      map, frames_of(R"([{"task": "answer", "kind": "question", "person": {"name": "Jane"}}])"), quiet());
   ASSERT_EQ(scenario.heard.size(), 1u);
   EXPECT_EQ(scenario.heard.front(), "what is the capital of korea");
   ASSERT_EQ(scenario.checks.size(), 1u);
@@ -84,7 +93,9 @@ TEST(Scenario, AnAnswerIsAskedAndItsTrueAnswerChecked) {
 TEST(Scenario, AWhereQuestionIsCheckedAgainstWhereTheThingTrulyIs) {
   auto map = home_world();
   auto scenario = set_up_scenario(
-      map, frames_of(R"([{"task": "tell_info", "info": "location", "about": {"object": "sponge"}, "to": "me"}])"), quiet());
+      map,
+      frames_of(R"([{"task": "tell_info", "info": "location", "about": {"object": "sponge"}, "to": "me"}])"),
+      quiet());
   ASSERT_TRUE(scenario.problem.empty()) << scenario.problem;
   ASSERT_EQ(scenario.checks.size(), 1u);
   const auto& check = scenario.checks[0];
@@ -111,7 +122,9 @@ TEST(Scenario, APresenceQuestionHasOneTrueAnswer) {
   int yes = 0, no = 0;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     auto scenario = set_up_scenario(
-        map, frames_of(R"([{"task": "tell_info", "info": "presence", "about": {"object": "sponge", "at": "table"}, "to": "me"}])"),
+        map,
+        frames_of(
+            R"([{"task": "tell_info", "info": "presence", "about": {"object": "sponge", "at": "table"}, "to": "me"}])"),
         quiet(false, seed));
     ASSERT_TRUE(scenario.problem.empty()) << scenario.problem;
     ASSERT_EQ(scenario.checks.size(), 1u);
@@ -124,9 +137,13 @@ TEST(Scenario, APresenceQuestionHasOneTrueAnswer) {
     RunRecord record;
     record.before = &before;
     record.after = &scenario.truth;
-    record.speech = {{5.0, there ? "No, I did not see any sponge on the table" : "Yes, there is a sponge on the table", "operator", 1.0}};
+    record.speech = {
+        {5.0, there ? "No, I did not see any sponge on the table" : "Yes, there is a sponge on the table",
+         "operator", 1.0}};
     EXPECT_FALSE(judge_check(check, record, 0.0).done) << "the wrong answer";
-    record.speech = {{5.0, there ? "Yes, there is a sponge on the table" : "No, I did not see any sponge on the table", "operator", 1.0}};
+    record.speech = {
+        {5.0, there ? "Yes, there is a sponge on the table" : "No, I did not see any sponge on the table",
+         "operator", 1.0}};
     EXPECT_TRUE(judge_check(check, record, 0.0).done);
   }
   EXPECT_GT(yes, 0);
@@ -135,7 +152,8 @@ TEST(Scenario, APresenceQuestionHasOneTrueAnswer) {
 
 TEST(Scenario, AFrameWithoutCheckSaysWhy) {
   auto map = home_world();
-  auto scenario = set_up_scenario(map, frames_of(R"([{"task": "deliver", "object": "coke", "to": "table"}])"), quiet());
+  auto scenario =
+      set_up_scenario(map, frames_of(R"([{"task": "deliver", "object": "coke", "to": "table"}])"), quiet());
   ASSERT_EQ(scenario.unchecked.size(), 1u);
   EXPECT_NE(scenario.unchecked[0].find("nothing was taken"), std::string::npos);
 }
@@ -150,7 +168,8 @@ TEST(Scramble, MovesWhatTheCommandDoesNotNameAndKeepsWhatItDoes) {
     EXPECT_EQ(scenario.truth.object("coke")->placement.location, "table") << "seed " << seed;
     const auto* milk = scenario.truth.object("milk");
     const auto* sponge = scenario.truth.object("sponge");
-    moved_or_gone += (milk == nullptr || milk->placement.location != "table") + (sponge == nullptr || sponge->placement.location != "cabinet");
+    moved_or_gone += (milk == nullptr || milk->placement.location != "table") +
+                     (sponge == nullptr || sponge->placement.location != "cabinet");
     EXPECT_NE(scenario.truth.person("jane"), nullptr);
   }
   EXPECT_GT(moved_or_gone, 5) << "the map must go stale";
@@ -165,9 +184,11 @@ TEST(Scramble, PutsNothingOnAPlaceWhoseContentsAreCounted) {
     ASSERT_EQ(scenario.checks.size(), 1u);
     std::size_t drinks = 0;
     for (const auto& object : scenario.truth.semantic().objects) {
-      drinks += object.placement.location == "table" && scenario.truth.category_matches(object.category, "drink");
+      drinks +=
+          object.placement.location == "table" && scenario.truth.category_matches(object.category, "drink");
     }
-    EXPECT_EQ(scenario.checks[0].phrases.front(), drinks == 1 ? "there is 1" : "there are " + std::to_string(drinks));
+    EXPECT_EQ(scenario.checks[0].phrases.front(),
+              drinks == 1 ? "there is 1" : "there are " + std::to_string(drinks));
   }
 }
 

@@ -13,7 +13,8 @@ class WaitTask : public SimTask {
  public:
   using SimTask::SimTask;
   static tasks::ParameterList provided_parameters() {
-    return {{"seconds", tasks::ParameterType::integer, "0", "how long to wait when nobody is waited for, 1 to 3600"}};
+    return {{"seconds", tasks::ParameterType::integer, "0",
+             "how long to wait when nobody is waited for, 1 to 3600"}};
   }
 
  protected:
@@ -24,7 +25,9 @@ class WaitTask : public SimTask {
     if (info.person.empty()) {
       auto seconds = parameter<int>("seconds");
       if (!seconds) return refuse(seconds.error());
-      if (*seconds < 1 || *seconds > 3600) return fail(tasks::Reason::bad_request, "I can wait 1 s to an hour, not " + std::to_string(*seconds) + " s");
+      if (*seconds < 1 || *seconds > 3600)
+        return fail(tasks::Reason::bad_request,
+                    "I can wait 1 s to an hour, not " + std::to_string(*seconds) + " s");
       busy_for(*seconds, now);
       set_info("waiting " + std::to_string(*seconds) + " s");
       return;
@@ -40,7 +43,8 @@ class WaitTask : public SimTask {
     // People take a while to come: from a few seconds to half a minute.
     comes_at_ = now + 5.0 + static_cast<double>(body().pick(26));
     set_info(info.person.me ? std::string("waiting for you")
-                            : "waiting for " + (info.person.name.empty() ? std::string("the person") : info.person.name));
+                            : "waiting for " +
+                                  (info.person.name.empty() ? std::string("the person") : info.person.name));
   }
 
   void step(double now) override {

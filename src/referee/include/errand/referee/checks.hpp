@@ -27,20 +27,20 @@ enum class CheckKind {
   person_met,          // find_person: the robot ended within reach of, and facing, the person
   person_taken_to,     // guide: the person ended at the destination with the robot beside them
   person_followed,     // follow: the robot ended with the person (at the destination if said)
-  said_to,             // greet, talk, answer, count, describe, tell_info: the true content, said to the right person
-  heard,               // hear: the robot heard what the operator said
-  learned,             // learn: the robot learned the right person or object
-  recognized,          // recognize: the robot recognised the right person or object
-  waited,              // wait: the robot waited at the place, as long as said or until the person came
+  said_to,     // greet, talk, answer, count, describe, tell_info: the true content, said to the right person
+  heard,       // hear: the robot heard what the operator said
+  learned,     // learn: the robot learned the right person or object
+  recognized,  // recognize: the robot recognised the right person or object
+  waited,      // wait: the robot waited at the place, as long as said or until the person came
 };
 [[nodiscard]] const char* to_string(CheckKind kind);
 
 // Who a check is about: a person of the ground truth by id, or anyone who fits a description,
 // or the operator.
 struct Someone {
-  std::string id;                          // "operator", a person id, or empty
-  std::optional<language::PersonRef> fits; // anyone who fits (name, pose, gesture, clothing)
-  std::string at_place_id;                 // ... and stood at this room or location at the start
+  std::string id;                           // "operator", a person id, or empty
+  std::optional<language::PersonRef> fits;  // anyone who fits (name, pose, gesture, clothing)
+  std::string at_place_id;                  // ... and stood at this room or location at the start
   // "the person in front of you", "learn Susi": whoever stands before the robot at that moment
   // (a check accepts any person within reach of the robot then, or any listener).
   bool in_front = false;
@@ -63,8 +63,8 @@ struct Check {
   // at the start (any of them when several weigh the same); "but not the coke": never that one.
   std::string pick;
   std::string except;
-  std::string place_id;   // room, location or door
-  Someone person;         // whom it concerns (delivered to, met, guided, spoken to)
+  std::string place_id;  // room, location or door
+  Someone person;        // whom it concerns (delivered to, met, guided, spoken to)
   // said_to: a line that contains one of these phrases (compared without case and punctuation).
   std::vector<std::string> phrases;
   // said_to of a clock topic ("tell me the time"): the phrases that are true at the moment a
@@ -98,13 +98,16 @@ struct CheckResult {
 
 // Does the check already hold before the robot moved (the ground truth as set up, the robot at
 // its start)? A command whose checks hold already proves nothing.
-[[nodiscard]] bool holds_before_the_run(const Check& check, const world::World& truth, world::Pose2D start, double reach);
+[[nodiscard]] bool holds_before_the_run(const Check& check, const world::World& truth, world::Pose2D start,
+                                        double reach);
 
 // Is the person (an id of the ground truth) the one meant? `before` is the ground truth at the
 // start, where a description's place is checked.
-[[nodiscard]] bool is_someone(const world::World& before, const std::string& person_id, const Someone& who, double reach);
+[[nodiscard]] bool is_someone(const world::World& before, const std::string& person_id, const Someone& who,
+                              double reach);
 // Is the point at the place: inside the room, within reach of the location, near the door?
-[[nodiscard]] bool point_at_place(const world::World& truth, world::Point2 point, const std::string& place_id, double reach);
+[[nodiscard]] bool point_at_place(const world::World& truth, world::Point2 point, const std::string& place_id,
+                                  double reach);
 [[nodiscard]] bool fits(const world::Person& person, const language::PersonRef& description);
 
 }  // namespace errand::referee

@@ -25,11 +25,11 @@ namespace errand::referee {
 struct Bench {
   const world::World* map = nullptr;  // the robot's map, as annotated
   std::shared_ptr<const knowledge::KnowledgeBase> knowledge;
-  sim::SimOptions sim;                // faults included
+  sim::SimOptions sim;  // faults included
   planner::PlannerConfig planner;
   bool scramble = true;
   bool oracle = false;
-  planner::EventSink sink;            // the run's events (not the oracle's), may be empty
+  planner::EventSink sink;  // the run's events (not the oracle's), may be empty
 };
 
 struct RefereedCommand {
@@ -41,6 +41,7 @@ struct RefereedCommand {
 
 // `seed` makes the scenario and the run; the same seed gives the same verdict.
 [[nodiscard]] RefereedCommand referee_command(const Bench& bench, const std::vector<language::Frame>& meant,
-                                              const std::vector<language::Frame>& acted_on, std::uint64_t seed);
+                                              const std::vector<language::Frame>& acted_on,
+                                              std::uint64_t seed);
 
 }  // namespace errand::referee

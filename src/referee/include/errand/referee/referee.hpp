@@ -19,9 +19,9 @@ struct FrameVerdict {
   std::size_t frame = 0;
   std::string task;
   bool done = false;
-  bool checked = true;   // false: no check could be made (then `what` says why)
-  std::string what;      // what was checked
-  std::string failure;   // why it was not done
+  bool checked = true;  // false: no check could be made (then `what` says why)
+  std::string what;     // what was checked
+  std::string failure;  // why it was not done
 };
 
 struct Verdict {
@@ -30,7 +30,7 @@ struct Verdict {
   std::string reason;          // the first failure in words ("" when solved)
   std::string cause;           // a short code: see docs/evaluation.md
   std::vector<FrameVerdict> frames;
-  std::vector<std::string> faults;  // kinds of the faults injected during the run
+  std::vector<std::string> faults;          // kinds of the faults injected during the run
   [[nodiscard]] double share_done() const;  // frames done / frames checked (partial credit)
 };
 
@@ -40,7 +40,8 @@ struct Verdict {
                                                             const std::vector<language::Frame>& understood);
 
 // The record the checks read, from a finished simulation.
-[[nodiscard]] RunRecord record_of(const Scenario& scenario, const simulation::SimulationResult& result, double reach);
+[[nodiscard]] RunRecord record_of(const Scenario& scenario, const simulation::SimulationResult& result,
+                                  double reach);
 
 // Judges a run: every check in frame order, then the cause of a failure.
 // `command_starts`: where each command of several given at once begins in `meant` (a GPSR test):

@@ -32,19 +32,19 @@ struct RefereeOptions {
   std::uint64_t seed = 1;
   bool scramble = true;
   ScrambleOptions scrambling{};
-  double reach = 1.2;      // the robot's reach (SimConfig::reach)
-  sim::SimConfig sim{};    // the robot's clock, team facts and answer set: what a true answer is
+  double reach = 1.2;    // the robot's reach (SimConfig::reach)
+  sim::SimConfig sim{};  // the robot's clock, team facts and answer set: what a true answer is
 };
 
 struct Scenario {
-  world::World truth;               // the ground truth the simulator starts from
-  world::Pose2D start_pose;         // where the robot starts (the operator stands before it)
-  std::vector<std::string> heard;   // what the robot hears when it listens, in order
-  std::vector<Check> checks;        // in frame order
+  world::World truth;                  // the ground truth the simulator starts from
+  world::Pose2D start_pose;            // where the robot starts (the operator stands before it)
+  std::vector<std::string> heard;      // what the robot hears when it listens, in order
+  std::vector<Check> checks;           // in frame order
   std::vector<std::string> unchecked;  // frames no check could be made for, and why
-  bool trivial = false;             // a check held before the robot moved and could not be undone
+  bool trivial = false;                // a check held before the robot moved and could not be undone
   std::string trivial_because;
-  std::string problem;              // not empty: the scenario could not be set up (and why)
+  std::string problem;                     // not empty: the scenario could not be set up (and why)
   std::vector<std::string> named_objects;  // ids the command is about (left alone by the scramble)
   std::vector<std::string> named_people;
   std::vector<std::string> closed_places;     // places whose contents a check counts or compares

@@ -25,13 +25,14 @@ struct ScrambleReport {
 // counts or compares); no person is moved to a room or location in `described_places` (where a
 // command describes someone: "the person at the sofa" must stay one person).
 ScrambleReport scramble(world::World& truth, const std::vector<std::string>& keep_objects,
-                        const std::vector<std::string>& keep_people, const std::vector<std::string>& closed_places,
+                        const std::vector<std::string>& keep_people,
+                        const std::vector<std::string>& closed_places,
                         const std::vector<std::string>& described_places, const ScrambleOptions& options,
                         std::mt19937_64& random);
 
 // Moves one object to a placeable location: one of its category's usual places when there is
 // one (and `usual` is true), else any. Returns false when no location can take it.
-bool move_object_somewhere(world::World& truth, const std::string& object_id, bool usual, std::mt19937_64& random,
-                           const std::vector<std::string>& closed_places = {});
+bool move_object_somewhere(world::World& truth, const std::string& object_id, bool usual,
+                           std::mt19937_64& random, const std::vector<std::string>& closed_places = {});
 
 }  // namespace errand::referee
