@@ -204,4 +204,23 @@ TEST(ErrandEvalRun, AMisunderstandingCarriedOutPerfectlyIsAFailure) {
   std::filesystem::remove(corpus);
 }
 
+// A request the robot must ask back about ("ok": false) is solved by asking back; a robot that
+// acts on it has acted on a guess.
+TEST(ErrandEvalRun, ARequestToBeRefusedIsSolvedOnlyByAskingBack) {
+  auto corpus = std::filesystem::temp_directory_path() / ("errand_eval_refusal_" + std::to_string(::getpid()) + ".jsonl");
+  {
+    std::ofstream out(corpus);
+    out << R"({"id": "cook", "text": "Cook dinner for us", "ok": false, "expected": []})" << "\n";
+    out << R"({"id": "kitchen", "text": "Go to the kitchen", "ok": false, "expected": []})" << "\n";
+  }
+  auto result = run_errand({"eval", "run", "--corpus", corpus.string(), "--json", "--no-scramble", "--no-oracle"});
+  auto lines = json_lines(result.out);
+  ASSERT_EQ(lines.size(), 3u) << result.out;
+  EXPECT_TRUE(lines[0]["ok"].get<bool>()) << lines[0].dump();
+  EXPECT_EQ(lines[0]["type"], "refusal");
+  EXPECT_FALSE(lines[1]["ok"].get<bool>()) << "understood and acted on, where it had to ask: " << lines[1].dump();
+  EXPECT_EQ(lines[1]["cause"], "misunderstood: steps");
+  std::filesystem::remove(corpus);
+}
+
 }  // namespace

@@ -115,6 +115,18 @@ class Evaluation {
     }
     understanding.judged_from = entry.contains("expected") ? "expected" : "parse";
     outcome.judged_from = understanding.judged_from;
+    // "ok": false: the robot must ask back ("cook dinner", "bring it to me" out of the blue). A
+    // refusal is the right outcome; carrying anything out is acting on a guess.
+    if (entry.contains("ok") && entry["ok"].is_boolean() && !entry["ok"].get<bool>()) {
+      if (outcome.type.empty()) outcome.type = "refusal";
+      if (o_.from_expected) return failed(std::move(outcome), "setup", "a line to be refused has no frames to act on");
+      auto parsed = parser_->parse(outcome.text);
+      outcome.line["parse"] = errand::language::to_json(parsed)["steps"];
+      if (parsed.ok) return failed(std::move(outcome), "misunderstood: steps", "acted on a request it should have asked back about");
+      outcome.ok = true;
+      outcome.reason = "asked back, as it should: " + parsed.error;
+      return outcome;
+    }
     if (o_.from_expected) {
       if (!entry.contains("expected")) return failed(std::move(outcome), "setup", "no 'expected' frames");
       understanding.acted_on = understanding.meant;
