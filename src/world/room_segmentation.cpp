@@ -787,7 +787,11 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
     }
   }
   const double min_passage = 0.3 / grid.resolution();
-  for (const auto& [pair, edges] : meetings) {
+  // Plain references, not structured bindings: clang 14 (the sanitizer build) cannot capture
+  // those in the lambdas below.
+  for (const auto& meeting : meetings) {
+    const auto& pair = meeting.first;
+    const auto& edges = meeting.second;
     // Runs: edges that share a corner.
     UnionFind runs(edges.size());
     std::unordered_map<std::uint64_t, std::size_t> first_at;
@@ -800,7 +804,8 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
     }
     std::map<std::size_t, std::vector<std::size_t>> by_run;
     for (std::size_t e = 0; e < edges.size(); ++e) by_run[runs.find(e)].push_back(e);
-    for (const auto& [run, members] : by_run) {
+    for (const auto& by : by_run) {
+      const auto& members = by.second;
       if (static_cast<double>(members.size()) < min_passage) continue;
       // The passage: the two ends of the run farthest apart.
       auto point = [&](std::size_t e, int end) {

@@ -522,8 +522,10 @@ CommandGenerator::CommandGenerator(const Vocabulary& vocabulary, const LanguageF
       fail_at(impl.meanings, 0, "'" + name + "' is no rule of the language file's spoken section");
     for (const auto& [shape, meaning] : shapes) {
       const auto& alternatives = rule->second.alternatives;
+      // A plain reference: clang 14 (the sanitizer build) cannot capture a structured binding.
+      const std::string& wanted_shape = shape;
       auto found = std::find_if(alternatives.begin(), alternatives.end(),
-                                [&](const auto& a) { return a.shape == shape; });
+                                [&](const auto& a) { return a.shape == wanted_shape; });
       if (found == alternatives.end())
         fail_at(impl.meanings, meaning.line, "spoken." + name + " has no shape '" + shape + "'");
       std::vector<std::string> bound, used;
