@@ -14,7 +14,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::size_t width = 1 + data[0] % 64;
   const double resolution = (data[0] & 64) != 0 ? 0.05 : 0.1;
   const std::size_t cells = (size - 1) * 4;
-  const std::size_t height = std::max<std::size_t>(1, cells / width);
+  // Only whole rows the bytes fill: a row of fewer cells than the width would read past them.
+  const std::size_t height = cells / width;
+  if (height == 0) return 0;
   OccupancyGrid grid(width, height, resolution);
   for (std::size_t i = 0; i < width * height; ++i) {
     int value = (data[1 + i / 4] >> (2 * (i % 4))) & 3;
