@@ -2,7 +2,6 @@
 // received"), extended with person search, category candidates and the operator's place.
 
 #include <algorithm>
-#include <cctype>
 #include <optional>
 #include <set>
 #include <variant>
@@ -622,8 +621,8 @@ class FramePlanner {
       }
     } else if (frame.about && !frame.about->name.empty()) {
       auto where = map_.person_place(frame.about->name);
-      answer = where ? readable_name(frame.about->name) + " is at the " + *where + ", as far as my map knows."
-                     : "I do not know where " + readable_name(frame.about->name) + " is.";
+      const auto name = describe_person(to_person_description(*frame.about));
+      answer = where ? name + " is at the " + *where + ", as far as my map knows." : "I do not know where " + name + " is.";
     } else if (frame.about && !frame.about->empty()) {
       // Someone known only by looks: the map keeps people by name.
       answer = "I do not know where " + describe_person(to_person_description(*frame.about)) + " is.";
@@ -685,11 +684,6 @@ class FramePlanner {
     }
     push(std::move(info), StepOrigin::command, "");
     if (frame.wait_for) person_at_hand_ = to_person_description(*frame.wait_for);
-  }
-
-  static std::string readable_name(std::string name) {
-    if (!name.empty()) name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
-    return name;
   }
 
   void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key = "") {

@@ -5,6 +5,7 @@
 
 #include "errand/common/text.hpp"
 #include "errand/world/geometry.hpp"
+#include "errand/world/object_measure.hpp"
 
 namespace errand::referee {
 namespace {
@@ -114,28 +115,13 @@ CheckResult found(const Check& check, const RunRecord& record, double since) {
 
 // The matching objects at the place at the start that `pick` makes the right ones (ties all).
 std::vector<std::string> best_by(const Check& check, const world::World& before) {
-  auto weight = [](const world::Object& o) { return o.weight; };
-  auto volume = [](const world::Object& o) {
-    return o.size ? std::optional(o.size->volume()) : std::nullopt;
-  };
-  auto thickness = [](const world::Object& o) {
-    return o.size ? std::optional(o.size->thickness()) : std::nullopt;
-  };
-  std::function<std::optional<double>(const world::Object&)> measure;
-  if (check.pick == "heaviest" || check.pick == "lightest")
-    measure = weight;
-  else if (check.pick == "biggest" || check.pick == "largest" || check.pick == "smallest")
-    measure = volume;
-  else if (check.pick == "thinnest")
-    measure = thickness;
-  else
-    return {};
-  const bool largest = check.pick == "heaviest" || check.pick == "biggest" || check.pick == "largest";
+  if (!world::is_measured_property(check.pick)) return {};
+  const bool largest = world::largest_wins(check.pick);
   std::vector<std::pair<double, std::string>> measured;
   for (const auto& object : before.semantic().objects) {
     if (!object_is(before, object, check) || !object_was_at(before, object, check.place_id)) continue;
     if (!check.except.empty() && same_name(object.name, check.except)) continue;
-    if (auto value = measure(object)) measured.emplace_back(largest ? -*value : *value, object.id);
+    if (auto value = world::measure_for(check.pick, object)) measured.emplace_back(largest ? -*value : *value, object.id);
   }
   std::sort(measured.begin(), measured.end());
   std::vector<std::string> best;

@@ -2,36 +2,15 @@
 // Small helpers the sim tasks share: names for sentences, and the results that describe an
 // object or a person the robot saw.
 
-#include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "errand/common/text.hpp"
 #include "errand/sim/body.hpp"
 #include "errand/tasks/messages.hpp"
+#include "errand/world/object_measure.hpp"
 
 namespace errand::sim::detail {
-
-// The measure of a property superlative ("heaviest": weight, "biggest": volume, "thinnest":
-// thickness) from the world's sizes and weights; null for a property errand does not know.
-using Measure = std::function<std::optional<double>(const world::Object&)>;
-inline Measure measure(const std::string& property) {
-  if (property == "biggest" || property == "largest" || property == "smallest") {
-    return [](const world::Object& o) { return o.size ? std::optional(o.size->volume()) : std::nullopt; };
-  }
-  if (property == "heaviest" || property == "lightest") {
-    return [](const world::Object& o) { return o.weight; };
-  }
-  if (property == "thinnest") {
-    return [](const world::Object& o) { return o.size ? std::optional(o.size->thickness()) : std::nullopt; };
-  }
-  return nullptr;
-}
-// Whether the largest value of the measure wins ("heaviest") or the smallest ("lightest").
-inline bool largest_wins(const std::string& property) {
-  return property == "biggest" || property == "largest" || property == "heaviest";
-}
 
 inline std::string display_name(const world::World& world, const std::string& id) {
   std::string name = world.name_of(id);

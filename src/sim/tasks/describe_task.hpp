@@ -22,7 +22,7 @@ class DescribeTask : public SimTask {
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
     property_ = normalize_name(parameter("property"));
-    if (!detail::measure(property_)) return fail(tasks::Reason::bad_request, "I cannot tell the '" + property_ + "' object");
+    if (!world::is_measured_property(property_)) return fail(tasks::Reason::bad_request, "I cannot tell the '" + property_ + "' object");
     bool unknown = false;
     place_ = detail::inspected_place(body(), info.location, unknown);
     if (unknown) return fail(tasks::Reason::not_found, "there is no place called '" + info.location + "'");
@@ -36,13 +36,12 @@ class DescribeTask : public SimTask {
   void step(double now) override {
     set_progress(action_progress(now));
     if (busy(now)) return;
-    auto value_of = detail::measure(property_);
-    const bool largest = detail::largest_wins(property_);
+    const bool largest = world::largest_wins(property_);
     const world::Object* best = nullptr;
     double best_value = 0.0;
     for (const world::Object* object : body().look_at_objects(place_)) {
       if (!body().object_matches(*object, "", info().category)) continue;
-      auto value = value_of(*object);
+      auto value = world::measure_for(property_, *object);
       if (!value) continue;
       if (!best || (largest ? *value > best_value : *value < best_value)) {
         best = object;

@@ -71,15 +71,14 @@ class GrabTask : public SimTask {
     }
     const std::string pick = normalize_name(parameter("pick"));
     if (pick.empty()) return body().recognise_object(seen, info().object, info().category);
-    auto value_of = detail::measure(pick);
-    if (!value_of) return nullptr;
+    if (!world::is_measured_property(pick)) return nullptr;
     const world::Object* best = nullptr;
     double best_value = 0.0;
     for (const world::Object* object : seen) {
       if (!body().object_matches(*object, info().object, info().category)) continue;
-      auto value = value_of(*object);
+      auto value = world::measure_for(pick, *object);
       if (!value) continue;
-      if (!best || (detail::largest_wins(pick) ? *value > best_value : *value < best_value)) {
+      if (!best || (world::largest_wins(pick) ? *value > best_value : *value < best_value)) {
         best = object;
         best_value = *value;
       }
