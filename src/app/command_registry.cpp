@@ -26,6 +26,10 @@ CLI::App& subcommand_group(CLI::App& root, const std::string& name, const std::s
   return *group;
 }
 
+CLI::App& eval_group(CLI::App& root) {
+  return subcommand_group(root, "eval", "Measure how well errand understands and carries out commands");
+}
+
 void setup_all_commands(CLI::App& root, int& exit_code) {
   for (const auto& [name, setup] : registry()) setup(root, exit_code);
 }

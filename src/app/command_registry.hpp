@@ -16,6 +16,8 @@ bool register_command(const char* name, CommandSetup setup);
 // The subcommand group `name` (e.g. "world", "eval", "kb"), created on first use, so that
 // several command files can add subcommands to one group without knowing about each other.
 CLI::App& subcommand_group(CLI::App& root, const std::string& name, const std::string& description);
+// The "eval" group, with one description whichever eval command registers first.
+CLI::App& eval_group(CLI::App& root);
 void setup_all_commands(CLI::App& root, int& exit_code);
 
 }  // namespace errand::app

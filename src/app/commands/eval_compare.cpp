@@ -109,7 +109,7 @@ int run_compare(const CompareOptions& o) {
 
 void setup(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<CompareOptions>();
-  auto& eval = errand::app::subcommand_group(root, "eval", "Measure errand against corpora and scenarios");
+  auto& eval = errand::app::eval_group(root);
   auto* command = eval.add_subcommand(
       "compare", "Compare two evaluation runs command by command: what got better, what got worse");
   command->add_option("a", options->a, "The first run (JSON of eval run / parse / listen / gpsr --json)")

@@ -258,8 +258,7 @@ int run() {
 
 void setup(CLI::App& root, int& exit_code) {
   auto& o = options();
-  auto& group = errand::app::subcommand_group(root, "eval",
-                                              "Measure how well errand understands and carries out commands");
+  auto& group = errand::app::eval_group(root);
   auto* command = group.add_subcommand(
       "gpsr", "Run RoboCup@Home GPSR tests (three commands each) on the simulated robot and score them");
   command->add_option("--world", o.world, "World folder (default: data/worlds/incheon2026)");

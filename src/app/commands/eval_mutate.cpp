@@ -72,8 +72,7 @@ int mutate_corpus(const MutateOptions& o) {
 
 void setup(CLI::App& root, int& exit_code) {
   auto& o = options();
-  auto& group = errand::app::subcommand_group(root, "eval",
-                                              "Measure how well errand understands and carries out commands");
+  auto& group = errand::app::eval_group(root);
   auto* command = group.add_subcommand(
       "mutate", "Write a corpus whose expected frames differ from each text in one slot");
   command->add_option("--corpus", o.corpus, "JSON lines with text and expected frames")->required();

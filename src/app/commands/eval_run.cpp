@@ -357,7 +357,7 @@ int run_eval(const EvalOptions& o) {
 
 void setup(CLI::App& root, int& exit_code) {
   auto& o = options();
-  auto& group = errand::app::subcommand_group(root, "eval", "Measure how well errand understands and carries out commands");
+  auto& group = errand::app::eval_group(root);
   auto* command = group.add_subcommand("run", "Carry out every command of a corpus on the simulated robot and referee the outcome");
   command->add_option("--corpus", o.corpus, "JSON lines with id, text and optionally expected frames")->required();
   command->add_option("--world", o.world, "World folder (default: data/worlds/incheon2026)");

@@ -510,7 +510,7 @@ void setup(CLI::App& root, int& exit_code) {
     });
   });
 
-  auto& eval = errand::app::subcommand_group(root, "eval", "Measure errand against corpora and scenarios");
+  auto& eval = errand::app::eval_group(root);
   auto* eval_listen = eval.add_subcommand("listen", "Speak a corpus with espeak-ng, recognise and parse it, report accuracy per voice");
   add_world_options(eval_listen, *options);
   eval_listen->add_option("--corpus", options->corpus, "Corpus file (JSON lines with text and expected)")->required();

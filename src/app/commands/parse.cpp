@@ -220,7 +220,7 @@ void setup(CLI::App& root, int& exit_code) {
     });
   });
 
-  auto& eval = errand::app::subcommand_group(root, "eval", "Measure errand against corpora and scenarios");
+  auto& eval = errand::app::eval_group(root);
   auto* eval_parse = eval.add_subcommand("parse", "Parse a corpus (JSON lines with text and expected) and report accuracy per type");
   add_world_options(eval_parse, *options);
   eval_parse->add_option("--corpus", options->corpus, "Corpus file (JSON lines)")->required();
