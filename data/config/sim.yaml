@@ -9,6 +9,8 @@ robot:
 doors:
   width: 0.9             # gap a closed door blocks when its passage is a single point
   open_time: 8.0         # s to open a closed door the robot can open (handle within reach)
+  help_wait: 30.0        # s the robot waits at a locked door after asking aloud for help
+  help_time: 15.0        # s until someone who came has opened a locked door
 arm:
   grasp_time: 4.0
   place_time: 3.0

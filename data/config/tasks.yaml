@@ -23,3 +23,4 @@ timeouts:
   hear: 30
   wave: 20
   wait: 900
+  open_door: 90

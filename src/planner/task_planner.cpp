@@ -85,6 +85,7 @@ void TaskPlanner::start(const std::vector<language::Frame>& frames, const PlanCo
   next_step_id_ = 0;
   found_person_.reset();
   people_not_found_.clear();
+  doors_tried_.clear();
   found_object_.clear();
   found_location_.clear();
   observation_ok_ = false;
@@ -191,6 +192,10 @@ void TaskPlanner::handle_status(const TaskStatus& status, double now) {
       return;
     case Status::ERROR:
       if (!status.info.empty()) emit(EventKind::status, now, &running.step, status.info, std::string(tasks::to_string(status.reason)));
+      if (status.reason == tasks::Reason::unreachable &&
+          open_door_in_the_way(first_of(status.results, {"door"}), status.info, now)) {
+        return;
+      }
       fail_attempt(std::string(tasks::to_string(status.reason == tasks::Reason::none ? tasks::Reason::internal_error : status.reason)),
                    status.info.empty() ? "the " + readable(status.type) + " task failed" : status.info, now);
       return;
@@ -554,7 +559,19 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
     begin_next(now);
     return;
   }
-  if (!hopeless(reason) && running.attempts <= config_.max_retries) {
+  // A door that stayed shut when the robot tried it (locked, and nobody came when it asked)
+  // stays shut when it tries again; a frozen or timed-out try is tried again.
+  const bool door_stays_shut = type == "open_door" && reason == tasks::reason::unreachable;
+  if (door_stays_shut && running.step.origin == StepOrigin::recovery) {
+    // The step it was opened for comes next anyway: it may find another way round.
+    auto shut = std::move(*current_);
+    current_.reset();
+    close_record(shut.record, Outcome::failed, reason, message, now);
+    emit(EventKind::step_failed, now, &shut.step, message + "; looking for another way", reason);
+    begin_next(now);
+    return;
+  }
+  if (!hopeless(reason) && !door_stays_shut && running.attempts <= config_.max_retries) {
     ++running.attempts;
     running.request_id = next_request_id_++;
     running.started = now;
@@ -637,6 +654,57 @@ bool TaskPlanner::try_search_elsewhere(double now) {
   close_record(running.record, Outcome::failed, std::string(tasks::reason::not_found), "not there; searching elsewhere", now);
   current_.reset();
   agenda_.push_front(std::move(retry));
+  agenda_.push_front(std::move(drive));
+  begin_next(now);
+  return true;
+}
+
+bool TaskPlanner::open_door_in_the_way(const std::string& door, const std::string& message, double now) {
+  auto& running = *current_;
+  if (door.empty() || tasks::find_declaration(served_tasks_, "open_door") == nullptr ||
+      std::find(doors_tried_.begin(), doors_tried_.end(), door) != doors_tried_.end() ||
+      running.attempts > config_.max_retries) {
+    return false;
+  }
+  doors_tried_.push_back(door);
+  auto place = map_.place(door);
+  const std::string door_name = place ? place->name : door;
+  PlanStep drive;
+  drive.id = next_id();
+  drive.info.type = "navigate";
+  drive.info.location = door_name;
+  drive.origin = StepOrigin::recovery;
+  drive.frame = running.step.frame;
+  drive.note = "to the closed door in the way";
+  PlanStep open;
+  open.id = next_id();
+  open.info.type = "open_door";
+  open.info.location = door_name;
+  open.origin = StepOrigin::recovery;
+  open.frame = running.step.frame;
+  open.note = "it shuts the way";
+  PlanStep again = running.step;
+  again.id = next_id();
+  again.origin = StepOrigin::recovery;
+  again.prior_attempts = running.attempts;
+  // A person being guided stayed where the robot left them for the door: it fetches them first.
+  std::optional<PlanStep> back;
+  if (running.step.info.type == "guide" && !running.step.info.person.empty()) {
+    back.emplace();
+    back->id = next_id();
+    back->info.type = "navigate";
+    back->info.person = running.step.info.person;
+    back->origin = StepOrigin::recovery;
+    back->frame = running.step.frame;
+    back->note = "back to " + describe_person(running.step.info.person) + " to guide them through";
+  }
+  emit(EventKind::decision, now, &running.step, message + "; opening the " + door_name + " and trying again", "open_door");
+  close_record(running.record, Outcome::failed, std::string(tasks::reason::unreachable), message, now);
+  belief_.location.clear();
+  current_.reset();
+  agenda_.push_front(std::move(again));
+  if (back) agenda_.push_front(std::move(*back));
+  agenda_.push_front(std::move(open));
   agenda_.push_front(std::move(drive));
   begin_next(now);
   return true;

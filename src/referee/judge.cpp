@@ -23,13 +23,16 @@ std::string slot_of(const std::string& why, std::size_t frames) {
 
 // Faults in the order a referee blames them: the ones that stop a command outright first.
 int blame_rank(const std::string& kind) {
-  static const char* order[] = {"door_closed",     "frozen",       "walked_away",   "misheard",
-                                "false_detection", "grasp_failed", "misclassified", "unreachable",
-                                "missed",          "door_opened",  "door_shut"};
-  for (int i = 0; i < 11; ++i) {
+  // door_in_the_way: the way was shut, and the robot may have opened the door after it.
+  static const char* order[] = {"door_closed",     "frozen",          "walked_away",   "misheard",
+                                "false_detection", "grasp_failed",    "misclassified", "unreachable",
+                                "missed",          "door_in_the_way", "door_opened",   "door_opened_by_someone",
+                                "door_shut"};
+  constexpr int kinds = static_cast<int>(std::size(order));
+  for (int i = 0; i < kinds; ++i) {
     if (kind == order[i]) return i;
   }
-  return 11;
+  return kinds;
 }
 
 std::string cause_of_failure(const Verdict& verdict, const std::string& planner_failure) {
@@ -37,7 +40,7 @@ std::string cause_of_failure(const Verdict& verdict, const std::string& planner_
     auto worst =
         *std::min_element(verdict.faults.begin(), verdict.faults.end(),
                           [](const auto& a, const auto& b) { return blame_rank(a) < blame_rank(b); });
-    if (worst != "door_opened" && worst != "door_shut") return "fault: " + worst;
+    if (worst != "door_opened" && worst != "door_opened_by_someone" && worst != "door_shut") return "fault: " + worst;
   }
   if (!planner_failure.empty()) return "planner: " + planner_failure;
   for (const auto& frame : verdict.frames) {
@@ -89,7 +92,16 @@ Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& mean
               const std::vector<language::Frame>& understood, const RunRecord& record,
               const std::string& planner_failure, const std::vector<std::size_t>& command_starts) {
   Verdict verdict;
+  // A door in the way that was opened after (by the robot, or by someone it asked) no longer
+  // explains a failure; door_opened stays in the list to say it happened.
+  auto opened_later = [&](const sim::FaultEvent& shut) {
+    return std::any_of(record.faults.begin(), record.faults.end(), [&](const sim::FaultEvent& event) {
+      return (event.kind == "door_opened" || event.kind == "door_opened_by_someone") && event.detail == shut.detail &&
+             event.time >= shut.time;
+    });
+  };
   for (const auto& fault : record.faults) {
+    if (fault.kind == "door_in_the_way" && opened_later(fault)) continue;
     if (std::find(verdict.faults.begin(), verdict.faults.end(), fault.kind) == verdict.faults.end()) {
       verdict.faults.push_back(fault.kind);
     }

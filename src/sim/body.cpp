@@ -31,6 +31,16 @@ double segment_distance(world::Point2 a, world::Point2 b, world::Point2 p) {
   return world::distance(p, {a.x + dx * t, a.y + dy * t});
 }
 
+// Do the segments ab and cd cross? (Touching at an end does not count: a sight line that
+// grazes a door's hinge still sees.)
+bool segments_cross(world::Point2 a, world::Point2 b, world::Point2 c, world::Point2 d) {
+  auto side = [](world::Point2 p, world::Point2 q, world::Point2 r) {
+    return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+  };
+  const double d1 = side(c, d, a), d2 = side(c, d, b), d3 = side(a, b, c), d4 = side(a, b, d);
+  return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
+}
+
 double path_length_of(const std::vector<world::Point2>& path) {
   double length = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) length += world::distance(path[i - 1], path[i]);
@@ -87,13 +97,6 @@ void RobotBody::advance(double now) {
 
 void RobotBody::advance_base(double dt) {
   if (path_.empty()) return;
-  if (door_delay_ > 0.0) {
-    // Opening a door on the way: the base stands until it is open.
-    const double waited = std::min(door_delay_, dt);
-    door_delay_ -= waited;
-    dt -= waited;
-    if (dt <= 0.0) return;
-  }
   world::Point2 position = pose_.position();
   double heading = pose_.yaw;
   travelled_ += move_along(position, path_, next_waypoint_, config_.robot_speed * dt, &heading);
@@ -185,31 +188,34 @@ const GridPlanner& RobotBody::planner(const std::vector<std::string>& also_open)
   GridPlanner& grid = planners_.front().second;
   for (const auto& door : world_.semantic().doors) {
     if (is_open(door) || door.passage.empty()) continue;
-    world::Point2 a = door.passage.front();
-    world::Point2 b = door.passage.back();
-    if (door.passage.size() < 2 || world::distance(a, b) < 1e-6) {
-      // One point: block a door-wide gap along the wall the two rooms share there.
-      world::Point2 middle = door.midpoint();
-      double angle = 0.0;
-      double best = 1e18;
-      if (const world::Room* room = world_.room(door.room_a)) {
-        const auto& outline = room->outline;
-        for (std::size_t i = 0; i < outline.size(); ++i) {
-          world::Point2 p = outline[i], q = outline[(i + 1) % outline.size()];
-          double gap = segment_distance(p, q, middle);
-          if (gap < best) {
-            best = gap;
-            angle = std::atan2(q.y - p.y, q.x - p.x);
-          }
-        }
-      }
-      const double half = config_.door_width / 2.0;
-      a = {middle.x - std::cos(angle) * half, middle.y - std::sin(angle) * half};
-      b = {middle.x + std::cos(angle) * half, middle.y + std::sin(angle) * half};
-    }
+    auto [a, b] = door_gap(door);
     grid.block_segment(a, b);
   }
   return grid;
+}
+
+std::pair<world::Point2, world::Point2> RobotBody::door_gap(const world::Door& door) const {
+  world::Point2 a = door.passage.empty() ? door.midpoint() : door.passage.front();
+  world::Point2 b = door.passage.empty() ? door.midpoint() : door.passage.back();
+  if (door.passage.size() >= 2 && world::distance(a, b) >= 1e-6) return {a, b};
+  // One point: a door-wide gap along the wall the two rooms share there.
+  world::Point2 middle = door.midpoint();
+  double angle = 0.0;
+  double best = 1e18;
+  if (const world::Room* room = world_.room(door.room_a)) {
+    const auto& outline = room->outline;
+    for (std::size_t i = 0; i < outline.size(); ++i) {
+      world::Point2 p = outline[i], q = outline[(i + 1) % outline.size()];
+      double gap = segment_distance(p, q, middle);
+      if (gap < best) {
+        best = gap;
+        angle = std::atan2(q.y - p.y, q.x - p.x);
+      }
+    }
+  }
+  const double half = config_.door_width / 2.0;
+  return {{middle.x - std::cos(angle) * half, middle.y - std::sin(angle) * half},
+          {middle.x + std::cos(angle) * half, middle.y + std::sin(angle) * half}};
 }
 
 std::optional<world::Point2> RobotBody::free_point_near(world::Point2 point, double max_distance,
@@ -272,6 +278,12 @@ std::optional<world::Point2> RobotBody::free_point_before(const world::Location&
       return near_enough(candidate) && world::covers(room->outline, candidate) && reachable(candidate);
     });
     if (inside) return inside;
+    // There is a spot in its room, but the robot cannot get there now (a closed door): the
+    // other side of the wall is not "at" it.
+    auto shut_out = grid.nearest_traversable_if(centre, extent, [&](world::Point2 candidate) {
+      return near_enough(candidate) && world::covers(room->outline, candidate);
+    });
+    if (shut_out) return std::nullopt;
   }
   return grid.nearest_traversable_if(centre, extent,
                                      [&](world::Point2 candidate) { return near_enough(candidate) && reachable(candidate); });
@@ -301,30 +313,31 @@ const world::Person* RobotBody::find_person(const tasks::PersonDescription& desc
 
 bool RobotBody::reachable(world::Point2 point) const { return !reachable_ || reachable_->contains(point); }
 
-// The cells the robot can get to from where it stands, through the closed doors it can open
-// (it opens them on its way, see open_doors_on_the_way).
+// The cells the robot can get to from where it stands, through the doors as they are.
 // The world is not changed here (callers hold references into it).
 void RobotBody::mark_reachable_cells() {
   if (planner().empty()) return;
-  reachable_ = planner(openable_doors_).reachable_from(pose_.position());
+  reachable_ = planner().reachable_from(pose_.position());
 }
 
 Expected<NavigationGoal> RobotBody::resolve_goal(const tasks::TaskInfo& info) {
+  door_in_the_way_.clear();
   // Goals are chosen among the cells the robot can get to from where it stands now.
   mark_reachable_cells();
   auto goal = resolve_goal_point(info);
   reachable_.reset();
   if (!goal && goal.error().reason == tasks::Reason::unreachable) {
-    // Say why: a door the robot cannot open shuts the way (the goal is reachable with it open).
+    // Say why: a closed door shuts the way (the goal is reachable with the doors open).
     std::vector<std::string> closed;
     for (const auto& door : world_.semantic().doors)
-      if (!door.open) closed.push_back(door.id);
+      if (!door.open && !found_locked(door.id)) closed.push_back(door.id);
     if (!closed.empty() && !planner().empty()) {
       reachable_ = planner(closed).reachable_from(pose_.position());
       auto behind_a_door = resolve_goal_point(info);
       reachable_.reset();
       if (behind_a_door) {
-        note_fault("door_closed", behind_a_door->description);
+        door_in_the_way_ = first_closed_door_towards(behind_a_door->point);
+        note_fault("door_in_the_way", door_in_the_way_.empty() ? behind_a_door->description : door_in_the_way_);
         return tasks::refuse(tasks::Reason::unreachable, "a closed door shuts the way to " + behind_a_door->description);
       }
     }
@@ -365,7 +378,9 @@ Expected<NavigationGoal> RobotBody::resolve_goal_point(const tasks::TaskInfo& in
   } else if (const world::Location* location = world_.location(id)) {
     point = free_point_before(*location);
   } else if (const world::Door* door = world_.door(id)) {
-    point = free_point_near(door->midpoint(), config_.approach_distance, "");
+    // A door's middle lies in its wall (a closed one is a wall): the nearest free spot this
+    // side of it within the door's reach.
+    point = free_point_near(door->midpoint(), door_radius(), "");
   } else if (const world::Object* object = world_.object(word) ? world_.object(word) : find_object_named(word)) {
     // An object: go to where it stands (its location's approach, else next to it).
     if (const world::Location* location = world_.location(object->placement.location)) {
@@ -422,17 +437,15 @@ Expected<void> RobotBody::drive_to(const NavigationGoal& goal, bool with_faults)
     note_fault("unreachable", goal.description);
     return tasks::refuse(tasks::Reason::unreachable, "the way to " + goal.description + " is blocked");
   }
+  door_in_the_way_.clear();
   auto path = plan(pose_.position(), goal.point);
-  double delay = 0.0;
-  if (!path && open_doors_on_the_way(goal.point, delay)) path = plan(pose_.position(), goal.point);
   if (!path) {
-    bool shut = std::any_of(world_.semantic().doors.begin(), world_.semantic().doors.end(),
-                            [](const world::Door& door) { return !door.open; });
-    if (shut) note_fault("door_closed", goal.description);
+    door_in_the_way_ = first_closed_door_towards(goal.point);
+    const bool shut = !door_in_the_way_.empty();
+    if (shut) note_fault("door_in_the_way", door_in_the_way_);
     return tasks::refuse(tasks::Reason::unreachable,
                          shut ? "a closed door shuts the way to " + goal.description : "there is no way to " + goal.description);
   }
-  door_delay_ = delay;
   if (with_faults) maybe_walk_away(goal);
   path_length_ = path_length_of(*path);
   if (path_length_ <= config_.goal_tolerance) {
@@ -445,6 +458,7 @@ Expected<void> RobotBody::drive_to(const NavigationGoal& goal, bool with_faults)
 }
 
 Expected<void> RobotBody::approach_person(const world::Person& person) {
+  door_in_the_way_.clear();
   if (distance_to_person(person) <= config_.reach) {
     stop_base();
     arrived_ = true;
@@ -453,7 +467,12 @@ Expected<void> RobotBody::approach_person(const world::Person& person) {
   mark_reachable_cells();
   auto spot = free_point_near_person(person);
   reachable_.reset();
-  if (!spot) return tasks::refuse(tasks::Reason::unreachable, "I cannot get next to " + person.name + " from here");
+  if (!spot) {
+    // Behind a closed door? Then say which (the planner opens it and comes again).
+    door_in_the_way_ = first_closed_door_towards(person.position.position());
+    if (!door_in_the_way_.empty()) note_fault("door_in_the_way", door_in_the_way_);
+    return tasks::refuse(tasks::Reason::unreachable, "I cannot get next to " + person.name + " from here");
+  }
   return drive_to(NavigationGoal{*spot, person.id, person.name.empty() ? person.id : person.name});
 }
 
@@ -565,6 +584,12 @@ bool RobotBody::in_sight(world::Point2 point, double range, double clearance) co
   const world::Point2 from = pose_.position();
   const double length = world::distance(from, point);
   if (length > range) return false;
+  // A closed door is a wall to the eye as well.
+  for (const auto& door : world_.semantic().doors) {
+    if (door.open) continue;
+    auto [a, b] = door_gap(door);
+    if (segments_cross(from, point, a, b)) return false;
+  }
   const auto& grid = world_.grid();
   if (grid.empty()) return true;
   const auto& blocking = walls();
@@ -919,41 +944,86 @@ void RobotBody::close_doors_by_faults() {
     if (!door.open || !chance(faults_.closed_door_rate)) continue;
     request.set_door_open(door.id, false);
     bool openable = chance(faults_.openable_door_share);
-    if (openable) openable_doors_.push_back(door.id);
+    if (!openable) locked_doors_.push_back(door.id);
+    // Whether someone is near enough to hear the robot ask is drawn once per door: asking
+    // again does not bring anyone who is not there.
+    if (!openable && chance(faults_.door_help_rate)) doors_someone_opens_.push_back(door.id);
     // Not yet a fault: a closed door matters only when it is in the robot's way.
     note_fault("door_shut", door.id + (openable ? " (the robot can open it)" : " (locked)"));
   }
   apply(request);
 }
 
-// Opens the closed doors the robot can open that lie on its way to `to` (a path exists once
-// they are open); `delay` is the time the opening takes.
-bool RobotBody::open_doors_on_the_way(world::Point2 to, double& delay) {
-  std::vector<std::string> shut;
-  for (const auto& id : openable_doors_) {
-    if (const world::Door* door = world_.door(id); door != nullptr && !door->open) shut.push_back(id);
+std::string RobotBody::first_closed_door_towards(world::Point2 to) {
+  std::vector<std::string> closed;
+  for (const auto& door : world_.semantic().doors)
+    if (!door.open && !found_locked(door.id)) closed.push_back(door.id);
+  if (closed.empty()) return {};
+  if (planner().empty()) {
+    // A world without a map: the first closed door on the room path.
+    const world::Room* start = world_.room_at(pose_.position());
+    const world::Room* goal = world_.room_at(to);
+    if (!start || !goal) return {};
+    auto rooms = world_.room_path(start->id, goal->id, world::RoomPathOptions{.through_closed_doors = true});
+    if (!rooms) return {};
+    for (const auto& id : rooms->doors)
+      if (const world::Door* door = world_.door(id); door && !door->open) return id;
+    return {};
   }
-  if (shut.empty()) return false;
-  world::UpdateRequest open_all;
-  for (const auto& id : shut) open_all.set_door_open(id, true);
-  apply(open_all);
-  auto path = plan(pose_.position(), to);
-  world::UpdateRequest close_again;
-  for (const auto& id : shut) {
-    const world::Door* door = world_.door(id);
-    bool on_the_way = false;
-    if (path && door != nullptr) {
-      for (const auto& point : *path) on_the_way |= world::distance(point, door->midpoint()) <= config_.door_width;
-    }
-    if (on_the_way) {
-      delay += config_.door_open_time;
-      note_fault("door_opened", id);
-    } else {
-      close_again.set_door_open(id, false);
+  auto path = planner(closed).plan(pose_.position(), to);
+  if (!path) return {};
+  // Walk the path from the robot: the first waypoint near a closed door names it.
+  for (const auto& point : *path) {
+    for (const auto& id : closed) {
+      if (world::distance(point, world_.door(id)->midpoint()) <= config_.door_width) return id;
     }
   }
-  apply(close_again);
-  return path.has_value();
+  return {};
+}
+
+const world::Door* RobotBody::door_named(std::string_view word) const {
+  if (!word.empty()) {
+    if (const world::Door* door = world_.door(word)) return door;
+    auto found = world_.find(word, world::EntityKind::door);
+    return found ? world_.door(found->id) : nullptr;
+  }
+  const world::Door* nearest = nullptr;
+  double best = door_radius();
+  for (const auto& door : world_.semantic().doors) {
+    const double away = world::distance(door.midpoint(), pose_.position());
+    if (away <= best) {
+      best = away;
+      nearest = &door;
+    }
+  }
+  return nearest;
+}
+
+bool RobotBody::at_door(const world::Door& door) const {
+  return world::distance(door.midpoint(), pose_.position()) <= door_radius();
+}
+
+bool RobotBody::door_locked(const std::string& door_id) const {
+  return std::find(locked_doors_.begin(), locked_doors_.end(), door_id) != locked_doors_.end();
+}
+
+bool RobotBody::found_locked(const std::string& door_id) const {
+  return std::find(doors_found_locked_.begin(), doors_found_locked_.end(), door_id) != doors_found_locked_.end();
+}
+
+void RobotBody::mark_found_locked(const std::string& door_id) {
+  if (!found_locked(door_id)) doors_found_locked_.push_back(door_id);
+}
+
+bool RobotBody::someone_opens(const std::string& door_id) const {
+  return std::find(doors_someone_opens_.begin(), doors_someone_opens_.end(), door_id) != doors_someone_opens_.end();
+}
+
+void RobotBody::set_door_open(const std::string& door_id, bool open) {
+  world::UpdateRequest request;
+  request.set_door_open(door_id, open);
+  apply(request);
+  if (open) std::erase(locked_doors_, door_id);
 }
 
 // A person the robot drives to may walk off meanwhile (the fault config's rate): a few metres

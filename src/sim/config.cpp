@@ -135,6 +135,8 @@ SimConfig parse_sim_config(std::string_view yaml_text, const std::string& file_n
        read.each(node, "doors", {
          {"width", positive(config.door_width, "doors.width")},
          {"open_time", positive(config.door_open_time, "doors.open_time")},
+         {"help_wait", positive(config.door_help_wait, "doors.help_wait")},
+         {"help_time", positive(config.door_help_time, "doors.help_time")},
        });
      }},
     {"arm", [&](const YAML::Node& node) {
@@ -224,6 +226,7 @@ FaultConfig parse_fault_config(std::string_view yaml_text, const std::string& fi
     {"false_detection_rate", rate(faults.false_detection_rate, "false_detection_rate")},
     {"closed_door_rate", rate(faults.closed_door_rate, "closed_door_rate")},
     {"openable_door_share", rate(faults.openable_door_share, "openable_door_share")},
+    {"door_help_rate", rate(faults.door_help_rate, "door_help_rate")},
     {"person_walks_away_rate", rate(faults.person_walks_away_rate, "person_walks_away_rate")},
     {"mishear_rate", rate(faults.mishear_rate, "mishear_rate")},
   });

@@ -15,6 +15,7 @@
 #include "tasks/hear_task.hpp"
 #include "tasks/learn_task.hpp"
 #include "tasks/navigate_task.hpp"
+#include "tasks/open_door_task.hpp"
 #include "tasks/place_task.hpp"
 #include "tasks/recognize_task.hpp"
 #include "tasks/talk_task.hpp"
@@ -44,6 +45,7 @@ void register_sim_tasks(tasks::TaskRegistry& registry, RobotBody& body) {
   registry.add<HearTask>("hear", body);
   registry.add<WaveTask>("wave", body);
   registry.add<WaitTask>("wait", body);
+  registry.add<OpenDoorTask>("open_door", body);
 }
 
 }  // namespace errand::sim

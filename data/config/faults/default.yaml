@@ -9,5 +9,6 @@ frozen_tasks: []              # task types whose every run freezes
 false_detection_rate: 0.01    # a look reports something that is not there
 closed_door_rate: 0.0         # doors closed at the start (see rough.yaml)
 openable_door_share: 0.0
+door_help_rate: 0.0           # someone opens a locked door the robot asks about
 person_walks_away_rate: 0.0   # a person walks off while approached
 mishear_rate: 0.0             # an answer is misheard

@@ -180,6 +180,69 @@ TEST(Execution, TriesTheNextCandidateWhenTheObjectIsNotThere) {
   EXPECT_EQ(f.skills.holding, "juice");
 }
 
+TEST(Execution, AClosedDoorInTheWayIsOpenedAndTheDriveTriedAgain) {
+  Fixture f;
+  f.skills.add_type("open_door");
+  f.skills.script("navigate", {fail("unreachable", 1.0, {{"door", "bedroom door"}})});
+  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_TRUE(f.has_decision("open_door"));
+  auto starts = f.skills.starts();
+  ASSERT_EQ(starts.size(), 4u) << ::testing::PrintToString(f.skills.started_types()) << report.to_text();
+  EXPECT_EQ(starts[1].info.type, "navigate");
+  EXPECT_EQ(starts[1].info.location, "bedroom door") << "to the door first";
+  EXPECT_EQ(starts[2].info.type, "open_door");
+  EXPECT_EQ(starts[2].info.location, "bedroom door");
+  EXPECT_EQ(starts[3].info.type, "navigate");
+  EXPECT_EQ(starts[3].info.location, "bedroom");
+}
+
+// Locked, and nobody came: asking again brings nobody, but the drive may find another way round.
+TEST(Execution, ADoorThatStaysShutIsNotAskedAgainAndTheWayRoundIsTried) {
+  Fixture f;
+  f.skills.add_type("open_door");
+  f.skills.script("navigate", {fail("unreachable", 1.0, {{"door", "bedroom door"}}), succeed(), succeed()});
+  f.skills.script("open_door", {fail("unreachable")});
+  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  auto types = f.skills.started_types();
+  EXPECT_EQ(std::count(types.begin(), types.end(), "open_door"), 1);
+  EXPECT_EQ(f.skills.count<tasks::RestartTask>(), 0);
+  EXPECT_EQ(f.skills.starts().back().info.location, "bedroom");
+}
+
+TEST(Execution, ADoorThatStaysShutWithNoWayRoundFailsTheStep) {
+  Fixture f;
+  f.skills.add_type("open_door");
+  const Behaviour shut = fail("unreachable", 1.0, {{"door", "bedroom door"}});
+  f.skills.script("navigate", {shut, succeed(), shut, shut, shut, shut});
+  f.skills.script("open_door", {fail("unreachable"), fail("unreachable")});
+  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
+  EXPECT_FALSE(report.carried_out);
+  auto types = f.skills.started_types();
+  EXPECT_EQ(std::count(types.begin(), types.end(), "open_door"), 1) << "the same door is not tried twice";
+}
+
+TEST(Execution, AnOpenDoorThatTimedOutIsTriedAgain) {
+  Fixture f;
+  f.skills.add_type("open_door");
+  f.skills.script("navigate", {fail("unreachable", 1.0, {{"door", "bedroom door"}})});
+  f.skills.script("open_door", {fail("timeout")});
+  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_EQ(f.skills.count<tasks::RestartTask>(), 1);
+}
+
+TEST(Execution, ARobotWithoutOpenDoorDoesNotGetOne) {
+  Fixture f;
+  f.skills.script("navigate", {fail("unreachable", 1.0, {{"door", "bedroom door"}})});
+  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
+  EXPECT_TRUE(report.carried_out) << "a plain retry: " << report.to_text();
+  EXPECT_FALSE(f.has_decision("open_door"));
+  auto types = f.skills.started_types();
+  EXPECT_EQ(std::count(types.begin(), types.end(), "open_door"), 0);
+}
+
 TEST(Execution, AWrongObjectAlsoMovesToTheNextCandidate) {
   Fixture f;
   f.skills.script("grab", {fail("wrong_object")});

@@ -30,7 +30,9 @@ struct Behaviour {
 inline Behaviour succeed(double seconds = 1.0, std::vector<Parameter> results = {}) {
   return {Behaviour::Kind::succeed, seconds, "", std::move(results)};
 }
-inline Behaviour fail(std::string reason, double seconds = 1.0) { return {Behaviour::Kind::fail, seconds, std::move(reason), {}}; }
+inline Behaviour fail(std::string reason, double seconds = 1.0, std::vector<Parameter> results = {}) {
+  return {Behaviour::Kind::fail, seconds, std::move(reason), std::move(results)};
+}
 inline Behaviour freeze() { return {Behaviour::Kind::freeze, 0.0, "", {}}; }
 inline Behaviour run_until_stopped() { return {Behaviour::Kind::run_until_stopped, 0.0, "", {}}; }
 
@@ -61,6 +63,7 @@ class FakeMap final : public MapView {
     places_.push_back({"counter", PlaceKind::location, "kitchen", 8, 1});
     places_.push_back({"bed", PlaceKind::location, "bedroom", 12, 1});
     places_.push_back({"desk", PlaceKind::location, "office", 17, 1});
+    places_.push_back({"bedroom door", PlaceKind::door, "", 9.5, 2.5});  // its kitchen side
     objects_ = {{"cola", "drink", "cabinet"}, {"juice", "drink", "counter"}, {"plate", "dish", "tv stand"},
                 {"sponge", "cleaning supply", "counter"}};
     usual_ = {{"drink", {"counter", "cabinet"}}, {"dish", {"cabinet"}}, {"food", {"counter"}}};
@@ -190,6 +193,7 @@ class FakeSkills final : public transport::PlannerEndpoint {
   void script(const std::string& type, std::vector<Behaviour> runs) {
     for (auto& run : runs) scripts_[type].push_back(std::move(run));
   }
+  void add_type(const std::string& type) { types_.push_back(type); }
   void remove_type(const std::string& type) { types_.erase(std::remove(types_.begin(), types_.end(), type), types_.end()); }
   void set_robot(double x, double y) {
     pose_.x = x;
@@ -211,7 +215,7 @@ class FakeSkills final : public transport::PlannerEndpoint {
           apply_effects(task.info);
           publish(task, tasks::Status::SUCCESS, tasks::State::READY, "", b.results, now);
         } else {
-          publish(task, tasks::Status::ERROR, tasks::State::READY, b.reason, {}, now);
+          publish(task, tasks::Status::ERROR, tasks::State::READY, b.reason, b.results, now);
         }
       }
     }

@@ -227,6 +227,30 @@ TEST_F(Fixture, CommandsGivenAtOnceAreEachJudgedInTheirOwnOrder) {
   EXPECT_DOUBLE_EQ(as_two_commands.share_done(), 1.0);
 }
 
+// A failure is blamed on a closed door only while the door stayed shut: one the robot opened
+// (or had opened) explains nothing, and the next cause is named.
+TEST_F(Fixture, AClosedDoorIsBlamedOnlyWhenItStayedShut) {
+  Scenario scenario;
+  auto to_cabinet = check(CheckKind::reached_place);
+  to_cabinet.place_id = "cabinet";
+  scenario.checks = {to_cabinet};
+  std::vector<language::Frame> frames(1);
+  frames[0].task = "navigate";
+  run("navigate", {3.0, 6.0, 0.0});  // the bedroom: the wrong place
+  record.faults = {{1.0, "door_in_the_way", "door_kl"}};
+  auto shut = judge(scenario, frames, frames, record);
+  EXPECT_FALSE(shut.solved);
+  EXPECT_EQ(shut.cause, "fault: door_in_the_way");
+  record.faults.push_back({9.0, "door_opened", "door_kl"});
+  auto opened = judge(scenario, frames, frames, record);
+  EXPECT_FALSE(opened.solved);
+  EXPECT_EQ(opened.cause, "check: navigate") << "the door was opened: the robot went to the wrong place";
+  record.faults = {{1.0, "door_in_the_way", "door_kl"}, {9.0, "door_opened", "door_kb"}};
+  EXPECT_EQ(judge(scenario, frames, frames, record).cause, "fault: door_in_the_way") << "another door was opened";
+  record.faults = {{1.0, "door_in_the_way", "door_kl"}, {40.0, "door_closed", "door_kl"}};
+  EXPECT_EQ(judge(scenario, frames, frames, record).cause, "fault: door_closed") << "locked, and nobody came";
+}
+
 // "The heaviest drink on the table, but not the milk": on the table stand a coke (0.35 kg) and
 // milk (1.05 kg).
 TEST_F(Fixture, APickOrAnExceptionNeedsTheRightOneOfThoseThere) {

@@ -23,6 +23,10 @@ class GuideTask : public SimTask {
     if (!person) person = nearest_matching_person(body(), "", info.person);
     if (!person) return fail(tasks::Reason::not_found, "I do not see the person to guide");
     person_ = person->id;
+    // One guides someone who stands beside one, not someone across the home.
+    if (body().distance_to_person(*person) > body().door_radius()) {
+      return fail(tasks::Reason::person_lost, detail::display_name(body().world(), person_) + " is not with me");
+    }
     tasks::TaskInfo destination;
     destination.location = info.location.empty() ? parameter("to") : info.location;
     auto goal = body().resolve_goal(destination);

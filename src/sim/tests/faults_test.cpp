@@ -52,28 +52,99 @@ TEST(Faults, TransientGraspFailuresGiveWayToARetry) {
   EXPECT_EQ(h.robot.held_object(), "coke");
 }
 
-TEST(Faults, ClosedDoorsTheRobotCanOpenAreOpenedOnTheWayAndLockedOnesShutIt) {
-  // Every door closed: the robot starts in the kitchen, shut in.
+// Every door closed: the robot starts in the kitchen, shut in. The base never opens a door
+// itself; it names the one in its way, and open_door at that door opens it.
+TEST(Faults, AClosedDoorInTheWayIsNamedAndOpenDoorOpensIt) {
   auto go = task("navigate");
   go.location = "bedroom";
-  auto opened = [](const Harness& h) {
-    const auto& log = h.robot.fault_log();
-    return std::count_if(log.begin(), log.end(), [](const FaultEvent& e) { return e.kind == "door_opened"; });
-  };
-  Harness openable(with_faults({.closed_door_rate = 1.0, .openable_door_share = 1.0}));
-  auto status = openable.run(go);
-  EXPECT_EQ(status.status, Status::SUCCESS) << status.info;
-  EXPECT_GE(opened(openable), 1) << "the door on the way was opened";
-  EXPECT_EQ(openable.robot.ground_truth().room_at(openable.robot.robot_pose().position())->id, "bedroom");
-  Harness locked(with_faults({.closed_door_rate = 1.0, .openable_door_share = 0.0}));
-  status = locked.run(go);
-  EXPECT_EQ(status.status, Status::ERROR);
+  Harness h(with_faults({.closed_door_rate = 1.0, .openable_door_share = 1.0}));
+  h.robot.body().set_pose({0.6, 0.6, 0.0});  // the kitchen's far corner, away from both doors
+  auto status = h.run(go);
+  ASSERT_EQ(status.status, Status::ERROR);
   EXPECT_EQ(status.reason, tasks::Reason::unreachable);
   EXPECT_NE(status.info.find("closed door"), std::string::npos) << "it says why: " << status.info;
-  EXPECT_EQ(opened(locked), 0);
-  const auto& log = locked.robot.fault_log();
+  EXPECT_EQ(result(status, "door"), "door_kb") << "the door on the shortest way to the bedroom";
+  EXPECT_EQ(h.room(), "kitchen");
+
+  auto open = task("open_door");
+  open.location = "bedroom door";
+  EXPECT_EQ(h.run(open).reason, tasks::Reason::out_of_reach) << "the robot is not at the door yet";
+  auto to_door = task("navigate");
+  to_door.location = "door_kb";
+  ASSERT_EQ(h.run(to_door).status, Status::SUCCESS);
+  EXPECT_EQ(h.room(), "kitchen") << "it waits on its side of the closed door";
+  const double before = h.now;
+  status = h.run(open);
+  ASSERT_EQ(status.status, Status::SUCCESS) << status.info;
+  EXPECT_EQ(result(status, "opened_by"), "robot");
+  EXPECT_GE(h.now - before, h.robot.body().config().door_open_time) << "opening takes its time";
+  EXPECT_TRUE(h.robot.ground_truth().door("door_kb")->open);
+  EXPECT_FALSE(h.robot.ground_truth().door("door_kl")->open) << "only that door";
+  status = h.run(go);
+  ASSERT_EQ(status.status, Status::SUCCESS) << status.info;
+  EXPECT_EQ(h.room(), "bedroom");
+  // Opening an open door changes nothing.
+  status = h.run(open);
+  EXPECT_EQ(status.status, Status::SUCCESS);
+  EXPECT_EQ(result(status, "opened_by"), "");
+}
+
+TEST(Faults, ALockedDoorOpensOnlyWhenSomeoneComesWhenAsked) {
+  auto at_door = [](Harness& h) {
+    auto to_door = task("navigate");
+    to_door.location = "door_kb";
+    return h.run(to_door).status == Status::SUCCESS;
+  };
+  auto open = task("open_door");
+  open.location = "door_kb";
+  Harness nobody(with_faults({.closed_door_rate = 1.0, .openable_door_share = 0.0, .door_help_rate = 0.0}));
+  ASSERT_TRUE(at_door(nobody));
+  auto status = nobody.run(open);
+  EXPECT_EQ(status.status, Status::ERROR);
+  EXPECT_EQ(status.reason, tasks::Reason::unreachable);
+  EXPECT_NE(status.info.find("locked"), std::string::npos) << status.info;
+  EXPECT_FALSE(nobody.robot.ground_truth().door("door_kb")->open);
+  const auto& lines = nobody.robot.body().speech_log();
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines.back().text.find("Could someone open it"), std::string::npos) << "it asks aloud";
+  const auto& log = nobody.robot.fault_log();
   EXPECT_TRUE(std::any_of(log.begin(), log.end(), [](const FaultEvent& e) { return e.kind == "door_closed"; }))
       << "the referee names the locked door as the cause";
+
+  Harness helped(with_faults({.closed_door_rate = 1.0, .openable_door_share = 0.0, .door_help_rate = 1.0}));
+  ASSERT_TRUE(at_door(helped));
+  status = helped.run(open);
+  ASSERT_EQ(status.status, Status::SUCCESS) << status.info;
+  EXPECT_EQ(result(status, "opened_by"), "someone");
+  EXPECT_TRUE(helped.robot.ground_truth().door("door_kb")->open);
+  const auto& helped_log = helped.robot.fault_log();
+  EXPECT_TRUE(std::any_of(helped_log.begin(), helped_log.end(),
+                          [](const FaultEvent& e) { return e.kind == "door_opened_by_someone"; }));
+}
+
+TEST(Faults, AClosedDoorBlocksTheView) {
+  Harness h(quiet_options(7));
+  h.robot.body().set_pose({4.4, 1.5, 0.0});  // in the kitchen, before the kitchen door
+  const world::Point2 beyond{5.6, 1.5};       // just past it, in the living room
+  EXPECT_TRUE(h.robot.body().in_sight(beyond, 7.0, 0.0));
+  world::UpdateRequest close;
+  close.set_door_open("door_kl", false);
+  ASSERT_TRUE(h.robot.ground_truth().apply(close).applied);
+  EXPECT_FALSE(h.robot.body().in_sight(beyond, 7.0, 0.0)) << "a closed door is a wall to the eye";
+  close.set_door_open("door_lb", false);  // a door given as one point shuts a door-wide gap
+  ASSERT_TRUE(h.robot.ground_truth().apply(close).applied);
+  h.robot.body().set_pose({7.5, 3.4, 1.57});
+  EXPECT_FALSE(h.robot.body().in_sight({7.5, 4.6}, 7.0, 0.0));
+}
+
+TEST(Faults, OpenDoorNeedsADoor) {
+  Harness h(quiet_options(7));
+  auto open = task("open_door");
+  open.location = "fridge door";
+  EXPECT_EQ(h.run(open).reason, tasks::Reason::not_found);
+  open.location.clear();  // the nearest door within reach: none from the kitchen's far corner
+  h.robot.body().set_pose({0.6, 0.6, 0.0});
+  EXPECT_EQ(h.run(open).reason, tasks::Reason::not_found);
 }
 
 TEST(Faults, UnreachableTargetsAndRates) {

@@ -116,6 +116,10 @@ class TaskPlanner {
   void fail_step(const std::string& reason, const std::string& message, double now);
   bool try_next_candidate(double now);
   bool try_search_elsewhere(double now);
+  // A closed door shut the way (the skill named it in result "door"): drive to it, open it,
+  // then try the step again. False when the robot serves no open_door, the door already stayed
+  // shut once, or the retries are spent.
+  bool open_door_in_the_way(const std::string& door, const std::string& message, double now);
   void start_alternative(std::size_t frame, double now);
   void drop_rest_of_frame(std::size_t frame);
   void request_stop(AfterStop after, std::string reason, std::string message, double now);
@@ -168,6 +172,7 @@ class TaskPlanner {
   std::string found_location_;
   std::optional<tasks::PersonDescription> found_person_;
   std::vector<tasks::PersonDescription> people_not_found_;
+  std::vector<std::string> doors_tried_;  // doors an open_door was inserted for in this run
   std::string observation_type_;
   tasks::TaskInfo observation_info_;
   std::vector<tasks::Parameter> observation_results_;

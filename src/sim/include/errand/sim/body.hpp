@@ -39,8 +39,9 @@ struct SpeechLine {
 struct FaultEvent {
   double time = 0.0;
   std::string kind;    // unreachable, grasp_failed, missed, misclassified, frozen, false_detection,
-                       // door_shut (closed at the start), door_closed (in the way), door_opened,
-                       // walked_away, misheard
+                       // door_shut (closed at the start), door_in_the_way (a drive found it shut),
+                       // door_opened (by the robot), door_opened_by_someone (the robot asked),
+                       // door_closed (it stayed shut: locked, nobody came), walked_away, misheard
   std::string detail;  // what it concerned: a task type, an object, a door, a person
 };
 
@@ -77,7 +78,8 @@ class RobotBody {
   // or unreachable.
   [[nodiscard]] Expected<NavigationGoal> resolve_goal(const tasks::TaskInfo& info);
   // Plans a path to the goal and starts driving; fails with "unreachable" (no path, a closed
-  // door in the way, or the fault config when `with_faults`).
+  // door in the way, or the fault config when `with_faults`). The base never opens a door
+  // itself (Nav2 does not either): the open_door task does, asked for by the planner.
   [[nodiscard]] Expected<void> drive_to(const NavigationGoal& goal, bool with_faults = true);
   [[nodiscard]] bool driving() const { return !path_.empty(); }
   [[nodiscard]] bool arrived() const { return arrived_; }
@@ -147,6 +149,26 @@ class RobotBody {
   // How far from a door the robot sees (and counts as at the door) the people around it.
   [[nodiscard]] double door_radius() const { return 2.0 * config_.reach; }
 
+  // --- Doors ----------------------------------------------------------------------------
+  // The closed door that shut the way in the last resolve_goal or drive_to that failed for it
+  // (the first one along the way were it open); empty otherwise.
+  [[nodiscard]] const std::string& door_in_the_way() const { return door_in_the_way_; }
+  // The door a word names (id or name); for an empty word the nearest door within
+  // door_radius(). Null when there is none.
+  [[nodiscard]] const world::Door* door_named(std::string_view word) const;
+  // Is the robot at the door (within door_radius() of its middle)?
+  [[nodiscard]] bool at_door(const world::Door& door) const;
+  // Locked by the fault config: the robot cannot open it, only someone it asks.
+  [[nodiscard]] bool door_locked(const std::string& door_id) const;
+  // Does someone come to open this locked door when the robot asks (fault config's
+  // door_help_rate, drawn once per door)?
+  [[nodiscard]] bool someone_opens(const std::string& door_id) const;
+  // A door the robot tried and could not get opened: the way is looked for round it from then
+  // on (door_in_the_way() names another door, or none).
+  void mark_found_locked(const std::string& door_id);
+  [[nodiscard]] bool found_locked(const std::string& door_id) const;
+  void set_door_open(const std::string& door_id, bool open);
+
   // --- Speech ---------------------------------------------------------------------------
   void say(const std::string& text);
   // A robot turns to the person it talks to: the nearest within speaking distance who fits
@@ -169,8 +191,8 @@ class RobotBody {
   // A fault fired: written to the fault log a referee reads.
   void note_fault(std::string kind, std::string detail);
   [[nodiscard]] const std::vector<FaultEvent>& fault_log() const { return fault_log_; }
-  // Closes doors of the home as the fault config says (once, before the run); the robot opens
-  // the openable ones itself when its only way leads through them.
+  // Closes doors of the home as the fault config says (once, before the run): most of them
+  // the robot can open (open_door), the others are locked.
   void close_doors_by_faults();
   // Answers and questions heard pass through here: with the mishear rate, a word is lost.
   [[nodiscard]] std::string as_heard(const std::string& said);
@@ -195,7 +217,12 @@ class RobotBody {
   const GridPlanner& planner(const std::vector<std::string>& also_open = {});
   [[nodiscard]] Expected<NavigationGoal> resolve_goal_point(const tasks::TaskInfo& info);
   [[nodiscard]] bool reachable(world::Point2 point) const;
-  [[nodiscard]] bool open_doors_on_the_way(world::Point2 to, double& delay);
+  // The first closed door along the way to `to` were every closed door open; empty when
+  // no closed door is in the way.
+  [[nodiscard]] std::string first_closed_door_towards(world::Point2 to);
+  // The segment a closed door shuts: its passage, or a door-wide gap along the wall for a
+  // door given as one point.
+  [[nodiscard]] std::pair<world::Point2, world::Point2> door_gap(const world::Door& door) const;
   void maybe_walk_away(const NavigationGoal& goal);
   [[nodiscard]] const world::Object* phantom_at(const std::string& place_id);
   [[nodiscard]] std::string addressee_of_speech(double& distance) const;
@@ -247,11 +274,13 @@ class RobotBody {
   mutable std::vector<std::uint8_t> walls_;
   mutable std::uint64_t walls_revision_ = ~std::uint64_t{0};
   std::deque<world::Object> phantoms_;         // things seen that are not there (stable addresses)
-  std::vector<std::string> openable_doors_;    // closed doors the robot can open itself
-  double door_delay_ = 0.0;                    // s the base waits while it opens doors on its path
+  std::vector<std::string> locked_doors_;      // closed doors only someone the robot asks can open
+  std::vector<std::string> doors_someone_opens_;  // locked doors someone opens when asked
+  std::vector<std::string> doors_found_locked_;   // locked doors the robot tried in vain
+  std::string door_in_the_way_;                // see door_in_the_way()
 
-  // Planning grids by map revision and door states, most recent first: a robot that opens doors
-  // on its way asks for the grid with them open and closed in turn (stable addresses: a list).
+  // Planning grids by map revision and door states, most recent first: the robot asks for the
+  // grid with closed doors open to say which one is in its way (stable addresses: a list).
   std::list<std::pair<std::uint64_t, GridPlanner>> planners_;
   std::optional<Reachability> reachable_;  // while resolve_goal runs: where the robot can get to
 };

@@ -41,6 +41,8 @@ struct SimConfig {
   double person_sight_range = 7.0;  // m
   double speaking_distance = 2.5;   // m: who is farther away does not hear what the robot says
   double door_open_time = 8.0;      // s the robot needs to open a closed door it can open
+  double door_help_wait = 30.0;     // s the robot waits at a locked door after asking for help
+  double door_help_time = 15.0;     // s until someone who comes has opened a locked door
   double words_per_second = 3.0; // speech output
   double listen_time = 3.0;      // s to hear one answer
   double hear_wait = 10.0;       // s hear waits for a scripted answer before "no_answer"
@@ -66,6 +68,7 @@ struct FaultConfig {
   double false_detection_rate = 0.0;        // chance a look reports an object that is not there
   double closed_door_rate = 0.0;            // chance each door of the home is closed at the start
   double openable_door_share = 0.0;         // of the closed doors, the share the robot can open itself
+  double door_help_rate = 0.0;              // chance someone comes to open a locked door when asked
   double person_walks_away_rate = 0.0;      // chance a person walks off while the robot approaches
   double mishear_rate = 0.0;                // chance an answer the robot hears is misheard
 };

@@ -33,7 +33,14 @@ class SimTask : public tasks::Task {
   [[nodiscard]] bool busy(double now) const { return now < action_end_; }
   // How far the current action is, 0..1.
   [[nodiscard]] double action_progress(double now) const;
-  void refuse(const Refusal& why) { fail(why); }
+  // Fails with the refusal; a way shut by a closed door names it in result "door", so that
+  // the planner can open it (open_door) and try again.
+  void refuse(const Refusal& why) {
+    if (why.reason == tasks::Reason::unreachable && !body_.door_in_the_way().empty()) {
+      set_result("door", body_.door_in_the_way());
+    }
+    fail(why);
+  }
   // Brings the arm home over the config's retract time; true once it is home.
   [[nodiscard]] bool retract_arm(double now);
 
