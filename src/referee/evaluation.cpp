@@ -5,7 +5,7 @@ namespace {
 
 simulation::SimulationResult simulate(const Bench& bench, const Scenario& scenario, const world::World& map,
                                       const std::vector<language::Frame>& frames, std::uint64_t seed,
-                                      planner::EventSink sink) {
+                                      planner::EventSink sink, bool watched) {
   simulation::SimulationRequest request;
   request.map = &map;
   request.knowledge = bench.knowledge;
@@ -16,6 +16,12 @@ simulation::SimulationResult simulate(const Bench& bench, const Scenario& scenar
   request.planner = bench.planner;
   request.heard = scenario.heard;
   request.sink = std::move(sink);
+  if (watched) {
+    request.speed = bench.speed;
+    request.on_speech_setup = bench.on_speech_setup;
+    request.on_tick = bench.on_tick;
+    request.cancel = bench.cancel;
+  }
   return simulation::run_in_simulation(std::move(request), frames);
 }
 
@@ -31,12 +37,12 @@ RefereedCommand referee_command(const Bench& bench, const std::vector<language::
   RefereedCommand refereed;
   refereed.scenario = set_up_scenario(*bench.map, meant, options);
   if (!refereed.scenario.problem.empty() || refereed.scenario.trivial) return refereed;
-  refereed.result = simulate(bench, refereed.scenario, *bench.map, acted_on, seed * 7919u + 1u, bench.sink);
+  refereed.result = simulate(bench, refereed.scenario, *bench.map, acted_on, seed * 7919u + 1u, bench.sink, true);
   refereed.verdict = judge(refereed.scenario, meant, acted_on, *refereed.result, options.reach);
   if (bench.oracle) {
     // The same command with the truth as the robot's map: what not knowing the home costs.
     refereed.oracle_time =
-        simulate(bench, refereed.scenario, refereed.scenario.truth, acted_on, seed * 7919u + 1u, {}).sim_time;
+        simulate(bench, refereed.scenario, refereed.scenario.truth, acted_on, seed * 7919u + 1u, {}, false).sim_time;
   }
   return refereed;
 }

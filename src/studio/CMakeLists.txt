@@ -9,7 +9,7 @@ set(studio_sources world_json.cpp static_files.cpp map_image.cpp studio_server.c
 set(studio_dependencies errand::common errand::world errand::knowledge nlohmann_json::nlohmann_json PNG::PNG
     PkgConfig::CPP_HTTPLIB)
 # Commands run through errand's parser, planner and simulator when this build has them.
-set(studio_command_modules language tasks transport sim planner simulation)
+set(studio_command_modules frames language tasks transport sim planner simulation referee)
 set(studio_has_commands ON)
 if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/simulated_commands.cpp)
   set(studio_has_commands OFF)

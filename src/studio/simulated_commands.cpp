@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "errand/frames/json.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
 #include "errand/language/json.hpp"
 #include "errand/language/language_file.hpp"
@@ -13,6 +14,7 @@
 #include "errand/planner/config.hpp"
 #include "errand/planner/events.hpp"
 #include "errand/planner/task_planner.hpp"
+#include "errand/referee/evaluation.hpp"
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/simulation/simulation_run.hpp"
 #include "errand/studio/command_service.hpp"
@@ -42,7 +44,20 @@ class SimulatedCommands final : public CommandService {
     return language::to_json(parser_for(world).parse(text));
   }
 
-  json run(const std::string& text, const world::World& world, const RunEmitter& emit,
+  void check(const RunOptions& options) const override {
+    if (options.faults != "none" && options.faults != "default" && options.faults != "rough") {
+      throw std::invalid_argument("faults: expected none, default or rough, not \"" + options.faults + "\"");
+    }
+    if (options.expected.is_null()) return;
+    if (!options.judge) throw std::invalid_argument("expected: only a judged run (\"judge\": true) uses expected frames");
+    try {
+      (void)frames::frames_from_json(options.expected);
+    } catch (const std::exception& error) {
+      throw std::invalid_argument(std::string("expected: ") + error.what());
+    }
+  }
+
+  json run(const std::string& text, const world::World& world, const RunOptions& options, const RunEmitter& emit,
            const std::atomic<bool>& cancelled) const override {
     auto parsed = parser_for(world).parse(text);
     emit({"parse", language::to_json(parsed)});
@@ -51,25 +66,34 @@ class SimulatedCommands final : public CommandService {
       if (!parsed.question.empty()) message += " " + parsed.question;
       return {{"carried_out", false}, {"message", message}};
     }
+    RobotReporter reporter(world, emit);
+    auto sink = [&emit](const planner::PlannerEvent& event) {
+      emit({std::string(planner::to_string(event.kind)), event_json(event)});
+    };
+    auto on_speech_setup = [&reporter](sim::SimulatedRobot& robot) { reporter.report(robot, 0.0, true); };
+    auto on_tick = [&reporter](const sim::SimulatedRobot& robot, double now) { reporter.report(robot, now, false); };
+    if (options.judge) return run_judged(parsed.steps, world, options, sink, on_speech_setup, on_tick, reporter, cancelled);
 
     simulation::SimulationRequest request;
     request.map = &world;
     request.knowledge = world.knowledge();
     request.ground_truth = world;
-    request.sim = sim::default_sim_options("none");
+    request.sim = sim::default_sim_options(options.faults);
+    request.sim.seed = options.seed;
     request.planner = planner::default_planner_config();
     request.speed = speed_;
     request.time_limit = run_time_limit;
     request.cancel = &cancelled;
-    request.sink = [&emit](const planner::PlannerEvent& event) {
-      emit({std::string(planner::to_string(event.kind)), event_json(event)});
-    };
-    RobotReporter reporter(world, emit);
-    request.on_speech_setup = [&reporter](sim::SimulatedRobot& robot) { reporter.report(robot, 0.0, true); };
-    request.on_tick = [&reporter](const sim::SimulatedRobot& robot, double now) { reporter.report(robot, now, false); };
+    request.sink = sink;
+    request.on_speech_setup = on_speech_setup;
+    request.on_tick = on_tick;
     auto outcome = simulation::run_in_simulation(std::move(request), parsed.steps);
     reporter.report(*outcome.robot, outcome.sim_time, true);
+    return result_json(outcome);
+  }
 
+ private:
+  static json result_json(const simulation::SimulationResult& outcome) {
     const auto& report = outcome.report;
     json result = json::parse(report.to_json());
     result["message"] = report.to_text();
@@ -77,12 +101,65 @@ class SimulatedCommands final : public CommandService {
     result["sim_time"] = outcome.sim_time;
     result["time_limit_reached"] = outcome.time_limit_reached;
     json said = json::array();
-    for (const auto& line : outcome.speech) said.push_back({{"time", line.time}, {"text", line.text}});
+    for (const auto& line : outcome.speech) {
+      said.push_back({{"time", line.time}, {"text", line.text}, {"to", line.addressee}});
+    }
     result["said"] = said;
     return result;
   }
 
- private:
+  // The run as `errand eval run` referees one line: the scene set from what was meant, the
+  // robot on its own parse, the outcome judged against the truth (docs/evaluation.md).
+  template <class Sink, class Setup, class Tick, class Reporter>
+  json run_judged(const std::vector<language::Frame>& understood, const world::World& world, const RunOptions& options,
+                  Sink sink, Setup on_speech_setup, Tick on_tick, Reporter& reporter,
+                  const std::atomic<bool>& cancelled) const {
+    const bool from_expected = !options.expected.is_null();
+    const auto meant = from_expected ? frames::frames_from_json(options.expected) : understood;
+    referee::Bench bench;
+    bench.map = &world;
+    bench.knowledge = world.knowledge() ? world.knowledge()
+                                        : std::make_shared<const knowledge::KnowledgeBase>(knowledge::KnowledgeBase::load_default());
+    bench.sim = sim::default_sim_options(options.faults);
+    bench.planner = planner::default_planner_config();
+    bench.scramble = options.scramble;
+    bench.sink = sink;
+    bench.speed = speed_;
+    bench.on_speech_setup = on_speech_setup;
+    bench.on_tick = on_tick;
+    bench.cancel = &cancelled;
+    auto refereed = referee::referee_command(bench, meant, understood, options.seed);
+    json verdict = {{"judged_from", from_expected ? "expected" : "parse"},
+                    {"faults", options.faults},
+                    {"scramble", options.scramble},
+                    {"seed", options.seed}};
+    const auto& scenario = refereed.scenario;
+    if (!scenario.problem.empty() || scenario.trivial) {
+      // Nothing was run: say why, as eval run does (cause "setup" or "trivial").
+      verdict["judged"] = false;
+      verdict["cause"] = scenario.trivial ? "trivial" : "setup";
+      verdict["reason"] = scenario.trivial ? "trivial: " + scenario.trivial_because
+                                           : "the referee could not set the world up: " + scenario.problem;
+      return {{"carried_out", false}, {"message", verdict["reason"]}, {"verdict", verdict}};
+    }
+    reporter.report(*refereed.result->robot, refereed.result->sim_time, true);
+    json result = result_json(*refereed.result);
+    const auto& judged = *refereed.verdict;
+    verdict["judged"] = !cancelled.load();  // a stopped run is not judged: it did not end
+    verdict["solved"] = judged.solved && !cancelled.load();
+    verdict["cause"] = cancelled.load() ? "stopped" : judged.solved ? "" : judged.cause;
+    verdict["reason"] = cancelled.load() ? "the run was stopped before it ended" : judged.reason;
+    json checks = json::array();
+    for (const auto& frame : judged.frames) {
+      checks.push_back({{"frame", frame.frame + 1}, {"task", frame.task}, {"done", frame.done}, {"checked", frame.checked},
+                        {"what", frame.what}, {"failure", frame.failure}});
+    }
+    verdict["checks"] = checks;
+    verdict["faults_seen"] = judged.faults;
+    result["verdict"] = verdict;
+    return result;
+  }
+
   // Sends the robot's pose when it has changed enough to be seen on the map.
   class RobotReporter {
    public:

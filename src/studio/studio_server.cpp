@@ -3,11 +3,13 @@
 #include <arpa/inet.h>
 #include <httplib.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <utility>
 
@@ -70,11 +72,13 @@ json parse_body(const httplib::Request& req) {
   }
 }
 
-// The "text" of a {"text": "..."} body, checked.
-std::string command_text(const json& body) {
+// The "text" of a {"text": "..."} body, checked; `also` are the other fields the body may have.
+std::string command_text(const json& body, std::initializer_list<std::string_view> also = {}) {
   if (!body.is_object()) throw HttpError{400, "expected an object {\"text\": \"...\"}"};
   for (const auto& item : body.items()) {
-    if (item.key() != "text") throw HttpError{400, item.key() + ": unknown field"};
+    if (item.key() != "text" && std::find(also.begin(), also.end(), item.key()) == also.end()) {
+      throw HttpError{400, item.key() + ": unknown field"};
+    }
   }
   if (!body.contains("text") || !body["text"].is_string()) throw HttpError{400, "text: expected a string"};
   std::string text = body["text"].get<std::string>();
@@ -83,6 +87,32 @@ std::string command_text(const json& body) {
     throw HttpError{400, "text: longer than " + std::to_string(max_command_length) + " characters"};
   }
   return text;
+}
+
+// The run options of a POST /api/runs body: judge (bool), expected (frames), faults (string),
+// scramble (bool), seed (unsigned integer).
+RunOptions run_options(const json& body) {
+  RunOptions options;
+  auto flag = [&](const char* key, bool& into) {
+    if (!body.contains(key)) return;
+    if (!body[key].is_boolean()) throw HttpError{400, std::string(key) + ": expected true or false"};
+    into = body[key].get<bool>();
+  };
+  flag("judge", options.judge);
+  flag("scramble", options.scramble);
+  if (body.contains("faults")) {
+    if (!body["faults"].is_string()) throw HttpError{400, "faults: expected a string (none, default or rough)"};
+    options.faults = body["faults"].get<std::string>();
+  }
+  if (body.contains("seed")) {
+    if (!body["seed"].is_number_unsigned()) throw HttpError{400, "seed: expected a whole number of 0 or more"};
+    options.seed = body["seed"].get<std::uint64_t>();
+  }
+  if (body.contains("expected")) {
+    if (!body["expected"].is_array()) throw HttpError{400, "expected: expected a list of frames"};
+    options.expected = body["expected"];
+  }
+  return options;
 }
 
 // Compares without leaking, through timing, how much of the token was right.
@@ -108,6 +138,7 @@ std::string host_of(const std::string& header) {
 struct Run {
   std::string id;
   std::string text;
+  RunOptions options;
   std::mutex mutex;
   std::condition_variable changed;
   std::vector<json> events;  // {"id", "type", "data"}
@@ -427,10 +458,18 @@ struct StudioServer::Impl {
   // The robot is one: a second command while one runs is refused rather than queued, so the page
   // never shows a robot doing two things.
   void start_run(const httplib::Request& req, httplib::Response& res) {
-    std::string text = command_text(parse_body(req));
+    json body = parse_body(req);
+    std::string text = command_text(body, {"judge", "expected", "faults", "scramble", "seed"});
+    RunOptions options = run_options(body);
     require_commands();
+    try {
+      commands->check(options);
+    } catch (const std::invalid_argument& error) {
+      throw HttpError{400, error.what()};
+    }
     auto run = std::make_shared<Run>();
     run->text = text;
+    run->options = std::move(options);
     {
       std::lock_guard lock(runs_mutex);
       if (stopping) throw HttpError{503, "the studio is shutting down"};
@@ -453,7 +492,7 @@ struct StudioServer::Impl {
 
   void carry_out(Run& run, const world::World& snapshot) {
     try {
-      json report = commands->run(run.text, snapshot, [&run](RunEvent event) { run.emit(std::move(event)); },
+      json report = commands->run(run.text, snapshot, run.options, [&run](RunEvent event) { run.emit(std::move(event)); },
                                   run.cancel);
       const bool cancelled = run.cancel.load();
       run.emit({"end", {{"status", cancelled ? "cancelled" : "finished"}, {"report", report}}});

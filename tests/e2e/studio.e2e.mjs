@@ -109,6 +109,30 @@ test('runs a command and watches the robot finish it', async () => {
   await page.close();
 });
 
+test('judges a run with the referee and shows its verdict', async () => {
+  const page = await openStudio();
+  if (await page.isDisabled('#run-command')) throw new Error('commands are not available in this build');
+  const room = await page.evaluate(() => { const { rooms } = window.studio.editor.layers; return rooms[rooms.length - 1].name; });
+  await page.fill('#command-text', `go to the ${room}`);
+  await page.check('#judge-run');
+  await page.selectOption('#run-faults', 'none');
+  await page.click('#run-command');
+  await page.waitForFunction(() => ['finished', 'failed', 'cancelled'].includes(document.body.dataset.run), null, { timeout: 120000 });
+  assert.equal(await page.evaluate(() => document.body.dataset.run), 'finished', await page.textContent('#run-status'));
+  await page.waitForSelector('#verdict:not([hidden])');
+  assert.equal(await page.evaluate(() => document.body.dataset.verdict), 'solved', await page.textContent('#verdict'));
+  const verdict = await page.textContent('#verdict');
+  assert.ok(verdict.includes('Referee: solved') && verdict.includes('navigate') && verdict.includes('done'), verdict);
+  assert.ok(verdict.includes("robot's own parse"), verdict);
+  // An unjudged run claims no verdict.
+  await page.uncheck('#judge-run');
+  await page.click('#run-command');
+  await page.waitForFunction(() => document.body.dataset.run === 'running' || document.body.dataset.run === 'finished', null, { timeout: 20000 });
+  await page.waitForFunction(() => ['finished', 'failed', 'cancelled'].includes(document.body.dataset.run), null, { timeout: 120000 });
+  assert.ok(await page.isHidden('#verdict'), 'no verdict without the referee');
+  await page.close();
+});
+
 test('opens an evaluation run and replays a failed command on the map', async () => {
   const page = await openStudio();
   if (await page.isDisabled('#run-command')) throw new Error('commands are not available in this build');

@@ -52,6 +52,9 @@ export class CommandPanel {
   private readonly status: HTMLElement;
   private readonly runButton: HTMLButtonElement;
   private readonly stopButton: HTMLButtonElement;
+  private readonly judge: HTMLInputElement;
+  private readonly faults: HTMLSelectElement;
+  private readonly verdict: HTMLElement;
   private run: RunSummary | null = null;
   private planSteps = new Map<number, HTMLLIElement>();
   robot: RobotState | null = null;
@@ -66,6 +69,9 @@ export class CommandPanel {
     this.status = root.querySelector('#run-status') as HTMLElement;
     this.runButton = root.querySelector('#run-command') as HTMLButtonElement;
     this.stopButton = root.querySelector('#stop-command') as HTMLButtonElement;
+    this.judge = root.querySelector('#judge-run') as HTMLInputElement;
+    this.faults = root.querySelector('#run-faults') as HTMLSelectElement;
+    this.verdict = root.querySelector('#verdict') as HTMLElement;
     (root.querySelector('#parse-command') as HTMLButtonElement).addEventListener('click', () => void this.parse());
     this.runButton.addEventListener('click', () => void this.start());
     this.stopButton.addEventListener('click', () => void this.stop());
@@ -129,7 +135,8 @@ export class CommandPanel {
     if (!text) return;
     this.resetRun();
     try {
-      this.run = await request<RunSummary>('POST', '/api/runs', { text });
+      const judged = this.judge.checked ? { judge: true, faults: this.faults.value } : { faults: this.faults.value };
+      this.run = await request<RunSummary>('POST', '/api/runs', { text, ...judged });
     } catch (error) {
       this.setStatus(error instanceof ApiError ? error.message : String(error), 'error');
       return;
@@ -164,6 +171,9 @@ export class CommandPanel {
   }
 
   private resetRun(): void {
+    this.verdict.hidden = true;
+    this.verdict.replaceChildren();
+    delete document.body.dataset.verdict;
     this.plan.replaceChildren();
     this.log.replaceChildren();
     this.planSteps.clear();
@@ -171,6 +181,27 @@ export class CommandPanel {
     this.robot = null;
     this.highlight = [];
     this.onUpdate();
+  }
+
+  // The referee's word on a judged run: solved or not, why, and each frame's check.
+  private showVerdict(verdict: any): void {
+    const kind = !verdict.judged ? 'unjudged' : verdict.solved ? 'solved' : 'failed';
+    document.body.dataset.verdict = kind;
+    this.verdict.dataset.verdict = kind;
+    const from = verdict.judged_from === 'expected' ? 'the expected frames' : 'the robot\'s own parse';
+    const headline = kind === 'solved' ? 'Referee: solved' : kind === 'failed' ? `Referee: failed (${verdict.cause})` : `Referee: not judged (${verdict.cause})`;
+    this.verdict.replaceChildren(element('strong', '', headline), element('span', 'muted', ` · judged from ${from}, faults ${verdict.faults}${verdict.scramble ? ', scrambled home' : ''}`));
+    if (verdict.reason) this.verdict.append(element('div', '', verdict.reason));
+    const checks: any[] = Array.isArray(verdict.checks) ? verdict.checks : [];
+    if (checks.length > 0) {
+      const list = element('ul');
+      for (const check of checks) {
+        const state = !check.checked ? 'not checked' : check.done ? 'done' : 'not done';
+        list.append(element('li', check.done ? 'check-done' : 'check-failed', `${check.frame}. ${check.task} ${check.what}: ${state}${check.failure ? ` (${check.failure})` : ''}`));
+      }
+      this.verdict.append(list);
+    }
+    this.verdict.hidden = false;
   }
 
   private logLine(event: StreamEvent, text: string): void {
@@ -233,6 +264,7 @@ export class CommandPanel {
         document.body.dataset.run = status;
         this.highlight = [];
         this.logLine(event, status);
+        if (data.report?.verdict) this.showVerdict(data.report.verdict);
         break;
       }
       default:

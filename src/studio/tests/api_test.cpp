@@ -298,8 +298,12 @@ class ScriptedCommands : public CommandService {
   json parse(const std::string& text, const world::World& world) const override {
     return {{"text", text}, {"ok", true}, {"rooms", world.semantic().rooms.size()}};
   }
-  json run(const std::string& text, const world::World& /*world*/, const RunEmitter& emit,
+  json run(const std::string& text, const world::World& /*world*/, const RunOptions& options, const RunEmitter& emit,
            const std::atomic<bool>& cancelled) const override {
+    {
+      std::lock_guard lock(mutex_);
+      last_options_ = options;
+    }
     emit({"plan", {{"steps", json::array({{{"task", "navigate"}, {"to", text}}})}}});
     emit({"robot", {{"x", 1.0}, {"y", 2.0}, {"yaw", 0.0}}});
     std::unique_lock lock(mutex_);
@@ -314,8 +318,16 @@ class ScriptedCommands : public CommandService {
     }
     released_.notify_all();
   }
+  void check(const RunOptions& options) const override {
+    if (options.faults == "stormy") throw std::invalid_argument("faults: no such profile");
+  }
+  RunOptions last_options() const {
+    std::lock_guard lock(mutex_);
+    return last_options_;
+  }
 
  private:
+  mutable RunOptions last_options_;
   mutable std::mutex mutex_;
   mutable std::condition_variable released_;
   mutable bool release_ = false;
@@ -382,6 +394,40 @@ TEST_F(StudioApi, RunStreamsItsEventsAndRefusesASecondCommandMeanwhile) {
   EXPECT_EQ(finished["log"].size(), 4u);
   EXPECT_EQ(client.Post("/api/runs", R"({"text": "living room"})", "application/json")->status, 202);
   robot->release();
+}
+
+TEST_F(StudioApi, AJudgedRunTakesItsOptionsAndRefusesBadOnes) {
+  auto commands = std::make_unique<ScriptedCommands>();
+  const ScriptedCommands* robot = commands.get();
+  RunningStudio studio(options_for(world_dir), std::move(commands));
+  auto client = studio.client();
+  auto post = [&](const std::string& body) { return client.Post("/api/runs", body, "application/json"); };
+  auto refused = [&](const std::string& body, const std::string& says) {
+    auto res = post(body);
+    ASSERT_TRUE(res);
+    EXPECT_EQ(res->status, 400) << body;
+    EXPECT_NE(res->body.find(says), std::string::npos) << body << " -> " << res->body;
+  };
+  refused(R"({"text": "go to the kitchen", "judge": "yes"})", "judge: expected true or false");
+  refused(R"({"text": "go to the kitchen", "judge": true, "seed": -3})", "seed:");
+  refused(R"({"text": "go to the kitchen", "judge": true, "expected": {"task": "navigate"}})", "expected: expected a list");
+  refused(R"({"text": "go to the kitchen", "judge": true, "faults": 7})", "faults:");
+  refused(R"({"text": "go to the kitchen", "judge": true, "faults": "stormy"})", "faults: no such profile");
+  refused(R"({"text": "go to the kitchen", "referee": true})", "referee: unknown field");
+
+  auto run = post(R"({"text": "go to the kitchen", "judge": true, "faults": "rough", "scramble": false, "seed": 12,
+                      "expected": [{"task": "navigate", "to": "kitchen"}]})");
+  ASSERT_TRUE(run);
+  ASSERT_EQ(run->status, 202) << run->body;
+  const std::string id = json::parse(run->body)["id"].get<std::string>();
+  for (int i = 0; i < 200 && robot->last_options().seed != 12; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  robot->release();
+  const RunOptions seen = robot->last_options();
+  EXPECT_TRUE(seen.judge);
+  EXPECT_EQ(seen.faults, "rough");
+  EXPECT_FALSE(seen.scramble);
+  EXPECT_EQ(seen.seed, 12u);
+  EXPECT_EQ(seen.expected.dump(), R"([{"task":"navigate","to":"kitchen"}])");
 }
 
 }  // namespace

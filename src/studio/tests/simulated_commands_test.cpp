@@ -28,7 +28,7 @@ TEST(SimulatedCommands, RunReportsThePlanTheRobotAndTheEnd) {
   auto service = make_simulated_command_service(0.0);
   std::vector<RunEvent> events;
   std::atomic<bool> cancelled{false};
-  auto report = service->run("go to the living room", shipped_world(),
+  auto report = service->run("go to the living room", shipped_world(), {},
                              [&](RunEvent event) { events.push_back(std::move(event)); }, cancelled);
   EXPECT_EQ(report["carried_out"], true) << report.dump(2);
   ASSERT_FALSE(events.empty());
@@ -48,12 +48,60 @@ TEST(SimulatedCommands, NotUnderstoodCommandEndsWithItsReason) {
   auto service = make_simulated_command_service(0.0);
   std::vector<RunEvent> events;
   std::atomic<bool> cancelled{false};
-  auto report = service->run("xyzzy plugh", shipped_world(), [&](RunEvent event) { events.push_back(std::move(event)); },
-                             cancelled);
+  auto report = service->run("xyzzy plugh", shipped_world(), {},
+                             [&](RunEvent event) { events.push_back(std::move(event)); }, cancelled);
   EXPECT_EQ(report["carried_out"], false);
   EXPECT_NE(report["message"].get<std::string>().find("did not understand"), std::string::npos);
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].data["ok"], false);
+}
+
+// A judged run is refereed as `errand eval run` referees a line: judged against the truth from
+// what was meant, and a misunderstanding carried out perfectly is a failure.
+TEST(SimulatedCommands, AJudgedRunCarriesTheRefereesVerdict) {
+  auto service = make_simulated_command_service(0.0);
+  std::atomic<bool> cancelled{false};
+  auto ignore = [](RunEvent) {};
+  RunOptions judged;
+  judged.judge = true;
+  auto report = service->run("go to the living room", shipped_world(), judged, ignore, cancelled);
+  ASSERT_TRUE(report.contains("verdict")) << report.dump(2);
+  const auto& verdict = report["verdict"];
+  EXPECT_EQ(verdict["judged"], true);
+  EXPECT_EQ(verdict["solved"], true) << verdict.dump(2);
+  EXPECT_EQ(verdict["judged_from"], "parse");
+  ASSERT_EQ(verdict["checks"].size(), 1u);
+  EXPECT_EQ(verdict["checks"][0]["task"], "navigate");
+  EXPECT_EQ(verdict["checks"][0]["done"], true);
+
+  RunOptions meant_otherwise = judged;
+  meant_otherwise.expected = nlohmann::json::parse(R"([{"task": "navigate", "to": "bedroom"}])");
+  report = service->run("go to the living room", shipped_world(), meant_otherwise, ignore, cancelled);
+  const auto& wrong = report["verdict"];
+  EXPECT_EQ(wrong["judged_from"], "expected");
+  EXPECT_EQ(wrong["solved"], false) << wrong.dump(2);
+  EXPECT_EQ(wrong["cause"].get<std::string>().rfind("misunderstood", 0), 0u) << wrong.dump(2);
+  EXPECT_EQ(report["carried_out"], true) << "the robot did what it understood, which was not what was meant";
+
+  RunOptions plain;
+  report = service->run("go to the living room", shipped_world(), plain, ignore, cancelled);
+  EXPECT_FALSE(report.contains("verdict")) << "an unjudged run claims no verdict";
+}
+
+TEST(SimulatedCommands, RefusesRunOptionsItCannotRun) {
+  auto service = make_simulated_command_service(0.0);
+  RunOptions options;
+  options.judge = true;
+  options.faults = "stormy";
+  EXPECT_THROW(service->check(options), std::invalid_argument);
+  options.faults = "rough";
+  EXPECT_NO_THROW(service->check(options));
+  options.expected = nlohmann::json::parse(R"([{"task": 5}])");
+  EXPECT_THROW(service->check(options), std::invalid_argument);
+  options.expected = nlohmann::json::parse(R"([{"task": "navigate", "to": "bedroom"}])");
+  EXPECT_NO_THROW(service->check(options));
+  options.judge = false;
+  EXPECT_THROW(service->check(options), std::invalid_argument) << "expected frames need a judged run";
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 // robot's map (the oracle) for the time not knowing the home costs. Shared by `errand eval
 // run`, the GPSR test and the tests.
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -30,6 +32,12 @@ struct Bench {
   bool scramble = true;
   bool oracle = false;
   planner::EventSink sink;  // the run's events (not the oracle's), may be empty
+  // For a run a person watches (the studio): its pace, its pose samples and a way to stop it.
+  // The oracle run, if any, gets none of these.
+  double speed = 0.0;  // 0: as fast as possible
+  std::function<void(sim::SimulatedRobot&)> on_speech_setup;
+  std::function<void(const sim::SimulatedRobot&, double now)> on_tick;
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct RefereedCommand {

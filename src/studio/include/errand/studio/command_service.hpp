@@ -5,6 +5,7 @@
 // be swapped (the simulated home today, a real robot's transport later).
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -23,6 +24,19 @@ struct RunEvent {
 
 using RunEmitter = std::function<void(RunEvent)>;
 
+// How a run is carried out. By default the robot acts in the home exactly as the map has it, as
+// `errand run` does. With `judge`, the run is refereed as `errand eval run` referees a corpus
+// line: the referee sets the scene from what the command means (`expected`, else the robot's
+// own parse), moves what the command does not name (`scramble`), injects `faults`, and judges
+// the outcome against the truth; the report then carries a "verdict".
+struct RunOptions {
+  bool judge = false;
+  nlohmann::json expected;     // frames (JSON array) the command means; null: judge from the parse
+  std::string faults = "none";  // none, default, rough
+  bool scramble = true;
+  std::uint64_t seed = 1;
+};
+
 class CommandService {
  public:
   virtual ~CommandService() = default;
@@ -33,8 +47,12 @@ class CommandService {
   // Parses, plans and carries out the command on a simulated robot in a copy of `world`,
   // emitting events as they happen, and returns the final report's JSON. Returns early when
   // `cancelled` becomes true. Throws on failures that are not the command's fault.
-  virtual nlohmann::json run(const std::string& text, const world::World& world, const RunEmitter& emit,
-                             const std::atomic<bool>& cancelled) const = 0;
+  virtual nlohmann::json run(const std::string& text, const world::World& world, const RunOptions& options,
+                             const RunEmitter& emit, const std::atomic<bool>& cancelled) const = 0;
+
+  // Throws std::invalid_argument, with a sentence naming the field, for options this service
+  // cannot run (unknown faults, expected frames that are not frames). Called before a run starts.
+  virtual void check(const RunOptions& options) const { (void)options; }
 };
 
 // errand's own command service: its parser, its planner and the simulated home. `speed` is how
