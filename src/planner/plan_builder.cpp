@@ -578,6 +578,7 @@ class FramePlanner {
   void plan_tell_info(const language::Frame& frame) {
     if (frame.info == "location") return plan_location_answer(frame);
     if (frame.info == "presence") return plan_presence_answer(frame);
+    if (frame.info == "contents") return plan_contents_answer(frame);
     if (!frame.about || frame.about->empty()) {
       skip("tell_info", "no_person", "I was not told whom to tell about");
       return;
@@ -661,7 +662,26 @@ class FramePlanner {
     info.location = resolve_place_name(place);
     info.person.at = info.person.empty() ? std::string() : info.location;
     push(std::move(info), StepOrigin::command, "to see whether it is there");
+    person_at_hand_.reset();  // the robot left whoever it was with to look
     report_to(frame.to_person ? *frame.to_person : operator_person(), "count", "presence");
+  }
+
+  // "What is on the dinner table?": go and look at everything there (a count of all objects,
+  // which names them), then tell whoever asked what was seen.
+  void plan_contents_answer(const language::Frame& frame) {
+    const std::string place = frame.about_thing ? frame.about_thing->at : frame.about ? frame.about->at : "";
+    if (place.empty()) {
+      skip("tell_info", "no_place", "I was not told where to look");
+      return;
+    }
+    if (!go_to(place, "the question is about the " + place, "tell_info")) return;
+    TaskInfo info;
+    info.type = "count";
+    info.location = resolve_place_name(place);
+    tasks::set_parameter(info.parameters, "what", "objects");
+    push(std::move(info), StepOrigin::command, "to see what is there");
+    person_at_hand_.reset();  // the robot left whoever it was with to look
+    report_to(frame.to_person ? *frame.to_person : operator_person(), "count", "contents");
   }
 
   // "Wait for me at the entrance", "wait here for two minutes": there first, then the wait
@@ -751,7 +771,6 @@ std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
   if (!frame.pick.empty() && frame.task != "grab") return "I cannot yet find the " + frame.pick + " " + what + " without taking it";
   if (!frame.except.empty() && frame.task != "grab") return "I cannot yet leave out the " + frame.except + " when I only look";
   if (frame.condition) return "I cannot yet make a step depend on what I find";
-  if (frame.task == "tell_info" && frame.info == "contents") return "I cannot yet answer what is on a place";
   if (frame.quantity >= 2 && frame.task != "grab" && frame.task != "deliver" && frame.task != "place") {
     return "I cannot yet " + readable(frame.task) + " " + std::to_string(frame.quantity) + " things at once";
   }

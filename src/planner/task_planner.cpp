@@ -881,6 +881,21 @@ std::string TaskPlanner::observation_text(const PlanStep& step) const {
     if (count.empty() || count == "0") return "No, I did not see any " + what + " " + place;
     return "Yes, there is " + (count == "1" ? "a " + what : count + " " + what) + " " + place;
   }
+  if (observation_type_ == "count" && tasks::parameter_or(step.info.parameters, "info") == "contents") {
+    // The answer to "what is on ...?": every thing seen there, by name.
+    std::vector<std::string> names;
+    for (const auto& result : results) {
+      if (result.key == "name" && !result.value.empty()) names.push_back(result.value);
+    }
+    const auto place = "on the " + seen.location;
+    if (names.empty()) return "I see nothing " + place;
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const bool vowel = std::string_view("aeiouAEIOU").find(names[i].front()) != std::string_view::npos;
+      list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + std::string(vowel ? "an " : "a ") + names[i];
+    }
+    return "On the " + seen.location + " I see " + list;
+  }
   if (observation_type_ == "count") {
     auto count = first_of(results, {"count", "number"});
     if (count.empty()) count = "no";

@@ -309,6 +309,16 @@ CheckResult said(const Check& check, const RunRecord& record, double since) {
                      return says(line.text, phrase);
                    });
     if (!content) continue;
+    auto named = [&](const std::string& phrase) { return says(line.text, phrase); };
+    if (!std::all_of(check.all_phrases.begin(), check.all_phrases.end(), named)) {
+      wrong = "the robot said \"" + line.text + "\", which leaves out some of it";
+      continue;
+    }
+    if (auto extra = std::find_if(check.wrong_phrases.begin(), check.wrong_phrases.end(), named);
+        extra != check.wrong_phrases.end()) {
+      wrong = "the robot said \"" + line.text + "\", but the " + *extra + " is not there";
+      continue;
+    }
     if (!check.person.empty()) {
       if (line.addressee.empty()) {
         wrong = "the robot said \"" + line.text + "\" with nobody near enough to hear it";

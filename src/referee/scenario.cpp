@@ -232,8 +232,6 @@ class ScenarioBuilder {
     if (!frame.pick.empty() && frame.task != "grab") return "finding the " + frame.pick;
     if (!frame.except.empty() && frame.task != "grab") return "leaving out the " + frame.except;
     if (frame.condition || !frame.otherwise.empty()) return "a condition and what to do otherwise";
-    if (frame.task == "tell_info" && frame.info == "contents")
-      return "the answer to a question about " + frame.info;
     return {};
   }
 
@@ -1093,9 +1091,42 @@ class ScenarioBuilder {
     return {};
   }
 
+  // "What is on the dinner table?": the robot must name everything that stands there, and
+  // nothing that stands elsewhere in the home, to whoever asked. Nothing is moved on or off it.
+  std::string set_up_contents_question(const Frame& frame) {
+    const std::string place = frame.about_thing ? frame.about_thing->at : frame.about ? frame.about->at : "";
+    if (place.empty()) return "no place to ask about";
+    const auto id = place_id(place);
+    if (id.empty()) return "unknown place '" + place + "'";
+    close_place(id);
+    std::vector<std::string> there, elsewhere;
+    for (const auto& object : truth().semantic().objects) {
+      if (at_place(object, place)) {
+        name_object(object.id);
+        there.push_back(object.name);
+      }
+    }
+    for (const auto& object : truth().semantic().objects) {
+      if (!at_place(object, place) && std::find(there.begin(), there.end(), object.name) == there.end() &&
+          std::find(elsewhere.begin(), elsewhere.end(), object.name) == elsewhere.end()) {
+        elsewhere.push_back(object.name);
+      }
+    }
+    Someone asker = recipient(frame);
+    auto& check = add_check(CheckKind::said_to, frame,
+                            (there.empty() ? std::string("that nothing is") : "what is") + " on the " + place +
+                                ", said to " + describe_someone(asker));
+    if (there.empty()) check.phrases = {"nothing"};
+    check.all_phrases = there;
+    check.wrong_phrases = elsewhere;
+    check.person = asker;
+    return {};
+  }
+
   std::string set_up_tell_info(const Frame& frame) {
     if (frame.info == "location") return set_up_location_question(frame);
     if (frame.info == "presence") return set_up_presence_question(frame);
+    if (frame.info == "contents") return set_up_contents_question(frame);
     if (!frame.about) return "nobody to tell about";
     auto about = ensure_person(*frame.about);
     auto* person = truth().person(about);

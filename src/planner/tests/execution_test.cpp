@@ -420,6 +420,29 @@ TEST(Execution, APresenceQuestionIsAnsweredYesOrNoFromWhatTheRobotSaw) {
   EXPECT_EQ(answer("1"), "Yes, there is a plate on the counter");
 }
 
+// "What is on the counter?": the robot goes and looks at everything there, then names what it
+// saw to whoever asked; seeing nothing is an answer too.
+TEST(Execution, AContentsQuestionIsAnsweredWithWhatTheRobotSaw) {
+  auto answer = [](std::vector<Parameter> seen) {
+    Fixture f;
+    f.skills.script("count", {succeed(1.0, std::move(seen))});
+    const auto& report = f.run_frames({Frame{.task = "tell_info", .to_person = PersonRef{.me = true}, .info = "contents",
+                                             .about_thing = language::ThingRef{.at = "counter"}}});
+    EXPECT_TRUE(report.carried_out) << report.to_text();
+    auto starts = f.skills.starts();
+    EXPECT_EQ(starts.front().info.location, "counter") << "it goes to look first";
+    auto look = std::find_if(starts.begin(), starts.end(), [](const auto& s) { return s.info.type == "count"; });
+    EXPECT_TRUE(look != starts.end() && look->info.category.empty() && look->info.object.empty()) << "every object";
+    EXPECT_EQ(starts.back().info.type, "talk");
+    EXPECT_TRUE(starts.back().info.person.me);
+    return starts.back().info.text;
+  };
+  EXPECT_EQ(answer({{"count", "2"}, {"name", "juice"}, {"name", "apple"}}), "On the counter I see a juice and an apple");
+  EXPECT_EQ(answer({{"count", "3"}, {"name", "juice"}, {"name", "sponge"}, {"name", "orange"}}),
+            "On the counter I see a juice, a sponge and an orange");
+  EXPECT_EQ(answer({{"count", "0"}}), "I see nothing on the counter");
+}
+
 TEST(Execution, AFailedObservationHasNothingToTell) {
   Fixture f;
   f.skills.script("describe", std::vector<Behaviour>(5, fail("not_found")));

@@ -223,7 +223,8 @@ TEST(Verification, PartsOfVersionTwoItCannotCarryOutAreRefusedNotDropped) {
   EXPECT_EQ(tasks::parameter_or(grab.info.parameters, "pick"), "heaviest");
   EXPECT_EQ(tasks::parameter_or(grab.info.parameters, "except"), "cola");
   EXPECT_FALSE(refusal({Frame{.task = "find_object", .object = "plate", .at = "kitchen", .condition = true}}).empty());
-  EXPECT_FALSE(refusal({Frame{.task = "tell_info", .info = "contents"}}).empty());
+  EXPECT_TRUE(refusal({Frame{.task = "tell_info", .info = "contents", .about_thing = language::ThingRef{.at = "counter"}}}).empty())
+      << "a contents question is carried out";
   EXPECT_TRUE(refusal({Frame{.task = "wait", .seconds = 60}}).empty()) << "a wait is carried out";
   EXPECT_NE(refusal({Frame{.task = "grab", .object = "plate", .quantity = 2}}).find("one hand"), std::string::npos)
       << "two plates and nowhere to take them: one hand cannot hold both";

@@ -174,6 +174,24 @@ TEST_F(Fixture, SpokenChecksNeedTheTrueContentSaidToThePersonMeant) {
   EXPECT_TRUE(judge_check(time_to_jane, record, 0.0).done);
 }
 
+// "What is on the table?": every thing there named, nothing from elsewhere, to the one who asked.
+TEST_F(Fixture, AListSaidNeedsEveryThingThereAndNothingElse) {
+  auto contents = check(CheckKind::said_to);
+  contents.all_phrases = {"coke", "milk"};
+  contents.wrong_phrases = {"sponge"};
+  contents.person.id = "operator";
+  say("On the table I see a coke.", "operator", 10.0);
+  EXPECT_FALSE(judge_check(contents, record, 0.0).done) << "the milk left out";
+  say("On the table I see a coke, a milk and a sponge.", "operator", 20.0);
+  auto extra = judge_check(contents, record, 0.0);
+  EXPECT_FALSE(extra.done) << "the sponge is in the living room";
+  EXPECT_NE(extra.failure.find("sponge"), std::string::npos) << extra.failure;
+  say("On the table I see a coke and a milk.", "jane", 30.0);
+  EXPECT_FALSE(judge_check(contents, record, 0.0).done) << "told the wrong person";
+  say("On the table I see a milk and a coke.", "operator", 40.0);
+  EXPECT_TRUE(judge_check(contents, record, 0.0).done);
+}
+
 TEST_F(Fixture, GuideNeedsThePersonAtTheDestinationWithTheRobot) {
   auto bob_to_kitchen = check(CheckKind::person_taken_to);
   bob_to_kitchen.person.id = "bob";

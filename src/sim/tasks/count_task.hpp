@@ -2,7 +2,7 @@
 // count: counts what perception sees at `location` (default: the robot's room): parameter
 // "what" = objects (filtered by `category` or `object`) or persons (filtered by `person`).
 // The answer is the count of the ground truth as perceived (misses count as missing) and is
-// said. Results: count, and one "id" per counted entity.
+// said. Results: count, and one "id" per counted entity (and one "name" per counted object).
 
 #include "errand/sim/sim_task.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
@@ -47,17 +47,21 @@ class CountTask : public SimTask {
     set_progress(action_progress(now));
     if (busy(now)) return;
     std::vector<std::string> counted;
+    std::vector<std::string> names;
     if (persons_) {
       for (const world::Person* person : body().look_at_people(place_)) {
         if (body().person_matches(*person, detail::without_place(info().person))) counted.push_back(person->id);
       }
     } else {
       for (const world::Object* object : body().look_at_objects(place_)) {
-        if (body().object_matches(*object, info().object, info().category)) counted.push_back(object->id);
+        if (!body().object_matches(*object, info().object, info().category)) continue;
+        counted.push_back(object->id);
+        names.push_back(object->name);
       }
     }
     set_result("count", std::to_string(counted.size()));
     for (const auto& id : counted) add_result("id", id);
+    for (const auto& name : names) add_result("name", name);
     std::string things = plural_of(body().world(), persons_ ? std::string() : info().category, persons_);
     if (!persons_ && !info().object.empty()) things = info().object;
     std::string sentence = "I counted " + std::to_string(counted.size()) + " " + things;

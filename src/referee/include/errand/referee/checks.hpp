@@ -70,6 +70,10 @@ struct Check {
   // said_to of a clock topic ("tell me the time"): the phrases that are true at the moment a
   // line is said.
   std::function<std::vector<std::string>(double time)> phrases_at;
+  // said_to of a list ("what is on the table?"): the line names every one of these, and none
+  // of `wrong_phrases` (things that are elsewhere).
+  std::vector<std::string> all_phrases;
+  std::vector<std::string> wrong_phrases;
   std::string heard_text;  // heard: what the operator said
 };
 
