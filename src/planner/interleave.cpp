@@ -138,6 +138,10 @@ struct Search {
   double best_cost = std::numeric_limits<double>::infinity();
   std::size_t total = 0;
   bool best_mixed = false;
+  // The shortest order that interleaves, which may travel a little more than the best one.
+  std::vector<const Block*> best_interleaved;
+  double best_interleaved_cost = std::numeric_limits<double>::infinity();
+  double bound = std::numeric_limits<double>::infinity();  // no order worth having costs more
 
   // Some command's blocks are apart: the order interleaves, not only reorders, the commands.
   static bool mixed(const std::vector<const Block*>& order) {
@@ -155,7 +159,7 @@ struct Search {
   // object (or puts one down for another command) while one is held.
   void run(double cost, const std::string& room, const std::string& place,
            std::optional<std::size_t> holding) {
-    if (cost > best_cost) return;
+    if (cost > std::max(best_cost, std::min(best_interleaved_cost, bound))) return;
     if (current.size() == total) {
       // Of orders that travel as little, one that interleaves is preferred: it is what the
       // test rewards, at no cost in time.
@@ -165,6 +169,10 @@ struct Search {
         best_cost = finished;
         best = current;
         best_mixed = is_mixed;
+      }
+      if (is_mixed && finished < best_interleaved_cost) {
+        best_interleaved_cost = finished;
+        best_interleaved = current;
       }
       return;
     }
@@ -227,8 +235,21 @@ Schedule interleave(const std::vector<std::vector<Frame>>& commands, const MapVi
                   {},
                   {},
                   schedule.one_after_another_cost,
-                  in_order.size()};
+                  in_order.size(),
+                  false,
+                  {},
+                  std::numeric_limits<double>::infinity(),
+                  schedule.one_after_another_cost};
     search.run(0.0, operator_room, "me", std::nullopt);
+    // An interleaved order that still travels less than the commands one after another is
+    // taken over a mere reordering that travels a little less again: sharing the trips is what
+    // the GPSR test rewards (the interleaving bonus), as long as it saves travel.
+    if (options.prefer_interleaving && !search.best_interleaved.empty() &&
+        search.best_interleaved_cost < schedule.one_after_another_cost) {
+      search.best = search.best_interleaved;
+      search.best_cost = search.best_interleaved_cost;
+      search.best_mixed = true;
+    }
     // Only a strictly shorter order is worth the change: ties keep the commands as given.
     if (!search.best.empty() && search.best_cost < schedule.one_after_another_cost) {
       chosen = search.best;

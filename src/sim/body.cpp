@@ -865,10 +865,15 @@ std::string RobotBody::addressee_of_speech(double& distance) const {
   distance = 0.0;
   if (listeners.empty()) return {};
   constexpr double facing = 1.05;  // 60 degrees either side
+  // Among the people the robot faces, the one it speaks to is the one most in front and near:
+  // 20 degrees off its heading count as much as a metre further away (someone a step behind
+  // the person the robot turned to is not the one addressed).
+  constexpr double metres_per_radian = 1.0 / 0.35;
   auto best = std::min_element(listeners.begin(), listeners.end(), [&](const Listener& a, const Listener& b) {
     bool a_faced = a.off <= facing, b_faced = b.off <= facing;
     if (a_faced != b_faced) return a_faced;
-    return a_faced ? a.off < b.off : a.distance < b.distance;
+    if (!a_faced) return a.distance < b.distance;
+    return a.off * metres_per_radian + a.distance < b.off * metres_per_radian + b.distance;
   });
   distance = best->distance;
   return best->id;

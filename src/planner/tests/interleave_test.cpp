@@ -168,5 +168,35 @@ TEST(Interleave, MetresSayNoWhenTheDetourIsLonger) {
   EXPECT_FALSE(schedule.interleaved) << describe_order(schedule, commands);
 }
 
+// Travel that is not the same both ways (one-way doors, a slope): from the sofa to the counter
+// is short, from the counter back is long.
+std::optional<double> one_way(const std::string& from, const std::string& to) {
+  static const std::map<std::pair<std::string, std::string>, double> d{
+      {{"me", "cabinet"}, 5}, {{"cabinet", "counter"}, 3}, {{"counter", "me"}, 4},
+      {{"me", "counter"}, 1}, {{"counter", "cabinet"}, 1}, {{"cabinet", "me"}, 5}};
+  if (from == to) return 0.0;
+  auto found = d.find({from, to});
+  if (found == d.end()) return std::nullopt;
+  return found->second;
+}
+
+TEST(Interleave, PrefersAnInterleavedOrderThatStillSavesTravelOverAMereReordering) {
+  FakeMap map;
+  std::vector<std::vector<Frame>> commands{{grab("cola", "cabinet"), deliver_to_me("cola")},
+                                           {find_person("robin", "counter"), talk("time")}};
+  InterleaveOptions options;
+  options.distance = one_way;
+  auto schedule = interleave(commands, map, "living room", options);
+  EXPECT_NEAR(schedule.one_after_another_cost, 5 + 5 + 1 + 4, 1e-9);
+  EXPECT_TRUE(schedule.interleaved) << schedule.why;
+  EXPECT_EQ(describe_order(schedule, commands), "1.1 grab, 2.1 find_person, 2.2 talk, 1.2 deliver");
+  EXPECT_NEAR(schedule.estimated_cost, 5 + 3 + 4, 1e-9) << "more than Robin first (7), less than one by one (15)";
+  options.prefer_interleaving = false;
+  auto shortest = interleave(commands, map, "living room", options);
+  EXPECT_FALSE(shortest.interleaved);
+  EXPECT_EQ(describe_order(shortest, commands), "2.1 find_person, 2.2 talk, 1.1 grab, 1.2 deliver");
+  EXPECT_NEAR(shortest.estimated_cost, 1 + 1 + 5, 1e-9);
+}
+
 }  // namespace
 }  // namespace errand::planner::testing

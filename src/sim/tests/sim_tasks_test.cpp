@@ -443,6 +443,22 @@ TEST(Guide, ThePersonArrivesWithTheRobot) {
   EXPECT_EQ(h.run(guide).reason, tasks::Reason::not_found);
 }
 
+// The robot speaks to whom it faces and who stands near: someone a step behind the person it
+// turned to, a little more in line with its heading, is not the one addressed.
+TEST(Talk, IsSaidToThePersonInFrontNotToSomeoneBehindThem) {
+  Harness h;
+  h.robot.body().set_pose({6.0, 2.5, 0.0});
+  h.robot.body().move_person("jane", {7.0, 2.7});  // 1 m away, 11 degrees off
+  h.robot.body().move_person("bob", {8.3, 2.5});   // 2.3 m away, straight ahead
+  auto talk = task("talk");
+  talk.text = "Hello there.";
+  ASSERT_EQ(h.run(talk).status, Status::SUCCESS);
+  EXPECT_EQ(h.robot.body().speech_log().back().addressee, "jane");
+  h.robot.body().move_person("jane", {6.2, 3.9});  // beside the robot, 80 degrees off: not faced
+  ASSERT_EQ(h.run(talk).status, Status::SUCCESS);
+  EXPECT_EQ(h.robot.body().speech_log().back().addressee, "bob") << "the one in front, though further";
+}
+
 TEST(Talk, SaysTextAndTopics) {
   Harness h;
   auto talk = task("talk");

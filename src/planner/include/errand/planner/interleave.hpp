@@ -31,6 +31,9 @@ struct InterleaveOptions {
   // Orders are searched exhaustively up to this many movable blocks in all (three GPSR commands
   // have at most 6); beyond it the commands run in the order given.
   std::size_t max_blocks = 12;
+  // Take the shortest interleaved order when it travels less than the commands one after
+  // another, even when a reordering without interleaving would travel a little less.
+  bool prefer_interleaving = true;
 };
 
 struct ScheduledFrame {
