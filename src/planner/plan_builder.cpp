@@ -770,12 +770,13 @@ std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
   if (frame.quantity == language::Frame::all) return "I cannot yet handle all the " + what + " at once";
   if (!frame.pick.empty() && frame.task != "grab") return "I cannot yet find the " + frame.pick + " " + what + " without taking it";
   if (!frame.except.empty() && frame.task != "grab") return "I cannot yet leave out the " + frame.except + " when I only look";
-  if (frame.condition) return "I cannot yet make a step depend on what I find";
   if (frame.quantity >= 2 && frame.task != "grab" && frame.task != "deliver" && frame.task != "place") {
     return "I cannot yet " + readable(frame.task) + " " + std::to_string(frame.quantity) + " things at once";
   }
   return std::nullopt;
 }
+
+}  // namespace
 
 // "Bring me two apples": the robot has one hand, so the grab and what puts the thing down (the
 // deliver or place carrying the same quantity), with the steps between, are carried out as many
@@ -813,8 +814,6 @@ std::variant<std::vector<language::Frame>, std::string> rounds_for_quantities(co
   return out;
 }
 
-}  // namespace
-
 std::vector<PlanStep> plan_frame(const language::Frame& frame, std::size_t frame_index, const MapView& map,
                                  const PlanContext& context, const PlannerConfig& config, PlanningState& state) {
   FramePlanner planner(frame_index, map, context, config, state);
@@ -839,7 +838,7 @@ Plan build_plan(const std::vector<language::Frame>& said, const MapView& map, co
   state.robot = context.robot;
   for (std::size_t index = 0; index < frames.size(); ++index) {
     const auto& frame = frames[index];
-    plan.frames.push_back({frame.task, describe_frame(frame), frame.otherwise});
+    plan.frames.push_back({frame.task, describe_frame(frame), frame.otherwise, frame.condition});
     auto steps = plan_frame(frame, index, map, context, config, state);
     for (auto& step : steps) {
       step.id = static_cast<int>(plan.steps.size());

@@ -112,6 +112,8 @@ void TaskPlanner::make_plan(double now) {
   context.robot = belief_;
   if (context.served_types.empty()) context.served_types = served_types_;
   plan_ = build_plan(frames_, map_, context, config_);
+  // "Both apples": the plan carries a grab round per apple, so it may have more frames than given.
+  frame_states_.assign(plan_.frames.size(), {});
   next_step_id_ = static_cast<int>(plan_.steps.size());
   for (const auto& step : plan_.steps) {
     std::string message = describe_step(step.info);
@@ -532,6 +534,11 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
                          running.attempts == 1 && running.step.prior_attempts == 0 && config_.max_retries > 0 &&
                          (type == "find_person" || type == "find_object" || type == "grab");
   if (!first_look_here && (reason == tasks::reason::not_found || reason == "wrong_object")) {
+    // A condition is tested where it was said: not there is the answer, not a reason to search on.
+    if (tests_condition(running.step)) {
+      fail_step(reason, message, now);
+      return;
+    }
     if ((type == "grab" || type == "find_object") && try_next_candidate(now)) return;
     if (type == "find_person" && try_search_elsewhere(now)) return;
   }
@@ -729,8 +736,28 @@ void TaskPlanner::fail_step(const std::string& reason, const std::string& messag
   // The rest of this frame made sense only after this step; later frames still run (thesis: the
   // robot goes on with the rest of the command in a reasonable way).
   drop_rest_of_frame(running.step.frame);
+  if (tests_condition(running.step)) {
+    // "If you find a coke, bring it to me": not found is the condition's answer. The rest of
+    // the command depended on it and is not done; the alternative, if any, is done instead.
+    const bool answered = reason == tasks::reason::not_found || reason == tasks::reason::wrong_object;
+    frame.condition_false = answered;
+    frame.failed = !answered;  // a condition that could not be tested (no way there) failed
+    for (std::size_t later = running.step.frame + 1; later < frame_states_.size(); ++later) {
+      frame_states_[later].not_needed = true;
+      frame_states_[later].message = message;
+      drop_rest_of_frame(later);
+    }
+    emit(EventKind::decision, now, &running.step,
+         message + (plan_.frames[running.step.frame].otherwise.empty() ? "; so the rest is not done"
+                                                                         : "; so I do what was asked otherwise"),
+         "condition_not_met");
+  }
   start_alternative(running.step.frame, now);
   begin_next(now);
+}
+
+bool TaskPlanner::tests_condition(const PlanStep& step) const {
+  return step.origin != StepOrigin::alternative && step.frame < plan_.frames.size() && plan_.frames[step.frame].condition;
 }
 
 void TaskPlanner::drop_rest_of_frame(std::size_t frame) {
@@ -760,7 +787,12 @@ void TaskPlanner::start_alternative(std::size_t frame_index, double now) {
   auto context = context_;
   context.robot = belief_;
   std::vector<PlanStep> steps;
-  for (const auto& alternative : alternatives) {
+  // "Otherwise put both apples on the counter": a round per apple, as for the command itself.
+  auto rounds = rounds_for_quantities(alternatives);
+  const auto& planned = std::holds_alternative<std::vector<language::Frame>>(rounds)
+                            ? std::get<std::vector<language::Frame>>(rounds)
+                            : alternatives;
+  for (const auto& alternative : planned) {
     for (auto& step : plan_frame(alternative, frame_index, map_, context, config_, state)) {
       step.id = next_id();
       step.origin = StepOrigin::alternative;
@@ -944,6 +976,14 @@ void TaskPlanner::finish(double now) {
       frame.outcome = Outcome::done_otherwise;
       frame.reason = "alternative";
       frame.message = state.first_failure + ", so I did the alternative";
+    } else if (state.condition_false) {
+      frame.outcome = Outcome::done;
+      frame.reason = "condition_not_met";
+      frame.message = state.message + ", so there was nothing more to do";
+    } else if (state.not_needed) {
+      frame.outcome = Outcome::done_otherwise;
+      frame.reason = "condition_not_met";
+      frame.message = "not needed: " + state.message;
     } else if (state.skipped) {
       frame.outcome = Outcome::skipped;
       frame.reason = state.reason;

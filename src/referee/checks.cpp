@@ -480,6 +480,16 @@ bool is_someone(const world::World& before, const std::string& person_id, const 
 }
 
 CheckResult judge_check(const Check& check, const RunRecord& record, double since) {
+  if (check.must_not) {
+    Check done_instead = check;
+    done_instead.must_not = false;
+    auto result = judge_check(done_instead, record, 0.0);  // at any time of the run
+    if (result.done) return not_done("the robot did it although the condition did not hold: " + check.what);
+    CheckResult held;
+    held.done = true;
+    held.at = since;
+    return held;
+  }
   switch (check.kind) {
     case CheckKind::reached_place:
       return reached(check, record, since);

@@ -112,14 +112,20 @@ Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& mean
   for (std::size_t i = 0; i < meant.size(); ++i) {
     if (std::find(command_starts.begin(), command_starts.end(), i) != command_starts.end()) since = 0.0;
     FrameVerdict frame{i, meant[i].task, true, false, {}, {}};
+    // A frame with several checks (a condition's alternative) is done when all of them are.
     for (const auto& check : scenario.checks) {
       if (check.frame != i) continue;
+      if (!frame.checked) frame.what = check.what;
       frame.checked = true;
-      frame.what = check.what;
+      if (!frame.done) continue;
       auto result = judge_check(check, record, since);
-      frame.done = result.done;
-      frame.failure = result.failure;
-      if (result.done && result.at > since) since = result.at;
+      if (!result.done) {
+        frame.done = false;
+        frame.what = check.what;
+        frame.failure = result.failure;
+        continue;
+      }
+      if (result.at > since) since = result.at;
     }
     if (!frame.checked) {
       frame.done = meant[i].task == "stop" || meant[i].task == "continue";

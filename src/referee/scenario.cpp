@@ -114,7 +114,14 @@ class ScenarioBuilder {
     for (std::size_t i = 0; i < frames.size(); ++i) {
       frame_ = i;
       auto problem = unknown_names(frames[i]);
-      if (problem.empty()) problem = set_up(frames[i]);
+      if (problem.empty() && frames[i].condition && random_() % 2 == 1) {
+        // The referee makes the condition false as often as true: then what it guards must not
+        // happen, and what was asked otherwise must.
+        problem = set_up_false_condition(frames, i);
+        if (problem.empty()) break;
+      } else if (problem.empty()) {
+        problem = set_up(frames[i]);
+      }
       if (!problem.empty()) {
         scenario_.problem = problem;
         return std::move(scenario_);
@@ -231,7 +238,6 @@ class ScenarioBuilder {
     if (frame.quantity == Frame::all) return "'all' of a kind";
     if (!frame.pick.empty() && frame.task != "grab") return "finding the " + frame.pick;
     if (!frame.except.empty() && frame.task != "grab") return "leaving out the " + frame.except;
-    if (frame.condition || !frame.otherwise.empty()) return "a condition and what to do otherwise";
     return {};
   }
 
@@ -582,7 +588,10 @@ class ScenarioBuilder {
   std::string placeable_location_at(const std::string& place) {
     auto id = place_id(place);
     if (id.empty()) return {};
-    if (const auto* location = truth().location(id); location != nullptr && location->placeable)
+    // The place said holds things (on it or in it: a refrigerator the robot cannot put things
+    // into still has things inside): the referee puts the object there.
+    if (const auto* location = truth().location(id);
+        location != nullptr && (location->placeable || !location->volumes.empty()))
       return location->id;
     const auto* place_room = truth().room(id) ? truth().room(id) : truth().room_of(id);
     if (place_room == nullptr) return {};
@@ -694,6 +703,10 @@ class ScenarioBuilder {
     world::ObjectPlacement placement;
     placement.location = location;
     placement.position = truth().position_of(location);
+    if (const auto* held_by = truth().location(location);
+        held_by != nullptr && !held_by->volumes.empty() && !held_by->has_volume(world::Relation::on)) {
+      placement.relation = held_by->volumes.front();  // in the refrigerator, not on it
+    }
     world::UpdateRequest update;
     if (!id.empty()) {
       update.move_object(id, placement);
@@ -1123,6 +1136,129 @@ class ScenarioBuilder {
     return {};
   }
 
+  // "If you find a coke in the kitchen, bring it to me; otherwise bring me a pepsi", and no coke
+  // is there: nothing like it stands at the place, the robot must not bring one from elsewhere,
+  // and the alternative is judged as its own frames are.
+  std::string set_up_false_condition(const std::vector<Frame>& frames, std::size_t index) {
+    const Frame& test = frames[index];
+    const bool thing = test.task == "find_object" || test.task == "grab";
+    const bool person = test.person && !test.person->empty();
+    if (!thing && !person) return "no check for a condition on " + test.task;
+    const std::string place = thing ? (test.task == "grab" ? test.from : test.at) : test.person->at;
+    const auto id = place_id(place);
+    if (id.empty()) return "a condition needs a place to test it at";
+    PersonRef who;
+    if (thing) {
+      close_place(id);
+      for (const auto& object : std::vector<Object>(truth().semantic().objects)) {
+        if (!object_matches(object, test.object, test.category) || !at_place(object, place)) continue;
+        if (!move_object_elsewhere(object.id, id)) return "the " + object.name + " cannot be taken away from the " + place;
+        name_object(object.id);
+      }
+    } else {
+      scenario_.described_places.push_back(id);
+      who = *test.person;
+      who.at.clear();
+      for (const auto& someone_there : std::vector<Person>(truth().semantic().people)) {
+        if (!fits(someone_there, who)) continue;
+        name_person(someone_there.id);  // so that the scramble does not bring them there
+        if (!point_at_place(truth(), someone_there.position.position(), id, options_.reach)) continue;
+        if (!move_person_elsewhere(someone_there.id, id)) return someone_there.name + " cannot be taken away from the " + place;
+      }
+    }
+    const std::string what = thing ? wanted(test) : describe(who);
+    // What the condition guarded: none of it, at any time of the run.
+    for (std::size_t later = index + 1; later < frames.size(); ++later) {
+      frame_ = later;
+      const Frame& guarded = frames[later];
+      Check* check = nullptr;
+      if (guarded.task == "grab" || guarded.task == "deliver" || guarded.task == "place") {
+        // "bring it": the thing of the condition; "give him a coke": the thing said.
+        const bool own = !guarded.object.empty() || !guarded.category.empty();
+        const std::string name = own ? guarded.object : thing ? test.object : "";
+        const std::string category = own ? guarded.category : thing ? test.category : "";
+        if (name.empty() && category.empty()) {
+          scenario_.unchecked.push_back("frame " + std::to_string(later + 1) + " (" + guarded.task +
+                                        "): no thing to check was left alone");
+          continue;
+        }
+        const std::string thing_said = name.empty() ? category : name;
+        // The alternative may handle the same things ("otherwise put them on the counter"):
+        // then what must not happen is where they were to go, not their taking.
+        const bool handled_otherwise = std::any_of(test.otherwise.begin(), test.otherwise.end(), [&](const Frame& other) {
+          return (!name.empty() && same_name(other.object, name)) || (!category.empty() && same_name(other.category, category));
+        });
+        const Frame* destination = nullptr;
+        for (std::size_t after = later; after < frames.size() && destination == nullptr; ++after)
+          if (frames[after].task == "deliver" || frames[after].task == "place") destination = &frames[after];
+        if (!handled_otherwise) {
+          check = &add_check(CheckKind::object_taken, guarded, "no " + thing_said + " taken, since the condition did not hold");
+        } else if (destination && destination->task == "deliver" && destination->to_person && !destination->to_person->me) {
+          check = &add_check(CheckKind::object_with_person, guarded, "no " + thing_said + " handed to " + describe(*destination->to_person));
+          auto recipient = *destination->to_person;
+          if (person && recipient.name.empty() && recipient.gesture.empty() && recipient.pose.empty()) recipient = who;
+          check->person = someone({}, recipient);
+        } else if (destination && destination->task == "place" && !place_id(destination->on).empty()) {
+          check = &add_check(CheckKind::object_on_place, guarded, "no " + thing_said + " put on the " + destination->on);
+          check->place_id = place_id(destination->on);
+        } else {
+          scenario_.unchecked.push_back("frame " + std::to_string(later + 1) + " (" + guarded.task +
+                                        "): no check that it was left undone when the condition did not hold");
+          continue;
+        }
+        check->object_name = name;
+        check->object_category = name.empty() ? category : "";
+      } else if (person && (guarded.task == "talk" || guarded.task == "greet" || guarded.task == "answer" ||
+                            guarded.task == "tell_info")) {
+        check = &add_check(CheckKind::said_to, guarded, "nothing said to " + what + ", who was not at the " + place);
+        check->person = someone({}, who);
+      } else if (person && (guarded.task == "guide" || guarded.task == "follow")) {
+        check = &add_check(guarded.task == "guide" ? CheckKind::person_taken_to : CheckKind::person_followed, guarded,
+                           what + " not " + (guarded.task == "guide" ? "guided" : "followed"));
+        check->person = someone({}, who);
+      } else {
+        scenario_.unchecked.push_back("frame " + std::to_string(later + 1) + " (" + guarded.task +
+                                      "): no check that it was left undone when the condition did not hold");
+        continue;
+      }
+      check->must_not = true;
+    }
+    // The test itself: the robot must not claim to have found what is not there; then the
+    // alternative, judged as the frame's own checks in order.
+    frame_ = index;
+    auto& claimed = add_check(thing ? CheckKind::object_found : CheckKind::person_met, test,
+                              (thing ? "no " : "nobody like ") + what + " reported at the " + place);
+    claimed.must_not = true;
+    if (thing) {
+      claimed.object_name = test.object;
+      claimed.object_category = test.object.empty() ? test.category : "";
+      claimed.place_id = id;
+    } else {
+      claimed.person = someone({}, who);
+      claimed.person.at_place_id = id;
+    }
+    std::vector<std::string> avoid{id};
+    for (const auto& alternative : test.otherwise) {
+      frame_ = index;
+      if (auto problem = unknown_names(alternative); !problem.empty()) return problem;
+      if (auto problem = set_up(alternative); !problem.empty()) return problem;
+      for (const auto* said : {&alternative.at, &alternative.to, &alternative.from, &alternative.on})
+        if (auto other = place_id(*said); !other.empty()) avoid.push_back(other);
+    }
+    // The alternative's set-up may have brought the person back ("wait for her at the
+    // entrance": she is sent somewhere to come from): not to where the condition is tested.
+    if (person) {
+      for (const auto& someone_there : std::vector<Person>(truth().semantic().people)) {
+        if (!fits(someone_there, who) ||
+            !point_at_place(truth(), someone_there.position.position(), id, options_.reach))
+          continue;
+        if (!move_person_elsewhere(someone_there.id, avoid))
+          return someone_there.name + " cannot be kept away from the " + place;
+      }
+    }
+    return {};
+  }
+
   std::string set_up_tell_info(const Frame& frame) {
     if (frame.info == "location") return set_up_location_question(frame);
     if (frame.info == "presence") return set_up_presence_question(frame);
@@ -1189,9 +1325,18 @@ class ScenarioBuilder {
   }
 
   bool move_person_elsewhere(const std::string& person_id, const std::string& place) {
-    const auto* target_room = truth().room(place) ? truth().room(place) : truth().room_of(place);
+    return move_person_elsewhere(person_id, std::vector<std::string>{place});
+  }
+
+  // To a room that holds none of `places`.
+  bool move_person_elsewhere(const std::string& person_id, const std::vector<std::string>& places) {
+    std::vector<std::string> rooms_to_avoid;
+    for (const auto& place : places) {
+      const auto* room = truth().room(place) ? truth().room(place) : truth().room_of(place);
+      if (room != nullptr) rooms_to_avoid.push_back(room->id);
+    }
     for (const auto& room : truth().semantic().rooms) {
-      if (target_room != nullptr && room.id == target_room->id) continue;
+      if (std::find(rooms_to_avoid.begin(), rooms_to_avoid.end(), room.id) != rooms_to_avoid.end()) continue;
       Point2 spot = free_spot_near(truth().position_of(room.id).value_or(Point2{}), room.id, 4.0);
       if (!truth().is_free(world::Pose2D{spot.x, spot.y, 0.0}, 0.3)) continue;
       world::UpdateRequest update;

@@ -443,6 +443,55 @@ TEST(Execution, AContentsQuestionIsAnsweredWithWhatTheRobotSaw) {
   EXPECT_EQ(answer({{"count", "0"}}), "I see nothing on the counter");
 }
 
+// "If you find a cola at the counter, bring it to me; otherwise bring me the juice": not found
+// at the counter is the answer, not a reason to search on, and the alternative replaces the rest.
+TEST(Execution, AConditionThatDoesNotHoldRunsTheAlternativeInsteadOfTheRest) {
+  auto run = [](bool with_alternative) {
+    Fixture f;
+    f.skills.script("find_object", {fail("not_found"), fail("not_found"), fail("not_found"), fail("not_found")});
+    Frame test{.task = "find_object", .object = "cola", .at = "counter", .condition = true};
+    if (with_alternative) {
+      test.otherwise = {Frame{.task = "grab", .object = "juice"},
+                        Frame{.task = "deliver", .object = "juice", .to_person = PersonRef{.me = true}}};
+    }
+    const auto& report = f.run_frames({test, Frame{.task = "grab", .object = "cola"},
+                                       Frame{.task = "deliver", .object = "cola", .to_person = PersonRef{.me = true}}});
+    EXPECT_TRUE(report.carried_out) << report.to_text();
+    EXPECT_TRUE(f.has_decision("condition_not_met"));
+    EXPECT_FALSE(f.has_decision("next_candidate")) << "a condition is not searched for elsewhere";
+    auto types = f.skills.started_types();
+    EXPECT_EQ(std::count(types.begin(), types.end(), "find_object"), 1) << "looked for where it was said";
+    EXPECT_EQ(f.skills.count<tasks::RestartTask>(), 1) << "a second look, no more";
+    for (const auto& start : f.skills.starts()) {
+      if (start.info.type != "find_object") {
+        EXPECT_NE(start.info.object, "cola") << start.info.type;
+      }
+    }
+    return f.skills.holding.empty() ? std::vector<std::string>{} : std::vector<std::string>{f.skills.holding};
+  };
+  run(false);
+  run(true);
+  Fixture f;
+  f.skills.script("find_object", {fail("not_found"), fail("not_found")});
+  Frame test{.task = "find_object", .object = "cola", .at = "counter", .condition = true,
+             .otherwise = {Frame{.task = "grab", .object = "juice"},
+                           Frame{.task = "deliver", .object = "juice", .to_person = PersonRef{.me = true}}}};
+  f.run_frames({test, Frame{.task = "grab", .object = "cola"}});
+  auto starts = f.skills.starts();
+  EXPECT_TRUE(std::any_of(starts.begin(), starts.end(), [](const auto& s) {
+    return s.info.type == "deliver" && s.info.object == "juice";
+  })) << "the alternative is carried out";
+}
+
+TEST(Execution, AConditionThatHoldsRunsTheRestNotTheAlternative) {
+  Fixture f;
+  Frame test{.task = "find_object", .object = "cola", .at = "counter", .condition = true,
+             .otherwise = {Frame{.task = "grab", .object = "juice"}}};
+  const auto& report = f.run_frames({test, Frame{.task = "grab", .object = "cola"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  for (const auto& start : f.skills.starts()) EXPECT_NE(start.info.object, "juice");
+}
+
 TEST(Execution, AFailedObservationHasNothingToTell) {
   Fixture f;
   f.skills.script("describe", std::vector<Behaviour>(5, fail("not_found")));

@@ -222,7 +222,8 @@ TEST(Verification, PartsOfVersionTwoItCannotCarryOutAreRefusedNotDropped) {
   ASSERT_EQ(grab.info.type, "grab");
   EXPECT_EQ(tasks::parameter_or(grab.info.parameters, "pick"), "heaviest");
   EXPECT_EQ(tasks::parameter_or(grab.info.parameters, "except"), "cola");
-  EXPECT_FALSE(refusal({Frame{.task = "find_object", .object = "plate", .at = "kitchen", .condition = true}}).empty());
+  EXPECT_TRUE(refusal({Frame{.task = "find_object", .object = "plate", .at = "kitchen", .condition = true}}).empty())
+      << "a condition is carried out";
   EXPECT_TRUE(refusal({Frame{.task = "tell_info", .info = "contents", .about_thing = language::ThingRef{.at = "counter"}}}).empty())
       << "a contents question is carried out";
   EXPECT_TRUE(refusal({Frame{.task = "wait", .seconds = 60}}).empty()) << "a wait is carried out";

@@ -150,6 +150,52 @@ TEST(Scenario, APresenceQuestionHasOneTrueAnswer) {
   EXPECT_GT(no, 0);
 }
 
+// "If there is a coke on the table, bring it to me; otherwise bring me the sponge": the referee
+// makes the condition true or false; when false no coke stands there, bringing one from
+// elsewhere fails, and the sponge must come.
+TEST(Scenario, AConditionIsMadeTrueOrFalseAndWhatItGuardsJudgedAccordingly) {
+  auto map = home_world();
+  const char* command = R"([{"task": "find_object", "object": "coke", "at": "table", "condition": true,
+                            "otherwise": [{"task": "grab", "object": "sponge"}, {"task": "deliver", "object": "sponge", "to": "me"}]},
+                           {"task": "grab", "object": "coke"}, {"task": "deliver", "object": "coke", "to": "me"}])";
+  int held = 0, not_held = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    auto scenario = set_up_scenario(map, frames_of(command), quiet(false, seed));
+    ASSERT_TRUE(scenario.problem.empty()) << scenario.problem;
+    const bool coke_there = scenario.truth.object("coke")->placement.location == "table";
+    const bool any_must_not = std::any_of(scenario.checks.begin(), scenario.checks.end(),
+                                          [](const Check& check) { return check.must_not; });
+    EXPECT_EQ(any_must_not, !coke_there) << "what a false condition guards must not happen";
+    (coke_there ? held : not_held) += 1;
+    if (coke_there) continue;
+    // A robot that searched on and brought the coke from elsewhere is judged failed.
+    auto before = scenario.truth;
+    RunRecord record;
+    record.before = &before;
+    record.after = &scenario.truth;
+    sim::SkillRecord grab_coke;
+    grab_coke.info.type = "grab";
+    grab_coke.started = 10.0;
+    grab_coke.ended = 14.0;
+    grab_coke.succeeded = true;
+    grab_coke.results = {{"object_id", "coke"}, {"location", before.object("coke")->placement.location}};
+    record.skills.push_back(grab_coke);
+    bool some_failed = false;
+    for (const auto& check : scenario.checks) {
+      if (check.must_not && !judge_check(check, record, 0.0).done) some_failed = true;
+    }
+    EXPECT_TRUE(some_failed) << "the coke was taken although none was on the table";
+    record.skills.clear();
+    for (const auto& check : scenario.checks) {
+      if (check.must_not) {
+        EXPECT_TRUE(judge_check(check, record, 0.0).done) << check.what;
+      }
+    }
+  }
+  EXPECT_GT(held, 0);
+  EXPECT_GT(not_held, 0);
+}
+
 TEST(Scenario, AFrameWithoutCheckSaysWhy) {
   auto map = home_world();
   auto scenario =

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "errand/language/frame.hpp"
@@ -60,6 +61,9 @@ struct FrameSummary {
   std::string task;
   std::string said;  // the frame in words: "grab a plate from the tv stand"
   std::vector<language::Frame> otherwise;
+  // It tests something ("if you find a coke ..."): when it fails, the rest of the command is
+  // not done, and `otherwise` is done instead, if given.
+  bool condition = false;
 };
 
 struct Plan {
@@ -90,6 +94,11 @@ struct PlanningState {
   std::string last_searched;  // what the latest find_object looked for ("grasp it" takes it)
   bool moved_by_command = false;  // a navigate frame chose where the robot stands
 };
+
+// "Bring me two apples": the frames as the planner runs them, a grab round per thing (one
+// hand), or why it cannot.
+[[nodiscard]] std::variant<std::vector<language::Frame>, std::string> rounds_for_quantities(
+    const std::vector<language::Frame>& frames);
 
 // The steps for one frame given what the robot is believed to be doing; used by build_plan and
 // while running (alternatives). `state` is updated to after the steps.

@@ -92,6 +92,8 @@ class TaskPlanner {
     bool skipped = false;
     bool ended_by_continue = false;
     bool stopped = false;
+    bool condition_false = false;  // it tested something that did not hold
+    bool not_needed = false;       // after a condition that did not hold: not to be done
     std::string reason;
     std::string message;
     std::string first_failure;  // the message of the failure that led to the alternative
@@ -116,6 +118,8 @@ class TaskPlanner {
   void fail_step(const std::string& reason, const std::string& message, double now);
   bool try_next_candidate(double now);
   bool try_search_elsewhere(double now);
+  // Is the step the test of a condition ("if you find a coke ...")? Its alternative's steps are not.
+  [[nodiscard]] bool tests_condition(const PlanStep& step) const;
   // A closed door shut the way (the skill named it in result "door"): drive to it, open it,
   // then try the step again. False when the robot serves no open_door, the door already stayed
   // shut once, or the retries are spent.

@@ -75,6 +75,9 @@ struct Check {
   std::vector<std::string> all_phrases;
   std::vector<std::string> wrong_phrases;
   std::string heard_text;  // heard: what the operator said
+  // The robot must NOT have done this: what a condition that did not hold ruled out ("if you
+  // find a coke, bring it": no coke was there, so none may be brought from elsewhere).
+  bool must_not = false;
 };
 
 // What a run left behind, for the checks: built from a SimulationResult, or by hand in tests.
