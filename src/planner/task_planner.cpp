@@ -666,6 +666,17 @@ bool TaskPlanner::try_search_elsewhere(double now) {
   return true;
 }
 
+PlanStep TaskPlanner::recovery_step(const std::string& type, const std::string& location, std::string note) {
+  PlanStep step;
+  step.id = next_id();
+  step.info.type = type;
+  step.info.location = location;
+  step.origin = StepOrigin::recovery;
+  step.frame = current_->step.frame;
+  step.note = std::move(note);
+  return step;
+}
+
 bool TaskPlanner::open_door_in_the_way(const std::string& door, const std::string& message, double now) {
   auto& running = *current_;
   if (door.empty() || tasks::find_declaration(served_tasks_, "open_door") == nullptr ||
@@ -676,20 +687,8 @@ bool TaskPlanner::open_door_in_the_way(const std::string& door, const std::strin
   doors_tried_.push_back(door);
   auto place = map_.place(door);
   const std::string door_name = place ? place->name : door;
-  PlanStep drive;
-  drive.id = next_id();
-  drive.info.type = "navigate";
-  drive.info.location = door_name;
-  drive.origin = StepOrigin::recovery;
-  drive.frame = running.step.frame;
-  drive.note = "to the closed door in the way";
-  PlanStep open;
-  open.id = next_id();
-  open.info.type = "open_door";
-  open.info.location = door_name;
-  open.origin = StepOrigin::recovery;
-  open.frame = running.step.frame;
-  open.note = "it shuts the way";
+  PlanStep drive = recovery_step("navigate", door_name, "to the closed door in the way");
+  PlanStep open = recovery_step("open_door", door_name, "it shuts the way");
   PlanStep again = running.step;
   again.id = next_id();
   again.origin = StepOrigin::recovery;
@@ -697,13 +696,8 @@ bool TaskPlanner::open_door_in_the_way(const std::string& door, const std::strin
   // A person being guided stayed where the robot left them for the door: it fetches them first.
   std::optional<PlanStep> back;
   if (running.step.info.type == "guide" && !running.step.info.person.empty()) {
-    back.emplace();
-    back->id = next_id();
-    back->info.type = "navigate";
+    back = recovery_step("navigate", "", "back to " + describe_person(running.step.info.person) + " to guide them through");
     back->info.person = running.step.info.person;
-    back->origin = StepOrigin::recovery;
-    back->frame = running.step.frame;
-    back->note = "back to " + describe_person(running.step.info.person) + " to guide them through";
   }
   emit(EventKind::decision, now, &running.step, message + "; opening the " + door_name + " and trying again", "open_door");
   close_record(running.record, Outcome::failed, std::string(tasks::reason::unreachable), message, now);
