@@ -767,7 +767,8 @@ class FramePlanner {
 // misunderstanding.
 std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
   const auto what = frame.object.empty() ? frame.category : frame.object;
-  if (frame.quantity == language::Frame::all) return "I cannot yet handle all the " + what + " at once";
+  if (frame.quantity == language::Frame::all && frame.task != "grab" && frame.task != "deliver" && frame.task != "place")
+    return "I cannot yet " + readable(frame.task) + " all the " + what + " at once";
   if (!frame.pick.empty() && frame.task != "grab") return "I cannot yet find the " + frame.pick + " " + what + " without taking it";
   if (!frame.except.empty() && frame.task != "grab") return "I cannot yet leave out the " + frame.except + " when I only look";
   if (frame.quantity >= 2 && frame.task != "grab" && frame.task != "deliver" && frame.task != "place") {
@@ -823,6 +824,53 @@ std::vector<PlanStep> plan_frame(const language::Frame& frame, std::size_t frame
   return steps;
 }
 
+namespace {
+
+// "Bring me all the drinks from the cabinet": go there and count them (the count names each),
+// and plan the round (the grab up to what puts the thing down) once per drink when the count
+// has answered. Returns the steps and the index of the round's last frame, or why it cannot.
+std::variant<std::pair<std::vector<PlanStep>, std::size_t>, std::string> all_of_a_kind(
+    const std::vector<language::Frame>& frames, std::size_t index, const MapView& map, const PlanContext& context,
+    const PlannerConfig& config, PlanningState& state) {
+  const auto& grab = frames[index];
+  const auto what = grab.object.empty() ? grab.category : grab.object;
+  std::size_t last = index;
+  for (std::size_t k = index + 1; k < frames.size(); ++k) {
+    if (frames[k].task == "grab") break;
+    if (frames[k].task == "deliver" || frames[k].task == "place") {
+      last = k;
+      break;
+    }
+  }
+  if (last == index) return "I have one hand: tell me where to take all the " + what + " first";
+  if (grab.from.empty()) return "I need to know where the " + what + " are to take all of them";
+  language::Frame there;
+  there.task = "navigate";
+  there.to = grab.from;
+  std::vector<PlanStep> steps = plan_frame(there, index, map, context, config, state);
+  for (auto& step : steps) step.origin = StepOrigin::inserted;
+  PlanStep count;
+  count.info.type = "count";
+  count.info.object = grab.object;
+  count.info.category = grab.category;
+  count.info.location = grab.from;
+  tasks::set_parameter(count.info.parameters, "what", "objects");
+  count.origin = StepOrigin::inserted;
+  count.frame = index;
+  count.note = "to see how many " + what + " there are";
+  for (std::size_t k = index; k <= last; ++k) {
+    auto one = frames[k];
+    one.quantity = language::Frame::one;
+    count.for_each_found.push_back(std::move(one));
+    count.for_each_frame.push_back(k);
+  }
+  count.for_each_except = grab.except;
+  steps.push_back(std::move(count));
+  return std::make_pair(std::move(steps), last);
+}
+
+}  // namespace
+
 Plan build_plan(const std::vector<language::Frame>& said, const MapView& map, const PlanContext& context,
                 const PlannerConfig& config) {
   Plan plan;
@@ -839,6 +887,24 @@ Plan build_plan(const std::vector<language::Frame>& said, const MapView& map, co
   for (std::size_t index = 0; index < frames.size(); ++index) {
     const auto& frame = frames[index];
     plan.frames.push_back({frame.task, describe_frame(frame), frame.otherwise, frame.condition});
+    if (frame.task == "grab" && frame.quantity == language::Frame::all) {
+      auto round = all_of_a_kind(frames, index, map, context, config, state);
+      if (const auto* why = std::get_if<std::string>(&round)) {
+        plan.refusals.push_back(*why);
+        continue;
+      }
+      auto& [steps, last] = std::get<std::pair<std::vector<PlanStep>, std::size_t>>(round);
+      for (auto& step : steps) {
+        step.id = static_cast<int>(plan.steps.size());
+        plan.steps.push_back(std::move(step));
+      }
+      // The frames of the round are planned when the count has said how many there are.
+      for (std::size_t k = index + 1; k <= last; ++k) {
+        plan.frames.push_back({frames[k].task, describe_frame(frames[k]), frames[k].otherwise, frames[k].condition});
+      }
+      index = last;
+      continue;
+    }
     auto steps = plan_frame(frame, index, map, context, config, state);
     for (auto& step : steps) {
       step.id = static_cast<int>(plan.steps.size());

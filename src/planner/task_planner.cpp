@@ -511,6 +511,7 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
     auto name = first_of(status.results, {"name", "person_name"});
     if (!name.empty() && found_person_->name.empty()) found_person_->name = name;
   }
+  if (!running.step.for_each_found.empty()) plan_for_each_found(running.step, status, now);
   if (type == "count" || type == "describe" || type == "tell_info") {
     observation_type_ = type;
     observation_info_ = info;
@@ -748,6 +749,45 @@ void TaskPlanner::fail_step(const std::string& reason, const std::string& messag
   }
   start_alternative(running.step.frame, now);
   begin_next(now);
+}
+
+// "All the drinks": the count named what it saw; the round is planned once per thing, as that
+// thing, and runs next. Nothing seen is an answer too: there is nothing to bring.
+void TaskPlanner::plan_for_each_found(const PlanStep& count, const TaskStatus& status, double now) {
+  std::vector<std::string> names;
+  for (const auto& result : status.results) {
+    if (result.key != "name" || result.value.empty()) continue;
+    if (!count.for_each_except.empty() && same_name(result.value, count.for_each_except)) continue;
+    names.push_back(result.value);
+  }
+  const auto what = count.info.object.empty() ? count.info.category : count.info.object;
+  if (names.empty()) {
+    emit(EventKind::decision, now, &count, "there is no " + what + " on the " + count.info.location + ": nothing to take",
+         "none_found");
+    return;
+  }
+  PlanningState state;
+  state.robot = belief_;
+  state.person_at_hand = found_person_;
+  auto context = context_;
+  context.robot = belief_;
+  std::vector<PlanStep> steps;
+  for (const auto& name : names) {
+    for (std::size_t k = 0; k < count.for_each_found.size(); ++k) {
+      auto frame = count.for_each_found[k];
+      frame.object = name;  // this one, by name: the grab looks for it, the deliver hands it over
+      frame.category.clear();
+      frame.except.clear();
+      for (auto& step : plan_frame(frame, count.for_each_frame[k], map_, context, config_, state)) {
+        step.id = next_id();
+        steps.push_back(std::move(step));
+      }
+    }
+  }
+  emit(EventKind::decision, now, &count,
+       std::to_string(names.size()) + " " + what + " on the " + count.info.location + ": taking them one by one",
+       "for_each_found");
+  agenda_.insert(agenda_.begin(), steps.begin(), steps.end());
 }
 
 bool TaskPlanner::tests_condition(const PlanStep& step) const {

@@ -235,7 +235,8 @@ class ScenarioBuilder {
   // Parts of version 2 of the frames the referee has no check for yet: the frame is reported as
   // not checked (the line cannot pass), never judged as if the part were not there.
   static std::string unchecked_part(const Frame& frame) {
-    if (frame.quantity == Frame::all) return "'all' of a kind";
+    if (frame.quantity == Frame::all && frame.task != "grab" && frame.task != "deliver" && frame.task != "place")
+      return "'all' of a kind";
     if (!frame.pick.empty() && frame.task != "grab") return "finding the " + frame.pick;
     if (!frame.except.empty() && frame.task != "grab") return "leaving out the " + frame.except;
     return {};
@@ -293,21 +294,32 @@ class ScenarioBuilder {
       it_ = id;
       it_frame_ = frame;
     }
-    if (frame.quantity >= 2) {
-      // Where none was said: beside the first one.
+    if (frame.quantity >= 2 || frame.quantity == Frame::all) {
+      // Where none was said: beside the first one. "All the drinks": at least two of them.
       std::string where = place.empty() ? current_place_ : place;
       if (where.empty())
         if (const auto* first = truth().object(it_)) where = truth().name_of(first->placement.location);
-      auto missing = ensure_more(frame, where, frame.quantity);
+      auto missing = ensure_more(frame, where, frame.quantity == Frame::all ? 2 : frame.quantity);
       if (!missing.empty()) return missing;
+      if (frame.quantity == Frame::all) close_place(place_id(where));  // nothing more is put there
     }
     if (auto problem = make_the_choice_matter(frame, place.empty() ? current_place_ : place);
         !problem.empty())
       return problem;
+    if (frame.quantity == Frame::all) {
+      // Every one that stands there (but the one left out) must be taken, and then put down.
+      int there = 0;
+      for (const auto& object : truth().semantic().objects) {
+        if (object_matches(object, frame.object, frame.category) && at_place(object, place) &&
+            !(!frame.except.empty() && same_name(object.name, frame.except)))
+          ++there;
+      }
+      it_frame_.quantity = there;
+    }
     auto& check = add_check(grab ? CheckKind::object_taken : CheckKind::object_found, frame,
                             wanted(frame) + (place.empty() ? std::string() : " from the " + place));
     set_object(check, frame);
-    check.count = std::max(1, frame.quantity);
+    check.count = std::max(1, frame.quantity == Frame::all ? it_frame_.quantity : frame.quantity);
     check.pick = frame.pick;
     check.except = frame.except;
     check.place_id = place_id(place);

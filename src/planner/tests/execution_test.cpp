@@ -492,6 +492,36 @@ TEST(Execution, AConditionThatHoldsRunsTheRestNotTheAlternative) {
   for (const auto& start : f.skills.starts()) EXPECT_NE(start.info.object, "juice");
 }
 
+// "Bring me all the drinks from the counter, but not the cola": the robot counts what is there
+// and then takes them one by one, as many rounds as it counted, leaving out the one excepted.
+TEST(Execution, AllOfAKindIsCountedThenTakenOneByOne) {
+  Fixture f;
+  f.skills.script("count", {succeed(1.0, {{"count", "3"}, {"name", "juice"}, {"name", "cola"}, {"name", "tea"}})});
+  const auto& report =
+      f.run_frames({Frame{.task = "grab", .category = "drink", .from = "counter", .quantity = Frame::all, .except = "cola"},
+                    Frame{.task = "deliver", .category = "drink", .to_person = PersonRef{.me = true}, .quantity = Frame::all}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  std::vector<std::string> handled;
+  for (const auto& start : f.skills.starts()) {
+    if (start.info.type == "grab" || start.info.type == "deliver") handled.push_back(start.info.type + " " + start.info.object);
+  }
+  EXPECT_EQ(handled, (std::vector<std::string>{"grab juice", "deliver juice", "grab tea", "deliver tea"}));
+  auto types = f.skills.started_types();
+  EXPECT_EQ(types.front(), "navigate");
+  EXPECT_EQ(std::count(types.begin(), types.end(), "count"), 1);
+}
+
+TEST(Execution, AllOfAKindWithNoneThereTakesNothing) {
+  Fixture f;
+  f.skills.script("count", {succeed(1.0, {{"count", "0"}})});
+  const auto& report =
+      f.run_frames({Frame{.task = "grab", .category = "drink", .from = "counter", .quantity = Frame::all},
+                    Frame{.task = "deliver", .category = "drink", .to_person = PersonRef{.me = true}, .quantity = Frame::all}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_TRUE(f.has_decision("none_found"));
+  for (const auto& type : f.skills.started_types()) EXPECT_NE(type, "grab");
+}
+
 TEST(Execution, AFailedObservationHasNothingToTell) {
   Fixture f;
   f.skills.script("describe", std::vector<Behaviour>(5, fail("not_found")));

@@ -196,6 +196,24 @@ TEST(Scenario, AConditionIsMadeTrueOrFalseAndWhatItGuardsJudgedAccordingly) {
   EXPECT_GT(not_held, 0);
 }
 
+// "Bring me all the drinks from the table": at least two stand there, and every one of them
+// must be taken and handed over; one is not all.
+TEST(Scenario, AllOfAKindMeansEveryOneThatStandsThere) {
+  auto map = home_world();
+  auto scenario = set_up_scenario(map, frames_of(R"([{"task": "grab", "category": "drink", "from": "table", "quantity": "all"},
+                                                     {"task": "deliver", "category": "drink", "to": "me", "quantity": "all"}])"),
+                                  quiet());
+  ASSERT_TRUE(scenario.problem.empty()) << scenario.problem;
+  int drinks_there = 0;
+  for (const auto& object : scenario.truth.semantic().objects) {
+    if (object.placement.location == "table" && scenario.truth.category_matches(object.category, "drink")) ++drinks_there;
+  }
+  EXPECT_GE(drinks_there, 2);
+  ASSERT_EQ(scenario.checks.size(), 2u);
+  EXPECT_EQ(scenario.checks[0].count, drinks_there) << "the grab: every one";
+  EXPECT_EQ(scenario.checks[1].count, drinks_there) << "the deliver: every one";
+}
+
 TEST(Scenario, AFrameWithoutCheckSaysWhy) {
   auto map = home_world();
   auto scenario =

@@ -54,6 +54,12 @@ struct PlanStep {
   // Attempts already spent on this step before it was re-queued (e.g. after driving closer), so
   // that recovery never loops.
   int prior_attempts = 0;
+  // "Bring me all the drinks from the cabinet": this step (a count) finds how many there are,
+  // and these frames are then planned once per thing it counted, as that thing, each for the
+  // frame of the same position in `for_each_frame` ("but not the seaweed": `for_each_except`).
+  std::vector<language::Frame> for_each_found;
+  std::vector<std::size_t> for_each_frame;
+  std::string for_each_except;
 };
 
 // What a frame was asked to do, kept for the report.
