@@ -305,6 +305,16 @@ class FramePlanner {
   void plan_find_object(const language::Frame& frame) {
     plan_object_search(frame, "find_object", frame.at);
     state_.last_searched = frame.object.empty() ? frame.category : frame.object;
+    pass_the_choice_on(frame, "find_object");
+  }
+
+  // "the heaviest drink", "a drink but not the coke": the skill itself chooses among what it sees.
+  void pass_the_choice_on(const language::Frame& frame, const std::string& type) {
+    for (auto& step : steps_) {
+      if (step.info.type != type || step.frame != frame_) continue;
+      if (!frame.pick.empty()) tasks::set_parameter(step.info.parameters, "pick", frame.pick);
+      if (!frame.except.empty()) tasks::set_parameter(step.info.parameters, "except", frame.except);
+    }
   }
 
   void plan_grab(const language::Frame& frame) {
@@ -325,12 +335,7 @@ class FramePlanner {
     } else {
       plan_object_search(frame, "grab", frame.from);
     }
-    // "the heaviest drink", "a drink but not the coke": the grab itself chooses among what it sees.
-    for (auto& step : steps_) {
-      if (step.info.type != "grab" || step.frame != frame_) continue;
-      if (!frame.pick.empty()) tasks::set_parameter(step.info.parameters, "pick", frame.pick);
-      if (!frame.except.empty()) tasks::set_parameter(step.info.parameters, "except", frame.except);
-    }
+    pass_the_choice_on(frame, "grab");
     belief_.holding = frame.object.empty() ? frame.category : frame.object;
   }
 
@@ -769,8 +774,10 @@ std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
   const auto what = frame.object.empty() ? frame.category : frame.object;
   if (frame.quantity == language::Frame::all && frame.task != "grab" && frame.task != "deliver" && frame.task != "place")
     return "I cannot yet " + readable(frame.task) + " all the " + what + " at once";
-  if (!frame.pick.empty() && frame.task != "grab") return "I cannot yet find the " + frame.pick + " " + what + " without taking it";
-  if (!frame.except.empty() && frame.task != "grab") return "I cannot yet leave out the " + frame.except + " when I only look";
+  if (!frame.pick.empty() && frame.task != "grab" && frame.task != "find_object")
+    return "I cannot yet choose the " + frame.pick + " " + what + " when I " + readable(frame.task);
+  if (!frame.except.empty() && frame.task != "grab" && frame.task != "find_object")
+    return "I cannot yet leave out the " + frame.except + " when I " + readable(frame.task);
   if (frame.quantity >= 2 && frame.task != "grab" && frame.task != "deliver" && frame.task != "place") {
     return "I cannot yet " + readable(frame.task) + " " + std::to_string(frame.quantity) + " things at once";
   }

@@ -90,6 +90,23 @@ CheckResult reached(const Check& check, const RunRecord& record, double since) {
   return not_done("the robot never got to " + check.what);
 }
 
+// The matching objects at the place at the start that `pick` makes the right ones (ties all).
+std::vector<std::string> best_by(const Check& check, const world::World& before) {
+  if (!world::is_measured_property(check.pick)) return {};
+  const bool largest = world::largest_wins(check.pick);
+  std::vector<std::pair<double, std::string>> measured;
+  for (const auto& object : before.semantic().objects) {
+    if (!object_is(before, object, check) || !object_was_at(before, object, check.place_id)) continue;
+    if (!check.except.empty() && same_name(object.name, check.except)) continue;
+    if (auto value = world::measure_for(check.pick, object)) measured.emplace_back(largest ? -*value : *value, object.id);
+  }
+  std::sort(measured.begin(), measured.end());
+  std::vector<std::string> best;
+  for (const auto& [value, id] : measured)
+    if (value <= measured.front().first + 1e-9) best.push_back(id);
+  return best;
+}
+
 CheckResult found(const Check& check, const RunRecord& record, double since) {
   std::string wrong;
   for (const auto& run : record.skills) {
@@ -108,26 +125,20 @@ CheckResult found(const Check& check, const RunRecord& record, double since) {
               name_of(*record.before, check.place_id);
       continue;
     }
+    if (!check.except.empty() && same_name(object->name, check.except)) {
+      wrong = "the robot reported the " + object->name + " it was told to leave out";
+      continue;
+    }
+    if (!check.pick.empty()) {
+      auto best = best_by(check, *record.before);
+      if (std::find(best.begin(), best.end(), object->id) == best.end()) {
+        wrong = "the robot reported the " + object->name + ", which is not the " + check.pick;
+        continue;
+      }
+    }
     return done_at(run.ended);
   }
   return not_done(wrong.empty() ? "the robot never reported " + check.what : wrong + ", not " + check.what);
-}
-
-// The matching objects at the place at the start that `pick` makes the right ones (ties all).
-std::vector<std::string> best_by(const Check& check, const world::World& before) {
-  if (!world::is_measured_property(check.pick)) return {};
-  const bool largest = world::largest_wins(check.pick);
-  std::vector<std::pair<double, std::string>> measured;
-  for (const auto& object : before.semantic().objects) {
-    if (!object_is(before, object, check) || !object_was_at(before, object, check.place_id)) continue;
-    if (!check.except.empty() && same_name(object.name, check.except)) continue;
-    if (auto value = world::measure_for(check.pick, object)) measured.emplace_back(largest ? -*value : *value, object.id);
-  }
-  std::sort(measured.begin(), measured.end());
-  std::vector<std::string> best;
-  for (const auto& [value, id] : measured)
-    if (value <= measured.front().first + 1e-9) best.push_back(id);
-  return best;
 }
 
 CheckResult taken(const Check& check, const RunRecord& record, double since) {

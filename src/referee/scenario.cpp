@@ -237,8 +237,8 @@ class ScenarioBuilder {
   static std::string unchecked_part(const Frame& frame) {
     if (frame.quantity == Frame::all && frame.task != "grab" && frame.task != "deliver" && frame.task != "place")
       return "'all' of a kind";
-    if (!frame.pick.empty() && frame.task != "grab") return "finding the " + frame.pick;
-    if (!frame.except.empty() && frame.task != "grab") return "leaving out the " + frame.except;
+    if (!frame.pick.empty() && frame.task != "grab" && frame.task != "find_object") return "finding the " + frame.pick;
+    if (!frame.except.empty() && frame.task != "grab" && frame.task != "find_object") return "leaving out the " + frame.except;
     return {};
   }
 

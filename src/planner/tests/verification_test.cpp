@@ -210,10 +210,15 @@ TEST(Verification, PartsOfVersionTwoItCannotCarryOutAreRefusedNotDropped) {
   Frame deliver{.task = "deliver", .object = "plate", .to_person = PersonRef{.me = true}};
   EXPECT_NE(refusal({Frame{.task = "grab", .object = "plate", .quantity = Frame::all}, deliver}).find("all"),
             std::string::npos);
-  EXPECT_NE(refusal({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .pick = "heaviest"}}).find("heaviest"),
-            std::string::npos);
-  EXPECT_NE(refusal({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .except = "coke"}}).find("coke"),
-            std::string::npos);
+  EXPECT_NE(refusal({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .quantity = Frame::all}}).find("all"),
+            std::string::npos)
+      << "finding all of a kind is not carried out yet";
+  EXPECT_TRUE(refusal({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .pick = "heaviest"}}).empty());
+  auto find_plan = build_plan({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .pick = "heaviest", .except = "coke"}},
+                              map, context_in("kitchen"));
+  ASSERT_FALSE(find_plan.steps.empty());
+  EXPECT_EQ(tasks::parameter_or(find_plan.steps.back().info.parameters, "pick"), "heaviest") << "the find chooses by itself";
+  EXPECT_EQ(tasks::parameter_or(find_plan.steps.back().info.parameters, "except"), "coke");
   EXPECT_TRUE(refusal({Frame{.task = "grab", .category = "drink", .pick = "heaviest", .except = "coke"}, deliver}).empty())
       << "a grab chooses by itself";
   auto plan = build_plan({Frame{.task = "grab", .category = "drink", .from = "counter", .pick = "heaviest", .except = "cola"}},

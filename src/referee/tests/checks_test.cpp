@@ -292,6 +292,26 @@ TEST_F(Fixture, APickOrAnExceptionNeedsTheRightOneOfThoseThere) {
   EXPECT_TRUE(judge_check(heaviest_but_milk, record, 0.0).done) << "the heaviest of what may be taken";
 }
 
+// "Find the heaviest drink on the table, but not the milk": the same choice when only looking.
+TEST_F(Fixture, AFindWithAPickOrAnExceptionNeedsTheRightOneReported) {
+  auto heaviest = check(CheckKind::object_found);
+  heaviest.object_category = "drink";
+  heaviest.place_id = "table";
+  heaviest.pick = "heaviest";
+  run("find_object", {1.5, 2.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_FALSE(judge_check(heaviest, record, 0.0).done) << "a drink, but not the heaviest";
+  run("find_object", {1.5, 2.5, 0.0}).results = {{"object_id", "milk"}};
+  EXPECT_TRUE(judge_check(heaviest, record, 0.0).done);
+  auto not_milk = heaviest;
+  not_milk.pick.clear();
+  not_milk.except = "milk";
+  record.skills.clear();
+  run("find_object", {1.5, 2.5, 0.0}).results = {{"object_id", "milk"}};
+  EXPECT_FALSE(judge_check(not_milk, record, 0.0).done) << "the one to leave out";
+  run("find_object", {1.5, 2.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_TRUE(judge_check(not_milk, record, 0.0).done);
+}
+
 TEST_F(Fixture, AWaitNeedsTheTimeThePlaceAndThePersonWhoCame) {
   auto two_minutes = check(CheckKind::waited);
   two_minutes.seconds = 120;

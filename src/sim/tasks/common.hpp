@@ -69,4 +69,29 @@ inline std::string inspected_place(const RobotBody& body, const std::string& wor
   return id;
 }
 
+// Of what is seen, the object meant: `except` (a name) left out, `pick` ("heaviest", ...)
+// compared by the world's measure, else the first match (perception may take a wrong one for it).
+inline const world::Object* chosen_object(RobotBody& body, std::vector<const world::Object*> seen,
+                                          const tasks::TaskInfo& info, const std::string& pick_said,
+                                          const std::string& except) {
+  if (!except.empty()) {
+    std::erase_if(seen, [&](const world::Object* object) { return same_name(object->name, except); });
+  }
+  const std::string pick = normalize_name(pick_said);
+  if (pick.empty()) return body.recognise_object(seen, info.object, info.category);
+  if (!world::is_measured_property(pick)) return nullptr;
+  const world::Object* best = nullptr;
+  double best_value = 0.0;
+  for (const world::Object* object : seen) {
+    if (!body.object_matches(*object, info.object, info.category)) continue;
+    auto value = world::measure_for(pick, *object);
+    if (!value) continue;
+    if (!best || (world::largest_wins(pick) ? *value > best_value : *value < best_value)) {
+      best = object;
+      best_value = *value;
+    }
+  }
+  return best;
+}
+
 }  // namespace errand::sim::detail

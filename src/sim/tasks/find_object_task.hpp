@@ -1,7 +1,8 @@
 #pragma once
 // find_object: looks for an object (`object`: name or id) or any object of a `category` on a
-// location or in a room (`location`, default: the robot's room). Results: object_id,
-// object_name, category, location, relation, room, x, y.
+// location or in a room (`location`, default: the robot's room). Parameters "pick" (the
+// heaviest, ... of those seen) and "except" (an object name never reported) as for grab.
+// Results: object_id, object_name, category, location, relation, room, x, y.
 
 #include "errand/sim/sim_task.hpp"
 #include "tasks/common.hpp"
@@ -11,6 +12,10 @@ namespace errand::sim {
 class FindObjectTask : public SimTask {
  public:
   using SimTask::SimTask;
+  static tasks::ParameterList provided_parameters() {
+    return {{"pick", tasks::ParameterType::text, "", "a property superlative: the heaviest, lightest, biggest, smallest, thinnest one"},
+            {"except", tasks::ParameterType::text, "", "an object name never to report"}};
+  }
 
  protected:
   void begin(const tasks::TaskInfo& info, double now) override {
@@ -27,7 +32,8 @@ class FindObjectTask : public SimTask {
   void step(double now) override {
     set_progress(action_progress(now));
     if (busy(now)) return;
-    const world::Object* found = body().recognise_object(body().look_at_objects(place_), info().object, info().category);
+    const world::Object* found =
+        detail::chosen_object(body(), body().look_at_objects(place_), info(), parameter("pick"), parameter("except"));
     if (!found) return fail(tasks::Reason::not_found, "I did not find " + detail::wanted(info()));
     for (auto& result : detail::object_results(body().world(), *found)) set_result(result.key, result.value);
     succeed("I found the " + found->name);

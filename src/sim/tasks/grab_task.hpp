@@ -63,31 +63,9 @@ class GrabTask : public SimTask {
   }
 
  private:
-  // Of what is seen, the object to take: "except" left out, "pick" compared by its measure.
-  const world::Object* chosen(std::vector<const world::Object*> seen) {
-    const std::string except = parameter("except");
-    if (!except.empty()) {
-      std::erase_if(seen, [&](const world::Object* object) { return same_name(object->name, except); });
-    }
-    const std::string pick = normalize_name(parameter("pick"));
-    if (pick.empty()) return body().recognise_object(seen, info().object, info().category);
-    if (!world::is_measured_property(pick)) return nullptr;
-    const world::Object* best = nullptr;
-    double best_value = 0.0;
-    for (const world::Object* object : seen) {
-      if (!body().object_matches(*object, info().object, info().category)) continue;
-      auto value = world::measure_for(pick, *object);
-      if (!value) continue;
-      if (!best || (world::largest_wins(pick) ? *value > best_value : *value < best_value)) {
-        best = object;
-        best_value = *value;
-      }
-    }
-    return best;
-  }
-
   void choose_object(double now) {
-    const world::Object* found = chosen(body().look_at_objects(place_));
+    const world::Object* found =
+        detail::chosen_object(body(), body().look_at_objects(place_), info(), parameter("pick"), parameter("except"));
     if (!found) return fail(tasks::Reason::not_found, "I did not find " + detail::wanted(info()));
     if (!body().can_inspect(found->placement.location)) {
       return fail(tasks::Reason::out_of_reach, "the " + found->name + " is out of my reach");

@@ -197,6 +197,24 @@ TEST(Grab, PicksByTheWorldsWeightsAndLeavesWhatItIsToldTo) {
   EXPECT_EQ(grab_drink("heaviest", "milk"), "coke") << "the heaviest of what may be taken";
 }
 
+TEST(FindObject, ChoosesAsTheGrabDoes) {
+  auto find_drink = [](const std::string& pick, const std::string& except) {
+    Harness h;
+    h.go("table");
+    auto info = task("find_object");
+    info.category = "drink";
+    info.location = "table";
+    if (!pick.empty()) tasks::set_parameter(info.parameters, "pick", pick);
+    if (!except.empty()) tasks::set_parameter(info.parameters, "except", except);
+    auto status = h.run(info);
+    return status.status == Status::SUCCESS ? result(status, "object_id") : "failed: " + status.info;
+  };
+  EXPECT_EQ(find_drink("heaviest", ""), "milk");
+  EXPECT_EQ(find_drink("lightest", ""), "coke");
+  EXPECT_EQ(find_drink("", "coke"), "milk");
+  EXPECT_EQ(find_drink("heaviest", "milk"), "coke");
+}
+
 TEST(Wait, LastsAsLongAsToldOrUntilThePersonComes) {
   Harness h;
   auto wait = task("wait");
