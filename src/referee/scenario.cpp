@@ -121,6 +121,7 @@ class ScenarioBuilder {
         if (problem.empty()) break;
       } else if (problem.empty()) {
         problem = set_up(frames[i]);
+        if (problem.empty() && frames[i].condition) rule_out_the_alternative(frames, i);
       }
       if (!problem.empty()) {
         scenario_.problem = problem;
@@ -1269,6 +1270,29 @@ class ScenarioBuilder {
       }
     }
     return {};
+  }
+
+  // The condition holds: the alternative must not be done as well ("otherwise bring me a
+  // pepsi": no pepsi taken). Only things the rest of the command does not handle itself.
+  void rule_out_the_alternative(const std::vector<Frame>& frames, std::size_t index) {
+    auto handled_by_the_rest = [&](const Frame& other) {
+      for (std::size_t k = index; k < frames.size(); ++k) {
+        if ((!other.object.empty() && same_name(frames[k].object, other.object)) ||
+            (!other.category.empty() && same_name(frames[k].category, other.category)))
+          return true;
+      }
+      return false;
+    };
+    for (const auto& other : frames[index].otherwise) {
+      if (other.task != "grab" || (other.object.empty() && other.category.empty()) || handled_by_the_rest(other)) continue;
+      frame_ = index;
+      auto& check = add_check(CheckKind::object_taken, frames[index],
+                              "no " + (other.object.empty() ? other.category : other.object) +
+                                  " taken: the condition held, so the alternative was not to be done");
+      check.object_name = other.object;
+      check.object_category = other.object.empty() ? other.category : "";
+      check.must_not = true;
+    }
   }
 
   std::string set_up_tell_info(const Frame& frame) {

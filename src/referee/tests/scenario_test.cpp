@@ -165,9 +165,28 @@ TEST(Scenario, AConditionIsMadeTrueOrFalseAndWhatItGuardsJudgedAccordingly) {
     const bool coke_there = scenario.truth.object("coke")->placement.location == "table";
     const bool any_must_not = std::any_of(scenario.checks.begin(), scenario.checks.end(),
                                           [](const Check& check) { return check.must_not; });
-    EXPECT_EQ(any_must_not, !coke_there) << "what a false condition guards must not happen";
+    EXPECT_TRUE(any_must_not) << "what a false condition guards, or the alternative of a true one, must not happen";
     (coke_there ? held : not_held) += 1;
-    if (coke_there) continue;
+    if (coke_there) {
+      // The alternative must not be done as well: a sponge taken fails the line.
+      auto before = scenario.truth;
+      RunRecord record;
+      record.before = &before;
+      record.after = &scenario.truth;
+      sim::SkillRecord grab_sponge;
+      grab_sponge.info.type = "grab";
+      grab_sponge.started = 10.0;
+      grab_sponge.ended = 14.0;
+      grab_sponge.succeeded = true;
+      grab_sponge.results = {{"object_id", "sponge"}};
+      record.skills.push_back(grab_sponge);
+      bool ruled_out = false;
+      for (const auto& check : scenario.checks) {
+        if (check.must_not && !judge_check(check, record, 0.0).done) ruled_out = true;
+      }
+      EXPECT_TRUE(ruled_out) << "the sponge was taken although the coke was there";
+      continue;
+    }
     // A robot that searched on and brought the coke from elsewhere is judged failed.
     auto before = scenario.truth;
     RunRecord record;
