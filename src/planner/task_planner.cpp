@@ -766,11 +766,7 @@ void TaskPlanner::plan_for_each_found(const PlanStep& count, const TaskStatus& s
          "none_found");
     return;
   }
-  PlanningState state;
-  state.robot = belief_;
-  state.person_at_hand = found_person_;
-  auto context = context_;
-  context.robot = belief_;
+  auto [state, context] = planning_from_here();
   std::vector<PlanStep> steps;
   for (const auto& name : names) {
     for (std::size_t k = 0; k < count.for_each_found.size(); ++k) {
@@ -788,6 +784,15 @@ void TaskPlanner::plan_for_each_found(const PlanStep& count, const TaskStatus& s
        std::to_string(names.size()) + " " + what + " on the " + count.info.location + ": taking them one by one",
        "for_each_found");
   agenda_.insert(agenda_.begin(), steps.begin(), steps.end());
+}
+
+std::pair<PlanningState, PlanContext> TaskPlanner::planning_from_here() const {
+  PlanningState state;
+  state.robot = belief_;
+  state.person_at_hand = found_person_;
+  auto context = context_;
+  context.robot = belief_;
+  return {std::move(state), std::move(context)};
 }
 
 bool TaskPlanner::tests_condition(const PlanStep& step) const {
@@ -815,11 +820,7 @@ void TaskPlanner::start_alternative(std::size_t frame_index, double now) {
   frame.alternative_used = true;
   frame.first_failure = frame.message;
   frame.failed = false;
-  PlanningState state;
-  state.robot = belief_;
-  state.person_at_hand = found_person_;
-  auto context = context_;
-  context.robot = belief_;
+  auto [state, context] = planning_from_here();
   std::vector<PlanStep> steps;
   // "Otherwise put both apples on the counter": a round per apple, as for the command itself.
   auto rounds = rounds_for_quantities(alternatives);

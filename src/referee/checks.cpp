@@ -107,6 +107,22 @@ std::vector<std::string> best_by(const Check& check, const world::World& before)
   return best;
 }
 
+// "The heaviest drink, but not the milk": why the object the robot `did` (took, reported) is not
+// the one chosen, or "" when it is.
+std::string wrong_choice(const Check& check, const world::Object& object, const world::World& before,
+                         const std::string& did) {
+  if (!check.except.empty() && same_name(object.name, check.except)) {
+    return "the robot " + did + " the " + object.name + " it was told to leave out";
+  }
+  if (!check.pick.empty()) {
+    auto best = best_by(check, before);
+    if (std::find(best.begin(), best.end(), object.id) == best.end()) {
+      return "the robot " + did + " the " + object.name + ", which is not the " + check.pick;
+    }
+  }
+  return {};
+}
+
 CheckResult found(const Check& check, const RunRecord& record, double since) {
   std::string wrong;
   for (const auto& run : record.skills) {
@@ -125,16 +141,9 @@ CheckResult found(const Check& check, const RunRecord& record, double since) {
               name_of(*record.before, check.place_id);
       continue;
     }
-    if (!check.except.empty() && same_name(object->name, check.except)) {
-      wrong = "the robot reported the " + object->name + " it was told to leave out";
+    if (auto why = wrong_choice(check, *object, *record.before, "reported"); !why.empty()) {
+      wrong = why;
       continue;
-    }
-    if (!check.pick.empty()) {
-      auto best = best_by(check, *record.before);
-      if (std::find(best.begin(), best.end(), object->id) == best.end()) {
-        wrong = "the robot reported the " + object->name + ", which is not the " + check.pick;
-        continue;
-      }
     }
     return done_at(run.ended);
   }
@@ -156,16 +165,9 @@ CheckResult taken(const Check& check, const RunRecord& record, double since) {
       wrong = "the robot took a " + object->name + " from elsewhere";
       continue;
     }
-    if (!check.except.empty() && same_name(object->name, check.except)) {
-      wrong = "the robot took the " + object->name + " it was told to leave";
+    if (auto why = wrong_choice(check, *object, *record.before, "took"); !why.empty()) {
+      wrong = why;
       continue;
-    }
-    if (!check.pick.empty()) {
-      auto best = best_by(check, *record.before);
-      if (std::find(best.begin(), best.end(), object->id) == best.end()) {
-        wrong = "the robot took the " + object->name + ", which is not the " + check.pick;
-        continue;
-      }
     }
     if (std::find(taken_ids.begin(), taken_ids.end(), object->id) == taken_ids.end())
       taken_ids.push_back(object->id);

@@ -120,6 +120,8 @@ class TaskPlanner {
   bool try_search_elsewhere(double now);
   // After a count that stands for "all the ...": the round once per thing it counted.
   void plan_for_each_found(const PlanStep& count, const tasks::TaskStatus& status, double now);
+  // What plan_frame needs to plan more steps while running: the robot as believed now.
+  [[nodiscard]] std::pair<PlanningState, PlanContext> planning_from_here() const;
   // Is the step the test of a condition ("if you find a coke ...")? Its alternative's steps are not.
   [[nodiscard]] bool tests_condition(const PlanStep& step) const;
   // A closed door shut the way (the skill named it in result "door"): drive to it, open it,
