@@ -167,49 +167,29 @@ TEST(Scenario, AConditionIsMadeTrueOrFalseAndWhatItGuardsJudgedAccordingly) {
                                           [](const Check& check) { return check.must_not; });
     EXPECT_TRUE(any_must_not) << "what a false condition guards, or the alternative of a true one, must not happen";
     (coke_there ? held : not_held) += 1;
-    if (coke_there) {
-      // The alternative must not be done as well: a sponge taken fails the line.
+    // A run in which the robot took `object` (or nothing): does some ruled-out check fail?
+    auto something_ruled_out_was_done = [&](const std::string& object) {
       auto before = scenario.truth;
       RunRecord record;
       record.before = &before;
       record.after = &scenario.truth;
-      sim::SkillRecord grab_sponge;
-      grab_sponge.info.type = "grab";
-      grab_sponge.started = 10.0;
-      grab_sponge.ended = 14.0;
-      grab_sponge.succeeded = true;
-      grab_sponge.results = {{"object_id", "sponge"}};
-      record.skills.push_back(grab_sponge);
-      bool ruled_out = false;
-      for (const auto& check : scenario.checks) {
-        if (check.must_not && !judge_check(check, record, 0.0).done) ruled_out = true;
+      if (!object.empty()) {
+        sim::SkillRecord grab;
+        grab.info.type = "grab";
+        grab.started = 10.0;
+        grab.ended = 14.0;
+        grab.succeeded = true;
+        grab.results = {{"object_id", object}};
+        record.skills.push_back(grab);
       }
-      EXPECT_TRUE(ruled_out) << "the sponge was taken although the coke was there";
-      continue;
-    }
-    // A robot that searched on and brought the coke from elsewhere is judged failed.
-    auto before = scenario.truth;
-    RunRecord record;
-    record.before = &before;
-    record.after = &scenario.truth;
-    sim::SkillRecord grab_coke;
-    grab_coke.info.type = "grab";
-    grab_coke.started = 10.0;
-    grab_coke.ended = 14.0;
-    grab_coke.succeeded = true;
-    grab_coke.results = {{"object_id", "coke"}, {"location", before.object("coke")->placement.location}};
-    record.skills.push_back(grab_coke);
-    bool some_failed = false;
-    for (const auto& check : scenario.checks) {
-      if (check.must_not && !judge_check(check, record, 0.0).done) some_failed = true;
-    }
-    EXPECT_TRUE(some_failed) << "the coke was taken although none was on the table";
-    record.skills.clear();
-    for (const auto& check : scenario.checks) {
-      if (check.must_not) {
-        EXPECT_TRUE(judge_check(check, record, 0.0).done) << check.what;
-      }
-    }
+      return std::any_of(scenario.checks.begin(), scenario.checks.end(), [&](const Check& check) {
+        return check.must_not && !judge_check(check, record, 0.0).done;
+      });
+    };
+    // The alternative must not be done as well when the coke is there; when it is not, a robot
+    // that searched on and brought the coke from elsewhere is judged failed.
+    EXPECT_TRUE(something_ruled_out_was_done(coke_there ? "sponge" : "coke"));
+    EXPECT_FALSE(something_ruled_out_was_done("")) << "doing nothing of it breaks no rule";
   }
   EXPECT_GT(held, 0);
   EXPECT_GT(not_held, 0);
