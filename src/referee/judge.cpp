@@ -52,6 +52,15 @@ std::string cause_of_failure(const Verdict& verdict, const std::string& planner_
 
 }  // namespace
 
+nlohmann::ordered_json checks_json(const Verdict& verdict) {
+  auto checks = nlohmann::ordered_json::array();
+  for (const auto& frame : verdict.frames) {
+    checks.push_back({{"frame", frame.frame + 1}, {"task", frame.task}, {"done", frame.done}, {"checked", frame.checked},
+                      {"what", frame.what}, {"failure", frame.failure}});
+  }
+  return checks;
+}
+
 double Verdict::share_done() const {
   std::size_t checked = 0, done = 0;
   for (const auto& frame : frames) {

@@ -72,7 +72,25 @@ class SimulatedCommands final : public CommandService {
     };
     auto on_speech_setup = [&reporter](sim::SimulatedRobot& robot) { reporter.report(robot, 0.0, true); };
     auto on_tick = [&reporter](const sim::SimulatedRobot& robot, double now) { reporter.report(robot, now, false); };
-    if (options.judge) return run_judged(parsed.steps, world, options, sink, on_speech_setup, on_tick, reporter, cancelled);
+    if (options.judge) {
+      // Refereed as `errand eval run` referees one line: the scene set from what was meant, the
+      // robot on its own parse, the outcome judged against the truth (docs/evaluation.md).
+      referee::Bench bench;
+      bench.map = &world;
+      bench.knowledge = knowledge_of(world);
+      bench.sim = sim::default_sim_options(options.faults);
+      bench.planner = planner::default_planner_config();
+      bench.scramble = options.scramble;
+      bench.sink = sink;
+      bench.speed = speed_;
+      bench.on_speech_setup = on_speech_setup;
+      bench.on_tick = on_tick;
+      bench.cancel = &cancelled;
+      const auto meant = options.expected.is_null() ? parsed.steps : frames::frames_from_json(options.expected);
+      auto refereed = referee::referee_command(bench, meant, parsed.steps, options.seed);
+      if (refereed.result) reporter.report(*refereed.result->robot, refereed.result->sim_time, true);
+      return judged_json(refereed, options, cancelled.load());
+    }
 
     simulation::SimulationRequest request;
     request.map = &world;
@@ -108,28 +126,10 @@ class SimulatedCommands final : public CommandService {
     return result;
   }
 
-  // The run as `errand eval run` referees one line: the scene set from what was meant, the
-  // robot on its own parse, the outcome judged against the truth (docs/evaluation.md).
-  template <class Sink, class Setup, class Tick, class Reporter>
-  json run_judged(const std::vector<language::Frame>& understood, const world::World& world, const RunOptions& options,
-                  Sink sink, Setup on_speech_setup, Tick on_tick, Reporter& reporter,
-                  const std::atomic<bool>& cancelled) const {
-    const bool from_expected = !options.expected.is_null();
-    const auto meant = from_expected ? frames::frames_from_json(options.expected) : understood;
-    referee::Bench bench;
-    bench.map = &world;
-    bench.knowledge = world.knowledge() ? world.knowledge()
-                                        : std::make_shared<const knowledge::KnowledgeBase>(knowledge::KnowledgeBase::load_default());
-    bench.sim = sim::default_sim_options(options.faults);
-    bench.planner = planner::default_planner_config();
-    bench.scramble = options.scramble;
-    bench.sink = sink;
-    bench.speed = speed_;
-    bench.on_speech_setup = on_speech_setup;
-    bench.on_tick = on_tick;
-    bench.cancel = &cancelled;
-    auto refereed = referee::referee_command(bench, meant, understood, options.seed);
-    json verdict = {{"judged_from", from_expected ? "expected" : "parse"},
+  // The report of a judged run with the referee's verdict; `stopped`: the run did not end, so it
+  // is not judged.
+  static json judged_json(const referee::RefereedCommand& refereed, const RunOptions& options, bool stopped) {
+    json verdict = {{"judged_from", options.expected.is_null() ? "parse" : "expected"},
                     {"faults", options.faults},
                     {"scramble", options.scramble},
                     {"seed", options.seed}};
@@ -142,19 +142,13 @@ class SimulatedCommands final : public CommandService {
                                            : "the referee could not set the world up: " + scenario.problem;
       return {{"carried_out", false}, {"message", verdict["reason"]}, {"verdict", verdict}};
     }
-    reporter.report(*refereed.result->robot, refereed.result->sim_time, true);
     json result = result_json(*refereed.result);
     const auto& judged = *refereed.verdict;
-    verdict["judged"] = !cancelled.load();  // a stopped run is not judged: it did not end
-    verdict["solved"] = judged.solved && !cancelled.load();
-    verdict["cause"] = cancelled.load() ? "stopped" : judged.solved ? "" : judged.cause;
-    verdict["reason"] = cancelled.load() ? "the run was stopped before it ended" : judged.reason;
-    json checks = json::array();
-    for (const auto& frame : judged.frames) {
-      checks.push_back({{"frame", frame.frame + 1}, {"task", frame.task}, {"done", frame.done}, {"checked", frame.checked},
-                        {"what", frame.what}, {"failure", frame.failure}});
-    }
-    verdict["checks"] = checks;
+    verdict["judged"] = !stopped;
+    verdict["solved"] = judged.solved && !stopped;
+    verdict["cause"] = stopped ? "stopped" : judged.solved ? "" : judged.cause;
+    verdict["reason"] = stopped ? "the run was stopped before it ended" : judged.reason;
+    verdict["checks"] = json(referee::checks_json(judged));
     verdict["faults_seen"] = judged.faults;
     result["verdict"] = verdict;
     return result;
@@ -188,9 +182,13 @@ class SimulatedCommands final : public CommandService {
     std::string holding_;
   };
 
+  static std::shared_ptr<const knowledge::KnowledgeBase> knowledge_of(const world::World& world) {
+    return world.knowledge() ? world.knowledge()
+                             : std::make_shared<const knowledge::KnowledgeBase>(knowledge::KnowledgeBase::load_default());
+  }
+
   language::Parser parser_for(const world::World& world) const {
-    auto knowledge = world.knowledge() ? world.knowledge()
-                                       : std::make_shared<const knowledge::KnowledgeBase>(knowledge::KnowledgeBase::load_default());
+    auto knowledge = knowledge_of(world);
     return language::Parser(language::vocabulary_from_world(world, *knowledge),
                             language::load_language_file(language::default_language_file()));
   }

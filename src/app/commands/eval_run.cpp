@@ -187,18 +187,15 @@ class Evaluation {
 
   void describe_run(CommandOutcome& outcome, const errand::referee::Verdict& verdict,
                     const errand::app::SimulationResult& result) {
-    Json checks = Json::array();
     std::size_t done = 0, total = 0;
     for (const auto& frame : verdict.frames) {
-      checks.push_back({{"frame", frame.frame + 1}, {"task", frame.task}, {"done", frame.done}, {"checked", frame.checked},
-                        {"what", frame.what}, {"failure", frame.failure}});
       total += frame.checked ? 1 : 0;
       done += frame.checked && frame.done ? 1 : 0;
     }
     outcome.line["checks_passed"] = verdict.checks_passed;
     outcome.line["frames_done"] = done;
     outcome.line["frames_total"] = total;
-    outcome.line["checks"] = checks;
+    outcome.line["checks"] = errand::referee::checks_json(verdict);
     outcome.line["faults"] = verdict.faults;
     if (o_.details) {
       Json plan = Json::array();

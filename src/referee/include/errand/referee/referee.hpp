@@ -4,6 +4,7 @@
 // against the scenario it set up. A misunderstanding carried out perfectly is a failure: the
 // verdict's cause is then "misunderstood: <slot>", the first slot where the parse differs.
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,10 @@ struct Verdict {
 // or nullopt when it is the same command.
 [[nodiscard]] std::optional<std::string> misunderstood_slot(const std::vector<language::Frame>& meant,
                                                             const std::vector<language::Frame>& understood);
+
+// Each frame's check as JSON, in frame order: frame (from 1), task, done, checked, what,
+// failure. The same in `eval run --json` lines and the studio's verdicts.
+[[nodiscard]] nlohmann::ordered_json checks_json(const Verdict& verdict);
 
 // The record the checks read, from a finished simulation.
 [[nodiscard]] RunRecord record_of(const Scenario& scenario, const simulation::SimulationResult& result,
