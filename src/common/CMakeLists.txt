@@ -4,5 +4,5 @@ errand_module(common
 target_compile_definitions(errand_common PRIVATE ERRAND_BUILT_DATA_DIR="${ERRAND_SOURCE_DATA_DIR}")
 
 errand_tests(common
-  SOURCES tests/text_test.cpp tests/atomic_file_test.cpp tests/utf8_test.cpp tests/progress_test.cpp
+  SOURCES tests/text_test.cpp tests/atomic_file_test.cpp tests/utf8_test.cpp tests/progress_test.cpp tests/yaml_text_test.cpp
   DEPENDS errand::common)

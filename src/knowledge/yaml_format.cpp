@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "errand/common/atomic_file.hpp"
+#include "errand/common/yaml_text.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
 #include "errand/common/utf8.hpp"
 #include "errand/common/yaml_location.hpp"
@@ -283,13 +284,10 @@ std::vector<CategorySpec> read_knowledge_file(const std::filesystem::path& file)
 
 namespace {
 
-bool reads_as_null(const std::string& text) {
-  return text.empty() || text == "~" || text == "null" || text == "Null" || text == "NULL";
-}
-
-// Strings are written plain when they read back as the same string, else double-quoted.
+// Strings are written plain when they read back as the same string, else double-quoted
+// (yaml_text.hpp; typed: also when a plain scalar would read back as a number or a boolean).
 void emit_string(YAML::Emitter& out, const std::string& text, bool typed) {
-  bool quote = reads_as_null(text);
+  bool quote = yaml_needs_quotes(text);
   if (!quote && typed) {
     auto back = plain_scalar_value(text);
     quote = !std::holds_alternative<std::string>(back);

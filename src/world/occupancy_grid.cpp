@@ -6,6 +6,7 @@
 
 #include "errand/common/atomic_file.hpp"
 #include "errand/common/error.hpp"
+#include "errand/common/yaml_text.hpp"
 #include "yaml_util.hpp"
 
 namespace errand::world {
@@ -345,14 +346,8 @@ std::string to_map_yaml(const MapMetadata& metadata) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap;
-  // Words YAML reads as "nothing" are quoted so that the image name survives.
-  bool plain = !(metadata.image.empty() || metadata.image == "~" || metadata.image == "null" ||
-                 metadata.image == "Null" || metadata.image == "NULL");
   out << YAML::Key << "image" << YAML::Value;
-  if (plain)
-    out << metadata.image;
-  else
-    out << YAML::DoubleQuoted << metadata.image;
+  emit_yaml_text(out, metadata.image);  // "map.pgm\r" or "null" must survive as written
   out << YAML::Key << "mode" << YAML::Value << to_string(metadata.mode);
   out << YAML::Key << "resolution" << YAML::Value << metadata.resolution;
   out << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginSeq << metadata.origin.x

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "errand/common/yaml_text.hpp"
 #include "yaml_util.hpp"
 
 namespace errand::world {
@@ -210,23 +211,7 @@ std::string number_text(double value) {
   return std::string(buffer, result.ptr);
 }
 
-// Words YAML would read as nothing, and text whose edges or control characters a plain scalar
-// would lose, are written double-quoted.
-bool needs_quotes(const std::string& text) {
-  static const std::set<std::string> special = {"", "~", "null", "Null", "NULL"};
-  if (special.count(text) > 0) return true;
-  auto blank = [](char c) { return c == ' ' || c == '\t'; };
-  if (blank(text.front()) || blank(text.back())) return true;
-  return std::any_of(text.begin(), text.end(), [](char c) {
-    auto byte = static_cast<unsigned char>(c);
-    return byte < 0x20 || byte == 0x7f;
-  });
-}
-
-YAML::Emitter& text(YAML::Emitter& out, const std::string& value) {
-  if (needs_quotes(value)) return out << YAML::DoubleQuoted << value;
-  return out << value;
-}
+YAML::Emitter& text(YAML::Emitter& out, const std::string& value) { return emit_yaml_text(out, value); }
 
 void point(YAML::Emitter& out, Point2 p) {
   out << YAML::Flow << YAML::BeginSeq << number_text(p.x) << number_text(p.y) << YAML::EndSeq;

@@ -282,6 +282,17 @@ TEST(WorldSaveMap, RawAndScaleModesRoundTrip) {
   std::filesystem::remove_all(folder);
 }
 
+// Found by the map.yaml fuzzer: an image name ending in a carriage return was written plain, and
+// read back without it.
+TEST(WorldSaveMap, AnyImageNameReadsBackAsWritten) {
+  for (std::string image : {"4\r", "map\r.pgm", " map.pgm", "null", "map.pgm"}) {
+    MapMetadata metadata;
+    metadata.image = image;
+    metadata.resolution = 0.05;
+    EXPECT_EQ(parse_map_yaml(to_map_yaml(metadata), "<written>").image, image) << to_map_yaml(metadata);
+  }
+}
+
 TEST(WorldLoadMap, ImagePathIsRelativeToTheYaml) {
   auto folder = scratch("relative");
   std::filesystem::create_directories(folder / "images");
