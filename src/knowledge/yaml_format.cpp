@@ -64,6 +64,9 @@ class Document : public YAML::EventHandler {
     attach(found->second);
   }
   void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor, const std::string& value) override {
+    // An escape ("\ufffe") can make text errand could not write back as it is: refused here.
+    if (first_unwritable_character(value) != value.size())
+      throw YAML::ParserException(mark, "the text holds a character errand cannot write back (not UTF-8, or a Unicode noncharacter)");
     auto id = add(Kind::scalar, mark, anchor);
     nodes_[id].tag = tag;
     nodes_[id].text = value;

@@ -31,14 +31,40 @@ inline void require_utf8(std::string_view text, const std::string& file) {
   }
 }
 
+// Every scalar of a document must be text errand can write back (an escape such as "\ufffe"
+// makes one it cannot): refused where it stands. Aliases share nodes, so a small file can name
+// one node very many times: `budget` bounds the visits (by the file's size), in bounded time.
+inline void require_writable_scalars(const YAML::Node& node, const std::string& file, std::size_t& budget) {
+  if (budget == 0) throw LoadError(where(node.Mark(), file), "the file's aliases repeat its nodes too often");
+  --budget;
+  if (node.IsScalar()) {
+    if (first_unwritable_character(node.Scalar()) != node.Scalar().size())
+      throw LoadError(where(node.Mark(), file),
+                      "the text holds a character errand cannot write back (not UTF-8, or a Unicode noncharacter)");
+    return;
+  }
+  if (node.IsSequence()) {
+    for (const auto& item : node) require_writable_scalars(item, file, budget);
+  } else if (node.IsMap()) {
+    for (const auto& item : node) {
+      require_writable_scalars(item.first, file, budget);
+      require_writable_scalars(item.second, file, budget);
+    }
+  }
+}
+
 // Parses one document; syntax errors become LoadErrors.
 inline YAML::Node parse_document(std::string_view text, const std::string& file) {
   require_utf8(text, file);
+  YAML::Node document;
   try {
-    return YAML::Load(std::string(text));
+    document = YAML::Load(std::string(text));
   } catch (const YAML::Exception& error) {
     throw LoadError(where(error.mark, file), error.msg);
   }
+  std::size_t budget = 16 * text.size() + 64;
+  require_writable_scalars(document, file, budget);
+  return document;
 }
 
 // Reads a mapping's fields with the mapping's own position in errors about missing keys.

@@ -26,5 +26,16 @@ TEST(Utf8, RefusesBadSequencesAndSaysWhere) {
   EXPECT_EQ(line_of_offset(text, first_invalid_utf8(text)), 3u);
 }
 
+// Found by the fuzzers: a YAML escape made a noncharacter that yaml-cpp writes back as U+FFFD.
+TEST(Utf8, NoncharactersCannotBeWrittenBack) {
+  EXPECT_EQ(first_unwritable_character("|\xEF\xBF\xBE"), 1u);      // U+FFFE
+  EXPECT_EQ(first_unwritable_character("ab\xEF\xBF\xBF"), 2u);     // U+FFFF
+  EXPECT_EQ(first_unwritable_character("#\xEF\xB7\x90"), 1u);      // U+FDD0
+  EXPECT_EQ(first_unwritable_character("\xF0\x9F\xBF\xBE"), 0u);  // U+1FFFE
+  EXPECT_EQ(first_unwritable_character("x\xED\xA0\x80"), 1u);      // not UTF-8 at all
+  for (std::string fine : {"caf\xC3\xA9", "\xEF\xBF\xBD", "\xEF\xB7\xB0", "\xF0\x9F\x8D\x8E", "plain"})
+    EXPECT_EQ(first_unwritable_character(fine), fine.size()) << fine;
+}
+
 }  // namespace
 }  // namespace errand

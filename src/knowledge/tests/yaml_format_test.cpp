@@ -82,6 +82,11 @@ std::vector<CategorySpec> tricky_specs() {
   return {root, child, second};
 }
 
+TEST(KnowledgeYaml, ANameErrandCannotWriteBackIsRefused) {
+  EXPECT_THROW((void)KnowledgeBase::load_from_string("categories:\n  - {name: \"#\\ufdd0\"}\n", "x.yaml"), LoadError);
+  EXPECT_NO_THROW((void)KnowledgeBase::load_from_string("categories:\n  - {name: \"caf\\u00e9\"}\n", "x.yaml"));
+}
+
 TEST(KnowledgeYaml, RoundTripPreservesEverySpec) {
   auto specs = tricky_specs();
   auto yaml = to_yaml(specs);

@@ -293,6 +293,18 @@ TEST(WorldSaveMap, AnyImageNameReadsBackAsWritten) {
   }
 }
 
+TEST(WorldLoadMap, TextThatCannotBeWrittenBackIsRefusedWhereItStands) {
+  const std::string rest = "\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.6\nfree_thresh: 0.1\n";
+  try {
+    (void)parse_map_yaml("image: \"|\\ufffe\"" + rest, "map.yaml");
+    ADD_FAILURE() << "a noncharacter was accepted";
+  } catch (const LoadError& error) {
+    EXPECT_EQ(error.where().line, 1u);
+    EXPECT_NE(std::string(error.what()).find("cannot write back"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(parse_map_yaml("image: \"caf\\u00e9\"" + rest, "map.yaml").image, "caf\xC3\xA9");
+}
+
 TEST(WorldLoadMap, ImagePathIsRelativeToTheYaml) {
   auto folder = scratch("relative");
   std::filesystem::create_directories(folder / "images");

@@ -44,6 +44,25 @@ inline std::size_t first_invalid_utf8(std::string_view text) {
 
 inline bool is_valid_utf8(std::string_view text) { return first_invalid_utf8(text) == text.size(); }
 
+// The offset of the first character errand could not write back into a YAML file as it is: bytes
+// that are not UTF-8, or a Unicode noncharacter (U+FDD0..U+FDEF, U+FFFE and U+FFFF of every
+// plane), which yaml-cpp's emitter replaces by U+FFFD. A YAML escape ("\ufffe") can put one into
+// a name; text.size() when there is none.
+inline std::size_t first_unwritable_character(std::string_view text) {
+  std::size_t bad = first_invalid_utf8(text);
+  for (std::size_t i = 0; i + 2 < bad; ++i) {
+    auto b0 = static_cast<unsigned char>(text[i]), b1 = static_cast<unsigned char>(text[i + 1]),
+         b2 = static_cast<unsigned char>(text[i + 2]);
+    if (b0 == 0xEF && b1 == 0xB7 && b2 >= 0x90 && b2 <= 0xAF) return i;  // U+FDD0..U+FDEF
+    if (b0 == 0xEF && b1 == 0xBF && (b2 == 0xBE || b2 == 0xBF)) return i;  // U+FFFE, U+FFFF
+    if (i + 3 < bad && b0 >= 0xF0 && (b1 & 0x0F) == 0x0F && b2 == 0xBF) {  // U+xFFFE, U+xFFFF
+      auto b3 = static_cast<unsigned char>(text[i + 3]);
+      if (b3 == 0xBE || b3 == 0xBF) return i;
+    }
+  }
+  return bad;
+}
+
 // The 1-based line of a byte offset.
 inline std::size_t line_of_offset(std::string_view text, std::size_t offset) {
   std::size_t line = 1;

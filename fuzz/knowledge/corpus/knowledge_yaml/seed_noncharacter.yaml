@@ -1,0 +1,3 @@
+version: 1
+categories:
+  - {name: "#\ufdd0", synonyms: ["#\ufdd0"]}
