@@ -41,6 +41,15 @@ simple_tasks:
   learn: [learn, memorize, memorise, remember, "get to know", "learn the face of"]
   recognize: [recognize, recognise, identify, "find out who"]
 
+# Tasks said of one place, or of none (then the place is where the robot stands): add a task
+# here to get {"task": <task>, "at": ...} or {"task": <task>} with no code change. A person or
+# a thing in the clause is refused. The planner decides what the place means for the task
+# ("open the door to the kitchen": the kitchen's door on the robot's way).
+place_tasks:
+  open_door: ["open the door", "open a door", "open that door", "open this door", "open the doorway",
+              "open up the door", "get the door", open, "open up"]
+  wave: [wave, "wave your arm", "wave your hand", "wave goodbye"]
+
 prepositions:
   to: [to, into, towards, toward, "over to", "up to", "to go to", "all the way to", until, till]
   from: [from, "out of", "off", "away from", "off of"]
@@ -294,6 +303,7 @@ questions:
   describe.at: "Where should I look?"
   tell_info.about: "Whom should I tell about?"
   task.person_or_object: "Whom or what do you mean?"
+  task.place: "Where do you mean?"
   hear.text: "What should I listen for?"
   wait.what: "Whom should I wait for, or for how long?"
   ask.about: "What do you want to know about?"

@@ -1,7 +1,10 @@
 # errand_planner: verifies and completes task frames against the robot's map and knowledge, runs
 # them through the transport, recovers from failures and reports (docs/planner.md).
+# The planning rules of each task type that has them, one file per type (task_rules.hpp).
+file(GLOB planner_rule_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rules/*.cpp)
 errand_module(planner
-  SOURCES config.cpp describe.cpp events.cpp interleave.cpp plan_builder.cpp report.cpp task_planner.cpp world_map_view.cpp
+  SOURCES config.cpp describe.cpp events.cpp interleave.cpp plan_builder.cpp report.cpp task_planner.cpp task_rules.cpp world_map_view.cpp
+          ${planner_rule_sources}
   DEPENDS errand::frames errand::tasks errand::transport errand::language errand::world errand::knowledge errand::common
           yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 

@@ -4,6 +4,7 @@
 
 #include "errand/common/text.hpp"
 #include "errand/planner/plan.hpp"
+#include "errand/planner/task_rules.hpp"
 
 namespace errand::planner {
 
@@ -53,6 +54,7 @@ std::string describe_person(const tasks::PersonDescription& person) {
 
 std::string describe_step(const tasks::TaskInfo& info) {
   const auto& type = info.type;
+  if (const auto* rules = rules_for(type); rules != nullptr && rules->describe != nullptr) return rules->describe(info);
   auto person = describe_person(info.person);
   auto param = [&](std::string_view key) { return tasks::parameter_or(info.parameters, key); };
   if (type == "navigate") return same_name(info.location, "me") ? std::string("come back to you") : "go to the " + info.location;
@@ -89,6 +91,8 @@ std::string describe_step(const tasks::TaskInfo& info) {
 }
 
 std::string describe_frame(const language::Frame& frame) {
+  if (const auto* rules = rules_for(frame.task); rules != nullptr && rules->describe_frame != nullptr)
+    return rules->describe_frame(frame);
   auto person_of = [](const std::optional<language::PersonRef>& ref) {
     if (!ref) return std::string("someone");
     auto description = describe_person(to_person_description(*ref));
@@ -132,7 +136,7 @@ std::string describe_frame(const language::Frame& frame) {
   if (task == "learn") return "learn " + (!frame.object.empty() ? the(frame.object) : person_of(frame.person));
   if (task == "recognize") return "recognize " + (!frame.object.empty() ? the(frame.object) : person_of(frame.person));
   if (task == "hear") return "listen for '" + frame.text + "'";
-  return readable(task);
+  return readable(task) + place_phrase("at", frame.at);
 }
 
 }  // namespace errand::planner

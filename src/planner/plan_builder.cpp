@@ -8,6 +8,7 @@
 
 #include "errand/common/text.hpp"
 #include "errand/planner/plan.hpp"
+#include "errand/planner/task_rules.hpp"
 
 namespace errand::planner {
 
@@ -67,7 +68,7 @@ bool same_person(const PersonDescription& a, const PersonDescription& b) {
 }
 
 // Builds the steps of one frame. Keeps the belief of where the robot will be up to date.
-class FramePlanner {
+class FramePlanner final : public FramePlanning {
  public:
   FramePlanner(std::size_t frame_index, const MapView& map, const PlanContext& context, const PlannerConfig& config,
                PlanningState& state)
@@ -94,17 +95,28 @@ class FramePlanner {
     else if (task == "stop" || task == "continue") {
       skip(task, "interruption_in_command",
            "'" + task + "' interrupts a running command; said inside a command it has nothing to interrupt");
+    } else if (const auto* rules = rules_for(task); rules != nullptr && rules->plan != nullptr) {
+      rules->plan(frame, *this);
     } else {
       // An open set of task types: a type the planner has no rules for is passed on as it is.
       TaskInfo info;
       info.type = task;
       info.object = frame.object;
       info.category = frame.category;
+      info.location = frame.at;  // a place task ("place_tasks" in the language file) said where
       if (frame.person) info.person = to_person_description(*frame.person);
       info.text = frame.text;
       push(std::move(info), StepOrigin::command, "");
     }
     return std::move(steps_);
+  }
+
+  // What a type's rules (task_rules.hpp) may use.
+  [[nodiscard]] const MapView& map() const override { return map_; }
+  [[nodiscard]] RobotBelief& belief() override { return belief_; }
+  PlanStep& add_step(TaskInfo info) override { return push(std::move(info), StepOrigin::command, ""); }
+  void refuse(const std::string& type, std::string reason, std::string message) override {
+    skip(type, std::move(reason), std::move(message));
   }
 
  private:
@@ -132,7 +144,7 @@ class FramePlanner {
   // Drives to `place_name` unless the robot is already there. Returns false (and adds a skipped
   // step) when the map has no such place. "me" is the operator: the skill side knows where they
   // wait, the planner only which room that is.
-  bool go_to(const std::string& place_name, const std::string& why, const std::string& frame_task) {
+  bool go_to(const std::string& place_name, const std::string& why, const std::string& frame_task) override {
     if (same_name(place_name, "me")) {
       if (same_name(belief_.location, "me")) return true;
       TaskInfo info;
@@ -501,7 +513,8 @@ class FramePlanner {
       arrive(*place);
     } else {
       push(std::move(info), StepOrigin::command, "until told to continue or the person stops");
-      belief_ = RobotBelief{"", "", belief_.holding};  // wherever the person leads
+      belief_.room.clear();  // wherever the person leads
+      belief_.location.clear();
     }
     if (person_at_hand_) person_at_hand_->at = belief_.location.empty() ? belief_.room : belief_.location;
   }

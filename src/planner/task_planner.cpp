@@ -2,6 +2,8 @@
 
 #include "errand/planner/task_planner.hpp"
 
+#include "errand/planner/task_rules.hpp"
+
 #include <algorithm>
 
 #include "errand/common/text.hpp"
@@ -487,6 +489,8 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
   const auto& info = running.step.info;
   const auto& type = info.type;
   auto message = status.info.empty() ? "done: " + describe_step(info) : status.info;
+  if (const auto* rules = rules_for(type); rules != nullptr && rules->succeeded != nullptr)
+    rules->succeeded(info, status, belief_);
   if (type == "navigate" || ((type == "guide" || type == "follow") && !info.location.empty())) {
     auto place = map_.place(info.location);
     if (same_name(info.location, "me")) belief_.location = "me";

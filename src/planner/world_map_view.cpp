@@ -83,6 +83,16 @@ bool MapView::category_is_a(std::string_view category, std::string_view ancestor
 
 std::vector<std::string> MapView::surfaces_in(std::string_view /*room*/) const { return {}; }
 
+std::vector<DoorInfo> MapView::doors() const { return {}; }
+
+std::vector<DoorInfo> WorldMapView::doors() const {
+  std::vector<DoorInfo> doors;
+  for (const auto& door : world_.semantic().doors) {
+    doors.push_back({world_.name_of(door.id), room_name_of_id(door.room_a), room_name_of_id(door.room_b)});
+  }
+  return doors;
+}
+
 std::vector<std::string> WorldMapView::surfaces_in(std::string_view room_name) const {
   std::vector<std::string> surfaces;
   for (const auto& location : world_.semantic().locations) {

@@ -406,6 +406,21 @@ CheckResult identified(const Check& check, const RunRecord& record, double since
                                 : wrong);
 }
 
+// open_door: the door is really open at the end (the ground truth, not the robot's word), and
+// an open_door at that door succeeded after `since` (it may have asked someone to open it).
+CheckResult door_opened(const Check& check, const RunRecord& record, double since) {
+  const world::Door* door = record.after->door(check.place_id);
+  if (door == nullptr) return not_done("there is no such door as " + check.what);
+  if (!door->open) return not_done(check.what + " is still closed");
+  for (const auto& run : record.skills) {
+    const std::string* opened = run.result("door");
+    if (run.info.type == "open_door" && run.succeeded && run.ended >= since && opened != nullptr &&
+        *opened == check.place_id)
+      return done_at(run.ended);
+  }
+  return not_done("the robot never opened " + check.what);
+}
+
 }  // namespace
 
 const char* to_string(CheckKind kind) {
@@ -438,6 +453,8 @@ const char* to_string(CheckKind kind) {
       return "recognized";
     case CheckKind::waited:
       return "waited";
+    case CheckKind::door_opened:
+      return "door_opened";
   }
   return "?";
 }
@@ -532,6 +549,8 @@ CheckResult judge_check(const Check& check, const RunRecord& record, double sinc
       return identified(check, record, since, "recognize");
     case CheckKind::waited:
       return waited(check, record, since);
+    case CheckKind::door_opened:
+      return door_opened(check, record, since);
   }
   return not_done("unknown check");
 }
@@ -549,6 +568,10 @@ bool holds_before_the_run(const Check& check, const world::World& truth, world::
       if (check.place_id.empty()) return false;
       const world::Person* person = truth.person(check.person.id);
       return person != nullptr && point_at_place(truth, person->position.position(), check.place_id, reach);
+    }
+    case CheckKind::door_opened: {
+      const world::Door* door = truth.door(check.place_id);
+      return door != nullptr && door->open;
     }
     default:
       return false;

@@ -158,6 +158,7 @@ LanguageFile load_language_file(const std::filesystem::path& file) {
     const auto& node = item.second;
     if (key == "verbs") language.verbs = phrase_map(file, node, key, verb_classes);
     else if (key == "simple_tasks") language.simple_tasks = phrase_map(file, node, key, {});
+    else if (key == "place_tasks") language.place_tasks = phrase_map(file, node, key, {});
     else if (key == "prepositions") language.prepositions = phrase_map(file, node, key, roles);
     else if (key == "pronouns") language.pronouns = phrase_map(file, node, key, pronouns);
     else if (key == "words") language.words = phrase_map(file, node, key, word_roles);

@@ -257,6 +257,13 @@ Lexicon::Lexicon(const Vocabulary& vocabulary, const LanguageFile& language) : q
   };
   words(WordKind::verb, language.verbs, true);
   words(WordKind::simple_task, language.simple_tasks, true);
+  for (const auto& [task, phrases] : language.place_tasks) {
+    Meaning meaning;
+    meaning.kind = WordKind::simple_task;
+    meaning.value = task;
+    meaning.of_place = true;
+    for (const auto& phrase : phrases) add(phrase, meaning, true);
+  }
   words(WordKind::preposition, language.prepositions, false);
   words(WordKind::pronoun, language.pronouns, false);
   words(WordKind::property, language.properties, true);

@@ -90,6 +90,7 @@ struct Clause {
   const Item* verb = nullptr;
   std::vector<std::string> verb_classes;  // from the verb's meanings, in lexicon order
   std::string simple_task;
+  bool simple_task_of_place = false;  // the simple task takes a place, or none (place_tasks)
   std::vector<Arg> args;
   std::vector<std::string> unknown;
   std::size_t first = 0, last = 0;  // items after the verb: [first, last)
@@ -909,7 +910,10 @@ std::vector<Clause> Run::make_clauses() {
       clause.verb = &items_[j];
       for (const auto& meaning : *items_[j].meanings) {
         if (meaning.kind == WordKind::verb) clause.verb_classes.push_back(meaning.value);
-        if (meaning.kind == WordKind::simple_task) clause.simple_task = meaning.value;
+        if (meaning.kind == WordKind::simple_task) {
+          clause.simple_task = meaning.value;
+          clause.simple_task_of_place = meaning.of_place;
+        }
       }
       ++j;
     }
@@ -1541,6 +1545,21 @@ void ClauseBuilder::inform() {
 void ClauseBuilder::simple_task() {
   Frame frame;
   frame.task = clause_.simple_task;
+  if (clause_.simple_task_of_place) {
+    // "open the door to the kitchen": the place it is said of; none is where the robot stands.
+    // A person or a thing here is not what the task is about: refused, not dropped.
+    if (person() != nullptr || thing() != nullptr) {
+      missing("task.place", "place (" + frame.task + " is done at a place, not to a person or a thing)");
+      return;
+    }
+    if (!clause_.unknown.empty()) {  // "open the window": the word is where the place must be
+      missing("task.place", "place");
+      return;
+    }
+    frame.at = place({});
+    emit(std::move(frame));
+    return;
+  }
   const Arg* who = person();
   const Arg* what = thing();
   if (who != nullptr && (what == nullptr || who->first_item < what->first_item)) {

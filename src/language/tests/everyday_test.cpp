@@ -200,6 +200,26 @@ TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("take the knife from the kitchen drawer");  // "kitchen" + an unknown word is no place
 }
 
+// place_tasks in the language file: a task said of one place, or of none.
+TEST(PlaceTasks, OpenTheDoorToARoomOrTheDoorHere) {
+  EXPECT_EQ(exactly("open the door to the kitchen"), json(R"([{"task":"open_door","at":"kitchen"}])").dump());
+  EXPECT_EQ(exactly("please open the door of the bedroom"), json(R"([{"task":"open_door","at":"bedroom"}])").dump());
+  EXPECT_EQ(exactly("open the door"), json(R"([{"task":"open_door"}])").dump());
+  EXPECT_EQ(exactly("open the door and go to the kitchen"),
+            json(R"([{"task":"open_door"},{"task":"navigate","to":"kitchen"}])").dump());
+  // A place that is no door is the planner's to refuse; the parse says what was said.
+  EXPECT_EQ(exactly("open the dishwasher"), json(R"([{"task":"open_door","at":"dishwasher"}])").dump());
+  // wave (docs/adding-a-task.md) is a place task said of no place.
+  EXPECT_EQ(exactly("robot, wave your hand"), json(R"([{"task":"wave"}])").dump());
+  EXPECT_EQ(exactly("wave to jane"), json(R"([{"task":"greet","person":{"name":"jane"}}])").dump());
+}
+
+TEST(PlaceTasks, WhatIsNoPlaceIsAskedBackNotDropped) {
+  expect_refused("open the window");   // an unknown word where the place must be
+  expect_refused("open the door for Jane");  // about a place, not a person
+  expect_refused("open the coke");
+}
+
 TEST(Restrictive, ARoomBeforeALocationNamesTheLocation) {
   EXPECT_EQ(exactly("take the knife from the kitchen shelf"), json(R"([{"task":"grab","object":"knife","from":"shelf"}])").dump());
 }

@@ -197,6 +197,25 @@ TEST(Execution, AClosedDoorInTheWayIsOpenedAndTheDriveTriedAgain) {
   EXPECT_EQ(starts[3].info.location, "bedroom");
 }
 
+TEST(Execution, ADoorOpenedOnRequestIsOpenInTheRobotsBelief) {
+  Fixture f;
+  f.skills.add_type("open_door");
+  const auto& report = f.run_frames({Frame{.task = "open_door", .at = "bedroom"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_EQ(f.skills.started_types(), (std::vector<std::string>{"navigate", "open_door"}));
+  EXPECT_EQ(f.planner->belief().opened_doors, (std::vector<std::string>{"bedroom door"}));
+  EXPECT_NE(report.to_text().find("open the door to the bedroom"), std::string::npos) << report.to_text();
+}
+
+TEST(Execution, ADoorThatStaysShutIsNotInTheBelief) {
+  Fixture f;
+  f.skills.add_type("open_door");
+  f.skills.script("open_door", {fail("unreachable"), fail("unreachable"), fail("unreachable")});
+  const auto& report = f.run_frames({Frame{.task = "open_door", .at = "bedroom"}});
+  EXPECT_FALSE(report.carried_out) << report.to_text();
+  EXPECT_TRUE(f.planner->belief().opened_doors.empty());
+}
+
 // Locked, and nobody came: asking again brings nobody, but the drive may find another way round.
 TEST(Execution, ADoorThatStaysShutIsNotAskedAgainAndTheWayRoundIsTried) {
   Fixture f;

@@ -64,6 +64,8 @@ class FakeMap final : public MapView {
     places_.push_back({"bed", PlaceKind::location, "bedroom", 12, 1});
     places_.push_back({"desk", PlaceKind::location, "office", 17, 1});
     places_.push_back({"bedroom door", PlaceKind::door, "", 9.5, 2.5});  // its kitchen side
+    places_.push_back({"kitchen door", PlaceKind::door, "", 4.5, 2.5});   // its living-room side
+    doors_ = {{"kitchen door", "living room", "kitchen"}, {"bedroom door", "kitchen", "bedroom"}};
     objects_ = {{"cola", "drink", "cabinet"}, {"juice", "drink", "counter"}, {"plate", "dish", "tv stand"},
                 {"sponge", "cleaning supply", "counter"}};
     usual_ = {{"drink", {"counter", "cabinet"}}, {"dish", {"cabinet"}}, {"food", {"counter"}}};
@@ -153,8 +155,11 @@ class FakeMap final : public MapView {
     return found->second;
   }
 
+  std::vector<DoorInfo> doors() const override { return doors_; }
+
   std::vector<std::pair<std::string, double>> rooms_;
   std::vector<FakePlace> places_;
+  std::vector<DoorInfo> doors_;
   std::vector<FakeObject> objects_;
   std::map<std::string, std::vector<std::string>> usual_;
   std::map<std::string, std::string> people_;

@@ -372,5 +372,32 @@ TEST_F(Fixture, WhatHoldsBeforeTheRunIsFound) {
   EXPECT_FALSE(holds_before_the_run(kitchen, before, {7.5, 2.5, 0.0}, 1.2));
 }
 
+TEST_F(Fixture, ADoorIsOpenedOnlyWhenItIsReallyOpenAndTheRobotOpenedIt) {
+  auto shut = [](world::World& world, bool open) {
+    world::UpdateRequest update;
+    update.set_door_open("door_kl", open);
+    ASSERT_TRUE(world.apply(update).applied);
+  };
+  shut(before, false);
+  auto kitchen_door = check(CheckKind::door_opened);
+  kitchen_door.place_id = "door_kl";
+  EXPECT_FALSE(holds_before_the_run(kitchen_door, before, {3.5, 2.5, 0.0}, 1.2));
+
+  shut(after, false);
+  run("open_door", {5.0, 1.5, 0.0}).results = {{"door", "door_kl"}};
+  EXPECT_FALSE(judge_check(kitchen_door, record, 0.0).done) << "the robot said so, but the door is shut";
+
+  shut(after, true);
+  EXPECT_TRUE(judge_check(kitchen_door, record, 0.0).done);
+  EXPECT_FALSE(judge_check(kitchen_door, record, 100.0).done) << "opened before the frame's turn";
+
+  auto bedroom_door = kitchen_door;
+  bedroom_door.place_id = "door_kb";
+  EXPECT_FALSE(judge_check(bedroom_door, record, 0.0).done) << "another door was opened";
+
+  record.skills.back().succeeded = false;
+  EXPECT_FALSE(judge_check(kitchen_door, record, 0.0).done) << "open now, but not by this robot's open_door";
+}
+
 }  // namespace
 }  // namespace errand::referee

@@ -121,5 +121,22 @@ TEST(Misunderstanding, NamesTheSlotThatDiffers) {
   EXPECT_EQ(misunderstood_slot(meant, {}), "steps");
 }
 
+// open_door end to end: said, planned by its rules, done by the simulated robot at a door the
+// referee shut (the robot's map still says open), and judged from the ground truth.
+TEST_F(Corpus, TheDoorToARoomIsOpenedWhenAsked) {
+  auto parsed = parser_->parse("open the door to the kitchen");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  auto refereed = referee_command(bench(false), parsed.steps, parsed.steps, 1);
+  ASSERT_TRUE(refereed.scenario.unchecked.empty()) << refereed.scenario.unchecked.front();
+  ASSERT_TRUE(refereed.verdict.has_value()) << refereed.scenario.problem;
+  EXPECT_TRUE(refereed.verdict->solved) << refereed.verdict->reason;
+  // Meant another door: opening the kitchen's is no success.
+  auto other = parsed.steps;
+  other[0].at = "laundry";
+  auto wrong = referee_command(bench(false), other, parsed.steps, 1);
+  ASSERT_TRUE(wrong.verdict.has_value()) << wrong.scenario.problem;
+  EXPECT_FALSE(wrong.verdict->solved);
+}
+
 }  // namespace
 }  // namespace errand::referee

@@ -16,6 +16,7 @@ struct LanguageFile {
   // Keys the parser knows are listed in docs/language.md; unknown keys are a LoadError.
   std::map<std::string, std::vector<std::string>> verbs;         // "navigate": ["go", "move", ...]
   std::map<std::string, std::vector<std::string>> simple_tasks;  // task: verbs, one person/object
+  std::map<std::string, std::vector<std::string>> place_tasks;   // task: phrases, one place or none
   std::map<std::string, std::vector<std::string>> prepositions;  // "to", "from", "on", "at", "of", "with"
   std::map<std::string, std::vector<std::string>> pronouns;      // "it", "person", "me", "here", "there", "self"
   std::map<std::string, std::vector<std::string>> words;         // fillers, connectives, ... by role

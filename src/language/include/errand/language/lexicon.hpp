@@ -63,6 +63,7 @@ struct Meaning {
   std::string category;  // object: its category
   bool plural = false;   // category, garment, person noun
   bool placeable = false;
+  bool of_place = false;  // simple_task: said of one place or of where the robot is ("open the door")
   // An object whose name is also "<color> <garment>" ("white shirt"): that clothing reading.
   std::string clothing_color;
   std::string clothing_garment;

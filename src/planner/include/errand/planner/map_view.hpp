@@ -19,6 +19,14 @@ struct PlaceInfo {
   std::string room;  // the room it stands in (itself for a room); empty for the doors of the home
 };
 
+// A door of the home as the map knows it: its display name and the rooms on its two sides
+// (display names; one empty for a door of the home on the outer wall).
+struct DoorInfo {
+  std::string name;
+  std::string room_a;
+  std::string room_b;
+};
+
 // An object the robot may find: which one, where, and why the planner thinks so.
 struct ObjectCandidate {
   std::string object;    // the world's object name ("plate")
@@ -55,6 +63,8 @@ class MapView {
   // The locations of a room that objects can be put on, in the map's order; maps that do not
   // know return none.
   [[nodiscard]] virtual std::vector<std::string> surfaces_in(std::string_view room) const;
+  // The doors of the map, in its order; maps that do not know doors return none.
+  [[nodiscard]] virtual std::vector<DoorInfo> doors() const;
   // Where the map last saw the person of that name: a location or room; nullopt when unknown.
   [[nodiscard]] virtual std::optional<std::string> person_place(std::string_view name) const = 0;
 };

@@ -21,6 +21,7 @@ struct RobotBelief {
   std::string room;      // the room it stands in; empty when unknown
   std::string location;  // the location it last drove to and has not left; empty when none
   std::string holding;   // the object in its hand; empty when the hand is empty
+  std::vector<std::string> opened_doors;  // doors seen opened in this run, whatever the map says
 };
 
 // Why a step is in the plan.

@@ -27,6 +27,7 @@ class WorldMapView final : public MapView {
   [[nodiscard]] std::vector<std::string> usual_places(std::string_view object_or_category) const override;
   [[nodiscard]] std::vector<std::string> surfaces_in(std::string_view room) const override;
   [[nodiscard]] std::optional<std::string> person_place(std::string_view name) const override;
+  [[nodiscard]] std::vector<DoorInfo> doors() const override;
 
  private:
   [[nodiscard]] std::string room_name_of_id(const std::string& room_id) const;

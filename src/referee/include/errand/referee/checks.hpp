@@ -32,6 +32,7 @@ enum class CheckKind {
   learned,     // learn: the robot learned the right person or object
   recognized,  // recognize: the robot recognised the right person or object
   waited,      // wait: the robot waited at the place, as long as said or until the person came
+  door_opened,  // open_door: the door is open at the end, and an open_door at it succeeded
 };
 [[nodiscard]] const char* to_string(CheckKind kind);
 

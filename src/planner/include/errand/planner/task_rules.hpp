@@ -1,0 +1,51 @@
+#pragma once
+// What the planner knows of one task type, kept beside that type rather than in branches of the
+// planner (in the spirit of Nav2's nav2_core plugin interfaces): how a frame of the type is
+// verified and completed into steps, how a frame and a step of it are worded, and what its success changes in
+// the robot's belief. A type without rules is passed on to the skills as it was said.
+//
+// The rules of each type live in src/planner/rules/<type>.cpp and are listed once in
+// task_rules.cpp. Types move behind this interface one at a time; see docs/adding-a-task.md.
+
+#include <string>
+#include <string_view>
+
+#include "errand/language/frame.hpp"
+#include "errand/planner/map_view.hpp"
+#include "errand/planner/plan.hpp"
+#include "errand/tasks/messages.hpp"
+
+namespace errand::planner {
+
+// What a type's rules may use while planning one frame: the map, the belief before the frame,
+// and the planner's own ways to add a step, drive somewhere, or refuse.
+class FramePlanning {
+ public:
+  virtual ~FramePlanning() = default;
+  [[nodiscard]] virtual const MapView& map() const = 0;
+  [[nodiscard]] virtual RobotBelief& belief() = 0;
+  // Adds a navigate step unless the robot is believed to be there already; false (with a
+  // refusal added) when the map has no such place.
+  virtual bool go_to(const std::string& place, const std::string& why, const std::string& task) = 0;
+  // Adds the frame's own step.
+  virtual PlanStep& add_step(tasks::TaskInfo info) = 0;
+  // The frame cannot be done as said: a skipped step with the reason code and a sentence.
+  virtual void refuse(const std::string& task, std::string reason, std::string message) = 0;
+};
+
+struct TaskRules {
+  std::string_view type;
+  // The steps for one frame of the type.
+  void (*plan)(const language::Frame& frame, FramePlanning& planning) = nullptr;
+  // A frame of the type in words, as the person asked it ("open the door to the kitchen").
+  std::string (*describe_frame)(const language::Frame& frame) = nullptr;
+  // A step of the type in words ("open the door between kitchen and living room").
+  std::string (*describe)(const tasks::TaskInfo& info) = nullptr;
+  // What the step's success tells the robot about the world.
+  void (*succeeded)(const tasks::TaskInfo& info, const tasks::TaskStatus& status, RobotBelief& belief) = nullptr;
+};
+
+// The rules of a type, or null when the planner passes the type on as said.
+[[nodiscard]] const TaskRules* rules_for(std::string_view type);
+
+}  // namespace errand::planner

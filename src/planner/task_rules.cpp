@@ -1,0 +1,19 @@
+#include "errand/planner/task_rules.hpp"
+
+#include <array>
+
+namespace errand::planner {
+
+namespace rules {
+// One line per type with rules, defined in rules/<type>.cpp.
+TaskRules open_door_rules();
+}  // namespace rules
+
+const TaskRules* rules_for(std::string_view type) {
+  static const std::array all{rules::open_door_rules()};
+  for (const auto& rules : all)
+    if (rules.type == type) return &rules;
+  return nullptr;
+}
+
+}  // namespace errand::planner
