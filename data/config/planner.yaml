@@ -30,3 +30,6 @@ default_learn_name: operator
 max_search_rooms: 8
 # How many candidate objects a category grab tries at most.
 max_candidates: 6
+# How many more surfaces a grab or object search looks at (nearest rooms first) when the thing
+# was at none of its candidates and no place was said: it was moved. 0 turns it off.
+max_search_places: 6

@@ -93,6 +93,7 @@ PlannerConfig parse_planner_config(const std::string& text, const std::string& s
     else if (key == "default_learn_name") config.default_learn_name = read_scalar<std::string>(source, value, key);
     else if (key == "max_search_rooms") config.max_search_rooms = read_count(source, value, key, 1);
     else if (key == "max_candidates") config.max_candidates = read_count(source, value, key, 1);
+    else if (key == "max_search_places") config.max_search_places = read_count(source, value, key, 0);
     else if (key == "step_timeouts") config.step_timeouts = read_seconds_per_type(source, value, key, read_seconds);
     else if (key == "stall_timeouts") config.stall_timeouts = read_seconds_per_type(source, value, key, read_seconds_or_off);
     else {

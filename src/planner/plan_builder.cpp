@@ -235,7 +235,7 @@ class FramePlanner final : public FramePlanning {
   // Looks over a whole room (the robot is there); for a grab, then takes what the search found
   // where it was seen. `candidates` are the places to try when the room holds none.
   void search_room(const language::Frame& frame, const std::string& type, const std::string& room,
-                   std::vector<ObjectCandidate> candidates) {
+                   std::vector<ObjectCandidate> candidates, bool place_said = true) {
     TaskInfo info;
     info.type = "find_object";
     info.object = frame.object;
@@ -243,6 +243,8 @@ class FramePlanner final : public FramePlanning {
     info.location = room;
     auto& step = push(std::move(info), type == "find_object" ? StepOrigin::command : StepOrigin::inserted,
                       "looking over the whole " + room);
+    step.place_said = place_said;  // the room said, or where the command sent the robot
+    keep_off_where_it_goes(step, type);
     // A look from the middle of a room does not see every surface: the room's surfaces come next,
     // where such things are usually kept first, then the places outside it.
     step.candidates = surfaces_to_search(frame, room);
@@ -255,6 +257,15 @@ class FramePlanner final : public FramePlanning {
     grab.category = frame.category;
     auto& taking = push(std::move(grab), StepOrigin::command, "takes what the search found");
     taking.uses_found_object = true;
+    keep_off_where_it_goes(taking, type);
+  }
+
+  // A grab (and the search for it) leaves alone what already stands where the thing is to go:
+  // "put the cup in the dishwasher" means a cup that is not in it, nor the one just put there.
+  void keep_off_where_it_goes(PlanStep& step, const std::string& type) const {
+    if (type != "grab" || state_.taking_to.empty()) return;
+    step.not_from = state_.taking_to;
+    tasks::set_parameter(step.info.parameters, "not_at", state_.taking_to);
   }
 
   // find_object and a grab without a find before it: drive to the best candidate, try there,
@@ -273,6 +284,10 @@ class FramePlanner final : public FramePlanning {
       return;
     }
     auto candidates = candidates_for(frame, near);
+    if (type == "grab" && resolve_place_name(near).empty() && !state_.taking_to.empty()) {
+      // "Put the cup in the dishwasher": not a cup that is in the dishwasher already.
+      std::erase_if(candidates, [&](const ObjectCandidate& c) { return same_name(c.location, state_.taking_to); });
+    }
     std::string note;
     if (look_at.empty() && (type == "find_object" || type == "grab") && (!belief_.location.empty() || !belief_.room.empty()) &&
         !same_name(belief_.location, "me") && state_.moved_by_command) {
@@ -298,6 +313,10 @@ class FramePlanner final : public FramePlanning {
       if (look_at.empty()) look_at = best.location;
       if (!best.object.empty() && frame.object.empty()) note = "most likely: the " + best.object + ", " + best.reason;
       else note = best.reason;
+    } else if (look_at.empty() && !belief_.room.empty() && !same_name(belief_.location, "me")) {
+      // Nowhere known: look over the room the robot is in, then further (max_search_places).
+      search_room(frame, type, belief_.room, {}, false);
+      return;
     } else if (look_at.empty()) {
       note = "I know no place for " + with_article(frame.object.empty() ? frame.category : frame.object) +
              "; I look where I am";
@@ -305,6 +324,8 @@ class FramePlanner final : public FramePlanning {
     if (!look_at.empty() && !go_to(look_at, "the " + readable(type) + " needs the robot at the " + look_at, type)) return;
     info.location = look_at.empty() ? (belief_.location.empty() ? belief_.room : belief_.location) : look_at;
     auto& step = push(std::move(info), StepOrigin::command, note);
+    step.place_said = !resolve_place_name(near).empty();
+    if (!step.place_said) keep_off_where_it_goes(step, type);
     for (auto& candidate : candidates) {
       if (same_name(candidate.location, step.info.location) &&
           (candidate.object.empty() || frame.object.empty() || same_name(candidate.object, frame.object))) {
@@ -435,7 +456,13 @@ class FramePlanner final : public FramePlanning {
     auto& step = push(std::move(info), for_task == "find_person" ? StepOrigin::command : StepOrigin::inserted,
                       note.empty() ? "the " + readable(for_task) + " needs " + describe_person(person) : note);
     auto start_room = belief_.room;
-    if (auto place = map_.place(step.info.location)) start_room = place->room;
+    bool looked_over_start_room = true;
+    if (auto place = map_.place(step.info.location)) {
+      start_room = place->room;
+      // A look at a location ("last seen at the trash bin") does not see the whole room around it.
+      looked_over_start_room = place->kind == PlaceKind::room;
+    }
+    if (!looked_over_start_room && !start_room.empty()) step.search_rooms.push_back(start_room);
     if (auto seen = last_seen.empty() ? std::nullopt : map_.place(last_seen); seen && !seen->room.empty() &&
                                                                             !same_name(seen->room, start_room)) {
       step.search_rooms.push_back(seen->room);
@@ -638,13 +665,12 @@ class FramePlanner final : public FramePlanning {
       } else {
         answer = "I do not know where the " + name + " is.";
       }
-    } else if (frame.about && !frame.about->name.empty()) {
-      auto where = map_.person_place(frame.about->name);
+    } else if (frame.about && !frame.about->name.empty() && map_.person_place(frame.about->name)) {
       const auto name = describe_person(to_person_description(*frame.about));
-      answer = where ? name + " is at the " + *where + ", as far as my map knows." : "I do not know where " + name + " is.";
+      answer = name + " is at the " + *map_.person_place(frame.about->name) + ", as far as my map knows.";
     } else if (frame.about && !frame.about->empty()) {
-      // Someone known only by looks: the map keeps people by name.
-      answer = "I do not know where " + describe_person(to_person_description(*frame.about)) + " is.";
+      // Someone known only by looks, or a name the map never placed: the robot goes and looks.
+      return look_for_then_tell_where(frame);
     } else {
       skip("tell_info", "no_thing", "I was not told what to find out the place of");
       return;
@@ -654,6 +680,19 @@ class FramePlanner final : public FramePlanning {
     info.person = meet(frame.to_person ? *frame.to_person : operator_person(), "talk");
     info.text = answer;
     push(std::move(info), StepOrigin::command, "answers where from what I know");
+  }
+
+  // "Where is the person wearing a blue sweater?": search for them (nearest rooms first), see
+  // which room they are in, then tell whoever asked.
+  void look_for_then_tell_where(const language::Frame& frame) {
+    TaskInfo info;
+    info.type = "tell_info";
+    info.person = meet(*frame.about, "tell_info");
+    info.person.at.clear();  // wherever the search found them: the robot stands with them
+    tasks::set_parameter(info.parameters, "info", "location");
+    push(std::move(info), StepOrigin::command, "I do not know where they are: I go and look");
+    person_at_hand_.reset();
+    report_to(frame.to_person ? *frame.to_person : operator_person(), "tell_info", "location");
   }
 
   // "Is there milk in the refrigerator?", "is Jane in the kitchen?": go and count there (a look
@@ -846,6 +885,17 @@ std::vector<PlanStep> plan_frame(const language::Frame& frame, std::size_t frame
 
 namespace {
 
+// The place the grab of frames[index] puts its thing: the `on` of the place, or the place a
+// deliver goes to, before the next grab; empty when it is handed to a person or kept.
+std::string destination_of_grab(const std::vector<language::Frame>& frames, std::size_t index) {
+  for (std::size_t k = index + 1; k < frames.size(); ++k) {
+    if (frames[k].task == "grab") break;
+    if (frames[k].task == "place") return frames[k].on;
+    if (frames[k].task == "deliver") return frames[k].to_person || same_name(frames[k].to, "me") ? "" : frames[k].to;
+  }
+  return {};
+}
+
 // "Bring me all the drinks from the cabinet": go there and count them (the count names each),
 // and plan the round (the grab up to what puts the thing down) once per drink when the count
 // has answered. Returns the steps and the index of the round's last frame, or why it cannot.
@@ -925,7 +975,9 @@ Plan build_plan(const std::vector<language::Frame>& said, const MapView& map, co
       index = last;
       continue;
     }
+    state.taking_to = frame.task == "grab" && frame.from.empty() ? destination_of_grab(frames, index) : "";
     auto steps = plan_frame(frame, index, map, context, config, state);
+    state.taking_to.clear();
     for (auto& step : steps) {
       step.id = static_cast<int>(plan.steps.size());
       plan.steps.push_back(std::move(step));

@@ -90,6 +90,7 @@ void TaskPlanner::start(const std::vector<language::Frame>& frames, const PlanCo
   doors_tried_.clear();
   found_object_.clear();
   found_location_.clear();
+  found_in_rooms_.clear();
   observation_ok_ = false;
   learn_types(now);
   // Ask every task for its status first (thesis: CheckTaskStatus): the answers say where the
@@ -505,6 +506,8 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
     found_location_ = first_of(status.results, {"location", "location_name", "where"});
     if (auto place = map_.place(found_location_)) found_location_ = place->name;
     if (found_location_.empty()) found_location_ = info.location;
+    if (auto place = map_.place(found_location_); place && !place->room.empty())
+      found_in_rooms_.emplace_back(info.category.empty() ? info.object : info.category, place->room);
   }
   if (type == "grab") {
     found_object_.clear();
@@ -544,6 +547,8 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
       fail_step(reason, message, now);
       return;
     }
+    if ((type == "grab" || type == "find_object") && running.step.candidates.empty() && !running.step.place_said)
+      look_further(running.step);
     if ((type == "grab" || type == "find_object") && try_next_candidate(now)) return;
     if (type == "find_person" && try_search_elsewhere(now)) return;
   }
@@ -603,6 +608,35 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
   fail_step(reason, message, now);
 }
 
+bool TaskPlanner::look_further(PlanStep& step) {
+  if (step.looked_further) return false;
+  step.looked_further = true;
+  auto tried = step.tried_places;
+  tried.push_back(step.info.location);
+  if (!step.not_from.empty()) tried.push_back(step.not_from);
+  auto looked = [&](const std::string& place) {
+    return std::any_of(tried.begin(), tried.end(), [&](const std::string& done) { return same_name(done, place); });
+  };
+  int left = config_.max_search_places;
+  auto rooms = map_.rooms_nearest_first(belief_.room);
+  const auto& wanted = step.info.category.empty() ? step.info.object : step.info.category;
+  for (auto found = found_in_rooms_.rbegin(); found != found_in_rooms_.rend(); ++found) {
+    if (!same_name(found->first, wanted)) continue;
+    auto room = std::find_if(rooms.begin(), rooms.end(), [&](const std::string& r) { return same_name(r, found->second); });
+    if (room != rooms.end()) std::rotate(rooms.begin(), room, room + 1);
+    break;
+  }
+  for (const auto& room : rooms) {
+    for (auto& surface : map_.surfaces_in(room)) {
+      if (left <= 0) return !step.candidates.empty();
+      if (looked(surface)) continue;
+      step.candidates.push_back({"", surface, "not where I expected it: looking over the " + room});
+      --left;
+    }
+  }
+  return !step.candidates.empty();
+}
+
 bool TaskPlanner::try_next_candidate(double now) {
   auto& running = *current_;
   if (running.step.candidates.empty()) return false;
@@ -613,8 +647,14 @@ bool TaskPlanner::try_next_candidate(double now) {
   retry.id = next_id();
   retry.origin = StepOrigin::recovery;
   retry.candidates.erase(retry.candidates.begin());
+  retry.tried_places.push_back(running.step.info.location);
+  if (!retry.not_from.empty() && same_name(candidate.location, retry.not_from)) {  // never from where it goes
+    current_->step.candidates.erase(current_->step.candidates.begin());
+    return try_next_candidate(now);
+  }
   retry.uses_found_object = false;
   if (!candidate.object.empty()) retry.info.object = candidate.object;
+  else if (!retry.info.category.empty()) retry.info.object.clear();  // any of the kind, not the last one tried
   retry.info.location = candidate.location;
   retry.note = candidate.reason;
   std::vector<PlanStep> inserted;
@@ -991,6 +1031,11 @@ std::string TaskPlanner::observation_text(const PlanStep& step) const {
   if (key == "name") return who + " is called " + value;
   if (key == "pose") return who + " is " + readable(value);
   if (key == "gesture") return who + " is " + readable(value);
+  if (key == "location") {
+    auto person = seen.person;
+    person.at.clear();
+    return describe_person(person) + " is in the " + value;
+  }
   return who + ": " + key + " " + readable(value);
 }
 

@@ -236,17 +236,36 @@ std::optional<world::Point2> RobotBody::free_point_near_person(const world::Pers
   return free_point_near_someone(person.position.position(), world_.room_of(person.id));
 }
 
+// Where the robot stops to be with someone: at a personal distance, in their room, and where
+// nobody else stands on that spot or between it and them (the robot faces the one it came to,
+// not a bystander). Without such a spot, any free one near them.
 std::optional<world::Point2> RobotBody::free_point_near_someone(world::Point2 where, const world::Room* room) {
   constexpr double personal_distance = 0.6;
   const GridPlanner& grid = planner();
   if (grid.empty()) return where;
-  for (const world::Room* inside : {room, static_cast<const world::Room*>(nullptr)}) {
-    if (inside == nullptr && room == nullptr && inside != room) continue;
-    auto found = grid.nearest_traversable_if(where, config_.reach, [&](world::Point2 candidate) {
-      return world::distance(candidate, where) >= personal_distance &&
-             (inside == nullptr || world::covers(inside->outline, candidate)) && reachable(candidate);
-    });
-    if (found) return found;
+  auto clear_of_others = [&](world::Point2 candidate) {
+    for (const auto& other : world_.semantic().people) {
+      const world::Point2 at = other.position.position();
+      if (world::distance(at, where) < 0.05) continue;  // the one the robot comes to
+      if (world::distance(at, candidate) < 0.5) return false;
+      // Standing between: near the line from the spot to the person, and nearer than them.
+      const double along = world::distance(candidate, where);
+      const double dx = where.x - candidate.x, dy = where.y - candidate.y;
+      const double t = along < 1e-9 ? 0.0 : ((at.x - candidate.x) * dx + (at.y - candidate.y) * dy) / (along * along);
+      if (t > 0.0 && t < 1.0 && world::distance(at, {candidate.x + t * dx, candidate.y + t * dy}) < 0.35) return false;
+    }
+    return true;
+  };
+  for (bool strict : {true, false}) {
+    for (const world::Room* inside : {room, static_cast<const world::Room*>(nullptr)}) {
+      if (inside == nullptr && room == nullptr && inside != room) continue;
+      auto found = grid.nearest_traversable_if(where, config_.reach, [&](world::Point2 candidate) {
+        return world::distance(candidate, where) >= personal_distance &&
+               (inside == nullptr || world::covers(inside->outline, candidate)) && (!strict || clear_of_others(candidate)) &&
+               reachable(candidate);
+      });
+      if (found) return found;
+    }
   }
   return free_point_near(where, config_.reach, room ? room->id : "");
 }
@@ -830,17 +849,21 @@ void RobotBody::turn_to_listener(const tasks::PersonDescription& listener) {
   // near is meant; the robot keeps facing the one it found there.
   if (who.empty()) return;
   std::optional<world::Point2> nearest;
+  std::string nearest_id;
   double best = config_.speaking_distance;
-  auto consider = [&](world::Point2 where) {
+  auto consider = [&](const std::string& id, world::Point2 where) {
     double gap = world::distance(where, pose_.position());
     if (gap > best) return;
     best = gap;
     nearest = where;
+    nearest_id = id;
   };
   for (const auto& person : world_.semantic().people)
-    if (person_matches(person, who)) consider(person.position.position());
-  if (who.me && !world_.person(operator_id)) consider(start_position_);
+    if (person_matches(person, who)) consider(person.id, person.position.position());
+  if (who.me && !world_.person(operator_id)) consider(operator_id, start_position_);
   if (nearest && world::distance(*nearest, pose_.position()) > 0.05) face(*nearest);
+  turned_to_ = nearest_id;
+  turned_pose_ = pose_;
 }
 
 // Whom the robot speaks to: of the people within the speaking distance, the one it faces (a
@@ -865,6 +888,22 @@ std::string RobotBody::addressee_of_speech(double& distance) const {
   distance = 0.0;
   if (listeners.empty()) return {};
   constexpr double facing = 1.05;  // 60 degrees either side
+  // The person the robot just turned to (and has not moved from since) is the one it speaks to,
+  // unless someone else stands right in between.
+  const bool still_turned = !turned_to_.empty() && world::distance(turned_pose_.position(), pose_.position()) < 1e-6 &&
+                            std::abs(turned_pose_.yaw - pose_.yaw) < 1e-6;
+  if (still_turned) {
+    auto turned = std::find_if(listeners.begin(), listeners.end(), [&](const Listener& l) { return l.id == turned_to_; });
+    if (turned != listeners.end() && turned->off <= facing) {
+      const bool blocked = std::any_of(listeners.begin(), listeners.end(), [&](const Listener& l) {
+        return l.id != turned->id && l.off < 0.1 && l.distance + 0.3 < turned->distance;
+      });
+      if (!blocked) {
+        distance = turned->distance;
+        return turned->id;
+      }
+    }
+  }
   // Among the people the robot faces, the one it speaks to is the one most in front and near:
   // 20 degrees off its heading count as much as a metre further away (someone a step behind
   // the person the robot turned to is not the one addressed).

@@ -197,6 +197,36 @@ TEST(Execution, AClosedDoorInTheWayIsOpenedAndTheDriveTriedAgain) {
   EXPECT_EQ(starts[3].info.location, "bedroom");
 }
 
+// Not where the map and the knowledge base put it, and no place said: it was moved, and the robot
+// looks over the surfaces of the nearest rooms; said where it is, it does not.
+TEST(Execution, AThingMovedFromWhereTheMapSawItIsLookedForFurther) {
+  Fixture f;  // the sponge: seen on the counter, and no usual place for cleaning supplies
+  f.skills.script("grab", {fail("not_found"), fail("not_found"), succeed()});
+  const auto& report = f.run_frames({Frame{.task = "grab", .object = "sponge"}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  std::vector<std::string> looked;
+  for (const auto& start : f.skills.starts()) {
+    if (start.info.type == "grab") looked.push_back(start.info.location);
+  }
+  ASSERT_EQ(looked.size(), 2u) << ::testing::PrintToString(looked);  // the second look is a RestartTask
+  EXPECT_EQ(looked[0], "counter");
+  EXPECT_EQ(looked[1], "cabinet") << "the other surface of the room it is in";
+  EXPECT_EQ(f.skills.count<tasks::RestartTask>(), 1) << "a second look where the map saw it first";
+  bool looked_further = false;
+  for (const auto& event : f.planner->events()) looked_further |= event.message.find("not where I expected it") != std::string::npos;
+  EXPECT_TRUE(looked_further);
+
+  Fixture said;  // said where it is: the robot does not look elsewhere
+  said.skills.script("grab", {fail("not_found"), fail("not_found"), fail("not_found"), fail("not_found")});
+  const auto& refused = said.run_frames({Frame{.task = "grab", .object = "sponge", .from = "counter"}});
+  EXPECT_FALSE(refused.carried_out);
+  for (const auto& start : said.skills.starts()) {
+    if (start.info.type == "grab") {
+      EXPECT_EQ(start.info.location, "counter");
+    }
+  }
+}
+
 TEST(Execution, ADoorOpenedOnRequestIsOpenInTheRobotsBelief) {
   Fixture f;
   f.skills.add_type("open_door");
@@ -347,7 +377,9 @@ TEST(Execution, ASearchThatFoundSomethingElseLooksOnForWhatWasAsked) {
                                   succeed(1.0, {{"object_name", "juice"}, {"category", "drink"}})});
   const auto& report = f.run_frames({Frame{.task = "find_object", .category = "drink", .at = "kitchen"}});
   EXPECT_TRUE(report.carried_out) << report.to_text();
-  EXPECT_EQ(f.skills.count<tasks::StartTask>() + f.skills.count<tasks::RestartTask>(), 2);
+  int searches = f.skills.count<tasks::RestartTask>();
+  for (const auto& start : f.skills.starts()) searches += start.info.type == "find_object" ? 1 : 0;
+  EXPECT_EQ(searches, 2);
   EXPECT_NE(report.to_text().find("done"), std::string::npos);
 }
 

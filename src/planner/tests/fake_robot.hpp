@@ -156,6 +156,12 @@ class FakeMap final : public MapView {
   }
 
   std::vector<DoorInfo> doors() const override { return doors_; }
+  std::vector<std::string> surfaces_in(std::string_view room) const override {
+    std::vector<std::string> surfaces;
+    for (const auto& place : places_)
+      if (place.kind == PlaceKind::location && same_name(place.room, room)) surfaces.push_back(place.name);
+    return surfaces;
+  }
 
   std::vector<std::pair<std::string, double>> rooms_;
   std::vector<FakePlace> places_;

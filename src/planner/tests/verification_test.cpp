@@ -254,8 +254,12 @@ TEST(Verification, AWhereQuestionIsAnsweredFromTheMapToWhoAsked) {
   auto unknown = build_plan({Frame{.task = "tell_info", .to_person = PersonRef{.me = true}, .info = "location",
                                    .about = PersonRef{.name = "nobody known"}}},
                             map, context_in("living room"));
-  ASSERT_FALSE(unknown.steps.empty());
-  EXPECT_NE(unknown.steps.back().info.text.find("do not know"), std::string::npos) << unknown.steps.back().info.text;
+  // Nobody the map placed: the robot goes and looks, sees which room they are in, and tells.
+  EXPECT_EQ(types_of(unknown), (std::vector<std::string>{"find_person", "tell_info", "navigate", "talk"}));
+  EXPECT_EQ(tasks::parameter_or(unknown.steps[1].info.parameters, "info"), "location");
+  EXPECT_TRUE(unknown.steps.back().reports_observation);
+  EXPECT_TRUE(unknown.steps.back().info.person.me);
+  EXPECT_FALSE(unknown.steps.front().search_rooms.empty()) << "room by room when not there";
 }
 
 TEST(Verification, StepsAreNumberedInPlanOrder) {
@@ -263,6 +267,36 @@ TEST(Verification, StepsAreNumberedInPlanOrder) {
   Frame grab{.task = "grab", .object = "plate", .from = "tv stand"};
   auto plan = build_plan({grab}, map, context_in("kitchen"));
   for (std::size_t i = 0; i < plan.steps.size(); ++i) EXPECT_EQ(plan.steps[i].id, static_cast<int>(i));
+}
+
+// "Put the cola on the cabinet" while the map saw it there: a cola that is not on it is meant.
+TEST(Verification, AGrabNeverTakesFromWhereTheThingIsToGo) {
+  FakeMap map;
+  Frame grab{.task = "grab", .object = "cola"};
+  Frame place{.task = "place", .object = "cola", .on = "cabinet"};
+  auto plan = build_plan({grab, place}, map, context_in("living room"));
+  const PlanStep* taking = nullptr;
+  for (const auto& step : plan.steps)
+    if (step.info.type == "grab" && taking == nullptr) taking = &step;
+  ASSERT_NE(taking, nullptr);
+  EXPECT_NE(taking->info.location, "cabinet");
+  EXPECT_EQ(tasks::parameter_or(taking->info.parameters, "not_at"), "cabinet");
+  for (const auto& candidate : taking->candidates) EXPECT_NE(candidate.location, "cabinet");
+  // Taken to a person, any cola will do.
+  Frame to_me{.task = "deliver", .object = "cola", .to_person = PersonRef{.me = true}};
+  auto handed = build_plan({grab, to_me}, map, context_in("living room"));
+  EXPECT_EQ(handed.steps[1].info.location, "cabinet");
+  EXPECT_TRUE(tasks::parameter_or(handed.steps[1].info.parameters, "not_at").empty());
+}
+
+// A person last seen at a location is looked for over that room before the others.
+TEST(Verification, APersonNotAtTheirLocationIsLookedForInItsRoomFirst) {
+  FakeMap map;
+  auto plan = build_plan({Frame{.task = "find_person", .person = PersonRef{.name = "jane"}}}, map, context_in("kitchen"));
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "find_person"}));
+  EXPECT_EQ(plan.steps[1].info.location, "sofa");
+  ASSERT_FALSE(plan.steps[1].search_rooms.empty());
+  EXPECT_EQ(plan.steps[1].search_rooms.front(), "living room");
 }
 
 // open_door's rules (rules/open_door.cpp): which door a frame means, then drive there and open it.

@@ -69,13 +69,19 @@ inline std::string inspected_place(const RobotBody& body, const std::string& wor
   return id;
 }
 
-// Of what is seen, the object meant: `except` (a name) left out, `pick` ("heaviest", ...)
-// compared by the world's measure, else the first match (perception may take a wrong one for it).
+// Of what is seen, the object meant: `except` (a name) and whatever stands at `not_at` (a
+// location's id or name: where the thing is to go) left out, `pick` ("heaviest", ...) compared by
+// the world's measure, else the first match (perception may take a wrong one for it).
 inline const world::Object* chosen_object(RobotBody& body, std::vector<const world::Object*> seen,
                                           const tasks::TaskInfo& info, const std::string& pick_said,
-                                          const std::string& except) {
+                                          const std::string& except, const std::string& not_at = {}) {
   if (!except.empty()) {
     std::erase_if(seen, [&](const world::Object* object) { return same_name(object->name, except); });
+  }
+  if (!not_at.empty()) {
+    const auto place = body.world().find(not_at, world::EntityKind::location);
+    const std::string id = place ? place->id : not_at;
+    std::erase_if(seen, [&](const world::Object* object) { return object->placement.location == id; });
   }
   const std::string pick = normalize_name(pick_said);
   if (pick.empty()) return body.recognise_object(seen, info.object, info.category);

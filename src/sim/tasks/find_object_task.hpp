@@ -14,7 +14,8 @@ class FindObjectTask : public SimTask {
   using SimTask::SimTask;
   static tasks::ParameterList provided_parameters() {
     return {{"pick", tasks::ParameterType::text, "", "a property superlative: the heaviest, lightest, biggest, smallest, thinnest one"},
-            {"except", tasks::ParameterType::text, "", "an object name never to report"}};
+            {"except", tasks::ParameterType::text, "", "an object name never to report"},
+            {"not_at", tasks::ParameterType::text, "", "a location whose things are not to be reported (where the thing goes)"}};
   }
 
  protected:
@@ -33,7 +34,8 @@ class FindObjectTask : public SimTask {
     set_progress(action_progress(now));
     if (busy(now)) return;
     const world::Object* found =
-        detail::chosen_object(body(), body().look_at_objects(place_), info(), parameter("pick"), parameter("except"));
+        detail::chosen_object(body(), body().look_at_objects(place_), info(), parameter("pick"), parameter("except"),
+                              parameter("not_at"));
     if (!found) return fail(tasks::Reason::not_found, "I did not find " + detail::wanted(info()));
     for (auto& result : detail::object_results(body().world(), *found)) set_result(result.key, result.value);
     succeed("I found the " + found->name);

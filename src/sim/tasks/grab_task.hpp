@@ -17,7 +17,8 @@ class GrabTask : public SimTask {
   static tasks::ParameterList provided_parameters() {
     return {{"from", tasks::ParameterType::text, "", "the location to grab from, when the task has no location"},
             {"pick", tasks::ParameterType::text, "", "a property superlative: the heaviest, lightest, biggest, smallest, thinnest one"},
-            {"except", tasks::ParameterType::text, "", "an object name never to take"}};
+            {"except", tasks::ParameterType::text, "", "an object name never to take"},
+            {"not_at", tasks::ParameterType::text, "", "a location whose things are not to be taken (where the thing goes)"}};
   }
 
  protected:
@@ -65,7 +66,8 @@ class GrabTask : public SimTask {
  private:
   void choose_object(double now) {
     const world::Object* found =
-        detail::chosen_object(body(), body().look_at_objects(place_), info(), parameter("pick"), parameter("except"));
+        detail::chosen_object(body(), body().look_at_objects(place_), info(), parameter("pick"), parameter("except"),
+                              parameter("not_at"));
     if (!found) return fail(tasks::Reason::not_found, "I did not find " + detail::wanted(info()));
     if (!body().can_inspect(found->placement.location)) {
       return fail(tasks::Reason::out_of_reach, "the " + found->name + " is out of my reach");

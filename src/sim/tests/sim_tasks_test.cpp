@@ -556,6 +556,38 @@ TEST(TellInfo, TellsNamePoseAndGesture) {
   EXPECT_TRUE(said(h.robot, "The person's name is Jane."));
   EXPECT_EQ(result(h.run(with(task("tell_info"), "info", "gesture")), "value"), "waving");
   EXPECT_EQ(h.run(with(task("tell_info"), "info", "age")).reason, tasks::Reason::bad_request);
+  auto where = h.run(with(task("tell_info"), "info", "location"));
+  ASSERT_EQ(where.status, Status::SUCCESS) << where.info;
+  EXPECT_EQ(result(where, "value"), h.robot.ground_truth().room("living_room")->name);
+  EXPECT_TRUE(said(h.robot, "The person is in the living room."));
+}
+
+// A robot that comes to talk to someone stops where no bystander stands in between, and its line
+// goes to the one it turned to.
+TEST(Talk, GoesToTheOneItCameToNotToABystanderBesideThem) {
+  Harness h;
+  h.robot.body().move_person("bob", {6.35, 2.5});  // right beside Jane, on the kitchen side
+  auto drive = task("navigate");
+  drive.person.name = "Jane";
+  ASSERT_EQ(h.run(drive).status, Status::SUCCESS);
+  auto talk = task("talk");
+  talk.text = "hello Jane";
+  talk.person.name = "Jane";
+  ASSERT_EQ(h.run(talk).status, Status::SUCCESS);
+  ASSERT_FALSE(h.robot.speech_log().empty());
+  EXPECT_EQ(h.robot.speech_log().back().addressee, "jane");
+}
+
+TEST(Grab, NeverTakesFromWhereTheThingIsToGo) {
+  Harness h;
+  h.go("table");
+  auto info = task("grab");
+  info.category = "drink";
+  info.location = "table";
+  tasks::set_parameter(info.parameters, "not_at", "table");
+  EXPECT_EQ(h.run(info).reason, tasks::Reason::not_found) << "both drinks stand where they are to go";
+  tasks::set_parameter(info.parameters, "not_at", "cabinet");
+  EXPECT_EQ(h.run(info).status, Status::SUCCESS);
 }
 
 TEST(LearnRecognize, ARememberedNameIsRecognisedLater) {

@@ -34,6 +34,9 @@ struct PlannerConfig {
   int max_search_rooms = 8;
   // How many candidate objects a category grab tries at most.
   int max_candidates = 6;
+  // How many more surfaces a grab or search looks at, nearest rooms first, when the thing was at
+  // none of its candidates and no place was said (it was moved); 0: none.
+  int max_search_places = 6;
 
   [[nodiscard]] double timeout_for(const std::string& type) const;
   [[nodiscard]] double stall_timeout_for(const std::string& type) const;

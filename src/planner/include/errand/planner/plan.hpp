@@ -45,6 +45,12 @@ struct PlanStep {
   std::string skip_message;
   // Other objects to try when this grab/find_object finds nothing (thesis: the next candidate).
   std::vector<ObjectCandidate> candidates;
+  // No place was said for this grab/find_object: when every candidate fails, the planner may
+  // look further (max_search_places). `tried_places`: where it already looked.
+  bool place_said = false;
+  bool looked_further = false;
+  std::vector<std::string> tried_places;
+  std::string not_from;  // a grab never takes from here: where the thing is to be put
   // Rooms to search next when this find_person finds nobody, nearest first.
   std::vector<std::string> search_rooms;
   // The step takes the object and place an earlier find_object found ("grab it").
@@ -100,6 +106,9 @@ struct PlanningState {
   std::optional<tasks::PersonDescription> person_at_hand;  // the person the robot is with
   std::string last_searched;  // what the latest find_object looked for ("grasp it" takes it)
   bool moved_by_command = false;  // a navigate frame chose where the robot stands
+  // Where the thing the grab being planned takes is to be put ("put the cup in the dishwasher"):
+  // a cup already in the dishwasher is not the one meant, nor one the robot just put there.
+  std::string taking_to;
 };
 
 // "Bring me two apples": the frames as the planner runs them, a grab round per thing (one

@@ -117,6 +117,12 @@ class TaskPlanner {
   void fail_attempt(const std::string& reason, const std::string& message, double now);
   void fail_step(const std::string& reason, const std::string& message, double now);
   bool try_next_candidate(double now);
+  // Every candidate failed and no place was said: the surfaces of the nearest rooms become the
+  // step's candidates (once per step). False when there is nowhere more to look.
+  bool look_further(PlanStep& step);
+  // Rooms where things were found in this run, by what was looked for ("cup", "drink"): "both
+  // cups" are often side by side, so the search for the second looks there first.
+  std::vector<std::pair<std::string, std::string>> found_in_rooms_;
   bool try_search_elsewhere(double now);
   // After a count that stands for "all the ...": the round once per thing it counted.
   void plan_for_each_found(const PlanStep& count, const tasks::TaskStatus& status, double now);

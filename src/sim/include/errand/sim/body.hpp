@@ -249,6 +249,10 @@ class RobotBody {
 
   world::Pose2D pose_{};
   world::Point2 start_position_{};
+  // Whom turn_to_listener turned the robot to, and the pose it then had: while the robot stays
+  // so, that person is the one it speaks to (unless someone stands right in between).
+  std::string turned_to_;
+  world::Pose2D turned_pose_{};
   std::vector<world::Point2> path_;
   std::size_t next_waypoint_ = 0;
   double path_length_ = 0.0;
