@@ -665,11 +665,9 @@ class FramePlanner final : public FramePlanning {
       } else {
         answer = "I do not know where the " + name + " is.";
       }
-    } else if (frame.about && !frame.about->name.empty() && map_.person_place(frame.about->name)) {
-      const auto name = describe_person(to_person_description(*frame.about));
-      answer = name + " is at the " + *map_.person_place(frame.about->name) + ", as far as my map knows.";
     } else if (frame.about && !frame.about->empty()) {
-      // Someone known only by looks, or a name the map never placed: the robot goes and looks.
+      // People move: the robot goes and looks (where the map last saw them first), and tells
+      // where it found them.
       return look_for_then_tell_where(frame);
     } else {
       skip("tell_info", "no_thing", "I was not told what to find out the place of");

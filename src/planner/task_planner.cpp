@@ -330,6 +330,35 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
     if (there) return skip("already_there", "I am already " + place_words(info.location), false);
     return true;
   }
+  if (info.type == "find_object" && !step.place_said && !found_in_rooms_.empty()) {
+    // "Both cups": the second is looked for first in the room where the first one was found.
+    const auto& wanted = info.category.empty() ? info.object : info.category;
+    const auto place = map_.place(info.location);
+    for (auto found = found_in_rooms_.rbegin(); found != found_in_rooms_.rend(); ++found) {
+      if (!same_name(found->first, wanted)) continue;
+      if (place && place->kind == PlaceKind::room && !same_name(place->name, found->second)) {
+        step.tried_places.push_back(info.location);
+        info.location = found->second;
+        std::vector<ObjectCandidate> surfaces;
+        for (auto& surface : map_.surfaces_in(found->second))
+          surfaces.push_back({"", std::move(surface), "where the last one was found: the " + found->second});
+        step.candidates.insert(step.candidates.begin(), surfaces.begin(), surfaces.end());
+        PlanStep drive;
+        drive.id = next_id();
+        drive.info.type = "navigate";
+        drive.info.location = found->second;
+        drive.origin = StepOrigin::inserted;
+        drive.frame = step.frame;
+        drive.note = "the last " + wanted + " was found there";
+        emit(EventKind::decision, now, &step, "the last " + wanted + " was found in the " + found->second + "; looking there first",
+             "look_where_found_before");
+        agenda_.push_front(std::move(step));
+        agenda_.push_front(std::move(drive));
+        return false;
+      }
+      break;
+    }
+  }
   if (info.type == "grab") {
     if (step.uses_found_object && !found_object_.empty()) {
       info.object = found_object_;

@@ -227,6 +227,26 @@ TEST(Execution, AThingMovedFromWhereTheMapSawItIsLookedForFurther) {
   }
 }
 
+// "Put both toys on the sofa", toys the map has never seen: the second is looked for first in
+// the room where the first one was found.
+TEST(Execution, TheSecondOfAKindIsLookedForWhereTheFirstWasFound) {
+  Fixture f;
+  f.skills.script("find_object", {succeed(1.0, {{"object_name", "teddy"}, {"category", "toy"}, {"location", "bed"}}),
+                                  succeed(1.0, {{"object_name", "ball"}, {"category", "toy"}, {"location", "bed"}})});
+  Frame grab{.task = "grab", .category = "toy"};
+  Frame place{.task = "place", .category = "toy", .on = "sofa"};
+  const auto& report = f.run_frames({grab, place, grab, place});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_TRUE(f.has_decision("look_where_found_before"));
+  std::vector<std::string> searched;
+  for (const auto& start : f.skills.starts()) {
+    if (start.info.type == "find_object") searched.push_back(start.info.location);
+  }
+  ASSERT_EQ(searched.size(), 2u) << ::testing::PrintToString(searched);
+  EXPECT_EQ(searched[0], "kitchen") << "where the robot is, knowing no place for toys";
+  EXPECT_EQ(searched[1], "bedroom") << "not the living room the robot stands in after the first";
+}
+
 TEST(Execution, ADoorOpenedOnRequestIsOpenInTheRobotsBelief) {
   Fixture f;
   f.skills.add_type("open_door");
