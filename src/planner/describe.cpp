@@ -76,7 +76,9 @@ std::string describe_step(const tasks::TaskInfo& info) {
     return "say " + what + (info.person.empty() ? std::string() : " to " + person);
   }
   if (type == "count") {
-    std::string what = !info.category.empty() ? info.category + "s" : (param("what") == "persons" ? std::string("people") : std::string("objects"));
+    std::string what = !info.category.empty() ? info.category + "s"
+                       : !info.object.empty() ? info.object + "s"
+                                              : (param("what") == "persons" ? std::string("people") : std::string("objects"));
     if (param("what") == "persons") what = (info.person.empty() ? std::string("people") : describe_person(info.person) + "s");
     return "count the " + what + place_phrase("at", info.location);
   }

@@ -336,9 +336,34 @@ class FramePlanner final : public FramePlanning {
   }
 
   void plan_find_object(const language::Frame& frame) {
+    if (frame.quantity >= 2 || frame.quantity == language::Frame::all) return plan_find_several(frame);
     plan_object_search(frame, "find_object", frame.at);
     state_.last_searched = frame.object.empty() ? frame.category : frame.object;
     pass_the_choice_on(frame, "find_object");
+  }
+
+  // "Find two lemons in the kitchen", "find all the toys in the bedroom": look over the place and
+  // count what is there; enough of them (at least one, for all) is the search done. The grabs
+  // of them that follow look there.
+  void plan_find_several(const language::Frame& frame) {
+    const auto what = frame.object.empty() ? frame.category : frame.object;
+    if (frame.at.empty()) {
+      skip("find_object", "no_place", "I need to know where to look for all the " + what);
+      return;
+    }
+    if (!go_to(frame.at, "the search covers the " + frame.at, "find_object")) return;
+    TaskInfo info;
+    info.type = "count";
+    info.object = frame.object;
+    info.category = frame.category;
+    info.location = resolve_place_name(frame.at);
+    tasks::set_parameter(info.parameters, "what", "objects");
+    const bool all = frame.quantity == language::Frame::all;
+    auto& step = push(std::move(info), StepOrigin::command,
+                      all ? "every one there" : "at least " + std::to_string(frame.quantity) + " of them");
+    step.needs_at_least = all ? 1 : frame.quantity;
+    state_.counted_what = what;
+    state_.counted_at = frame.at;
   }
 
   // "the heaviest drink", "a drink but not the coke": the skill itself chooses among what it sees.
@@ -351,7 +376,13 @@ class FramePlanner final : public FramePlanning {
   }
 
   void plan_grab(const language::Frame& frame) {
-    if (found_earlier(frame) && frame.from.empty()) {
+    const auto wanted = frame.object.empty() ? frame.category : frame.object;
+    if (frame.from.empty() && !state_.counted_at.empty() && same_name(state_.counted_what, wanted)) {
+      // "Find two lemons in the kitchen and bring them to Axel": each is taken from where they were counted.
+      language::Frame there = frame;
+      there.from = state_.counted_at;
+      plan_object_search(there, "grab", there.from);
+    } else if (found_earlier(frame) && frame.from.empty()) {
       // "find a drink ... grasp it": take what the find found, where it found it.
       TaskInfo info;
       info.type = "grab";
@@ -822,13 +853,15 @@ class FramePlanner final : public FramePlanning {
 // misunderstanding.
 std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
   const auto what = frame.object.empty() ? frame.category : frame.object;
-  if (frame.quantity == language::Frame::all && frame.task != "grab" && frame.task != "deliver" && frame.task != "place")
+  if (frame.quantity == language::Frame::all && frame.task != "grab" && frame.task != "deliver" && frame.task != "place" &&
+      frame.task != "find_object")
     return "I cannot yet " + readable(frame.task) + " all the " + what + " at once";
   if (!frame.pick.empty() && frame.task != "grab" && frame.task != "find_object")
     return "I cannot yet choose the " + frame.pick + " " + what + " when I " + readable(frame.task);
   if (!frame.except.empty() && frame.task != "grab" && frame.task != "find_object")
     return "I cannot yet leave out the " + frame.except + " when I " + readable(frame.task);
-  if (frame.quantity >= 2 && frame.task != "grab" && frame.task != "deliver" && frame.task != "place") {
+  if (frame.quantity >= 2 && frame.task != "grab" && frame.task != "deliver" && frame.task != "place" &&
+      frame.task != "find_object") {
     return "I cannot yet " + readable(frame.task) + " " + std::to_string(frame.quantity) + " things at once";
   }
   return std::nullopt;

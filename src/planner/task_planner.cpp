@@ -5,6 +5,7 @@
 #include "errand/planner/task_rules.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "errand/common/text.hpp"
 
@@ -513,6 +514,20 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
                      (info.object.empty() ? "a " + info.category : "the " + info.object),
                  now);
     return;
+  }
+  if (const int needed = current_->step.needs_at_least; needed > 0) {
+    // "Find two lemons": fewer seen than asked for is not found yet (perception misses some).
+    const auto counted = first_of(status.results, {"count"});
+    char* end = nullptr;
+    const long seen = std::strtol(counted.c_str(), &end, 10);
+    if (counted.empty() || *end != '\0' || seen < needed) {
+      const auto& asked = current_->step.info;
+      fail_attempt(std::string(tasks::reason::not_found),
+                   "I found " + (counted.empty() ? std::string("none") : counted) + " of the " + std::to_string(needed) + " " +
+                       (asked.object.empty() ? asked.category : asked.object) + " asked for",
+                   now);
+      return;
+    }
   }
   auto running = std::move(*current_);
   current_.reset();

@@ -123,7 +123,30 @@ std::string wrong_choice(const Check& check, const world::Object& object, const 
   return {};
 }
 
+// "Find two lemons in the kitchen": as many different matching objects that were really there,
+// reported by searches, grabs or counts (a count reports every object it counted).
+CheckResult found_several(const Check& check, const RunRecord& record, double since) {
+  std::vector<std::string> reported;
+  for (const auto& run : record.skills) {
+    const bool counted = ran(run, "count", since);
+    if (!(counted || ran(run, "find_object", since) || ran(run, "grab", since)) || !run.succeeded) continue;
+    for (const auto& result : run.results) {
+      if (result.key != (counted ? "id" : "object_id")) continue;
+      const world::Object* object = record.before->object(result.value);
+      if (object == nullptr || !object_is(*record.before, *object, check) ||
+          !object_was_at(*record.before, *object, check.place_id) || !wrong_choice(check, *object, *record.before, "reported").empty())
+        continue;
+      if (std::find(reported.begin(), reported.end(), object->id) != reported.end()) continue;
+      reported.push_back(object->id);
+      if (static_cast<int>(reported.size()) >= check.count) return done_at(run.ended);
+    }
+  }
+  return not_done("the robot reported " + std::to_string(reported.size()) + " of the " + std::to_string(check.count) +
+                  " asked for");
+}
+
 CheckResult found(const Check& check, const RunRecord& record, double since) {
+  if (check.count > 1) return found_several(check, record, since);
   std::string wrong;
   for (const auto& run : record.skills) {
     if (!(ran(run, "find_object", since) || ran(run, "grab", since)) || !run.succeeded) continue;

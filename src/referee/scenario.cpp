@@ -236,7 +236,8 @@ class ScenarioBuilder {
   // Parts of version 2 of the frames the referee has no check for yet: the frame is reported as
   // not checked (the line cannot pass), never judged as if the part were not there.
   static std::string unchecked_part(const Frame& frame) {
-    if (frame.quantity == Frame::all && frame.task != "grab" && frame.task != "deliver" && frame.task != "place")
+    if (frame.quantity == Frame::all && frame.task != "grab" && frame.task != "deliver" && frame.task != "place" &&
+        frame.task != "find_object")
       return "'all' of a kind";
     if (!frame.pick.empty() && frame.task != "grab" && frame.task != "find_object") return "finding the " + frame.pick;
     if (!frame.except.empty() && frame.task != "grab" && frame.task != "find_object") return "leaving out the " + frame.except;

@@ -247,6 +247,23 @@ TEST(Execution, TheSecondOfAKindIsLookedForWhereTheFirstWasFound) {
   EXPECT_EQ(searched[1], "bedroom") << "not the living room the robot stands in after the first";
 }
 
+TEST(Execution, FewerFoundThanAskedForIsNotFound) {
+  Fixture f;
+  f.skills.add_type("count");
+  f.skills.script("count", {succeed(1.0, {{"count", "1"}}), succeed(1.0, {{"count", "2"}})});
+  const auto& report = f.run_frames({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .quantity = 2}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_EQ(f.skills.count<tasks::RestartTask>(), 1) << "one count saw only one: counted again";
+
+  Fixture short_of;
+  short_of.skills.add_type("count");
+  short_of.skills.script("count", {succeed(1.0, {{"count", "1"}}), succeed(1.0, {{"count", "1"}}), succeed(1.0, {{"count", "1"}}),
+                                   succeed(1.0, {{"count", "1"}})});
+  const auto& failed = short_of.run_frames({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .quantity = 2}});
+  EXPECT_FALSE(failed.carried_out);
+  EXPECT_NE(failed.to_text().find("1 of the 2"), std::string::npos) << failed.to_text();
+}
+
 TEST(Execution, ADoorOpenedOnRequestIsOpenInTheRobotsBelief) {
   Fixture f;
   f.skills.add_type("open_door");

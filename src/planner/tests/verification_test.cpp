@@ -210,9 +210,11 @@ TEST(Verification, PartsOfVersionTwoItCannotCarryOutAreRefusedNotDropped) {
   Frame deliver{.task = "deliver", .object = "plate", .to_person = PersonRef{.me = true}};
   EXPECT_NE(refusal({Frame{.task = "grab", .object = "plate", .quantity = Frame::all}, deliver}).find("all"),
             std::string::npos);
-  EXPECT_NE(refusal({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .quantity = Frame::all}}).find("all"),
+  EXPECT_NE(refusal({Frame{.task = "count", .category = "drink", .at = "kitchen", .quantity = Frame::all}}).find("all"),
             std::string::npos)
-      << "finding all of a kind is not carried out yet";
+      << "counting all of a kind twice over is not carried out";
+  EXPECT_TRUE(refusal({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .quantity = Frame::all}}).empty())
+      << "finding all of a kind is: FindingSeveralCountsThemWhereSaid";
   EXPECT_TRUE(refusal({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .pick = "heaviest"}}).empty());
   auto find_plan = build_plan({Frame{.task = "find_object", .category = "drink", .at = "kitchen", .pick = "heaviest", .except = "coke"}},
                               map, context_in("kitchen"));
@@ -287,6 +289,39 @@ TEST(Verification, AGrabNeverTakesFromWhereTheThingIsToGo) {
   auto handed = build_plan({grab, to_me}, map, context_in("living room"));
   EXPECT_EQ(handed.steps[1].info.location, "cabinet");
   EXPECT_TRUE(tasks::parameter_or(handed.steps[1].info.parameters, "not_at").empty());
+}
+
+// "Find two drinks in the kitchen and bring them to me": counted there, then each taken from there.
+TEST(Verification, FindingSeveralCountsThemWhereSaid) {
+  FakeMap map;
+  Frame find{.task = "find_object", .category = "drink", .at = "kitchen", .quantity = 2};
+  auto plan = build_plan({find}, map, context_in("living room"));
+  ASSERT_FALSE(plan.refused()) << plan.refusals.front();
+  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "count"}));
+  EXPECT_EQ(plan.steps[1].needs_at_least, 2);
+  EXPECT_EQ(plan.steps[1].info.location, "kitchen");
+  Frame every = find;
+  every.quantity = Frame::all;
+  auto all = build_plan({every}, map, context_in("living room"));
+  ASSERT_EQ(types_of(all), (std::vector<std::string>{"navigate", "count"}));
+  EXPECT_EQ(all.steps[1].needs_at_least, 1);
+  every.at.clear();
+  auto nowhere = build_plan({every}, map, context_in("living room"));
+  ASSERT_EQ(nowhere.steps.size(), 1u);
+  EXPECT_EQ(nowhere.steps[0].skip_reason, "no_place");
+  // The grabs that follow look where they were counted, not where the map saw a drink.
+  Frame grab{.task = "grab", .category = "drink", .quantity = 2};
+  Frame deliver{.task = "deliver", .category = "drink", .to_person = PersonRef{.me = true}, .quantity = 2};
+  auto fetch = build_plan({find, grab, deliver}, map, context_in("living room"));
+  ASSERT_FALSE(fetch.refused()) << fetch.refusals.front();
+  int grabs = 0;
+  for (const auto& step : fetch.steps) {
+    if (step.info.type == "find_object" || (step.info.type == "grab" && !step.uses_found_object)) {
+      EXPECT_EQ(step.info.location, "kitchen") << step.info.type;
+    }
+    grabs += step.info.type == "grab" ? 1 : 0;
+  }
+  EXPECT_EQ(grabs, 2);
 }
 
 // A person last seen at a location is looked for over that room before the others.

@@ -399,5 +399,21 @@ TEST_F(Fixture, ADoorIsOpenedOnlyWhenItIsReallyOpenAndTheRobotOpenedIt) {
   EXPECT_FALSE(judge_check(kitchen_door, record, 0.0).done) << "open now, but not by this robot's open_door";
 }
 
+TEST_F(Fixture, FindingSeveralNeedsThatManyDifferentOnesReallyThere) {
+  auto drinks = check(CheckKind::object_found);
+  drinks.object_category = "drink";
+  drinks.place_id = "table";
+  drinks.count = 2;
+  run("count", {3.5, 2.5, 0.0}).results = {{"count", "1"}, {"id", "coke"}};
+  EXPECT_FALSE(judge_check(drinks, record, 0.0).done) << "one of two";
+  run("find_object", {3.5, 2.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_FALSE(judge_check(drinks, record, 0.0).done) << "the same one again";
+  run("count", {3.5, 2.5, 0.0}).results = {{"count", "2"}, {"id", "sponge"}, {"id", "ghost"}};
+  EXPECT_FALSE(judge_check(drinks, record, 0.0).done) << "no drink, and nothing that is there";
+  run("count", {3.5, 2.5, 0.0}).results = {{"count", "2"}, {"id", "coke"}, {"id", "milk"}};
+  EXPECT_TRUE(judge_check(drinks, record, 0.0).done);
+  EXPECT_FALSE(judge_check(drinks, record, 100.0).done) << "before the frame's turn";
+}
+
 }  // namespace
 }  // namespace errand::referee

@@ -51,6 +51,9 @@ struct PlanStep {
   bool looked_further = false;
   std::vector<std::string> tried_places;
   std::string not_from;  // a grab never takes from here: where the thing is to be put
+  // "Find two lemons in the kitchen": this count succeeds only when it counts at least this many
+  // (1 for "all the toys"); 0: any count will do.
+  int needs_at_least = 0;
   // Rooms to search next when this find_person finds nobody, nearest first.
   std::vector<std::string> search_rooms;
   // The step takes the object and place an earlier find_object found ("grab it").
@@ -109,6 +112,9 @@ struct PlanningState {
   // Where the thing the grab being planned takes is to be put ("put the cup in the dishwasher"):
   // a cup already in the dishwasher is not the one meant, nor one the robot just put there.
   std::string taking_to;
+  // Where "find two lemons in the kitchen" counted them: the grabs of them that follow look there.
+  std::string counted_what;
+  std::string counted_at;
 };
 
 // "Bring me two apples": the frames as the planner runs them, a grab round per thing (one
