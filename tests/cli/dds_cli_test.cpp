@@ -269,6 +269,22 @@ TEST_F(DdsProcesses, ACommandIsCarriedOutBySkillsInAnotherProcess) {
   EXPECT_NE(skills.output().find("hello"), std::string::npos) << "the robot in the other process spoke";
 }
 
+// Everyday requests (version 2 of the frames) across processes: a condition with what it guards,
+// and a where-question the robot answers by going to look.
+TEST_F(DdsProcesses, EverydayRequestsAreCarriedOutBySkillsInAnotherProcess) {
+  BackgroundErrand skills(skill_server_args(67, "robot1", "20"));
+  BackgroundErrand planner(planner_args(67, "robot1"));
+  ASSERT_TRUE(skills.wait_for_output("serving")) << skills.output();
+  ASSERT_TRUE(planner.wait_for_output("listening")) << planner.output();
+  auto bring = run_errand(command_args(67, "robot1", "if you find a cup on the counter, bring it to Ann"));
+  EXPECT_EQ(bring.exit_code, 0) << bring.out << bring.err << "\n--- planner:\n" << planner.output();
+  EXPECT_NE(bring.out.find("I did everything you asked"), std::string::npos) << bring.out;
+  auto where = run_errand(command_args(67, "robot1", "where is Ann?"));
+  EXPECT_EQ(where.exit_code, 0) << where.out << where.err << "\n--- planner:\n" << planner.output();
+  EXPECT_NE(where.out.find("tell_info"), std::string::npos) << where.out;
+  EXPECT_NE(skills.output().find("living room"), std::string::npos) << "the robot said where it found her\n" << skills.output();
+}
+
 // The simulated robot in its own process speaks as in `errand run`: --speak-to writes its lines.
 TEST_F(DdsProcesses, TheSkillServerSpeaksItsLinesToAWavFile) {
   auto wav = std::filesystem::temp_directory_path() / ("errand_skill_server_said_" + std::to_string(::getpid()) + ".wav");
