@@ -5,10 +5,9 @@
 #include "errand/common/text.hpp"
 #include "errand/planner/plan.hpp"
 #include "errand/planner/task_rules.hpp"
+#include "errand/planner/wording.hpp"
 
 namespace errand::planner {
-
-namespace {
 
 std::string readable(std::string_view text) {
   std::string out(text);
@@ -16,7 +15,9 @@ std::string readable(std::string_view text) {
   return out;
 }
 
+namespace {
 std::string the(const std::string& thing) { return "the " + thing; }
+}  // namespace
 
 std::string thing_of(const std::string& object, const std::string& category) {
   if (!object.empty()) return the(readable(object));  // an id ("rubiks_cube") reads as its words
@@ -30,7 +31,12 @@ std::string place_phrase(const std::string& preposition, const std::string& plac
   return " " + preposition + " the " + place;
 }
 
-}  // namespace
+std::string person_in_frame(const std::optional<language::PersonRef>& ref) {
+  if (!ref) return std::string("someone");
+  auto description = describe_person(to_person_description(*ref));
+  if (!ref->at.empty() && !ref->me) description += " at the " + ref->at;
+  return description;
+}
 
 std::string describe_person(const tasks::PersonDescription& person) {
   if (person.me) return "you";
@@ -85,22 +91,13 @@ std::string describe_step(const tasks::TaskInfo& info) {
   if (type == "describe") {
     return "find the " + param("property") + " " + (info.category.empty() ? std::string("object") : info.category) + place_phrase("on", info.location);
   }
-  if (type == "learn") return "learn " + (!info.object.empty() ? the(info.object) : person);
-  if (type == "recognize") return "recognize " + (!info.object.empty() ? the(info.object) : (info.person.empty() ? std::string("the person in front of me") : person));
-  if (type == "hear") return "listen for '" + info.text + "'";
-  if (type == "wait") return info.person.empty() ? "wait " + param("seconds") + " s" : "wait for " + (info.person.me ? std::string("you") : person);
   return readable(type) + (info.location.empty() ? std::string() : place_phrase("at", info.location));
 }
 
 std::string describe_frame(const language::Frame& frame) {
   if (const auto* rules = rules_for(frame.task); rules != nullptr && rules->describe_frame != nullptr)
     return rules->describe_frame(frame);
-  auto person_of = [](const std::optional<language::PersonRef>& ref) {
-    if (!ref) return std::string("someone");
-    auto description = describe_person(to_person_description(*ref));
-    if (!ref->at.empty() && !ref->me) description += " at the " + ref->at;
-    return description;
-  };
+  const auto& person_of = person_in_frame;
   const auto& task = frame.task;
   auto thing = thing_of(frame.object, frame.category);
   if (task == "navigate") return "go to " + (same_name(frame.to, "me") ? std::string("you") : the(frame.to));
@@ -132,12 +129,7 @@ std::string describe_frame(const language::Frame& frame) {
     std::string question = frame.info == "location" ? "where " + what + " is" : "whether " + what + " is" + place_phrase("at", about.at);
     return "tell " + question + " to " + person_of(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
   }
-  if (task == "wait") return frame.wait_for ? "wait for " + person_of(frame.wait_for) + place_phrase("at", frame.at)
-                                            : "wait " + std::to_string(frame.seconds) + " s" + place_phrase("at", frame.at);
   if (task == "tell_info") return "tell the " + frame.info + " of " + person_of(frame.about) + " to " + person_of(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
-  if (task == "learn") return "learn " + (!frame.object.empty() ? the(frame.object) : person_of(frame.person));
-  if (task == "recognize") return "recognize " + (!frame.object.empty() ? the(frame.object) : person_of(frame.person));
-  if (task == "hear") return "listen for '" + frame.text + "'";
   return readable(task) + place_phrase("at", frame.at);
 }
 

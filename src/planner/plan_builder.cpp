@@ -88,10 +88,6 @@ class FramePlanner final : public FramePlanning {
     else if (task == "talk") plan_talk(frame);
     else if (task == "count" || task == "describe") plan_observation(frame);
     else if (task == "tell_info") plan_tell_info(frame);
-    else if (task == "learn") plan_learn(frame);
-    else if (task == "recognize") plan_recognize(frame);
-    else if (task == "hear") plan_hear(frame);
-    else if (task == "wait") plan_wait(frame);
     else if (task == "stop" || task == "continue") {
       skip(task, "interruption_in_command",
            "'" + task + "' interrupts a running command; said inside a command it has nothing to interrupt");
@@ -113,7 +109,9 @@ class FramePlanner final : public FramePlanning {
 
   // What a type's rules (task_rules.hpp) may use.
   [[nodiscard]] const MapView& map() const override { return map_; }
+  [[nodiscard]] const PlannerConfig& config() const override { return config_; }
   [[nodiscard]] RobotBelief& belief() override { return belief_; }
+  void set_person_at_hand(std::optional<PersonDescription> person) override { person_at_hand_ = std::move(person); }
   PlanStep& add_step(TaskInfo info) override { return push(std::move(info), StepOrigin::command, ""); }
   void refuse(const std::string& type, std::string reason, std::string message) override {
     skip(type, std::move(reason), std::move(message));
@@ -772,26 +770,6 @@ class FramePlanner final : public FramePlanning {
 
   // "Wait for me at the entrance", "wait here for two minutes": there first, then the wait
   // itself; the person is not searched for, they come.
-  void plan_wait(const language::Frame& frame) {
-    if (!frame.at.empty() && !same_name(frame.at, "here") &&
-        !go_to(frame.at, "the wait is at the " + frame.at, "wait")) {
-      return;
-    }
-    TaskInfo info;
-    info.type = "wait";
-    if (frame.wait_for) {
-      info.person = to_person_description(*frame.wait_for);
-      info.person.at.clear();
-    } else if (frame.seconds > 0) {
-      tasks::set_parameter(info.parameters, "seconds", std::to_string(frame.seconds));
-    } else {
-      skip("wait", "no_wait", "I was not told whom or how long to wait for");
-      return;
-    }
-    push(std::move(info), StepOrigin::command, "");
-    if (frame.wait_for) person_at_hand_ = to_person_description(*frame.wait_for);
-  }
-
   void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key = "") {
     TaskInfo info;
     info.type = "talk";
@@ -800,40 +778,6 @@ class FramePlanner final : public FramePlanning {
     if (!info_key.empty()) tasks::set_parameter(info.parameters, "info", info_key);
     auto& step = push(std::move(info), StepOrigin::inserted, "tells what the " + readable(what) + " found");
     step.reports_observation = true;
-  }
-
-  void plan_learn(const language::Frame& frame) {
-    TaskInfo info;
-    info.type = "learn";
-    info.object = frame.object;
-    std::string note;
-    if (frame.object.empty()) {
-      if (frame.person) info.person = to_person_description(*frame.person);
-      if (info.person.name.empty()) {
-        info.person.name = config_.default_learn_name;
-        note = "no name given: learned as '" + config_.default_learn_name + "'";
-      }
-    }
-    push(std::move(info), StepOrigin::command, note);
-  }
-
-  void plan_recognize(const language::Frame& frame) {
-    TaskInfo info;
-    info.type = "recognize";
-    info.object = frame.object;
-    if (frame.person) info.person = to_person_description(*frame.person);
-    push(std::move(info), StepOrigin::command, "");
-  }
-
-  void plan_hear(const language::Frame& frame) {
-    if (frame.text.empty()) {
-      skip("hear", "no_expected_answer", "I was not told what answer to listen for");
-      return;
-    }
-    TaskInfo info;
-    info.type = "hear";
-    info.text = frame.text;
-    push(std::move(info), StepOrigin::command, "");
   }
 
  private:

@@ -7,6 +7,7 @@
 // The rules of each type live in src/planner/rules/<type>.cpp and are listed once in
 // task_rules.cpp. Types move behind this interface one at a time; see docs/adding-a-task.md.
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -23,7 +24,10 @@ class FramePlanning {
  public:
   virtual ~FramePlanning() = default;
   [[nodiscard]] virtual const MapView& map() const = 0;
+  [[nodiscard]] virtual const PlannerConfig& config() const = 0;
   [[nodiscard]] virtual RobotBelief& belief() = 0;
+  // The person the robot is with after this frame ("wait for Jane": Jane), for the frames after.
+  virtual void set_person_at_hand(std::optional<tasks::PersonDescription> person) = 0;
   // Adds a navigate step unless the robot is believed to be there already; false (with a
   // refusal added) when the map has no such place.
   virtual bool go_to(const std::string& place, const std::string& why, const std::string& task) = 0;
