@@ -62,7 +62,6 @@ std::string describe_step(const tasks::TaskInfo& info) {
   const auto& type = info.type;
   if (const auto* rules = rules_for(type); rules != nullptr && rules->describe != nullptr) return rules->describe(info);
   auto person = describe_person(info.person);
-  auto param = [&](std::string_view key) { return tasks::parameter_or(info.parameters, key); };
   if (type == "navigate") return same_name(info.location, "me") ? std::string("come back to you") : "go to the " + info.location;
   if (type == "find_object") return "look for " + thing_of(info.object, info.category) + place_phrase("on", info.location);
   if (type == "grab") return "take " + thing_of(info.object, info.category) + place_phrase("from", info.location);
@@ -72,25 +71,8 @@ std::string describe_step(const tasks::TaskInfo& info) {
     return "hand " + thing_of(info.object, info.category) + " to " + (info.person.me ? std::string("you") : person);
   }
   if (type == "find_person") return "look for " + (info.person.me ? std::string("you") : person) + place_phrase("at", info.location);
-  if (type == "greet") return "greet " + person;
-  if (type == "answer") return "answer " + (param("kind").empty() ? std::string("a question") : "a " + param("kind")) + " of " + person;
   if (type == "follow") return "follow " + person + (info.location.empty() ? std::string() : place_phrase("to", info.location));
   if (type == "guide") return "guide " + person + place_phrase("to", info.location);
-  if (type == "talk") {
-    if (!param("report").empty()) return "tell " + (info.person.me ? std::string("you") : person) + " what the " + readable(param("report")) + " found";
-    std::string what = !info.text.empty() ? "'" + info.text + "'" : readable(param("topic"));
-    return "say " + what + (info.person.empty() ? std::string() : " to " + person);
-  }
-  if (type == "count") {
-    std::string what = !info.category.empty() ? info.category + "s"
-                       : !info.object.empty() ? info.object + "s"
-                                              : (param("what") == "persons" ? std::string("people") : std::string("objects"));
-    if (param("what") == "persons") what = (info.person.empty() ? std::string("people") : describe_person(info.person) + "s");
-    return "count the " + what + place_phrase("at", info.location);
-  }
-  if (type == "describe") {
-    return "find the " + param("property") + " " + (info.category.empty() ? std::string("object") : info.category) + place_phrase("on", info.location);
-  }
   return readable(type) + (info.location.empty() ? std::string() : place_phrase("at", info.location));
 }
 
@@ -109,20 +91,8 @@ std::string describe_frame(const language::Frame& frame) {
     return "bring " + thing + place_phrase("to", frame.to);
   }
   if (task == "find_person") return "find " + person_of(frame.person);
-  if (task == "greet") return "greet " + person_of(frame.person);
   if (task == "follow") return "follow " + person_of(frame.person) + place_phrase("from", frame.from) + place_phrase("to", frame.to);
   if (task == "guide") return "guide " + person_of(frame.person) + place_phrase("from", frame.from) + place_phrase("to", frame.to);
-  if (task == "talk") {
-    std::string what = !frame.text.empty() ? "'" + frame.text + "'" : readable(frame.topic);
-    return "tell " + what + (frame.to_person ? " to " + person_of(frame.to_person) : std::string());
-  }
-  if (task == "answer") return "answer " + (frame.kind.empty() ? std::string("a question") : "a " + frame.kind) + (frame.person ? " of " + person_of(frame.person) : std::string());
-  if (task == "count") {
-    std::string what = frame.what == "persons" ? (frame.person ? describe_person(to_person_description(*frame.person)) + "s" : std::string("people"))
-                                               : (frame.category.empty() ? std::string("objects") : frame.category + "s");
-    return "count the " + what + place_phrase("at", frame.at);
-  }
-  if (task == "describe") return "tell the " + frame.property + " " + (frame.category.empty() ? std::string("object") : frame.category) + place_phrase("on", frame.at);
   if (task == "tell_info" && frame.about_thing) {
     const auto& about = *frame.about_thing;
     std::string what = !about.object.empty() ? the(about.object) : !about.category.empty() ? "a " + about.category : "what is there";

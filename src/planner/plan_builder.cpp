@@ -83,10 +83,9 @@ class FramePlanner final : public FramePlanning {
     else if (task == "place") plan_place(frame);
     else if (task == "deliver") plan_deliver(frame);
     else if (task == "find_person") plan_find_person(frame);
-    else if (task == "greet" || task == "answer") plan_with_person(frame);
+
     else if (task == "follow" || task == "guide") plan_follow_or_guide(frame);
-    else if (task == "talk") plan_talk(frame);
-    else if (task == "count" || task == "describe") plan_observation(frame);
+
     else if (task == "tell_info") plan_tell_info(frame);
     else if (task == "stop" || task == "continue") {
       skip(task, "interruption_in_command",
@@ -111,7 +110,9 @@ class FramePlanner final : public FramePlanning {
   [[nodiscard]] const MapView& map() const override { return map_; }
   [[nodiscard]] const PlannerConfig& config() const override { return config_; }
   [[nodiscard]] RobotBelief& belief() override { return belief_; }
+  [[nodiscard]] const std::optional<PersonDescription>& person_at_hand() const override { return person_at_hand_; }
   void set_person_at_hand(std::optional<PersonDescription> person) override { person_at_hand_ = std::move(person); }
+  PersonDescription meet(const language::PersonRef& ref, const std::string& for_task) override { return meet(ref, for_task, ""); }
   PlanStep& add_step(TaskInfo info) override { return push(std::move(info), StepOrigin::command, ""); }
   void refuse(const std::string& type, std::string reason, std::string message) override {
     skip(type, std::move(reason), std::move(message));
@@ -435,7 +436,7 @@ class FramePlanner final : public FramePlanning {
 
   // Drives to where the person should be and looks for them, unless they are the one the robot
   // is with already. Returns the description to address them by.
-  PersonDescription meet(const language::PersonRef& ref, const std::string& for_task, const std::string& from = "") {
+  PersonDescription meet(const language::PersonRef& ref, const std::string& for_task, const std::string& from) {
     auto person = to_person_description(ref);
     if (person.me) {
       go_to("me", "the " + readable(for_task) + " is for the operator", for_task);
@@ -521,20 +522,6 @@ class FramePlanner final : public FramePlanning {
     meet(*frame.person, "find_person");
   }
 
-  void plan_with_person(const language::Frame& frame) {
-    TaskInfo info;
-    info.type = frame.task;
-    if (frame.person && !frame.person->empty()) {
-      info.person = meet(*frame.person, frame.task);
-    } else if (person_at_hand_) {
-      info.person = *person_at_hand_;
-    } else {
-      info.person = meet(operator_person(), frame.task);
-    }
-    if (!frame.kind.empty()) tasks::set_parameter(info.parameters, "kind", frame.kind);
-    push(std::move(info), StepOrigin::command, "");
-  }
-
   void plan_follow_or_guide(const language::Frame& frame) {
     TaskInfo info;
     info.type = frame.task;
@@ -618,33 +605,6 @@ class FramePlanner final : public FramePlanning {
     }
     push(std::move(info), StepOrigin::command, "");
     belief_.holding.clear();
-  }
-
-  void plan_talk(const language::Frame& frame) {
-    if (frame.text.empty() && frame.topic.empty()) {
-      skip("talk", "no_text", "I was not told what to say");
-      return;
-    }
-    TaskInfo info;
-    info.type = "talk";
-    info.text = frame.text;
-    if (!frame.topic.empty()) tasks::set_parameter(info.parameters, "topic", frame.topic);
-    if (frame.to_person) info.person = meet(*frame.to_person, "talk");
-    push(std::move(info), StepOrigin::command, "");
-  }
-
-  // count and describe: look at the place, then tell the operator what was seen.
-  void plan_observation(const language::Frame& frame) {
-    if (!frame.at.empty() && !go_to(frame.at, "the " + frame.task + " looks at the " + frame.at, frame.task)) return;
-    TaskInfo info;
-    info.type = frame.task;
-    info.category = frame.category;
-    info.location = frame.at.empty() ? (belief_.location.empty() ? belief_.room : belief_.location) : resolve_place_name(frame.at);
-    if (frame.person) info.person = to_person_description(*frame.person);
-    if (!frame.what.empty()) tasks::set_parameter(info.parameters, "what", frame.what);
-    if (!frame.property.empty()) tasks::set_parameter(info.parameters, "property", frame.property);
-    push(std::move(info), StepOrigin::command, "");
-    report_to(operator_person(), frame.task);
   }
 
   // tell_info: look at the person it is about (the tell_info task finds them and learns the
@@ -770,7 +730,7 @@ class FramePlanner final : public FramePlanning {
 
   // "Wait for me at the entrance", "wait here for two minutes": there first, then the wait
   // itself; the person is not searched for, they come.
-  void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key = "") {
+  void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key) override {
     TaskInfo info;
     info.type = "talk";
     info.person = meet(recipient, "talk");

@@ -6,15 +6,22 @@ namespace errand::planner {
 
 namespace rules {
 // One line per type with rules, defined in rules/<type>.cpp.
+TaskRules answer_rules();
+TaskRules count_rules();
+TaskRules describe_rules();
+TaskRules greet_rules();
 TaskRules hear_rules();
 TaskRules learn_rules();
 TaskRules open_door_rules();
 TaskRules recognize_rules();
+TaskRules talk_rules();
 TaskRules wait_rules();
 }  // namespace rules
 
 const TaskRules* rules_for(std::string_view type) {
-  static const std::array all{rules::hear_rules(), rules::learn_rules(), rules::open_door_rules(), rules::recognize_rules(),
+  static const std::array all{rules::answer_rules(), rules::count_rules(),     rules::describe_rules(),
+                              rules::greet_rules(),  rules::hear_rules(),      rules::learn_rules(),
+                              rules::open_door_rules(), rules::recognize_rules(), rules::talk_rules(),
                               rules::wait_rules()};
   for (const auto& rules : all)
     if (rules.type == type) return &rules;

@@ -26,8 +26,15 @@ class FramePlanning {
   [[nodiscard]] virtual const MapView& map() const = 0;
   [[nodiscard]] virtual const PlannerConfig& config() const = 0;
   [[nodiscard]] virtual RobotBelief& belief() = 0;
-  // The person the robot is with after this frame ("wait for Jane": Jane), for the frames after.
+  // The person the robot is with ("wait for Jane": Jane, for the frames after), if any.
+  [[nodiscard]] virtual const std::optional<tasks::PersonDescription>& person_at_hand() const = 0;
   virtual void set_person_at_hand(std::optional<tasks::PersonDescription> person) = 0;
+  // Brings the robot to a person first: the drive and the search (room by room) the planner
+  // inserts; "me" is the operator. Returns the person as the step should name them.
+  virtual tasks::PersonDescription meet(const language::PersonRef& person, const std::string& for_task) = 0;
+  // Then tells `recipient` what the latest observation of type `what` found (count, describe,
+  // tell_info; `info_key`: which of tell_info's answers).
+  virtual void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key) = 0;
   // Adds a navigate step unless the robot is believed to be there already; false (with a
   // refusal added) when the map has no such place.
   virtual bool go_to(const std::string& place, const std::string& why, const std::string& task) = 0;

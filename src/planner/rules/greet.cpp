@@ -1,0 +1,41 @@
+// The planner's rules for greet and answer: with the person named (found first), else the one the
+// robot is with, else the operator. answer carries the kind said (question or quiz).
+#include "errand/planner/task_rules.hpp"
+#include "errand/planner/wording.hpp"
+
+namespace errand::planner::rules {
+
+namespace {
+
+void plan_with_person(const language::Frame& frame, FramePlanning& planning) {
+  tasks::TaskInfo info;
+  info.type = frame.task;
+  if (frame.person && !frame.person->empty()) {
+    info.person = planning.meet(*frame.person, frame.task);
+  } else if (planning.person_at_hand()) {
+    info.person = *planning.person_at_hand();
+  } else {
+    info.person = planning.meet(operator_person(), frame.task);
+  }
+  if (!frame.kind.empty()) tasks::set_parameter(info.parameters, "kind", frame.kind);
+  planning.add_step(std::move(info));
+}
+
+std::string greet_frame(const language::Frame& frame) { return "greet " + person_in_frame(frame.person); }
+std::string answer_frame(const language::Frame& frame) {
+  return "answer " + (frame.kind.empty() ? std::string("a question") : "a " + frame.kind) +
+         (frame.person ? " of " + person_in_frame(frame.person) : std::string());
+}
+
+std::string greet_step(const tasks::TaskInfo& info) { return "greet " + describe_person(info.person); }
+std::string answer_step(const tasks::TaskInfo& info) {
+  const auto kind = tasks::parameter_or(info.parameters, "kind");
+  return "answer " + (kind.empty() ? std::string("a question") : "a " + kind) + " of " + describe_person(info.person);
+}
+
+}  // namespace
+
+TaskRules greet_rules() { return {"greet", plan_with_person, greet_frame, greet_step, nullptr}; }
+TaskRules answer_rules() { return {"answer", plan_with_person, answer_frame, answer_step, nullptr}; }
+
+}  // namespace errand::planner::rules

@@ -1,0 +1,42 @@
+// The planner's rules for talk: say a text or about a topic ("tell me the time"), to a person
+// when one is named (the robot goes to them first). Nothing to say is refused.
+#include "errand/planner/task_rules.hpp"
+#include "errand/planner/wording.hpp"
+
+namespace errand::planner::rules {
+
+namespace {
+
+constexpr const char* type = "talk";
+
+void plan(const language::Frame& frame, FramePlanning& planning) {
+  if (frame.text.empty() && frame.topic.empty()) {
+    planning.refuse(type, "no_text", "I was not told what to say");
+    return;
+  }
+  tasks::TaskInfo info;
+  info.type = type;
+  info.text = frame.text;
+  if (!frame.topic.empty()) tasks::set_parameter(info.parameters, "topic", frame.topic);
+  if (frame.to_person) info.person = planning.meet(*frame.to_person, type);
+  planning.add_step(std::move(info));
+}
+
+std::string describe_frame(const language::Frame& frame) {
+  std::string what = !frame.text.empty() ? "'" + frame.text + "'" : readable(frame.topic);
+  return "tell " + what + (frame.to_person ? " to " + person_in_frame(frame.to_person) : std::string());
+}
+
+std::string describe(const tasks::TaskInfo& info) {
+  const auto person = info.person.me ? std::string("you") : describe_person(info.person);
+  const auto report = tasks::parameter_or(info.parameters, "report");
+  if (!report.empty()) return "tell " + person + " what the " + readable(report) + " found";
+  std::string what = !info.text.empty() ? "'" + info.text + "'" : readable(tasks::parameter_or(info.parameters, "topic"));
+  return "say " + what + (info.person.empty() ? std::string() : " to " + person);
+}
+
+}  // namespace
+
+TaskRules talk_rules() { return {type, plan, describe_frame, describe, nullptr}; }
+
+}  // namespace errand::planner::rules
