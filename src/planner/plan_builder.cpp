@@ -652,7 +652,8 @@ class FramePlanner final : public FramePlanning {
       } else if (!usual.empty()) {
         answer = "I have not seen one, but " + name + " is usually kept on the " + usual.front() + ".";
       } else {
-        answer = "I do not know where the " + name + " is.";
+        // Neither seen nor usually kept anywhere the robot knows: it goes and looks.
+        return search_then_tell_where(frame);
       }
     } else if (frame.about && !frame.about->empty()) {
       // People move: the robot goes and looks (where the map last saw them first), and tells
@@ -667,6 +668,22 @@ class FramePlanner final : public FramePlanning {
     info.person = meet(frame.to_person ? *frame.to_person : operator_person(), "talk");
     info.text = answer;
     push(std::move(info), StepOrigin::command, "answers where from what I know");
+  }
+
+  // "Where is the toy?" when the map has never seen one: look over the rooms, nearest first, then
+  // tell where it was found.
+  void search_then_tell_where(const language::Frame& frame) {
+    language::Frame find;
+    find.task = "find_object";
+    find.object = frame.about_thing->object;
+    find.category = frame.about_thing->category;
+    find.at = frame.about_thing->at;
+    const std::size_t first_new = steps_.size();
+    plan_object_search(find, "find_object", find.at);
+    for (std::size_t i = first_new; i < steps_.size(); ++i) {
+      if (steps_[i].info.type == "find_object") steps_[i].observed = true;
+    }
+    report_to(frame.to_person ? *frame.to_person : operator_person(), "find_object", "location");
   }
 
   // "Where is the person wearing a blue sweater?": search for them (nearest rooms first), see

@@ -563,7 +563,7 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
     if (!name.empty() && found_person_->name.empty()) found_person_->name = name;
   }
   if (!running.step.for_each_found.empty()) plan_for_each_found(running.step, status, now);
-  if (type == "count" || type == "describe" || type == "tell_info") {
+  if (type == "count" || type == "describe" || type == "tell_info" || running.step.observed) {
     observation_type_ = type;
     observation_info_ = info;
     observation_results_ = status.results;
@@ -1060,6 +1060,14 @@ std::string TaskPlanner::observation_text(const PlanStep& step) const {
     if (what.rfind("the ", 0) == 0) what = what.substr(4);
     auto place = persons ? "in the " + seen.location : where;
     return "There " + std::string(count == "1" ? "is " : "are ") + count + " " + what + (count == "1" ? "" : "s") + " " + place;
+  }
+  if (observation_type_ == "find_object") {
+    // The answer to "where is the toy?" after a search: where it was seen.
+    auto name = first_of(results, {"object_name", "object", "object_id"});
+    auto where = first_of(results, {"location", "room"});
+    if (auto place = map_.place(where)) where = place->name;
+    if (name.empty()) name = seen.object.empty() ? seen.category : seen.object;
+    return where.empty() ? "I found the " + name + " here" : "The " + name + " is on the " + where;
   }
   if (observation_type_ == "describe") {
     auto object = first_of(results, {"object", "object_name", "answer", "description"});

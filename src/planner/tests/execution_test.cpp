@@ -264,6 +264,19 @@ TEST(Execution, FewerFoundThanAskedForIsNotFound) {
   EXPECT_NE(failed.to_text().find("1 of the 2"), std::string::npos) << failed.to_text();
 }
 
+TEST(Execution, WhereIsAThingNeverSeenIsAnsweredFromTheSearch) {
+  Fixture f;
+  f.skills.script("find_object", {succeed(1.0, {{"object_name", "teddy"}, {"category", "toy"}, {"location", "bed"}})});
+  const auto& report = f.run_frames({Frame{.task = "tell_info", .to_person = PersonRef{.me = true}, .info = "location",
+                                           .about_thing = language::ThingRef{.category = "toy"}}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  auto starts = f.skills.starts();
+  ASSERT_FALSE(starts.empty());
+  EXPECT_EQ(starts.back().info.type, "talk");
+  EXPECT_EQ(starts.back().info.text, "The teddy is on the bed");
+  EXPECT_TRUE(starts.back().info.person.me);
+}
+
 TEST(Execution, ADoorOpenedOnRequestIsOpenInTheRobotsBelief) {
   Fixture f;
   f.skills.add_type("open_door");

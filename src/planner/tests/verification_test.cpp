@@ -256,6 +256,15 @@ TEST(Verification, AWhereQuestionIsAnsweredFromTheMapToWhoAsked) {
   auto unknown = build_plan({Frame{.task = "tell_info", .to_person = PersonRef{.me = true}, .info = "location",
                                    .about = PersonRef{.name = "nobody known"}}},
                             map, context_in("living room"));
+  // A thing the map never saw and nobody keeps anywhere known: the robot looks, then tells.
+  auto toy = build_plan({Frame{.task = "tell_info", .to_person = PersonRef{.me = true}, .info = "location",
+                               .about_thing = language::ThingRef{.category = "toy"}}},
+                        map, context_in("living room"));
+  ASSERT_FALSE(toy.steps.empty());
+  EXPECT_EQ(toy.steps.front().info.type, "find_object");
+  EXPECT_TRUE(toy.steps.front().observed);
+  EXPECT_TRUE(toy.steps.back().reports_observation);
+  EXPECT_EQ(toy.steps.back().info.type, "talk");
   // Nobody the map placed: the robot goes and looks, sees which room they are in, and tells.
   EXPECT_EQ(types_of(unknown), (std::vector<std::string>{"find_person", "tell_info", "navigate", "talk"}));
   EXPECT_EQ(tasks::parameter_or(unknown.steps[1].info.parameters, "info"), "location");

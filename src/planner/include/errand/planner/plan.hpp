@@ -54,6 +54,8 @@ struct PlanStep {
   // "Find two lemons in the kitchen": this count succeeds only when it counts at least this many
   // (1 for "all the toys"); 0: any count will do.
   int needs_at_least = 0;
+  // Its results are what a later report tells ("where is the toy?": where this search found it).
+  bool observed = false;
   // Rooms to search next when this find_person finds nobody, nearest first.
   std::vector<std::string> search_rooms;
   // The step takes the object and place an earlier find_object found ("grab it").
