@@ -722,9 +722,18 @@ class FramePlanner final : public FramePlanning {
     if (!go_to(place, "the question is about the " + place, "tell_info")) return;
     info.location = resolve_place_name(place);
     info.person.at = info.person.empty() ? std::string() : info.location;
-    push(std::move(info), StepOrigin::command, "to see whether it is there");
+    look_twice(std::move(info), "to see whether it is there");
     person_at_hand_.reset();  // the robot left whoever it was with to look
     report_to(frame.to_person ? *frame.to_person : operator_person(), "count", "presence");
+  }
+
+  // A count for an answer, and a second one of the same place whose sightings are added: one look
+  // overlooks things (a robot's perception misses some in every view).
+  void look_twice(TaskInfo info, const std::string& why) {
+    TaskInfo again = info;
+    push(std::move(info), StepOrigin::command, why);
+    auto& second = push(std::move(again), StepOrigin::inserted, "a second look: one look overlooks things");
+    second.second_look = true;
   }
 
   // "What is on the dinner table?": go and look at everything there (a count of all objects,
@@ -740,7 +749,7 @@ class FramePlanner final : public FramePlanning {
     info.type = "count";
     info.location = resolve_place_name(place);
     tasks::set_parameter(info.parameters, "what", "objects");
-    push(std::move(info), StepOrigin::command, "to see what is there");
+    look_twice(std::move(info), "to see what is there");
     person_at_hand_.reset();  // the robot left whoever it was with to look
     report_to(frame.to_person ? *frame.to_person : operator_person(), "count", "contents");
   }

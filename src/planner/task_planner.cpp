@@ -45,6 +45,41 @@ bool hopeless(std::string_view reason) {
          reason == tasks::reason::not_placeable;
 }
 
+// Two counts of the same place as one: every entity either saw, by id (a count names objects in
+// the order of their ids), and their number.
+std::vector<Parameter> merged_counts(const std::vector<Parameter>& first, const std::vector<Parameter>& second) {
+  auto entities = [](const std::vector<Parameter>& results) {
+    std::vector<std::pair<std::string, std::string>> seen;  // id, name (empty for a person)
+    std::vector<std::string> names;
+    for (const auto& result : results) {
+      if (result.key == "id") seen.emplace_back(result.value, "");
+      if (result.key == "name") names.push_back(result.value);
+    }
+    for (std::size_t i = 0; i < names.size() && i < seen.size(); ++i) seen[i].second = names[i];
+    return seen;
+  };
+  auto count_of = [](const std::vector<Parameter>& results) {
+    for (const auto& result : results)
+      if (result.key == "count") return std::strtol(result.value.c_str(), nullptr, 10);
+    return 0L;
+  };
+  auto all = entities(first);
+  auto more = entities(second);
+  if ((all.empty() && count_of(first) > 0) || (more.empty() && count_of(second) > 0)) {
+    // A skill that does not name what it counted: the look that saw more.
+    return count_of(second) > count_of(first) ? second : first;
+  }
+  for (auto& entity : more) {
+    if (std::none_of(all.begin(), all.end(), [&](const auto& known) { return known.first == entity.first; }))
+      all.push_back(std::move(entity));
+  }
+  std::vector<Parameter> merged{{"count", std::to_string(all.size())}};
+  for (const auto& entity : all) merged.push_back({"id", entity.first});
+  for (const auto& entity : all)
+    if (!entity.second.empty()) merged.push_back({"name", entity.second});
+  return merged;
+}
+
 std::string first_of(const std::vector<Parameter>& results, std::initializer_list<std::string_view> keys) {
   for (auto key : keys) {
     if (const auto* value = tasks::find_parameter(results, key); value != nullptr && !value->empty()) return *value;
@@ -563,7 +598,9 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
     if (!name.empty() && found_person_->name.empty()) found_person_->name = name;
   }
   if (!running.step.for_each_found.empty()) plan_for_each_found(running.step, status, now);
-  if (type == "count" || type == "describe" || type == "tell_info" || running.step.observed) {
+  if (running.step.second_look && observation_ok_ && observation_type_ == type) {
+    observation_results_ = merged_counts(observation_results_, status.results);
+  } else if (type == "count" || type == "describe" || type == "tell_info" || running.step.observed) {
     observation_type_ = type;
     observation_info_ = info;
     observation_results_ = status.results;

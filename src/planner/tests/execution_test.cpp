@@ -507,7 +507,7 @@ TEST(Execution, ReportsCountsInWords) {
 TEST(Execution, APresenceQuestionIsAnsweredYesOrNoFromWhatTheRobotSaw) {
   auto answer = [](const std::string& count) {
     Fixture f;
-    f.skills.script("count", {succeed(1.0, {{"count", count}})});
+    f.skills.script("count", {succeed(1.0, {{"count", count}}), succeed(1.0, {{"count", "0"}})});
     const auto& report = f.run_frames({Frame{.task = "tell_info", .to_person = PersonRef{.me = true}, .info = "presence",
                                              .about_thing = language::ThingRef{.object = "plate", .at = "counter"}}});
     EXPECT_TRUE(report.carried_out) << report.to_text();
@@ -524,9 +524,9 @@ TEST(Execution, APresenceQuestionIsAnsweredYesOrNoFromWhatTheRobotSaw) {
 // "What is on the counter?": the robot goes and looks at everything there, then names what it
 // saw to whoever asked; seeing nothing is an answer too.
 TEST(Execution, AContentsQuestionIsAnsweredWithWhatTheRobotSaw) {
-  auto answer = [](std::vector<Parameter> seen) {
+  auto answer = [](std::vector<Parameter> seen, std::vector<Parameter> second = {{"count", "0"}}) {
     Fixture f;
-    f.skills.script("count", {succeed(1.0, std::move(seen))});
+    f.skills.script("count", {succeed(1.0, std::move(seen)), succeed(1.0, std::move(second))});
     const auto& report = f.run_frames({Frame{.task = "tell_info", .to_person = PersonRef{.me = true}, .info = "contents",
                                              .about_thing = language::ThingRef{.at = "counter"}}});
     EXPECT_TRUE(report.carried_out) << report.to_text();
@@ -542,6 +542,11 @@ TEST(Execution, AContentsQuestionIsAnsweredWithWhatTheRobotSaw) {
   EXPECT_EQ(answer({{"count", "3"}, {"name", "juice"}, {"name", "sponge"}, {"name", "orange"}}),
             "On the counter I see a juice, a sponge and an orange");
   EXPECT_EQ(answer({{"count", "0"}}), "I see nothing on the counter");
+  // A second look adds what the first overlooked, and the same thing seen twice once.
+  EXPECT_EQ(answer({{"count", "1"}, {"id", "juice_1"}, {"name", "juice"}},
+                   {{"count", "2"}, {"id", "juice_1"}, {"id", "apple_1"}, {"name", "juice"}, {"name", "apple"}}),
+            "On the counter I see a juice and an apple");
+  EXPECT_EQ(answer({{"count", "0"}}, {{"count", "1"}, {"id", "apple_1"}, {"name", "apple"}}), "On the counter I see an apple");
 }
 
 // "If you find a cola at the counter, bring it to me; otherwise bring me the juice": not found

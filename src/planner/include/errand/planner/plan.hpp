@@ -56,6 +56,9 @@ struct PlanStep {
   int needs_at_least = 0;
   // Its results are what a later report tells ("where is the toy?": where this search found it).
   bool observed = false;
+  // A second count of the same place: what it sees is added to the first one's (one look
+  // overlooks things; "what is on the table?" must name them all).
+  bool second_look = false;
   // Rooms to search next when this find_person finds nobody, nearest first.
   std::vector<std::string> search_rooms;
   // The step takes the object and place an earlier find_object found ("grab it").
