@@ -842,7 +842,8 @@ void TaskPlanner::fail_step(const std::string& reason, const std::string& messag
   current_.reset();
   close_record(running.record, Outcome::failed, reason, message, now);
   emit(EventKind::step_failed, now, &running.step, message, reason);
-  if (running.step.info.type == "find_person") {
+  // A condition looked only where it was said: the person may well be elsewhere.
+  if (running.step.info.type == "find_person" && !tests_condition(running.step)) {
     people_not_found_.push_back(running.step.info.person);
     if (found_person_ && same_person(*found_person_, running.step.info.person)) found_person_.reset();
   }
@@ -921,7 +922,8 @@ std::pair<PlanningState, PlanContext> TaskPlanner::planning_from_here() const {
 }
 
 bool TaskPlanner::tests_condition(const PlanStep& step) const {
-  return step.origin != StepOrigin::alternative && step.frame < plan_.frames.size() && plan_.frames[step.frame].condition;
+  return step.origin != StepOrigin::alternative && !step.in_alternative && step.frame < plan_.frames.size() &&
+         plan_.frames[step.frame].condition;
 }
 
 void TaskPlanner::drop_rest_of_frame(std::size_t frame) {
@@ -956,6 +958,7 @@ void TaskPlanner::start_alternative(std::size_t frame_index, double now) {
     for (auto& step : plan_frame(alternative, frame_index, map_, context, config_, state)) {
       step.id = next_id();
       step.origin = StepOrigin::alternative;
+      step.in_alternative = true;
       steps.push_back(std::move(step));
     }
   }

@@ -589,6 +589,24 @@ TEST(Execution, AConditionThatDoesNotHoldRunsTheAlternativeInsteadOfTheRest) {
   })) << "the alternative is carried out";
 }
 
+// "If Robin is in the bedroom give her a cola, else give her the juice": Robin is not there, and
+// the alternative's search for her goes on room by room; it tests no condition.
+TEST(Execution, TheAlternativeSearchesAsAnyCommandDoes) {
+  Fixture f;
+  f.skills.script("find_person", {fail("not_found"), fail("not_found"), fail("not_found"), fail("not_found"), succeed()});
+  Frame test{.task = "find_person", .person = PersonRef{.name = "robin", .at = "bedroom"}, .condition = true,
+             .otherwise = {Frame{.task = "grab", .object = "juice"},
+                           Frame{.task = "deliver", .object = "juice", .to_person = PersonRef{.name = "robin"}}}};
+  const auto& report = f.run_frames({test, Frame{.task = "grab", .object = "cola"},
+                                     Frame{.task = "deliver", .object = "cola", .to_person = PersonRef{.name = "robin"}}});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  EXPECT_TRUE(f.has_decision("search_elsewhere")) << "the alternative's search goes on";
+  auto starts = f.skills.starts();
+  EXPECT_TRUE(std::any_of(starts.begin(), starts.end(), [](const auto& s) {
+    return s.info.type == "deliver" && s.info.object == "juice";
+  })) << "the juice is handed over\n" << report.to_text();
+}
+
 TEST(Execution, AConditionThatHoldsRunsTheRestNotTheAlternative) {
   Fixture f;
   Frame test{.task = "find_object", .object = "cola", .at = "counter", .condition = true,

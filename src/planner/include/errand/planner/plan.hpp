@@ -56,6 +56,9 @@ struct PlanStep {
   int needs_at_least = 0;
   // Its results are what a later report tells ("where is the toy?": where this search found it).
   bool observed = false;
+  // Planned from a frame's `otherwise` (kept by the recovery steps made from it): it tests no
+  // condition, even though it serves the condition's frame.
+  bool in_alternative = false;
   // A second count of the same place: what it sees is added to the first one's (one look
   // overlooks things; "what is on the table?" must name them all).
   bool second_look = false;
