@@ -283,6 +283,12 @@ TEST_F(DdsProcesses, EverydayRequestsAreCarriedOutBySkillsInAnotherProcess) {
   EXPECT_EQ(where.exit_code, 0) << where.out << where.err << "\n--- planner:\n" << planner.output();
   EXPECT_NE(where.out.find("tell_info"), std::string::npos) << where.out;
   EXPECT_NE(skills.output().find("living room"), std::string::npos) << "the robot said where it found her\n" << skills.output();
+  auto look = run_errand(command_args(67, "robot1", "don't go to the bedroom. wait 3 seconds, then tell me what is on the counter"));
+  EXPECT_EQ(look.exit_code, 0) << look.out << look.err << "\n--- planner:\n" << planner.output();
+  EXPECT_NE(look.out.find("wait"), std::string::npos) << look.out;
+  EXPECT_EQ(look.out.find("go to the bedroom"), std::string::npos) << "said not to be done\n" << look.out;
+  // The cup went to Ann with the first command: the robot looks twice and finds the counter empty.
+  EXPECT_NE(skills.output().find("I see nothing on the counter"), std::string::npos) << skills.output();
 }
 
 // The simulated robot in its own process speaks as in `errand run`: --speak-to writes its lines.
