@@ -71,8 +71,6 @@ std::string describe_step(const tasks::TaskInfo& info) {
     return "hand " + thing_of(info.object, info.category) + " to " + (info.person.me ? std::string("you") : person);
   }
   if (type == "find_person") return "look for " + (info.person.me ? std::string("you") : person) + place_phrase("at", info.location);
-  if (type == "follow") return "follow " + person + (info.location.empty() ? std::string() : place_phrase("to", info.location));
-  if (type == "guide") return "guide " + person + place_phrase("to", info.location);
   return readable(type) + (info.location.empty() ? std::string() : place_phrase("at", info.location));
 }
 
@@ -91,8 +89,6 @@ std::string describe_frame(const language::Frame& frame) {
     return "bring " + thing + place_phrase("to", frame.to);
   }
   if (task == "find_person") return "find " + person_of(frame.person);
-  if (task == "follow") return "follow " + person_of(frame.person) + place_phrase("from", frame.from) + place_phrase("to", frame.to);
-  if (task == "guide") return "guide " + person_of(frame.person) + place_phrase("from", frame.from) + place_phrase("to", frame.to);
   if (task == "tell_info" && frame.about_thing) {
     const auto& about = *frame.about_thing;
     std::string what = !about.object.empty() ? the(about.object) : !about.category.empty() ? "a " + about.category : "what is there";

@@ -84,7 +84,6 @@ class FramePlanner final : public FramePlanning {
     else if (task == "deliver") plan_deliver(frame);
     else if (task == "find_person") plan_find_person(frame);
 
-    else if (task == "follow" || task == "guide") plan_follow_or_guide(frame);
 
     else if (task == "tell_info") plan_tell_info(frame);
     else if (task == "stop" || task == "continue") {
@@ -112,7 +111,7 @@ class FramePlanner final : public FramePlanning {
   [[nodiscard]] RobotBelief& belief() override { return belief_; }
   [[nodiscard]] const std::optional<PersonDescription>& person_at_hand() const override { return person_at_hand_; }
   void set_person_at_hand(std::optional<PersonDescription> person) override { person_at_hand_ = std::move(person); }
-  PersonDescription meet(const language::PersonRef& ref, const std::string& for_task) override { return meet(ref, for_task, ""); }
+  PersonDescription meet(const language::PersonRef& ref, const std::string& for_task) { return meet(ref, for_task, ""); }
   PlanStep& add_step(TaskInfo info) override { return push(std::move(info), StepOrigin::command, ""); }
   void refuse(const std::string& type, std::string reason, std::string message) override {
     skip(type, std::move(reason), std::move(message));
@@ -171,7 +170,7 @@ class FramePlanner final : public FramePlanning {
     return true;
   }
 
-  void arrive(const PlaceInfo& place) {
+  void arrive(const PlaceInfo& place) override {
     belief_.room = place.room;
     belief_.location = place.kind == PlaceKind::room ? std::string{} : place.name;
   }
@@ -436,7 +435,7 @@ class FramePlanner final : public FramePlanning {
 
   // Drives to where the person should be and looks for them, unless they are the one the robot
   // is with already. Returns the description to address them by.
-  PersonDescription meet(const language::PersonRef& ref, const std::string& for_task, const std::string& from) {
+  PersonDescription meet(const language::PersonRef& ref, const std::string& for_task, const std::string& from) override {
     auto person = to_person_description(ref);
     if (person.me) {
       go_to("me", "the " + readable(for_task) + " is for the operator", for_task);
@@ -520,46 +519,6 @@ class FramePlanner final : public FramePlanning {
     if (person_at_hand_ && !frame.person->at.empty()) person_at_hand_.reset();
     if (person_at_hand_ && same_person(*person_at_hand_, to_person_description(*frame.person))) person_at_hand_.reset();
     meet(*frame.person, "find_person");
-  }
-
-  void plan_follow_or_guide(const language::Frame& frame) {
-    TaskInfo info;
-    info.type = frame.task;
-    if (frame.person && !frame.person->empty()) {
-      info.person = meet(*frame.person, frame.task, frame.from);
-    } else if (person_at_hand_) {
-      info.person = *person_at_hand_;
-    } else {
-      if (!frame.from.empty() && !go_to(frame.from, "the " + frame.task + " starts at the " + frame.from, frame.task)) return;
-      info.person.me = true;  // "follow me" / the person in front of the robot
-    }
-    if (!frame.from.empty()) tasks::set_parameter(info.parameters, "from", resolve_place_name(frame.from));
-    auto to = resolve_place_name(frame.to);
-    if (frame.task == "guide" && to.empty()) {
-      skip("guide", "no_destination", "I was not told where to take " + describe_person(info.person));
-      return;
-    }
-    if (same_name(to, "me")) {
-      info.location = "me";
-      tasks::set_parameter(info.parameters, "to", "me");
-      push(std::move(info), StepOrigin::command, "");
-      belief_.location = "me";
-    } else if (!to.empty()) {
-      auto place = map_.place(to);
-      if (!place) {
-        skip(frame.task, "unknown_place", "I do not know where the " + to + " is");
-        return;
-      }
-      info.location = place->name;
-      tasks::set_parameter(info.parameters, "to", place->name);
-      push(std::move(info), StepOrigin::command, "");
-      arrive(*place);
-    } else {
-      push(std::move(info), StepOrigin::command, "until told to continue or the person stops");
-      belief_.room.clear();  // wherever the person leads
-      belief_.location.clear();
-    }
-    if (person_at_hand_) person_at_hand_->at = belief_.location.empty() ? belief_.room : belief_.location;
   }
 
   std::string surface_in_room(const std::string& room, const std::string& thing) const {

@@ -9,7 +9,9 @@ namespace rules {
 TaskRules answer_rules();
 TaskRules count_rules();
 TaskRules describe_rules();
+TaskRules follow_rules();
 TaskRules greet_rules();
+TaskRules guide_rules();
 TaskRules hear_rules();
 TaskRules learn_rules();
 TaskRules open_door_rules();
@@ -19,10 +21,10 @@ TaskRules wait_rules();
 }  // namespace rules
 
 const TaskRules* rules_for(std::string_view type) {
-  static const std::array all{rules::answer_rules(), rules::count_rules(),     rules::describe_rules(),
-                              rules::greet_rules(),  rules::hear_rules(),      rules::learn_rules(),
-                              rules::open_door_rules(), rules::recognize_rules(), rules::talk_rules(),
-                              rules::wait_rules()};
+  static const std::array all{rules::answer_rules(),    rules::count_rules(),     rules::describe_rules(),
+                              rules::follow_rules(),    rules::greet_rules(),     rules::guide_rules(),
+                              rules::hear_rules(),      rules::learn_rules(),     rules::open_door_rules(),
+                              rules::recognize_rules(), rules::talk_rules(),      rules::wait_rules()};
   for (const auto& rules : all)
     if (rules.type == type) return &rules;
   return nullptr;

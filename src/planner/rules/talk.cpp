@@ -18,7 +18,7 @@ void plan(const language::Frame& frame, FramePlanning& planning) {
   info.type = type;
   info.text = frame.text;
   if (!frame.topic.empty()) tasks::set_parameter(info.parameters, "topic", frame.topic);
-  if (frame.to_person) info.person = planning.meet(*frame.to_person, type);
+  if (frame.to_person) info.person = planning.meet(*frame.to_person, type, "");
   planning.add_step(std::move(info));
 }
 

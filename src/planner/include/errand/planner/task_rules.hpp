@@ -31,7 +31,11 @@ class FramePlanning {
   virtual void set_person_at_hand(std::optional<tasks::PersonDescription> person) = 0;
   // Brings the robot to a person first: the drive and the search (room by room) the planner
   // inserts; "me" is the operator. Returns the person as the step should name them.
-  virtual tasks::PersonDescription meet(const language::PersonRef& person, const std::string& for_task) = 0;
+  // `from`: where the task starts ("guide Jane from the sofa"): she is looked for there first.
+  virtual tasks::PersonDescription meet(const language::PersonRef& person, const std::string& for_task,
+                                        const std::string& from) = 0;
+  // The robot's belief after it has driven (or been led) to `place`.
+  virtual void arrive(const PlaceInfo& place) = 0;
   // Then tells `recipient` what the latest observation of type `what` found (count, describe,
   // tell_info; `info_key`: which of tell_info's answers).
   virtual void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key) = 0;
