@@ -31,6 +31,17 @@ std::string place_phrase(const std::string& preposition, const std::string& plac
   return " " + preposition + " the " + place;
 }
 
+bool same_person(const tasks::PersonDescription& a, const tasks::PersonDescription& b) {
+  if (a.me || b.me) return a.me == b.me;
+  auto agree = [](const std::string& x, const std::string& y) { return x.empty() || y.empty() || same_name(x, y); };
+  auto identifies = [](const tasks::PersonDescription& p) {
+    return !p.name.empty() || !p.gesture.empty() || !p.pose.empty() || !p.clothing_garment.empty();
+  };
+  if (!identifies(a) || !identifies(b)) return false;
+  return agree(a.name, b.name) && agree(a.gesture, b.gesture) && agree(a.pose, b.pose) &&
+         agree(a.clothing_color, b.clothing_color) && agree(a.clothing_garment, b.clothing_garment);
+}
+
 std::string person_in_frame(const std::optional<language::PersonRef>& ref) {
   if (!ref) return std::string("someone");
   auto description = describe_person(to_person_description(*ref));
@@ -70,7 +81,6 @@ std::string describe_step(const tasks::TaskInfo& info) {
     if (!info.location.empty()) return "deliver " + thing_of(info.object, info.category) + place_phrase("to", info.location);
     return "hand " + thing_of(info.object, info.category) + " to " + (info.person.me ? std::string("you") : person);
   }
-  if (type == "find_person") return "look for " + (info.person.me ? std::string("you") : person) + place_phrase("at", info.location);
   return readable(type) + (info.location.empty() ? std::string() : place_phrase("at", info.location));
 }
 
@@ -88,7 +98,6 @@ std::string describe_frame(const language::Frame& frame) {
     if (frame.to_person) return "bring " + thing + " to " + person_of(frame.to_person);
     return "bring " + thing + place_phrase("to", frame.to);
   }
-  if (task == "find_person") return "find " + person_of(frame.person);
   if (task == "tell_info" && frame.about_thing) {
     const auto& about = *frame.about_thing;
     std::string what = !about.object.empty() ? the(about.object) : !about.category.empty() ? "a " + about.category : "what is there";

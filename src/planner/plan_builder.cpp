@@ -55,18 +55,6 @@ std::string readable(std::string_view text) {
   return out;
 }
 
-// True when two descriptions name the same person: every identifying field one of them says
-// agrees with the other (where to look is not identifying).
-bool same_person(const PersonDescription& a, const PersonDescription& b) {
-  if (a.me || b.me) return a.me == b.me;
-  auto agree = [](const std::string& x, const std::string& y) { return x.empty() || y.empty() || same_name(x, y); };
-  bool a_identifies = !a.name.empty() || !a.gesture.empty() || !a.pose.empty() || !a.clothing_garment.empty();
-  bool b_identifies = !b.name.empty() || !b.gesture.empty() || !b.pose.empty() || !b.clothing_garment.empty();
-  if (!a_identifies || !b_identifies) return false;
-  return agree(a.name, b.name) && agree(a.gesture, b.gesture) && agree(a.pose, b.pose) &&
-         agree(a.clothing_color, b.clothing_color) && agree(a.clothing_garment, b.clothing_garment);
-}
-
 // Builds the steps of one frame. Keeps the belief of where the robot will be up to date.
 class FramePlanner final : public FramePlanning {
  public:
@@ -82,7 +70,6 @@ class FramePlanner final : public FramePlanning {
     else if (task == "grab") plan_grab(frame);
     else if (task == "place") plan_place(frame);
     else if (task == "deliver") plan_deliver(frame);
-    else if (task == "find_person") plan_find_person(frame);
 
 
     else if (task == "tell_info") plan_tell_info(frame);
@@ -507,18 +494,6 @@ class FramePlanner final : public FramePlanning {
     }
     person_at_hand_ = step.info.person;
     return step.info.person;
-  }
-
-  void plan_find_person(const language::Frame& frame) {
-    if (!frame.person || frame.person->empty()) {
-      skip("find_person", "no_person", "I was not told whom to look for");
-      return;
-    }
-    // "meet Simone at the fridge then locate them in the kitchen": a new place means a new search
-    // even for the person already met.
-    if (person_at_hand_ && !frame.person->at.empty()) person_at_hand_.reset();
-    if (person_at_hand_ && same_person(*person_at_hand_, to_person_description(*frame.person))) person_at_hand_.reset();
-    meet(*frame.person, "find_person");
   }
 
   std::string surface_in_room(const std::string& room, const std::string& thing) const {

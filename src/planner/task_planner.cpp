@@ -24,14 +24,6 @@ bool identifies(const PersonDescription& p) {
   return p.me || !p.name.empty() || !p.gesture.empty() || !p.pose.empty() || !p.clothing_garment.empty();
 }
 
-bool same_person(const PersonDescription& a, const PersonDescription& b) {
-  if (a.me || b.me) return a.me == b.me;
-  if (!identifies(a) || !identifies(b)) return false;
-  auto agree = [](const std::string& x, const std::string& y) { return x.empty() || y.empty() || same_name(x, y); };
-  return agree(a.name, b.name) && agree(a.gesture, b.gesture) && agree(a.pose, b.pose) &&
-         agree(a.clothing_color, b.clothing_color) && agree(a.clothing_garment, b.clothing_garment);
-}
-
 bool involves_person(const TaskInfo& info) {
   return (info.type == "greet" || info.type == "answer" || info.type == "follow" || info.type == "guide" ||
           info.type == "deliver" || info.type == "talk") &&

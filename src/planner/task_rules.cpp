@@ -9,6 +9,7 @@ namespace rules {
 TaskRules answer_rules();
 TaskRules count_rules();
 TaskRules describe_rules();
+TaskRules find_person_rules();
 TaskRules follow_rules();
 TaskRules greet_rules();
 TaskRules guide_rules();
@@ -22,7 +23,8 @@ TaskRules wait_rules();
 
 const TaskRules* rules_for(std::string_view type) {
   static const std::array all{rules::answer_rules(),    rules::count_rules(),     rules::describe_rules(),
-                              rules::follow_rules(),    rules::greet_rules(),     rules::guide_rules(),
+                              rules::find_person_rules(), rules::follow_rules(),  rules::greet_rules(),
+                              rules::guide_rules(),
                               rules::hear_rules(),      rules::learn_rules(),     rules::open_door_rules(),
                               rules::recognize_rules(), rules::talk_rules(),      rules::wait_rules()};
   for (const auto& rules : all)
