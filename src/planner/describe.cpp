@@ -87,7 +87,6 @@ std::string describe_step(const tasks::TaskInfo& info) {
 std::string describe_frame(const language::Frame& frame) {
   if (const auto* rules = rules_for(frame.task); rules != nullptr && rules->describe_frame != nullptr)
     return rules->describe_frame(frame);
-  const auto& person_of = person_in_frame;
   const auto& task = frame.task;
   auto thing = thing_of(frame.object, frame.category);
   if (task == "navigate") return "go to " + (same_name(frame.to, "me") ? std::string("you") : the(frame.to));
@@ -95,16 +94,16 @@ std::string describe_frame(const language::Frame& frame) {
   if (task == "grab") return "take " + thing + place_phrase("from", frame.from);
   if (task == "place") return "put " + thing + place_phrase("on", frame.on);
   if (task == "deliver") {
-    if (frame.to_person) return "bring " + thing + " to " + person_of(frame.to_person);
+    if (frame.to_person) return "bring " + thing + " to " + person_in_frame(frame.to_person);
     return "bring " + thing + place_phrase("to", frame.to);
   }
   if (task == "tell_info" && frame.about_thing) {
     const auto& about = *frame.about_thing;
     std::string what = !about.object.empty() ? the(about.object) : !about.category.empty() ? "a " + about.category : "what is there";
     std::string question = frame.info == "location" ? "where " + what + " is" : "whether " + what + " is" + place_phrase("at", about.at);
-    return "tell " + question + " to " + person_of(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
+    return "tell " + question + " to " + person_in_frame(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
   }
-  if (task == "tell_info") return "tell the " + frame.info + " of " + person_of(frame.about) + " to " + person_of(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
+  if (task == "tell_info") return "tell the " + frame.info + " of " + person_in_frame(frame.about) + " to " + person_in_frame(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
   return readable(task) + place_phrase("at", frame.at);
 }
 

@@ -30,6 +30,30 @@ bool involves_person(const TaskInfo& info) {
          identifies(info.person) && !info.person.me;
 }
 
+// The "count" a count task reported, or nothing when it reported none or no whole number.
+std::optional<long> counted(const std::vector<Parameter>& results) {
+  for (const auto& result : results) {
+    if (result.key != "count") continue;
+    char* end = nullptr;
+    const long value = std::strtol(result.value.c_str(), &end, 10);
+    if (result.value.empty() || *end != '\0') return std::nullopt;
+    return value;
+  }
+  return std::nullopt;
+}
+
+// A drive the planner puts before a step: to where the step needs the robot.
+PlanStep drive_step(int id, const std::string& location, std::size_t frame, StepOrigin origin, std::string note) {
+  PlanStep drive;
+  drive.id = id;
+  drive.info.type = "navigate";
+  drive.info.location = location;
+  drive.origin = origin;
+  drive.frame = frame;
+  drive.note = std::move(note);
+  return drive;
+}
+
 // Failures a retry cannot mend.
 bool hopeless(std::string_view reason) {
   return reason == tasks::reason::unknown_task || reason == tasks::reason::bad_request ||
@@ -50,11 +74,7 @@ std::vector<Parameter> merged_counts(const std::vector<Parameter>& first, const 
     for (std::size_t i = 0; i < names.size() && i < seen.size(); ++i) seen[i].second = names[i];
     return seen;
   };
-  auto count_of = [](const std::vector<Parameter>& results) {
-    for (const auto& result : results)
-      if (result.key == "count") return std::strtol(result.value.c_str(), nullptr, 10);
-    return 0L;
-  };
+  auto count_of = [](const std::vector<Parameter>& results) { return counted(results).value_or(0); };
   auto all = entities(first);
   auto more = entities(second);
   if ((all.empty() && count_of(first) > 0) || (more.empty() && count_of(second) > 0)) {
@@ -358,34 +378,23 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
     if (there) return skip("already_there", "I am already " + place_words(info.location), false);
     return true;
   }
-  if (info.type == "find_object" && !step.place_said && !found_in_rooms_.empty()) {
+  const auto found_room = info.type == "find_object" && !step.place_said ? room_where_found(step) : std::nullopt;
+  if (const auto place = found_room ? map_.place(info.location) : std::nullopt;
+      place && place->kind == PlaceKind::room && !same_name(place->name, *found_room)) {
     // "Both cups": the second is looked for first in the room where the first one was found.
     const auto& wanted = info.category.empty() ? info.object : info.category;
-    const auto place = map_.place(info.location);
-    for (auto found = found_in_rooms_.rbegin(); found != found_in_rooms_.rend(); ++found) {
-      if (!same_name(found->first, wanted)) continue;
-      if (place && place->kind == PlaceKind::room && !same_name(place->name, found->second)) {
-        step.tried_places.push_back(info.location);
-        info.location = found->second;
-        std::vector<ObjectCandidate> surfaces;
-        for (auto& surface : map_.surfaces_in(found->second))
-          surfaces.push_back({"", std::move(surface), "where the last one was found: the " + found->second});
-        step.candidates.insert(step.candidates.begin(), surfaces.begin(), surfaces.end());
-        PlanStep drive;
-        drive.id = next_id();
-        drive.info.type = "navigate";
-        drive.info.location = found->second;
-        drive.origin = StepOrigin::inserted;
-        drive.frame = step.frame;
-        drive.note = "the last " + wanted + " was found there";
-        emit(EventKind::decision, now, &step, "the last " + wanted + " was found in the " + found->second + "; looking there first",
-             "look_where_found_before");
-        agenda_.push_front(std::move(step));
-        agenda_.push_front(std::move(drive));
-        return false;
-      }
-      break;
-    }
+    step.tried_places.push_back(info.location);
+    info.location = *found_room;
+    std::vector<ObjectCandidate> surfaces;
+    for (auto& surface : map_.surfaces_in(*found_room))
+      surfaces.push_back({"", std::move(surface), "where the last one was found: the " + *found_room});
+    step.candidates.insert(step.candidates.begin(), surfaces.begin(), surfaces.end());
+    PlanStep drive = drive_step(next_id(), *found_room, step.frame, StepOrigin::inserted, "the last " + wanted + " was found there");
+    emit(EventKind::decision, now, &step, "the last " + wanted + " was found in the " + *found_room + "; looking there first",
+         "look_where_found_before");
+    agenda_.push_front(std::move(step));
+    agenda_.push_front(std::move(drive));
+    return false;
   }
   if (info.type == "grab") {
     if (step.uses_found_object && !found_object_.empty()) {
@@ -394,13 +403,7 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
       step.uses_found_object = false;
       if (!found_location_.empty() && !same_name(found_location_, belief_.location)) {
         // Seen from afar (over a room): drive to where it stands before reaching for it.
-        PlanStep drive;
-        drive.id = next_id();
-        drive.info.type = "navigate";
-        drive.info.location = found_location_;
-        drive.origin = StepOrigin::inserted;
-        drive.frame = step.frame;
-        drive.note = "the " + found_name_ + " was seen on the " + found_location_;
+        PlanStep drive = drive_step(next_id(), found_location_, step.frame, StepOrigin::inserted, "the " + found_name_ + " was seen on the " + found_location_);
         emit(EventKind::decision, now, &step, "the " + found_name_ + " is on the " + found_location_ + "; driving there first",
              "drive_to_found_object");
         agenda_.push_front(std::move(step));
@@ -544,13 +547,11 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
   }
   if (const int needed = current_->step.needs_at_least; needed > 0) {
     // "Find two lemons": fewer seen than asked for is not found yet (perception misses some).
-    const auto counted = first_of(status.results, {"count"});
-    char* end = nullptr;
-    const long seen = std::strtol(counted.c_str(), &end, 10);
-    if (counted.empty() || *end != '\0' || seen < needed) {
+    const auto seen = counted(status.results);
+    if (!seen || *seen < needed) {
       const auto& asked = current_->step.info;
       fail_attempt(std::string(tasks::reason::not_found),
-                   "I found " + (counted.empty() ? std::string("none") : counted) + " of the " + std::to_string(needed) + " " +
+                   "I found " + (seen ? std::to_string(*seen) : std::string("none")) + " of the " + std::to_string(needed) + " " +
                        (asked.object.empty() ? asked.category : asked.object) + " asked for",
                    now);
       return;
@@ -633,13 +634,7 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
     again.id = next_id();
     again.origin = StepOrigin::recovery;
     again.prior_attempts = running.attempts;
-    PlanStep drive;
-    drive.id = drive_id;
-    drive.info.type = "navigate";
-    drive.info.location = running.step.info.location;
-    drive.origin = StepOrigin::recovery;
-    drive.frame = running.step.frame;
-    drive.note = "to get within reach";
+    PlanStep drive = drive_step(drive_id, running.step.info.location, running.step.frame, StepOrigin::recovery, "to get within reach");
     emit(EventKind::decision, now, &running.step, message + "; driving closer and trying again", "drive_closer");
     close_record(running.record, Outcome::failed, reason, message, now);
     belief_.location.clear();
@@ -681,6 +676,14 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
   fail_step(reason, message, now);
 }
 
+std::optional<std::string> TaskPlanner::room_where_found(const PlanStep& step) const {
+  const auto& wanted = step.info.category.empty() ? step.info.object : step.info.category;
+  for (auto found = found_in_rooms_.rbegin(); found != found_in_rooms_.rend(); ++found) {
+    if (same_name(found->first, wanted)) return found->second;
+  }
+  return std::nullopt;
+}
+
 bool TaskPlanner::look_further(PlanStep& step) {
   if (step.looked_further) return false;
   step.looked_further = true;
@@ -692,12 +695,9 @@ bool TaskPlanner::look_further(PlanStep& step) {
   };
   int left = config_.max_search_places;
   auto rooms = map_.rooms_nearest_first(belief_.room);
-  const auto& wanted = step.info.category.empty() ? step.info.object : step.info.category;
-  for (auto found = found_in_rooms_.rbegin(); found != found_in_rooms_.rend(); ++found) {
-    if (!same_name(found->first, wanted)) continue;
-    auto room = std::find_if(rooms.begin(), rooms.end(), [&](const std::string& r) { return same_name(r, found->second); });
+  if (const auto found = room_where_found(step)) {
+    auto room = std::find_if(rooms.begin(), rooms.end(), [&](const std::string& r) { return same_name(r, *found); });
     if (room != rooms.end()) std::rotate(rooms.begin(), room, room + 1);
-    break;
   }
   for (const auto& room : rooms) {
     for (auto& surface : map_.surfaces_in(room)) {
@@ -712,8 +712,12 @@ bool TaskPlanner::look_further(PlanStep& step) {
 
 bool TaskPlanner::try_next_candidate(double now) {
   auto& running = *current_;
-  if (running.step.candidates.empty()) return false;
-  auto candidate = running.step.candidates.front();
+  auto& candidates = running.step.candidates;
+  // Never from where the thing is to go (a room's surfaces may include it).
+  while (!candidates.empty() && !running.step.not_from.empty() && same_name(candidates.front().location, running.step.not_from))
+    candidates.erase(candidates.begin());
+  if (candidates.empty()) return false;
+  auto candidate = candidates.front();
   const bool drive_first = !same_name(candidate.location, belief_.location);
   const int drive_id = drive_first ? next_id() : -1;
   PlanStep retry = running.step;
@@ -721,10 +725,6 @@ bool TaskPlanner::try_next_candidate(double now) {
   retry.origin = StepOrigin::recovery;
   retry.candidates.erase(retry.candidates.begin());
   retry.tried_places.push_back(running.step.info.location);
-  if (!retry.not_from.empty() && same_name(candidate.location, retry.not_from)) {  // never from where it goes
-    current_->step.candidates.erase(current_->step.candidates.begin());
-    return try_next_candidate(now);
-  }
   retry.uses_found_object = false;
   if (!candidate.object.empty()) retry.info.object = candidate.object;
   else if (!retry.info.category.empty()) retry.info.object.clear();  // any of the kind, not the last one tried
@@ -732,13 +732,7 @@ bool TaskPlanner::try_next_candidate(double now) {
   retry.note = candidate.reason;
   std::vector<PlanStep> inserted;
   if (drive_first) {
-    PlanStep drive;
-    drive.id = drive_id;
-    drive.info.type = "navigate";
-    drive.info.location = candidate.location;
-    drive.origin = StepOrigin::recovery;
-    drive.frame = running.step.frame;
-    drive.note = "to try the next candidate";
+    PlanStep drive = drive_step(drive_id, candidate.location, running.step.frame, StepOrigin::recovery, "to try the next candidate");
     inserted.push_back(std::move(drive));
   }
   inserted.push_back(std::move(retry));
@@ -766,13 +760,7 @@ bool TaskPlanner::try_search_elsewhere(double now) {
   retry.info.location = room;
   retry.info.person.at = room;
   retry.note = "searching room by room, nearest first";
-  PlanStep drive;
-  drive.id = drive_id;
-  drive.info.type = "navigate";
-  drive.info.location = room;
-  drive.origin = StepOrigin::recovery;
-  drive.frame = running.step.frame;
-  drive.note = "to look for " + describe_person(running.step.info.person) + " there";
+  PlanStep drive = drive_step(drive_id, room, running.step.frame, StepOrigin::recovery, "to look for " + describe_person(running.step.info.person) + " there");
   emit(EventKind::decision, now, &running.step,
        describe_person(running.step.info.person) + " is not " + place_words(running.step.info.location) + "; searching the " + room,
        "search_elsewhere");

@@ -12,10 +12,8 @@ namespace {
 void plan(const language::Frame& frame, FramePlanning& planning) {
   tasks::TaskInfo info;
   info.type = frame.task;
-  if (frame.person && !frame.person->empty()) {
-    info.person = planning.meet(*frame.person, frame.task, frame.from);
-  } else if (planning.person_at_hand()) {
-    info.person = *planning.person_at_hand();
+  if (auto with = planning.person_of(frame, frame.from)) {
+    info.person = *with;
   } else {
     if (!frame.from.empty() && !planning.go_to(frame.from, "the " + frame.task + " starts at the " + frame.from, frame.task))
       return;

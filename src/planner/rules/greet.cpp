@@ -10,13 +10,8 @@ namespace {
 void plan_with_person(const language::Frame& frame, FramePlanning& planning) {
   tasks::TaskInfo info;
   info.type = frame.task;
-  if (frame.person && !frame.person->empty()) {
-    info.person = planning.meet(*frame.person, frame.task, "");
-  } else if (planning.person_at_hand()) {
-    info.person = *planning.person_at_hand();
-  } else {
-    info.person = planning.meet(operator_person(), frame.task, "");
-  }
+  auto with = planning.person_of(frame, "");
+  info.person = with ? *with : planning.meet(operator_person(), frame.task, "");
   if (!frame.kind.empty()) tasks::set_parameter(info.parameters, "kind", frame.kind);
   planning.add_step(std::move(info));
 }

@@ -120,6 +120,8 @@ class TaskPlanner {
   // Every candidate failed and no place was said: the surfaces of the nearest rooms become the
   // step's candidates (once per step). False when there is nowhere more to look.
   bool look_further(PlanStep& step);
+  // The room where the latest thing of what this step looks for was found in this run, if any.
+  [[nodiscard]] std::optional<std::string> room_where_found(const PlanStep& step) const;
   // Rooms where things were found in this run, by what was looked for ("cup", "drink"): "both
   // cups" are often side by side, so the search for the second looks there first.
   std::vector<std::pair<std::string, std::string>> found_in_rooms_;

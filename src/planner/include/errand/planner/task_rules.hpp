@@ -36,6 +36,13 @@ class FramePlanning {
                                         const std::string& from) = 0;
   // The robot's belief after it has driven (or been led) to `place`.
   virtual void arrive(const PlaceInfo& place) = 0;
+
+  // Whom a frame's task is with: the person it names (met first, looked for from `from`), else
+  // the one the robot is already with; nothing when neither.
+  std::optional<tasks::PersonDescription> person_of(const language::Frame& frame, const std::string& from) {
+    if (frame.person && !frame.person->empty()) return meet(*frame.person, frame.task, from);
+    return person_at_hand();
+  }
   // Then tells `recipient` what the latest observation of type `what` found (count, describe,
   // tell_info; `info_key`: which of tell_info's answers).
   virtual void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key) = 0;
