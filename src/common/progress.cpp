@@ -56,6 +56,7 @@ std::string format_progress(const ProgressState& state) {
   if (state.counted > 0) {
     line += "  ok " + percent(static_cast<double>(state.succeeded) / static_cast<double>(state.counted));
   }
+  if (!state.figure.empty()) line += "  " + state.figure;
   return line;
 }
 

@@ -355,12 +355,77 @@ Json summarize_eval_listen(const RunFile& run) {
   return model;
 }
 
+// The score items of one eval gpsr test, summed by item ("understand", "solve", "interleave"...).
+// eval gpsr writes them as the rulebook's sheet: a list of {item, points, possible, command,
+// why}; a plain {"item": points} object is read too. Each item that lost points says why in
+// `lost` ("command 3 solve 125 of 250: 50% of the command done ...").
+struct GpsrItems {
+  Json sums = Json::object();
+  Json lost = Json::array();
+};
+
+GpsrItems gpsr_items(const Json& record) {
+  GpsrItems items;
+  if (!record.contains("items")) return items;
+  const Json& given = record["items"];
+  if (given.is_object()) {
+    for (const auto& [name, value] : given.items())
+      if (value.is_number()) items.sums[name] = value;
+    return items;
+  }
+  if (!given.is_array()) return items;
+  for (const auto& entry : given) {
+    if (!entry.is_object() || !entry.contains("item") || !entry["item"].is_string()) continue;
+    const std::string name = entry["item"].get<std::string>();
+    const double points = number_of(entry, "points").value_or(0.0);
+    const double possible = number_of(entry, "possible").value_or(0.0);
+    items.sums[name] = (items.sums.contains(name) ? items.sums[name].get<double>() : 0.0) + points;
+    if (points >= possible && points >= 0) continue;
+    std::string line;
+    if (auto command = number_of(entry, "command")) line = "command " + std::to_string(static_cast<int>(*command)) + " ";
+    line += name + " " + std::to_string(static_cast<int>(points));
+    if (possible > 0) line += " of " + std::to_string(static_cast<int>(possible));
+    if (entry.contains("why") && entry["why"].is_string()) line += ": " + entry["why"].get<std::string>();
+    items.lost.push_back(line);
+  }
+  return items;
+}
+
+// The commands of a test as their texts when eval gpsr recorded them as objects.
+Json gpsr_commands(const Json& record) {
+  Json commands = value_or_null(record, "commands");
+  if (!commands.is_array()) return commands;
+  Json texts = Json::array();
+  for (const auto& command : commands)
+    texts.push_back(command.is_object() && command.contains("text") ? command["text"] : command);
+  return texts;
+}
+
+// Adds a test's lost points per item (what its sheet could have given and did not, penalties
+// included) to `lost`.
+void count_lost_points(const Json& record, std::map<std::string, std::pair<double, std::size_t>>& lost) {
+  if (!record.contains("items") || !record["items"].is_array()) return;
+  std::map<std::string, double> of_this_test;
+  for (const auto& entry : record["items"]) {
+    if (!entry.is_object() || !entry.contains("item") || !entry["item"].is_string()) continue;
+    const double points = number_of(entry, "points").value_or(0.0);
+    const double possible = number_of(entry, "possible").value_or(0.0);
+    const double missing = possible - points;
+    if (missing > 0) of_this_test[entry["item"].get<std::string>()] += missing;
+  }
+  for (const auto& [item, points] : of_this_test) {
+    lost[item].first += points;
+    lost[item].second += 1;
+  }
+}
+
 Json summarize_eval_gpsr(const RunFile& run) {
   Json model = new_model(run, RunKind::eval_gpsr);
   Json tests = Json::array();
   Json summary = nullptr;
   std::vector<double> scores;
   std::vector<std::string> item_names;
+  std::map<std::string, std::pair<double, std::size_t>> lost_by_item;  // points lost, tests losing them
   std::size_t without_score = 0;
   for (const auto& record : run.records) {
     if (bool_of(record, "summary").value_or(false)) {
@@ -373,16 +438,24 @@ Json summarize_eval_gpsr(const RunFile& run) {
       scores.push_back(*score);
     else
       ++without_score;
-    Json items = record.contains("items") && record["items"].is_object() ? record["items"] : Json::object();
-    for (const auto& [name, _] : items.items())
+    auto items = gpsr_items(record);
+    for (const auto& [name, _] : items.sums.items())
       if (std::find(item_names.begin(), item_names.end(), name) == item_names.end())
         item_names.push_back(name);
+    count_lost_points(record, lost_by_item);
     tests.push_back({{"test", record["test"]},
                      {"score", number_or_null(score)},
-                     {"items", items},
-                     {"commands", value_or_null(record, "commands")},
+                     {"items", items.sums},
+                     {"lost", items.lost},
+                     {"commands", gpsr_commands(record)},
                      {"sim_time", number_or_null(number_of(record, "sim_time"))}});
   }
+  Json lost = Json::array();
+  for (const auto& [item, figures] : lost_by_item)
+    lost.push_back({{"item", item}, {"points", figures.first}, {"tests", figures.second}});
+  std::sort(lost.begin(), lost.end(),
+            [](const Json& a, const Json& b) { return a["points"].get<double>() > b["points"].get<double>(); });
+  model["points_lost"] = std::move(lost);
   double mean = 0;
   for (double s : scores) mean += s;
   if (!scores.empty()) mean /= static_cast<double>(scores.size());

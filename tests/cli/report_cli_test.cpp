@@ -56,6 +56,28 @@ TEST(ReportCli, EvalRunWritesAReportAndKeepsProgressOutOfRedirectedOutput) {
   fs::remove(report);
 }
 
+TEST(ReportCli, EvalGpsrWritesAReportOfItsTests) {
+  auto report = temp("gpsr.html");
+  auto rephrased = fs::path(ERRAND_SOURCE_DIR) / "data/corpora/gpsr-incheon2026-dev-rephrased.jsonl";
+  auto result = run_errand({"eval", "gpsr", "--corpus", rephrased.string(), "--tests", "3", "--json", "--report",
+                            report.string()});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err.find('\r'), std::string::npos) << result.err;
+  std::istringstream lines(result.out);
+  std::string line;
+  std::size_t count = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_TRUE(nlohmann::json::accept(line)) << line;  // pure JSON lines: no progress mixed in
+    ++count;
+  }
+  EXPECT_EQ(count, 4U);
+  auto html = read_text(report);
+  EXPECT_NE(html.find("\"kind\":\"eval gpsr\""), std::string::npos);
+  EXPECT_NE(html.find("\"points_lost\""), std::string::npos);
+  EXPECT_NE(html.find("\"item_names\":[\"understand\""), std::string::npos);
+  fs::remove(report);
+}
+
 TEST(ReportCli, ProgressShowsOnATerminal) {
   // `script` runs errand with a pseudo-terminal as its standard error.
   if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
@@ -78,6 +100,16 @@ TEST(ReportCli, ProgressShowsOnATerminal) {
             " " + errand::testing::shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
   (void)std::system(command.c_str());
   EXPECT_EQ(read_text(log).find("eval parse  "), std::string::npos);
+  // eval gpsr shows its running mean score.
+  auto rephrased = fs::path(ERRAND_SOURCE_DIR) / "data/corpora/gpsr-incheon2026-dev-rephrased.jsonl";
+  command = "script -qec " +
+            errand::testing::shell_quote(errand::testing::shell_quote(ERRAND_EXECUTABLE) + " eval gpsr --tests 2 --corpus " +
+                                         errand::testing::shell_quote(rephrased.string()) + " >/dev/null") +
+            " " + errand::testing::shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
+  (void)std::system(command.c_str());
+  text = read_text(log);
+  EXPECT_NE(text.find("\reval gpsr  2/2  100.0%"), std::string::npos) << text.substr(0, 400);
+  EXPECT_NE(text.find("  mean "), std::string::npos) << text.substr(0, 400);
   fs::remove(log);
 }
 

@@ -3,14 +3,13 @@
 //
 //   node tests/e2e/make_runs.mjs run N OUT.jsonl     eval run lines (eval-contract shape, with
 //                                                    parse, plan and event log for failures)
-//   node tests/e2e/make_runs.mjs gpsr N OUT.jsonl    eval gpsr lines and summary
 //   node tests/e2e/make_runs.mjs listen N OUT.json   an eval listen --json report
 import { writeFileSync } from 'node:fs';
 
 const [kind, countText, out] = process.argv.slice(2);
 const count = Number(countText);
 if (!kind || !Number.isInteger(count) || count <= 0 || !out) {
-  console.error('usage: make_runs.mjs run|gpsr|listen N OUT');
+  console.error('usage: make_runs.mjs run|listen N OUT');
   process.exit(2);
 }
 
@@ -61,22 +60,6 @@ function runLines() {
   return `${lines.join('\n')}\n`;
 }
 
-function gpsrLines() {
-  const lines = [];
-  const scores = [];
-  for (let test = 1; test <= count; test += 1) {
-    const items = { understood: pick([0, 50, 100]), carried_out: pick([0, 100, 200]), asked_back: pick([0, 25]), penalty: -pick([0, 0, 50]) };
-    const score = Object.values(items).reduce((a, b) => a + b, 0);
-    scores.push(score);
-    lines.push(JSON.stringify({ test, score, items, commands: [`Take a ${pick(objects)} from the ${pick(places)}`, `Greet ${pick(names)}`],
-      sim_time: Math.round(200 + random() * 100) }));
-  }
-  const sorted = [...scores].sort((a, b) => a - b);
-  lines.push(JSON.stringify({ summary: true, mean: scores.reduce((a, b) => a + b, 0) / count, p10: sorted[Math.floor(count * 0.1)],
-    worst: sorted[0], max_possible: 325 }));
-  return `${lines.join('\n')}\n`;
-}
-
 function listenReport() {
   const voices = {};
   for (const voice of ['en-us', 'en-gb', 'en-us+f3']) {
@@ -91,7 +74,7 @@ function listenReport() {
     all: { commands: count * 3, frames_right: Math.floor(count * 2.4), frame_accuracy: 0.8, word_error_rate: 0.04 }, failures }, null, 2)}\n`;
 }
 
-const text = kind === 'run' ? runLines() : kind === 'gpsr' ? gpsrLines() : kind === 'listen' ? listenReport() : null;
+const text = kind === 'run' ? runLines() : kind === 'listen' ? listenReport() : null;
 if (text === null) {
   console.error(`make_runs.mjs: unknown kind ${kind}`);
   process.exit(2);

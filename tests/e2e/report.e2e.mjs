@@ -115,11 +115,20 @@ test('a comparison shows both runs per type and what got better and worse, comma
   await page.close();
 });
 
-test('an eval gpsr report draws the score distribution and the items per test', async () => {
-  const { page } = await open('gpsr.html');
-  await assertChartsDrawn(page, ['distribution', 'items']);
-  assert.equal(await page.locator('#tests tbody tr').count(), 30);
-  await page.close();
+test('an eval gpsr report draws the score distribution, the items per test and where points were lost', async () => {
+  for (const file of ['gpsr.html', 'gpsr-direct.html']) {
+    const { page } = await open(file);
+    await assertChartsDrawn(page, ['distribution', 'items', 'lost']);
+    assert.equal(await page.locator('#tests tbody tr').count(), 30);
+    const header = await page.locator('#tests thead').innerText();
+    for (const item of ['understand', 'plan', 'solve', 'bypass']) assert.ok(header.includes(item), header);
+    const rows = await page.locator('#tests tbody').innerText();
+    assert.ok(rows.includes('speech recognition bypassed'), 'each test says why it lost points');
+    assert.ok(!rows.includes('{"id"'), 'commands are shown as their texts');
+    const lost = await page.locator('#lost-table').innerText();
+    assert.ok(lost.includes('interleave') && lost.includes('bypass'), lost);
+    await page.close();
+  }
 });
 
 test('an eval listen report draws WER and frame accuracy per voice and noise level', async () => {

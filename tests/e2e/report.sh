@@ -28,7 +28,9 @@ limit="${REPORT_COMMANDS:-80}"
 "$errand" eval run --corpus "$corpus" --limit "$limit" --from-expected --json --quiet >"$work/a.jsonl"
 "$errand" eval run --corpus "$corpus" --limit "$limit" --faults default --json --quiet --report "$work/run.html" >"$work/b.jsonl"
 "$errand" eval compare "$work/a.jsonl" "$work/b.jsonl" --report "$work/compare.html" >"$work/compare.txt"
-node "$root/tests/e2e/make_runs.mjs" gpsr 30 "$work/gpsr.jsonl"
+# A real GPSR test run, with its report written by eval gpsr itself and again from its JSON lines.
+"$errand" eval gpsr --corpus "$root/data/corpora/gpsr-incheon2026-dev-rephrased.jsonl" --tests 30 --faults default \
+  --json --quiet --report "$work/gpsr-direct.html" >"$work/gpsr.jsonl"
 node "$root/tests/e2e/make_runs.mjs" listen 50 "$work/listen.json"
 "$errand" eval report "$work/gpsr.jsonl" -o "$work/gpsr.html" 2>/dev/null
 "$errand" eval report "$work/listen.json" -o "$work/listen.html" 2>/dev/null

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <fmt/format.h>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -17,6 +18,7 @@
 #include "command_registry.hpp"
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
+#include "errand/common/progress.hpp"
 #include "errand/common/random.hpp"
 #include "errand/gpsr/gpsr_test.hpp"
 #include "errand/language/generator.hpp"
@@ -24,6 +26,7 @@
 #include "errand/language/parser.hpp"
 #include "errand/language/world_vocabulary.hpp"
 #include "errand/planner/frame_json.hpp"
+#include "errand/report/report.hpp"
 #include "errand/voice/audio.hpp"
 #include "errand/voice/listener.hpp"
 #include "errand/voice/synthesizer.hpp"
@@ -57,6 +60,8 @@ struct GpsrEvalOptions {
   bool no_scramble = false;
   bool custom_operator = false;
   std::string config;
+  bool quiet = false;
+  std::string report;  // HTML report file
 };
 
 GpsrEvalOptions& options() {
@@ -189,7 +194,10 @@ int run() {
     front_end = std::make_unique<errand::gpsr::TextFrontEnd>(*parser);
   }
 
+  errand::Progress progress("eval gpsr", o.tests, o.quiet);
+  errand::report::RunRecorder report(o.report, o.generate ? "generated for " + folder.string() : o.corpus);
   std::vector<int> scores;
+  long long score_total = 0;
   double cpu_total = 0.0, ratio_total = 0.0, max_possible = 0.0;
   std::size_t ratios = 0, out_of_time = 0, bonus = 0, bonus_longer = 0;
   for (std::size_t t = 0; t < o.tests; ++t) {
@@ -200,6 +208,7 @@ int run() {
     double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     cpu_total += cpu;
     scores.push_back(result.sheet.total);
+    score_total += result.sheet.total;
     max_possible = result.sheet.max_possible;
     out_of_time += result.time_ran_out ? 1 : 0;
     if (result.one_by_one_time > 0) {
@@ -210,22 +219,28 @@ int run() {
       ++bonus;
       bonus_longer += result.run_time >= result.one_by_one_time ? 1 : 0;
     }
-    if (o.json) {
+    if (o.json || report.enabled()) {
       auto line = errand::gpsr::to_json(result);
       line["test"] = t + 1;
       line["cpu_seconds"] = cpu;
-      std::printf("%s\n", line.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
-    } else {
+      if (o.json) std::printf("%s\n", line.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
+      report.add(line);
+    }
+    if (!o.json) {
+      // The table goes to standard output; the progress line on standard error is redrawn after it.
       std::printf("%s\n", errand::gpsr::to_table(result, t + 1).c_str());
     }
     std::fflush(stdout);
+    progress.set_figure(fmt::format("mean {:.0f}", static_cast<double>(score_total) / static_cast<double>(scores.size())));
+    progress.step();
   }
+  progress.finish();
   double mean = 0.0;
   for (int s : scores) mean += s;
   mean = scores.empty() ? 0.0 : mean / static_cast<double>(scores.size());
   double p10 = percentile(scores, 0.1);
   double worst = scores.empty() ? 0.0 : *std::min_element(scores.begin(), scores.end());
-  if (o.json) {
+  {
     Json summary = {
         {"summary", true},
         {"tests", scores.size()},
@@ -242,8 +257,11 @@ int run() {
          ratios ? Json(ratio_total / static_cast<double>(ratios)) : Json(nullptr)},
         {"out_of_time", out_of_time},
         {"cpu_seconds_per_test", scores.empty() ? 0.0 : cpu_total / static_cast<double>(scores.size())}};
-    std::printf("%s\n", summary.dump().c_str());
-  } else {
+    report.add(summary);
+    report.write();
+    if (o.json) std::printf("%s\n", summary.dump().c_str());
+  }
+  if (!o.json) {
     std::printf(
         "%zu tests: mean %.0f, p10 %.0f, worst %.0f of %.0f; %zu ran out of time; %zu claimed the "
         "interleaving bonus",
@@ -284,6 +302,8 @@ void setup(CLI::App& root, int& exit_code) {
   command->add_flag("--custom-operator", o.custom_operator, "Score as given by the team's own operator");
   command->add_option("--config", o.config, "Planner config file (default: data/config/planner.yaml)");
   command->add_flag("--json", o.json, "One JSON line per test, then a summary line");
+  command->add_flag("--quiet", o.quiet, "No progress on standard error");
+  command->add_option("--report", o.report, "Also write an HTML report (one self-contained file) of the tests");
   command->callback([&exit_code] {
     try {
       exit_code = run();

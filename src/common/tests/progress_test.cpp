@@ -20,18 +20,23 @@ std::string read_all(std::FILE* file) {
 }
 
 TEST(Progress, LineShowsDoneTotalRateElapsedEtaAndSuccess) {
-  errand::ProgressState state{"eval run", 500, 2000, 400, 500, 10.0};
+  errand::ProgressState state{"eval run", 500, 2000, 400, 500, 10.0, ""};
   EXPECT_EQ(errand::format_progress(state),
             "eval run  500/2000  25.0%  50/s  elapsed 0:10  ETA 0:30  ok 80.0%");
 }
 
+TEST(Progress, TheWorksOwnFigureComesLast) {
+  errand::ProgressState state{"eval gpsr", 5, 10, 0, 0, 10.0, "mean 1205"};
+  EXPECT_EQ(errand::format_progress(state), "eval gpsr  5/10  50.0%  0.50/s  elapsed 0:10  ETA 0:10  mean 1205");
+}
+
 TEST(Progress, UnknownTotalHasNoPercentageOrEta) {
-  errand::ProgressState state{"parse", 30, 0, 0, 0, 20.0};
+  errand::ProgressState state{"parse", 30, 0, 0, 0, 20.0, ""};
   EXPECT_EQ(errand::format_progress(state), "parse  30  1.50/s  elapsed 0:20");
 }
 
 TEST(Progress, FinishedWorkHasNoEta) {
-  errand::ProgressState state{"x", 10, 10, 0, 0, 5.0};
+  errand::ProgressState state{"x", 10, 10, 0, 0, 5.0, ""};
   EXPECT_EQ(errand::format_progress(state).find("ETA"), std::string::npos);
 }
 

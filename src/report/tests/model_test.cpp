@@ -198,6 +198,37 @@ TEST(SummarizeGpsr, ScoresItemsAndDistribution) {
   EXPECT_FALSE(has_note(model, "no summary"));
 }
 
+TEST(SummarizeGpsr, ReadsTheRulebookSheetEvalGpsrWrites) {
+  // eval gpsr's own line: the sheet as a list of items per command, the commands as objects.
+  auto model = summarize(parse_run(
+      R"({"test":1,"score":530,"items":[)"
+      R"({"item":"understand","points":80,"possible":80,"command":1},)"
+      R"({"item":"solve","points":125,"possible":250,"command":1,"why":"50% of the command done"},)"
+      R"({"item":"understand","points":80,"possible":80,"command":2},)"
+      R"({"item":"solve","points":250,"possible":250,"command":2},)"
+      R"({"item":"bypass","points":-5,"possible":0,"command":2,"why":"speech recognition bypassed"},)"
+      R"({"item":"interleave","points":0,"possible":200,"why":"not interleaved"}],)"
+      R"("commands":[{"id":"dev-1","text":"bring me a cup"},{"id":"dev-2","text":"greet Jane"}]})"
+      "\n",
+      "gpsr.jsonl"));
+  ASSERT_EQ(model["tests"].size(), 1U);
+  const auto& test = model["tests"][0];
+  EXPECT_DOUBLE_EQ(test["items"]["understand"].get<double>(), 160.0);
+  EXPECT_DOUBLE_EQ(test["items"]["solve"].get<double>(), 375.0);
+  EXPECT_DOUBLE_EQ(test["items"]["bypass"].get<double>(), -5.0);
+  EXPECT_EQ(model["item_names"], Json::array({"understand", "solve", "bypass", "interleave"}));
+  EXPECT_EQ(test["commands"], Json::array({"bring me a cup", "greet Jane"}));
+  ASSERT_EQ(test["lost"].size(), 3U);  // the full marks of understand and solve are not "lost"
+  EXPECT_EQ(test["lost"][0], "command 1 solve 125 of 250: 50% of the command done");
+  EXPECT_EQ(test["lost"][1], "command 2 bypass -5: speech recognition bypassed");
+  // Ranked: the bonus not claimed (200) before the half-solved command (125) and the penalty (5).
+  ASSERT_EQ(model["points_lost"].size(), 3U);
+  EXPECT_EQ(model["points_lost"][0]["item"], "interleave");
+  EXPECT_EQ(model["points_lost"][1]["item"], "solve");
+  EXPECT_DOUBLE_EQ(model["points_lost"][1]["points"].get<double>(), 125.0);
+  EXPECT_EQ(model["points_lost"][2]["item"], "bypass");
+}
+
 TEST(SummarizeGpsr, WithoutSummaryItIsSaid) {
   auto model =
       summarize(parse_run("{\"test\":1,\"score\":10,\"items\":{}}\n{\"test\":2,\"items\":{}}\n", "g"));

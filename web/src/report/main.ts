@@ -230,6 +230,21 @@ function drawGpsr(main: HTMLElement, model: RunModel): void {
       datasets: [{ label: 'tests', data: counts, backgroundColor: colors.series[0] }], xTitle: 'score', yTitle: 'tests',
     });
   }
+  const lost = model.points_lost ?? [];
+  if (lost.length > 0) {
+    // Where the points went: the items the rulebook's sheet did not give, summed over the tests.
+    const node = section(main, 'Points lost, by score item', 'lost');
+    barChart(node, {
+      name: 'lost', labels: lost.map((l) => l.item),
+      datasets: [{ label: 'points lost', data: lost.map((l) => l.points), backgroundColor: colors.bad }],
+      yTitle: 'points',
+    });
+    node.append(table(lost, [
+      { title: 'item', value: (l) => l.item },
+      { title: 'points lost', value: (l) => `${l.points}`, numeric: true },
+      { title: 'tests losing some', value: (l) => `${l.tests}`, numeric: true },
+    ], { id: 'lost-table' }));
+  }
   const names = model.item_names ?? [];
   if (tests.length > 0) {
     const node = section(main, 'Score items per test', 'items');
@@ -244,7 +259,8 @@ function drawGpsr(main: HTMLElement, model: RunModel): void {
       { title: 'score', value: (t) => `${t.score ?? '–'}`, numeric: true },
       ...names.map((name) => ({ title: name, value: (t: typeof tests[number]) => `${t.items?.[name] ?? ''}`, numeric: true })),
       { title: 'simulated', value: (t) => seconds(t.sim_time), numeric: true },
-      { title: 'commands', value: (t) => (Array.isArray(t.commands) ? t.commands.map((c) => json(c)).join(' | ') : json(t.commands)) },
+      { title: 'commands', value: (t) => (Array.isArray(t.commands) ? t.commands.map((c) => (typeof c === 'string' ? c : json(c))).join(' | ') : json(t.commands)) },
+      { title: 'why points were lost', value: (t) => (t.lost ?? []).join(' · ') },
     ], { id: 'tests' }));
   }
 }

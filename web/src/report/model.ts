@@ -17,13 +17,14 @@ export interface VoiceRow {
   word_error_rate: number | null; empty_results: number | null; ask_backs: number | null;
   acted_on_wrong_frames: number | null; real_time_factor: number | null;
 }
-export interface GpsrTest { test: number | string; score: number | null; items: Record<string, number>; commands: unknown; sim_time: number | null }
+export interface GpsrTest { test: number | string; score: number | null; items: Record<string, number>; lost?: string[]; commands: unknown; sim_time: number | null }
+export interface LostPoints { item: string; points: number; tests: number }
 export interface Scores { tests: number; mean: number | null; p10: number | null; worst: number | null; best: number | null; max_possible: number | null }
 export interface RunModel {
   kind: string; source: string; notes: string[];
   totals?: Totals; run?: Record<string, unknown> | null; corpus?: string;
   types?: TypeRow[]; has_oracle?: boolean; failures?: Failure[]; reasons?: Reason[];
-  voices?: VoiceRow[]; tests?: GpsrTest[]; item_names?: string[]; scores?: Scores;
+  voices?: VoiceRow[]; tests?: GpsrTest[]; item_names?: string[]; scores?: Scores; points_lost?: LostPoints[];
 }
 export interface Side { source: string; totals: Totals | null; notes: string[]; run: Record<string, unknown> | null }
 export interface CompareItem { id: string; type?: string; text?: string; ok?: boolean; reason?: string; class?: string; score?: number | null }

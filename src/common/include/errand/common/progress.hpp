@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace errand {
 
@@ -32,10 +33,11 @@ struct ProgressState {
   std::size_t succeeded = 0;  // of `counted`
   std::size_t counted = 0;    // steps that said whether they succeeded
   double elapsed_seconds = 0.0;
+  std::string figure;         // a running figure of the work's own, e.g. "mean 1205" (GPSR scores)
 };
 
 // One line of progress, without the carriage return, e.g.
-// "eval run  523/1964  26.6%  31.2/s  elapsed 0:16  ETA 0:46  ok 78.3%".
+// "eval run  523/1964  26.6%  31.2/s  elapsed 0:16  ETA 0:46  ok 78.3%", then the figure if any.
 [[nodiscard]] std::string format_progress(const ProgressState& state);
 
 // "0:07", "12:34", "1:02:03".
@@ -67,6 +69,8 @@ class Progress {
     if (out_ != nullptr) maybe_draw();
   }
   void set_total(std::size_t total) { state_.total = total; }
+  // The running figure shown after the success rate, for work whose measure is not a rate.
+  void set_figure(std::string figure) { state_.figure = std::move(figure); }
   // Draws the final figures and ends the line. Called once; later calls do nothing.
   void finish();
 
