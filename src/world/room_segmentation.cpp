@@ -457,11 +457,15 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
     result.reason = "the map has no cells";
     return result;
   }
+  auto stage = [&options](std::string_view name) {
+    if (options.on_stage) options.on_stage(name);
+  };
   const double cell_area = grid.resolution() * grid.resolution();
   auto cells_of = [&](double square_metres) {
     return static_cast<std::size_t>(std::ceil(square_metres / cell_area));
   };
 
+  stage("floor");
   // 1. The free cells, and the free areas big enough to be part of a home.
   Mask free(r.size(), 0);
   for (std::size_t i = 0; i < r.size(); ++i) {
@@ -489,6 +493,7 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
     return result;
   }
 
+  stage("furniture");
   // 2. Furniture: obstacles that stand free of the walls, surrounded by kept floor, count as floor.
   Mask floor = kept;
   {
@@ -512,6 +517,7 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
     }
   }
 
+  stage("cuts");
   // 3. Cuts from the walls' ends and corners.
   const auto half =
       static_cast<std::size_t>(std::max(2.0, std::round(options.corner_window / grid.resolution())));
@@ -540,6 +546,7 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
   auto piece_labels = components(pieces, r, false, piece_sizes);
   const std::size_t n = piece_sizes.size();
 
+  stage("pieces");
   // 4. Pieces join back where a cut did not part two rooms: a piece too small to be a room joins
   //    the neighbour it shares the most cut with; two pieces whose cut is long for the smaller of
   //    them (longer than `cut_ratio` times the side of a square of its area) were parted in the
@@ -646,6 +653,7 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
     group_size[into] += group_size[from];
   }
 
+  stage("rooms");
   // 5. Rooms in reading order (top to bottom, left to right): each group at least a region in
   //    size and wide enough somewhere for a person (a strip between a double wall is no room).
   std::vector<std::size_t> depth(r.size(), 0);  // chessboard distance to the nearest non-floor cell
@@ -704,6 +712,7 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
     return result;
   }
 
+  stage("outlines");
   // 6. Outlines.
   std::vector<std::array<std::size_t, 4>> boxes(static_cast<std::size_t>(rooms), {r.w, r.h, 0, 0});
   for (std::size_t i = 0; i < r.size(); ++i) {
@@ -763,6 +772,7 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
     result.rooms.push_back(std::move(proposal));
   }
 
+  stage("doors");
   // 7. Doors: each run of cell edges where two rooms meet.
   struct Edge {
     std::array<std::int64_t, 4> ends;  // x0 y0 x1 y1 in cell corners

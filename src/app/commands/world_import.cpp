@@ -15,6 +15,7 @@
 #include "errand/arena/home_generator.hpp"
 #include "errand/arena/robocup_import.hpp"
 #include "errand/common/error.hpp"
+#include "errand/common/progress.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
 #include "errand/world/world.hpp"
 
@@ -36,6 +37,7 @@ struct GenerateCommandOptions {
   std::optional<std::size_t> people;
   std::string out;
   bool json = false;
+  bool quiet = false;
 };
 
 ImportOptions& import_options() {
@@ -49,11 +51,24 @@ GenerateCommandOptions& generate_options() {
 
 // Validates against the default knowledge base plus the home's own categories, writes the
 // folder, and reports. Returns the exit code.
-int write_and_report(const errand::arena::HomeWorld& home, const std::string& out, bool json) {
+int write_and_report(const errand::arena::HomeWorld& home, const std::string& out, bool json,
+                     errand::Progress* progress = nullptr) {
+  auto stage = [progress](const char* name) {
+    if (progress == nullptr) return;
+    progress->step();
+    progress->set_figure(name);
+  };
+  stage("check");
   auto knowledge = std::make_shared<const errand::knowledge::KnowledgeBase>(
       errand::knowledge::KnowledgeBase::load_default().extended(home.categories));
   auto diagnostics = errand::world::validate(home.map, knowledge.get());
+  stage("write");
   errand::arena::write_home_world(out, home);
+  if (progress != nullptr) {
+    progress->step();
+    progress->set_figure("done");
+    progress->finish();
+  }
   std::size_t errors = 0;
   for (const auto& d : diagnostics) errors += d.severity == errand::Severity::error ? 1 : 0;
   const auto& map = home.map;
@@ -121,10 +136,14 @@ void setup(CLI::App& root, int& exit_code) {
       ->check(CLI::Range(std::size_t{0}, errand::arena::max_generated_people));
   generate->add_option("--out", go.out, "World folder to write")->required();
   generate->add_flag("--json", go.json, "Print the report as JSON");
+  generate->add_flag("--quiet", go.quiet, "No progress on standard error");
   generate->callback([&exit_code] {
     const auto& options = generate_options();
     errand::arena::GenerateOptions generate_options{options.rooms, options.seed, options.objects, options.people};
-    exit_code = write_and_report(errand::arena::generate_home(generate_options), options.out, options.json);
+    // Three stages: generate, check, write (a home of 10 000 rooms takes a few seconds).
+    errand::Progress progress("world generate", 3, options.quiet);
+    progress.set_figure("generate");
+    exit_code = write_and_report(errand::arena::generate_home(generate_options), options.out, options.json, &progress);
   });
 }
 

@@ -13,10 +13,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "command_errors.hpp"
 #include "command_registry.hpp"
 #include "errand/common/error.hpp"
+#include "errand/common/progress.hpp"
 #include "errand/world/room_segmentation.hpp"
 #include "errand/world/world_folder.hpp"
 
@@ -31,12 +33,14 @@ struct NewOptions {
   std::string name;
   bool segment = false;
   bool json = false;
+  bool quiet = false;
 };
 
 struct SegmentOptions {
   std::string world;
   bool replace = false;
   bool json = false;
+  bool quiet = false;
 };
 
 NewOptions& new_options() {
@@ -47,6 +51,33 @@ SegmentOptions& segment_options() {
   static SegmentOptions shared;
   return shared;
 }
+
+// Progress through the work of `new` and `segment` on a large map: loading, the segmentation's
+// stages, saving; the stage at hand is shown after the counts.
+class StageProgress {
+ public:
+  StageProgress(const char* label, std::size_t stages, bool quiet) : progress_(label, stages, quiet) {}
+  void begin(std::string_view stage) {
+    if (started_) progress_.step();
+    started_ = true;
+    progress_.set_figure(std::string(stage));
+  }
+  // Segmentation options that report each stage here.
+  errand::world::SegmentationOptions segmentation() {
+    errand::world::SegmentationOptions options;
+    options.on_stage = [this](std::string_view stage) { begin("segment: " + std::string(stage)); };
+    return options;
+  }
+  void finish() {
+    progress_.step();
+    progress_.set_figure("done");
+    progress_.finish();
+  }
+
+ private:
+  errand::Progress progress_;
+  bool started_ = false;
+};
 
 double percent(std::size_t part, std::size_t whole) {
   return whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole);
@@ -116,6 +147,8 @@ int run_new(const NewOptions& options) {
           "the folder already holds a world; choose another --out (errand never overwrites a world)");
     }
   }
+  StageProgress progress("world new", 2 + (options.segment ? errand::world::segmentation_stages : 0), options.quiet);
+  progress.begin("load the map");
   fs::path map_file = options.map;
   auto grid = errand::world::load_map(map_file);
   if (free_cells(grid) == 0) {
@@ -128,19 +161,23 @@ int run_new(const NewOptions& options) {
   map.name = options.name.empty() ? fs::absolute(map_file).parent_path().filename().string() : options.name;
   std::optional<errand::world::Segmentation> segmentation;
   if (options.segment) {
-    segmentation = errand::world::segment_rooms(grid);
+    segmentation = errand::world::segment_rooms(grid, progress.segmentation());
     map.rooms = segmentation->rooms;
     map.doors = segmentation->doors;
   }
   errand::world::World world(std::move(map), std::move(grid));
   errand::world::WorldSaveOptions save;
   save.force_map = true;
+  progress.begin("save");
   errand::world::save_world(out, world, save);
+  progress.finish();
   report(out.string(), world.semantic(), world.grid(), segmentation ? &*segmentation : nullptr, options.json);
   return 0;
 }
 
 int run_segment(const SegmentOptions& options) {
+  StageProgress progress("world segment", 2 + errand::world::segmentation_stages, options.quiet);
+  progress.begin("load the world");
   auto loaded = errand::world::load_world(options.world);
   auto& world = loaded.world;
   if (world.grid().empty()) {
@@ -152,13 +189,15 @@ int run_segment(const SegmentOptions& options) {
                             "the world already has " + std::to_string(world.semantic().rooms.size()) +
                                 " rooms; give --replace to replace them and their doors with proposals");
   }
-  auto segmentation = errand::world::segment_rooms(world.grid());
+  auto segmentation = errand::world::segment_rooms(world.grid(), progress.segmentation());
   auto map = world.semantic();
   map.rooms = segmentation.rooms;
   map.doors = segmentation.doors;
   world = errand::world::World(std::move(map), world.grid(), loaded.knowledge);
   reassign_rooms(world);
+  progress.begin("save");
   errand::world::save_world(options.world, world);
+  progress.finish();
   report(options.world, world.semantic(), world.grid(), &segmentation, options.json);
   return 0;
 }
@@ -176,6 +215,7 @@ void setup(CLI::App& root, int& exit_code) {
   create->add_option("--name", no.name, "The world's display name (default: the map's folder name)");
   create->add_flag("--segment", no.segment, "Propose rooms and the doors between them");
   create->add_flag("--json", no.json, "Print the report as JSON");
+  create->add_flag("--quiet", no.quiet, "No progress on standard error");
   create->callback([&exit_code] { errand::app::guarded(exit_code, [] { return run_new(new_options()); }); });
 
   auto* segment = group.add_subcommand(
@@ -184,6 +224,7 @@ void setup(CLI::App& root, int& exit_code) {
   segment->add_option("world", so.world, "World folder")->required();
   segment->add_flag("--replace", so.replace, "Replace the rooms and doors the world has");
   segment->add_flag("--json", so.json, "Print the report as JSON");
+  segment->add_flag("--quiet", so.quiet, "No progress on standard error");
   segment->callback(
       [&exit_code] { errand::app::guarded(exit_code, [] { return run_segment(segment_options()); }); });
 }

@@ -18,7 +18,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "errand/world/entities.hpp"
@@ -33,7 +35,12 @@ struct SegmentationOptions {
   double corner_window = 0.4;       // m; half the side of the square that tells a corner from a wall
   double max_cut_length = 8.0;      // m; the widest opening still read as the boundary of two rooms
   double min_room_width = 0.6;      // m; free strips nowhere this wide (between double walls) are no rooms
+  // Called as each of the `segmentation_stages` begins ("floor", "furniture", "cuts", ...), so a
+  // command can show progress on a large map; may be empty.
+  std::function<void(std::string_view stage)> on_stage;
 };
+
+inline constexpr std::size_t segmentation_stages = 7;
 
 struct Segmentation {
   std::vector<Room> rooms;              // room_1, room_2 ... with category "room"
