@@ -12,6 +12,7 @@
 #include "errand/language/world_vocabulary.hpp"
 #include "errand/planner/config.hpp"
 #include "errand/planner/frame_json.hpp"
+#include "errand/referee/corpus.hpp"
 #include "errand/referee/evaluation.hpp"
 #include "errand/referee/mutate.hpp"
 #include "errand/world/world_folder.hpp"
@@ -136,6 +137,51 @@ TEST_F(Corpus, TheDoorToARoomIsOpenedWhenAsked) {
   auto wrong = referee_command(bench(false), other, parsed.steps, 1);
   ASSERT_TRUE(wrong.verdict.has_value()) << wrong.scenario.problem;
   EXPECT_FALSE(wrong.verdict->solved);
+}
+
+// CorpusEvaluator, line by line as eval run and the studio's evaluations read a corpus: it says
+// "no" to a request that should have been asked back, to a line meant otherwise, and to bad
+// lines, each with its cause, and the tally counts them.
+TEST_F(Corpus, TheCorpusEvaluatorJudgesEachLineAndTheTallyCountsThem) {
+  CorpusSettings settings;
+  settings.source = "test.jsonl";
+  settings.details = true;
+  CorpusEvaluator evaluator(bench(true), parser_, settings);
+  const auto kitchen = R"({"task":"navigate","to":"kitchen"})";
+  std::vector<LineOutcome> outcomes = {
+      evaluator.evaluate(std::string(R"({"id":"a","text":"go to the kitchen","expected":[)") + kitchen + "]}", 1),
+      evaluator.evaluate(R"({"id":"b","text":"go to the bedroom","expected":[{"task":"navigate","to":"kitchen"}]})", 2),
+      evaluator.evaluate(R"({"id":"c","text":"cook dinner","ok":false})", 3),
+      evaluator.evaluate(R"({"id":"d","text":"go to the kitchen","ok":false})", 4),
+      evaluator.evaluate(R"({"id":"e","text":"go to the moon"})", 5),
+      evaluator.evaluate(R"({"id":"f","text":"go to the kitchen","expected":"the kitchen"})", 6),
+      evaluator.evaluate("{\"id\": \"g\", \"te", 7),
+  };
+  EXPECT_TRUE(outcomes[0].ok) << outcomes[0].reason;
+  EXPECT_EQ(outcomes[0].type, "navigate");
+  EXPECT_GT(outcomes[0].sim_time, 0.0);
+  EXPECT_FALSE(outcomes[0].record()["events"].empty()) << "details: the event log is recorded";
+  EXPECT_FALSE(outcomes[1].ok) << "went to the bedroom when the kitchen was meant";
+  EXPECT_TRUE(outcomes[2].ok) << outcomes[2].reason;
+  EXPECT_EQ(outcomes[2].type, "refusal");
+  EXPECT_FALSE(outcomes[3].ok) << "acted on a request it should have asked back about";
+  EXPECT_EQ(outcomes[3].cause, "misunderstood: steps");
+  EXPECT_EQ(outcomes[4].cause, "not_understood");
+  EXPECT_EQ(outcomes[5].cause, "setup");
+  EXPECT_EQ(outcomes[6].cause, "malformed");
+  EXPECT_NE(outcomes[6].reason.find("test.jsonl:7"), std::string::npos) << outcomes[6].reason;
+  EXPECT_EQ(outcomes[6].id, "line-7");
+
+  CorpusTally tally;
+  for (const auto& outcome : outcomes) tally.add(outcome);
+  EXPECT_EQ(tally.all().total, 7U);
+  EXPECT_EQ(tally.all().ok, 2U);
+  EXPECT_EQ(tally.causes().at("malformed"), 1U);
+  auto summary = tally.summary(settings, true, 1.5);
+  EXPECT_EQ(summary["total"], 7);
+  EXPECT_EQ(summary["ok"], 2);
+  EXPECT_EQ(summary["judged_from"], "expected and parse");
+  EXPECT_EQ(summary["by_type"]["navigate"]["total"], 2);
 }
 
 }  // namespace
