@@ -14,6 +14,7 @@
 #include "errand/planner/config.hpp"
 #include "errand/planner/events.hpp"
 #include "errand/planner/task_planner.hpp"
+#include "errand/referee/corpus.hpp"
 #include "errand/referee/evaluation.hpp"
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/simulation/simulation_run.hpp"
@@ -36,6 +37,61 @@ json event_json(const planner::PlannerEvent& event) {
           {"message", event.message}, {"reason", event.reason}, {"progress", event.progress}};
 }
 
+// A corpus evaluated in its own copy of the world with errand's parser, as `errand eval run`
+// evaluates one (errand::referee::CorpusEvaluator), oracle runs included.
+class SimulatedEvaluation final : public CorpusEvaluation {
+ public:
+  SimulatedEvaluation(const world::World& world, std::shared_ptr<const knowledge::KnowledgeBase> knowledge,
+                      const EvaluationOptions& options)
+      : world_(world),
+        parser_(language::vocabulary_from_world(world_, *knowledge),
+                language::load_language_file(language::default_language_file())),
+        evaluator_(bench(world_, std::move(knowledge), options), &parser_, settings(options)),
+        settings_(settings(options)),
+        scramble_(options.scramble) {}
+
+  nlohmann::ordered_json evaluate(const std::string& line, std::size_t line_number) override {
+    auto outcome = evaluator_.evaluate(line, line_number);
+    tally_.add(outcome);
+    return outcome.record();
+  }
+
+  nlohmann::ordered_json summary(double seconds) const override { return tally_.summary(settings_, scramble_, seconds); }
+
+ private:
+  static referee::Bench bench(const world::World& world, std::shared_ptr<const knowledge::KnowledgeBase> knowledge,
+                              const EvaluationOptions& options) {
+    referee::Bench made;
+    made.map = &world;
+    made.knowledge = std::move(knowledge);
+    made.sim = sim::default_sim_options(options.faults);
+    made.planner = planner::default_planner_config();
+    made.scramble = options.scramble;
+    made.oracle = true;
+    return made;
+  }
+  static referee::CorpusSettings settings(const EvaluationOptions& options) {
+    referee::CorpusSettings made;
+    made.source = options.source;
+    made.faults = options.faults;
+    made.seed = options.seed;
+    return made;
+  }
+
+  world::World world_;  // the bench points at it: declared first, it outlives the evaluator
+  language::Parser parser_;
+  referee::CorpusEvaluator evaluator_;
+  referee::CorpusTally tally_;
+  referee::CorpusSettings settings_;
+  bool scramble_;
+};
+
+void check_faults(const std::string& faults) {
+  if (faults != "none" && faults != "default" && faults != "rough") {
+    throw std::invalid_argument("faults: expected none, default or rough, not \"" + faults + "\"");
+  }
+}
+
 class SimulatedCommands final : public CommandService {
  public:
   explicit SimulatedCommands(double speed) : speed_(speed) {}
@@ -45,9 +101,7 @@ class SimulatedCommands final : public CommandService {
   }
 
   void check(const RunOptions& options) const override {
-    if (options.faults != "none" && options.faults != "default" && options.faults != "rough") {
-      throw std::invalid_argument("faults: expected none, default or rough, not \"" + options.faults + "\"");
-    }
+    check_faults(options.faults);
     if (options.expected.is_null()) return;
     if (!options.judge) throw std::invalid_argument("expected: only a judged run (\"judge\": true) uses expected frames");
     try {
@@ -55,6 +109,12 @@ class SimulatedCommands final : public CommandService {
     } catch (const std::exception& error) {
       throw std::invalid_argument(std::string("expected: ") + error.what());
     }
+  }
+
+  std::unique_ptr<CorpusEvaluation> evaluate_corpus(const world::World& world,
+                                                    const EvaluationOptions& options) const override {
+    check_faults(options.faults);
+    return std::make_unique<SimulatedEvaluation>(world, knowledge_of(world), options);
   }
 
   json run(const std::string& text, const world::World& world, const RunOptions& options, const RunEmitter& emit,

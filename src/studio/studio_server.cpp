@@ -19,6 +19,7 @@
 #include "errand/studio/map_image.hpp"
 #include "errand/studio/static_files.hpp"
 #include "errand/studio/world_json.hpp"
+#include "evaluation_jobs.hpp"
 #include "errand/world/world_folder.hpp"
 
 namespace errand::studio {
@@ -115,6 +116,53 @@ RunOptions run_options(const json& body) {
   return options;
 }
 
+// A POST /api/evaluations body: corpus (the JSON-lines text), and optionally name, faults,
+// scramble, seed and limit (the first N lines).
+struct EvaluationRequest {
+  CorpusLines corpus;
+  EvaluationOptions options;
+};
+
+EvaluationRequest evaluation_request(const json& body) {
+  if (!body.is_object()) throw HttpError{400, "expected an object {\"corpus\": \"<JSON lines>\", ...}"};
+  static const std::initializer_list<std::string_view> fields = {"corpus", "name", "faults", "scramble", "seed", "limit"};
+  for (const auto& item : body.items()) {
+    if (std::find(fields.begin(), fields.end(), item.key()) == fields.end()) throw HttpError{400, item.key() + ": unknown field"};
+  }
+  if (!body.contains("corpus") || !body["corpus"].is_string()) {
+    throw HttpError{400, "corpus: expected the corpus's JSON lines as a string"};
+  }
+  EvaluationRequest request;
+  std::string name = "corpus";
+  if (body.contains("name")) {
+    if (!body["name"].is_string() || body["name"].get<std::string>().size() > 255) {
+      throw HttpError{400, "name: expected the corpus file's name (a string of at most 255 characters)"};
+    }
+    if (!body["name"].get<std::string>().empty()) name = body["name"].get<std::string>();
+  }
+  std::size_t limit = 0;
+  if (body.contains("limit")) {
+    if (!body["limit"].is_number_unsigned()) throw HttpError{400, "limit: expected a whole number of 0 or more"};
+    limit = body["limit"].get<std::size_t>();
+  }
+  if (body.contains("faults")) {
+    if (!body["faults"].is_string()) throw HttpError{400, "faults: expected a string (none, default or rough)"};
+    request.options.faults = body["faults"].get<std::string>();
+  }
+  if (body.contains("scramble")) {
+    if (!body["scramble"].is_boolean()) throw HttpError{400, "scramble: expected true or false"};
+    request.options.scramble = body["scramble"].get<bool>();
+  }
+  if (body.contains("seed")) {
+    if (!body["seed"].is_number_unsigned()) throw HttpError{400, "seed: expected a whole number of 0 or more"};
+    request.options.seed = body["seed"].get<std::uint64_t>();
+  }
+  request.options.source = name;
+  request.corpus = corpus_lines(name, body["corpus"].get<std::string>(), limit);
+  if (request.corpus.lines.empty()) throw HttpError{400, "corpus: no lines to evaluate (the file is empty or blank)"};
+  return request;
+}
+
 // Compares without leaking, through timing, how much of the token was right.
 bool same_secret(const std::string& given, const std::string& expected) {
   unsigned char difference = given.size() == expected.size() ? 0 : 1;
@@ -204,6 +252,8 @@ struct StudioServer::Impl {
   std::size_t streams = 0;
   std::atomic<bool> stopping{false};
 
+  EvaluationJobs evaluations;  // its own lock; declared last so it stops first
+
   Impl(StudioOptions opts, std::unique_ptr<CommandService> service)
       : options(std::move(opts)), commands(std::move(service)), loaded(world::load_world(options.world_dir)) {
     configure();
@@ -265,6 +315,12 @@ struct StudioServer::Impl {
               [this](const httplib::Request& req, httplib::Response& res) { cancel_run(req, res); });
     http.Get(R"(/api/runs/([A-Za-z0-9_-]+)/events)",
              [this](const httplib::Request& req, httplib::Response& res) { follow_run(req, res); });
+    http.Post("/api/evaluations",
+              [this](const httplib::Request& req, httplib::Response& res) { start_evaluation(req, res); });
+    http.Get(R"(/api/evaluations/([A-Za-z0-9_-]+))",
+             [this](const httplib::Request& req, httplib::Response& res) { get_evaluation(req, res); });
+    http.Post(R"(/api/evaluations/([A-Za-z0-9_-]+)/cancel)",
+              [this](const httplib::Request& req, httplib::Response& res) { cancel_evaluation(req, res); });
     http.Get(R"(/api/.*)", [](const httplib::Request& req, httplib::Response& res) {
       send_error(res, 404, "no such API route: " + req.path);
     });
@@ -589,6 +645,56 @@ struct StudioServer::Impl {
           std::lock_guard lock(runs_mutex);
           --streams;
         });
+  }
+
+  // ---- Evaluations --------------------------------------------------------------------------
+
+  static void send_ordered(httplib::Response& res, int status, const nlohmann::ordered_json& body) {
+    res.status = status;
+    res.set_content(body.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace), "application/json");
+  }
+
+  // A corpus evaluated as `errand eval run` evaluates one, in the world as it is now; the page
+  // polls GET /api/evaluations/ID?since=N for its progress and records.
+  void start_evaluation(const httplib::Request& req, httplib::Response& res) {
+    EvaluationRequest request = evaluation_request(parse_body(req));
+    require_commands();
+    if (stopping) throw HttpError{503, "the studio is shutting down"};
+    std::unique_ptr<CorpusEvaluation> evaluation;
+    try {
+      evaluation = commands->evaluate_corpus(world_snapshot(), request.options);
+    } catch (const std::invalid_argument& error) {
+      throw HttpError{400, error.what()};
+    }
+    try {
+      send_ordered(res, 202, evaluations.start(std::move(evaluation), std::move(request.corpus)));
+    } catch (const EvaluationBusy& busy) {
+      throw HttpError{409, "evaluation " + busy.id + " is still running; stop it or wait for it", {{"evaluation", busy.id}}};
+    }
+  }
+
+  void get_evaluation(const httplib::Request& req, httplib::Response& res) {
+    std::size_t since = 0;
+    if (req.has_param("since")) {
+      const std::string given = req.get_param_value("since");
+      if (given.empty() || given.size() > 18 || given.find_first_not_of("0123456789") != std::string::npos) {
+        throw HttpError{400, "since: expected a record number, got \"" + given + "\""};
+      }
+      since = static_cast<std::size_t>(std::stoull(given));
+    }
+    try {
+      send_ordered(res, 200, evaluations.status(req.matches[1], since));
+    } catch (const std::out_of_range& unknown) {
+      throw HttpError{404, unknown.what()};
+    }
+  }
+
+  void cancel_evaluation(const httplib::Request& req, httplib::Response& res) {
+    try {
+      send_ordered(res, 202, evaluations.cancel(req.matches[1]));
+    } catch (const std::out_of_range& unknown) {
+      throw HttpError{404, unknown.what()};
+    }
   }
 
   // ---- The page ------------------------------------------------------------------------------

@@ -4,6 +4,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -428,6 +431,173 @@ TEST_F(StudioApi, AJudgedRunTakesItsOptionsAndRefusesBadOnes) {
   EXPECT_FALSE(seen.scramble);
   EXPECT_EQ(seen.seed, 12u);
   EXPECT_EQ(seen.expected.dump(), R"([{"task":"navigate","to":"kitchen"}])");
+}
+
+// An evaluation the test paces: each line waits for a permit; a line whose text says "fail"
+// fails, "skip" is trivial.
+class GatedEvaluation : public CorpusEvaluation {
+ public:
+  struct Gate {
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::size_t permits = 0;
+    std::vector<std::size_t> line_numbers;
+    EvaluationOptions options;
+    void allow(std::size_t more) {
+      {
+        std::lock_guard lock(mutex);
+        permits += more;
+      }
+      changed.notify_all();
+    }
+  };
+  explicit GatedEvaluation(std::shared_ptr<Gate> gate) : gate_(std::move(gate)) {}
+  nlohmann::ordered_json evaluate(const std::string& line, std::size_t line_number) override {
+    std::unique_lock lock(gate_->mutex);
+    gate_->changed.wait_for(lock, std::chrono::seconds(20), [&] { return gate_->permits > 0; });
+    if (gate_->permits > 0) --gate_->permits;
+    gate_->line_numbers.push_back(line_number);
+    ++evaluated_;
+    const bool fails = line.find("fail") != std::string::npos;
+    return {{"id", "line-" + std::to_string(line_number)}, {"text", line}, {"ok", !fails},
+            {"trivial", line.find("skip") != std::string::npos}, {"reason", fails ? "it failed" : ""}};
+  }
+  nlohmann::ordered_json summary(double seconds) const override {
+    return {{"summary", true}, {"total", evaluated_}, {"seconds", seconds}};
+  }
+
+ private:
+  std::shared_ptr<Gate> gate_;
+  std::size_t evaluated_ = 0;
+};
+
+class EvaluatingCommands : public ScriptedCommands {
+ public:
+  std::shared_ptr<GatedEvaluation::Gate> gate = std::make_shared<GatedEvaluation::Gate>();
+  std::unique_ptr<CorpusEvaluation> evaluate_corpus(const world::World& /*world*/,
+                                                    const EvaluationOptions& options) const override {
+    if (options.faults == "stormy") throw std::invalid_argument("faults: no such profile");
+    {
+      std::lock_guard lock(gate->mutex);
+      gate->options = options;
+    }
+    return std::make_unique<GatedEvaluation>(gate);
+  }
+};
+
+json wait_for_evaluation(RunningStudio& studio, const std::string& id, const std::function<bool(const json&)>& until) {
+  json status;
+  for (int i = 0; i < 500; ++i) {
+    status = body_of(studio.client().Get("/api/evaluations/" + id));
+    if (until(status)) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return status;
+}
+
+TEST_F(StudioApi, AnEvaluationShowsItsProgressAndRecordsAsTheyCome) {
+  auto commands = std::make_unique<EvaluatingCommands>();
+  auto gate = commands->gate;
+  RunningStudio studio(options_for(world_dir), std::move(commands));
+  auto client = studio.client();
+  const json corpus = {{"corpus", "{\"text\":\"a\"}\n\n{\"text\":\"fail b\"}\n{\"text\":\"skip c\"}\n{\"text\":\"d\"}\n"},
+                       {"name", "dev.jsonl"}, {"faults", "default"}, {"seed", 7}, {"scramble", false}};
+  auto started = client.Post("/api/evaluations", corpus.dump(), "application/json");
+  ASSERT_EQ(started->status, 202) << started->body;
+  json first = body_of(started);
+  const std::string id = first["id"];
+  EXPECT_EQ(first["total"], 4) << "blank lines are not commands";
+  EXPECT_EQ(first["status"], "running");
+  EXPECT_EQ(first["name"], "dev.jsonl");
+  // One evaluation at a time.
+  auto busy = client.Post("/api/evaluations", corpus.dump(), "application/json");
+  EXPECT_EQ(busy->status, 409);
+  EXPECT_NE(body_of(busy)["error"].get<std::string>().find(id), std::string::npos);
+
+  gate->allow(2);
+  json partway = wait_for_evaluation(studio, id, [](const json& s) { return s["done"] == 2; });
+  EXPECT_EQ(partway["done"], 2);
+  EXPECT_EQ(partway["status"], "running");
+  EXPECT_EQ(partway["ok"], 1);
+  EXPECT_DOUBLE_EQ(partway["rate"].get<double>(), 0.5);
+  EXPECT_FALSE(partway["eta"].is_null());
+  ASSERT_EQ(partway["records"].size(), 2U);
+  EXPECT_EQ(partway["records"][1]["reason"], "it failed");
+  EXPECT_EQ(partway["next"], 2);
+
+  gate->allow(2);
+  json ended = wait_for_evaluation(studio, id, [](const json& s) { return s["status"] != "running"; });
+  EXPECT_EQ(ended["status"], "finished");
+  EXPECT_EQ(ended["done"], 4);
+  EXPECT_EQ(ended["judged"], 3) << "the trivial line is left out of the rate";
+  EXPECT_EQ(ended["summary"]["total"], 4);
+  EXPECT_TRUE(ended["eta"].is_null());
+  // Only the records after `since`.
+  json tail = body_of(client.Get("/api/evaluations/" + id + "?since=3"));
+  ASSERT_EQ(tail["records"].size(), 1U);
+  EXPECT_EQ(tail["records"][0]["id"], "line-5");
+  {
+    std::lock_guard lock(gate->mutex);
+    EXPECT_EQ(gate->line_numbers, (std::vector<std::size_t>{1, 3, 4, 5})) << "numbered as in the file";
+    EXPECT_EQ(gate->options.faults, "default");
+    EXPECT_EQ(gate->options.seed, 7U);
+    EXPECT_FALSE(gate->options.scramble);
+    EXPECT_EQ(gate->options.source, "dev.jsonl");
+  }
+  // Finished: another may start.
+  gate->allow(100);
+  EXPECT_EQ(client.Post("/api/evaluations", corpus.dump(), "application/json")->status, 202);
+}
+
+TEST_F(StudioApi, AnEvaluationCanBeStoppedAndKeepsWhatItDid) {
+  auto commands = std::make_unique<EvaluatingCommands>();
+  auto gate = commands->gate;
+  RunningStudio studio(options_for(world_dir), std::move(commands));
+  auto client = studio.client();
+  const json corpus = {{"corpus", "{\"text\":\"a\"}\n{\"text\":\"b\"}\n{\"text\":\"c\"}\n"}, {"limit", 2}};
+  auto started = client.Post("/api/evaluations", corpus.dump(), "application/json");
+  ASSERT_EQ(started->status, 202) << started->body;
+  const std::string id = body_of(started)["id"];
+  EXPECT_EQ(body_of(started)["total"], 2) << "limit: the first two lines";
+  gate->allow(1);
+  wait_for_evaluation(studio, id, [](const json& s) { return s["done"] == 1; });
+  auto cancelled = client.Post("/api/evaluations/" + id + "/cancel", "", "application/json");
+  EXPECT_EQ(cancelled->status, 202);
+  gate->allow(1);  // the line at hand ends, then it stops
+  json ended = wait_for_evaluation(studio, id, [](const json& s) { return s["status"] != "running"; });
+  EXPECT_EQ(ended["status"], "cancelled");
+  EXPECT_LE(ended["done"].get<int>(), 2);
+  EXPECT_GE(ended["records"].size(), 1U);
+  EXPECT_EQ(client.Get("/api/evaluations/evaluation-99")->status, 404);
+  EXPECT_EQ(client.Post("/api/evaluations/evaluation-99/cancel", "", "application/json")->status, 404);
+}
+
+TEST_F(StudioApi, BadEvaluationRequestsSayWhatIsWrong) {
+  RunningStudio studio(options_for(world_dir), std::make_unique<EvaluatingCommands>());
+  auto client = studio.client();
+  auto refused = [&](const std::string& body, const std::string& says) {
+    auto res = client.Post("/api/evaluations", body, "application/json");
+    ASSERT_TRUE(res);
+    EXPECT_EQ(res->status, 400) << body;
+    EXPECT_NE(res->body.find(says), std::string::npos) << body << " -> " << res->body;
+  };
+  refused(R"({})", "corpus: expected the corpus's JSON lines");
+  refused(R"({"corpus": ["a"]})", "corpus: expected");
+  refused(R"({"corpus": "\n  \n"})", "corpus: no lines");
+  refused(R"({"corpus": "{}", "limit": -1})", "limit:");
+  refused(R"({"corpus": "{}", "seed": "seven"})", "seed:");
+  refused(R"({"corpus": "{}", "scramble": 1})", "scramble:");
+  refused(R"({"corpus": "{}", "faults": "stormy"})", "faults: no such profile");
+  refused(R"({"corpus": "{}", "name": 3})", "name:");
+  refused(R"({"corpus": "{}", "speed": 3})", "speed: unknown field");
+  refused(R"([1, 2])", "expected an object");
+  EXPECT_EQ(client.Get("/api/evaluations/evaluation-1?since=abc")->status, 400);
+}
+
+TEST_F(StudioApi, EvaluationsSay503WithoutARobot) {
+  RunningStudio studio(options_for(world_dir));
+  auto res = studio.client().Post("/api/evaluations", R"({"corpus": "{}"})", "application/json");
+  EXPECT_EQ(res->status, 503);
 }
 
 }  // namespace

@@ -104,5 +104,31 @@ TEST(SimulatedCommands, RefusesRunOptionsItCannotRun) {
   EXPECT_THROW(service->check(options), std::invalid_argument) << "expected frames need a judged run";
 }
 
+// The studio's evaluation judges corpus lines as `errand eval run` does: the command carried out
+// is solved, the one meant otherwise is not, the request to be asked back is asked back.
+TEST(SimulatedCommands, EvaluatesACorpusAsEvalRunDoes) {
+  auto service = make_simulated_command_service(4.0);
+  EvaluationOptions options;
+  options.source = "mine.jsonl";
+  EvaluationOptions stormy = options;
+  stormy.faults = "stormy";
+  EXPECT_THROW((void)service->evaluate_corpus(shipped_world(), stormy), std::invalid_argument);
+  auto evaluation = service->evaluate_corpus(shipped_world(), options);
+  auto solved = evaluation->evaluate(R"({"id":"a","text":"go to the kitchen","expected":[{"task":"navigate","to":"kitchen"}]})", 1);
+  auto meant_otherwise =
+      evaluation->evaluate(R"({"id":"b","text":"go to the bedroom","expected":[{"task":"navigate","to":"kitchen"}]})", 2);
+  auto asked_back = evaluation->evaluate(R"({"id":"c","text":"cook dinner","ok":false})", 3);
+  auto malformed = evaluation->evaluate("not json", 4);
+  EXPECT_TRUE(solved["ok"].get<bool>()) << solved.dump();
+  EXPECT_GT(solved["sim_time"].get<double>(), 0.0);
+  EXPECT_FALSE(meant_otherwise["ok"].get<bool>());
+  EXPECT_TRUE(asked_back["ok"].get<bool>()) << asked_back.dump();
+  EXPECT_EQ(malformed["cause"], "malformed");
+  EXPECT_NE(malformed["reason"].get<std::string>().find("mine.jsonl:4"), std::string::npos);
+  auto summary = evaluation->summary(2.0);
+  EXPECT_EQ(summary["total"], 4);
+  EXPECT_EQ(summary["ok"], 2);
+}
+
 }  // namespace
 }  // namespace errand::studio

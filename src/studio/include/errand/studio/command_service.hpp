@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
 #include "errand/world/world.hpp"
@@ -37,6 +38,26 @@ struct RunOptions {
   std::uint64_t seed = 1;
 };
 
+// An evaluation of a corpus, as `errand eval run` runs one: every line refereed in its own fresh
+// simulation, as fast as the machine goes (not at the studio's watching speed).
+struct EvaluationOptions {
+  std::string faults = "none";  // none, default, rough
+  bool scramble = true;
+  std::uint64_t seed = 1;
+  std::string source = "corpus";  // the corpus's name in messages ("dev.jsonl:12: not a JSON object")
+};
+
+// A corpus being evaluated, a line at a time, by one thread.
+class CorpusEvaluation {
+ public:
+  virtual ~CorpusEvaluation() = default;
+  // The line's record as `errand eval run --json` prints it: id, type, text, ok, reason, cause,
+  // judged_from, trivial, sim_time, checks... Never throws on the line's content.
+  virtual nlohmann::ordered_json evaluate(const std::string& line, std::size_t line_number) = 0;
+  // eval run's summary line over the lines evaluated so far.
+  [[nodiscard]] virtual nlohmann::ordered_json summary(double seconds) const = 0;
+};
+
 class CommandService {
  public:
   virtual ~CommandService() = default;
@@ -53,6 +74,15 @@ class CommandService {
   // Throws std::invalid_argument, with a sentence naming the field, for options this service
   // cannot run (unknown faults, expected frames that are not frames). Called before a run starts.
   virtual void check(const RunOptions& options) const { (void)options; }
+
+  // An evaluation of corpus lines in a copy of `world`. Throws std::invalid_argument, naming the
+  // field, for options it cannot run; the default service cannot evaluate and says so.
+  [[nodiscard]] virtual std::unique_ptr<CorpusEvaluation> evaluate_corpus(const world::World& world,
+                                                                          const EvaluationOptions& options) const {
+    (void)world;
+    (void)options;
+    throw std::invalid_argument("this studio's robot cannot evaluate a corpus");
+  }
 };
 
 // errand's own command service: its parser, its planner and the simulated home. `speed` is how

@@ -1,0 +1,172 @@
+// The studio's evaluations on their worker threads (evaluation_jobs.hpp).
+#include "evaluation_jobs.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <limits>
+#include <thread>
+
+namespace errand::studio {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+bool blank(const std::string& line) { return line.find_first_not_of(" \t\r") == std::string::npos; }
+
+}  // namespace
+
+CorpusLines corpus_lines(std::string name, const std::string& text, std::size_t limit) {
+  CorpusLines corpus;
+  corpus.name = std::move(name);
+  std::size_t number = 0;
+  std::size_t start = 0;
+  while (start <= text.size() && (limit == 0 || corpus.lines.size() < limit)) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    ++number;
+    std::string line = text.substr(start, end - start);
+    if (!blank(line)) corpus.lines.emplace_back(number, std::move(line));
+    start = end + 1;
+  }
+  return corpus;
+}
+
+struct EvaluationJobs::Job {
+  std::string id;
+  std::string name;
+  std::size_t total = 0;
+  std::unique_ptr<CorpusEvaluation> evaluation;
+  Clock::time_point started = Clock::now();
+  std::atomic<bool> cancel{false};
+  std::thread worker;
+
+  mutable std::mutex mutex;  // guards what follows
+  std::vector<Json> records;
+  std::size_t succeeded = 0;
+  std::size_t judged = 0;  // records that count (not trivial)
+  std::string state = "running";  // running, finished, cancelled, failed
+  std::string error;
+  Json summary;  // once ended
+  double seconds = 0.0;  // once ended
+
+  bool running() const {
+    std::lock_guard lock(mutex);
+    return state == "running";
+  }
+
+  void work(const CorpusLines& corpus) {
+    try {
+      for (const auto& [number, line] : corpus.lines) {
+        if (cancel) break;
+        Json record = evaluation->evaluate(line, number);
+        std::lock_guard lock(mutex);
+        if (!record.value("trivial", false)) {
+          ++judged;
+          succeeded += record.value("ok", false) ? 1 : 0;
+        }
+        records.push_back(std::move(record));
+      }
+      end(cancel ? "cancelled" : "finished", "");
+    } catch (const std::exception& failure) {
+      end("failed", failure.what());
+    }
+  }
+
+  void end(std::string final_state, std::string why) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+    Json made = evaluation->summary(elapsed);
+    std::lock_guard lock(mutex);
+    seconds = elapsed;
+    summary = std::move(made);
+    state = std::move(final_state);
+    error = std::move(why);
+  }
+
+  Json status(std::size_t since) const {
+    std::lock_guard lock(mutex);
+    const double elapsed =
+        state == "running" ? std::chrono::duration<double>(Clock::now() - started).count() : seconds;
+    const std::size_t done = records.size();
+    const double per_second = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+    Json body = {{"id", id},
+                 {"name", name},
+                 {"status", state},
+                 {"done", done},
+                 {"total", total},
+                 {"ok", succeeded},
+                 {"judged", judged},
+                 {"rate", judged == 0 ? Json(nullptr) : Json(static_cast<double>(succeeded) / static_cast<double>(judged))},
+                 {"elapsed", elapsed},
+                 {"per_second", per_second}};
+    body["eta"] = state == "running" && per_second > 0 ? Json(static_cast<double>(total - done) / per_second) : Json(nullptr);
+    Json fresh = Json::array();
+    for (std::size_t i = std::min(since, done); i < done; ++i) fresh.push_back(records[i]);
+    body["records"] = std::move(fresh);
+    body["next"] = done;
+    if (state != "running") body["summary"] = summary;
+    if (!error.empty()) body["error"] = error;
+    return body;
+  }
+};
+
+EvaluationJobs::~EvaluationJobs() {
+  std::vector<std::shared_ptr<Job>> all;
+  {
+    std::lock_guard lock(mutex_);
+    for (auto& [id, job] : jobs_) all.push_back(job);
+  }
+  for (auto& job : all) {
+    job->cancel = true;
+    if (job->worker.joinable()) job->worker.join();
+  }
+}
+
+Json EvaluationJobs::start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusLines corpus) {
+  auto job = std::make_shared<Job>();
+  job->name = corpus.name;
+  job->total = corpus.lines.size();
+  job->evaluation = std::move(evaluation);
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [id, other] : jobs_) {
+      if (other->running()) throw EvaluationBusy(id);
+    }
+    job->id = "evaluation-" + std::to_string(next_++);
+    jobs_[job->id] = job;
+    order_.push_back(job->id);
+    forget_old_locked();
+  }
+  // The job owns the lines from here on; the worker holds the job alive.
+  job->worker = std::thread([job, lines = std::move(corpus)] { job->work(lines); });
+  return job->status(0);
+}
+
+Json EvaluationJobs::status(const std::string& id, std::size_t since) const { return find(id)->status(since); }
+
+Json EvaluationJobs::cancel(const std::string& id) {
+  auto job = find(id);
+  job->cancel = true;
+  return job->status(std::numeric_limits<std::size_t>::max());  // the progress, no records again
+}
+
+std::shared_ptr<EvaluationJobs::Job> EvaluationJobs::find(const std::string& id) const {
+  std::lock_guard lock(mutex_);
+  auto found = jobs_.find(id);
+  if (found == jobs_.end()) throw std::out_of_range("no evaluation with id \"" + id + "\"");
+  return found->second;
+}
+
+void EvaluationJobs::forget_old_locked() {
+  while (order_.size() > kept_) {
+    auto oldest = jobs_.find(order_.front());
+    if (oldest->second->running()) break;
+    if (oldest->second->worker.joinable()) oldest->second->worker.join();
+    jobs_.erase(oldest);
+    order_.pop_front();
+  }
+}
+
+}  // namespace errand::studio
