@@ -13,6 +13,7 @@ const { chromium } = createRequire(resolve(root, 'web/package.json'))('playwrigh
 const url = process.env.STUDIO_URL;
 const profile = process.env.STUDIO_PROFILE ?? resolve(root, 'build/e2e-profile');
 const screenshot = process.env.STUDIO_SCREENSHOT ? resolve(root, process.env.STUDIO_SCREENSHOT) : '';
+const evaluationShot = process.env.STUDIO_EVALUATION_SCREENSHOT ? resolve(root, process.env.STUDIO_EVALUATION_SCREENSHOT) : '';
 if (!url) {
   console.error('studio e2e: set STUDIO_URL (tests/e2e/run.sh does)');
   process.exit(2);
@@ -142,6 +143,7 @@ test('opens an evaluation run and replays a failed command on the map', async ()
     JSON.stringify({ id: 'dev-1', type: 'goToLoc', text: `go to the ${room}`, ok: false, reason: 'reported done, but the robot is not there' }),
     JSON.stringify({ id: 'dev-2', ok: true, reason: '' }),
     JSON.stringify({ id: 'dev-3', ok: false, reason: 'not understood' }),
+    JSON.stringify({ id: 'dev-5', ok: false, trivial: true, reason: 'trivial: nothing to do' }),
     JSON.stringify({ summary: true, total: 3, ok: 1 }),
     '{"id": "dev-4", "ok": fa',
   ].join('\n'));
@@ -149,7 +151,7 @@ test('opens an evaluation run and replays a failed command on the map', async ()
   await page.waitForSelector('#results-list li');
   assert.equal(await page.locator('#results-list li').count(), 2);
   const summary = await page.textContent('#results-summary');
-  assert.ok(summary.includes('2 of 3 commands failed') && summary.includes('line 5'), summary);
+  assert.ok(summary.includes('2 of 3 commands failed') && summary.includes('line 6'), summary);
   assert.ok(await page.isDisabled('#results-list li[data-id="dev-3"] button'), 'a command without its text cannot be replayed');
   await page.click('#results-list li[data-id="dev-1"] button');
   assert.equal(await page.inputValue('#command-text'), `go to the ${room}`);
@@ -158,6 +160,64 @@ test('opens an evaluation run and replays a failed command on the map', async ()
   assert.equal(await page.evaluate(() => document.body.dataset.run), 'finished', await page.textContent('#run-status'));
   const trail = await page.evaluate(() => window.studio.commands.robot.trail.length);
   assert.ok(trail > 1, `the robot's path is drawn (${trail} points)`);
+  await page.close();
+});
+
+test('evaluates a corpus with its progress shown, lists the failures and saves the run', async () => {
+  const page = await openStudio();
+  if (await page.isDisabled('#eval-start')) throw new Error('evaluations are not available in this build');
+  const { rooms, last } = await page.evaluate(() => {
+    const layer = window.studio.editor.layers.rooms;
+    return { rooms: layer.map((r) => r.name), last: layer[layer.length - 1].name };
+  });
+  const other = rooms.find((r) => r !== last);
+  const corpus = resolve(profile, 'mine.jsonl');
+  writeFileSync(corpus, [
+    JSON.stringify({ id: 'mine-1', type: 'goToLoc', text: `go to the ${last}`, expected: [{ task: 'navigate', to: last }] }),
+    '',
+    JSON.stringify({ id: 'mine-2', type: 'goToLoc', text: `go to the ${other}`, expected: [{ task: 'navigate', to: last }] }),
+    JSON.stringify({ id: 'mine-3', type: 'refusal', text: 'cook dinner', ok: false }),
+    JSON.stringify({ id: 'mine-4', text: 'fly to the moon' }),
+  ].join('\n'));
+  await page.setInputFiles('#eval-corpus', corpus);
+  await page.selectOption('#eval-faults', 'none');
+  await page.click('#eval-start');
+  await page.waitForFunction(() => ['finished', 'failed', 'cancelled'].includes(document.body.dataset.evaluation), null, { timeout: 120000 });
+  const status = await page.textContent('#eval-status');
+  assert.equal(await page.evaluate(() => document.body.dataset.evaluation), 'finished', status);
+  assert.ok(status.includes('Evaluated mine.jsonl: 4 of 4 commands, 2 of 4 solved'), status);
+  assert.equal(await page.evaluate(() => document.getElementById('eval-progress').value), 4);
+  // The two failures are listed, each replayable; the solved line and the refusal asked back are not.
+  const failed = await page.locator('#results-list li').evaluateAll((items) => items.map((i) => i.dataset.id));
+  assert.deepEqual(failed.sort(), ['mine-2', 'mine-4']);
+  assert.ok((await page.textContent('#results-summary')).includes('2 of 4 commands failed'));
+  // Saved as JSON lines that errand eval report reads: four records, then the summary.
+  assert.ok(await page.isVisible('#eval-download'));
+  const saved = await page.evaluate(async () => (await fetch(document.getElementById('eval-download').href)).text());
+  const lines = saved.trim().split('\n').map((l) => JSON.parse(l));
+  assert.equal(lines.length, 5);
+  assert.equal(lines[4].summary, true);
+  assert.equal(lines[4].ok, 2);
+  assert.equal(lines[0].id, 'mine-1');
+  assert.equal(lines[0].ok, true);
+
+  // A long corpus shows its progress as it goes and stops when told, keeping what it did.
+  const dev = resolve(root, 'data/corpora/gpsr-incheon2026-dev.jsonl');
+  await page.setInputFiles('#eval-corpus', dev);
+  await page.selectOption('#eval-faults', 'rough');  // failures come early: something to list
+  await page.click('#eval-start');
+  await page.waitForFunction(() => /Evaluating gpsr-incheon2026-dev\.jsonl: [1-9]\d*\/1964 .* ETA /.test(document.getElementById('eval-status').textContent),
+    null, { timeout: 60000 });
+  assert.ok(await page.evaluate(() => document.getElementById('eval-progress').value > 0));
+  if (evaluationShot) {
+    await page.waitForFunction(() => document.querySelectorAll('#results-list li').length >= 3, null, { timeout: 60000 });
+    await page.locator('#results-panel').screenshot({ path: evaluationShot });
+  }
+  await page.click('#eval-stop');
+  await page.waitForFunction(() => document.body.dataset.evaluation === 'cancelled', null, { timeout: 60000 });
+  const stopped = await page.textContent('#eval-status');
+  const done = Number(/: (\d+) of 1964 commands/.exec(stopped)?.[1]);
+  assert.ok(done > 0 && done < 1964, stopped);
   await page.close();
 });
 

@@ -1,6 +1,7 @@
 // errand studio: annotate a world's semantic map and watch the robot carry out commands.
 import { ApiError, fetchImage, request } from './api';
 import { CommandPanel } from './commands';
+import { EvaluationPanel } from './evaluation';
 import { ResultsPanel } from './results';
 import { Editor, type Tool } from './editor';
 import { Inspector } from './inspector';
@@ -227,6 +228,7 @@ async function start(): Promise<void> {
       byId<HTMLButtonElement>('run-command').disabled = true;
       byId<HTMLButtonElement>('parse-command').disabled = true;
       byId('run-status').textContent = 'This errand was built without the planner and simulator: commands cannot run.';
+      evaluation.disable('This errand was built without the planner and simulator: corpora cannot be evaluated.');
     }
     document.body.dataset.ready = 'true';
   } catch (error) {
@@ -239,8 +241,9 @@ export function selectEntity(selection: Selection): void {
 }
 
 const results = new ResultsPanel(byId('results-panel'), (text) => void commands.runText(text));
+const evaluation = new EvaluationPanel(byId('results-panel'), (name, lines) => results.show(name, lines));
 
 // For the browser tests and the developer console: the page's state, read-only by convention.
-(window as unknown as { studio: unknown }).studio = { editor, view, interaction, commands, results };
+(window as unknown as { studio: unknown }).studio = { editor, view, interaction, commands, results, evaluation };
 
 void start();

@@ -34,6 +34,8 @@ export function failedCommands(content: string): { failed: FailedCommand[]; tota
       return;
     }
     if (typeof record !== 'object' || record === null || record.summary === true || typeof record.ok !== 'boolean') return;
+    // A trivial line (nothing to do in its scenario) is left out of the figures, as eval run does.
+    if (record.trivial === true) return;
     total += 1;
     if (!record.ok) {
       failed.push({ id: String(record.id ?? `line ${index + 1}`), text: typeof record.text === 'string' ? record.text : '',
