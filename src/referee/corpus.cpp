@@ -76,6 +76,10 @@ LineOutcome CorpusEvaluator::evaluate(std::string_view line, std::size_t line_nu
     return failed(std::move(outcome), "setup", where + ": bad expected frames: " + error.what());
   }
   outcome.judged_from = entry.contains("expected") ? "expected" : "parse";
+  // What a replay needs to set the same scene again (the studio's Results panel): the frames
+  // meant and the seed of this line's scenario and run.
+  if (entry.contains("expected")) outcome.extra["expected"] = entry["expected"];
+  outcome.extra["seed"] = line_seed(line_number);
   // "ok": false: the robot must ask back ("cook dinner", "bring it to me" out of the blue). A
   // refusal is the right outcome; carrying anything out is acting on a guess.
   if (entry.contains("ok") && entry["ok"].is_boolean() && !entry["ok"].get<bool>()) {
@@ -105,7 +109,7 @@ LineOutcome CorpusEvaluator::evaluate(std::string_view line, std::size_t line_nu
 LineOutcome CorpusEvaluator::run(LineOutcome outcome, const std::vector<language::Frame>& meant,
                                  const std::vector<language::Frame>& acted_on, std::size_t line_number) {
   events_.clear();
-  auto refereed = referee_command(bench_, meant, acted_on, settings_.seed * 1000003 + line_number);
+  auto refereed = referee_command(bench_, meant, acted_on, line_seed(line_number));
   const auto& scenario = refereed.scenario;
   if (!scenario.problem.empty()) return failed(std::move(outcome), "setup", "referee could not set the world up: " + scenario.problem);
   if (scenario.trivial) {

@@ -103,7 +103,7 @@ const std::set<std::string>& run_fields() {
   static const std::set<std::string> fields = {
       "id",       "type",     "text",        "ok",          "reason",       "cause",  "judged_from",
       "trivial",  "sim_time", "oracle_time", "frames_done", "frames_total", "checks", "parse",
-      "expected", "plan",     "events",      "line",        "error"};
+      "expected", "seed",     "plan",        "events",      "line",         "error"};
   return fields;
 }
 
@@ -175,6 +175,7 @@ Json summarize_eval_run(const RunFile& run) {
                     {"checks", value_or_null(record, "checks")},
                     {"parse", value_or_null(record, "parse")},
                     {"expected", value_or_null(record, "expected")},
+                    {"seed", value_or_null(record, "seed")},
                     {"plan", value_or_null(record, "plan")}};
     Json events = value_or_null(record, "events");
     if (events.is_array() && events.size() > events_kept) {

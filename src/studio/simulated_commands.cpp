@@ -16,6 +16,7 @@
 #include "errand/planner/task_planner.hpp"
 #include "errand/referee/corpus.hpp"
 #include "errand/referee/evaluation.hpp"
+#include "errand/referee/scene.hpp"
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/simulation/simulation_run.hpp"
 #include "errand/studio/command_service.hpp"
@@ -210,6 +211,7 @@ class SimulatedCommands final : public CommandService {
     verdict["reason"] = stopped ? "the run was stopped before it ended" : judged.reason;
     verdict["checks"] = json(referee::checks_json(judged));
     verdict["faults_seen"] = judged.faults;
+    verdict["scene"] = json(referee::scene_json(scenario, *refereed.result));
     result["verdict"] = verdict;
     return result;
   }

@@ -6,6 +6,7 @@
 #   tests/e2e/run.sh [BUILD_DIR]          BUILD_DIR defaults to build/
 #   STUDIO_SCREENSHOT=docs/images/studio.png tests/e2e/run.sh   also writes the README's screenshot
 #   STUDIO_EVALUATION_SCREENSHOT=docs/images/studio-evaluation.png tests/e2e/run.sh   and the evaluation's
+#   STUDIO_REPLAY_SCREENSHOT=docs/images/studio-replay.png tests/e2e/run.sh   and a failed command replayed
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 build="$(cd "${1:-$root/build}" && pwd)"

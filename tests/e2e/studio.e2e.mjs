@@ -14,6 +14,7 @@ const url = process.env.STUDIO_URL;
 const profile = process.env.STUDIO_PROFILE ?? resolve(root, 'build/e2e-profile');
 const screenshot = process.env.STUDIO_SCREENSHOT ? resolve(root, process.env.STUDIO_SCREENSHOT) : '';
 const evaluationShot = process.env.STUDIO_EVALUATION_SCREENSHOT ? resolve(root, process.env.STUDIO_EVALUATION_SCREENSHOT) : '';
+const replayShot = process.env.STUDIO_REPLAY_SCREENSHOT ? resolve(root, process.env.STUDIO_REPLAY_SCREENSHOT) : '';
 if (!url) {
   console.error('studio e2e: set STUDIO_URL (tests/e2e/run.sh does)');
   process.exit(2);
@@ -171,6 +172,18 @@ test('evaluates a corpus with its progress shown, lists the failures and saves t
     return { rooms: layer.map((r) => r.name), last: layer[layer.length - 1].name };
   });
   const other = rooms.find((r) => r !== last);
+  // A search meant for another thing than the one said: the referee puts the meant one in the room.
+  const search = await page.evaluate(() => {
+    const { objects, locations, rooms: all } = window.studio.editor.layers;
+    for (const said of objects) {
+      const place = locations.find((l) => l.id === said.placement.location);
+      const room = place && all.find((r) => r.id === place.room);
+      const meant = objects.find((o) => o.name !== said.name && o.category !== said.category);
+      if (room && meant) return { said: said.name, meant: meant.name, room: room.name };
+    }
+    return null;
+  });
+  assert.ok(search, 'the world has an object on a location in a room');
   const corpus = resolve(profile, 'mine.jsonl');
   writeFileSync(corpus, [
     JSON.stringify({ id: 'mine-1', type: 'goToLoc', text: `go to the ${last}`, expected: [{ task: 'navigate', to: last }] }),
@@ -178,6 +191,8 @@ test('evaluates a corpus with its progress shown, lists the failures and saves t
     JSON.stringify({ id: 'mine-2', type: 'goToLoc', text: `go to the ${other}`, expected: [{ task: 'navigate', to: last }] }),
     JSON.stringify({ id: 'mine-3', type: 'refusal', text: 'cook dinner', ok: false }),
     JSON.stringify({ id: 'mine-4', text: 'fly to the moon' }),
+    JSON.stringify({ id: 'mine-5', type: 'findObjInRoom', text: `find the ${search.said} in the ${search.room}`,
+      expected: [{ task: 'find_object', object: search.meant, at: search.room }] }),
   ].join('\n'));
   await page.setInputFiles('#eval-corpus', corpus);
   await page.selectOption('#eval-faults', 'none');
@@ -185,21 +200,35 @@ test('evaluates a corpus with its progress shown, lists the failures and saves t
   await page.waitForFunction(() => ['finished', 'failed', 'cancelled'].includes(document.body.dataset.evaluation), null, { timeout: 120000 });
   const status = await page.textContent('#eval-status');
   assert.equal(await page.evaluate(() => document.body.dataset.evaluation), 'finished', status);
-  assert.ok(status.includes('Evaluated mine.jsonl: 4 of 4 commands, 2 of 4 solved'), status);
-  assert.equal(await page.evaluate(() => document.getElementById('eval-progress').value), 4);
+  assert.ok(status.includes('Evaluated mine.jsonl: 5 of 5 commands, 2 of 5 solved'), status);
+  assert.equal(await page.evaluate(() => document.getElementById('eval-progress').value), 5);
   // The two failures are listed, each replayable; the solved line and the refusal asked back are not.
   const failed = await page.locator('#results-list li').evaluateAll((items) => items.map((i) => i.dataset.id));
-  assert.deepEqual(failed.sort(), ['mine-2', 'mine-4']);
-  assert.ok((await page.textContent('#results-summary')).includes('2 of 4 commands failed'));
+  assert.deepEqual(failed.sort(), ['mine-2', 'mine-4', 'mine-5']);
+  assert.ok((await page.textContent('#results-summary')).includes('3 of 5 commands failed'));
   // Saved as JSON lines that errand eval report reads: four records, then the summary.
   assert.ok(await page.isVisible('#eval-download'));
   const saved = await page.evaluate(async () => (await fetch(document.getElementById('eval-download').href)).text());
   const lines = saved.trim().split('\n').map((l) => JSON.parse(l));
-  assert.equal(lines.length, 5);
-  assert.equal(lines[4].summary, true);
-  assert.equal(lines[4].ok, 2);
+  assert.equal(lines.length, 6);
+  assert.equal(lines[5].summary, true);
+  assert.equal(lines[5].ok, 2);
   assert.equal(lines[0].id, 'mine-1');
   assert.equal(lines[0].ok, true);
+
+  // The failed search replayed in the scene its evaluation set: the same verdict, and the map
+  // shows where the meant thing really was and where the robot looked.
+  await page.click('#results-list li[data-id="mine-5"] button');
+  await page.waitForFunction(() => document.body.dataset.run === 'running' || document.body.dataset.run === 'finished', null, { timeout: 20000 });
+  await page.waitForFunction(() => ['finished', 'failed', 'cancelled'].includes(document.body.dataset.run), null, { timeout: 120000 });
+  assert.equal(await page.evaluate(() => document.body.dataset.verdict), 'failed', await page.textContent('#verdict'));
+  const verdict = await page.textContent('#verdict');
+  assert.ok(verdict.includes(`(${lines[4].cause})`), `${verdict} (the evaluation said ${lines[4].cause})`);
+  assert.ok(verdict.includes('the expected frames'), verdict);
+  const shown = await page.evaluate(() => window.studio.commands.refereeScene);
+  assert.ok(shown.truth.some((t) => t.name === search.meant && t.before), JSON.stringify(shown.truth));
+  assert.ok(shown.looked.length > 0 && shown.looked.every((l) => l.task === 'find_object'), JSON.stringify(shown.looked));
+  if (replayShot) await page.screenshot({ path: replayShot });
 
   // A long corpus shows its progress as it goes and stops when told, keeping what it did.
   const dev = resolve(root, 'data/corpora/gpsr-incheon2026-dev.jsonl');

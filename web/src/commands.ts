@@ -7,6 +7,16 @@ interface RunSummary { id: string; status: string; events_url: string }
 
 export interface RobotState { pose: Pose; trail: Point[]; holding: string; room: string }
 
+// What a judged run's verdict says of the scene (src/referee/scene.hpp): where the things and
+// people the command is about really were, and where the robot looked and what it saw.
+export interface Whereabouts { x: number; y: number; at: string; room: string }
+export interface TruthMark { kind: 'object' | 'person'; id: string; name: string; before: Whereabouts | null; after: Whereabouts | null }
+export interface LookMark { task: string; time: number; at: string; x: number; y: number; succeeded: boolean; saw: string }
+export interface RefereeScene { truth: TruthMark[]; looked: LookMark[] }
+
+// How to run a command again as an evaluation ran it (results.ts).
+export interface JudgedReplay { expected?: unknown; seed: number; faults: string; scramble: boolean }
+
 function element<K extends keyof HTMLElementTagNameMap>(tag: K, className = '', text = ''): HTMLElementTagNameMap[K] {
   const node = document.createElement(tag);
   if (className) node.className = className;
@@ -59,6 +69,8 @@ export class CommandPanel {
   private planSteps = new Map<number, HTMLLIElement>();
   robot: RobotState | null = null;
   highlight: string[] = [];
+  refereeScene: RefereeScene | null = null;  // of the last judged run
+  private replaying: JudgedReplay | null = null;
 
   constructor(root: HTMLElement, private readonly onUpdate: () => void, private readonly names: () => Map<string, string>) {
     this.input = root.querySelector('#command-text') as HTMLTextAreaElement;
@@ -135,7 +147,11 @@ export class CommandPanel {
     if (!text) return;
     this.resetRun();
     try {
-      const judged = this.judge.checked ? { judge: true, faults: this.faults.value } : { faults: this.faults.value };
+      const replay = this.replaying;
+      this.replaying = null;
+      const judged = replay
+        ? { judge: true, seed: replay.seed, faults: replay.faults, scramble: replay.scramble, ...(replay.expected ? { expected: replay.expected } : {}) }
+        : this.judge.checked ? { judge: true, faults: this.faults.value } : { faults: this.faults.value };
       this.run = await request<RunSummary>('POST', '/api/runs', { text, ...judged });
     } catch (error) {
       this.setStatus(error instanceof ApiError ? error.message : String(error), 'error');
@@ -155,9 +171,15 @@ export class CommandPanel {
     }
   }
 
-  // Runs a command given from elsewhere (a failed command of an evaluation, from the results).
+  // Runs a command given from elsewhere (a failed command of an evaluation, from the results);
+  // with `replay`, judged in the scene its evaluation set (the same frames, seed and faults).
   async runText(text: string): Promise<void> {
+    await this.replay(text);
+  }
+
+  async replay(text: string, replay?: JudgedReplay): Promise<void> {
     this.input.value = text;
+    this.replaying = replay ?? null;
     await this.start();
   }
 
@@ -180,6 +202,7 @@ export class CommandPanel {
     this.current.textContent = '—';
     this.robot = null;
     this.highlight = [];
+    this.refereeScene = null;
     this.onUpdate();
   }
 
@@ -265,6 +288,7 @@ export class CommandPanel {
         this.highlight = [];
         this.logLine(event, status);
         if (data.report?.verdict) this.showVerdict(data.report.verdict);
+        if (data.report?.verdict?.scene) this.refereeScene = data.report.verdict.scene as RefereeScene;
         break;
       }
       default:

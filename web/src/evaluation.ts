@@ -4,6 +4,7 @@
 // list as they come, ready to replay; when it ends, the run can be saved as JSON lines for
 // `errand eval report` or `errand eval compare`.
 import { ApiError, request } from './api';
+import type { RunSettings } from './results';
 
 export interface EvaluationStatus {
   id: string; name: string; status: 'running' | 'finished' | 'cancelled' | 'failed';
@@ -44,10 +45,11 @@ export class EvaluationPanel {
   private readonly download: HTMLAnchorElement;
   private records: Record<string, unknown>[] = [];
   private current: string | null = null;
+  private settings: RunSettings = { faults: 'none', scramble: true };
   private timer: number | undefined;
 
   // `show` receives the run so far as JSON lines (the results panel lists its failures).
-  constructor(root: HTMLElement, private readonly show: (name: string, jsonLines: string) => void) {
+  constructor(root: HTMLElement, private readonly show: (name: string, jsonLines: string, settings: RunSettings) => void) {
     this.file = root.querySelector('#eval-corpus') as HTMLInputElement;
     this.faults = root.querySelector('#eval-faults') as HTMLSelectElement;
     this.seed = root.querySelector('#eval-seed') as HTMLInputElement;
@@ -81,8 +83,9 @@ export class EvaluationPanel {
     this.startButton.disabled = true;
     try {
       const corpus = await file.text();
+      this.settings = { faults: this.faults.value, scramble: true };
       const started = await request<EvaluationStatus>('POST', '/api/evaluations',
-        { corpus, name: file.name, faults: this.faults.value, seed });
+        { corpus, name: file.name, faults: this.settings.faults, scramble: this.settings.scramble, seed });
       this.current = started.id;
       this.stopButton.disabled = false;
       document.body.dataset.evaluation = 'running';
@@ -129,7 +132,7 @@ export class EvaluationPanel {
     this.bar.max = Math.max(status.total, 1);
     this.bar.value = status.done;
     const lines = this.jsonLines(status.status === 'running' ? undefined : status.summary);
-    if (status.records.length > 0 || status.status !== 'running') this.show(status.name, lines);
+    if (status.records.length > 0 || status.status !== 'running') this.show(status.name, lines, this.settings);
     if (status.status === 'running') {
       this.say(`Evaluating ${status.name}: ${progressLine(status)}`, 'running');
       return;

@@ -45,6 +45,7 @@ function scene(): Scene {
     cursor: interaction.cursor,
     robot: commands.robot,
     highlight: commands.highlight,
+    referee: commands.refereeScene,
   };
 }
 
@@ -240,8 +241,8 @@ export function selectEntity(selection: Selection): void {
   interaction.focus(selection);
 }
 
-const results = new ResultsPanel(byId('results-panel'), (text) => void commands.runText(text));
-const evaluation = new EvaluationPanel(byId('results-panel'), (name, lines) => results.show(name, lines));
+const results = new ResultsPanel(byId('results-panel'), (command) => void commands.replay(command.text, command.replay));
+const evaluation = new EvaluationPanel(byId('results-panel'), (name, lines, settings) => results.show(name, lines, settings));
 
 // For the browser tests and the developer console: the page's state, read-only by convention.
 (window as unknown as { studio: unknown }).studio = { editor, view, interaction, commands, results, evaluation };

@@ -1,6 +1,7 @@
 // The map canvas: the occupancy grid under the semantic layers, with zoom and pan. World
 // coordinates are metres with y up; the canvas has y down, so every transform flips y.
 import { centroid, objectPoint } from './geometry';
+import type { RefereeScene } from './commands';
 import type { Kind, Layers, MapInfo, Point, Pose, Selection } from './types';
 
 export type LayerName = Kind | 'labels' | 'map';
@@ -21,6 +22,7 @@ export interface Scene {
   cursor: Point | null;
   robot: RobotView | null;
   highlight: string[];  // ids the running step concerns
+  referee?: RefereeScene | null;  // a judged run's truth and looks, drawn over the map
 }
 
 const roomColors = ['#4e79a7', '#f28e2b', '#59a14f', '#b07aa1', '#76b7b2', '#edc948', '#e15759', '#9c755f', '#af7aa1', '#86bcb6'];
@@ -120,6 +122,7 @@ export class MapView {
     if (scene.visible.object) for (const object of layers.objects) this.drawObject(scene, object.id, objectPoint(layers, object));
     if (scene.visible.person) for (const person of layers.people) this.drawPerson(scene, person.id, person.position);
     this.placed = [];
+    if (scene.referee) this.drawRefereeScene(scene.referee);
     if (scene.robot) this.drawRobot(scene.robot);
     if (scene.visible.labels) this.drawLabels(scene);
     if (scene.draft) this.drawDraft(scene.draft, scene.cursor);
@@ -269,6 +272,42 @@ export class MapView {
     c.strokeStyle = '#fff';
     c.lineWidth = 2;
     c.stroke();
+  }
+
+  // Where the robot looked (orange rings, with what it saw) and where the truth was (green
+  // diamonds: hollow where the referee put the thing or person, filled where it ended up).
+  private drawRefereeScene(scene: RefereeScene): void {
+    const c = this.context;
+    const r = Math.max(7, Math.min(16, 0.28 * this.scale));
+    for (const look of scene.looked) {
+      const s = this.toScreen(look);
+      c.beginPath(); c.arc(s.x, s.y, r, 0, 2 * Math.PI);
+      c.strokeStyle = look.succeeded ? '#d97706' : '#b91c1c';
+      c.lineWidth = 3;
+      c.stroke();
+      this.label(`looked: ${look.saw}`, { x: s.x, y: s.y - r - 9 }, c.strokeStyle as string, 'bold 11px');
+    }
+    const diamond = (p: Point, filled: boolean) => {
+      const s = this.toScreen(p);
+      c.beginPath();
+      c.moveTo(s.x, s.y - r); c.lineTo(s.x + r, s.y); c.lineTo(s.x, s.y + r); c.lineTo(s.x - r, s.y); c.closePath();
+      c.strokeStyle = '#15803d';
+      c.lineWidth = 2.5;
+      if (filled) { c.fillStyle = 'rgba(21, 128, 61, 0.55)'; c.fill(); }
+      c.stroke();
+      return s;
+    };
+    for (const mark of scene.truth) {
+      if (mark.before) {
+        const s = diamond(mark.before, false);
+        this.label(`truth: ${mark.name}`, { x: s.x, y: s.y + r + 9 }, '#15803d', 'bold 11px');
+      }
+      const moved = mark.after && (!mark.before || Math.hypot(mark.after.x - mark.before.x, mark.after.y - mark.before.y) > 0.05);
+      if (mark.after && moved) {
+        const s = diamond(mark.after, true);
+        this.label(`${mark.name} at the end`, { x: s.x, y: s.y + r + 9 }, '#15803d', '11px');
+      }
+    }
   }
 
   private drawRobot(robot: RobotView): void {

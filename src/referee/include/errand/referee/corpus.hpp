@@ -56,7 +56,12 @@ class CorpusEvaluator {
   CorpusEvaluator(Bench bench, const language::Parser* parser, CorpusSettings settings);
 
   // Never throws on the line's content: a malformed line is an outcome with cause "malformed".
+  // The record carries the line's `expected` frames and `seed`: judging the same frames with
+  // that seed (referee_command) sets the same scene and run again.
   [[nodiscard]] LineOutcome evaluate(std::string_view line, std::size_t line_number);
+
+  // The seed of a line's scenario and run.
+  [[nodiscard]] std::uint64_t line_seed(std::size_t line_number) const { return settings_.seed * 1000003 + line_number; }
 
  private:
   LineOutcome run(LineOutcome outcome, const std::vector<language::Frame>& meant,

@@ -1,0 +1,78 @@
+// Where the truth was and where the robot looked, for a replay on the map (scene.hpp).
+#include "errand/referee/scene.hpp"
+
+#include <array>
+#include <string>
+#include <string_view>
+
+namespace errand::referee {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The skills that look: what they report is what the robot saw.
+constexpr std::array<std::string_view, 4> looking_tasks = {"find_object", "find_person", "count", "describe"};
+
+Json whereabouts(const world::World& world, const std::string& id) {
+  auto at = world.position_of(id);
+  if (!at) return nullptr;
+  std::string place;
+  if (const auto* object = world.object(id)) place = object->placement.location;
+  if (const auto* person = world.person(id)) place = person->location;
+  const world::Room* room = world.room_of(id);
+  return {{"x", at->x}, {"y", at->y}, {"at", place}, {"room", room == nullptr ? "" : room->id}};
+}
+
+std::string name_of(const world::World& world, const std::string& id) {
+  if (const auto* object = world.object(id)) return object->name;
+  if (const auto* person = world.person(id)) return person->name;
+  return id;
+}
+
+// What a looking skill reported: "the cup", "Jane", "3 (apple, apple, pear)", or why nothing.
+std::string what_was_seen(const sim::SkillRecord& skill) {
+  if (!skill.succeeded) return skill.reason.empty() ? "nothing" : "nothing (" + skill.reason + ")";
+  if (const auto* count = skill.result("count")) return *count;
+  for (const char* key : {"object_name", "name", "person_id", "value"}) {
+    if (const auto* value = skill.result(key)) return *value;
+  }
+  return "done";
+}
+
+}  // namespace
+
+Json scene_json(const Scenario& scenario, const simulation::SimulationResult& result) {
+  const world::World& before = scenario.truth;
+  const world::World* after = result.robot ? &result.robot->ground_truth() : nullptr;
+  Json truth = Json::array();
+  auto add = [&](const char* kind, const std::string& id) {
+    truth.push_back({{"kind", kind},
+                     {"id", id},
+                     {"name", name_of(before, id)},
+                     {"before", whereabouts(before, id)},
+                     {"after", after == nullptr ? Json(nullptr) : whereabouts(*after, id)}});
+  };
+  for (const auto& id : scenario.named_objects) add("object", id);
+  for (const auto& id : scenario.named_people) add("person", id);
+
+  Json looked = Json::array();
+  if (result.robot) {
+    for (const auto& skill : result.robot->skill_log()) {
+      bool looks = false;
+      for (auto task : looking_tasks) looks = looks || skill.info.type == task;
+      if (!looks) continue;
+      auto place = skill.info.location.empty() ? std::nullopt : before.position_of(skill.info.location);
+      looked.push_back({{"task", skill.info.type},
+                        {"time", skill.started},
+                        {"at", skill.info.location},
+                        {"x", place ? place->x : skill.end_pose.x},
+                        {"y", place ? place->y : skill.end_pose.y},
+                        {"succeeded", skill.succeeded},
+                        {"saw", what_was_seen(skill)}});
+    }
+  }
+  return {{"truth", truth}, {"looked", looked}};
+}
+
+}  // namespace errand::referee
