@@ -283,7 +283,8 @@ TestResult run_gpsr_test(const world::World& map, std::shared_ptr<const knowledg
         test.interleaved = schedule.interleaved;
         test.order = planner::describe_order(schedule, acted);
       }
-      auto run = [&](std::vector<Frame> to_run, double limit) {
+      auto run = [&](std::vector<Frame> to_run, double limit, std::vector<std::size_t> reports_at_end = {},
+                     bool traced = false) {
         simulation::SimulationRequest request;
         request.map = &map;
         request.knowledge = knowledge;
@@ -294,9 +295,11 @@ TestResult run_gpsr_test(const world::World& map, std::shared_ptr<const knowledg
         request.planner = options.planner;
         request.heard = scenario->heard;
         request.time_limit = std::max(1.0, limit);
+        request.reports_at_end = std::move(reports_at_end);
+        if (traced) request.sink = options.sink;
         return simulation::run_in_simulation(std::move(request), to_run);
       };
-      auto result = run(frames, time_left);
+      auto result = run(frames, time_left, schedule.reports_at_end, true);
       test.run_time = result.sim_time;
       test.time_ran_out = result.time_limit_reached;
       // Judged from what was meant: a command not understood is judged too, and scores nothing.

@@ -26,6 +26,10 @@ struct Block {
   bool picks_up = false;            // ends holding an object
   bool puts_down = false;           // starts with the object held by the block before
   bool needs_hand = false;
+  // The report to the operator that ends a command ("tell me how many ..."), apart from the
+  // observation: it may wait until the robot is back with the operator at the end.
+  bool report_only = false;
+  bool report_follows = false;  // an observation block whose report is the next block
   std::string entry_room, exit_room;  // empty: wherever the robot is
   std::string entry_place, exit_place;
 };
@@ -35,16 +39,44 @@ class Rooms {
   Rooms(const MapView& map, std::string operator_room, PlaceDistance places)
       : map_(map), operator_room_(std::move(operator_room)), places_(std::move(places)) {}
 
-  // The place a frame takes the robot to ("me" for the operator), or "" when it stays.
-  static std::string place_of(const Frame& frame) {
-    for (const auto* place : {&frame.to, &frame.on, &frame.from, &frame.at})
+  // The place a frame takes the robot to first ("me" for the operator), or "" when it stays:
+  // a guide starts where the person is taken from, a follow where the person is.
+  static std::string entry_place_of(const Frame& frame) {
+    for (const auto* place : {&frame.from, &frame.at, &frame.on}) {
       if (!place->empty()) return *place;
+    }
+    if (frame.person && !frame.person->at.empty()) return frame.person->at;
+    return exit_place_of(frame);
+  }
+
+  // Where a frame leaves the robot: where it takes someone or something, or the operator for a
+  // frame that ends telling them what it saw ("tell me how many ..."), unless `reporting` is
+  // false (the report is a block of its own).
+  static std::string exit_place_of(const Frame& frame, bool reporting = true) {
+    if (reporting && tells_the_operator(frame)) return "me";
+    for (const auto* place : {&frame.to, &frame.on, &frame.at, &frame.from}) {
+      if (!place->empty()) return *place;
+    }
     if (frame.to_person) {
       if (frame.to_person->me) return "me";
       if (!frame.to_person->at.empty()) return frame.to_person->at;
     }
     if (frame.person && !frame.person->at.empty()) return frame.person->at;
     return {};
+  }
+
+  // Frames whose planning ends with a report to the operator (plan_observation, tell_info to me).
+  static bool tells_the_operator(const Frame& frame) {
+    if (frame.task == "count" || frame.task == "describe") return true;
+    return frame.task == "tell_info" && (!frame.to_person || frame.to_person->me);
+  }
+
+  // The room a place is in ("me": the operator's), or "" when it is not known.
+  std::string room_of_place(const std::string& place) const {
+    if (place.empty()) return {};
+    if (place == "me") return operator_room_;
+    auto info = map_.place(place);
+    return info ? info->room : std::string{};
   }
 
   // Travel between the places of two blocks' ends: the distance function's when it knows,
@@ -55,26 +87,6 @@ class Rooms {
       if (auto d = places_(from_place, to_place)) return *d;
     }
     return distance(from_room, to_room);
-  }
-
-  // The room a frame takes the robot to, or "" when it stays where it is.
-  std::string of(const Frame& frame) const {
-    auto room_of = [&](const std::string& place) -> std::string {
-      if (place.empty()) return {};
-      if (place == "me") return operator_room_;
-      auto info = map_.place(place);
-      return info ? info->room : std::string{};
-    };
-    for (const auto* place : {&frame.to, &frame.on, &frame.from, &frame.at}) {
-      auto room = room_of(*place);
-      if (!room.empty()) return room;
-    }
-    if (frame.to_person) {
-      if (frame.to_person->me) return operator_room_;
-      if (auto room = room_of(frame.to_person->at); !room.empty()) return room;
-    }
-    if (frame.person && !frame.person->at.empty()) return room_of(frame.person->at);
-    return {};
   }
 
   // Travel between rooms: the rank of `to` among the rooms nearest `from` (0 for the same room).
@@ -114,16 +126,39 @@ std::vector<std::vector<Block>> split(const std::vector<std::vector<Frame>>& com
       block.puts_down = !blocks[c].empty() && blocks[c].back().picks_up;
       for (std::size_t f = start; f <= i; ++f) {
         block.needs_hand = block.needs_hand || uses_hand(frames[f]);
-        auto room = rooms.of(frames[f]);
-        if (room.empty()) continue;
         if (block.entry_room.empty()) {
-          block.entry_room = room;
-          block.entry_place = Rooms::place_of(frames[f]);
+          auto entry = Rooms::entry_place_of(frames[f]);
+          if (auto room = rooms.room_of_place(entry); !room.empty()) {
+            block.entry_room = room;
+            block.entry_place = entry;
+          }
         }
-        block.exit_room = room;
-        block.exit_place = Rooms::place_of(frames[f]);
+        auto exit = Rooms::exit_place_of(frames[f]);
+        if (auto room = rooms.room_of_place(exit); !room.empty()) {
+          block.exit_room = room;
+          block.exit_place = exit;
+        }
       }
-      blocks[c].push_back(block);
+      const bool ends_command = i + 1 == frames.size();
+      if (ends_command && Rooms::tells_the_operator(frames[i]) && commands.size() > 1) {
+        // The observation ends where it looked; its report is a block of its own.
+        auto looked = Rooms::exit_place_of(frames[i], false);
+        if (auto room = rooms.room_of_place(looked); !room.empty()) {
+          block.exit_room = room;
+          block.exit_place = looked;
+        }
+        block.report_follows = true;
+        blocks[c].push_back(block);
+        Block report;
+        report.command = c;
+        report.first = report.last = i;
+        report.report_only = true;
+        report.entry_place = report.exit_place = "me";
+        report.entry_room = report.exit_room = rooms.operator_room();
+        blocks[c].push_back(report);
+      } else {
+        blocks[c].push_back(block);
+      }
       start = i + 1;
     }
   }
@@ -155,6 +190,15 @@ struct Search {
     return false;
   }
 
+  // True when every command other than `except` has only its report (or nothing) left.
+  bool only_reports_left(std::size_t except) const {
+    for (std::size_t c = 0; c < blocks.size(); ++c) {
+      if (c == except || next[c] == blocks[c].size()) continue;
+      if (!blocks[c][next[c]].report_only) return false;
+    }
+    return true;
+  }
+
   // Tries every order that keeps each command's blocks in order and never picks up a second
   // object (or puts one down for another command) while one is held.
   void run(double cost, const std::string& room, const std::string& place,
@@ -179,6 +223,10 @@ struct Search {
     for (std::size_t c = 0; c < blocks.size(); ++c) {
       if (next[c] == blocks[c].size()) continue;
       const Block& block = blocks[c][next[c]];
+      if (block.report_only && !only_reports_left(c)) {
+        // A report waits only until the end: told at once, or when the robot is back anyway.
+        if (current.empty() || current.back()->command != c) continue;
+      }
       if (holding && *holding != c && block.needs_hand) continue;
       if (holding && *holding == c && !block.puts_down) continue;
       std::optional<std::size_t> after = holding;
@@ -261,8 +309,13 @@ Schedule interleave(const std::vector<std::vector<Frame>>& commands, const MapVi
       schedule.why = "no interleaved order saves travel";
     }
   }
-  for (const auto* block : chosen)
+  for (std::size_t b = 0; b < chosen.size(); ++b) {
+    const Block* block = chosen[b];
+    if (block->report_only) continue;  // its frame is in the order already, with the observation
     for (std::size_t f = block->first; f <= block->last; ++f) schedule.order.push_back({block->command, f});
+    const bool told_at_once = b + 1 < chosen.size() && chosen[b + 1]->report_only && chosen[b + 1]->command == block->command;
+    if (block->report_follows && !told_at_once) schedule.reports_at_end.push_back(schedule.order.size() - 1);
+  }
   return schedule;
 }
 
@@ -280,6 +333,9 @@ std::string describe_order(const Schedule& schedule, const std::vector<std::vect
     if (!text.empty()) text += ", ";
     text += std::to_string(step.command + 1) + "." + std::to_string(step.frame + 1) + " " +
             commands.at(step.command).at(step.frame).task;
+    const auto at = static_cast<std::size_t>(&step - schedule.order.data());
+    if (std::find(schedule.reports_at_end.begin(), schedule.reports_at_end.end(), at) != schedule.reports_at_end.end())
+      text += " (told at the end)";
   }
   return text;
 }

@@ -63,6 +63,12 @@ class FramePlanner final : public FramePlanning {
       : frame_(frame_index), map_(map), context_(context), config_(config), state_(state), belief_(state.robot),
         person_at_hand_(state.person_at_hand) {}
 
+  // The steps of a report noted while the frame was planned (PlanningState::deferred_reports).
+  std::vector<PlanStep> deferred_report(const PlanningState::DeferredReport& report) {
+    report_to(report.recipient, report.what, report.info_key);
+    return std::move(steps_);
+  }
+
   std::vector<PlanStep> plan(const language::Frame& frame) {
     const auto& task = frame.task;
     if (task == "navigate") plan_navigate(frame);
@@ -691,6 +697,12 @@ class FramePlanner final : public FramePlanning {
   // "Wait for me at the entrance", "wait here for two minutes": there first, then the wait
   // itself; the person is not searched for, they come.
   void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key) override {
+    if (state_.defer_report && recipient.me) {
+      // Told when the robot is back with the operator at the end; the belief stays where the
+      // observation leaves the robot, so the frames in between are planned from there.
+      state_.deferred_reports.push_back({frame_, recipient, what, info_key});
+      return;
+    }
     TaskInfo info;
     info.type = "talk";
     info.person = meet(recipient, "talk");
@@ -871,9 +883,24 @@ Plan build_plan(const std::vector<language::Frame>& said, const MapView& map, co
       continue;
     }
     state.taking_to = frame.task == "grab" && frame.from.empty() ? destination_of_grab(frames, index) : "";
+    // The indexes of reports_at_end are the frames as given: not when quantities made rounds.
+    state.defer_report = frames.size() == said.size() &&
+                         std::find(context.reports_at_end.begin(), context.reports_at_end.end(), index) !=
+                             context.reports_at_end.end();
     auto steps = plan_frame(frame, index, map, context, config, state);
     state.taking_to.clear();
+    state.defer_report = false;
     for (auto& step : steps) {
+      step.id = static_cast<int>(plan.steps.size());
+      plan.steps.push_back(std::move(step));
+    }
+  }
+  for (const auto& report : state.deferred_reports) {
+    // Each report drives to the operator itself: the one before it is dropped when its frame
+    // failed, and the robot must not talk to whoever stands near it instead.
+    state.robot.location.clear();
+    FramePlanner planner(report.frame, map, context, config, state);
+    for (auto& step : planner.deferred_report(report)) {
       step.id = static_cast<int>(plan.steps.size());
       plan.steps.push_back(std::move(step));
     }

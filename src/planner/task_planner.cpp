@@ -139,7 +139,8 @@ void TaskPlanner::start(const std::vector<language::Frame>& frames, const PlanCo
   found_object_.clear();
   found_location_.clear();
   found_in_rooms_.clear();
-  observation_ok_ = false;
+  observations_.clear();
+  latest_observation_.reset();
   learn_types(now);
   // Ask every task for its status first (thesis: CheckTaskStatus): the answers say where the
   // robot stands, what it holds and which types are served. Planning waits for the first
@@ -443,10 +444,11 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
     }
   }
   if (step.reports_observation) {
-    if (!observation_ok_) {
+    const Observation* seen = observation_for(step);
+    if (seen == nullptr || !seen->ok) {
       return refuse("nothing_observed", "I have nothing to tell: the " + readable(tasks::parameter_or(info.parameters, "report")) + " did not succeed");
     }
-    info.text = observation_text(step);
+    info.text = observation_text(step, *seen);
   }
   // The step against its type's declared parameters: a request the skill would refuse is not sent.
   if (const auto* declared = tasks::find_declaration(served_tasks_, info.type)) {
@@ -591,13 +593,13 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
     if (!name.empty() && found_person_->name.empty()) found_person_->name = name;
   }
   if (!running.step.for_each_found.empty()) plan_for_each_found(running.step, status, now);
-  if (running.step.second_look && observation_ok_ && observation_type_ == type) {
-    observation_results_ = merged_counts(observation_results_, status.results);
+  auto earlier = observations_.find(running.step.frame);
+  if (running.step.second_look && earlier != observations_.end() && earlier->second.ok && earlier->second.type == type) {
+    earlier->second.results = merged_counts(earlier->second.results, status.results);
+    latest_observation_ = running.step.frame;
   } else if (type == "count" || type == "describe" || type == "tell_info" || running.step.observed) {
-    observation_type_ = type;
-    observation_info_ = info;
-    observation_results_ = status.results;
-    observation_ok_ = true;
+    observations_[running.step.frame] = {type, info, status.results, true};
+    latest_observation_ = running.step.frame;
   }
   auto& record = report_.steps[running.record];
   record.results = status.results;
@@ -828,7 +830,8 @@ void TaskPlanner::fail_step(const std::string& reason, const std::string& messag
     if (found_person_ && same_person(*found_person_, running.step.info.person)) found_person_.reset();
   }
   if (running.step.info.type == "count" || running.step.info.type == "describe" || running.step.info.type == "tell_info") {
-    observation_ok_ = false;
+    observations_[running.step.frame] = {running.step.info.type, running.step.info, {}, false};
+    latest_observation_ = running.step.frame;
   }
   auto& frame = frame_states_[running.step.frame];
   frame.failed = true;
@@ -1036,11 +1039,22 @@ void TaskPlanner::finish_stop(double now) {
   }
 }
 
-std::string TaskPlanner::observation_text(const PlanStep& step) const {
-  const auto& results = observation_results_;
-  const auto& seen = observation_info_;
+// The observation a report tells: its own frame's, else (a report planned apart from what it
+// tells) the latest one.
+const TaskPlanner::Observation* TaskPlanner::observation_for(const PlanStep& report) const {
+  auto own = observations_.find(report.frame);
+  if (own != observations_.end()) return &own->second;
+  if (!latest_observation_) return nullptr;
+  auto latest = observations_.find(*latest_observation_);
+  return latest == observations_.end() ? nullptr : &latest->second;
+}
+
+std::string TaskPlanner::observation_text(const PlanStep& step, const Observation& observation) const {
+  const auto& results = observation.results;
+  const auto& seen = observation.info;
+  const auto& type = observation.type;
   auto where = seen.location.empty() ? std::string("here") : "on the " + seen.location;
-  if (observation_type_ == "count" && tasks::parameter_or(step.info.parameters, "info") == "presence") {
+  if (type == "count" && tasks::parameter_or(step.info.parameters, "info") == "presence") {
     // The answer to "is there ...?": none seen is "no", not a failure.
     auto count = first_of(results, {"count", "number"});
     bool persons = tasks::parameter_or(seen.parameters, "what") == "persons";
@@ -1056,7 +1070,7 @@ std::string TaskPlanner::observation_text(const PlanStep& step) const {
     if (count.empty() || count == "0") return "No, I did not see any " + what + " " + place;
     return "Yes, there is " + (count == "1" ? "a " + what : count + " " + what) + " " + place;
   }
-  if (observation_type_ == "count" && tasks::parameter_or(step.info.parameters, "info") == "contents") {
+  if (type == "count" && tasks::parameter_or(step.info.parameters, "info") == "contents") {
     // The answer to "what is on ...?": every thing seen there, by name.
     std::vector<std::string> names;
     for (const auto& result : results) {
@@ -1071,7 +1085,7 @@ std::string TaskPlanner::observation_text(const PlanStep& step) const {
     }
     return "On the " + seen.location + " I see " + list;
   }
-  if (observation_type_ == "count") {
+  if (type == "count") {
     auto count = first_of(results, {"count", "number"});
     if (count.empty()) count = "no";
     bool persons = tasks::parameter_or(seen.parameters, "what") == "persons";
@@ -1081,7 +1095,7 @@ std::string TaskPlanner::observation_text(const PlanStep& step) const {
     auto place = persons ? "in the " + seen.location : where;
     return "There " + std::string(count == "1" ? "is " : "are ") + count + " " + what + (count == "1" ? "" : "s") + " " + place;
   }
-  if (observation_type_ == "find_object") {
+  if (type == "find_object") {
     // The answer to "where is the toy?" after a search: where it was seen.
     auto name = first_of(results, {"object_name", "object", "object_id"});
     auto where = first_of(results, {"location", "room"});
@@ -1089,7 +1103,7 @@ std::string TaskPlanner::observation_text(const PlanStep& step) const {
     if (name.empty()) name = seen.object.empty() ? seen.category : seen.object;
     return where.empty() ? "I found the " + name + " here" : "The " + name + " is on the " + where;
   }
-  if (observation_type_ == "describe") {
+  if (type == "describe") {
     auto object = first_of(results, {"object", "object_name", "answer", "description"});
     auto property = tasks::parameter_or(seen.parameters, "property");
     if (object.empty()) return "I could not tell which is the " + property + " " + (seen.category.empty() ? "object" : seen.category);

@@ -31,6 +31,7 @@ SimulationResult run_in_simulation(SimulationRequest request, const std::vector<
     context.robot.room = *room;
     context.operator_place = *room;  // the operator gives the command where the robot starts
   }
+  context.reports_at_end = request.reports_at_end;
   tasks::RunOptions options;
   options.speed = request.speed;
   options.time_limit = request.time_limit;

@@ -25,6 +25,7 @@
 #include "errand/language/language_file.hpp"
 #include "errand/language/parser.hpp"
 #include "errand/language/world_vocabulary.hpp"
+#include "errand/planner/events.hpp"
 #include "errand/planner/frame_json.hpp"
 #include "errand/report/report.hpp"
 #include "errand/voice/audio.hpp"
@@ -61,6 +62,7 @@ struct GpsrEvalOptions {
   bool custom_operator = false;
   std::string config;
   bool quiet = false;
+  bool trace = false;
   std::string report;  // HTML report file
 };
 
@@ -168,6 +170,11 @@ int run() {
   test_options.planner = errand::app::planner_config_from(o.config);
   test_options.custom_operator = o.custom_operator;
   test_options.measure_one_by_one = o.compare;
+  if (o.trace) {
+    test_options.sink = [](const errand::planner::PlannerEvent& event) {
+      std::fprintf(stderr, "%s\n", errand::planner::to_text_line(event).c_str());
+    };
+  }
   if (!o.instruction_point.empty() && !loaded.world.find(o.instruction_point))
     throw std::invalid_argument("unknown instruction point '" + o.instruction_point + "' in " +
                                 folder.string());
@@ -194,7 +201,7 @@ int run() {
     front_end = std::make_unique<errand::gpsr::TextFrontEnd>(*parser);
   }
 
-  errand::Progress progress("eval gpsr", o.tests, o.quiet);
+  errand::Progress progress("eval gpsr", o.tests, o.quiet || o.trace);
   errand::report::RunRecorder report(o.report, o.generate ? "generated for " + folder.string() : o.corpus);
   std::vector<int> scores;
   long long score_total = 0;
@@ -202,6 +209,7 @@ int run() {
   std::size_t ratios = 0, out_of_time = 0, bonus = 0, bonus_longer = 0;
   for (std::size_t t = 0; t < o.tests; ++t) {
     auto commands = draw(corpus, o.seed, t);
+    if (o.trace) std::fprintf(stderr, "== test %zu\n", t + 1);
     std::clock_t cpu_start = std::clock();
     auto result = errand::gpsr::run_gpsr_test(loaded.world, loaded.knowledge, commands, *front_end, *judge,
                                               test_options, o.seed * 1000 + t);
@@ -303,6 +311,7 @@ void setup(CLI::App& root, int& exit_code) {
   command->add_option("--config", o.config, "Planner config file (default: data/config/planner.yaml)");
   command->add_flag("--json", o.json, "One JSON line per test, then a summary line");
   command->add_flag("--quiet", o.quiet, "No progress on standard error");
+  command->add_flag("--trace", o.trace, "Print each test's event log (plan, steps, decisions) to stderr");
   command->add_option("--report", o.report, "Also write an HTML report (one self-contained file) of the tests");
   command->callback([&exit_code] {
     try {

@@ -27,10 +27,11 @@ struct Fixture {
     skills.set_robot(7, 2);  // in the kitchen
   }
 
-  const Report& run_frames(const std::vector<Frame>& frames) {
+  const Report& run_frames(const std::vector<Frame>& frames, std::vector<std::size_t> reports_at_end = {}) {
     planner = std::make_unique<TaskPlanner>(skills, map, config);
     PlanContext context;
     context.operator_place = "living room";
+    context.reports_at_end = std::move(reports_at_end);
     planner->start(frames, context, 0.0);
     run(skills, *planner);
     return planner->report();
@@ -500,6 +501,46 @@ TEST(Execution, ReportsCountsInWords) {
   auto starts = f.skills.starts();
   EXPECT_EQ(starts.back().info.type, "talk");
   EXPECT_EQ(starts.back().info.text, "There are 3 drinks on the counter");
+}
+
+// An interleaved GPSR schedule tells two counts when the robot is back with the operator at the
+// end: each report tells its own count, not the latest one, and the robot goes on from where it
+// counted instead of driving to the operator in between.
+TEST(Execution, ReportsWaitingUntilTheEndTellEachTheirOwnObservation) {
+  Fixture f;
+  f.skills.script("count", {succeed(1.0, {{"count", "3"}}), succeed(1.0, {{"count", "1"}})});
+  const auto& report = f.run_frames({Frame{.task = "count", .category = "drink", .at = "counter", .what = "objects"},
+                                     Frame{.task = "count", .category = "dish", .at = "bed", .what = "objects"}},
+                                    {0, 1});
+  EXPECT_TRUE(report.carried_out) << report.to_text();
+  std::vector<std::string> said, driven;
+  for (const auto& start : f.skills.starts()) {
+    if (start.info.type == "talk") said.push_back(start.info.text);
+    if (start.info.type == "navigate") driven.push_back(start.info.location);
+  }
+  EXPECT_EQ(said, (std::vector<std::string>{"There are 3 drinks on the counter", "There is 1 dish on the bed"}));
+  EXPECT_EQ(driven, (std::vector<std::string>{"counter", "bed", "me"})) << "no trip to the operator in between";
+}
+
+// A deferred report whose observation failed is not told (its frame failed), and the next
+// report still drives to the operator itself.
+TEST(Execution, AReportWaitingUntilTheEndIsDroppedWithItsFailedObservation) {
+  Fixture f;
+  f.skills.script("count", {fail("not_found"), fail("not_found"), fail("not_found"), succeed(1.0, {{"count", "2"}})});
+  const auto& report = f.run_frames({Frame{.task = "count", .category = "drink", .at = "counter", .what = "objects"},
+                                     Frame{.task = "count", .category = "cup", .at = "bed", .what = "objects"}},
+                                    {0, 1});
+  ASSERT_EQ(report.frames.size(), 2u);
+  EXPECT_EQ(report.frames[0].outcome, Outcome::failed);
+  EXPECT_EQ(report.frames[1].outcome, Outcome::done) << report.to_text();
+  std::vector<std::string> said;
+  bool drove_to_operator = false;
+  for (const auto& start : f.skills.starts()) {
+    if (start.info.type == "talk") said.push_back(start.info.text);
+    drove_to_operator = drove_to_operator || (start.info.type == "navigate" && start.info.location == "me");
+  }
+  EXPECT_EQ(said, (std::vector<std::string>{"There are 2 cups on the bed"}));
+  EXPECT_TRUE(drove_to_operator);
 }
 
 // "Is there a plate on the counter?": the robot goes and counts; none seen is the answer "no",

@@ -69,6 +69,37 @@ TEST(Interleave, DoesWhatIsOnTheWayWhileCarrying) {
   EXPECT_EQ(describe_order(schedule, commands), "1.1 grab, 2.1 find_person, 2.2 talk, 1.2 deliver");
 }
 
+Frame count_on(std::string category, std::string at) {
+  Frame frame;
+  frame.task = "count";
+  frame.what = "objects";
+  frame.category = std::move(category);
+  frame.at = std::move(at);
+  return frame;
+}
+
+TEST(Interleave, TellsWhatItCountedWhenBackWithTheOperatorWhenThatSavesATrip) {
+  FakeMap map;
+  // The operator is in the living room; the bed is in the bedroom, the office beyond it.
+  std::vector<std::vector<Frame>> commands{{count_on("dish", "bed")}, {find_person("jane", "office"), talk("time")}};
+  auto schedule = interleave(commands, map, "living room");
+  EXPECT_TRUE(schedule.interleaved) << schedule.why;
+  EXPECT_LT(schedule.estimated_cost, schedule.one_after_another_cost);
+  EXPECT_TRUE(keeps_each_order(schedule, commands));
+  EXPECT_EQ(schedule.reports_at_end, (std::vector<std::size_t>{0}));
+  EXPECT_EQ(describe_order(schedule, commands), "1.1 count (told at the end), 2.1 find_person, 2.2 talk");
+}
+
+TEST(Interleave, TellsWhatItCountedAtOnceWhenWaitingSavesNothing) {
+  FakeMap map;
+  // Jane is in the living room with the operator: telling first costs nothing.
+  std::vector<std::vector<Frame>> commands{{count_on("drink", "counter")}, {find_person("jane", "living room"), talk("time")}};
+  auto schedule = interleave(commands, map, "living room");
+  EXPECT_FALSE(schedule.interleaved) << schedule.why;
+  EXPECT_TRUE(schedule.reports_at_end.empty());
+  EXPECT_EQ(describe_order(schedule, commands), "1.1 count, 2.1 find_person, 2.2 talk");
+}
+
 TEST(Interleave, NeverCarriesTwoThings) {
   FakeMap map;
   std::vector<std::vector<Frame>> commands{{grab("cola", "cabinet"), deliver_to_me("cola")},

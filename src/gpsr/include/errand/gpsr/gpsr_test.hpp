@@ -120,6 +120,8 @@ struct GpsrOptions {
   // Also run the same commands one by one on the same world when the robot did not interleave
   // (for the time saved; the bonus needs it only when it did).
   bool measure_one_by_one = false;
+  // Hears the events of the robot's run (not of the one-by-one measurement): `eval gpsr --trace`.
+  planner::EventSink sink;
 };
 
 struct CommandResult {

@@ -3,7 +3,9 @@
 // for all of them, a scheduling step before the plan is built. It keeps each command's own order
 // and what depends on what (an object is held from its grab until its delivery; a person the
 // robot found stays with the steps about "them"), the robot has one hand, and while it carries an
-// object for one command it may do another command's steps that need no hand on the way. It
+// object for one command it may do another command's steps that need no hand on the way. A
+// command that ends telling the operator what it saw may tell it when the robot is back with
+// the operator at the end, after the other commands' steps (Schedule::reports_at_end). It
 // chooses an interleaved order only when, on the planner's map, it saves travel against doing the
 // commands one after another; otherwise the schedule is the commands in the order given.
 //
@@ -47,6 +49,10 @@ struct Schedule {
   double estimated_cost = 0;  // travel of the order: options.distance's unit, else room ranks
   double one_after_another_cost = 0;
   std::string why;  // why it interleaved or not, for the report and the studio
+  // Indexes into `order` of frames whose report to the operator ("tell me how many people are in
+  // the laundry") waits until the robot is back with the operator at the end: for
+  // PlanContext::reports_at_end (and SimulationRequest::reports_at_end).
+  std::vector<std::size_t> reports_at_end;
 };
 
 // Builds the schedule; `operator_room` is where "me" is and where the robot returns at the end.

@@ -104,6 +104,10 @@ struct PlanContext {
   RobotBelief robot;
   std::string operator_place;  // a room or location name where the operator waits
   std::vector<tasks::TaskType> served_types;
+  // Frames (by index) whose report to the operator waits until the end of the plan: an
+  // interleaved GPSR schedule counts in the laundry, does another command's steps, and tells
+  // the count when it comes back to the operator anyway (interleave.hpp).
+  std::vector<std::size_t> reports_at_end;
 };
 
 // Verifies and completes frames into a plan. Never throws on bad frames: a frame that cannot be
@@ -123,6 +127,15 @@ struct PlanningState {
   // Where "find two lemons in the kitchen" counted them: the grabs of them that follow look there.
   std::string counted_what;
   std::string counted_at;
+  // While build_plan plans a frame of PlanContext::reports_at_end: its report to the operator
+  // is noted here instead of planned, and planned after the last frame.
+  bool defer_report = false;
+  struct DeferredReport {
+    std::size_t frame = 0;
+    language::PersonRef recipient;
+    std::string what, info_key;
+  };
+  std::vector<DeferredReport> deferred_reports;
 };
 
 // "Bring me two apples": the frames as the planner runs them, a grab round per thing (one

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,6 +87,15 @@ class TaskPlanner {
     double last_change = 0.0;
   };
 
+  // What a count, describe, tell_info or observed search saw, by the frame it serves: the report
+  // of a frame tells its own observation, even when the report waits until the end of the run
+  // (PlanContext::reports_at_end) and other frames observed in between.
+  struct Observation {
+    std::string type;
+    tasks::TaskInfo info;
+    std::vector<tasks::Parameter> results;
+    bool ok = false;  // false: the observing step failed, there is nothing to tell
+  };
   struct FrameState {
     bool failed = false;
     bool alternative_used = false;
@@ -145,7 +155,7 @@ class TaskPlanner {
   void finish(double now);
   std::size_t add_record(const PlanStep& step, double now);
   void close_record(std::size_t record, Outcome outcome, std::string reason, std::string message, double now);
-  [[nodiscard]] std::string observation_text(const PlanStep& step) const;
+  [[nodiscard]] std::string observation_text(const PlanStep& step, const Observation& seen) const;
   [[nodiscard]] int next_id() { return next_step_id_++; }
 
   transport::PlannerEndpoint& endpoint_;
@@ -191,10 +201,9 @@ class TaskPlanner {
   std::optional<tasks::PersonDescription> found_person_;
   std::vector<tasks::PersonDescription> people_not_found_;
   std::vector<std::string> doors_tried_;  // doors an open_door was inserted for in this run
-  std::string observation_type_;
-  tasks::TaskInfo observation_info_;
-  std::vector<tasks::Parameter> observation_results_;
-  bool observation_ok_ = false;
+  std::map<std::size_t, Observation> observations_;
+  std::optional<std::size_t> latest_observation_;  // the frame of the latest one
+  [[nodiscard]] const Observation* observation_for(const PlanStep& report) const;
 };
 
 }  // namespace errand::planner

@@ -41,6 +41,8 @@ struct SimulationRequest {
   std::function<void(const sim::SimulatedRobot&, double now)> on_tick;
   // When it becomes true, the command is stopped as by STOP (a studio page that went away).
   const std::atomic<bool>* cancel = nullptr;
+  // Frames whose report to the operator waits until the end (planner::PlanContext).
+  std::vector<std::size_t> reports_at_end;
 };
 
 struct SimulationResult {
