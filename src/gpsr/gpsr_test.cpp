@@ -266,17 +266,7 @@ TestResult run_gpsr_test(const world::World& map, std::shared_ptr<const knowledg
         if (!options.interleave) interleave_options.max_blocks = 0;
         // Straight-line metres between places on the robot's map; "me" is the operator at the
         // instruction point.
-        interleave_options.distance = [&](const std::string& from,
-                                          const std::string& to) -> std::optional<double> {
-          auto where = [&](const std::string& place) -> std::optional<world::Point2> {
-            if (place == "me") return point.pose.position();
-            auto found = map.find(place);
-            return found ? map.position_of(found->id) : std::nullopt;
-          };
-          auto a = where(from), b = where(to);
-          if (!a || !b) return std::nullopt;
-          return world::distance(*a, *b);
-        };
+        interleave_options.distance = planner::straight_line_distances(map, point.pose.position());
         schedule = planner::interleave(acted, view, room, interleave_options);
         frames = planner::scheduled_frames(schedule, acted);
         frames.push_back(go_to(point.name));

@@ -319,6 +319,16 @@ Schedule interleave(const std::vector<std::vector<Frame>>& commands, const MapVi
   return schedule;
 }
 
+CommandsAtOnce schedule_commands(const std::vector<std::vector<Frame>>& commands, const MapView& map,
+                                 const std::string& operator_room, const InterleaveOptions& options) {
+  CommandsAtOnce at_once;
+  at_once.schedule = interleave(commands, map, operator_room, options);
+  at_once.frames = scheduled_frames(at_once.schedule, commands);
+  at_once.reports_at_end = at_once.schedule.reports_at_end;
+  at_once.order = describe_order(at_once.schedule, commands);
+  return at_once;
+}
+
 std::vector<Frame> scheduled_frames(const Schedule& schedule,
                                     const std::vector<std::vector<Frame>>& commands) {
   std::vector<Frame> frames;

@@ -194,4 +194,17 @@ std::optional<std::string> WorldMapView::person_place(std::string_view name) con
   return std::nullopt;
 }
 
+PlaceDistance straight_line_distances(const world::World& map, world::Point2 operator_at) {
+  return [&map, operator_at](const std::string& from, const std::string& to) -> std::optional<double> {
+    auto where = [&](const std::string& place) -> std::optional<world::Point2> {
+      if (place == "me") return operator_at;
+      auto found = map.find(place);
+      return found ? map.position_of(found->id) : std::nullopt;
+    };
+    auto a = where(from), b = where(to);
+    if (!a || !b) return std::nullopt;
+    return world::distance(*a, *b);
+  };
+}
+
 }  // namespace errand::planner

@@ -291,6 +291,36 @@ TEST_F(DdsProcesses, EverydayRequestsAreCarriedOutBySkillsInAnotherProcess) {
   EXPECT_NE(skills.output().find("I see nothing on the counter"), std::string::npos) << skills.output();
 }
 
+// Several commands at once (`errand command A B`), as the GPSR test gives them: the planner in
+// the other process schedules them as one run, says in which order, and carries out both.
+TEST_F(DdsProcesses, SeveralCommandsAtOnceAreScheduledAsOneRun) {
+  BackgroundErrand skills(skill_server_args(71, "robot1", "20"));
+  BackgroundErrand planner(planner_args(71, "robot1"));
+  ASSERT_TRUE(skills.wait_for_output("serving")) << skills.output();
+  ASSERT_TRUE(planner.wait_for_output("listening")) << planner.output();
+  auto args = command_args(71, "robot1", "tell me how many cups are on the counter");
+  args.push_back("go to the bedroom and say hello");
+  auto result = run_errand(args);
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err << "\n--- planner:\n" << planner.output();
+  EXPECT_NE(planner.output().find("2 commands at once"), std::string::npos) << planner.output();
+  EXPECT_NE(result.out.find("1.1 count"), std::string::npos) << "the order is said\n" << result.out;
+  EXPECT_NE(result.out.find("I did everything you asked"), std::string::npos) << result.out;
+  // The count is told when the robot is back with the operator, after the other command's hello.
+  const auto said = skills.output();
+  const auto hello = said.find("robot: hello");
+  const auto count = said.find("robot: There is 1 object on the counter");
+  ASSERT_NE(hello, std::string::npos) << said;
+  ASSERT_NE(count, std::string::npos) << said;
+  EXPECT_LT(hello, count) << said;
+  EXPECT_NE(result.out.find("told at the end"), std::string::npos) << result.out;
+  // A line not understood turns the whole request down, naming the line.
+  auto refused = command_args(71, "robot1", "go to the bedroom");
+  refused.push_back("cook dinner");
+  auto turned_down = run_errand(refused);
+  EXPECT_NE(turned_down.exit_code, 0);
+  EXPECT_NE((turned_down.out + turned_down.err).find("cook dinner"), std::string::npos) << turned_down.out << turned_down.err;
+}
+
 // The simulated robot in its own process speaks as in `errand run`: --speak-to writes its lines.
 TEST_F(DdsProcesses, TheSkillServerSpeaksItsLinesToAWavFile) {
   auto wav = std::filesystem::temp_directory_path() / ("errand_skill_server_said_" + std::to_string(::getpid()) + ".wav");

@@ -299,6 +299,7 @@ class PlannerProcess {
         transport_(transport_options(options.dds, "planner")),
         endpoint_(transport_.dds_planner_endpoint()),
         commands_(transport_),
+        world_(loaded.world),
         map_(loaded.world, loaded.knowledge),
         planner_(*endpoint_, map_, errand::planner::default_planner_config()),
         parser_(parser),
@@ -411,14 +412,20 @@ class PlannerProcess {
     waiting_for_servers_.reset();
     current_ = queue_.front();
     queue_.pop_front();
-    auto parsed = parser_.parse(current_->text);
-    if (!parsed.ok) {
-      std::string message = "I did not understand \"" + current_->text + "\": " + parsed.error;
-      if (!parsed.question.empty()) message += " " + parsed.question;
-      std::printf("errand planner: %s\n", message.c_str());
-      publish("rejected", false, message);
-      current_.reset();
-      return;
+    // One line a command: several lines are several commands given at once, carried out as one
+    // interleaved schedule (as in the GPSR test).
+    std::vector<std::vector<errand::language::Frame>> commands;
+    for (const auto& text : command_lines(current_->text)) {
+      auto parsed = parser_.parse(text);
+      if (!parsed.ok) {
+        std::string message = "I did not understand \"" + text + "\": " + parsed.error;
+        if (!parsed.question.empty()) message += " " + parsed.question;
+        std::printf("errand planner: %s\n", message.c_str());
+        publish("rejected", false, message);
+        current_.reset();
+        return;
+      }
+      commands.push_back(std::move(parsed.steps));
     }
     errand::planner::PlanContext context;
     context.robot = planner_.belief();
@@ -434,7 +441,38 @@ class PlannerProcess {
       current_.reset();
       return;
     }
-    planner_.start(parsed.steps, context, now);
+    std::vector<errand::language::Frame> frames;
+    if (commands.size() == 1) {
+      frames = std::move(commands.front());
+    } else {
+      errand::planner::InterleaveOptions interleaving;
+      // "me" is the operator where they wait; without a position, rooms' ranks price the travel.
+      std::optional<errand::world::Point2> operator_at;
+      if (auto found = world_.find(context.operator_place)) operator_at = world_.position_of(found->id);
+      if (operator_at) interleaving.distance = errand::planner::straight_line_distances(world_, *operator_at);
+      auto at_once = errand::planner::schedule_commands(commands, map_, context.robot.room, interleaving);
+      std::string message = std::to_string(commands.size()) + " commands at once, " + at_once.schedule.why + ": " + at_once.order;
+      std::printf("errand planner: %s\n", message.c_str());
+      publish("progress", false, message);
+      frames = std::move(at_once.frames);
+      context.reports_at_end = std::move(at_once.reports_at_end);
+    }
+    planner_.start(frames, context, now);
+  }
+
+  // The commands of a request: its non-blank lines.
+  static std::vector<std::string> command_lines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      auto end = text.find('\n', start);
+      if (end == std::string::npos) end = text.size();
+      const std::string line = text.substr(start, end - start);
+      if (auto trimmed = errand::trim(line); !trimmed.empty()) lines.emplace_back(trimmed);
+      start = end + 1;
+    }
+    if (lines.empty()) lines.push_back(text);  // an empty command is refused by the parser
+    return lines;
   }
 
   void on_planner_event(const errand::planner::PlannerEvent& event) {
@@ -473,6 +511,7 @@ class PlannerProcess {
   dds::DdsTransport transport_;
   std::unique_ptr<dds::DdsPlannerEndpoint> endpoint_;
   dds::CommandServer commands_;
+  const errand::world::World& world_;
   errand::planner::WorldMapView map_;
   errand::planner::TaskPlanner planner_;
   const errand::language::Parser& parser_;
@@ -572,19 +611,26 @@ void setup(CLI::App& root, int& exit_code) {
   });
 
   static DdsCommandOptions command_dds;
-  static std::string text;
+  static std::vector<std::string> texts;
   static double wait = 10.0;
   static double timeout = 900.0;
   static bool json = false;
   auto* command = root.add_subcommand("command", "Send a command to a robot's planner over DDS and follow it to the end");
   add_dds_options(command, command_dds);
-  command->add_option("text", text, "What the robot should do")->required();
+  command->add_option("text", texts,
+                      "What the robot should do; several commands are given at once and interleaved (as in the GPSR test)")
+      ->required();
   command->add_option("--wait", wait, "Seconds to wait for a planner (default 10)")->check(CLI::PositiveNumber);
   command->add_option("--timeout", timeout, "Seconds to wait for the outcome (default 900)")->check(CLI::PositiveNumber);
   command->add_flag("--json", json, "Print the command's events as JSON lines");
   command->callback([&exit_code] {
 #ifdef ERRAND_DDS_PROCESSES_HAVE_DDS
-    guarded(exit_code, "command", [] { return run_command({command_dds, text, wait, timeout, json}); });
+    guarded(exit_code, "command", [] {
+      // One line a command: the planner reads several lines as several commands at once.
+      std::string text;
+      for (const auto& one : texts) text += (text.empty() ? "" : "\n") + one;
+      return run_command({command_dds, text, wait, timeout, json});
+    });
 #else
     not_built(exit_code, "command");
 #endif

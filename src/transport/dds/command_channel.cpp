@@ -40,17 +40,22 @@ CommandRequest parse_command(std::string_view data) {
   return {"", std::string(data)};
 }
 
+// Text that is not UTF-8 (a client's bytes, echoed in an event) is sent with U+FFFD in place of
+// the bad bytes rather than throwing: a bad command must never take the planner down.
+std::string dump_lenient(const nlohmann::json& message) {
+  return message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 std::string encode_command(const CommandRequest& request) {
-  return nlohmann::json{{"id", request.id}, {"text", request.text}}.dump();
+  return dump_lenient(nlohmann::json{{"id", request.id}, {"text", request.text}});
 }
 
 std::string encode_event(const CommandEvent& event) {
-  return nlohmann::json{{"id", event.id},
-                        {"command", event.command},
-                        {"event", event.event},
-                        {"success", event.success},
-                        {"message", event.message}}
-      .dump();
+  return dump_lenient(nlohmann::json{{"id", event.id},
+                                     {"command", event.command},
+                                     {"event", event.event},
+                                     {"success", event.success},
+                                     {"message", event.message}});
 }
 
 CommandEvent decode_event(std::string_view data) {

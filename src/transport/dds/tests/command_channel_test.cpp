@@ -28,6 +28,18 @@ TEST(CommandMessages, PlainTextAndJsonCommandsAreBothAccepted) {
   EXPECT_EQ(parse_command("{broken"), (CommandRequest{"", "{broken"}));
 }
 
+// A client's bytes that are not UTF-8 are echoed back with U+FFFD, never thrown on: a bad
+// command must not take the planner down (it did: nlohmann::json::dump throws on them).
+TEST(CommandMessages, TextThatIsNotUtf8IsSentWithReplacementCharacters) {
+  const std::string bad = "go to the kitchen \x9d\xff";
+  std::string encoded;
+  ASSERT_NO_THROW(encoded = encode_event({"c1", bad, "rejected", false, "I did not understand \"" + bad + "\""}));
+  auto decoded = decode_event(encoded);
+  EXPECT_EQ(decoded.command, "go to the kitchen \xef\xbf\xbd\xef\xbf\xbd");
+  ASSERT_NO_THROW(encoded = encode_command({"c2", bad}));
+  EXPECT_EQ(parse_command(encoded).id, "c2");
+}
+
 TEST(CommandMessages, EventsRoundTripAndForeignTextIsRefused) {
   CommandEvent event{"c1", "go to the kitchen", "done", true, "I went to the kitchen."};
   EXPECT_EQ(decode_event(encode_event(event)), event);

@@ -60,6 +60,19 @@ struct Schedule {
                                   const MapView& map, const std::string& operator_room,
                                   const InterleaveOptions& options = {});
 
+// Several commands given at once, ready for TaskPlanner::start: their frames in the schedule's
+// order, the reports that wait until the end (for PlanContext::reports_at_end) and the order in
+// words. `errand planner` over DDS and the GPSR test run several commands this way.
+struct CommandsAtOnce {
+  Schedule schedule;
+  std::vector<language::Frame> frames;
+  std::vector<std::size_t> reports_at_end;
+  std::string order;  // describe_order's
+};
+[[nodiscard]] CommandsAtOnce schedule_commands(const std::vector<std::vector<language::Frame>>& commands,
+                                               const MapView& map, const std::string& operator_room,
+                                               const InterleaveOptions& options = {});
+
 // The frames of all commands in the schedule's order.
 [[nodiscard]] std::vector<language::Frame> scheduled_frames(
     const Schedule& schedule, const std::vector<std::vector<language::Frame>>& commands);

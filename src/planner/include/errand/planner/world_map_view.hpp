@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "errand/knowledge/knowledge_base.hpp"
+#include "errand/planner/interleave.hpp"
 #include "errand/planner/map_view.hpp"
 #include "errand/world/world.hpp"
 
@@ -38,5 +39,10 @@ class WorldMapView final : public MapView {
   const world::World& world_;
   std::shared_ptr<const knowledge::KnowledgeBase> knowledge_;
 };
+
+// Straight-line metres between two places of `map` (rooms, locations, doors, things and people
+// by name or id), "me" being the operator at `operator_at`: what the interleaving of several
+// commands prices travel with (InterleaveOptions::distance). The map must outlive it.
+[[nodiscard]] PlaceDistance straight_line_distances(const world::World& map, world::Point2 operator_at);
 
 }  // namespace errand::planner
