@@ -449,6 +449,8 @@ Json summarize_eval_gpsr(const RunFile& run) {
                      {"items", items.sums},
                      {"lost", items.lost},
                      {"commands", gpsr_commands(record)},
+                     {"order", value_or_null(record, "order")},
+                     {"interleaved", value_or_null(record, "interleaved")},
                      {"sim_time", number_or_null(number_of(record, "sim_time"))}});
   }
   Json lost = Json::array();

@@ -124,6 +124,7 @@ test('an eval gpsr report draws the score distribution, the items per test and w
     for (const item of ['understand', 'plan', 'solve', 'bypass']) assert.ok(header.includes(item), header);
     const rows = await page.locator('#tests tbody').innerText();
     assert.ok(rows.includes('speech recognition bypassed'), 'each test says why it lost points');
+    assert.ok(rows.includes('interleaved: 1.1 '), 'the interleaved order is shown');
     assert.ok(!rows.includes('{"id"'), 'commands are shown as their texts');
     const lost = await page.locator('#lost-table').innerText();
     assert.ok(lost.includes('interleave') && lost.includes('bypass'), lost);

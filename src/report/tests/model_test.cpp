@@ -208,7 +208,8 @@ TEST(SummarizeGpsr, ReadsTheRulebookSheetEvalGpsrWrites) {
       R"({"item":"solve","points":250,"possible":250,"command":2},)"
       R"({"item":"bypass","points":-5,"possible":0,"command":2,"why":"speech recognition bypassed"},)"
       R"({"item":"interleave","points":0,"possible":200,"why":"not interleaved"}],)"
-      R"("commands":[{"id":"dev-1","text":"bring me a cup"},{"id":"dev-2","text":"greet Jane"}]})"
+      R"("commands":[{"id":"dev-1","text":"bring me a cup"},{"id":"dev-2","text":"greet Jane"}],)"
+      R"("order":"1.1 grab, 2.1 greet, 1.2 deliver","interleaved":true})"
       "\n",
       "gpsr.jsonl"));
   ASSERT_EQ(model["tests"].size(), 1U);
@@ -218,6 +219,8 @@ TEST(SummarizeGpsr, ReadsTheRulebookSheetEvalGpsrWrites) {
   EXPECT_DOUBLE_EQ(test["items"]["bypass"].get<double>(), -5.0);
   EXPECT_EQ(model["item_names"], Json::array({"understand", "solve", "bypass", "interleave"}));
   EXPECT_EQ(test["commands"], Json::array({"bring me a cup", "greet Jane"}));
+  EXPECT_EQ(test["order"], "1.1 grab, 2.1 greet, 1.2 deliver");
+  EXPECT_EQ(test["interleaved"], true);
   ASSERT_EQ(test["lost"].size(), 3U);  // the full marks of understand and solve are not "lost"
   EXPECT_EQ(test["lost"][0], "command 1 solve 125 of 250: 50% of the command done");
   EXPECT_EQ(test["lost"][1], "command 2 bypass -5: speech recognition bypassed");

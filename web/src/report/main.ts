@@ -260,6 +260,7 @@ function drawGpsr(main: HTMLElement, model: RunModel): void {
       ...names.map((name) => ({ title: name, value: (t: typeof tests[number]) => `${t.items?.[name] ?? ''}`, numeric: true })),
       { title: 'simulated', value: (t) => seconds(t.sim_time), numeric: true },
       { title: 'commands', value: (t) => (Array.isArray(t.commands) ? t.commands.map((c) => (typeof c === 'string' ? c : json(c))).join(' | ') : json(t.commands)) },
+      { title: 'order carried out', value: (t) => (typeof t.order === 'string' ? `${t.interleaved ? 'interleaved: ' : ''}${t.order}` : '') },
       { title: 'why points were lost', value: (t) => (t.lost ?? []).join(' · ') },
     ], { id: 'tests' }));
   }

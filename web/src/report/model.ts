@@ -17,7 +17,7 @@ export interface VoiceRow {
   word_error_rate: number | null; empty_results: number | null; ask_backs: number | null;
   acted_on_wrong_frames: number | null; real_time_factor: number | null;
 }
-export interface GpsrTest { test: number | string; score: number | null; items: Record<string, number>; lost?: string[]; commands: unknown; sim_time: number | null }
+export interface GpsrTest { test: number | string; score: number | null; items: Record<string, number>; lost?: string[]; commands: unknown; order?: string | null; interleaved?: boolean | null; sim_time: number | null }
 export interface LostPoints { item: string; points: number; tests: number }
 export interface Scores { tests: number; mean: number | null; p10: number | null; worst: number | null; best: number | null; max_possible: number | null }
 export interface RunModel {
