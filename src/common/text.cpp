@@ -87,4 +87,16 @@ std::string_view trim(std::string_view text) {
   return text.substr(start, end - start);
 }
 
+std::vector<std::string> non_blank_lines(std::string_view text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    auto end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    if (auto line = trim(text.substr(start, end - start)); !line.empty()) lines.emplace_back(line);
+    start = end + 1;
+  }
+  return lines;
+}
+
 }  // namespace errand

@@ -32,6 +32,16 @@ SimulationResult run_in_simulation(SimulationRequest request, const std::vector<
     context.operator_place = *room;  // the operator gives the command where the robot starts
   }
   context.reports_at_end = request.reports_at_end;
+  std::vector<language::Frame> scheduled;
+  if (request.commands_at_once.size() > 1) {
+    planner::InterleaveOptions interleaving;
+    interleaving.distance = planner::straight_line_distances(*request.map, start.position());
+    auto at_once = planner::schedule_commands(request.commands_at_once, view, context.robot.room, interleaving);
+    scheduled = std::move(at_once.frames);
+    context.reports_at_end = std::move(at_once.reports_at_end);
+    result.order = at_once.schedule.why + ": " + at_once.order;
+  }
+  const auto& to_run = request.commands_at_once.size() > 1 ? scheduled : frames;
   tasks::RunOptions options;
   options.speed = request.speed;
   options.time_limit = request.time_limit;
@@ -63,7 +73,7 @@ SimulationResult run_in_simulation(SimulationRequest request, const std::vector<
     }
     if (request.on_tick) request.on_tick(robot, now);
   });
-  task_planner.start(frames, context, 0.0);
+  task_planner.start(to_run, context, 0.0);
   auto outcome = runner.run_until([&] { return task_planner.finished(); });
   if (!outcome.done) {
     // Out of time: stop cleanly, as an operator would, and let the stop be confirmed.

@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "errand/common/text.hpp"
 #include "errand/frames/json.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
 #include "errand/language/json.hpp"
@@ -120,6 +121,9 @@ class SimulatedCommands final : public CommandService {
 
   json run(const std::string& text, const world::World& world, const RunOptions& options, const RunEmitter& emit,
            const std::atomic<bool>& cancelled) const override {
+    // A line a command: several lines are several commands given at once (as in the GPSR test).
+    auto lines = non_blank_lines(text);
+    if (lines.size() > 1) return run_at_once(lines, world, options, emit, cancelled);
     auto parsed = parser_for(world).parse(text);
     emit({"parse", language::to_json(parsed)});
     if (!parsed.ok) {
@@ -172,6 +176,55 @@ class SimulatedCommands final : public CommandService {
   }
 
  private:
+  // Several commands at once: each parsed, then scheduled and carried out as one run, the order
+  // said in a "schedule" event. Not judged: the referee judges one command at a time here.
+  json run_at_once(const std::vector<std::string>& lines, const world::World& world, const RunOptions& options,
+                   const RunEmitter& emit, const std::atomic<bool>& cancelled) const {
+    if (options.judge) {
+      return {{"carried_out", false},
+              {"message", "I judge one command at a time: give one line with \"Judge it\" ticked, or untick it"}};
+    }
+    auto parser = parser_for(world);
+    std::vector<std::vector<language::Frame>> commands;
+    json all = json::array();
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      auto parsed = parser.parse(lines[i]);
+      if (!parsed.ok) {
+        emit({"parse", language::to_json(parsed)});
+        std::string message = "I did not understand line " + std::to_string(i + 1) + " (\"" + lines[i] + "\"): " + parsed.error;
+        if (!parsed.question.empty()) message += " " + parsed.question;
+        return {{"carried_out", false}, {"message", message}};
+      }
+      const auto understood = language::to_json(parsed);  // named: the loop reads into it
+      for (const auto& step : understood["steps"]) all.push_back(json::parse(step.dump()));
+      commands.push_back(std::move(parsed.steps));
+    }
+    emit({"parse", {{"text", lines.front()}, {"ok", true}, {"steps", all}, {"commands", lines.size()}}});
+    RobotReporter reporter(world, emit);
+    simulation::SimulationRequest request;
+    request.map = &world;
+    request.knowledge = world.knowledge();
+    request.ground_truth = world;
+    request.sim = sim::default_sim_options(options.faults);
+    request.sim.seed = options.seed;
+    request.planner = planner::default_planner_config();
+    request.speed = speed_;
+    request.time_limit = run_time_limit;
+    request.cancel = &cancelled;
+    request.commands_at_once = std::move(commands);
+    request.sink = [&emit](const planner::PlannerEvent& event) {
+      emit({std::string(planner::to_string(event.kind)), event_json(event)});
+    };
+    request.on_speech_setup = [&reporter](sim::SimulatedRobot& robot) { reporter.report(robot, 0.0, true); };
+    request.on_tick = [&reporter](const sim::SimulatedRobot& robot, double now) { reporter.report(robot, now, false); };
+    auto outcome = simulation::run_in_simulation(std::move(request), {});
+    reporter.report(*outcome.robot, outcome.sim_time, true);
+    emit({"schedule", {{"commands", lines.size()}, {"order", outcome.order}}});
+    auto result = result_json(outcome);
+    result["order"] = outcome.order;
+    return result;
+  }
+
   static json result_json(const simulation::SimulationResult& outcome) {
     const auto& report = outcome.report;
     json result = json::parse(report.to_json());

@@ -291,6 +291,10 @@ export class CommandPanel {
         if (data.report?.verdict?.scene) this.refereeScene = data.report.verdict.scene as RefereeScene;
         break;
       }
+      case 'schedule':
+        // Several commands given at once (a line each): the order they were carried out in.
+        this.logLine(event, `${data.commands} commands at once: ${data.order}`);
+        break;
       default:
         this.logLine(event, data.message ?? describeValue(data));
     }

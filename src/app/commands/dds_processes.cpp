@@ -462,15 +462,7 @@ class PlannerProcess {
 
   // The commands of a request: its non-blank lines.
   static std::vector<std::string> command_lines(const std::string& text) {
-    std::vector<std::string> lines;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-      auto end = text.find('\n', start);
-      if (end == std::string::npos) end = text.size();
-      const std::string line = text.substr(start, end - start);
-      if (auto trimmed = errand::trim(line); !trimmed.empty()) lines.emplace_back(trimmed);
-      start = end + 1;
-    }
+    auto lines = errand::non_blank_lines(text);
     if (lines.empty()) lines.push_back(text);  // an empty command is refused by the parser
     return lines;
   }

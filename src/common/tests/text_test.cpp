@@ -31,4 +31,11 @@ TEST(SplitWords, DropsEmptyPieces) {
 }
 
 }  // namespace
+TEST(Text, NonBlankLinesAreTrimmedAndBlankOnesLeftOut) {
+  EXPECT_EQ(errand::non_blank_lines("go to the kitchen\n\n  say hello \r\n"),
+            (std::vector<std::string>{"go to the kitchen", "say hello"}));
+  EXPECT_TRUE(errand::non_blank_lines(" \n\t").empty());
+  EXPECT_EQ(errand::non_blank_lines("one"), (std::vector<std::string>{"one"}));
+}
+
 }  // namespace errand

@@ -44,6 +44,34 @@ TEST(SimulatedCommands, RunReportsThePlanTheRobotAndTheEnd) {
   EXPECT_EQ(last_robot->data["room"], "living_room");
 }
 
+// Several lines are several commands given at once: one schedule, its order said, both done; a
+// line not understood is named; the referee judges one command at a time.
+TEST(SimulatedCommands, SeveralLinesAreCommandsGivenAtOnce) {
+  auto service = make_simulated_command_service(0.0);
+  std::vector<RunEvent> events;
+  std::atomic<bool> cancelled{false};
+  auto report = service->run("go to the bedroom and say hello\n\ngo to the kitchen and say goodbye", shipped_world(), {},
+                             [&](RunEvent event) { events.push_back(std::move(event)); }, cancelled);
+  EXPECT_EQ(report["carried_out"], true) << report.dump(2);
+  const std::string order = report["order"];
+  EXPECT_NE(order.find("1.1 navigate"), std::string::npos) << order;
+  EXPECT_NE(order.find("2.2 talk"), std::string::npos) << order;
+  auto schedule = std::find_if(events.begin(), events.end(), [](const RunEvent& e) { return e.type == "schedule"; });
+  ASSERT_NE(schedule, events.end());
+  EXPECT_EQ(schedule->data["commands"], 2);
+  EXPECT_EQ(events.front().data["steps"].size(), 4U) << "the frames of both commands: " << events.front().data.dump();
+
+  auto not_understood = service->run("go to the bedroom\ncook dinner", shipped_world(), {}, [](RunEvent) {}, cancelled);
+  EXPECT_EQ(not_understood["carried_out"], false);
+  EXPECT_NE(not_understood["message"].get<std::string>().find("line 2 (\"cook dinner\")"), std::string::npos)
+      << not_understood.dump();
+  RunOptions judged;
+  judged.judge = true;
+  auto refused = service->run("go to the bedroom\ngo to the kitchen", shipped_world(), judged, [](RunEvent) {}, cancelled);
+  EXPECT_EQ(refused["carried_out"], false);
+  EXPECT_NE(refused["message"].get<std::string>().find("one command at a time"), std::string::npos);
+}
+
 TEST(SimulatedCommands, NotUnderstoodCommandEndsWithItsReason) {
   auto service = make_simulated_command_service(0.0);
   std::vector<RunEvent> events;

@@ -20,5 +20,7 @@ namespace errand {
 
 [[nodiscard]] std::string to_lower(std::string_view text);
 [[nodiscard]] std::string_view trim(std::string_view text);
+// The lines of `text` that are not blank, trimmed ("go to the kitchen\n\n say hello " -> two).
+[[nodiscard]] std::vector<std::string> non_blank_lines(std::string_view text);
 
 }  // namespace errand

@@ -43,6 +43,10 @@ struct SimulationRequest {
   const std::atomic<bool>* cancel = nullptr;
   // Frames whose report to the operator waits until the end (planner::PlanContext).
   std::vector<std::size_t> reports_at_end;
+  // Several commands given at once (the studio's command box, a line each): when there are two
+  // or more, they are scheduled as one interleaved run from where the robot starts
+  // (planner::schedule_commands, straight-line metres on the map) and the frames given are not used.
+  std::vector<std::vector<language::Frame>> commands_at_once;
 };
 
 struct SimulationResult {
@@ -53,6 +57,7 @@ struct SimulationResult {
   std::string held_object;
   world::Pose2D robot_pose;
   std::unique_ptr<sim::SimulatedRobot> robot;  // kept for referees: ground truth after the run
+  std::string order;  // commands given at once: the schedule's order and why, in words
 };
 
 SimulationResult run_in_simulation(SimulationRequest request, const std::vector<language::Frame>& frames);
