@@ -132,11 +132,7 @@ class SimulatedCommands final : public CommandService {
       return {{"carried_out", false}, {"message", message}};
     }
     RobotReporter reporter(world, emit);
-    auto sink = [&emit](const planner::PlannerEvent& event) {
-      emit({std::string(planner::to_string(event.kind)), event_json(event)});
-    };
-    auto on_speech_setup = [&reporter](sim::SimulatedRobot& robot) { reporter.report(robot, 0.0, true); };
-    auto on_tick = [&reporter](const sim::SimulatedRobot& robot, double now) { reporter.report(robot, now, false); };
+    auto request = watched_request(world, options, cancelled, emit, reporter);
     if (options.judge) {
       // Refereed as `errand eval run` referees one line: the scene set from what was meant, the
       // robot on its own parse, the outcome judged against the truth (docs/evaluation.md).
@@ -146,10 +142,10 @@ class SimulatedCommands final : public CommandService {
       bench.sim = sim::default_sim_options(options.faults);
       bench.planner = planner::default_planner_config();
       bench.scramble = options.scramble;
-      bench.sink = sink;
+      bench.sink = request.sink;
       bench.speed = speed_;
-      bench.on_speech_setup = on_speech_setup;
-      bench.on_tick = on_tick;
+      bench.on_speech_setup = request.on_speech_setup;
+      bench.on_tick = request.on_tick;
       bench.cancel = &cancelled;
       const auto meant = options.expected.is_null() ? parsed.steps : frames::frames_from_json(options.expected);
       auto refereed = referee::referee_command(bench, meant, parsed.steps, options.seed);
@@ -157,19 +153,6 @@ class SimulatedCommands final : public CommandService {
       return judged_json(refereed, options, cancelled.load());
     }
 
-    simulation::SimulationRequest request;
-    request.map = &world;
-    request.knowledge = world.knowledge();
-    request.ground_truth = world;
-    request.sim = sim::default_sim_options(options.faults);
-    request.sim.seed = options.seed;
-    request.planner = planner::default_planner_config();
-    request.speed = speed_;
-    request.time_limit = run_time_limit;
-    request.cancel = &cancelled;
-    request.sink = sink;
-    request.on_speech_setup = on_speech_setup;
-    request.on_tick = on_tick;
     auto outcome = simulation::run_in_simulation(std::move(request), parsed.steps);
     reporter.report(*outcome.robot, outcome.sim_time, true);
     return result_json(outcome);
@@ -201,22 +184,8 @@ class SimulatedCommands final : public CommandService {
     }
     emit({"parse", {{"text", lines.front()}, {"ok", true}, {"steps", all}, {"commands", lines.size()}}});
     RobotReporter reporter(world, emit);
-    simulation::SimulationRequest request;
-    request.map = &world;
-    request.knowledge = world.knowledge();
-    request.ground_truth = world;
-    request.sim = sim::default_sim_options(options.faults);
-    request.sim.seed = options.seed;
-    request.planner = planner::default_planner_config();
-    request.speed = speed_;
-    request.time_limit = run_time_limit;
-    request.cancel = &cancelled;
+    auto request = watched_request(world, options, cancelled, emit, reporter);
     request.commands_at_once = std::move(commands);
-    request.sink = [&emit](const planner::PlannerEvent& event) {
-      emit({std::string(planner::to_string(event.kind)), event_json(event)});
-    };
-    request.on_speech_setup = [&reporter](sim::SimulatedRobot& robot) { reporter.report(robot, 0.0, true); };
-    request.on_tick = [&reporter](const sim::SimulatedRobot& robot, double now) { reporter.report(robot, now, false); };
     auto outcome = simulation::run_in_simulation(std::move(request), {});
     reporter.report(*outcome.robot, outcome.sim_time, true);
     emit({"schedule", {{"commands", lines.size()}, {"order", outcome.order}}});
@@ -296,6 +265,29 @@ class SimulatedCommands final : public CommandService {
     double last_time_ = -1.0;
     std::string holding_;
   };
+
+  // A run in the home as the map has it, at the studio's pace, its events and the robot's pose
+  // going to the page.
+  simulation::SimulationRequest watched_request(const world::World& world, const RunOptions& options,
+                                                const std::atomic<bool>& cancelled, const RunEmitter& emit,
+                                                RobotReporter& reporter) const {
+    simulation::SimulationRequest request;
+    request.map = &world;
+    request.knowledge = world.knowledge();
+    request.ground_truth = world;
+    request.sim = sim::default_sim_options(options.faults);
+    request.sim.seed = options.seed;
+    request.planner = planner::default_planner_config();
+    request.speed = speed_;
+    request.time_limit = run_time_limit;
+    request.cancel = &cancelled;
+    request.sink = [&emit](const planner::PlannerEvent& event) {
+      emit({std::string(planner::to_string(event.kind)), event_json(event)});
+    };
+    request.on_speech_setup = [&reporter](sim::SimulatedRobot& robot) { reporter.report(robot, 0.0, true); };
+    request.on_tick = [&reporter](const sim::SimulatedRobot& robot, double now) { reporter.report(robot, now, false); };
+    return request;
+  }
 
   static std::shared_ptr<const knowledge::KnowledgeBase> knowledge_of(const world::World& world) {
     return world.knowledge() ? world.knowledge()
