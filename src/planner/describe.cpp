@@ -38,8 +38,15 @@ bool same_person(const tasks::PersonDescription& a, const tasks::PersonDescripti
     return !p.name.empty() || !p.gesture.empty() || !p.pose.empty() || !p.clothing_garment.empty();
   };
   if (!identifies(a) || !identifies(b)) return false;
-  return agree(a.name, b.name) && agree(a.gesture, b.gesture) && agree(a.pose, b.pose) &&
-         agree(a.clothing_color, b.clothing_color) && agree(a.clothing_garment, b.clothing_garment);
+  if (!(agree(a.name, b.name) && agree(a.gesture, b.gesture) && agree(a.pose, b.pose) &&
+        agree(a.clothing_color, b.clothing_color) && agree(a.clothing_garment, b.clothing_garment)))
+    return false;
+  // And they must say one thing alike: "Jules" and "the person pointing right" contradict each
+  // other nowhere, but nothing says they are one person (the robot would hand Jules's drink to
+  // whoever pointed).
+  auto both_say = [](const std::string& x, const std::string& y) { return !x.empty() && !y.empty(); };
+  return both_say(a.name, b.name) || both_say(a.gesture, b.gesture) || both_say(a.pose, b.pose) ||
+         both_say(a.clothing_garment, b.clothing_garment);
 }
 
 std::string person_in_frame(const std::optional<language::PersonRef>& ref) {

@@ -39,6 +39,42 @@ TEST(Verification, InsertsNavigationBeforeAGrabAndADeliveryToMe) {
   EXPECT_TRUE(plan.steps[3].info.person.me);
 }
 
+// Descriptions that contradict each other nowhere are not one person unless they say something
+// alike: "Jules" is not "the person pointing right" just because neither says otherwise.
+TEST(Verification, SamePersonNeedsSomethingSaidAlike) {
+  tasks::PersonDescription jules, pointing, jules_waving, pointing_sitting, sitting_jane;
+  jules.name = "jules";
+  pointing.gesture = "pointing right";
+  jules_waving.name = "Jules";
+  jules_waving.gesture = "waving";
+  pointing_sitting.gesture = "pointing right";
+  pointing_sitting.pose = "sitting";
+  sitting_jane.name = "jane";
+  sitting_jane.pose = "sitting";
+  EXPECT_FALSE(same_person(jules, pointing));
+  EXPECT_FALSE(same_person(pointing, jules));
+  EXPECT_TRUE(same_person(jules, jules_waving));
+  EXPECT_TRUE(same_person(pointing, pointing_sitting));
+  EXPECT_FALSE(same_person(jules_waving, pointing_sitting)) << "waving is not pointing";
+  EXPECT_FALSE(same_person(sitting_jane, jules));
+  EXPECT_FALSE(same_person(jules, tasks::PersonDescription{})) << "nobody in particular";
+}
+
+// The person at hand (found for another frame) is not taken for a person named otherwise in the
+// same room: the robot looks for Robin before it hands the cola over.
+TEST(Verification, ThePersonAtHandIsNotTakenForSomeoneNamed) {
+  FakeMap map;
+  Frame find{.task = "find_person", .person = PersonRef{.gesture = "pointing right", .at = "kitchen"}};
+  Frame grab{.task = "grab", .object = "cola", .from = "cabinet"};
+  Frame deliver{.task = "deliver", .object = "cola", .to_person = PersonRef{.name = "robin", .at = "kitchen"}};
+  auto plan = build_plan({find, grab, deliver}, map, context_in("kitchen"));
+  ASSERT_GE(plan.steps.size(), 2U);
+  const auto& before_delivery = plan.steps[plan.steps.size() - 2];
+  EXPECT_EQ(before_delivery.info.type, "find_person") << "look for Robin first";
+  EXPECT_EQ(before_delivery.info.person.name, "robin");
+  EXPECT_EQ(plan.steps.back().info.person.name, "robin");
+}
+
 TEST(Verification, NoNavigationWhenTheRobotIsAlreadyInTheRoom) {
   FakeMap map;
   Frame find{.task = "find_person", .person = PersonRef{.name = "robin", .at = "bedroom"}};

@@ -157,8 +157,9 @@ struct PlanningState {
 // The operator ("me").
 [[nodiscard]] language::PersonRef operator_person();
 [[nodiscard]] std::string describe_person(const tasks::PersonDescription& person);
-// True when two descriptions name the same person: every identifying field one of them says
-// agrees with the other (where to look is not identifying).
+// True when two descriptions name the same person: they say at least one identifying thing
+// alike (name, gesture, pose or garment) and nothing differently (where to look is not
+// identifying).
 [[nodiscard]] bool same_person(const tasks::PersonDescription& a, const tasks::PersonDescription& b);
 
 }  // namespace errand::planner
