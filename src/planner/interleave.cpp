@@ -110,6 +110,16 @@ class Rooms {
   mutable std::map<std::string, std::map<std::string, double>> ranks_;
 };
 
+// "Bring me two cups" is planned as rounds (build_plan expands the frames), and the plan then
+// tells every report at once (PlanContext::reports_at_end counts the frames as given): the
+// schedule must not count on a report waiting.
+bool makes_rounds(const std::vector<std::vector<Frame>>& commands) {
+  for (const auto& frames : commands)
+    for (const auto& frame : frames)
+      if (frame.quantity != Frame::one) return true;
+  return false;
+}
+
 std::vector<std::vector<Block>> split(const std::vector<std::vector<Frame>>& commands, const Rooms& rooms) {
   std::vector<std::vector<Block>> blocks(commands.size());
   for (std::size_t c = 0; c < commands.size(); ++c) {
@@ -140,7 +150,7 @@ std::vector<std::vector<Block>> split(const std::vector<std::vector<Frame>>& com
         }
       }
       const bool ends_command = i + 1 == frames.size();
-      if (ends_command && Rooms::tells_the_operator(frames[i]) && commands.size() > 1) {
+      if (ends_command && Rooms::tells_the_operator(frames[i]) && commands.size() > 1 && !makes_rounds(commands)) {
         // The observation ends where it looked; its report is a block of its own.
         auto looked = Rooms::exit_place_of(frames[i], false);
         if (auto room = rooms.room_of_place(looked); !room.empty()) {

@@ -140,7 +140,6 @@ void TaskPlanner::start(const std::vector<language::Frame>& frames, const PlanCo
   found_location_.clear();
   found_in_rooms_.clear();
   observations_.clear();
-  latest_observation_.reset();
   learn_types(now);
   // Ask every task for its status first (thesis: CheckTaskStatus): the answers say where the
   // robot stands, what it holds and which types are served. Planning waits for the first
@@ -596,10 +595,8 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
   auto earlier = observations_.find(running.step.frame);
   if (running.step.second_look && earlier != observations_.end() && earlier->second.ok && earlier->second.type == type) {
     earlier->second.results = merged_counts(earlier->second.results, status.results);
-    latest_observation_ = running.step.frame;
   } else if (type == "count" || type == "describe" || type == "tell_info" || running.step.observed) {
     observations_[running.step.frame] = {type, info, status.results, true};
-    latest_observation_ = running.step.frame;
   }
   auto& record = report_.steps[running.record];
   record.results = status.results;
@@ -831,7 +828,6 @@ void TaskPlanner::fail_step(const std::string& reason, const std::string& messag
   }
   if (running.step.info.type == "count" || running.step.info.type == "describe" || running.step.info.type == "tell_info") {
     observations_[running.step.frame] = {running.step.info.type, running.step.info, {}, false};
-    latest_observation_ = running.step.frame;
   }
   auto& frame = frame_states_[running.step.frame];
   frame.failed = true;
@@ -1039,14 +1035,12 @@ void TaskPlanner::finish_stop(double now) {
   }
 }
 
-// The observation a report tells: its own frame's, else (a report planned apart from what it
-// tells) the latest one.
+// The observation a report tells: its own frame's (the step that looked and the report are
+// planned together, for one frame). None: nothing was seen for it, and another frame's look is
+// not told in its place.
 const TaskPlanner::Observation* TaskPlanner::observation_for(const PlanStep& report) const {
   auto own = observations_.find(report.frame);
-  if (own != observations_.end()) return &own->second;
-  if (!latest_observation_) return nullptr;
-  auto latest = observations_.find(*latest_observation_);
-  return latest == observations_.end() ? nullptr : &latest->second;
+  return own == observations_.end() ? nullptr : &own->second;
 }
 
 std::string TaskPlanner::observation_text(const PlanStep& step, const Observation& observation) const {

@@ -17,6 +17,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+// A command's frames nest a few levels (otherwise, persons, clothing): 64 is far beyond them.
+constexpr int max_line_depth = 64;
+
 LineOutcome failed(LineOutcome outcome, std::string cause, std::string reason) {
   if (outcome.type.empty()) outcome.type = cause == "not_understood" ? "unparsed" : cause;
   outcome.cause = std::move(cause);
@@ -61,7 +64,12 @@ LineOutcome CorpusEvaluator::evaluate(std::string_view line, std::size_t line_nu
   const std::string where = settings_.source + ":" + std::to_string(line_number);
   nlohmann::json entry;
   try {
-    entry = nlohmann::json::parse(line);
+    // Deeper than any command needs: refused before it is copied and dumped (recursively).
+    nlohmann::json::parser_callback_t limit_depth = [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+      if (depth > max_line_depth) throw std::invalid_argument("nested deeper than " + std::to_string(max_line_depth) + " levels");
+      return true;
+    };
+    entry = nlohmann::json::parse(line, limit_depth);
     if (!entry.is_object()) throw std::invalid_argument("a line must be a JSON object");
   } catch (const std::exception& error) {
     return failed(std::move(outcome), "malformed", where + ": not a JSON object: " + error.what());

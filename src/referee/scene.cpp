@@ -2,6 +2,7 @@
 #include "errand/referee/scene.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -62,7 +63,11 @@ Json scene_json(const Scenario& scenario, const simulation::SimulationResult& re
       bool looks = false;
       for (auto task : looking_tasks) looks = looks || skill.info.type == task;
       if (!looks) continue;
-      auto place = skill.info.location.empty() ? std::nullopt : before.position_of(skill.info.location);
+      // The planner names places as the map shows them ("dinner table"), not by id.
+      std::optional<world::Point2> place;
+      if (!skill.info.location.empty()) {
+        if (auto found = before.find(skill.info.location)) place = before.position_of(found->id);
+      }
       looked.push_back({{"task", skill.info.type},
                         {"time", skill.started},
                         {"at", skill.info.location},

@@ -75,9 +75,15 @@ struct EvaluationJobs::Job {
     }
   }
 
-  void end(std::string final_state, std::string why) {
+  void end(std::string final_state, std::string why) noexcept {
     const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
-    Json made = evaluation->summary(elapsed);
+    Json made;
+    try {
+      made = evaluation->summary(elapsed);
+    } catch (const std::exception& failure) {
+      final_state = "failed";
+      why = std::string("the summary could not be made: ") + failure.what();
+    }
     std::lock_guard lock(mutex);
     seconds = elapsed;
     summary = std::move(made);
@@ -103,9 +109,11 @@ struct EvaluationJobs::Job {
                  {"per_second", per_second}};
     body["eta"] = state == "running" && per_second > 0 ? Json(static_cast<double>(total - done) / per_second) : Json(nullptr);
     Json fresh = Json::array();
-    for (std::size_t i = std::min(since, done); i < done; ++i) fresh.push_back(records[i]);
+    const std::size_t from = std::min(since, done);
+    const std::size_t to = std::min(done, from + EvaluationJobs::records_per_answer);
+    for (std::size_t i = from; i < to; ++i) fresh.push_back(records[i]);
     body["records"] = std::move(fresh);
-    body["next"] = done;
+    body["next"] = to;
     if (state != "running") body["summary"] = summary;
     if (!error.empty()) body["error"] = error;
     return body;
@@ -140,7 +148,15 @@ Json EvaluationJobs::start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusL
     forget_old_locked();
   }
   // The job owns the lines from here on; the worker holds the job alive.
-  job->worker = std::thread([job, lines = std::move(corpus)] { job->work(lines); });
+  try {
+    job->worker = std::thread([job, lines = std::move(corpus)] { job->work(lines); });
+  } catch (...) {
+    // No thread: forget the job, or it would look running forever and refuse every other.
+    std::lock_guard lock(mutex_);
+    jobs_.erase(job->id);
+    order_.erase(std::find(order_.begin(), order_.end(), job->id));
+    throw;
+  }
   return job->status(0);
 }
 

@@ -39,6 +39,8 @@ struct EvaluationBusy : std::runtime_error {
 
 class EvaluationJobs {
  public:
+  static constexpr std::size_t records_per_answer = 1000;
+
   explicit EvaluationJobs(std::size_t kept = 4) : kept_(kept) {}
   ~EvaluationJobs();  // cancels what runs and waits for it
   EvaluationJobs(const EvaluationJobs&) = delete;
@@ -48,8 +50,9 @@ class EvaluationJobs {
   // Throws EvaluationBusy while another one runs.
   nlohmann::ordered_json start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusLines corpus);
 
-  // The job's progress, and its records from index `since` on ("next" is where to ask from next
-  // time); with "summary" once it has ended. Throws std::out_of_range for an unknown id.
+  // The job's progress, and its records from index `since` on, at most `records_per_answer`
+  // of them ("next" is where to ask from next time); with "summary" once it has ended. Throws
+  // std::out_of_range for an unknown id.
   [[nodiscard]] nlohmann::ordered_json status(const std::string& id, std::size_t since) const;
 
   // Asks the job to stop after the line at hand; its records so far are kept.

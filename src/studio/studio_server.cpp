@@ -33,6 +33,9 @@ using namespace std::chrono_literals;
 constexpr int max_json_depth = 32;
 // Longest command text accepted by /api/parse and /api/runs.
 constexpr std::size_t max_command_length = 2000;
+// The most lines one evaluation from the page takes, and the largest seed it takes.
+constexpr std::size_t max_evaluation_lines = 100000;
+constexpr std::uint64_t max_evaluation_seed = 1000000000;
 // Finished runs kept for late followers; older ones are forgotten.
 constexpr std::size_t kept_runs = 16;
 
@@ -154,12 +157,20 @@ EvaluationRequest evaluation_request(const json& body) {
     request.options.scramble = body["scramble"].get<bool>();
   }
   if (body.contains("seed")) {
-    if (!body["seed"].is_number_unsigned()) throw HttpError{400, "seed: expected a whole number of 0 or more"};
+    // Each line's seed is seed * 1000003 + its number: kept below 2^53 so the page's replay
+    // (JavaScript numbers) sends it back exactly.
+    if (!body["seed"].is_number_unsigned() || body["seed"].get<std::uint64_t>() > max_evaluation_seed) {
+      throw HttpError{400, "seed: expected a whole number from 0 to " + std::to_string(max_evaluation_seed)};
+    }
     request.options.seed = body["seed"].get<std::uint64_t>();
   }
   request.options.source = name;
-  request.corpus = corpus_lines(name, body["corpus"].get<std::string>(), limit);
+  request.corpus = corpus_lines(name, body["corpus"].get<std::string>(), limit == 0 ? max_evaluation_lines + 1 : limit);
   if (request.corpus.lines.empty()) throw HttpError{400, "corpus: no lines to evaluate (the file is empty or blank)"};
+  if (request.corpus.lines.size() > max_evaluation_lines) {
+    throw HttpError{400, "corpus: more than " + std::to_string(max_evaluation_lines) +
+                             " lines; evaluate it in parts (\"limit\") or with errand eval run"};
+  }
   return request;
 }
 

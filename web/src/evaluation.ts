@@ -47,6 +47,7 @@ export class EvaluationPanel {
   private current: string | null = null;
   private settings: RunSettings = { faults: 'none', scramble: true };
   private timer: number | undefined;
+  private failedPolls = 0;
 
   // `show` receives the run so far as JSON lines (the results panel lists its failures).
   constructor(root: HTMLElement, private readonly show: (name: string, jsonLines: string, settings: RunSettings) => void) {
@@ -93,9 +94,25 @@ export class EvaluationPanel {
       this.schedule();
     } catch (error) {
       this.startButton.disabled = false;
-      const busy = error instanceof ApiError && error.status === 409;
-      this.say(busy ? `${(error as Error).message}.` : `Cannot start the evaluation: ${(error as Error).message}`, 'error');
+      const running = error instanceof ApiError && error.status === 409 ? error.body.evaluation : undefined;
+      if (typeof running === 'string') {
+        // One runs already (this page was reloaded, or another tab started it): follow that one,
+        // so it can be watched and stopped from here.
+        this.say(`${(error as Error).message}: following it.`, 'running');
+        this.follow(running);
+        return;
+      }
+      this.say(`Cannot start the evaluation: ${(error as Error).message}`, 'error');
     }
+  }
+
+  private follow(id: string): void {
+    this.current = id;
+    this.records = [];
+    this.startButton.disabled = true;
+    this.stopButton.disabled = false;
+    document.body.dataset.evaluation = 'running';
+    this.schedule();
   }
 
   async stop(): Promise<void> {
@@ -108,19 +125,26 @@ export class EvaluationPanel {
     }
   }
 
-  private schedule(): void {
+  private schedule(after = pollInterval): void {
     window.clearTimeout(this.timer);
-    this.timer = window.setTimeout(() => void this.poll(), pollInterval);
+    this.timer = window.setTimeout(() => void this.poll(), after);
   }
 
   private async poll(): Promise<void> {
     if (!this.current) return;
     try {
       const status = await request<EvaluationStatus>('GET', `/api/evaluations/${this.current}?since=${this.records.length}`);
+      this.failedPolls = 0;
       this.update(status);
-      if (status.status === 'running') this.schedule();
+      // More records than one answer holds: ask again at once.
+      if (status.status === 'running' || status.next < status.done) this.schedule(status.next < status.done ? 0 : pollInterval);
     } catch (error) {
-      // A page left open while the studio restarted: the evaluation is gone.
+      // The studio restarted (the evaluation is gone: 404), or it did not answer this once.
+      const gone = error instanceof ApiError && error.status === 404;
+      if (!gone && ++this.failedPolls < 10) {
+        this.schedule();
+        return;
+      }
       this.finish('failed');
       this.say(`Lost the evaluation: ${(error as Error).message}`, 'error');
     }
@@ -131,9 +155,10 @@ export class EvaluationPanel {
     this.bar.hidden = false;
     this.bar.max = Math.max(status.total, 1);
     this.bar.value = status.done;
-    const lines = this.jsonLines(status.status === 'running' ? undefined : status.summary);
-    if (status.records.length > 0 || status.status !== 'running') this.show(status.name, lines, this.settings);
-    if (status.status === 'running') {
+    const complete = status.status !== 'running' && status.next >= status.done;
+    const lines = this.jsonLines(complete ? status.summary : undefined);
+    if (status.records.length > 0 || complete) this.show(status.name, lines, this.settings);
+    if (status.status === 'running' || status.next < status.done) {
       this.say(`Evaluating ${status.name}: ${progressLine(status)}`, 'running');
       return;
     }

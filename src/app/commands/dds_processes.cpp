@@ -450,7 +450,9 @@ class PlannerProcess {
       std::optional<errand::world::Point2> operator_at;
       if (auto found = world_.find(context.operator_place)) operator_at = world_.position_of(found->id);
       if (operator_at) interleaving.distance = errand::planner::straight_line_distances(world_, *operator_at);
-      auto at_once = errand::planner::schedule_commands(commands, map_, context.robot.room, interleaving);
+      auto operator_place = map_.place(context.operator_place);
+      const std::string operator_room = operator_place && !operator_place->room.empty() ? operator_place->room : context.robot.room;
+      auto at_once = errand::planner::schedule_commands(commands, map_, operator_room, interleaving);
       std::string message = std::to_string(commands.size()) + " commands at once, " + at_once.schedule.why + ": " + at_once.order;
       std::printf("errand planner: %s\n", message.c_str());
       publish("progress", false, message);

@@ -100,6 +100,21 @@ TEST(Interleave, TellsWhatItCountedAtOnceWhenWaitingSavesNothing) {
   EXPECT_EQ(describe_order(schedule, commands), "1.1 count, 2.1 find_person, 2.2 talk");
 }
 
+// "Bring me two cups" is planned as rounds, and the plan then tells every report at once: the
+// schedule does not count on a report waiting.
+TEST(Interleave, NoReportWaitsWhenAQuantityMakesRounds) {
+  FakeMap map;
+  Frame two_colas = grab("cola", "cabinet");
+  two_colas.quantity = 2;
+  Frame deliver_two = deliver_to_me("cola");
+  deliver_two.quantity = 2;
+  std::vector<std::vector<Frame>> commands{{count_on("dish", "bed")}, {find_person("jane", "office"), talk("time")},
+                                           {two_colas, deliver_two}};
+  auto schedule = interleave(commands, map, "living room");
+  EXPECT_TRUE(schedule.reports_at_end.empty()) << describe_order(schedule, commands);
+  EXPECT_TRUE(keeps_each_order(schedule, commands));
+}
+
 TEST(Interleave, NeverCarriesTwoThings) {
   FakeMap map;
   std::vector<std::vector<Frame>> commands{{grab("cola", "cabinet"), deliver_to_me("cola")},

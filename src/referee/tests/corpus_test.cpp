@@ -171,6 +171,12 @@ TEST_F(Corpus, TheCorpusEvaluatorJudgesEachLineAndTheTallyCountsThem) {
   EXPECT_EQ(outcomes[6].cause, "malformed");
   EXPECT_NE(outcomes[6].reason.find("test.jsonl:7"), std::string::npos) << outcomes[6].reason;
   EXPECT_EQ(outcomes[6].id, "line-7");
+  // A line nested beyond any command is refused before it is copied or dumped (recursion).
+  auto deep = evaluator.evaluate(R"({"text":"go to the kitchen","expected":[{"task":"navigate","to":"kitchen","x":)" +
+                                     std::string(5000, '[') + std::string(5000, ']') + "}]}",
+                                 8);
+  EXPECT_EQ(deep.cause, "malformed");
+  EXPECT_NE(deep.reason.find("nested deeper than"), std::string::npos) << deep.reason;
 
   CorpusTally tally;
   for (const auto& outcome : outcomes) tally.add(outcome);

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "errand/studio/world_json.hpp"
+#include "../evaluation_jobs.hpp"  // records_per_answer
 #include "studio_fixture.hpp"
 
 namespace errand::studio {
@@ -592,6 +593,40 @@ TEST_F(StudioApi, BadEvaluationRequestsSayWhatIsWrong) {
   refused(R"({"corpus": "{}", "speed": 3})", "speed: unknown field");
   refused(R"([1, 2])", "expected an object");
   EXPECT_EQ(client.Get("/api/evaluations/evaluation-1?since=abc")->status, 400);
+}
+
+// Long runs come to the page a thousand records at a time; too many lines or too large a seed
+// are refused before anything runs.
+TEST_F(StudioApi, EvaluationRecordsComeInPagesAndHugeCorporaAreRefused) {
+  auto commands = std::make_unique<EvaluatingCommands>();
+  auto gate = commands->gate;
+  auto options = options_for(world_dir);
+  options.max_body_bytes = 1 << 20;
+  RunningStudio studio(options, std::move(commands));
+  auto client = studio.client();
+  std::string many;
+  for (int i = 0; i < 1200; ++i) many += "{\"text\":\"a\"}\n";
+  gate->allow(1200);
+  auto started = client.Post("/api/evaluations", json{{"corpus", many}}.dump(), "application/json");
+  ASSERT_EQ(started->status, 202) << started->body;
+  const std::string id = body_of(started)["id"];
+  wait_for_evaluation(studio, id, [](const json& s) { return s["status"] != "running"; });
+  json first = body_of(client.Get("/api/evaluations/" + id));
+  EXPECT_EQ(first["records"].size(), EvaluationJobs::records_per_answer);
+  EXPECT_EQ(first["next"], 1000);
+  EXPECT_EQ(first["done"], 1200);
+  json rest = body_of(client.Get("/api/evaluations/" + id + "?since=1000"));
+  EXPECT_EQ(rest["records"].size(), 200U);
+  EXPECT_EQ(rest["next"], 1200);
+
+  std::string too_many;
+  for (int i = 0; i < 100001; ++i) too_many += "1\n";
+  auto refused = client.Post("/api/evaluations", json{{"corpus", too_many}}.dump(), "application/json");
+  EXPECT_EQ(refused->status, 400);
+  EXPECT_NE(refused->body.find("more than 100000 lines"), std::string::npos) << refused->body;
+  auto seed = client.Post("/api/evaluations", R"({"corpus": "{}", "seed": 9000000000})", "application/json");
+  EXPECT_EQ(seed->status, 400);
+  EXPECT_NE(seed->body.find("seed:"), std::string::npos) << seed->body;
 }
 
 TEST_F(StudioApi, EvaluationsSay503WithoutARobot) {

@@ -72,6 +72,31 @@ TEST(SimulatedCommands, SeveralLinesAreCommandsGivenAtOnce) {
   EXPECT_NE(refused["message"].get<std::string>().find("one command at a time"), std::string::npos);
 }
 
+// A judged run's scene: where the truth was, and where the robot looked, drawn at the place it
+// looked at (found by the name the planner uses, not only by id), with what it saw there.
+TEST(SimulatedCommands, AJudgedRunSaysWhereTheTruthWasAndWhereTheRobotLooked) {
+  auto service = make_simulated_command_service(0.0);
+  std::atomic<bool> cancelled{false};
+  RunOptions judged;
+  judged.judge = true;
+  judged.scramble = false;
+  const auto world = shipped_world();
+  auto report = service->run("find the apple on the dinner table", world, judged, [](RunEvent) {}, cancelled);
+  ASSERT_TRUE(report.contains("verdict")) << report.dump(2);
+  const auto& scene = report["verdict"]["scene"];
+  ASSERT_FALSE(scene["looked"].empty()) << scene.dump(2);
+  const auto& look = scene["looked"][0];
+  EXPECT_EQ(look["task"], "find_object");
+  EXPECT_EQ(look["saw"], "apple");
+  auto table = world.position_of(world.find("dinner table")->id);
+  ASSERT_TRUE(table.has_value());
+  EXPECT_DOUBLE_EQ(look["x"].get<double>(), table->x) << "drawn at the table, not where the robot stood";
+  EXPECT_DOUBLE_EQ(look["y"].get<double>(), table->y);
+  bool apple = false;
+  for (const auto& mark : scene["truth"]) apple = apple || (mark["name"] == "apple" && !mark["before"].is_null());
+  EXPECT_TRUE(apple) << scene["truth"].dump(2);
+}
+
 TEST(SimulatedCommands, NotUnderstoodCommandEndsWithItsReason) {
   auto service = make_simulated_command_service(0.0);
   std::vector<RunEvent> events;

@@ -202,7 +202,6 @@ class TaskPlanner {
   std::vector<tasks::PersonDescription> people_not_found_;
   std::vector<std::string> doors_tried_;  // doors an open_door was inserted for in this run
   std::map<std::size_t, Observation> observations_;
-  std::optional<std::size_t> latest_observation_;  // the frame of the latest one
   [[nodiscard]] const Observation* observation_for(const PlanStep& report) const;
 };
 

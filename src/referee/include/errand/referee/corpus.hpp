@@ -54,6 +54,9 @@ class CorpusEvaluator {
   // every line (its sink, if any, hears every run's events). `parser` may be null only with
   // `from_expected`; it must outlive the evaluator.
   CorpusEvaluator(Bench bench, const language::Parser* parser, CorpusSettings settings);
+  // Its event sink (with `details`) points back at it: it stays where it was made.
+  CorpusEvaluator(const CorpusEvaluator&) = delete;
+  CorpusEvaluator& operator=(const CorpusEvaluator&) = delete;
 
   // Never throws on the line's content: a malformed line is an outcome with cause "malformed".
   // The record carries the line's `expected` frames and `seed`: judging the same frames with
