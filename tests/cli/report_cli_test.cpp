@@ -35,12 +35,8 @@ TEST(ReportCli, EvalRunWritesAReportAndKeepsProgressOutOfRedirectedOutput) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   // Standard error is a file here: no progress line, and standard output is pure JSON lines.
   EXPECT_EQ(result.err.find('\r'), std::string::npos) << result.err;
-  std::istringstream lines(result.out);
-  std::string line;
-  std::size_t count = 0;
-  while (std::getline(lines, line)) {
-    auto record = nlohmann::json::parse(line);
-    ++count;
+  auto records = errand::testing::json_lines_of(result.out);
+  for (const auto& record : records) {
     if (!record.contains("summary")) {
       EXPECT_TRUE(record.contains("type"));
       if (record["ok"].get<bool>()) {
@@ -48,7 +44,7 @@ TEST(ReportCli, EvalRunWritesAReportAndKeepsProgressOutOfRedirectedOutput) {
       }
     }
   }
-  EXPECT_EQ(count, 13U);
+  EXPECT_EQ(records.size(), 13U);
   auto html = read_text(report);
   EXPECT_NE(html.find("errand-report-data"), std::string::npos);
   EXPECT_NE(html.find("\"kind\":\"eval run\""), std::string::npos);
@@ -63,14 +59,7 @@ TEST(ReportCli, EvalGpsrWritesAReportOfItsTests) {
                             report.string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(result.err.find('\r'), std::string::npos) << result.err;
-  std::istringstream lines(result.out);
-  std::string line;
-  std::size_t count = 0;
-  while (std::getline(lines, line)) {
-    EXPECT_TRUE(nlohmann::json::accept(line)) << line;  // pure JSON lines: no progress mixed in
-    ++count;
-  }
-  EXPECT_EQ(count, 4U);
+  EXPECT_EQ(errand::testing::json_lines_of(result.out).size(), 4U);  // pure JSON lines: no progress mixed in
   auto html = read_text(report);
   EXPECT_NE(html.find("\"kind\":\"eval gpsr\""), std::string::npos);
   EXPECT_NE(html.find("\"points_lost\""), std::string::npos);
@@ -79,38 +68,20 @@ TEST(ReportCli, EvalGpsrWritesAReportOfItsTests) {
 }
 
 TEST(ReportCli, ProgressShowsOnATerminal) {
-  // `script` runs errand with a pseudo-terminal as its standard error.
   if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
-  auto log = temp("tty.log");
-  std::string command =
-      "script -qec " +
-      errand::testing::shell_quote(errand::testing::shell_quote(ERRAND_EXECUTABLE) + " eval parse --corpus " +
-                                   errand::testing::shell_quote(corpus().string()) + " >/dev/null") +
-      " " + errand::testing::shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
-  (void)std::system(command.c_str());
-  auto text = read_text(log);
+  using errand::testing::errand_on_a_terminal;
+  auto text = errand_on_a_terminal({"eval", "parse", "--corpus", corpus().string()});
   EXPECT_NE(text.find("\reval parse  "), std::string::npos) << text.substr(0, 400);
   EXPECT_NE(text.find("1964/1964  100.0%"), std::string::npos) << text.substr(0, 400);
   EXPECT_NE(text.find(" ok "), std::string::npos);
   // --quiet: nothing.
-  command = "script -qec " +
-            errand::testing::shell_quote(errand::testing::shell_quote(ERRAND_EXECUTABLE) +
-                                         " eval parse --quiet --corpus " +
-                                         errand::testing::shell_quote(corpus().string()) + " >/dev/null") +
-            " " + errand::testing::shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
-  (void)std::system(command.c_str());
-  EXPECT_EQ(read_text(log).find("eval parse  "), std::string::npos);
+  EXPECT_EQ(errand_on_a_terminal({"eval", "parse", "--quiet", "--corpus", corpus().string()}).find("eval parse  "),
+            std::string::npos);
   // eval gpsr shows its running mean score.
   auto rephrased = fs::path(ERRAND_SOURCE_DIR) / "data/corpora/gpsr-incheon2026-dev-rephrased.jsonl";
-  command = "script -qec " +
-            errand::testing::shell_quote(errand::testing::shell_quote(ERRAND_EXECUTABLE) + " eval gpsr --tests 2 --corpus " +
-                                         errand::testing::shell_quote(rephrased.string()) + " >/dev/null") +
-            " " + errand::testing::shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
-  (void)std::system(command.c_str());
-  text = read_text(log);
+  text = errand_on_a_terminal({"eval", "gpsr", "--tests", "2", "--corpus", rephrased.string()});
   EXPECT_NE(text.find("\reval gpsr  2/2  100.0%"), std::string::npos) << text.substr(0, 400);
   EXPECT_NE(text.find("  mean "), std::string::npos) << text.substr(0, 400);
-  fs::remove(log);
 }
 
 TEST(ReportCli, EvalParseReport) {

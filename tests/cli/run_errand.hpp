@@ -4,9 +4,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -65,6 +71,42 @@ inline CommandResult run_errand(const std::vector<std::string>& args, const std:
   std::filesystem::remove(err_file);
   std::filesystem::remove(in_file);
   return result;
+}
+
+// Runs `errand ARGS...` with a pseudo-terminal as its standard error (script(1)), standard
+// output thrown away, and returns what the terminal showed (the progress line, redrawn in place).
+inline std::string errand_on_a_terminal(const std::vector<std::string>& args) {
+  static int runs = 0;
+  const auto log = std::filesystem::temp_directory_path() /
+                   ("errand_terminal_" + std::to_string(::getpid()) + "_" + std::to_string(runs++) + ".log");
+  std::string command = shell_quote(ERRAND_EXECUTABLE);
+  for (const auto& arg : args) command += " " + shell_quote(arg);
+  command += " >/dev/null";
+  const std::string line =
+      "script -qec " + shell_quote(command) + " " + shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
+  (void)std::system(line.c_str());
+  std::ifstream in(log, std::ios::binary);
+  std::string shown((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(log);
+  return shown;
+}
+
+// The JSON lines of a command's standard output; a line that is not JSON fails the test.
+inline std::vector<nlohmann::json> json_lines_of(const std::string& out) {
+  std::vector<nlohmann::json> records;
+  std::size_t start = 0;
+  while (start < out.size()) {
+    auto end = out.find('\n', start);
+    if (end == std::string::npos) end = out.size();
+    const std::string line = out.substr(start, end - start);
+    if (!line.empty()) {
+      auto record = nlohmann::json::parse(line, nullptr, false);
+      EXPECT_FALSE(record.is_discarded()) << "not a JSON line: " << line;
+      records.push_back(std::move(record));
+    }
+    start = end + 1;
+  }
+  return records;
 }
 
 }  // namespace errand::testing

@@ -75,44 +75,22 @@ TEST(WorldNewCommand, TheSmallHouseBecomesAWorldWithProposedRooms) {
   fs::remove_all(out);
 }
 
-// Runs `command` with a pseudo-terminal as its standard error (script(1)) and returns what the
-// terminal showed.
-std::string on_a_terminal(const std::string& command, const fs::path& log) {
-  std::string line = "script -qec " + errand::testing::shell_quote(command) + " " +
-                     errand::testing::shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
-  (void)std::system(line.c_str());
-  std::ifstream in(log, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(WorldNewCommand, SegmentingAndGeneratingShowTheirStagesOnATerminal) {
   if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
+  using errand::testing::errand_on_a_terminal;
   auto out = temp_folder("stages");
-  auto log = temp_folder("stages_log");
-  const std::string errand = errand::testing::shell_quote(ERRAND_EXECUTABLE);
-  auto shown = on_a_terminal(errand + " world new --segment --map " +
-                                 errand::testing::shell_quote((small_house / "map.yaml").string()) + " --out " +
-                                 errand::testing::shell_quote(out.string()) + " >/dev/null",
-                             log);
+  auto shown =
+      errand_on_a_terminal({"world", "new", "--segment", "--map", (small_house / "map.yaml").string(), "--out", out.string()});
   EXPECT_NE(shown.find("\rworld new  "), std::string::npos) << shown.substr(0, 400);
   EXPECT_NE(shown.find("9/9  100.0%"), std::string::npos) << shown.substr(0, 600);
-  shown = on_a_terminal(errand + " world segment --replace " + errand::testing::shell_quote(out.string()) +
-                            " >/dev/null",
-                        log);
+  shown = errand_on_a_terminal({"world", "segment", "--replace", out.string()});
   EXPECT_NE(shown.find("world segment  9/9  100.0%"), std::string::npos) << shown.substr(0, 600);
-  shown = on_a_terminal(errand + " world segment --quiet --replace " + errand::testing::shell_quote(out.string()) +
-                            " >/dev/null",
-                        log);
+  shown = errand_on_a_terminal({"world", "segment", "--quiet", "--replace", out.string()});
   EXPECT_EQ(shown.find("world segment  "), std::string::npos) << shown.substr(0, 600);
   fs::remove_all(out);
-  shown = on_a_terminal(errand + " world generate --rooms 20 --out " + errand::testing::shell_quote(out.string()) +
-                            " >/dev/null",
-                        log);
+  shown = errand_on_a_terminal({"world", "generate", "--rooms", "20", "--out", out.string()});
   EXPECT_NE(shown.find("world generate  3/3  100.0%"), std::string::npos) << shown.substr(0, 600);
   fs::remove_all(out);
-  fs::remove(log);
 }
 
 TEST(WorldNewCommand, WithoutSegmentTheSemanticLayersStartEmpty) {
