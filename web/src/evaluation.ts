@@ -45,12 +45,13 @@ export class EvaluationPanel {
   private readonly download: HTMLAnchorElement;
   private records: Record<string, unknown>[] = [];
   private current: string | null = null;
-  private settings: RunSettings = { faults: 'none', scramble: true };
+  private settings: RunSettings | undefined;
   private timer: number | undefined;
   private failedPolls = 0;
 
   // `show` receives the run so far as JSON lines (the results panel lists its failures).
-  constructor(root: HTMLElement, private readonly show: (name: string, jsonLines: string, settings: RunSettings) => void) {
+  // `settings`: how the run was made when this page started it; undefined: the run's summary says.
+  constructor(root: HTMLElement, private readonly show: (name: string, jsonLines: string, settings?: RunSettings) => void) {
     this.file = root.querySelector('#eval-corpus') as HTMLInputElement;
     this.faults = root.querySelector('#eval-faults') as HTMLSelectElement;
     this.seed = root.querySelector('#eval-seed') as HTMLInputElement;
@@ -108,6 +109,7 @@ export class EvaluationPanel {
 
   private follow(id: string): void {
     this.current = id;
+    this.settings = undefined;  // started elsewhere: its faults are known from its summary only
     this.records = [];
     this.startButton.disabled = true;
     this.stopButton.disabled = false;
