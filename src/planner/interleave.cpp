@@ -114,9 +114,10 @@ class Rooms {
 // tells every report at once (PlanContext::reports_at_end counts the frames as given): the
 // schedule must not count on a report waiting.
 bool makes_rounds(const std::vector<std::vector<Frame>>& commands) {
+  // As rounds_for_quantities (plan.hpp): only a grab of two or more is repeated.
   for (const auto& frames : commands)
     for (const auto& frame : frames)
-      if (frame.quantity != Frame::one) return true;
+      if (frame.task == "grab" && frame.quantity >= 2) return true;
   return false;
 }
 

@@ -37,6 +37,7 @@ CorpusLines corpus_lines(std::string name, const std::string& text, std::size_t 
 struct EvaluationJobs::Job {
   std::string id;
   std::string name;
+  Json settings;  // how it runs (faults, scramble, seed): a page that follows it replays alike
   std::size_t total = 0;
   std::unique_ptr<CorpusEvaluation> evaluation;
   Clock::time_point started = Clock::now();
@@ -72,6 +73,8 @@ struct EvaluationJobs::Job {
       end(cancel ? "cancelled" : "finished", "");
     } catch (const std::exception& failure) {
       end("failed", failure.what());
+    } catch (...) {
+      end("failed", "the evaluation stopped on an error that is not an exception");
     }
   }
 
@@ -80,9 +83,9 @@ struct EvaluationJobs::Job {
     Json made;
     try {
       made = evaluation->summary(elapsed);
-    } catch (const std::exception& failure) {
+    } catch (...) {
       final_state = "failed";
-      why = std::string("the summary could not be made: ") + failure.what();
+      why = "the summary could not be made";
     }
     std::lock_guard lock(mutex);
     seconds = elapsed;
@@ -99,6 +102,7 @@ struct EvaluationJobs::Job {
     const double per_second = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
     Json body = {{"id", id},
                  {"name", name},
+                 {"settings", settings},
                  {"status", state},
                  {"done", done},
                  {"total", total},
@@ -132,9 +136,10 @@ EvaluationJobs::~EvaluationJobs() {
   }
 }
 
-Json EvaluationJobs::start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusLines corpus) {
+Json EvaluationJobs::start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusLines corpus, Json settings) {
   auto job = std::make_shared<Job>();
   job->name = corpus.name;
+  job->settings = std::move(settings);
   job->total = corpus.lines.size();
   job->evaluation = std::move(evaluation);
   {
@@ -145,7 +150,6 @@ Json EvaluationJobs::start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusL
     job->id = "evaluation-" + std::to_string(next_++);
     jobs_[job->id] = job;
     order_.push_back(job->id);
-    forget_old_locked();
   }
   // The job owns the lines from here on; the worker holds the job alive.
   try {
@@ -156,6 +160,11 @@ Json EvaluationJobs::start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusL
     jobs_.erase(job->id);
     order_.erase(std::find(order_.begin(), order_.end(), job->id));
     throw;
+  }
+  {
+    // Old jobs make room only for one that really started.
+    std::lock_guard lock(mutex_);
+    forget_old_locked();
   }
   return job->status(0);
 }

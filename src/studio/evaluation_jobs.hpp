@@ -46,9 +46,11 @@ class EvaluationJobs {
   EvaluationJobs(const EvaluationJobs&) = delete;
   EvaluationJobs& operator=(const EvaluationJobs&) = delete;
 
-  // Starts evaluating `corpus` with `evaluation` on a worker thread and returns the job's status.
-  // Throws EvaluationBusy while another one runs.
-  nlohmann::ordered_json start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusLines corpus);
+  // Starts evaluating `corpus` with `evaluation` on a worker thread and returns the job's status;
+  // `settings` (faults, scramble, seed) are echoed in every status. Throws EvaluationBusy while
+  // another one runs.
+  nlohmann::ordered_json start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusLines corpus,
+                               nlohmann::ordered_json settings = nlohmann::ordered_json::object());
 
   // The job's progress, and its records from index `since` on, at most `records_per_answer`
   // of them ("next" is where to ask from next time); with "summary" once it has ended. Throws

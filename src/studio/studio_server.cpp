@@ -678,7 +678,10 @@ struct StudioServer::Impl {
       throw HttpError{400, error.what()};
     }
     try {
-      send_ordered(res, 202, evaluations.start(std::move(evaluation), std::move(request.corpus)));
+      nlohmann::ordered_json settings = {{"faults", request.options.faults},
+                                         {"scramble", request.options.scramble},
+                                         {"seed", request.options.seed}};
+      send_ordered(res, 202, evaluations.start(std::move(evaluation), std::move(request.corpus), std::move(settings)));
     } catch (const EvaluationBusy& busy) {
       throw HttpError{409, "evaluation " + busy.id + " is still running; stop it or wait for it", {{"evaluation", busy.id}}};
     }

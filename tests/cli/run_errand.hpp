@@ -75,6 +75,8 @@ inline CommandResult run_errand(const std::vector<std::string>& args, const std:
 
 // Runs `errand ARGS...` with a pseudo-terminal as its standard error (script(1)), standard
 // output thrown away, and returns what the terminal showed (the progress line, redrawn in place).
+// The command must succeed: a test that only looks for text to be absent must not pass because
+// errand failed.
 inline std::string errand_on_a_terminal(const std::vector<std::string>& args) {
   static int runs = 0;
   const auto log = std::filesystem::temp_directory_path() /
@@ -84,7 +86,8 @@ inline std::string errand_on_a_terminal(const std::vector<std::string>& args) {
   command += " >/dev/null";
   const std::string line =
       "script -qec " + shell_quote(command) + " " + shell_quote(log.string()) + " </dev/null >/dev/null 2>&1";
-  (void)std::system(line.c_str());
+  const int status = std::system(line.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "errand failed on a terminal: " << command;
   std::ifstream in(log, std::ios::binary);
   std::string shown((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::filesystem::remove(log);

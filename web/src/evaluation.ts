@@ -11,6 +11,7 @@ export interface EvaluationStatus {
   done: number; total: number; ok: number; judged: number; rate: number | null;
   elapsed: number; per_second: number; eta: number | null;
   records: Record<string, unknown>[]; next: number; summary?: Record<string, unknown>; error?: string;
+  settings?: { faults?: string; scramble?: boolean; seed?: number };
 }
 
 const pollInterval = 400;  // ms: a few times a second, as the command line's progress
@@ -86,6 +87,7 @@ export class EvaluationPanel {
     try {
       const corpus = await file.text();
       this.settings = { faults: this.faults.value, scramble: true };
+      this.failedPolls = 0;
       const started = await request<EvaluationStatus>('POST', '/api/evaluations',
         { corpus, name: file.name, faults: this.settings.faults, scramble: this.settings.scramble, seed });
       this.current = started.id;
@@ -109,7 +111,8 @@ export class EvaluationPanel {
 
   private follow(id: string): void {
     this.current = id;
-    this.settings = undefined;  // started elsewhere: its faults are known from its summary only
+    this.settings = undefined;  // started elsewhere: its status says how it runs
+    this.failedPolls = 0;
     this.records = [];
     this.startButton.disabled = true;
     this.stopButton.disabled = false;
@@ -154,6 +157,9 @@ export class EvaluationPanel {
 
   private update(status: EvaluationStatus): void {
     this.records.push(...status.records);
+    if (!this.settings && typeof status.settings?.faults === 'string') {
+      this.settings = { faults: status.settings.faults, scramble: status.settings.scramble !== false };
+    }
     this.bar.hidden = false;
     this.bar.max = Math.max(status.total, 1);
     this.bar.value = status.done;

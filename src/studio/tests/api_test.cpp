@@ -510,6 +510,7 @@ TEST_F(StudioApi, AnEvaluationShowsItsProgressAndRecordsAsTheyCome) {
   EXPECT_EQ(first["total"], 4) << "blank lines are not commands";
   EXPECT_EQ(first["status"], "running");
   EXPECT_EQ(first["name"], "dev.jsonl");
+  EXPECT_EQ(first["settings"], (json{{"faults", "default"}, {"scramble", false}, {"seed", 7}})) << "a page that follows it replays alike";
   // One evaluation at a time.
   auto busy = client.Post("/api/evaluations", corpus.dump(), "application/json");
   EXPECT_EQ(busy->status, 409);
