@@ -153,6 +153,7 @@ class SimulatedCommands final : public CommandService {
       return judged_json(refereed, options, cancelled.load());
     }
 
+    request.ground_truth = world;
     auto outcome = simulation::run_in_simulation(std::move(request), parsed.steps);
     reporter.report(*outcome.robot, outcome.sim_time, true);
     return result_json(outcome);
@@ -185,6 +186,7 @@ class SimulatedCommands final : public CommandService {
     emit({"parse", {{"text", lines.front()}, {"ok", true}, {"steps", all}, {"commands", lines.size()}}});
     RobotReporter reporter(world, emit);
     auto request = watched_request(world, options, cancelled, emit, reporter);
+    request.ground_truth = world;
     request.commands_at_once = std::move(commands);
     auto outcome = simulation::run_in_simulation(std::move(request), {});
     reporter.report(*outcome.robot, outcome.sim_time, true);
@@ -266,15 +268,14 @@ class SimulatedCommands final : public CommandService {
     std::string holding_;
   };
 
-  // A run in the home as the map has it, at the studio's pace, its events and the robot's pose
-  // going to the page.
+  // A run at the studio's pace, its events and the robot's pose going to the page. The ground
+  // truth is the caller's to set: the home as the map has it, or (judged) the referee's scene.
   simulation::SimulationRequest watched_request(const world::World& world, const RunOptions& options,
                                                 const std::atomic<bool>& cancelled, const RunEmitter& emit,
                                                 RobotReporter& reporter) const {
     simulation::SimulationRequest request;
     request.map = &world;
     request.knowledge = world.knowledge();
-    request.ground_truth = world;
     request.sim = sim::default_sim_options(options.faults);
     request.sim.seed = options.seed;
     request.planner = planner::default_planner_config();

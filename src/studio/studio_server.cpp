@@ -7,6 +7,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -93,25 +94,40 @@ std::string command_text(const json& body, std::initializer_list<std::string_vie
   return text;
 }
 
+// The optional fields of a request body, each checked the same way for /api/runs and
+// /api/evaluations; a field of the wrong type is a 400 naming it.
+void read_flag(const json& body, const char* key, bool& into) {
+  if (!body.contains(key)) return;
+  if (!body[key].is_boolean()) throw HttpError{400, std::string(key) + ": expected true or false"};
+  into = body[key].get<bool>();
+}
+
+void read_faults(const json& body, std::string& into) {
+  if (!body.contains("faults")) return;
+  if (!body["faults"].is_string()) throw HttpError{400, "faults: expected a string (none, default or rough)"};
+  into = body["faults"].get<std::string>();
+}
+
+template <typename Unsigned>
+void read_unsigned(const json& body, const char* key, Unsigned& into,
+                   std::uint64_t most = std::numeric_limits<std::uint64_t>::max()) {
+  if (!body.contains(key)) return;
+  if (!body[key].is_number_unsigned() || body[key].get<std::uint64_t>() > most) {
+    throw HttpError{400, std::string(key) + ": expected a whole number " +
+                             (most == std::numeric_limits<std::uint64_t>::max() ? std::string("of 0 or more")
+                                                                                 : "from 0 to " + std::to_string(most))};
+  }
+  into = static_cast<Unsigned>(body[key].get<std::uint64_t>());
+}
+
 // The run options of a POST /api/runs body: judge (bool), expected (frames), faults (string),
 // scramble (bool), seed (unsigned integer).
 RunOptions run_options(const json& body) {
   RunOptions options;
-  auto flag = [&](const char* key, bool& into) {
-    if (!body.contains(key)) return;
-    if (!body[key].is_boolean()) throw HttpError{400, std::string(key) + ": expected true or false"};
-    into = body[key].get<bool>();
-  };
-  flag("judge", options.judge);
-  flag("scramble", options.scramble);
-  if (body.contains("faults")) {
-    if (!body["faults"].is_string()) throw HttpError{400, "faults: expected a string (none, default or rough)"};
-    options.faults = body["faults"].get<std::string>();
-  }
-  if (body.contains("seed")) {
-    if (!body["seed"].is_number_unsigned()) throw HttpError{400, "seed: expected a whole number of 0 or more"};
-    options.seed = body["seed"].get<std::uint64_t>();
-  }
+  read_flag(body, "judge", options.judge);
+  read_flag(body, "scramble", options.scramble);
+  read_faults(body, options.faults);
+  read_unsigned(body, "seed", options.seed);
   if (body.contains("expected")) {
     if (!body["expected"].is_array()) throw HttpError{400, "expected: expected a list of frames"};
     options.expected = body["expected"];
@@ -144,26 +160,12 @@ EvaluationRequest evaluation_request(const json& body) {
     if (!body["name"].get<std::string>().empty()) name = body["name"].get<std::string>();
   }
   std::size_t limit = 0;
-  if (body.contains("limit")) {
-    if (!body["limit"].is_number_unsigned()) throw HttpError{400, "limit: expected a whole number of 0 or more"};
-    limit = body["limit"].get<std::size_t>();
-  }
-  if (body.contains("faults")) {
-    if (!body["faults"].is_string()) throw HttpError{400, "faults: expected a string (none, default or rough)"};
-    request.options.faults = body["faults"].get<std::string>();
-  }
-  if (body.contains("scramble")) {
-    if (!body["scramble"].is_boolean()) throw HttpError{400, "scramble: expected true or false"};
-    request.options.scramble = body["scramble"].get<bool>();
-  }
-  if (body.contains("seed")) {
-    // Each line's seed is seed * 1000003 + its number: kept below 2^53 so the page's replay
-    // (JavaScript numbers) sends it back exactly.
-    if (!body["seed"].is_number_unsigned() || body["seed"].get<std::uint64_t>() > max_evaluation_seed) {
-      throw HttpError{400, "seed: expected a whole number from 0 to " + std::to_string(max_evaluation_seed)};
-    }
-    request.options.seed = body["seed"].get<std::uint64_t>();
-  }
+  read_unsigned(body, "limit", limit);
+  read_faults(body, request.options.faults);
+  read_flag(body, "scramble", request.options.scramble);
+  // Each line's seed is seed * 1000003 + its number: kept below 2^53 so the page's replay
+  // (JavaScript numbers) sends it back exactly.
+  read_unsigned(body, "seed", request.options.seed, max_evaluation_seed);
   request.options.source = name;
   request.corpus = corpus_lines(name, body["corpus"].get<std::string>(), limit == 0 ? max_evaluation_lines + 1 : limit);
   if (request.corpus.lines.empty()) throw HttpError{400, "corpus: no lines to evaluate (the file is empty or blank)"};
