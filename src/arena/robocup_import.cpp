@@ -252,6 +252,31 @@ HomeWorld import_robocup(const std::filesystem::path& folder,
   return import_robocup(source, KnowledgeBase::load_default(), default_property_table());
 }
 
+HomeWorld onto_recorded_map(HomeWorld home, world::OccupancyGrid grid) {
+  world::SemanticMap& map = home.map;
+  world::Unplaced unplaced;
+  unplaced.rooms = std::move(map.rooms);
+  for (world::Room& room : unplaced.rooms) {
+    room.outline.clear();
+    room.proposed = false;
+  }
+  unplaced.locations = std::move(map.locations);
+  for (world::Location& location : unplaced.locations) location.footprint.clear();
+  unplaced.objects = std::move(map.objects);
+  for (world::Object& object : unplaced.objects) object.placement.position.reset();
+  std::size_t people = map.people.size();
+  map = world::SemanticMap{.name = map.name, .unplaced = std::move(unplaced)};
+  home.grid = std::move(grid);
+  // Notes about where the invented floor plan put the people and the home's doors no longer hold.
+  std::erase_if(home.notes, [](const Diagnostic& note) {
+    return note.code == "home_door_left_out" || note.code == "person_without_spot" || note.code == "people_without_looks";
+  });
+  home.notes.push_back({Severity::warning, "", "people_left_out",
+                        std::to_string(people) + " people of the arena were left out: the arena names them, "
+                        "but where they stand is known only on the day; add them in the studio", {}});
+  return home;
+}
+
 void write_home_world(const std::filesystem::path& folder, const HomeWorld& home) {
   std::filesystem::create_directories(folder);
   write_file_atomically(folder / world::knowledge_file_name, knowledge::to_yaml(home.categories));

@@ -33,7 +33,7 @@ json relations_json(const std::vector<world::Relation>& relations) {
 
 json room_json(const world::Room& room) {
   return {{"id", room.id},           {"name", room.name}, {"synonyms", room.synonyms},
-          {"category", room.category}, {"outline", points_json(room.outline)}};
+          {"category", room.category}, {"outline", points_json(room.outline)}, {"proposed", room.proposed}};
 }
 
 json door_json(const world::Door& door) {
@@ -207,13 +207,14 @@ class Reader {
 };
 
 world::Room read_room(const Reader& in) {
-  in.expect_object({"id", "name", "synonyms", "category", "outline"});
+  in.expect_object({"id", "name", "synonyms", "category", "outline", "proposed"});
   world::Room room;
   room.id = in.required_string("id");
   room.name = in.string_field("name");
   room.synonyms = in.strings_field("synonyms");
   room.category = in.string_field("category", room.category);
   room.outline = in.points_field("outline");
+  room.proposed = in.bool_field("proposed", room.proposed);
   return room;
 }
 
@@ -320,6 +321,29 @@ std::vector<T> read_list(const Reader& in, const char* key, Read read) {
   return items;
 }
 
+// `unplaced` holds entities without geometry: their outline, footprint and position are empty.
+world::Unplaced read_unplaced(const Reader& in) {
+  in.expect_object({"rooms", "locations", "objects"});
+  world::Unplaced unplaced;
+  unplaced.rooms = read_list<world::Room>(in, "rooms", read_room);
+  unplaced.locations = read_list<world::Location>(in, "locations", read_location);
+  unplaced.objects = read_list<world::Object>(in, "objects", read_object);
+  auto refuse = [&](const char* layer, std::size_t index, const char* field) {
+    in.field(layer).at(index).field(field).fail("an unplaced entity has no place on the map yet; place it in its layer");
+  };
+  for (std::size_t i = 0; i < unplaced.rooms.size(); ++i) {
+    if (!unplaced.rooms[i].outline.empty()) refuse("rooms", i, "outline");
+  }
+  for (std::size_t i = 0; i < unplaced.locations.size(); ++i) {
+    if (!unplaced.locations[i].footprint.empty()) refuse("locations", i, "footprint");
+  }
+  for (std::size_t i = 0; i < unplaced.objects.size(); ++i) {
+    if (unplaced.objects[i].placement.position) in.field("objects").at(i).field("placement").field("position").fail(
+        "an unplaced entity has no place on the map yet; place it in its layer");
+  }
+  return unplaced;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const world::SemanticMap& map) {
@@ -328,12 +352,16 @@ nlohmann::json to_json(const world::SemanticMap& map) {
           {"doors", list_json(map.doors, door_json)},
           {"locations", list_json(map.locations, location_json)},
           {"objects", list_json(map.objects, object_json)},
-          {"people", list_json(map.people, person_json)}};
+          {"people", list_json(map.people, person_json)},
+          {"unplaced",
+           {{"rooms", list_json(map.unplaced.rooms, room_json)},
+            {"locations", list_json(map.unplaced.locations, location_json)},
+            {"objects", list_json(map.unplaced.objects, object_json)}}}};
 }
 
 world::SemanticMap semantic_map_from_json(const nlohmann::json& body, const std::vector<std::string>& ignored_keys) {
   Reader in(body, "");
-  in.expect_object({"name", "rooms", "doors", "locations", "objects", "people"}, ignored_keys);
+  in.expect_object({"name", "rooms", "doors", "locations", "objects", "people", "unplaced"}, ignored_keys);
   world::SemanticMap map;
   map.name = in.string_field("name");
   map.rooms = read_list<world::Room>(in, "rooms", read_room);
@@ -341,6 +369,7 @@ world::SemanticMap semantic_map_from_json(const nlohmann::json& body, const std:
   map.locations = read_list<world::Location>(in, "locations", read_location);
   map.objects = read_list<world::Object>(in, "objects", read_object);
   map.people = read_list<world::Person>(in, "people", read_person);
+  if (in.has("unplaced")) map.unplaced = read_unplaced(in.field("unplaced"));
   return map;
 }
 

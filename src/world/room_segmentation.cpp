@@ -768,6 +768,7 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
     proposal.id = "room_" + std::to_string(room + 1);
     proposal.name = "room " + std::to_string(room + 1);
     proposal.category = "room";
+    proposal.proposed = true;
     proposal.outline = std::move(outlines[static_cast<std::size_t>(room)]);
     result.rooms.push_back(std::move(proposal));
   }

@@ -55,12 +55,24 @@ Common read_common(const Fields& fields) {
 
 Room read_room(const YAML::Node& node, const std::string& file) {
   Fields fields(node, file, "a room");
-  fields.only({"id", "name", "synonyms", "category", "outline"});
+  fields.only({"id", "name", "synonyms", "category", "outline", "proposed"});
   auto [id, name, synonyms] = read_common(fields);
   Room room{.id = id, .name = name, .synonyms = synonyms};
   room.category = fields.string("category", "room");
   if (!fields.has("outline")) fail(node, file, "room '" + id + "' needs an 'outline' polygon");
   room.outline = read_points(fields, "outline");
+  room.proposed = fields.boolean("proposed", false);
+  return room;
+}
+
+// The entries of `unplaced:` are entities without geometry: a room without its outline, a
+// location without its footprint, an object with at most where it usually is.
+Room read_unplaced_room(const YAML::Node& node, const std::string& file) {
+  Fields fields(node, file, "an unplaced room");
+  fields.only({"id", "name", "synonyms", "category"});
+  auto [id, name, synonyms] = read_common(fields);
+  Room room{.id = id, .name = name, .synonyms = synonyms};
+  room.category = fields.string("category", "room");
   return room;
 }
 
@@ -97,9 +109,10 @@ std::vector<Relation> read_volumes(const Fields& fields) {
   return volumes;
 }
 
-Location read_location(const YAML::Node& node, const std::string& file) {
-  Fields fields(node, file, "a location");
-  fields.only({"id", "name", "synonyms", "category", "room", "footprint", "placeable", "volumes"});
+Location read_location(const YAML::Node& node, const std::string& file, bool placed = true) {
+  Fields fields(node, file, placed ? "a location" : "an unplaced location");
+  if (placed) fields.only({"id", "name", "synonyms", "category", "room", "footprint", "placeable", "volumes"});
+  else fields.only({"id", "name", "synonyms", "category", "room", "placeable", "volumes"});
   auto [id, name, synonyms] = read_common(fields);
   Location location{.id = id, .name = name, .synonyms = synonyms};
   location.category = fields.string("category");
@@ -110,9 +123,10 @@ Location read_location(const YAML::Node& node, const std::string& file) {
   return location;
 }
 
-Object read_object(const YAML::Node& node, const std::string& file) {
-  Fields fields(node, file, "an object");
-  fields.only({"id", "name", "synonyms", "category", "size", "weight", "on", "in", "at", "position"});
+Object read_object(const YAML::Node& node, const std::string& file, bool placed = true) {
+  Fields fields(node, file, placed ? "an object" : "an unplaced object");
+  if (placed) fields.only({"id", "name", "synonyms", "category", "size", "weight", "on", "in", "at", "position"});
+  else fields.only({"id", "name", "synonyms", "category", "size", "weight", "on", "in"});
   auto [id, name, synonyms] = read_common(fields);
   Object object{.id = id, .name = name, .synonyms = synonyms};
   object.category = fields.string("category");
@@ -122,7 +136,8 @@ Object read_object(const YAML::Node& node, const std::string& file) {
   }
   object.weight = fields.optional_number("weight");
   int places = int{fields.has("on")} + int{fields.has("in")} + int{fields.has("at")};
-  if (places != 1) fail(node, file, "object '" + id + "' needs exactly one of 'on', 'in' or 'at'");
+  if (!placed && places > 1) fail(node, file, "unplaced object '" + id + "' may say one of 'on' or 'in', not both");
+  if (placed && places != 1) fail(node, file, "object '" + id + "' needs exactly one of 'on', 'in' or 'at'");
   if (fields.has("on")) object.placement = {fields.required_string("on"), Relation::on, std::nullopt};
   if (fields.has("in")) object.placement = {fields.required_string("in"), Relation::in, std::nullopt};
   if (fields.has("at")) {
@@ -175,6 +190,18 @@ void read_list(const YAML::Node& document, const char* key, const std::string& f
   for (const auto& item : list) reader(item);
 }
 
+Unplaced read_unplaced(const YAML::Node& node, const std::string& file) {
+  Unplaced unplaced;
+  if (!node || node.IsNull()) return unplaced;
+  Fields fields(node, file, "unplaced");
+  fields.only({"rooms", "locations", "objects"});
+  read_list(node, "rooms", file, [&](const YAML::Node& n) { unplaced.rooms.push_back(read_unplaced_room(n, file)); });
+  read_list(node, "locations", file,
+            [&](const YAML::Node& n) { unplaced.locations.push_back(read_location(n, file, false)); });
+  read_list(node, "objects", file, [&](const YAML::Node& n) { unplaced.objects.push_back(read_object(n, file, false)); });
+  return unplaced;
+}
+
 }  // namespace
 
 SemanticMap parse_semantic_yaml(std::string_view text, const std::string& file) {
@@ -183,7 +210,7 @@ SemanticMap parse_semantic_yaml(std::string_view text, const std::string& file) 
     SemanticMap map;
     if (document.IsNull()) return map;  // an empty file is an empty world
     Fields fields(document, file, "semantic.yaml");
-    fields.only({"version", "name", "rooms", "doors", "locations", "objects", "people"});
+    fields.only({"version", "name", "rooms", "doors", "locations", "objects", "people", "unplaced"});
     if (fields.has("version")) {
       std::string version = fields.string("version");
       if (version != "1") fail(fields.get("version"), file, "this errand reads semantic.yaml version 1, not " + version);
@@ -194,6 +221,7 @@ SemanticMap parse_semantic_yaml(std::string_view text, const std::string& file) 
     read_list(document, "locations", file, [&](const YAML::Node& n) { map.locations.push_back(read_location(n, file)); });
     read_list(document, "objects", file, [&](const YAML::Node& n) { map.objects.push_back(read_object(n, file)); });
     read_list(document, "people", file, [&](const YAML::Node& n) { map.people.push_back(read_person(n, file)); });
+    map.unplaced = read_unplaced(fields.get("unplaced"), file);
     return map;
   } catch (const YAML::Exception& error) {
     throw LoadError(detail::where(error.mark, file), error.msg);
@@ -238,6 +266,64 @@ void common(YAML::Emitter& out, const std::string& id, const std::string& name, 
   }
 }
 
+void location_yaml(YAML::Emitter& out, const Location& location, bool placed) {
+  out << YAML::BeginMap;
+  common(out, location.id, location.name, location.synonyms);
+  key_text(out, "category", location.category);
+  if (!location.room.empty()) key_text(out, "room", location.room);
+  if (placed) {
+    out << YAML::Key << "footprint" << YAML::Value;
+    points(out, location.footprint);
+  }
+  out << YAML::Key << "placeable" << YAML::Value << location.placeable;
+  out << YAML::Key << "volumes" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (Relation volume : location.volumes) out << to_string(volume);
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+}
+
+// An unplaced object writes where it usually is, when it knows, and never a position.
+void object_yaml(YAML::Emitter& out, const Object& object, bool placed) {
+  out << YAML::BeginMap;
+  common(out, object.id, object.name, object.synonyms);
+  key_text(out, "category", object.category);
+  if (object.size) {
+    out << YAML::Key << "size" << YAML::Value << YAML::Flow << YAML::BeginSeq << number_text(object.size->length)
+        << number_text(object.size->width) << number_text(object.size->height) << YAML::EndSeq;
+  }
+  if (object.weight) out << YAML::Key << "weight" << YAML::Value << number_text(*object.weight);
+  if (!object.placement.location.empty()) {
+    key_text(out, to_string(object.placement.relation), object.placement.location);
+    if (placed && object.placement.position) {
+      out << YAML::Key << "position" << YAML::Value;
+      point(out, *object.placement.position);
+    }
+  } else if (placed) {
+    out << YAML::Key << "at" << YAML::Value;
+    point(out, object.placement.position.value_or(Point2{}));
+  }
+  out << YAML::EndMap;
+}
+
+void unplaced_yaml(YAML::Emitter& out, const Unplaced& unplaced) {
+  out << YAML::Key << "unplaced" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "rooms" << YAML::Value << YAML::BeginSeq;
+  for (const Room& room : unplaced.rooms) {
+    out << YAML::BeginMap;
+    common(out, room.id, room.name, room.synonyms);
+    key_text(out, "category", room.category);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "locations" << YAML::Value << YAML::BeginSeq;
+  for (const Location& location : unplaced.locations) location_yaml(out, location, false);
+  out << YAML::EndSeq;
+  out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
+  for (const Object& object : unplaced.objects) object_yaml(out, object, false);
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string to_semantic_yaml(const SemanticMap& map) {
@@ -253,6 +339,7 @@ std::string to_semantic_yaml(const SemanticMap& map) {
     key_text(out, "category", room.category);
     out << YAML::Key << "outline" << YAML::Value;
     points(out, room.outline);
+    if (room.proposed) out << YAML::Key << "proposed" << YAML::Value << true;
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -275,43 +362,11 @@ std::string to_semantic_yaml(const SemanticMap& map) {
   out << YAML::EndSeq;
 
   out << YAML::Key << "locations" << YAML::Value << YAML::BeginSeq;
-  for (const Location& location : map.locations) {
-    out << YAML::BeginMap;
-    common(out, location.id, location.name, location.synonyms);
-    key_text(out, "category", location.category);
-    if (!location.room.empty()) key_text(out, "room", location.room);
-    out << YAML::Key << "footprint" << YAML::Value;
-    points(out, location.footprint);
-    out << YAML::Key << "placeable" << YAML::Value << location.placeable;
-    out << YAML::Key << "volumes" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (Relation volume : location.volumes) out << to_string(volume);
-    out << YAML::EndSeq;
-    out << YAML::EndMap;
-  }
+  for (const Location& location : map.locations) location_yaml(out, location, true);
   out << YAML::EndSeq;
 
   out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
-  for (const Object& object : map.objects) {
-    out << YAML::BeginMap;
-    common(out, object.id, object.name, object.synonyms);
-    key_text(out, "category", object.category);
-    if (object.size) {
-      out << YAML::Key << "size" << YAML::Value << YAML::Flow << YAML::BeginSeq << number_text(object.size->length)
-          << number_text(object.size->width) << number_text(object.size->height) << YAML::EndSeq;
-    }
-    if (object.weight) out << YAML::Key << "weight" << YAML::Value << number_text(*object.weight);
-    if (!object.placement.location.empty()) {
-      key_text(out, to_string(object.placement.relation), object.placement.location);
-      if (object.placement.position) {
-        out << YAML::Key << "position" << YAML::Value;
-        point(out, *object.placement.position);
-      }
-    } else {
-      out << YAML::Key << "at" << YAML::Value;
-      point(out, object.placement.position.value_or(Point2{}));
-    }
-    out << YAML::EndMap;
-  }
+  for (const Object& object : map.objects) object_yaml(out, object, true);
   out << YAML::EndSeq;
 
   out << YAML::Key << "people" << YAML::Value << YAML::BeginSeq;
@@ -347,6 +402,7 @@ std::string to_semantic_yaml(const SemanticMap& map) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  if (!map.unplaced.empty()) unplaced_yaml(out, map.unplaced);
   out << YAML::EndMap;
   return "# errand world: semantic layers (docs/world-format.md)\n" + std::string(out.c_str()) + "\n";
 }

@@ -52,6 +52,26 @@ void check_ids(const SemanticMap& map, Findings& findings) {
   check(map.locations, EntityKind::location);
   check(map.objects, EntityKind::object);
   check(map.people, EntityKind::person);
+  check(map.unplaced.rooms, EntityKind::room);
+  check(map.unplaced.locations, EntityKind::location);
+  check(map.unplaced.objects, EntityKind::object);
+}
+
+// Unplaced entities are not wrong, only unfinished: one warning says how much is left to place.
+void check_unplaced(const Unplaced& unplaced, Findings& findings) {
+  if (unplaced.empty()) return;
+  std::vector<std::string> parts;
+  auto count = [&](std::size_t n, const char* one, const char* many) {
+    if (n > 0) parts.push_back(std::to_string(n) + " " + (n == 1 ? one : many));
+  };
+  count(unplaced.rooms.size(), "room", "rooms");
+  count(unplaced.locations.size(), "location", "locations");
+  count(unplaced.objects.size(), "object", "objects");
+  std::string list = parts.front();
+  for (std::size_t i = 1; i < parts.size(); ++i) list += (i + 1 == parts.size() ? " and " : ", ") + parts[i];
+  findings.warning("", "not_placed",
+                   list + (unplaced.size() == 1 ? " is" : " are") +
+                       " not on the map yet; place them in the studio (errand serve) before commands use them");
 }
 
 void check_categories(const World& world, const knowledge::KnowledgeBase* knowledge, Findings& findings) {
@@ -258,6 +278,7 @@ std::vector<Diagnostic> object_placement_problems(const World& world, const Obje
 std::vector<Diagnostic> World::validate() const {
   Findings findings;
   check_ids(map_, findings);
+  check_unplaced(map_.unplaced, findings);
   check_categories(*this, knowledge_.get(), findings);
   check_rooms(*this, findings);
   check_doors(*this, findings);

@@ -58,6 +58,37 @@ TEST(WorldImportCommand, JsonReportListsCountsAndNotes) {
   std::filesystem::remove_all(out);
 }
 
+TEST(WorldImportCommand, OntoARecordedMapEveryEntityWaitsUnplaced) {
+  auto out = temp_folder("on_map");
+  auto map = source_dir / "data/maps/aws_small_house/map.yaml";
+  auto result = run_errand({"world", "import-robocup", incheon.string(), "--map", map.string(), "--segment", "--out",
+                            out.string(), "--json"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  auto report = nlohmann::json::parse(result.out);
+  EXPECT_EQ(report["grid"]["width"], 500) << "the recorded map, not an invented floor plan";
+  EXPECT_GE(report["rooms"], 3) << "the map's proposed rooms";
+  EXPECT_EQ(report["locations"], 0);
+  EXPECT_EQ(report["objects"], 0);
+  EXPECT_EQ(report["unplaced"]["rooms"], 4);
+  EXPECT_EQ(report["unplaced"]["objects"], 30);
+  EXPECT_GE(report["unplaced"]["locations"], 15);
+  auto semantic = slurp(out / "semantic.yaml");
+  EXPECT_NE(semantic.find("unplaced:"), std::string::npos);
+  EXPECT_NE(semantic.find("proposed: true"), std::string::npos);
+  auto check = run_errand({"world", "check", out.string()});
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  EXPECT_NE((check.out + check.err).find("not_placed"), std::string::npos) << check.out << check.err;
+  std::filesystem::remove_all(out);
+}
+
+TEST(WorldImportCommand, SegmentWithoutAMapIsAUsageError) {
+  auto out = temp_folder("segment_alone");
+  auto result = run_errand({"world", "import-robocup", incheon.string(), "--segment", "--out", out.string()});
+  EXPECT_NE(result.exit_code, 0);
+  EXPECT_NE(result.err.find("--map"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "semantic.yaml"));
+}
+
 TEST(WorldImportCommand, AMalformedFileIsReportedWithFileAndLine) {
   auto arena = temp_folder("broken_arena");
   std::filesystem::copy(incheon, arena, std::filesystem::copy_options::recursive);

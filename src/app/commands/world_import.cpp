@@ -17,7 +17,9 @@
 #include "errand/common/error.hpp"
 #include "errand/common/progress.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
+#include "errand/world/room_segmentation.hpp"
 #include "errand/world/world.hpp"
+#include "errand/world/world_folder.hpp"
 
 namespace {
 
@@ -27,6 +29,8 @@ struct ImportOptions {
   std::string arena;
   std::string rooms_file;
   std::string out;
+  std::string map;    // a recorded Nav2 map: the arena's entities go onto it unplaced
+  bool segment = false;
   bool json = false;
 };
 
@@ -88,6 +92,8 @@ int write_and_report(const errand::arena::HomeWorld& home, const std::string& ou
                    {"locations", map.locations.size()},
                    {"objects", map.objects.size()},
                    {"people", map.people.size()},
+                   {"unplaced", {{"rooms", map.unplaced.rooms.size()}, {"locations", map.unplaced.locations.size()},
+                                 {"objects", map.unplaced.objects.size()}}},
                    {"categories", home.categories.size()},
                    {"grid", {{"width", home.grid.width()}, {"height", home.grid.height()}, {"resolution", home.grid.resolution()}}},
                    {"notes", notes},
@@ -105,8 +111,26 @@ int write_and_report(const errand::arena::HomeWorld& home, const std::string& ou
     std::printf("wrote %s: %zu rooms, %zu doors, %zu locations, %zu objects, %zu people, %zu categories; grid %zu x %zu at %g m\n",
                 out.c_str(), map.rooms.size(), map.doors.size(), map.locations.size(), map.objects.size(),
                 map.people.size(), home.categories.size(), home.grid.width(), home.grid.height(), home.grid.resolution());
+    if (!map.unplaced.empty()) {
+      std::printf("unplaced, to place in the studio: %zu rooms, %zu locations, %zu objects\n", map.unplaced.rooms.size(),
+                  map.unplaced.locations.size(), map.unplaced.objects.size());
+    }
   }
   return errors > 0 ? 1 : 0;
+}
+
+// The arena's entities unplaced on a recorded map, with the map's proposed rooms when asked.
+errand::arena::HomeWorld on_recorded_map(errand::arena::HomeWorld home, const std::string& map_file, bool segment) {
+  auto grid = errand::world::load_map(map_file);
+  std::optional<errand::world::Segmentation> proposal;
+  if (segment) proposal = errand::world::segment_rooms(grid);
+  home = errand::arena::onto_recorded_map(std::move(home), std::move(grid));
+  if (proposal) {
+    home.map.rooms = std::move(proposal->rooms);
+    home.map.doors = std::move(proposal->doors);
+    if (!proposal->reason.empty()) home.notes.push_back({errand::Severity::warning, "", "segmentation", proposal->reason, {}});
+  }
+  return home;
 }
 
 void setup(CLI::App& root, int& exit_code) {
@@ -118,12 +142,19 @@ void setup(CLI::App& root, int& exit_code) {
       ->required();
   import->add_option("--rooms", io.rooms_file, "JSON file {\"rooms\": {\"kitchen\": [\"sink\", ...]}}: which room each location is in");
   import->add_option("--out", io.out, "World folder to write")->required();
+  import->add_option("--map", io.map,
+                     "A map the robot recorded (Nav2 map.yaml): the arena's rooms, furniture and objects go onto it "
+                     "unplaced, to be placed in the studio");
+  import->add_flag("--segment", io.segment, "With --map: propose the map's rooms and doors too");
   import->add_flag("--json", io.json, "Print the report as JSON");
   import->callback([&exit_code] {
     const auto& options = import_options();
     std::optional<std::filesystem::path> rooms;
     if (!options.rooms_file.empty()) rooms = options.rooms_file;
-    exit_code = write_and_report(errand::arena::import_robocup(options.arena, rooms), options.out, options.json);
+    if (options.segment && options.map.empty()) throw CLI::ValidationError("--segment", "needs --map");
+    auto home = errand::arena::import_robocup(options.arena, rooms);
+    if (!options.map.empty()) home = on_recorded_map(std::move(home), options.map, options.segment);
+    exit_code = write_and_report(home, options.out, options.json);
   });
 
   auto* generate = group.add_subcommand("generate", "Generate a procedural home (tests, benchmarks), the same for the same seed");

@@ -22,6 +22,26 @@ TEST(WorldJson, RoundTripsEveryLayer) {
   EXPECT_EQ(semantic_map_from_json(json::parse(to_json(map).dump())), map);
 }
 
+std::string error_of(const std::string& text, const std::vector<std::string>& ignored = {});
+
+TEST(WorldJson, RoundTripsProposedRoomsAndUnplacedEntities) {
+  auto map = testing::small_home();
+  map.rooms[0].proposed = true;
+  map.unplaced.rooms.push_back({.id = "bedroom", .name = "bedroom", .category = "bedroom"});
+  map.unplaced.locations.push_back({.id = "bed", .name = "bed", .category = "bed", .room = "bedroom", .placeable = true});
+  map.unplaced.objects.push_back({.id = "pillow", .name = "pillow", .category = "toy", .placement = {.location = "bed"}});
+  EXPECT_EQ(semantic_map_from_json(json::parse(to_json(map).dump())), map);
+}
+
+TEST(WorldJson, AnUnplacedEntityWithAPlaceIsRefused) {
+  EXPECT_EQ(error_of(R"({"unplaced": {"rooms": [{"id": "a", "outline": [{"x": 0, "y": 0}]}]}})"),
+            "unplaced.rooms[0].outline: an unplaced entity has no place on the map yet; place it in its layer");
+  EXPECT_EQ(error_of(R"({"unplaced": {"objects": [{"id": "c", "placement": {"position": {"x": 1, "y": 2}}}]}})"),
+            "unplaced.objects[0].placement.position: an unplaced entity has no place on the map yet; place it in its layer");
+  EXPECT_EQ(error_of(R"({"unplaced": {"people": []}})"), "unplaced.people: unknown field");
+  EXPECT_EQ(error_of(R"({"unplaced": {"rooms": [{"id": "a", "outline": []}]}})"), "no error");
+}
+
 TEST(WorldJson, MissingLayersAreEmptyAndDefaultsApply) {
   auto map = semantic_map_from_json(json::parse(R"({"rooms": [{"id": "hall", "outline": []}]})"));
   ASSERT_EQ(map.rooms.size(), 1u);
@@ -29,7 +49,7 @@ TEST(WorldJson, MissingLayersAreEmptyAndDefaultsApply) {
   EXPECT_TRUE(map.people.empty());
 }
 
-std::string error_of(const std::string& text, const std::vector<std::string>& ignored = {}) {
+std::string error_of(const std::string& text, const std::vector<std::string>& ignored) {
   try {
     (void)semantic_map_from_json(json::parse(text), ignored);
   } catch (const JsonShapeError& error) {

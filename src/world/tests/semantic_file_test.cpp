@@ -86,10 +86,67 @@ TEST(WorldSemanticFile, WritingAndReadingGivesTheSameMap) {
   EXPECT_EQ(parse_semantic_yaml(to_semantic_yaml(example_map), "again.yaml"), example_map);
 }
 
+std::size_t error_line(const std::string& text);
+
+const char* const unplaced_example = R"(version: 1
+rooms:
+  - id: room_1
+    outline: [[0, 0], [4, 0], [4, 3], [0, 3]]
+    proposed: true
+unplaced:
+  rooms:
+    - id: kitchen
+      category: kitchen
+  locations:
+    - id: table
+      category: table
+      room: kitchen
+      placeable: true
+      volumes: [on]
+  objects:
+    - id: cup
+      category: cup
+      weight: 0.2
+      on: table
+    - id: sponge
+      category: cleaning_supply
+)";
+
+TEST(WorldSemanticFile, ProposedRoomsAndUnplacedEntitiesRoundTrip) {
+  SemanticMap map = parse_semantic_yaml(unplaced_example, "semantic.yaml");
+  ASSERT_EQ(map.rooms.size(), 1u);
+  EXPECT_TRUE(map.rooms[0].proposed);
+  ASSERT_EQ(map.unplaced.rooms.size(), 1u);
+  EXPECT_TRUE(map.unplaced.rooms[0].outline.empty());
+  EXPECT_EQ(map.unplaced.rooms[0].category, "kitchen");
+  ASSERT_EQ(map.unplaced.locations.size(), 1u);
+  EXPECT_EQ(map.unplaced.locations[0].room, "kitchen");
+  EXPECT_TRUE(map.unplaced.locations[0].footprint.empty());
+  ASSERT_EQ(map.unplaced.objects.size(), 2u);
+  EXPECT_EQ(map.unplaced.objects[0].placement.location, "table");
+  EXPECT_EQ(map.unplaced.objects[1].placement.location, "");  // where it usually is is not known
+  EXPECT_EQ(parse_semantic_yaml(to_semantic_yaml(map), "again.yaml"), map);
+  // A world without either writes neither.
+  std::string plain = to_semantic_yaml(testing::test_home());
+  EXPECT_EQ(plain.find("unplaced"), std::string::npos);
+  EXPECT_EQ(plain.find("proposed"), std::string::npos);
+}
+
+TEST(WorldSemanticFile, UnplacedEntitiesHaveNoGeometry) {
+  EXPECT_EQ(error_line("unplaced:\n  rooms:\n    - id: a\n      outline: [[0, 0], [1, 0], [0, 1]]\n"), 4u);
+  EXPECT_EQ(error_line("unplaced:\n  locations:\n    - id: a\n      footprint: [[0, 0]]\n"), 4u);
+  EXPECT_EQ(error_line("unplaced:\n  objects:\n    - id: a\n      at: [1, 2]\n"), 4u);
+  EXPECT_EQ(error_line("unplaced:\n  objects:\n    - id: a\n      on: t\n      in: u\n"), 3u);
+  EXPECT_EQ(error_line("unplaced:\n  people:\n    - id: p\n"), 2u);
+  EXPECT_EQ(error_line("unplaced: [a]\n"), 1u);
+}
+
 TEST(WorldSemanticFile, AnEmptyFileIsAnEmptyWorld) {
   EXPECT_EQ(parse_semantic_yaml("", "empty.yaml"), SemanticMap{});
   EXPECT_EQ(parse_semantic_yaml("# nothing yet\n", "empty.yaml"), SemanticMap{});
 }
+
+std::size_t error_line(const std::string& text);
 
 std::size_t error_line(const std::string& text) {
   try {

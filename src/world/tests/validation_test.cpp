@@ -27,6 +27,22 @@ TEST(WorldValidation, TheTestHomeHasNoErrors) {
   EXPECT_FALSE(has_errors(found));
 }
 
+TEST(WorldValidation, UnplacedEntitiesAreOneWarningAndTakeTheirIds) {
+  SemanticMap map = testing::test_home();
+  EXPECT_FALSE(has(diagnostics(map), "", "not_placed", Severity::warning));
+  map.unplaced.locations.push_back({.id = "wardrobe", .name = "wardrobe", .category = "wardrobe"});
+  map.unplaced.objects.push_back({.id = "sock", .name = "sock", .category = "cup"});
+  map.unplaced.objects.push_back({.id = "hat", .name = "hat", .category = "cup"});
+  auto found = diagnostics(map);
+  EXPECT_TRUE(has(found, "", "not_placed", Severity::warning));
+  EXPECT_FALSE(has_errors(found)) << "what is left to place is not wrong";
+  auto summary = std::find_if(found.begin(), found.end(), [](const Diagnostic& d) { return d.code == "not_placed"; });
+  EXPECT_NE(summary->message.find("1 location and 2 objects are not on the map yet"), std::string::npos) << summary->message;
+  // An unplaced entity still owns its id: placing another with it is an error.
+  map.unplaced.rooms.push_back({.id = map.rooms.front().id, .name = "again"});
+  EXPECT_TRUE(has(diagnostics(map), map.rooms.front().id, "duplicate_id"));
+}
+
 TEST(WorldValidation, OverlappingRoomsAreErrorsButSharedWallsAreNot) {
   SemanticMap map = testing::test_home();
   map.rooms.push_back({.id = "closet", .name = "closet", .outline = {{8, 3}, {10, 3}, {10, 5}, {8, 5}}});

@@ -51,6 +51,11 @@ struct ArenaRecipe {
 [[nodiscard]] HomeWorld import_robocup(const std::filesystem::path& folder,
                                        const std::optional<std::filesystem::path>& rooms_file);
 
+// The imported arena on a map the robot recorded: its rooms, furniture and objects become
+// unplaced entities (names, categories, rooms, sizes, usual places kept; no geometry), to be
+// placed in the studio. The invented floor plan and the people standing in it are dropped.
+[[nodiscard]] HomeWorld onto_recorded_map(HomeWorld home, world::OccupancyGrid grid);
+
 // Writes map.yaml + map.pgm, semantic.yaml and knowledge.yaml into `folder`, each atomically.
 void write_home_world(const std::filesystem::path& folder, const HomeWorld& home);
 

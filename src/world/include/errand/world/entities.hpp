@@ -9,6 +9,7 @@
 //   map.rooms.push_back({.id = "kitchen", .name = "kitchen", .outline = {{0, 0}, {4, 0}, {4, 3}, {0, 3}}});
 //   World world(std::move(map), std::move(grid), knowledge);
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -38,6 +39,9 @@ struct Room {
   std::vector<std::string> synonyms{};
   std::string category = "room";  // e.g. "room", "corridor"
   Polygon outline{};
+  // Proposed from the map by the room segmentation (`world new --segment`) and not yet accepted
+  // by a person. The robot uses it like any room; the studio marks it until it is accepted.
+  bool proposed = false;
 
   friend bool operator==(const Room&, const Room&) = default;
 };
@@ -138,6 +142,19 @@ struct Person {
   friend bool operator==(const Person&, const Person&) = default;
 };
 
+// What the home is known to have but not yet where: an arena's rooms, furniture and objects
+// imported onto a recorded map (`world import-robocup --map`), waiting to be placed in the
+// studio. They take no part in commands until placed, but their ids are taken like any other.
+struct Unplaced {
+  std::vector<Room> rooms{};          // without outlines
+  std::vector<Location> locations{};  // without footprints; `room` is the room the arena names
+  std::vector<Object> objects{};      // `placement.location`: where it usually is, or empty
+
+  [[nodiscard]] bool empty() const { return rooms.empty() && locations.empty() && objects.empty(); }
+  [[nodiscard]] std::size_t size() const { return rooms.size() + locations.size() + objects.size(); }
+  friend bool operator==(const Unplaced&, const Unplaced&) = default;
+};
+
 // All semantic layers of one world, as they are written in semantic.yaml.
 struct SemanticMap {
   std::string name{};  // the world's display name, e.g. the arena's
@@ -146,6 +163,7 @@ struct SemanticMap {
   std::vector<Location> locations{};
   std::vector<Object> objects{};
   std::vector<Person> people{};
+  Unplaced unplaced{};
 
   friend bool operator==(const SemanticMap&, const SemanticMap&) = default;
 };
