@@ -5,7 +5,7 @@ find_package(PkgConfig REQUIRED)
 # its header must be seen with the same CPPHTTPLIB_* definitions, which pkg-config supplies.
 pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
-set(studio_sources world_json.cpp static_files.cpp map_image.cpp evaluation_jobs.cpp studio_server.cpp)
+set(studio_sources world_json.cpp static_files.cpp map_image.cpp evaluation_jobs.cpp folder_revisions.cpp studio_server.cpp)
 set(studio_dependencies errand::common errand::world errand::knowledge nlohmann_json::nlohmann_json PNG::PNG
     PkgConfig::CPP_HTTPLIB)
 # Commands run through errand's parser, planner and simulator when this build has them.

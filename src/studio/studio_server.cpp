@@ -17,6 +17,7 @@
 #include "errand/common/atomic_file.hpp"
 #include "errand/common/error.hpp"
 #include "errand/knowledge/knowledge_base.hpp"
+#include "errand/studio/folder_revisions.hpp"
 #include "errand/studio/map_image.hpp"
 #include "errand/studio/static_files.hpp"
 #include "errand/studio/world_json.hpp"
@@ -254,9 +255,10 @@ struct StudioServer::Impl {
   httplib::Server http;
   int bound_port = -1;
 
-  std::mutex world_mutex;  // guards loaded and revision
+  std::mutex world_mutex;  // guards loaded, revisions and outside_problem
   world::LoadedWorld loaded;
-  std::uint64_t revision = 1;
+  FolderRevisions revisions;
+  std::string outside_problem;  // why the folder, edited outside, could not be loaded again
 
   std::mutex runs_mutex;  // guards runs, run_order, next_run and streams
   std::map<std::string, std::shared_ptr<Run>> runs;
@@ -268,7 +270,10 @@ struct StudioServer::Impl {
   EvaluationJobs evaluations;  // its own lock; declared last so it stops first
 
   Impl(StudioOptions opts, std::unique_ptr<CommandService> service)
-      : options(std::move(opts)), commands(std::move(service)), loaded(world::load_world(options.world_dir)) {
+      : options(std::move(opts)),
+        commands(std::move(service)),
+        loaded(world::load_world(options.world_dir)),
+        revisions(options.world_dir) {
     configure();
   }
 
@@ -315,6 +320,8 @@ struct StudioServer::Impl {
     http.Get("/api/status", [this](const httplib::Request&, httplib::Response& res) { get_status(res); });
     http.Get("/api/world", [this](const httplib::Request&, httplib::Response& res) { get_world(res); });
     http.Put("/api/world", [this](const httplib::Request& req, httplib::Response& res) { put_world(req, res); });
+    http.Post("/api/rooms/merge", [this](const httplib::Request& req, httplib::Response& res) { merge_rooms(req, res); });
+    http.Post("/api/rooms/split", [this](const httplib::Request& req, httplib::Response& res) { split_room(req, res); });
     http.Post("/api/world/validate",
               [this](const httplib::Request& req, httplib::Response& res) { validate_world(req, res); });
     http.Get("/api/map", [this](const httplib::Request&, httplib::Response& res) { get_map(res); });
@@ -408,24 +415,40 @@ struct StudioServer::Impl {
 
   // ---- World ---------------------------------------------------------------------------------
 
+  // An edit made outside the studio (an editor on semantic.yaml, a new map) is a revision of its
+  // own: the world is loaded again, and tabs that loaded the old one cannot save over it. A
+  // folder that no longer loads keeps the last good world and says why.
+  void notice_outside_edits_locked() {
+    if (!revisions.changed_outside()) return;
+    try {
+      loaded = world::load_world(options.world_dir);
+      outside_problem.clear();
+    } catch (const std::exception& error) {
+      outside_problem = std::string("the world folder was changed outside the studio and does not load: ") + error.what();
+    }
+  }
+
   void get_status(httplib::Response& res) {
     std::lock_guard lock(world_mutex);
-    send_json(res, 200,
-              {{"world", loaded.world.semantic().name},
-               {"revision", revision},
-               {"commands", commands != nullptr},
-               {"auth", !options.token.empty()}});
+    notice_outside_edits_locked();
+    json status = {{"world", loaded.world.semantic().name},
+                   {"revision", revisions.revision()},
+                   {"commands", commands != nullptr},
+                   {"auth", !options.token.empty()}};
+    if (!outside_problem.empty()) status["outside_problem"] = outside_problem;
+    send_json(res, 200, status);
   }
 
   json world_body_locked() const {
     json body = to_json(loaded.world.semantic());
-    body["revision"] = revision;
+    body["revision"] = revisions.revision();
     body["diagnostics"] = to_json(world::validate(loaded.world.semantic(), loaded.knowledge.get()));
     return body;
   }
 
   void get_world(httplib::Response& res) {
     std::lock_guard lock(world_mutex);
+    notice_outside_edits_locked();
     send_json(res, 200, world_body_locked());
   }
 
@@ -444,35 +467,122 @@ struct StudioServer::Impl {
   void put_world(const httplib::Request& req, httplib::Response& res) {
     json body = parse_body(req);
     std::uint64_t from = base_revision(body);
-    world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics"});
+    world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics", "grid_edits"});
     std::lock_guard lock(world_mutex);
+    notice_outside_edits_locked();
+    const std::uint64_t revision = revisions.revision();
     if (from != revision) {
       throw HttpError{409,
                       "the world was saved by someone else since you loaded it (your revision " + std::to_string(from) +
                           ", now " + std::to_string(revision) + "); reload to see their changes, then edit again",
                       {{"revision", revision}}};
     }
+    world::OccupancyGrid grid = loaded.world.grid();
+    if (body.contains("grid_edits")) apply_grid_edits(body["grid_edits"], grid);
     auto diagnostics = world::validate(map, loaded.knowledge.get());
     if (has_errors(diagnostics)) {
       throw HttpError{422, "not saved: the world has errors; each one names its entity",
                       {{"diagnostics", to_json(diagnostics)}, {"revision", revision}}};
     }
-    world::World updated(std::move(map), loaded.world.grid(), loaded.knowledge);
+    world::World updated(std::move(map), std::move(grid), loaded.knowledge);
     world::save_world(options.world_dir, updated);
     loaded.world = std::move(updated);
-    ++revision;
-    send_json(res, 200, {{"revision", revision}, {"diagnostics", to_json(diagnostics)}});
+    send_json(res, 200, {{"revision", revisions.saved()}, {"diagnostics", to_json(diagnostics)}});
+  }
+
+  // `grid_edits`: strokes painted on the occupancy grid, oldest first, each
+  // {"state": "free" | "occupied" | "unknown", "cells": [x0, y0, x1, y1, ...]} with cells counted
+  // from the map's lower-left corner (the rows of map.yaml's image bottom up).
+  static void apply_grid_edits(const json& edits, world::OccupancyGrid& grid) {
+    if (!edits.is_array()) throw HttpError{400, "grid_edits: expected a list of {state, cells}"};
+    for (std::size_t i = 0; i < edits.size(); ++i) {
+      std::string where = "grid_edits[" + std::to_string(i) + "]";
+      const json& edit = edits[i];
+      if (!edit.is_object() || !edit.contains("state") || !edit.contains("cells") || edit.size() != 2) {
+        throw HttpError{400, where + ": expected {\"state\", \"cells\"}"};
+      }
+      const json& state_name = edit["state"];
+      world::CellState state = world::CellState::unknown;
+      if (state_name == "free") state = world::CellState::free;
+      else if (state_name == "occupied") state = world::CellState::occupied;
+      else if (state_name != "unknown") throw HttpError{400, where + ".state: expected \"free\", \"occupied\" or \"unknown\""};
+      const json& cells = edit["cells"];
+      if (!cells.is_array() || cells.size() % 2 != 0) {
+        throw HttpError{400, where + ".cells: expected a list of x, y pairs"};
+      }
+      for (std::size_t k = 0; k < cells.size(); k += 2) {
+        const json& x = cells[k];
+        const json& y = cells[k + 1];
+        if (!x.is_number_unsigned() || !y.is_number_unsigned() || x.get<std::uint64_t>() >= grid.width() ||
+            y.get<std::uint64_t>() >= grid.height()) {
+          throw HttpError{400, where + ".cells[" + std::to_string(k) + "]: expected a cell of the " +
+                                   std::to_string(grid.width()) + " x " + std::to_string(grid.height()) + " grid"};
+        }
+        grid.set_state({x.get<std::size_t>(), y.get<std::size_t>()}, state);
+      }
+    }
+  }
+
+  // ---- Room edits: the geometry behind the page's Merge and Split --------------------------
+
+  static world::Polygon outline_of(const json& body, const char* key) {
+    if (!body.is_object() || !body.contains(key) || !body[key].is_array()) {
+      throw HttpError{400, std::string(key) + ": expected a list of {x, y} corners"};
+    }
+    world::Polygon outline;
+    for (std::size_t i = 0; i < body[key].size(); ++i) {
+      const json& point = body[key][i];
+      if (!point.is_object() || !point.contains("x") || !point.contains("y") || !point["x"].is_number() ||
+          !point["y"].is_number()) {
+        throw HttpError{400, std::string(key) + "[" + std::to_string(i) + "]: expected {x, y}"};
+      }
+      outline.push_back({point["x"].get<double>(), point["y"].get<double>()});
+    }
+    return outline;
+  }
+
+  static json outline_json(const world::Polygon& outline) {
+    json list = json::array();
+    for (const auto& p : outline) list.push_back({{"x", p.x}, {"y", p.y}});
+    return list;
+  }
+
+  // {"a": outline, "b": outline} -> {"outline": the room covering both}; 422 when they do not
+  // share a wall.
+  void merge_rooms(const httplib::Request& req, httplib::Response& res) {
+    json body = parse_body(req);
+    auto merged = world::merge_outlines(outline_of(body, "a"), outline_of(body, "b"));
+    if (!merged) throw HttpError{422, "these rooms share no wall: only rooms side by side can be merged"};
+    send_json(res, 200, {{"outline", outline_json(*merged)}});
+  }
+
+  // {"outline": outline, "from": {x, y}, "to": {x, y}} -> {"left", "right", "passage"}; 422 when
+  // the line misses the room or cuts it in more than two.
+  void split_room(const httplib::Request& req, httplib::Response& res) {
+    json body = parse_body(req);
+    json ends = {{"line", json::array()}};
+    for (const char* key : {"from", "to"}) {
+      if (!body.is_object() || !body.contains(key)) throw HttpError{400, std::string(key) + ": missing"};
+      ends["line"].push_back(body[key]);
+    }
+    world::Polygon line = outline_of(ends, "line");
+    auto split = world::split_outline(outline_of(body, "outline"), line[0], line[1]);
+    if (!split) throw HttpError{422, "this line does not cut the room in two: draw it across the room, from wall to wall"};
+    send_json(res, 200, {{"left", outline_json(split->left)},
+                         {"right", outline_json(split->right)},
+                         {"passage", outline_json(split->passage)}});
   }
 
   void validate_world(const httplib::Request& req, httplib::Response& res) {
     json body = parse_body(req);
-    world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics"});
+    world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics", "grid_edits"});
     std::lock_guard lock(world_mutex);
     send_json(res, 200, {{"diagnostics", to_json(world::validate(map, loaded.knowledge.get()))}});
   }
 
   void get_map(httplib::Response& res) {
     std::lock_guard lock(world_mutex);
+    notice_outside_edits_locked();
     const auto& grid = loaded.world.grid();
     send_json(res, 200,
               {{"width", grid.width()},

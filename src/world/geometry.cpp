@@ -143,4 +143,89 @@ Point2 interior_point(const Polygon& polygon) {
   return center;
 }
 
+namespace {
+
+Polygon from_boost(const detail::BoostPolygon& polygon) {
+  Polygon result;
+  const auto& ring = polygon.outer();
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i) result.push_back({ring[i].x(), ring[i].y()});
+  return result;
+}
+
+// Drops corners that lie on the straight line through their neighbours (what a union leaves
+// where two walls met) and repeated corners.
+Polygon without_straight_corners(Polygon polygon) {
+  bool removed = true;
+  while (removed && polygon.size() > 3) {
+    removed = false;
+    for (std::size_t i = 0; i < polygon.size() && polygon.size() > 3; ++i) {
+      const Point2& before = polygon[(i + polygon.size() - 1) % polygon.size()];
+      const Point2& here = polygon[i];
+      const Point2& after = polygon[(i + 1) % polygon.size()];
+      double cross = (here.x - before.x) * (after.y - before.y) - (here.y - before.y) * (after.x - before.x);
+      double scale = std::max(distance(before, after), 1e-9);
+      if (std::abs(cross) / scale < 1e-9 || here == before) {
+        polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(i));
+        removed = true;
+        break;
+      }
+    }
+  }
+  return polygon;
+}
+
+}  // namespace
+
+std::optional<Polygon> merge_outlines(const Polygon& a, const Polygon& b) {
+  if (a.size() < 3 || b.size() < 3) return std::nullopt;
+  auto boost_a = detail::to_boost(a);
+  auto boost_b = detail::to_boost(b);
+  // A shared stretch of wall: the boundaries meet along a line (DE-9IM boundary/boundary of
+  // dimension 1), or the interiors overlap.
+  bool share_wall = boost::geometry::relate(boost_a, boost_b, boost::geometry::de9im::mask("****1****")) ||
+                    interiors_overlap(a, b);
+  if (!share_wall) return std::nullopt;
+  std::vector<detail::BoostPolygon> merged;
+  boost::geometry::union_(boost_a, boost_b, merged);
+  if (merged.size() != 1 || !merged.front().inners().empty()) return std::nullopt;
+  return without_straight_corners(from_boost(merged.front()));
+}
+
+std::optional<OutlineSplit> split_outline(const Polygon& outline, Point2 from, Point2 to) {
+  if (outline.size() < 3 || distance(from, to) < 1e-9) return std::nullopt;
+  Box2 box = bounding_box(outline);
+  // Half-planes as large rectangles on each side of the line, reaching past the room.
+  double reach = 2.0 * (distance(box.min, box.max) + distance(from, box.min) + distance(to, box.min)) + 1.0;
+  double dx = (to.x - from.x) / distance(from, to);
+  double dy = (to.y - from.y) / distance(from, to);
+  Point2 start{from.x - dx * reach, from.y - dy * reach};
+  Point2 end{from.x + dx * reach, from.y + dy * reach};
+  Point2 left_offset{-dy * reach, dx * reach};
+  auto half = [&](double side) {
+    return Polygon{start, end, {end.x + side * left_offset.x, end.y + side * left_offset.y},
+                   {start.x + side * left_offset.x, start.y + side * left_offset.y}};
+  };
+  auto room = detail::to_boost(outline);
+  auto part = [&](double side) -> std::optional<Polygon> {
+    std::vector<detail::BoostPolygon> pieces;
+    boost::geometry::intersection(room, detail::to_boost(half(side)), pieces);
+    std::erase_if(pieces, [](const detail::BoostPolygon& piece) { return boost::geometry::area(piece) < 1e-9; });
+    if (pieces.size() != 1) return std::nullopt;
+    return without_straight_corners(from_boost(pieces.front()));
+  };
+  auto left = part(1.0);
+  auto right = part(-1.0);
+  if (!left || !right) return std::nullopt;
+  // The cut is where the two parts meet: the line clipped to the room.
+  using BoostLine = boost::geometry::model::linestring<detail::BoostPoint>;
+  BoostLine line{detail::to_boost(start), detail::to_boost(end)};
+  std::vector<BoostLine> inside;
+  boost::geometry::intersection(line, room, inside);
+  if (inside.size() != 1 || inside.front().size() < 2) return std::nullopt;
+  OutlineSplit split{*left, *right, {}};
+  split.passage = {{inside.front().front().x(), inside.front().front().y()},
+                   {inside.front().back().x(), inside.front().back().y()}};
+  return split;
+}
+
 }  // namespace errand::world

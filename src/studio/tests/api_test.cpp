@@ -13,6 +13,7 @@
 
 #include "errand/studio/world_json.hpp"
 #include "../evaluation_jobs.hpp"  // records_per_answer
+#include "errand/common/atomic_file.hpp"
 #include "studio_fixture.hpp"
 
 namespace errand::studio {
@@ -634,6 +635,145 @@ TEST_F(StudioApi, EvaluationsSay503WithoutARobot) {
   RunningStudio studio(options_for(world_dir));
   auto res = studio.client().Post("/api/evaluations", R"({"corpus": "{}"})", "application/json");
   EXPECT_EQ(res->status, 503);
+}
+
+}  // namespace
+}  // namespace errand::studio
+
+namespace errand::studio {
+namespace {
+
+void overwrite(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream(file, std::ios::trunc) << text;
+}
+
+TEST_F(StudioApi, RevisionsSurviveARestartAndAChangeMadeMeanwhileCountsAsOne) {
+  json loaded_before;
+  {
+    RunningStudio studio(options_for(world_dir));
+    auto client = studio.client();
+    json world = body_of(client.Get("/api/world"));
+    ASSERT_EQ(put_world(client, world)->status, 200);
+    world["revision"] = 2;
+    ASSERT_EQ(put_world(client, world)->status, 200);
+    loaded_before = body_of(client.Get("/api/world"));
+    EXPECT_EQ(loaded_before["revision"], 3);
+  }
+  {
+    RunningStudio restarted(options_for(world_dir));
+    auto client = restarted.client();
+    EXPECT_EQ(body_of(client.Get("/api/status"))["revision"], 3) << "not back at 1";
+  }
+  // Edited while no studio ran: the next studio counts it, so a tab from before cannot save over it.
+  auto semantic = world_dir / world::semantic_file_name;
+  std::string text = read_file(semantic);
+  text.replace(text.find("name: kitchen"), 13, "name: scullery");
+  overwrite(semantic, text);
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  json now = body_of(client.Get("/api/world"));
+  EXPECT_EQ(now["revision"], 4);
+  EXPECT_EQ(now["rooms"][0]["name"], "scullery");
+  EXPECT_EQ(put_world(client, loaded_before)->status, 409);
+  EXPECT_NE(read_file(semantic).find("scullery"), std::string::npos);
+}
+
+TEST_F(StudioApi, AnEditMadeOutsideIsNoticedAndLoaded) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  json tab = body_of(client.Get("/api/world"));
+  EXPECT_EQ(body_of(client.Get("/api/status"))["revision"], 1) << "nothing changed yet";
+  auto semantic = world_dir / world::semantic_file_name;
+  std::string text = read_file(semantic);
+  text.replace(text.find("name: kitchen"), 13, "name: scullery");
+  overwrite(semantic, text);
+  json status = body_of(client.Get("/api/status"));
+  EXPECT_EQ(status["revision"], 2);
+  EXPECT_FALSE(status.contains("outside_problem"));
+  EXPECT_EQ(body_of(client.Get("/api/world"))["rooms"][0]["name"], "scullery");
+  tab["rooms"][1]["name"] = "lounge";
+  EXPECT_EQ(put_world(client, tab)->status, 409) << "the tab's edit started before the outside one";
+
+  // An outside edit that breaks the file keeps the last good world and says why.
+  overwrite(semantic, "rooms: [\n");
+  status = body_of(client.Get("/api/status"));
+  EXPECT_EQ(status["revision"], 3);
+  ASSERT_TRUE(status.contains("outside_problem"));
+  EXPECT_NE(status["outside_problem"].get<std::string>().find("semantic.yaml"), std::string::npos) << status;
+  EXPECT_EQ(body_of(client.Get("/api/world"))["rooms"][0]["name"], "scullery");
+}
+
+TEST_F(StudioApi, PaintedCellsAreSavedIntoTheMapImage) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  json world = body_of(client.Get("/api/world"));
+  // Close a gap: a wall of three cells, and clear one cell of the bottom wall.
+  world["grid_edits"] = json::array({{{"state", "occupied"}, {"cells", {40, 50, 41, 50, 42, 50}}},
+                                     {{"state", "free"}, {"cells", {10, 0}}}});
+  auto saved = put_world(client, world);
+  ASSERT_EQ(saved->status, 200) << saved->body;
+  EXPECT_EQ(body_of(saved)["revision"], 2);
+  auto grid = world::load_world(world_dir).world.grid();
+  EXPECT_EQ(grid.state({41, 50}), world::CellState::occupied);
+  EXPECT_EQ(grid.state({10, 0}), world::CellState::free);
+  EXPECT_EQ(grid.state({11, 0}), world::CellState::occupied) << "only the painted cell";
+  EXPECT_EQ(grid.state({43, 50}), world::CellState::free);
+}
+
+TEST_F(StudioApi, BadPaintIsRefusedAndWritesNothing) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  std::string map_before = read_file(world_dir / "map.pgm");
+  json world = body_of(client.Get("/api/world"));
+  auto refused = [&](const json& edits) {
+    json body = world;
+    body["grid_edits"] = edits;
+    auto result = put_world(client, body);
+    EXPECT_EQ(result->status, 400) << edits;
+    return body_of(result)["error"].get<std::string>();
+  };
+  EXPECT_EQ(refused(json::array({{{"state", "occupied"}, {"cells", {200, 0}}}})),
+            "grid_edits[0].cells[0]: expected a cell of the 200 x 160 grid");
+  EXPECT_EQ(refused(json::array({{{"state", "wall"}, {"cells", {1, 1}}}})),
+            "grid_edits[0].state: expected \"free\", \"occupied\" or \"unknown\"");
+  EXPECT_EQ(refused(json::array({{{"state", "free"}, {"cells", {1}}}})), "grid_edits[0].cells: expected a list of x, y pairs");
+  EXPECT_EQ(refused(json::array({{{"state", "free"}, {"cells", {-1, 2}}}})),
+            "grid_edits[0].cells[0]: expected a cell of the 200 x 160 grid");
+  EXPECT_EQ(refused(json{{"state", "free"}}), "grid_edits: expected a list of {state, cells}");
+  EXPECT_EQ(read_file(world_dir / "map.pgm"), map_before);
+  EXPECT_EQ(body_of(client.Get("/api/status"))["revision"], 1);
+}
+
+json corners(std::initializer_list<std::pair<double, double>> points) {
+  json list = json::array();
+  for (auto [x, y] : points) list.push_back({{"x", x}, {"y", y}});
+  return list;
+}
+
+TEST_F(StudioApi, MergesRoomsSideBySideAndSplitsARoomInTwo) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  json a = corners({{0, 0}, {5, 0}, {5, 8}, {0, 8}});
+  json b = corners({{5, 0}, {10, 0}, {10, 8}, {5, 8}});
+  auto merged = client.Post("/api/rooms/merge", json{{"a", a}, {"b", b}}.dump(), "application/json");
+  ASSERT_EQ(merged->status, 200) << merged->body;
+  EXPECT_EQ(body_of(merged)["outline"].size(), 4u);
+  auto apart = client.Post("/api/rooms/merge", json{{"a", a}, {"b", corners({{6, 0}, {9, 0}, {9, 3}})}}.dump(),
+                           "application/json");
+  EXPECT_EQ(apart->status, 422);
+  EXPECT_NE(body_of(apart)["error"].get<std::string>().find("share no wall"), std::string::npos);
+
+  json cut = {{"outline", a}, {"from", {{"x", 0}, {"y", 4}}}, {"to", {{"x", 1}, {"y", 4}}}};
+  auto split = client.Post("/api/rooms/split", cut.dump(), "application/json");
+  ASSERT_EQ(split->status, 200) << split->body;
+  json parts = body_of(split);
+  EXPECT_EQ(parts["passage"].size(), 2u);
+  EXPECT_EQ(parts["left"].size(), 4u);
+  cut["from"] = {{"x", 20}, {"y", 0}};
+  cut["to"] = {{"x", 20}, {"y", 1}};
+  EXPECT_EQ(client.Post("/api/rooms/split", cut.dump(), "application/json")->status, 422);
+  EXPECT_EQ(client.Post("/api/rooms/split", json{{"outline", a}}.dump(), "application/json")->status, 400);
+  EXPECT_EQ(client.Post("/api/rooms/merge", json{{"a", 3}}.dump(), "application/json")->status, 400);
 }
 
 }  // namespace

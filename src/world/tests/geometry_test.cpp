@@ -61,3 +61,52 @@ TEST(WorldGeometry, Distances) {
 
 }  // namespace
 }  // namespace errand::world
+
+namespace errand::world {
+namespace {
+
+TEST(WorldGeometryEdits, MergingRoomsThatShareAWallGivesOneRoom) {
+  Polygon left{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  Polygon right{{2, 0}, {5, 0}, {5, 2}, {2, 2}};
+  auto merged = merge_outlines(left, right);
+  ASSERT_TRUE(merged);
+  EXPECT_DOUBLE_EQ(area(*merged), 10.0);
+  EXPECT_EQ(merged->size(), 4u) << "the corners along the old wall are gone";
+  // Half a wall shared is still a shared wall: an L results.
+  auto ell = merge_outlines(left, Polygon{{2, 1}, {4, 1}, {4, 3}, {2, 3}});
+  ASSERT_TRUE(ell);
+  EXPECT_DOUBLE_EQ(area(*ell), 8.0);
+  EXPECT_TRUE(is_simple(*ell));
+}
+
+TEST(WorldGeometryEdits, RoomsApartOrTouchingAtACornerDoNotMerge) {
+  Polygon a{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  EXPECT_FALSE(merge_outlines(a, Polygon{{3, 0}, {5, 0}, {5, 2}, {3, 2}}));
+  EXPECT_FALSE(merge_outlines(a, Polygon{{2, 2}, {4, 2}, {4, 4}, {2, 4}}));
+  EXPECT_FALSE(merge_outlines(a, Polygon{}));
+}
+
+TEST(WorldGeometryEdits, SplittingARoomGivesTwoPartsAndTheWallBetween) {
+  Polygon room{{0, 0}, {6, 0}, {6, 3}, {0, 3}};
+  auto split = split_outline(room, {2, 1}, {2, 2});  // a short stroke; the cut reaches across
+  ASSERT_TRUE(split);
+  EXPECT_DOUBLE_EQ(area(split->left) + area(split->right), 18.0);
+  EXPECT_DOUBLE_EQ(area(split->left), 6.0) << "left of upwards is x < 2";
+  ASSERT_EQ(split->passage.size(), 2u);
+  EXPECT_DOUBLE_EQ(distance(split->passage[0], split->passage[1]), 3.0);
+  EXPECT_DOUBLE_EQ(split->passage[0].x, 2.0);
+  EXPECT_FALSE(interiors_overlap(split->left, split->right));
+}
+
+TEST(WorldGeometryEdits, ALineThatMissesOrCutsThreePartsIsRefused) {
+  Polygon room{{0, 0}, {6, 0}, {6, 3}, {0, 3}};
+  EXPECT_FALSE(split_outline(room, {7, 0}, {7, 1}));
+  EXPECT_FALSE(split_outline(room, {1, 1}, {1, 1}));
+  // A U: a horizontal cut through both arms leaves three parts.
+  Polygon u{{0, 0}, {5, 0}, {5, 4}, {4, 4}, {4, 1}, {1, 1}, {1, 4}, {0, 4}};
+  EXPECT_FALSE(split_outline(u, {0, 2}, {5, 2}));
+  EXPECT_TRUE(split_outline(u, {2.5, 0}, {2.5, 1}));
+}
+
+}  // namespace
+}  // namespace errand::world

@@ -63,4 +63,20 @@ struct Box2 {
 // horizontal scan line through it (non-convex rooms, L shapes).
 [[nodiscard]] Point2 interior_point(const Polygon& polygon);
 
+// What the studio does to proposed rooms (docs/your-own-home.md).
+//
+// The one polygon covering both, when they share a stretch of wall (corners only or a gap do not
+// make one room); empty otherwise. Collinear corners along the old shared wall are dropped.
+[[nodiscard]] std::optional<Polygon> merge_outlines(const Polygon& a, const Polygon& b);
+
+// A room cut in two by the straight line through `from` and `to` (extended across the room).
+struct OutlineSplit {
+  Polygon left;                 // the part left of the line, looking from `from` to `to`
+  Polygon right;
+  std::vector<Point2> passage;  // the cut inside the room: the wall the two parts now share
+};
+// Empty when the line misses the room or would cut it into more than two parts (a line across
+// an L-shaped room's two arms).
+[[nodiscard]] std::optional<OutlineSplit> split_outline(const Polygon& outline, Point2 from, Point2 to);
+
 }  // namespace errand::world
