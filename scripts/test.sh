@@ -10,6 +10,8 @@ jobs="$(nproc)"
 ctest --test-dir build --output-on-failure -j"$jobs"
 # The web studio driven in headless Chromium (playwright-core), against the release build.
 ./tests/e2e/run.sh build
+# A new home: from a recorded map and the arena files to the first command, in the studio.
+./tests/e2e/home.sh build
 # Evaluation reports and comparisons opened from disk in headless Chromium.
 ./tests/e2e/report.sh build
 

@@ -22,6 +22,7 @@
 #include "errand/studio/static_files.hpp"
 #include "errand/studio/world_json.hpp"
 #include "evaluation_jobs.hpp"
+#include "errand/world/room_categories.hpp"
 #include "errand/world/world_folder.hpp"
 
 namespace errand::studio {
@@ -443,7 +444,17 @@ struct StudioServer::Impl {
     json body = to_json(loaded.world.semantic());
     body["revision"] = revisions.revision();
     body["diagnostics"] = to_json(world::validate(loaded.world.semantic(), loaded.knowledge.get()));
+    body["suggestions"] = suggestions_json(loaded.world);
     return body;
+  }
+
+  // What kind of room each room looks like from its furniture (world/room_categories.hpp).
+  static json suggestions_json(const world::World& world) {
+    json list = json::array();
+    for (const auto& suggestion : world::suggest_room_categories(world)) {
+      list.push_back({{"room", suggestion.room}, {"category", suggestion.category}, {"because", suggestion.because}});
+    }
+    return list;
   }
 
   void get_world(httplib::Response& res) {
@@ -467,7 +478,7 @@ struct StudioServer::Impl {
   void put_world(const httplib::Request& req, httplib::Response& res) {
     json body = parse_body(req);
     std::uint64_t from = base_revision(body);
-    world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics", "grid_edits"});
+    world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics", "grid_edits", "suggestions"});
     std::lock_guard lock(world_mutex);
     notice_outside_edits_locked();
     const std::uint64_t revision = revisions.revision();
@@ -575,9 +586,11 @@ struct StudioServer::Impl {
 
   void validate_world(const httplib::Request& req, httplib::Response& res) {
     json body = parse_body(req);
-    world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics", "grid_edits"});
+    world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics", "grid_edits", "suggestions"});
     std::lock_guard lock(world_mutex);
-    send_json(res, 200, {{"diagnostics", to_json(world::validate(map, loaded.knowledge.get()))}});
+    auto diagnostics = to_json(world::validate(map, loaded.knowledge.get()));
+    world::World edited(std::move(map), {}, loaded.knowledge);
+    send_json(res, 200, {{"diagnostics", diagnostics}, {"suggestions", suggestions_json(edited)}});
   }
 
   void get_map(httplib::Response& res) {

@@ -2,7 +2,7 @@
 errand_module(world
   SOURCES
     geometry.cpp entities.cpp occupancy_grid.cpp png_io.cpp semantic_file.cpp
-    world.cpp updates.cpp validation.cpp world_folder.cpp room_segmentation.cpp
+    world.cpp updates.cpp validation.cpp world_folder.cpp room_segmentation.cpp room_categories.cpp
   DEPENDS errand::common errand::knowledge yaml-cpp Boost::boost PNG::PNG)
 # Boost 1.74's Geometry includes headers that Boost itself has deprecated.
 target_compile_definitions(errand_world PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
@@ -17,4 +17,5 @@ errand_tests(world
     tests/updates_test.cpp
     tests/world_folder_test.cpp
     tests/room_segmentation_test.cpp
+    tests/room_categories_test.cpp
   DEPENDS errand::world)

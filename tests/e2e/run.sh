@@ -7,6 +7,7 @@
 #   STUDIO_SCREENSHOT=docs/images/studio.png tests/e2e/run.sh   also writes the README's screenshot
 #   STUDIO_EVALUATION_SCREENSHOT=docs/images/studio-evaluation.png tests/e2e/run.sh   and the evaluation's
 #   STUDIO_REPLAY_SCREENSHOT=docs/images/studio-replay.png tests/e2e/run.sh   and a failed command replayed
+#   STUDIO_WORLD=DIR STUDIO_E2E_SCRIPT=home.e2e.mjs tests/e2e/run.sh   another world and script (tests/e2e/home.sh)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 build="$(cd "${1:-$root/build}" && pwd)"
@@ -56,8 +57,8 @@ if [ -z "$url" ]; then
 fi
 
 status=0
-STUDIO_URL="$url" STUDIO_WORLD_DIR="$work/world" CHROMIUM="$chromium" STUDIO_PROFILE="$work/profile" \
-  timeout --kill-after=10 "${STUDIO_E2E_TIMEOUT:-300}" node "$root/tests/e2e/studio.e2e.mjs" || status=$?
+STUDIO_URL="$url" STUDIO_WORLD_DIR="$work/world" CHROMIUM="$chromium" STUDIO_PROFILE="$work/profile" ERRAND="$errand" \
+  timeout --kill-after=10 "${STUDIO_E2E_TIMEOUT:-300}" node "$root/tests/e2e/${STUDIO_E2E_SCRIPT:-studio.e2e.mjs}" || status=$?
 if [ "$status" -ne 0 ] && [ -s "$work/serve.err" ]; then
   echo "--- errand serve stderr ---" >&2
   cat "$work/serve.err" >&2

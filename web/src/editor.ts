@@ -1,17 +1,25 @@
 // The page's working copy of the semantic layers: edits, undo, and which entity is selected.
 // Edits change only this copy; saving sends it with the revision it was loaded at.
-import type { Diagnostic, Kind, Layers, Selection, WorldBody } from './types';
+import type { Diagnostic, Kind, Layers, Selection, Suggestion, WorldBody } from './types';
 import { layerOf } from './types';
 
-export type Tool = 'select' | 'room' | 'location' | 'object' | 'person';
+export type Tool = 'select' | 'room' | 'location' | 'object' | 'person' | 'split' | 'paint-wall' | 'paint-free' | 'place';
+
+export function emptyLayers(): Layers {
+  return { name: '', rooms: [], doors: [], locations: [], objects: [], people: [],
+    unplaced: { rooms: [], locations: [], objects: [] }, grid_edits: [] };
+}
 
 const undoLimit = 200;
 
 export class Editor {
-  layers: Layers = { name: '', rooms: [], doors: [], locations: [], objects: [], people: [] };
+  layers: Layers = emptyLayers();
+  // The unplaced entity the 'place' tool puts down where the map is clicked.
+  placing: { kind: 'room' | 'location' | 'object'; id: string } | null = null;
   revision = 0;
   dirty = false;
   diagnostics: Diagnostic[] = [];
+  suggestions: Suggestion[] = [];
   selection: Selection | null = null;
   tool: Tool = 'select';
   private undoStack: string[] = [];
@@ -27,10 +35,11 @@ export class Editor {
   changed(): void { for (const listener of this.listeners) listener(); }
 
   load(body: WorldBody): void {
-    const { revision, diagnostics, ...layers } = body;
-    this.layers = layers;
+    const { revision, diagnostics, suggestions, ...layers } = body;
+    this.layers = { ...emptyLayers(), ...layers, grid_edits: [] };
     this.revision = revision;
     this.diagnostics = diagnostics;
+    this.suggestions = suggestions ?? [];
     this.dirty = false;
     this.undoStack = [];
     this.redoStack = [];
@@ -43,6 +52,11 @@ export class Editor {
     this.undoStack.push(JSON.stringify(this.layers));
     if (this.undoStack.length > undoLimit) this.undoStack.shift();
     this.redoStack = [];
+  }
+
+  // Takes back a checkpoint() after which nothing changed.
+  undoCheckpoint(): void {
+    this.undoStack.pop();
   }
 
   // Signals that this.layers changed after a checkpoint().
@@ -101,6 +115,8 @@ export class Editor {
     for (const kind of ['room', 'door', 'location', 'object', 'person'] as Kind[]) {
       for (const entity of layerOf(this.layers, kind)) used.add(entity.id);
     }
+    const { unplaced } = this.layers;
+    for (const entity of [...unplaced.rooms, ...unplaced.locations, ...unplaced.objects]) used.add(entity.id);
     for (let n = 1; ; n++) {
       const id = `${prefix}_${n}`;
       if (!used.has(id)) return id;
@@ -145,7 +161,8 @@ export class Editor {
   }
 
   // The layers as PUT /api/world takes them.
-  body(): Layers & { revision: number } {
-    return { revision: this.revision, ...this.layers };
+  body(): Partial<Layers> & { revision: number } {
+    const { grid_edits, ...layers } = this.layers;
+    return grid_edits.length > 0 ? { revision: this.revision, ...layers, grid_edits } : { revision: this.revision, ...layers };
   }
 }

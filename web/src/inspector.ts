@@ -32,6 +32,9 @@ export function diagnosticList(diagnostics: Diagnostic[]): HTMLElement {
 
 export class Inspector {
   private categories: Category[] = [];
+  // The page's answers to Merge and Split, which ask the server for the geometry.
+  onMerge: (keep: string, other: string) => void = () => {};
+  onSplit: (room: string) => void = () => {};
 
   constructor(private readonly root: HTMLElement, private readonly editor: Editor) {
     document.addEventListener('studio:focus-name', () => {
@@ -62,7 +65,10 @@ export class Inspector {
     this.root.append(header);
 
     const form = element('div', { class: 'form' });
-    form.append(this.textField('Name', 'name', entity.name, (value) => { entity.name = value; }));
+    form.append(this.textField('Name', 'name', entity.name, (value) => {
+      entity.name = value;
+      if (kind === 'room') entity.proposed = false;  // a person who names a room has accepted it
+    }));
     form.append(this.categoryField(kind, entity.category, (value) => { entity.category = value; }));
     form.append(this.textField('Synonyms', 'synonyms', entity.synonyms.join(', '), (value) => {
       entity.synonyms = value.split(',').map((s: string) => s.trim()).filter(Boolean);
@@ -71,7 +77,7 @@ export class Inspector {
     if (kind === 'object') this.objectFields(form, entity);
     if (kind === 'person') this.personFields(form, entity);
     if (kind === 'door') this.doorFields(form, entity);
-    if (kind === 'room') form.append(element('p', { class: 'hint' }, `${entity.outline.length} corners. Drag a corner to move it, double-click an edge to add one, right-click a corner to remove it.`));
+    if (kind === 'room') this.roomFields(form, entity);
     this.root.append(form);
 
     const findings = this.editor.diagnosticsOf(entity.id);
@@ -145,6 +151,45 @@ export class Inspector {
     select.addEventListener('change', () => this.editor.edit(() => apply(select.value)));
     row.append(element('span', {}, 'Category'), select);
     return row;
+  }
+
+  // A proposed room is accepted as it is, renamed (which accepts it), merged with a neighbour
+  // or split along a line.
+  private roomFields(form: HTMLElement, room: any): void {
+    form.append(element('p', { class: 'hint' }, `${room.outline.length} corners. Drag a corner to move it, double-click an edge to add one, right-click a corner to remove it.`));
+    const suggestion = this.editor.suggestions.find((s) => s.room === room.id);
+    if (suggestion && suggestion.category !== room.category) {
+      const names = suggestion.because.map((id) => this.editor.layers.locations.find((l) => l.id === id)?.name ?? id);
+      const hint = element('p', { class: 'suggestion' }, `Its furniture (${names.join(', ')}) says ${suggestion.category.replace(/_/g, ' ')}. `);
+      const use = element('button', { type: 'button', 'data-action': 'use-suggestion' }, `Make it a ${suggestion.category.replace(/_/g, ' ')}`);
+      use.addEventListener('click', () => this.editor.edit(() => { room.category = suggestion.category; room.proposed = false; }));
+      hint.append(use);
+      form.append(hint);
+    }
+    const actions = element('div', { class: 'row room-actions' });
+    if (room.proposed) {
+      form.prepend(element('p', { class: 'proposal' }, 'Proposed from the map. Accept it, rename it, merge it with a neighbour or split it.'));
+      const accept = element('button', { type: 'button', 'data-action': 'accept' }, 'Accept');
+      accept.addEventListener('click', () => this.editor.edit(() => { room.proposed = false; }));
+      actions.append(accept);
+    }
+    const split = element('button', { type: 'button', 'data-action': 'split', title: 'Click two points of the line to cut along' }, 'Split…');
+    split.addEventListener('click', () => this.onSplit(room.id));
+    actions.append(split);
+    form.append(actions);
+    const others = this.editor.layers.rooms.filter((r) => r.id !== room.id);
+    if (others.length === 0) return;
+    // Neighbours through a door first: the rooms a proposal most likely belongs with.
+    const neighbours = new Set(this.editor.layers.doors.flatMap((d) =>
+      d.room_a === room.id ? [d.room_b] : d.room_b === room.id ? [d.room_a] : []));
+    others.sort((a, b) => Number(neighbours.has(b.id)) - Number(neighbours.has(a.id)));
+    const merge = element('div', { class: 'row merge-row' });
+    const select = element('select', { name: 'merge-with', 'aria-label': 'Room to merge with' });
+    for (const other of others) select.append(element('option', { value: other.id }, other.name || other.id));
+    const button = element('button', { type: 'button', 'data-action': 'merge' }, 'Merge with');
+    button.addEventListener('click', () => this.onMerge(room.id, select.value));
+    merge.append(button, select);
+    form.append(merge);
   }
 
   private roomOptions(): [string, string][] {

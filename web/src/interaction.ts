@@ -7,6 +7,7 @@ import type { MapView, Scene } from './view';
 
 type Drag =
   | { mode: 'pan'; last: Point; moved: boolean }
+  | { mode: 'paint'; seen: Set<number> }
   | { mode: 'vertex'; target: Selection; index: number; started: boolean }
   | { mode: 'move'; target: Selection; start: Point; started: boolean; original: string };
 
@@ -18,6 +19,10 @@ export class Interaction {
   hover: Selection | null = null;
   draft: Point[] | null = null;
   cursor: Point | null = null;
+  brushRadius = 0.15;  // metres
+  // The page's answers to a finished cut and to an unplaced entity dropped on the map.
+  onSplit: (room: string, from: Point, to: Point) => void = () => {};
+  onPlace: (kind: 'room' | 'location' | 'object', id: string, at: Point) => void = () => {};
 
   constructor(
     private readonly view: MapView,
@@ -32,6 +37,17 @@ export class Interaction {
     canvas.addEventListener('pointerup', (event) => this.up(event));
     canvas.addEventListener('dblclick', (event) => this.doubleClick(event));
     canvas.addEventListener('contextmenu', (event) => this.contextMenu(event));
+    // Unplaced entities are dragged from their list (text/x-errand-unplaced: "kind id").
+    canvas.addEventListener('dragover', (event) => {
+      if (event.dataTransfer?.types.includes('text/x-errand-unplaced')) event.preventDefault();
+    });
+    canvas.addEventListener('drop', (event) => {
+      const data = event.dataTransfer?.getData('text/x-errand-unplaced');
+      if (!data) return;
+      event.preventDefault();
+      const [kind, id] = data.split(' ');
+      this.onPlace(kind as 'room' | 'location' | 'object', id, this.worldPoint(event));
+    });
     canvas.addEventListener('wheel', (event) => {
       event.preventDefault();
       this.view.zoomAt(this.screenPoint(event), Math.exp(-event.deltaY * 0.0015));
@@ -135,6 +151,19 @@ export class Interaction {
     }
     const tool = this.editor.tool;
     if (tool === 'room') return this.addCorner(point);
+    if (tool === 'split') return this.addCutEnd(point);
+    if (tool === 'paint-wall' || tool === 'paint-free') {
+      this.editor.checkpoint();
+      this.editor.layers.grid_edits.push({ state: tool === 'paint-wall' ? 'occupied' : 'free', cells: [] });
+      this.drag = { mode: 'paint', seen: new Set() };
+      this.paintAt(point);
+      return;
+    }
+    if (tool === 'place') {
+      const placing = this.editor.placing;
+      if (placing) this.onPlace(placing.kind, placing.id, point);
+      return;
+    }
     if (tool !== 'select') return this.place(tool, point);
 
     const vertex = this.vertexAt(point);
@@ -153,7 +182,8 @@ export class Interaction {
 
   private move(event: PointerEvent): void {
     const point = this.worldPoint(event);
-    this.cursor = this.draft ? this.snap(point) : point;
+    this.cursor = this.draft && this.editor.tool === 'room' ? this.snap(point) : point;
+    if (this.editor.tool === 'paint-wall' || this.editor.tool === 'paint-free') this.redraw();
     const drag = this.drag;
     if (!drag) {
       const hover = this.editor.tool === 'select' ? this.hit(point) : null;
@@ -163,6 +193,10 @@ export class Interaction {
       }
       this.onStatus(`x ${point.x.toFixed(2)} m, y ${point.y.toFixed(2)} m`);
       if (this.draft) this.redraw();
+      return;
+    }
+    if (drag.mode === 'paint') {
+      this.paintAt(point);
       return;
     }
     if (drag.mode === 'pan') {
@@ -204,7 +238,55 @@ export class Interaction {
 
   private up(event: PointerEvent): void {
     this.view.canvas.releasePointerCapture(event.pointerId);
+    if (this.drag?.mode === 'paint') {
+      const edits = this.editor.layers.grid_edits;
+      const cells = edits[edits.length - 1].cells.length / 2;
+      this.onStatus(`painted ${cells} cell${cells === 1 ? '' : 's'}; Save writes them into the map`);
+    }
     this.drag = null;
+  }
+
+  // Every cell whose centre lies under the brush joins the stroke at hand, once.
+  private paintAt(point: Point): void {
+    const drag = this.drag;
+    if (drag?.mode !== 'paint') return;
+    const edits = this.editor.layers.grid_edits;
+    const stroke = edits[edits.length - 1];
+    const step = this.view.resolution;
+    const r = this.brushRadius;
+    for (let dy = -r; dy <= r + 1e-9; dy += step) {
+      for (let dx = -r; dx <= r + 1e-9; dx += step) {
+        if (dx * dx + dy * dy > r * r + 1e-9) continue;
+        const cell = this.view.cellAt({ x: point.x + dx, y: point.y + dy });
+        if (!cell) continue;
+        const key = cell.y * 1_000_000 + cell.x;
+        if (drag.seen.has(key)) continue;
+        drag.seen.add(key);
+        stroke.cells.push(cell.x, cell.y);
+      }
+    }
+    this.editor.edited();
+  }
+
+  // The split tool: the first click starts the cut, the second ends it; the cut runs on to the
+  // walls. The room to split is the one selected when the tool was chosen.
+  private addCutEnd(point: Point): void {
+    const room = this.editor.selection?.kind === 'room' ? this.editor.selection.id : null;
+    if (!room) {
+      this.onStatus('select the room to split first');
+      this.editor.setTool('select');
+      return;
+    }
+    if (!this.draft) {
+      this.draft = [point];
+      this.onStatus('click where the cut ends (it runs on to the walls); Esc cancels');
+      this.redraw();
+      return;
+    }
+    const from = this.draft[0];
+    this.draft = null;
+    this.editor.setTool('select');
+    this.onSplit(room, from, point);
   }
 
   private addCorner(point: Point): void {

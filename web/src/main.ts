@@ -8,6 +8,9 @@ import { Inspector } from './inspector';
 import { Interaction } from './interaction';
 import type { Category, Diagnostic, MapInfo, Selection, WorldBody } from './types';
 import { MapView, type LayerName, type Scene } from './view';
+import { acceptAllRooms, mergeRooms, placeUnplaced, splitRoom, type SplitAnswer } from './rooms';
+import { UnplacedPanel } from './unplaced';
+import type { Point, Suggestion } from './types';
 
 function byId<T extends HTMLElement>(id: string): T {
   const node = document.getElementById(id);
@@ -43,6 +46,7 @@ function scene(): Scene {
     problems: severities,
     draft: interaction.draft,
     cursor: interaction.cursor,
+    brush: editor.tool === 'paint-wall' || editor.tool === 'paint-free' ? interaction.brushRadius : null,
     robot: commands.robot,
     highlight: commands.highlight,
     referee: commands.refereeScene,
@@ -50,6 +54,68 @@ function scene(): Scene {
 }
 
 const interaction = new Interaction(view, editor, scene, () => requestDraw(), (text) => { coordinates.textContent = text; });
+const unplacedPanel = new UnplacedPanel(byId('home-panel'), byId('unplaced-list'), editor);
+const acceptAllButton = byId<HTMLButtonElement>('accept-all');
+
+// ---- A new home: proposed rooms, merge, split, what is not placed yet -----------------------
+
+function renderHomePanel(): void {
+  unplacedPanel.render();
+  const proposed = editor.layers.rooms.filter((room) => room.proposed).length;
+  acceptAllButton.hidden = proposed === 0;
+  acceptAllButton.textContent = `Accept the ${proposed} proposed room${proposed === 1 ? '' : 's'}`;
+  byId('home-panel').hidden = proposed === 0 && byId('home-panel').hidden;
+}
+
+inspector.onMerge = async (keep, other) => {
+  const a = editor.layers.rooms.find((r) => r.id === keep), b = editor.layers.rooms.find((r) => r.id === other);
+  if (!a || !b) return;
+  try {
+    const answer = await request<{ outline: Point[] }>('POST', '/api/rooms/merge', { a: a.outline, b: b.outline });
+    editor.edit((layers) => mergeRooms(layers, keep, other, answer.outline));
+    coordinates.textContent = `merged ${b.name || other} into ${a.name || keep}`;
+  } catch (error) {
+    showBanner(`Not merged: ${(error as Error).message}`, 'warning');
+  }
+};
+
+inspector.onSplit = (room) => {
+  editor.select({ kind: 'room', id: room });
+  editor.setTool('split');
+  coordinates.textContent = 'click where the cut starts, then where it ends';
+};
+
+interaction.onSplit = async (room, from, to) => {
+  const target = editor.layers.rooms.find((r) => r.id === room);
+  if (!target) return;
+  try {
+    const parts = await request<SplitAnswer>('POST', '/api/rooms/split', { outline: target.outline, from, to });
+    const newRoom = editor.newId('room');
+    const newDoor = editor.newId('door');
+    editor.edit((layers) => splitRoom(layers, room, parts, newRoom, newDoor));
+    editor.select({ kind: 'room', id: newRoom });
+    coordinates.textContent = `split ${target.name || room}: the other part is ${newRoom}, with ${newDoor} between them`;
+  } catch (error) {
+    showBanner(`Not split: ${(error as Error).message}`, 'warning');
+  }
+};
+
+interaction.onPlace = (kind, id, at) => {
+  let outcome = { placed: false, message: '' };
+  editor.checkpoint();
+  outcome = placeUnplaced(editor.layers, kind, id, at);
+  editor.placing = null;
+  editor.setTool('select');
+  if (outcome.placed) {
+    editor.edited();
+    editor.select({ kind, id });
+  } else {
+    editor.undoCheckpoint();
+  }
+  coordinates.textContent = outcome.message;
+};
+
+acceptAllButton.addEventListener('click', () => editor.edit((layers) => acceptAllRooms(layers)));
 
 let drawPending = false;
 function requestDraw(): void {
@@ -106,12 +172,14 @@ function renderToolbar(): void {
   revisionLabel.textContent = `revision ${editor.revision}${editor.dirty ? ' · unsaved changes' : ''}`;
   document.body.dataset.dirty = String(editor.dirty);
   view.canvas.style.cursor = editor.tool === 'select' ? 'grab' : 'crosshair';
+  byId('brush-group').hidden = editor.tool !== 'paint-wall' && editor.tool !== 'paint-free';
 }
 
 editor.onChange(() => {
   renderToolbar();
   inspector.render();
   renderProblems();
+  renderHomePanel();
   requestDraw();
 });
 
@@ -123,9 +191,10 @@ editor.onEdit(() => {
   validateTimer = window.setTimeout(async () => {
     const generation = ++validateGeneration;
     try {
-      const answer = await request<{ diagnostics: Diagnostic[] }>('POST', '/api/world/validate', editor.body());
+      const answer = await request<{ diagnostics: Diagnostic[]; suggestions: Suggestion[] }>('POST', '/api/world/validate', editor.body());
       if (generation !== validateGeneration) return;
       editor.diagnostics = answer.diagnostics;
+      editor.suggestions = answer.suggestions ?? [];
       editor.changed();
     } catch (error) {
       showBanner(`Cannot check the world: ${(error as Error).message}`, 'error');
@@ -144,9 +213,16 @@ async function loadWorld(fit: boolean): Promise<void> {
 
 async function save(): Promise<void> {
   saveButton.disabled = true;
+  saving = true;
   try {
+    const painted = editor.layers.grid_edits.length > 0;
     const answer = await request<{ revision: number; diagnostics: Diagnostic[] }>('PUT', '/api/world', editor.body());
     editor.revision = answer.revision;
+    noticedRevision = answer.revision;
+    if (painted) {
+      editor.layers.grid_edits = [];
+      await loadMap();
+    }
     editor.diagnostics = answer.diagnostics;
     editor.dirty = false;
     showBanner(`Saved as revision ${answer.revision}.`, 'ok');
@@ -164,7 +240,35 @@ async function save(): Promise<void> {
       showBanner(`Not saved: ${(error as Error).message}`, 'error');
     }
     editor.changed();
+  } finally {
+    saving = false;
   }
+}
+
+// ---- Edits made outside the studio ----------------------------------------------------------
+// The server counts a change to the world folder made by anyone else (an editor on
+// semantic.yaml, map_saver) as a revision; the page asks every two seconds and offers the new
+// world, keeping the tab's own edits until its user chooses.
+let saving = false;
+let noticedRevision = 0;
+
+async function watchFolder(): Promise<void> {
+  try {
+    const status = await request<{ revision: number; outside_problem?: string }>('GET', '/api/status');
+    if (status.outside_problem) {
+      showBanner(status.outside_problem, 'error');
+    } else if (!saving && status.revision > editor.revision && status.revision !== noticedRevision) {
+      noticedRevision = status.revision;
+      const edits = editor.dirty ? ' Reloading discards your unsaved edits; keeping them, your next save will be refused.' : '';
+      showBanner(`The world was changed outside this tab (now revision ${status.revision}).${edits}`, 'warning', [
+        ['Reload', () => void Promise.all([loadWorld(false), loadMap()]).then(() => { showBanner('', 'none'); requestDraw(); })],
+        ['Keep editing', () => showBanner('', 'none')],
+      ]);
+    }
+  } catch {
+    // The server may be restarting; the next poll tries again.
+  }
+  window.setTimeout(() => void watchFolder(), 2000);
 }
 
 async function loadMap(): Promise<void> {
@@ -188,6 +292,9 @@ function wireControls(): void {
     });
   }
   saveButton.addEventListener('click', () => void save());
+  byId<HTMLSelectElement>('brush').addEventListener('change', (event) => {
+    interaction.brushRadius = Number((event.target as HTMLSelectElement).value);
+  });
   undoButton.addEventListener('click', () => editor.undo());
   redoButton.addEventListener('click', () => editor.redo());
   byId('reload').addEventListener('click', () => {
@@ -231,6 +338,8 @@ async function start(): Promise<void> {
       byId('run-status').textContent = 'This errand was built without the planner and simulator: commands cannot run.';
       evaluation.disable('This errand was built without the planner and simulator: corpora cannot be evaluated.');
     }
+    noticedRevision = editor.revision;
+    window.setTimeout(() => void watchFolder(), 2000);
     document.body.dataset.ready = 'true';
   } catch (error) {
     showBanner(`Cannot load the studio: ${(error as Error).message}`, 'error');

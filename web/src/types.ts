@@ -3,7 +3,8 @@
 export interface Point { x: number; y: number }
 export interface Pose { x: number; y: number; yaw: number }
 
-export interface Room { id: string; name: string; synonyms: string[]; category: string; outline: Point[] }
+// `proposed`: proposed from the map by the room segmentation and not yet accepted by a person.
+export interface Room { id: string; name: string; synonyms: string[]; category: string; outline: Point[]; proposed?: boolean }
 export interface Door {
   id: string; name: string; synonyms: string[]; category: string;
   room_a: string; room_b: string; passage: Point[]; open: boolean;
@@ -24,6 +25,13 @@ export interface Person {
   answers: Record<string, string>;
 }
 
+// What the home is known to have but not yet where (an arena's files on a recorded map): no
+// outline, footprint or position until it is placed.
+export interface Unplaced { rooms: Room[]; locations: Location[]; objects: WorldObject[] }
+
+// One stroke painted on the occupancy grid: cells as x, y pairs counted from the lower left.
+export interface GridEdit { state: 'free' | 'occupied' | 'unknown'; cells: number[] }
+
 export interface Layers {
   name: string;
   rooms: Room[];
@@ -31,11 +39,16 @@ export interface Layers {
   locations: Location[];
   objects: WorldObject[];
   people: Person[];
+  unplaced: Unplaced;
+  grid_edits: GridEdit[];  // saved with the layers, then part of the map
 }
 
 export interface Diagnostic { severity: 'error' | 'warning'; entity: string; code: string; message: string }
 
-export interface WorldBody extends Layers { revision: number; diagnostics: Diagnostic[] }
+// A room category the furniture in a room suggests (the knowledge base's usual places).
+export interface Suggestion { room: string; category: string; because: string[] }
+
+export interface WorldBody extends Omit<Layers, 'grid_edits'> { revision: number; diagnostics: Diagnostic[]; suggestions?: Suggestion[] }
 
 export interface MapInfo { width: number; height: number; resolution: number; origin: Pose; image: string }
 

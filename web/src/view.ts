@@ -18,7 +18,8 @@ export interface Scene {
   selection: Selection | null;
   hover: Selection | null;
   problems: Map<string, 'error' | 'warning'>;
-  draft: Point[] | null;  // a room being drawn
+  draft: Point[] | null;  // a room being drawn, or the cut of a split
+  brush?: number | null;  // the paint brush's radius in metres, when painting
   cursor: Point | null;
   robot: RobotView | null;
   highlight: string[];  // ids the running step concerns
@@ -114,9 +115,12 @@ export class MapView {
     c.fillStyle = '#e6e8ec';
     c.fillRect(0, 0, this.cssWidth, this.cssHeight);
     this.drawGridLines();
-    if (scene.visible.map) this.drawOccupancy();
     const { layers } = scene;
-    if (scene.visible.room) layers.rooms.forEach((room, index) => this.drawRoom(scene, room.id, room.outline, index));
+    if (scene.visible.map) {
+      this.drawOccupancy();
+      this.drawGridEdits(layers);
+    }
+    if (scene.visible.room) layers.rooms.forEach((room, index) => this.drawRoom(scene, room.id, room.outline, index, room.proposed === true));
     if (scene.visible.location) for (const location of layers.locations) this.drawLocation(scene, location.id, location.footprint);
     if (scene.visible.door) for (const door of layers.doors) this.drawDoor(scene, door.id, door.passage, door.open);
     if (scene.visible.object) for (const object of layers.objects) this.drawObject(scene, object.id, objectPoint(layers, object));
@@ -126,6 +130,7 @@ export class MapView {
     if (scene.robot) this.drawRobot(scene.robot);
     if (scene.visible.labels) this.drawLabels(scene);
     if (scene.draft) this.drawDraft(scene.draft, scene.cursor);
+    if (scene.brush && scene.cursor) this.drawBrush(scene.cursor, scene.brush);
     this.drawScaleBar();
   }
 
@@ -174,18 +179,54 @@ export class MapView {
     return severity === 'error' ? '#d62828' : severity === 'warning' ? '#e9a100' : null;
   }
 
-  private drawRoom(scene: Scene, id: string, outline: Point[], index: number): void {
+  // The cell under a map point, counted from the grid's lower left (as grid_edits count them).
+  cellAt(point: Point): { x: number; y: number } | null {
+    if (!this.info || this.info.width === 0) return null;
+    const { origin, resolution, width, height } = this.info;
+    const x = Math.floor((point.x - origin.x) / resolution), y = Math.floor((point.y - origin.y) / resolution);
+    return x >= 0 && y >= 0 && x < width && y < height ? { x, y } : null;
+  }
+
+  get resolution(): number { return this.info?.resolution ?? 0.05; }
+
+  // Painted strokes not yet saved, over the map image: walls dark, floor light, unknown grey.
+  private drawGridEdits(layers: Layers): void {
+    if (!this.info || layers.grid_edits.length === 0) return;
+    const { origin, resolution } = this.info;
+    const c = this.context;
+    const size = resolution * this.scale;
+    for (const edit of layers.grid_edits) {
+      c.fillStyle = edit.state === 'occupied' ? '#1f2328' : edit.state === 'free' ? '#fbfbfd' : '#c9ccd2';
+      for (let i = 0; i + 1 < edit.cells.length; i += 2) {
+        const s = this.toScreen({ x: origin.x + edit.cells[i] * resolution, y: origin.y + (edit.cells[i + 1] + 1) * resolution });
+        c.fillRect(s.x, s.y, size + 0.5, size + 0.5);
+      }
+    }
+  }
+
+  private drawBrush(at: Point, radius: number): void {
+    const c = this.context;
+    const s = this.toScreen(at);
+    c.beginPath();
+    c.arc(s.x, s.y, Math.max(radius * this.scale, 2), 0, 2 * Math.PI);
+    c.strokeStyle = '#1d4ed8';
+    c.lineWidth = 1.5;
+    c.stroke();
+  }
+
+  private drawRoom(scene: Scene, id: string, outline: Point[], index: number, proposed: boolean): void {
     if (outline.length < 2) return;
     const c = this.context;
     const color = roomColor(index);
     this.path(outline);
-    c.globalAlpha = this.isSelected(scene, id) ? 0.3 : this.isHovered(scene, id) ? 0.22 : 0.14;
+    c.globalAlpha = this.isSelected(scene, id) ? 0.3 : this.isHovered(scene, id) ? 0.22 : proposed ? 0.08 : 0.14;
     c.fillStyle = color;
     c.fill();
     c.globalAlpha = 1;
     c.strokeStyle = this.problemColor(scene, id) ?? color;
     c.lineWidth = this.isSelected(scene, id) ? 3 : 1.5;
-    c.setLineDash(scene.problems.has(id) ? [6, 4] : []);
+    // Proposals from the map are drawn with long dashes until a person accepts them.
+    c.setLineDash(scene.problems.has(id) ? [6, 4] : proposed ? [12, 6] : []);
     c.stroke();
     c.setLineDash([]);
     if (this.isSelected(scene, id)) this.drawHandles(outline, color);
@@ -369,7 +410,7 @@ export class MapView {
       layers.rooms.forEach((room, index) => {
         if (room.outline.length < 3) return;
         const s = this.toScreen(centroid(room.outline));
-        this.label(room.name || room.id, s, roomColor(index), 'bold 13px');
+        this.label(room.proposed ? `${room.name || room.id} (proposed)` : room.name || room.id, s, roomColor(index), 'bold 13px');
       });
     }
     const small = this.scale >= 25;

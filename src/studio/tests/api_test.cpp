@@ -81,12 +81,12 @@ TEST_F(StudioApi, SavedWorldIsWhatAReloadAndTheFolderShow) {
 
     json reloaded = body_of(client.Get("/api/world"));
     EXPECT_EQ(reloaded["revision"], 2);
-    EXPECT_EQ(semantic_map_from_json(reloaded, {"revision", "diagnostics"}),
-              semantic_map_from_json(edited, {"revision", "diagnostics"}));
+    EXPECT_EQ(semantic_map_from_json(reloaded, {"revision", "diagnostics", "suggestions"}),
+              semantic_map_from_json(edited, {"revision", "diagnostics", "suggestions"}));
   }
   // A new studio on the same folder (a restarted server) shows exactly what was saved.
   auto from_disk = world::load_world(world_dir);
-  EXPECT_EQ(from_disk.world.semantic(), semantic_map_from_json(edited, {"revision", "diagnostics"}));
+  EXPECT_EQ(from_disk.world.semantic(), semantic_map_from_json(edited, {"revision", "diagnostics", "suggestions"}));
   RunningStudio restarted(options_for(world_dir));
   auto client = restarted.client();
   json again = body_of(client.Get("/api/world"));
@@ -748,6 +748,21 @@ json corners(std::initializer_list<std::pair<double, double>> points) {
   json list = json::array();
   for (auto [x, y] : points) list.push_back({{"x", x}, {"y", y}});
   return list;
+}
+
+TEST_F(StudioApi, SuggestsARoomCategoryFromTheFurnitureInIt) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  json world = body_of(client.Get("/api/world"));
+  EXPECT_EQ(world["suggestions"], json::array()) << "a table says nothing about its room";
+  world["rooms"][1]["category"] = "room";
+  world["locations"].push_back({{"id", "fridge"}, {"category", "refrigerator"}, {"room", "living_room"},
+                                {"footprint", corners({{6, 1}, {7, 1}, {7, 2}, {6, 2}})}});
+  json answer = body_of(client.Post("/api/world/validate", world.dump(), "application/json"));
+  ASSERT_EQ(answer["suggestions"].size(), 1u) << answer;
+  EXPECT_EQ(answer["suggestions"][0]["room"], "living_room");
+  EXPECT_EQ(answer["suggestions"][0]["category"], "kitchen");
+  EXPECT_EQ(answer["suggestions"][0]["because"], json::array({"fridge"}));
 }
 
 TEST_F(StudioApi, MergesRoomsSideBySideAndSplitsARoomInTwo) {
