@@ -96,6 +96,7 @@ try {
 
   // room_1 is the big wing in the middle of the small house (x from -2.4 to 4.8 m).
   const kitchenSpot = { x: 1.0, y: 0.0 };
+  const tableSpot = { x: 1.0, y: 1.5 };  // free floor in the middle wing, clear of the room's label
 
   await step('splits a proposed room along a line and merges it back', async () => {
     const before = (await rooms(page)).length;
@@ -146,12 +147,12 @@ try {
   });
 
   await step('drags a table and a cup onto the map', async () => {
-    await dragUnplaced(page, 'dinner_table', kitchenSpot);
+    await dragUnplaced(page, 'dinner_table', tableSpot);
     await page.waitForFunction(() => window.studio.editor.layers.locations.some((l) => l.id === 'dinner_table'));
     // People will say "the table": the name says so.
     await page.fill('#inspector input[name="name"]', 'table');
     await page.press('#inspector input[name="name"]', 'Enter');
-    await dragUnplaced(page, 'cup', kitchenSpot);
+    await dragUnplaced(page, 'cup', tableSpot);
     await page.waitForFunction(() => window.studio.editor.layers.objects.some((o) => o.id === 'cup'));
     const now = await layers(page);
     const table = now.locations.find((l) => l.id === 'dinner_table');
@@ -162,7 +163,7 @@ try {
     await page.evaluate(() => {
       const { view, editor } = window.studio;
       view.scale = 110;
-      view.center = { x: 1.0, y: 0.0 };
+      view.center = { x: 1.5, y: 0.0 };
       editor.select({ kind: 'object', id: 'cup' });
       document.querySelector('.sidebar').scrollTop = 0;
     });

@@ -252,18 +252,11 @@ export class Interaction {
     if (drag?.mode !== 'paint') return;
     const edits = this.editor.layers.grid_edits;
     const stroke = edits[edits.length - 1];
-    const step = this.view.resolution;
-    const r = this.brushRadius;
-    for (let dy = -r; dy <= r + 1e-9; dy += step) {
-      for (let dx = -r; dx <= r + 1e-9; dx += step) {
-        if (dx * dx + dy * dy > r * r + 1e-9) continue;
-        const cell = this.view.cellAt({ x: point.x + dx, y: point.y + dy });
-        if (!cell) continue;
-        const key = cell.y * 1_000_000 + cell.x;
-        if (drag.seen.has(key)) continue;
-        drag.seen.add(key);
-        stroke.cells.push(cell.x, cell.y);
-      }
+    for (const cell of this.view.cellsWithin(point, this.brushRadius)) {
+      const key = cell.y * 1_000_000 + cell.x;
+      if (drag.seen.has(key)) continue;
+      drag.seen.add(key);
+      stroke.cells.push(cell.x, cell.y);
     }
     this.editor.edited();
   }

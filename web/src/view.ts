@@ -187,7 +187,23 @@ export class MapView {
     return x >= 0 && y >= 0 && x < width && y < height ? { x, y } : null;
   }
 
-  get resolution(): number { return this.info?.resolution ?? 0.05; }
+  // The cells whose centres lie within `radius` metres of the cell under the point: a round
+  // brush, counted in whole cells so that no row is skipped.
+  cellsWithin(point: Point, radius: number): { x: number; y: number }[] {
+    const centre = this.cellAt(point);
+    if (!centre || !this.info) return [];
+    const { width, height, resolution } = this.info;
+    const reach = Math.floor(radius / resolution + 1e-9);
+    const cells: { x: number; y: number }[] = [];
+    for (let dy = -reach; dy <= reach; dy++) {
+      for (let dx = -reach; dx <= reach; dx++) {
+        const x = centre.x + dx, y = centre.y + dy;
+        if ((dx * dx + dy * dy) * resolution * resolution > radius * radius + 1e-12) continue;
+        if (x >= 0 && y >= 0 && x < width && y < height) cells.push({ x, y });
+      }
+    }
+    return cells;
+  }
 
   // Painted strokes not yet saved, over the map image: walls dark, floor light, unknown grey.
   private drawGridEdits(layers: Layers): void {
