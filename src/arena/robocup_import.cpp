@@ -271,9 +271,11 @@ HomeWorld onto_recorded_map(HomeWorld home, world::OccupancyGrid grid) {
   std::erase_if(home.notes, [](const Diagnostic& note) {
     return note.code == "home_door_left_out" || note.code == "person_without_spot" || note.code == "people_without_looks";
   });
-  home.notes.push_back({Severity::warning, "", "people_left_out",
-                        std::to_string(people) + " people of the arena were left out: the arena names them, "
-                        "but where they stand is known only on the day; add them in the studio", {}});
+  if (people > 0) {
+    home.notes.push_back({Severity::warning, "", "people_left_out",
+                          std::to_string(people) + " people of the arena were left out: the arena names them, "
+                          "but where they stand is known only on the day; add them in the studio", {}});
+  }
   return home;
 }
 

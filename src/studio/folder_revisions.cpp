@@ -4,10 +4,13 @@
 #include <charconv>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <system_error>
 #include <vector>
 
 #include "errand/common/atomic_file.hpp"
+#include "errand/world/occupancy_grid.hpp"
+#include "errand/world/world_folder.hpp"
 
 namespace errand::studio {
 
@@ -33,32 +36,49 @@ bool parse_stored(const std::string& text, std::uint64_t& revision, std::uint64_
   return second.ec == std::errc{} && revision > 0;
 }
 
+void hash_file(std::uint64_t& hash, const std::filesystem::path& file) {
+  std::string name = file.filename().string();
+  hash_bytes(hash, name.data(), name.size() + 1);  // with its terminating zero
+  std::ifstream in(file, std::ios::binary);
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    hash_bytes(hash, buffer.data(), static_cast<std::size_t>(in.gcount()));
+  }
+}
+
+// The image map.yaml names (relative paths from map.yaml's folder), when map.yaml parses.
+std::optional<std::filesystem::path> map_image(const std::filesystem::path& folder) {
+  try {
+    auto map_yaml = folder / world::map_file_name;
+    std::error_code error;
+    if (!std::filesystem::exists(map_yaml, error)) return std::nullopt;
+    std::filesystem::path image = world::parse_map_yaml(read_file(map_yaml), map_yaml.string()).image;
+    return image.is_absolute() ? image : folder / image;
+  } catch (const std::exception&) {
+    return std::nullopt;  // map.yaml is in the hash by its content; loading it says what is wrong
+  }
+}
+
+std::vector<std::filesystem::path> world_files(const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> files;
+  for (const char* name : {world::semantic_file_name, world::knowledge_file_name, world::map_file_name}) {
+    files.push_back(folder / name);
+  }
+  if (auto image = map_image(folder)) files.push_back(*image);
+  return files;
+}
+
 }  // namespace
 
 std::uint64_t folder_fingerprint(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
-    std::string name = entry.path().filename().string();
-    if (name.empty() || name.front() == '.') continue;
-    if (entry.is_regular_file(error)) files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
   std::uint64_t hash = fnv_offset;
-  std::vector<char> buffer(1 << 16);
-  for (const auto& file : files) {
-    std::string name = file.filename().string();
-    hash_bytes(hash, name.data(), name.size() + 1);  // with its terminating zero
-    std::ifstream in(file, std::ios::binary);
-    while (in) {
-      in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-      hash_bytes(hash, buffer.data(), static_cast<std::size_t>(in.gcount()));
-    }
-  }
+  for (const auto& file : world_files(folder)) hash_file(hash, file);
   return hash;
 }
 
 FolderRevisions::FolderRevisions(std::filesystem::path folder) : folder_(std::move(folder)) {
+  (void)unchanged_since_last_look();
   fingerprint_ = folder_fingerprint(folder_);
   std::ifstream in(folder_ / revision_file_name, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -72,7 +92,32 @@ FolderRevisions::FolderRevisions(std::filesystem::path folder) : folder_(std::mo
   }
 }
 
+// The sizes and modification times of the world's files: when none moved, nothing changed and
+// the contents need not be read again (the page asks every two seconds). File times are coarse
+// (a few milliseconds), so a file written within two seconds of the last look is read again
+// anyway: a same-sized rewrite in the same tick is not missed (git's "racy" files).
+bool FolderRevisions::unchanged_since_last_look() {
+  std::string key;
+  bool racy = false;
+  for (const auto& file : world_files(folder_)) {
+    std::error_code error;
+    auto size = std::filesystem::file_size(file, error);
+    key += error ? std::string("-") : std::to_string(size);
+    auto time = std::filesystem::last_write_time(file, error);
+    if (!error) {
+      key += " " + std::to_string(time.time_since_epoch().count());
+      racy = racy || time >= looked_at_ - std::chrono::seconds(2);
+    }
+    key += ";";
+  }
+  bool same = key == stat_key_ && !racy;
+  stat_key_ = std::move(key);
+  looked_at_ = std::filesystem::file_time_type::clock::now();
+  return same;
+}
+
 bool FolderRevisions::changed_outside() {
+  if (unchanged_since_last_look()) return false;
   std::uint64_t now = folder_fingerprint(folder_);
   if (now == fingerprint_) return false;
   fingerprint_ = now;
@@ -82,6 +127,7 @@ bool FolderRevisions::changed_outside() {
 }
 
 std::uint64_t FolderRevisions::saved() {
+  (void)unchanged_since_last_look();
   fingerprint_ = folder_fingerprint(folder_);
   ++revision_;
   store();

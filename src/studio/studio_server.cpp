@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <limits>
@@ -429,6 +430,14 @@ struct StudioServer::Impl {
     }
   }
 
+  // While the folder, changed outside, does not load, the studio's world is older than the
+  // folder: saving it would write over the other person's work.
+  void refuse_while_the_folder_does_not_load_locked() const {
+    if (outside_problem.empty()) return;
+    throw HttpError{409, "not saved: " + outside_problem + "; fix the folder (the studio reloads it by itself), then edit again",
+                    {{"revision", revisions.revision()}}};
+  }
+
   void get_status(httplib::Response& res) {
     std::lock_guard lock(world_mutex);
     notice_outside_edits_locked();
@@ -437,6 +446,10 @@ struct StudioServer::Impl {
                    {"commands", commands != nullptr},
                    {"auth", !options.token.empty()}};
     if (!outside_problem.empty()) status["outside_problem"] = outside_problem;
+    if (!revisions.write_problem().empty()) {
+      status["revision_not_kept"] = "the revision cannot be kept in the folder, so it starts again at 1 after a restart: " +
+                                    revisions.write_problem();
+    }
     send_json(res, 200, status);
   }
 
@@ -482,6 +495,7 @@ struct StudioServer::Impl {
     std::lock_guard lock(world_mutex);
     notice_outside_edits_locked();
     const std::uint64_t revision = revisions.revision();
+    refuse_while_the_folder_does_not_load_locked();
     if (from != revision) {
       throw HttpError{409,
                       "the world was saved by someone else since you loaded it (your revision " + std::to_string(from) +
@@ -489,14 +503,24 @@ struct StudioServer::Impl {
                       {{"revision", revision}}};
     }
     world::OccupancyGrid grid = loaded.world.grid();
-    if (body.contains("grid_edits")) apply_grid_edits(body["grid_edits"], grid);
+    const bool painted = body.contains("grid_edits");
+    if (painted) apply_grid_edits(body["grid_edits"], grid);
     auto diagnostics = world::validate(map, loaded.knowledge.get());
     if (has_errors(diagnostics)) {
       throw HttpError{422, "not saved: the world has errors; each one names its entity",
                       {{"diagnostics", to_json(diagnostics)}, {"revision", revision}}};
     }
+    // The folder may have changed while the edit was checked: look once more, right before writing.
+    notice_outside_edits_locked();
+    refuse_while_the_folder_does_not_load_locked();
+    if (revisions.revision() != revision) {
+      throw HttpError{409, "not saved: the world folder changed outside the studio just now; reload to see it",
+                      {{"revision", revisions.revision()}}};
+    }
     world::World updated(std::move(map), std::move(grid), loaded.knowledge);
-    world::save_world(options.world_dir, updated);
+    world::WorldSaveOptions save;
+    save.keep_map = !painted;  // a map being rewritten by someone else is left to them
+    world::save_world(options.world_dir, updated, save);
     loaded.world = std::move(updated);
     send_json(res, 200, {{"revision", revisions.saved()}, {"diagnostics", to_json(diagnostics)}});
   }
@@ -536,20 +560,41 @@ struct StudioServer::Impl {
 
   // ---- Room edits: the geometry behind the page's Merge and Split --------------------------
 
+  // A room's outline as the page sends it: at most max_outline_corners corners, each within a
+  // kilometre of the map's origin (a home's coordinates; larger ones are a mistake, and would
+  // overflow the geometry's arithmetic).
+  static constexpr std::size_t max_outline_corners = 5000;
+  static constexpr double max_coordinate = 1e6;
+
   static world::Polygon outline_of(const json& body, const char* key) {
     if (!body.is_object() || !body.contains(key) || !body[key].is_array()) {
       throw HttpError{400, std::string(key) + ": expected a list of {x, y} corners"};
     }
+    if (body[key].size() > max_outline_corners) {
+      throw HttpError{400, std::string(key) + ": more than " + std::to_string(max_outline_corners) + " corners"};
+    }
     world::Polygon outline;
     for (std::size_t i = 0; i < body[key].size(); ++i) {
       const json& point = body[key][i];
+      std::string where = std::string(key) + "[" + std::to_string(i) + "]";
       if (!point.is_object() || !point.contains("x") || !point.contains("y") || !point["x"].is_number() ||
           !point["y"].is_number()) {
-        throw HttpError{400, std::string(key) + "[" + std::to_string(i) + "]: expected {x, y}"};
+        throw HttpError{400, where + ": expected {x, y}"};
       }
-      outline.push_back({point["x"].get<double>(), point["y"].get<double>()});
+      world::Point2 corner{point["x"].get<double>(), point["y"].get<double>()};
+      if (!(std::abs(corner.x) <= max_coordinate) || !(std::abs(corner.y) <= max_coordinate)) {
+        throw HttpError{400, where + ": expected metres within 1000 km of the map's origin"};
+      }
+      outline.push_back(corner);
     }
     return outline;
+  }
+
+  // Union and cut need rooms that are proper polygons; the page may hold a room that is not yet.
+  static void require_simple(const world::Polygon& outline, const char* which) {
+    if (!world::is_simple(outline)) {
+      throw HttpError{422, std::string(which) + ": this room's outline crosses itself or has no area; fix its corners first"};
+    }
   }
 
   static json outline_json(const world::Polygon& outline) {
@@ -562,7 +607,11 @@ struct StudioServer::Impl {
   // share a wall.
   void merge_rooms(const httplib::Request& req, httplib::Response& res) {
     json body = parse_body(req);
-    auto merged = world::merge_outlines(outline_of(body, "a"), outline_of(body, "b"));
+    world::Polygon a = outline_of(body, "a");
+    world::Polygon b = outline_of(body, "b");
+    require_simple(a, "a");
+    require_simple(b, "b");
+    auto merged = world::merge_outlines(a, b);
     if (!merged) throw HttpError{422, "these rooms share no wall: only rooms side by side can be merged"};
     send_json(res, 200, {{"outline", outline_json(*merged)}});
   }
@@ -577,7 +626,9 @@ struct StudioServer::Impl {
       ends["line"].push_back(body[key]);
     }
     world::Polygon line = outline_of(ends, "line");
-    auto split = world::split_outline(outline_of(body, "outline"), line[0], line[1]);
+    world::Polygon outline = outline_of(body, "outline");
+    require_simple(outline, "outline");
+    auto split = world::split_outline(outline, line[0], line[1]);
     if (!split) throw HttpError{422, "this line does not cut the room in two: draw it across the room, from wall to wall"};
     send_json(res, 200, {{"left", outline_json(split->left)},
                          {"right", outline_json(split->right)},

@@ -153,25 +153,33 @@ Polygon from_boost(const detail::BoostPolygon& polygon) {
 }
 
 // Drops corners that lie on the straight line through their neighbours (what a union leaves
-// where two walls met) and repeated corners.
-Polygon without_straight_corners(Polygon polygon) {
-  bool removed = true;
-  while (removed && polygon.size() > 3) {
-    removed = false;
-    for (std::size_t i = 0; i < polygon.size() && polygon.size() > 3; ++i) {
-      const Point2& before = polygon[(i + polygon.size() - 1) % polygon.size()];
-      const Point2& here = polygon[i];
-      const Point2& after = polygon[(i + 1) % polygon.size()];
-      double cross = (here.x - before.x) * (after.y - before.y) - (here.y - before.y) * (after.x - before.x);
-      double scale = std::max(distance(before, after), 1e-9);
-      if (std::abs(cross) / scale < 1e-9 || here == before) {
-        polygon.erase(polygon.begin() + static_cast<std::ptrdiff_t>(i));
-        removed = true;
-        break;
-      }
+// where two walls met) and repeated corners, in one pass (a stack of the corners kept), then
+// once more round the seam where the ring closes.
+bool straight(const Point2& before, const Point2& here, const Point2& after) {
+  if (here == before || here == after) return true;
+  double cross = (here.x - before.x) * (after.y - before.y) - (here.y - before.y) * (after.x - before.x);
+  return std::abs(cross) / std::max(distance(before, after), 1e-9) < 1e-9;
+}
+
+Polygon without_straight_corners(const Polygon& polygon) {
+  Polygon kept;
+  kept.reserve(polygon.size());
+  for (const Point2& corner : polygon) {
+    while (kept.size() >= 2 && straight(kept[kept.size() - 2], kept.back(), corner)) kept.pop_back();
+    kept.push_back(corner);
+  }
+  bool changed = true;
+  while (changed && kept.size() > 3) {
+    changed = false;
+    if (straight(kept[kept.size() - 2], kept.back(), kept.front())) {
+      kept.pop_back();
+      changed = true;
+    } else if (straight(kept.back(), kept.front(), kept[1])) {
+      kept.erase(kept.begin());
+      changed = true;
     }
   }
-  return polygon;
+  return kept;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "errand/world/room_categories.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "errand/knowledge/knowledge_base.hpp"
@@ -50,8 +51,10 @@ std::vector<RoomCategorySuggestion> suggest_room_categories(const World& world) 
   for (auto& [room_id, tallies] : votes) {
     auto best = std::max_element(tallies.begin(), tallies.end(),
                                  [](const auto& a, const auto& b) { return a.second.score < b.second.score; });
-    bool tie = std::count_if(tallies.begin(), tallies.end(),
-                             [&](const auto& t) { return t.second.score == best->second.score; }) > 1;
+    // Shares of 1/3 and 1/6 do not add up exactly: scores this close are a tie.
+    bool tie = std::count_if(tallies.begin(), tallies.end(), [&](const auto& t) {
+                 return std::abs(t.second.score - best->second.score) < 1e-9;
+               }) > 1;
     const Room* room = world.room(room_id);
     if (tie || room == nullptr || knowledge->is_a(room->category, best->first)) continue;
     suggestions.push_back({room_id, best->first, best->second.score, best->second.because});

@@ -35,6 +35,9 @@ class Draft {
     index(map_.locations, EntityKind::location);
     index(map_.objects, EntityKind::object);
     index(map_.people, EntityKind::person);
+    for (const auto& e : map_.unplaced.rooms) unplaced_ids_.insert(e.id);
+    for (const auto& e : map_.unplaced.locations) unplaced_ids_.insert(e.id);
+    for (const auto& e : map_.unplaced.objects) unplaced_ids_.insert(e.id);
   }
 
   void problem(const std::string& id, const char* code, std::string message) {
@@ -45,6 +48,10 @@ class Draft {
     const std::string& id = id_of(change.entity);
     EntityKind kind = kind_of_entity(change.entity);
     if (id.empty()) return problem(id, "missing_id", "an entity to add has no id");
+    // An unplaced entity owns its id: placing it is the studio's edit, not a run-time update.
+    if (unplaced_ids_.count(id) > 0) {
+      return problem(id, "duplicate_id", "the id '" + id + "' belongs to an entity not placed on the map yet");
+    }
     auto found = ids_.find(id);
     if (found != ids_.end()) {
       if (!change.replace) return problem(id, "duplicate_id", "the id '" + id + "' is already in the world");
@@ -93,6 +100,7 @@ class Draft {
   const std::set<std::string>& removed_ids() const { return removed_ids_; }
 
  private:
+  std::set<std::string> unplaced_ids_;
   template <typename Entity>
   std::vector<Entity>& vector_of() {
     if constexpr (std::is_same_v<Entity, Room>) return map_.rooms;

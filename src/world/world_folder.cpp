@@ -72,7 +72,7 @@ void save_world(const std::filesystem::path& folder, const World& world, const W
   std::filesystem::create_directories(folder);
   const OccupancyGrid& grid = world.grid();
   std::filesystem::path map_path = folder / map_file_name;
-  if (!grid.empty() && (options.force_map || !folder_holds_grid(map_path, grid))) {
+  if (!grid.empty() && !options.keep_map && (options.force_map || !folder_holds_grid(map_path, grid))) {
     save_map(grid, map_path, MapSaveOptions{lossless_mode(grid), "map.pgm"});
   }
   write_file_atomically(folder / semantic_file_name, to_semantic_yaml(world.semantic()));

@@ -99,35 +99,53 @@ try {
   const tableSpot = { x: 1.0, y: 1.5 };  // free floor in the middle wing, clear of the room's label
 
   await step('splits a proposed room along a line and merges it back', async () => {
-    const before = (await rooms(page)).length;
+    const before = await layers(page);
+    const area = (outline) => Math.abs(outline.reduce((sum, p, i) => {
+      const q = outline[(i + 1) % outline.length];
+      return sum + p.x * q.y - q.x * p.y;
+    }, 0)) / 2;
+    const room1Area = area(before.rooms.find((r) => r.id === 'room_1').outline);
     await clickAt(page, kitchenSpot);
     await page.waitForFunction(() => window.studio.editor.selection?.id === 'room_1');
     await page.click('#inspector [data-action="split"]');
     await clickAt(page, { x: 1.5, y: -1 });
     await clickAt(page, { x: 1.5, y: 1 });
-    await page.waitForFunction((n) => window.studio.editor.layers.rooms.length === n + 1, before);
+    await page.waitForFunction((n) => window.studio.editor.layers.rooms.length === n + 1, before.rooms.length);
     const split = await layers(page);
-    const fresh = split.rooms.find((r) => !['room_1', 'room_2', 'room_3'].includes(r.id));
+    const fresh = split.rooms.find((r) => !before.rooms.some((b) => b.id === r.id));
     assert.ok(fresh, 'a new room for the other part');
+    const parts = area(fresh.outline) + area(split.rooms.find((r) => r.id === 'room_1').outline);
+    assert.ok(Math.abs(parts - room1Area) < 0.05, `the parts cover the room: ${parts} m2 of ${room1Area} m2`);
     assert.ok(split.doors.some((d) => [d.room_a, d.room_b].includes(fresh.id) && [d.room_a, d.room_b].includes('room_1')),
       'an open door where the cut was');
-    // Merge the new part back into room_1 from the new part's panel.
+    // The doors to the other wings went with the part on their side.
+    for (const door of before.doors) {
+      const now = split.doors.find((d) => d.id === door.id);
+      assert.ok(now && [now.room_a, now.room_b].every((r) => split.rooms.some((room) => room.id === r)), `${door.id} joins rooms that exist`);
+    }
+    // Merge the new part back from its own panel: the larger of two proposals keeps its identity.
     await page.selectOption('#inspector select[name="merge-with"]', 'room_1');
     await page.click('#inspector [data-action="merge"]');
-    await page.waitForFunction((n) => window.studio.editor.layers.rooms.length === n, before);
+    await page.waitForFunction((n) => window.studio.editor.layers.rooms.length === n, before.rooms.length);
     const merged = await layers(page);
-    assert.ok(!merged.doors.some((d) => d.room_a === d.room_b), 'no door from a room to itself');
-    assert.ok(merged.rooms.some((r) => r.id === fresh.id || r.id === 'room_1'));
+    assert.deepEqual(merged.rooms.map((r) => r.id).sort(), before.rooms.map((r) => r.id).sort(), 'room_1 is back, the new id gone');
+    assert.ok(Math.abs(area(merged.rooms.find((r) => r.id === 'room_1').outline) - room1Area) < 0.05, 'with its whole area');
+    assert.deepEqual(merged.doors.map((d) => [d.id, d.room_a, d.room_b]), before.doors.map((d) => [d.id, d.room_a, d.room_b]),
+      'the doors as they were, the cut\'s door gone');
   });
 
   await step('drags the arena\'s kitchen onto its room, and accepts the other proposals', async () => {
-    const target = (await rooms(page)).find((r) => r.outline.some(() => true) && r.id !== 'room_2' && r.id !== 'room_3');
     await dragUnplaced(page, 'kitchen', kitchenSpot);
     await page.waitForFunction(() => window.studio.editor.layers.rooms.some((r) => r.id === 'kitchen'));
     const kitchen = (await rooms(page)).find((r) => r.id === 'kitchen');
     assert.equal(kitchen.category, 'kitchen');
     assert.ok(!kitchen.proposed, 'naming it accepted it');
-    assert.ok(target, 'the room under the drop');
+    assert.ok(!(await rooms(page)).some((r) => r.id === 'room_1'), 'room_1 became the kitchen');
+    assert.ok((await layers(page)).doors.every((d) => d.room_a !== 'room_1' && d.room_b !== 'room_1'), 'its doors follow');
+    // A room already named is not renamed by a drop.
+    await dragUnplaced(page, 'bedroom', kitchenSpot);
+    assert.ok(!(await rooms(page)).some((r) => r.id === 'bedroom'), 'the kitchen stays the kitchen');
+    assert.match(await page.textContent('#coordinates'), /named already/);
     assert.ok(!(await page.isVisible('#unplaced-list li[data-id="kitchen"]')), 'placed, so no longer listed');
     await page.click('#accept-all');
     assert.ok((await rooms(page)).every((r) => !r.proposed));

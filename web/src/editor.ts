@@ -161,8 +161,23 @@ export class Editor {
   }
 
   // The layers as PUT /api/world takes them.
-  body(): Partial<Layers> & { revision: number } {
+  // The layers as PUT /api/world takes them; without the painted strokes for validation, which
+  // does not look at the grid.
+  body(withStrokes = true): Partial<Layers> & { revision: number } {
     const { grid_edits, ...layers } = this.layers;
-    return grid_edits.length > 0 ? { revision: this.revision, ...layers, grid_edits } : { revision: this.revision, ...layers };
+    return withStrokes && grid_edits.length > 0 ? { revision: this.revision, ...layers, grid_edits } : { revision: this.revision, ...layers };
+  }
+
+  // After a save that wrote the first `count` strokes into the map: they leave the working copy
+  // and the undo history (the map has them; undoing them would paint them again on the next save).
+  strokesSaved(count: number): void {
+    this.layers.grid_edits.splice(0, count);
+    const forget = (text: string) => {
+      const layers = JSON.parse(text) as Layers;
+      layers.grid_edits = [];
+      return JSON.stringify(layers);
+    };
+    this.undoStack = this.undoStack.map(forget);
+    this.redoStack = this.redoStack.map(forget);
   }
 }

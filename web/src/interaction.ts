@@ -2,12 +2,12 @@
 // placing new entities, zooming and panning.
 import type { Editor } from './editor';
 import { centroid, contains, distance, distanceToSegment, objectPoint, round, roundPoint, square, translate } from './geometry';
-import type { Kind, Point, Selection } from './types';
+import type { GridEdit, Kind, Point, Selection } from './types';
 import type { MapView, Scene } from './view';
 
 type Drag =
   | { mode: 'pan'; last: Point; moved: boolean }
-  | { mode: 'paint'; seen: Set<number> }
+  | { mode: 'paint'; seen: Set<number>; stroke: GridEdit }
   | { mode: 'vertex'; target: Selection; index: number; started: boolean }
   | { mode: 'move'; target: Selection; start: Point; started: boolean; original: string };
 
@@ -154,8 +154,9 @@ export class Interaction {
     if (tool === 'split') return this.addCutEnd(point);
     if (tool === 'paint-wall' || tool === 'paint-free') {
       this.editor.checkpoint();
-      this.editor.layers.grid_edits.push({ state: tool === 'paint-wall' ? 'occupied' : 'free', cells: [] });
-      this.drag = { mode: 'paint', seen: new Set() };
+      const stroke: GridEdit = { state: tool === 'paint-wall' ? 'occupied' : 'free', cells: [] };
+      this.editor.layers.grid_edits.push(stroke);
+      this.drag = { mode: 'paint', seen: new Set(), stroke };
       this.paintAt(point);
       return;
     }
@@ -239,8 +240,7 @@ export class Interaction {
   private up(event: PointerEvent): void {
     this.view.canvas.releasePointerCapture(event.pointerId);
     if (this.drag?.mode === 'paint') {
-      const edits = this.editor.layers.grid_edits;
-      const cells = edits[edits.length - 1].cells.length / 2;
+      const cells = this.drag.stroke.cells.length / 2;
       this.onStatus(`painted ${cells} cell${cells === 1 ? '' : 's'}; Save writes them into the map`);
     }
     this.drag = null;
@@ -250,8 +250,12 @@ export class Interaction {
   private paintAt(point: Point): void {
     const drag = this.drag;
     if (drag?.mode !== 'paint') return;
-    const edits = this.editor.layers.grid_edits;
-    const stroke = edits[edits.length - 1];
+    // An undo in the middle of a stroke took the stroke away: the drag ends with it.
+    const stroke = drag.stroke;
+    if (!this.editor.layers.grid_edits.includes(stroke)) {
+      this.drag = null;
+      return;
+    }
     for (const cell of this.view.cellsWithin(point, this.brushRadius)) {
       const key = cell.y * 1_000_000 + cell.x;
       if (drag.seen.has(key)) continue;

@@ -72,8 +72,10 @@ inspector.onMerge = async (keep, other) => {
   if (!a || !b) return;
   try {
     const answer = await request<{ outline: Point[] }>('POST', '/api/rooms/merge', { a: a.outline, b: b.outline });
-    editor.edit((layers) => mergeRooms(layers, keep, other, answer.outline));
-    coordinates.textContent = `merged ${b.name || other} into ${a.name || keep}`;
+    let kept: string | null = null;
+    editor.edit((layers) => { kept = mergeRooms(layers, keep, other, answer.outline); });
+    if (kept) editor.select({ kind: 'room', id: kept });
+    coordinates.textContent = `merged ${a.name || keep} and ${b.name || other} into ${kept}`;
   } catch (error) {
     showBanner(`Not merged: ${(error as Error).message}`, 'warning');
   }
@@ -191,7 +193,7 @@ editor.onEdit(() => {
   validateTimer = window.setTimeout(async () => {
     const generation = ++validateGeneration;
     try {
-      const answer = await request<{ diagnostics: Diagnostic[]; suggestions: Suggestion[] }>('POST', '/api/world/validate', editor.body());
+      const answer = await request<{ diagnostics: Diagnostic[]; suggestions: Suggestion[] }>('POST', '/api/world/validate', editor.body(false));
       if (generation !== validateGeneration) return;
       editor.diagnostics = answer.diagnostics;
       editor.suggestions = answer.suggestions ?? [];
@@ -215,12 +217,14 @@ async function save(): Promise<void> {
   saveButton.disabled = true;
   saving = true;
   try {
-    const painted = editor.layers.grid_edits.length > 0;
-    const answer = await request<{ revision: number; diagnostics: Diagnostic[] }>('PUT', '/api/world', editor.body());
+    const sent = editor.body();
+    const painted = editor.layers.grid_edits.length;
+    const answer = await request<{ revision: number; diagnostics: Diagnostic[] }>('PUT', '/api/world', sent);
     editor.revision = answer.revision;
     noticedRevision = answer.revision;
-    if (painted) {
-      editor.layers.grid_edits = [];
+    if (painted > 0) {
+      // The strokes sent are in the map now; strokes painted while the save was under way stay.
+      editor.strokesSaved(painted);
       await loadMap();
     }
     editor.diagnostics = answer.diagnostics;

@@ -31,12 +31,26 @@ export function acceptAllRooms(layers: Layers): void {
   for (const room of layers.rooms) room.proposed = false;
 }
 
-// `keep` takes `other`'s area (the merged outline), its doors to other rooms and its furniture;
-// the doors between the two are gone. The result is a proposal only if both were.
-export function mergeRooms(layers: Layers, keep: string, other: string, outline: Point[]): void {
-  const kept = layers.rooms.find((r) => r.id === keep);
-  const gone = layers.rooms.find((r) => r.id === other);
-  if (!kept || !gone) return;
+function area(outline: Point[]): number {
+  let twice = 0;
+  for (let i = 0; i < outline.length; i++) {
+    const a = outline[i], b = outline[(i + 1) % outline.length];
+    twice += a.x * b.y - b.x * a.y;
+  }
+  return Math.abs(twice) / 2;
+}
+
+// Two rooms become one (the merged outline). The one a person named keeps its identity (id,
+// name, category); between two proposals or two named rooms, the larger one does. Its doors to
+// other rooms and the furniture of both follow; the doors between the two are gone. Returns
+// the id kept.
+export function mergeRooms(layers: Layers, first: string, second: string, outline: Point[]): string | null {
+  const a = layers.rooms.find((r) => r.id === first);
+  const b = layers.rooms.find((r) => r.id === second);
+  if (!a || !b) return null;
+  const named = (room: typeof a) => !room.proposed;
+  const [kept, gone] = named(a) !== named(b) ? (named(a) ? [a, b] : [b, a]) : area(a.outline) >= area(b.outline) ? [a, b] : [b, a];
+  const keep = kept.id, other = gone.id;
   kept.outline = outline.map(roundPoint);
   kept.proposed = Boolean(kept.proposed && gone.proposed);
   layers.rooms = layers.rooms.filter((r) => r.id !== other);
@@ -45,7 +59,8 @@ export function mergeRooms(layers: Layers, keep: string, other: string, outline:
     if (door.room_a === other) door.room_a = keep;
     if (door.room_b === other) door.room_b = keep;
   }
-  for (const location of layers.locations) if (location.room === other) location.room = keep;
+  for (const location of [...layers.locations, ...layers.unplaced.locations]) if (location.room === other) location.room = keep;
+  return keep;
 }
 
 export interface SplitAnswer { left: Point[]; right: Point[]; passage: Point[] }
@@ -89,20 +104,27 @@ export function placeUnplaced(layers: Layers, kind: UnplacedKind, id: string, at
     const entity = layers.unplaced.rooms.find((r) => r.id === id);
     if (!entity) return { placed: false, message: `'${id}' is not unplaced` };
     if (!roomUnder) return { placed: false, message: `drop '${entity.name}' on a room of the map (or draw one first)` };
+    // A room a person named already is somebody; only a proposal takes the arena's name.
+    if (!roomUnder.proposed) {
+      return { placed: false, message: `${roomUnder.name || roomUnder.id} is named already: drop '${entity.name}' on a proposed room, or split one` };
+    }
     const old = roomUnder.id;
     Object.assign(roomUnder, { id: entity.id, name: entity.name, synonyms: entity.synonyms, category: entity.category, proposed: false });
     for (const door of layers.doors) {
       if (door.room_a === old) door.room_a = entity.id;
       if (door.room_b === old) door.room_b = entity.id;
     }
-    for (const location of layers.locations) if (location.room === old) location.room = entity.id;
+    for (const location of [...layers.locations, ...layers.unplaced.locations]) if (location.room === old) location.room = entity.id;
     layers.unplaced.rooms = layers.unplaced.rooms.filter((r) => r.id !== id);
     return { placed: true, message: `${old} is now ${entity.name}` };
   }
   if (kind === 'location') {
     const entity = layers.unplaced.locations.find((l) => l.id === id);
     if (!entity) return { placed: false, message: `'${id}' is not unplaced` };
-    layers.locations.push({ ...entity, room: roomUnder?.id ?? entity.room, footprint: square(point, 0.8).map(roundPoint) });
+    // Outside every room (a door of the home on the outer wall) it keeps the arena's room only
+    // when that room is on the map already.
+    const named = layers.rooms.some((r) => r.id === entity.room) ? entity.room : '';
+    layers.locations.push({ ...entity, room: roomUnder?.id ?? named, footprint: square(point, 0.8).map(roundPoint) });
     layers.unplaced.locations = layers.unplaced.locations.filter((l) => l.id !== id);
     const where = roomUnder ? ` in ${roomUnder.name || roomUnder.id}` : '';
     return { placed: true, message: `placed ${entity.name}${where}: drag its corners to its real size` };

@@ -703,6 +703,50 @@ TEST_F(StudioApi, AnEditMadeOutsideIsNoticedAndLoaded) {
   EXPECT_EQ(body_of(client.Get("/api/world"))["rooms"][0]["name"], "scullery");
 }
 
+TEST_F(StudioApi, WhileTheFolderDoesNotLoadNothingIsSavedOverIt) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  auto semantic = world_dir / world::semantic_file_name;
+  overwrite(semantic, "rooms: [\n");  // someone's edit, half done
+  json status = body_of(client.Get("/api/status"));
+  ASSERT_TRUE(status.contains("outside_problem"));
+  json world = body_of(client.Get("/api/world"));  // the last good world, at the new revision
+  auto refused = put_world(client, world);
+  EXPECT_EQ(refused->status, 409) << refused->body;
+  EXPECT_NE(body_of(refused)["error"].get<std::string>().find("does not load"), std::string::npos);
+  EXPECT_EQ(read_file(semantic), "rooms: [\n") << "their half-done edit is still theirs";
+  // Once the folder loads again, saving works again.
+  world::save_world(world_dir, world::World(testing::small_home(), testing::small_grid()));
+  json again = body_of(client.Get("/api/world"));
+  EXPECT_FALSE(body_of(client.Get("/api/status")).contains("outside_problem"));
+  EXPECT_EQ(put_world(client, again)->status, 200);
+}
+
+TEST_F(StudioApi, ANewMapFromOutsideIsSeenBeforeASaveAndKept) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  json world = body_of(client.Get("/api/world"));
+  auto image = world_dir / "map.pgm";
+  std::string other = read_file(image);
+  other[other.size() - 1] = static_cast<char>(other.back() == '\0' ? 100 : 0);  // map_saver wrote a new map
+  // The layers saved at the revision the tab loaded: the new map is seen first, and refused as a change...
+  overwrite(image, other);
+  EXPECT_EQ(put_world(client, world)->status, 409);
+  // ...and a save from the new revision keeps the new map as it is.
+  json fresh = body_of(client.Get("/api/world"));
+  fresh["rooms"][0]["name"] = "scullery";
+  ASSERT_EQ(put_world(client, fresh)->status, 200);
+  EXPECT_EQ(read_file(image), other);
+}
+
+TEST_F(StudioApi, OtherFilesInTheFolderAreNotEditsOfTheWorld) {
+  RunningStudio studio(options_for(world_dir));
+  auto client = studio.client();
+  overwrite(world_dir / "semantic.yaml~", "an editor's backup");
+  overwrite(world_dir / "notes.txt", "the flat's wifi password");
+  EXPECT_EQ(body_of(client.Get("/api/status"))["revision"], 1);
+}
+
 TEST_F(StudioApi, PaintedCellsAreSavedIntoTheMapImage) {
   RunningStudio studio(options_for(world_dir));
   auto client = studio.client();
@@ -789,6 +833,28 @@ TEST_F(StudioApi, MergesRoomsSideBySideAndSplitsARoomInTwo) {
   EXPECT_EQ(client.Post("/api/rooms/split", cut.dump(), "application/json")->status, 422);
   EXPECT_EQ(client.Post("/api/rooms/split", json{{"outline", a}}.dump(), "application/json")->status, 400);
   EXPECT_EQ(client.Post("/api/rooms/merge", json{{"a", 3}}.dump(), "application/json")->status, 400);
+}
+
+TEST_F(StudioApi, RoomEditsRefuseOutlinesTheGeometryCannotTake) {
+  auto options = options_for(world_dir);
+  options.max_body_bytes = 1 << 20;  // room for 5 001 corners
+  RunningStudio studio(options);
+  auto client = studio.client();
+  json square = corners({{0, 0}, {5, 0}, {5, 5}, {0, 5}});
+  auto merge = [&](const json& a) {
+    return client.Post("/api/rooms/merge", json{{"a", a}, {"b", square}}.dump(), "application/json");
+  };
+  auto crossed = merge(corners({{0, 0}, {5, 5}, {5, 0}, {0, 5}}));  // a bow tie
+  EXPECT_EQ(crossed->status, 422);
+  EXPECT_NE(body_of(crossed)["error"].get<std::string>().find("crosses itself"), std::string::npos);
+  auto far = merge(corners({{0, 0}, {1e308, 0}, {0, 1}}));
+  EXPECT_EQ(far->status, 400);
+  EXPECT_NE(body_of(far)["error"].get<std::string>().find("a[1]"), std::string::npos) << far->body;
+  json many = json::array();
+  for (int i = 0; i < 5001; ++i) many.push_back({{"x", i}, {"y", 0}});
+  EXPECT_EQ(merge(many)->status, 400);
+  json cut = {{"outline", corners({{0, 0}, {5, 5}, {5, 0}, {0, 5}})}, {"from", {{"x", 1}, {"y", 0}}}, {"to", {{"x", 1}, {"y", 1}}}};
+  EXPECT_EQ(client.Post("/api/rooms/split", cut.dump(), "application/json")->status, 422);
 }
 
 }  // namespace

@@ -67,6 +67,19 @@ TEST(WorldUpdates, RefusesDuplicatesDanglingReferencesAndBadPlacements) {
   EXPECT_TRUE(world.apply(UpdateRequest().remove("cola_1").remove("cabinet")).applied);
 }
 
+TEST(WorldUpdates, AnUnplacedEntityKeepsItsIdFromRunTimeUpdates) {
+  SemanticMap map = testing::test_home();
+  map.unplaced.objects.push_back({.id = "mug", .name = "mug", .category = "cup"});
+  World world(std::move(map), {}, testing::test_knowledge());
+  Object mug{.id = "mug", .name = "mug", .category = "cup", .placement = {.location = "", .position = Point2{1, 1}}};
+  UpdateResult result = world.apply(UpdateRequest().add(mug));
+  EXPECT_FALSE(result.applied);
+  ASSERT_FALSE(result.problems.empty());
+  EXPECT_EQ(result.problems.front().code, "duplicate_id");
+  mug.id = "mug_2";
+  EXPECT_TRUE(world.apply(UpdateRequest().add(mug)).applied) << "another id is fine";
+}
+
 TEST(WorldUpdates, KeepsTheRoomIndexInSync) {
   World world = testing::test_world();
   Room garden{.id = "garden", .name = "garden", .outline = {{9, 0}, {12, 0}, {12, 4}, {9, 4}}};

@@ -80,6 +80,20 @@ TEST(WorldFolder, SavingWritesTheMapOnlyWhenItChanged) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(WorldFolder, KeepMapLeavesTheMapFilesAsTheyAreWhateverTheyHold) {
+  auto folder = scratch("keep_map");
+  World world(testing::test_home(), small_grid(), testing::test_knowledge());
+  save_world(folder, world);
+  write_file_atomically(folder / "map.pgm", "P5\n");  // another program halfway through writing it
+  WorldSaveOptions keep;
+  keep.keep_map = true;
+  save_world(folder, world, keep);
+  EXPECT_EQ(read_file(folder / "map.pgm"), "P5\n");
+  save_world(folder, world);  // without it an unreadable map is replaced
+  EXPECT_EQ(load_map(folder / "map.yaml"), small_grid());
+  std::filesystem::remove_all(folder);
+}
+
 TEST(WorldFolder, AFailedSaveLeavesTheOldWorld) {
   auto folder = scratch("failed");
   World world(testing::test_home(), small_grid(), testing::test_knowledge());

@@ -2,12 +2,14 @@
 // The revision of a world folder as the studio counts it, kept across restarts and moved on by
 // edits made outside the studio (a text editor on semantic.yaml, a new map from map_saver).
 //
-// The folder's fingerprint is a hash of its visible files (semantic.yaml, map.yaml and its image,
-// knowledge.yaml). `.studio-revision` in the folder holds the last revision with the fingerprint
+// The folder's fingerprint is a hash of the contents of the files a world is loaded from:
+// semantic.yaml, knowledge.yaml, map.yaml and the image it names (other files in the folder, an
+// editor's backups, do not count). They are read again only when one changed size or time. `.studio-revision` in the folder holds the last revision with the fingerprint
 // it was counted at, so a restarted studio goes on from there, and one that finds the folder
 // changed while it was down counts that change as a revision of its own. A tab that loaded the
 // world before the change can then not save over it: its save is refused as stale.
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -16,8 +18,7 @@ namespace errand::studio {
 
 inline constexpr const char* revision_file_name = ".studio-revision";
 
-// A 64-bit FNV-1a hash of the names and contents of the folder's regular files whose names do
-// not start with '.', in name order. Change detection, not security.
+// A 64-bit FNV-1a hash of the world's files as above. Change detection, not security.
 [[nodiscard]] std::uint64_t folder_fingerprint(const std::filesystem::path& folder);
 
 class FolderRevisions {
@@ -29,7 +30,8 @@ class FolderRevisions {
   [[nodiscard]] std::uint64_t revision() const { return revision_; }
 
   // True, with the revision moved on, when the folder no longer has the fingerprint last
-  // counted: someone else changed it.
+  // counted: someone else changed it. The files are read again only when one of them changed
+  // size or modification time.
   bool changed_outside();
 
   // After the studio itself wrote the folder: the next revision, with the folder's fingerprint.
@@ -41,8 +43,11 @@ class FolderRevisions {
 
  private:
   void store();
+  bool unchanged_since_last_look();
 
   std::filesystem::path folder_;
+  std::string stat_key_;                            // the files' sizes and times when last looked at
+  std::filesystem::file_time_type looked_at_{};     // when that was
   std::uint64_t revision_ = 1;
   std::uint64_t fingerprint_ = 0;
   std::string write_problem_;

@@ -34,6 +34,9 @@ struct LoadedWorld {
 struct WorldSaveOptions {
   // Write map.yaml and its image even when the folder already holds the same grid.
   bool force_map = false;
+  // Leave map.yaml and its image as they are, whatever they hold (the studio saving layers
+  // without painted cells: a map being rewritten by map_saver meanwhile is not overwritten).
+  bool keep_map = false;
 };
 
 // Writes semantic.yaml and, when the grid is not empty and differs from the folder's map (or the
