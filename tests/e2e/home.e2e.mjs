@@ -7,12 +7,8 @@
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
-import { dirname, join, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
-
-const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
-const { chromium } = createRequire(resolve(root, 'web/package.json'))('playwright-core');
+import { join, resolve } from 'node:path';
+import { clickAt, launchBrowser, root, screenOf } from './browser.mjs';
 
 const url = process.env.STUDIO_URL;
 const worldDir = process.env.STUDIO_WORLD_DIR;
@@ -24,28 +20,8 @@ if (!url || !worldDir || !errand) {
   process.exit(2);
 }
 
-rmSync(profile, { recursive: true, force: true });
-mkdirSync(profile, { recursive: true });
-const context = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  headless: true,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-    '--disable-sync', '--no-first-run'],
-  viewport: { width: 1600, height: 980 },
-  deviceScaleFactor: 1,
-});
+const context = await launchBrowser(profile, { width: 1600, height: 980 });
 const consoleErrors = [];
-
-async function screenOf(page, point) {
-  const box = await page.locator('#map').boundingBox();
-  const at = await page.evaluate((p) => window.studio.view.toScreen(p), point);
-  return { x: box.x + at.x, y: box.y + at.y };
-}
-
-async function clickAt(page, point) {
-  const s = await screenOf(page, point);
-  await page.mouse.click(s.x, s.y);
-}
 
 // Drags an entry of the unplaced list onto a point of the map (HTML5 drag and drop).
 async function dragUnplaced(page, id, point) {

@@ -2,29 +2,17 @@
 // headless Chromium as a person would double-click it. Started by tests/e2e/report.sh, which
 // writes the reports into REPORT_DIR.
 import assert from 'node:assert/strict';
-import { existsSync, mkdirSync, rmSync, statSync } from 'node:fs';
-import { createRequire } from 'node:module';
-import { dirname, resolve } from 'node:path';
-import { fileURLToPath, pathToFileURL } from 'node:url';
-
-const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
-const { chromium } = createRequire(resolve(root, 'web/package.json'))('playwright-core');
+import { existsSync, statSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { launchBrowser } from './browser.mjs';
 const dir = process.env.REPORT_DIR;
 if (!dir) {
   console.error('report e2e: set REPORT_DIR (tests/e2e/report.sh does)');
   process.exit(2);
 }
 const profile = process.env.REPORT_PROFILE ?? resolve(dir, 'profile');
-rmSync(profile, { recursive: true, force: true });
-mkdirSync(profile, { recursive: true });
-const context = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  headless: true,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-    '--disable-sync', '--no-first-run'],
-  viewport: { width: 1400, height: 1000 },
-  deviceScaleFactor: 1,
-});
+const context = await launchBrowser(profile, { width: 1400, height: 1000 });
 
 const problems = [];
 async function open(name) {

@@ -3,12 +3,8 @@
 // Started by tests/e2e/run.sh, which provides STUDIO_URL and a throw-away copy of the world.
 import assert from 'node:assert/strict';
 import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
-
-const root = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
-const { chromium } = createRequire(resolve(root, 'web/package.json'))('playwright-core');
+import { clickAt, launchBrowser, root, screenOf } from './browser.mjs';
 
 const url = process.env.STUDIO_URL;
 const profile = process.env.STUDIO_PROFILE ?? resolve(root, 'build/e2e-profile');
@@ -20,16 +16,7 @@ if (!url) {
   process.exit(2);
 }
 
-rmSync(profile, { recursive: true, force: true });
-mkdirSync(profile, { recursive: true });
-const context = await chromium.launchPersistentContext(profile, {
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  headless: true,
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-    '--disable-sync', '--no-first-run'],
-  viewport: { width: 1600, height: 980 },
-  deviceScaleFactor: 1,
-});
+const context = await launchBrowser(profile, { width: 1600, height: 980 });
 
 const consoleErrors = [];
 
@@ -40,18 +27,6 @@ async function openStudio() {
   await page.goto(url);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 20000 });
   return page;
-}
-
-// The screen position (page pixels) of a point of the map frame.
-async function screenOf(page, point) {
-  const box = await page.locator('#map').boundingBox();
-  const at = await page.evaluate((p) => window.studio.view.toScreen(p), point);
-  return { x: box.x + at.x, y: box.y + at.y };
-}
-
-async function clickAt(page, point) {
-  const s = await screenOf(page, point);
-  await page.mouse.click(s.x, s.y);
 }
 
 // A free square of the map frame beside the rooms, where a new room overlaps nothing.
