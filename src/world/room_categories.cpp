@@ -31,6 +31,10 @@ std::vector<std::string> usual_rooms(const knowledge::KnowledgeBase& knowledge, 
   return rooms;
 }
 
+// Only a room whose category is no kind of room yet ("room", as proposed) gets a suggestion: a
+// person who said "laundry" knows better than a washing machine that also stands in bathrooms.
+bool says_nothing(const std::string& category) { return category.empty() || category == "room"; }
+
 }  // namespace
 
 std::vector<RoomCategorySuggestion> suggest_room_categories(const World& world) {
@@ -56,7 +60,7 @@ std::vector<RoomCategorySuggestion> suggest_room_categories(const World& world) 
                  return std::abs(t.second.score - best->second.score) < 1e-9;
                }) > 1;
     const Room* room = world.room(room_id);
-    if (tie || room == nullptr || knowledge->is_a(room->category, best->first)) continue;
+    if (tie || room == nullptr || !says_nothing(room->category)) continue;
     suggestions.push_back({room_id, best->first, best->second.score, best->second.because});
   }
   return suggestions;

@@ -80,6 +80,21 @@ TEST(WorldCommandLine, CheckPassesAValidWorld) {
   fs::remove_all(folder);
 }
 
+TEST(WorldCommandLine, CheckHintsAtARoomCategoryTheFurnitureSays) {
+  std::string semantic = semantic_yaml;
+  semantic.replace(semantic.find("name: living room\n    category: living_room"), 43, "name: room 2\n    category: room");
+  auto folder = make_world("hint", semantic);
+  auto result = errand::testing::run_errand({"world", "check", folder.string()});
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  EXPECT_NE(result.out.find("hint living_room room_category: its furniture (sofa) says living_room"), std::string::npos)
+      << result.out;
+  EXPECT_EQ(result.out.find("hint kitchen"), std::string::npos) << "a kitchen with a counter is no news";
+  auto json = nlohmann::json::parse(errand::testing::run_errand({"world", "check", folder.string(), "--json"}).out);
+  ASSERT_EQ(json["suggestions"].size(), 1u);
+  EXPECT_EQ(json["suggestions"][0]["category"], "living_room");
+  fs::remove_all(folder);
+}
+
 TEST(WorldCommandLine, CheckPrintsOneLinePerProblemAndFailsOnErrors) {
   std::string broken = semantic_yaml;
   broken.replace(broken.find("on: counter"), 11, "on: fridge");

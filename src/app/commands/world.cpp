@@ -12,6 +12,7 @@
 
 #include "command_registry.hpp"
 #include "errand/common/error.hpp"
+#include "errand/world/room_categories.hpp"
 #include "errand/world/world_folder.hpp"
 
 namespace {
@@ -43,17 +44,27 @@ int run_check(const WorldOptions& options) {
   auto diagnostics = loaded.world.validate();
   std::size_t errors = 0;
   for (const auto& d : diagnostics) errors += d.severity == errand::Severity::error ? 1 : 0;
+  // What the furniture says about rooms whose category does not say it: hints, not problems.
+  auto suggestions = errand::world::suggest_room_categories(loaded.world);
   if (options.json) {
     Json list = Json::array();
     for (const auto& d : diagnostics) {
       list.push_back({{"severity", errand::to_string(d.severity)}, {"entity", d.entity}, {"code", d.code}, {"message", d.message}});
     }
-    Json out = {{"world", options.folder}, {"errors", errors}, {"warnings", diagnostics.size() - errors}, {"diagnostics", list}};
+    Json hints = Json::array();
+    for (const auto& s : suggestions) hints.push_back({{"room", s.room}, {"category", s.category}, {"because", s.because}});
+    Json out = {{"world", options.folder},   {"errors", errors}, {"warnings", diagnostics.size() - errors},
+                {"diagnostics", list},        {"suggestions", hints}};
     std::printf("%s\n", out.dump(2).c_str());
   } else {
     for (const auto& d : diagnostics) {
       std::printf("%s %s %s: %s\n", errand::to_string(d.severity).c_str(), d.entity.empty() ? "-" : d.entity.c_str(),
                   d.code.c_str(), d.message.c_str());
+    }
+    for (const auto& s : suggestions) {
+      std::string because;
+      for (const auto& id : s.because) because += (because.empty() ? "" : ", ") + id;
+      std::printf("hint %s room_category: its furniture (%s) says %s\n", s.room.c_str(), because.c_str(), s.category.c_str());
     }
     std::fprintf(stderr, "%s: %zu errors, %zu warnings\n", options.folder.c_str(), errors, diagnostics.size() - errors);
   }

@@ -30,6 +30,8 @@ TEST(RoomCategories, KitchenFurnitureSuggestsAKitchen) {
 
 TEST(RoomCategories, NoSuggestionWhenTheRoomIsAlreadyThatOrTheFurnitureCannotTell) {
   EXPECT_TRUE(suggest_room_categories(furnished("kitchen", {{"refrigerator", 0.5}})).empty());
+  EXPECT_TRUE(suggest_room_categories(furnished("bedroom", {{"refrigerator", 0.5}})).empty())
+      << "a person who said bedroom knows better than a fridge in it";
   EXPECT_TRUE(suggest_room_categories(furnished("room", {{"refrigerator", 0.5}, {"sofa", 3}})).empty()) << "a tie";
   EXPECT_TRUE(suggest_room_categories(furnished("room", {})).empty());
   // A sofa is living-room furniture: the suggestion follows the furniture, not a default.

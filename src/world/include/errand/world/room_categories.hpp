@@ -19,8 +19,9 @@ struct RoomCategorySuggestion {
   std::vector<std::string> because{}; // the ids of the locations that voted for it
 };
 
-// One suggestion per room whose furniture names a room category other than its own; rooms in
-// id order. A tie between categories suggests nothing: the furniture does not tell them apart.
+// One suggestion per room whose category says nothing yet (`room`, as the segmentation proposes
+// them, or none) and whose furniture names a room category; rooms in id order. A room a person
+// gave a category keeps it. A tie suggests nothing: the furniture does not tell them apart.
 [[nodiscard]] std::vector<RoomCategorySuggestion> suggest_room_categories(const World& world);
 
 }  // namespace errand::world
