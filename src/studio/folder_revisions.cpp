@@ -126,11 +126,24 @@ bool FolderRevisions::changed_outside() {
   return true;
 }
 
-std::uint64_t FolderRevisions::saved() {
+std::uint64_t FolderRevisions::saved(const std::string& semantic_written) {
   (void)unchanged_since_last_look();
   fingerprint_ = folder_fingerprint(folder_);
   ++revision_;
   store();
+  // Someone who wrote semantic.yaml right after the studio did is not the studio: the next look
+  // must see a change, count it and load their version.
+  std::error_code error;
+  if (std::filesystem::exists(folder_ / world::semantic_file_name, error)) {
+    try {
+      if (read_file(folder_ / world::semantic_file_name) != semantic_written) {
+        fingerprint_ = 0;
+        stat_key_.clear();
+      }
+    } catch (const std::exception&) {
+      stat_key_.clear();
+    }
+  }
   return revision_;
 }
 

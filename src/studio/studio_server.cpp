@@ -24,6 +24,7 @@
 #include "errand/studio/world_json.hpp"
 #include "evaluation_jobs.hpp"
 #include "errand/world/room_categories.hpp"
+#include "errand/world/semantic_file.hpp"
 #include "errand/world/world_folder.hpp"
 
 namespace errand::studio {
@@ -503,8 +504,8 @@ struct StudioServer::Impl {
                       {{"revision", revision}}};
     }
     world::OccupancyGrid grid = loaded.world.grid();
-    const bool painted = body.contains("grid_edits");
-    if (painted) apply_grid_edits(body["grid_edits"], grid);
+    if (body.contains("grid_edits")) apply_grid_edits(body["grid_edits"], grid);
+    const bool painted = body.contains("grid_edits") && body["grid_edits"].is_array() && !body["grid_edits"].empty();
     auto diagnostics = world::validate(map, loaded.knowledge.get());
     if (has_errors(diagnostics)) {
       throw HttpError{422, "not saved: the world has errors; each one names its entity",
@@ -521,8 +522,9 @@ struct StudioServer::Impl {
     world::WorldSaveOptions save;
     save.keep_map = !painted;  // a map being rewritten by someone else is left to them
     world::save_world(options.world_dir, updated, save);
+    std::string written = world::to_semantic_yaml(updated.semantic());
     loaded.world = std::move(updated);
-    send_json(res, 200, {{"revision", revisions.saved()}, {"diagnostics", to_json(diagnostics)}});
+    send_json(res, 200, {{"revision", revisions.saved(written)}, {"diagnostics", to_json(diagnostics)}});
   }
 
   // `grid_edits`: strokes painted on the occupancy grid, oldest first, each

@@ -196,7 +196,9 @@ std::optional<Polygon> merge_outlines(const Polygon& a, const Polygon& b) {
   std::vector<detail::BoostPolygon> merged;
   boost::geometry::union_(boost_a, boost_b, merged);
   if (merged.size() != 1 || !merged.front().inners().empty()) return std::nullopt;
-  return without_straight_corners(from_boost(merged.front()));
+  Polygon outline = without_straight_corners(from_boost(merged.front()));
+  if (outline.size() < 3 || area(outline) < 1e-6) return std::nullopt;
+  return outline;
 }
 
 std::optional<OutlineSplit> split_outline(const Polygon& outline, Point2 from, Point2 to) {
@@ -219,7 +221,10 @@ std::optional<OutlineSplit> split_outline(const Polygon& outline, Point2 from, P
     boost::geometry::intersection(room, detail::to_boost(half(side)), pieces);
     std::erase_if(pieces, [](const detail::BoostPolygon& piece) { return boost::geometry::area(piece) < 1e-9; });
     if (pieces.size() != 1) return std::nullopt;
-    return without_straight_corners(from_boost(pieces.front()));
+    Polygon piece = without_straight_corners(from_boost(pieces.front()));
+    // A sliver (the line along a wall) is no room.
+    if (piece.size() < 3 || area(piece) < 1e-6) return std::nullopt;
+    return piece;
   };
   auto left = part(1.0);
   auto right = part(-1.0);

@@ -5,9 +5,11 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numeric>
+#include <set>
 #include <unordered_map>
 
 namespace errand::world {
@@ -867,6 +869,44 @@ Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions&
                     area_text(options.min_room_area);
   }
   return result;
+}
+
+void avoid_taken_ids(Segmentation& proposal, const SemanticMap& world) {
+  std::set<std::string> others;  // ids the proposal must not take
+  auto note = [&](const auto& entities) {
+    for (const auto& e : entities) others.insert(e.id);
+  };
+  note(world.locations);
+  note(world.objects);
+  note(world.people);
+  note(world.unplaced.rooms);
+  note(world.unplaced.locations);
+  note(world.unplaced.objects);
+  std::set<std::string> taken = others;
+  for (const auto& r : proposal.rooms) taken.insert(r.id);
+  for (const auto& d : proposal.doors) taken.insert(d.id);
+  auto next_free = [&](const char* prefix) {
+    for (std::size_t n = 1;; ++n) {
+      std::string id = prefix + std::to_string(n);
+      if (taken.insert(id).second) return std::make_pair(id, std::string(prefix).substr(0, std::strlen(prefix) - 1) + " " + std::to_string(n));
+    }
+  };
+  for (Room& room : proposal.rooms) {
+    if (others.count(room.id) == 0) continue;
+    auto [id, name] = next_free("room_");
+    for (Door& door : proposal.doors) {
+      if (door.room_a == room.id) door.room_a = id;
+      if (door.room_b == room.id) door.room_b = id;
+    }
+    room.id = id;
+    room.name = name;
+  }
+  for (Door& door : proposal.doors) {
+    if (others.count(door.id) == 0) continue;
+    auto [id, name] = next_free("door_");
+    door.id = id;
+    door.name = name;
+  }
 }
 
 }  // namespace errand::world

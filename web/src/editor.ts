@@ -59,8 +59,12 @@ export class Editor {
     this.undoStack.pop();
   }
 
+  // Counts the edits, so that a save knows whether the copy changed while it was under way.
+  generation = 0;
+
   // Signals that this.layers changed after a checkpoint().
   edited(): void {
+    this.generation++;
     this.dirty = true;
     for (const listener of this.editListeners) listener();
     this.changed();
@@ -172,9 +176,10 @@ export class Editor {
   // and the undo history (the map has them; undoing them would paint them again on the next save).
   strokesSaved(count: number): void {
     this.layers.grid_edits.splice(0, count);
+    // Strokes only ever join at the end, so in every snapshot the saved ones come first.
     const forget = (text: string) => {
       const layers = JSON.parse(text) as Layers;
-      layers.grid_edits = [];
+      layers.grid_edits = layers.grid_edits.slice(count);
       return JSON.stringify(layers);
     };
     this.undoStack = this.undoStack.map(forget);

@@ -218,6 +218,7 @@ async function save(): Promise<void> {
   saving = true;
   try {
     const sent = editor.body();
+    const generation = editor.generation;
     const painted = editor.layers.grid_edits.length;
     const answer = await request<{ revision: number; diagnostics: Diagnostic[] }>('PUT', '/api/world', sent);
     editor.revision = answer.revision;
@@ -228,7 +229,7 @@ async function save(): Promise<void> {
       await loadMap();
     }
     editor.diagnostics = answer.diagnostics;
-    editor.dirty = false;
+    editor.dirty = editor.generation !== generation;  // edits made while it was saved are not saved
     showBanner(`Saved as revision ${answer.revision}.`, 'ok');
     window.setTimeout(() => { if (banner.dataset.kind === 'ok') showBanner('', 'none'); }, 2500);
     editor.changed();

@@ -3,7 +3,7 @@
 // unplaced list. The geometry itself (union, cut) is the world library's, asked through
 // POST /api/rooms/merge and /api/rooms/split; these functions keep the references right.
 import { centroid, contains, distanceToSegment, roundPoint, square } from './geometry';
-import type { Door, Layers, Point } from './types';
+import type { Door, Layers, Point, Room } from './types';
 
 function boundaryDistance(outline: Point[], point: Point): number {
   let best = Infinity;
@@ -40,16 +40,30 @@ function area(outline: Point[]): number {
   return Math.abs(twice) / 2;
 }
 
-// Two rooms become one (the merged outline). The one a person named keeps its identity (id,
-// name, category); between two proposals or two named rooms, the larger one does. Its doors to
-// other rooms and the furniture of both follow; the doors between the two are gone. Returns
-// the id kept.
+// Whether a person has said what a room is: not a proposal, and not still the plain "room N"
+// the segmentation or the Draw tool called it. An arena's room may be dropped on any room
+// nobody named.
+export function namedByPerson(room: Room): boolean {
+  if (room.proposed) return false;
+  const generated = /^room[ _]\d+$/.test(room.name || room.id) && (room.category === 'room' || room.category === '');
+  return !generated;
+}
+
+// How much a room's identity is worth keeping: named by a person, then accepted, then proposed.
+function standing(room: Room): number {
+  return namedByPerson(room) ? 2 : room.proposed ? 0 : 1;
+}
+
+// Two rooms become one (the merged outline). The one with the better standing keeps its identity
+// (id, name, category): a person's name over an accepted proposal over a proposal; between
+// equals, the larger room. Its doors to other rooms and the furniture of both follow; the doors
+// between the two are gone. Returns the id kept.
 export function mergeRooms(layers: Layers, first: string, second: string, outline: Point[]): string | null {
   const a = layers.rooms.find((r) => r.id === first);
   const b = layers.rooms.find((r) => r.id === second);
   if (!a || !b) return null;
-  const named = (room: typeof a) => !room.proposed;
-  const [kept, gone] = named(a) !== named(b) ? (named(a) ? [a, b] : [b, a]) : area(a.outline) >= area(b.outline) ? [a, b] : [b, a];
+  const [kept, gone] = standing(a) !== standing(b) ? (standing(a) > standing(b) ? [a, b] : [b, a])
+    : area(a.outline) >= area(b.outline) ? [a, b] : [b, a];
   const keep = kept.id, other = gone.id;
   kept.outline = outline.map(roundPoint);
   kept.proposed = Boolean(kept.proposed && gone.proposed);
@@ -104,9 +118,9 @@ export function placeUnplaced(layers: Layers, kind: UnplacedKind, id: string, at
     const entity = layers.unplaced.rooms.find((r) => r.id === id);
     if (!entity) return { placed: false, message: `'${id}' is not unplaced` };
     if (!roomUnder) return { placed: false, message: `drop '${entity.name}' on a room of the map (or draw one first)` };
-    // A room a person named already is somebody; only a proposal takes the arena's name.
-    if (!roomUnder.proposed) {
-      return { placed: false, message: `${roomUnder.name || roomUnder.id} is named already: drop '${entity.name}' on a proposed room, or split one` };
+    // A room a person named already is somebody; the arena's name goes to a room nobody named.
+    if (namedByPerson(roomUnder)) {
+      return { placed: false, message: `${roomUnder.name || roomUnder.id} is named already: drop '${entity.name}' on a room nobody named yet, or split one` };
     }
     const old = roomUnder.id;
     Object.assign(roomUnder, { id: entity.id, name: entity.name, synonyms: entity.synonyms, category: entity.category, proposed: false });

@@ -6,9 +6,7 @@
 //
 // Both print what they wrote and the notes on what was repaired or inferred (stderr), validate
 // the result and exit 0 when it is valid, 1 when validation found errors, 2 on bad input.
-#include <algorithm>
 #include <cstdio>
-#include <set>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -121,40 +119,6 @@ int write_and_report(const errand::arena::HomeWorld& home, const std::string& ou
   return errors > 0 ? 1 : 0;
 }
 
-// The proposals' names (room_1, door_1, ...) give way to an arena that uses them for its own
-// rooms or furniture: the proposal takes the next free number.
-void avoid_arena_ids(errand::world::Segmentation& proposal, const errand::world::Unplaced& arena) {
-  std::set<std::string> taken;
-  for (const auto& e : arena.rooms) taken.insert(e.id);
-  for (const auto& e : arena.locations) taken.insert(e.id);
-  for (const auto& e : arena.objects) taken.insert(e.id);
-  for (const auto& r : proposal.rooms) taken.insert(r.id);
-  for (const auto& d : proposal.doors) taken.insert(d.id);
-  auto free_id = [&](const std::string& prefix) {
-    for (std::size_t n = 1;; ++n) {
-      std::string id = prefix + std::to_string(n);
-      if (taken.insert(id).second) return id;
-    }
-  };
-  auto clashes = [&](const std::string& id) {
-    return std::any_of(arena.rooms.begin(), arena.rooms.end(), [&](const auto& e) { return e.id == id; }) ||
-           std::any_of(arena.locations.begin(), arena.locations.end(), [&](const auto& e) { return e.id == id; }) ||
-           std::any_of(arena.objects.begin(), arena.objects.end(), [&](const auto& e) { return e.id == id; });
-  };
-  for (auto& room : proposal.rooms) {
-    if (!clashes(room.id)) continue;
-    std::string renamed = free_id("room_");
-    for (auto& door : proposal.doors) {
-      if (door.room_a == room.id) door.room_a = renamed;
-      if (door.room_b == room.id) door.room_b = renamed;
-    }
-    room.id = renamed;
-  }
-  for (auto& door : proposal.doors) {
-    if (clashes(door.id)) door.id = free_id("door_");
-  }
-}
-
 // The arena's entities unplaced on a recorded map, with the map's proposed rooms when asked.
 errand::arena::HomeWorld on_recorded_map(errand::arena::HomeWorld home, const std::string& map_file, bool segment) {
   auto grid = errand::world::load_map(map_file);
@@ -162,7 +126,7 @@ errand::arena::HomeWorld on_recorded_map(errand::arena::HomeWorld home, const st
   if (segment) proposal = errand::world::segment_rooms(grid);
   home = errand::arena::onto_recorded_map(std::move(home), std::move(grid));
   if (proposal) {
-    avoid_arena_ids(*proposal, home.map.unplaced);
+    errand::world::avoid_taken_ids(*proposal, home.map);
     home.map.rooms = std::move(proposal->rooms);
     home.map.doors = std::move(proposal->doors);
     if (!proposal->reason.empty()) home.notes.push_back({errand::Severity::warning, "", "segmentation", proposal->reason, {}});

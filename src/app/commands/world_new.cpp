@@ -191,6 +191,7 @@ int run_segment(const SegmentOptions& options) {
   }
   auto segmentation = errand::world::segment_rooms(world.grid(), progress.segmentation());
   auto map = world.semantic();
+  errand::world::avoid_taken_ids(segmentation, map);
   map.rooms = segmentation.rooms;
   map.doors = segmentation.doors;
   world = errand::world::World(std::move(map), world.grid(), loaded.knowledge);

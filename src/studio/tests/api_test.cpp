@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "errand/studio/folder_revisions.hpp"
 #include "errand/studio/world_json.hpp"
 #include "../evaluation_jobs.hpp"  // records_per_answer
 #include "errand/common/atomic_file.hpp"
@@ -855,6 +856,29 @@ TEST_F(StudioApi, RoomEditsRefuseOutlinesTheGeometryCannotTake) {
   EXPECT_EQ(merge(many)->status, 400);
   json cut = {{"outline", corners({{0, 0}, {5, 5}, {5, 0}, {0, 5}})}, {"from", {{"x", 1}, {"y", 0}}}, {"to", {{"x", 1}, {"y", 1}}}};
   EXPECT_EQ(client.Post("/api/rooms/split", cut.dump(), "application/json")->status, 422);
+}
+
+}  // namespace
+}  // namespace errand::studio
+
+namespace errand::studio {
+namespace {
+
+TEST(FolderRevisionsTest, AWriteRightAfterTheStudiosOwnIsTheirsNotOurs) {
+  auto folder = testing::write_small_world("revisions");
+  FolderRevisions revisions(folder);
+  EXPECT_EQ(revisions.revision(), 1u);
+  EXPECT_FALSE(revisions.changed_outside());
+  // The studio wrote semantic.yaml (it says what), and it is what the file holds: no outside edit.
+  std::string ours = read_file(folder / world::semantic_file_name);
+  EXPECT_EQ(revisions.saved(ours), 2u);
+  EXPECT_FALSE(revisions.changed_outside());
+  // Someone else's write landed between the studio's write and its look: the file is not ours.
+  std::ofstream(folder / world::semantic_file_name, std::ios::app) << "# theirs\n";
+  EXPECT_EQ(revisions.saved(ours), 3u);
+  EXPECT_TRUE(revisions.changed_outside()) << "their write is counted as a change of theirs";
+  EXPECT_EQ(revisions.revision(), 4u);
+  EXPECT_FALSE(revisions.changed_outside());
 }
 
 }  // namespace

@@ -102,6 +102,7 @@ TEST(WorldGeometryEdits, ALineThatMissesOrCutsThreePartsIsRefused) {
   Polygon room{{0, 0}, {6, 0}, {6, 3}, {0, 3}};
   EXPECT_FALSE(split_outline(room, {7, 0}, {7, 1}));
   EXPECT_FALSE(split_outline(room, {1, 1}, {1, 1}));
+  EXPECT_FALSE(split_outline(room, {0, 0}, {6, 0})) << "along a wall: one part would be a sliver";
   // A U: a horizontal cut through both arms leaves three parts.
   Polygon u{{0, 0}, {5, 0}, {5, 4}, {4, 4}, {4, 1}, {1, 1}, {1, 4}, {0, 4}};
   EXPECT_FALSE(split_outline(u, {0, 2}, {5, 2}));

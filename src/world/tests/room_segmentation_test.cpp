@@ -226,3 +226,26 @@ TEST(RoomSegmentation, AStripOutsideTheWallIsNoRoom) {
 
 }  // namespace
 }  // namespace errand::world
+
+namespace errand::world {
+namespace {
+
+TEST(RoomSegmentationIds, ProposalsGiveWayToIdsTheWorldUses) {
+  Segmentation proposal;
+  proposal.rooms.push_back({.id = "room_1", .name = "room 1", .outline = {{0, 0}, {2, 0}, {2, 2}, {0, 2}}, .proposed = true});
+  proposal.rooms.push_back({.id = "room_2", .name = "room 2", .outline = {{2, 0}, {4, 0}, {4, 2}, {2, 2}}, .proposed = true});
+  proposal.doors.push_back({.id = "door_1", .name = "door 1", .room_a = "room_1", .room_b = "room_2", .passage = {{2, 1}}});
+  SemanticMap world;
+  world.unplaced.rooms.push_back({.id = "room_1", .name = "the arena's room 1"});
+  world.unplaced.locations.push_back({.id = "door_1", .name = "front door"});
+  avoid_taken_ids(proposal, world);
+  EXPECT_EQ(proposal.rooms[0].id, "room_3");
+  EXPECT_EQ(proposal.rooms[0].name, "room 3") << "the name follows the id";
+  EXPECT_EQ(proposal.rooms[1].id, "room_2") << "no clash, no change";
+  EXPECT_EQ(proposal.doors[0].id, "door_2");
+  EXPECT_EQ(proposal.doors[0].room_a, "room_3") << "the door follows its room";
+  EXPECT_EQ(proposal.doors[0].room_b, "room_2");
+}
+
+}  // namespace
+}  // namespace errand::world

@@ -34,8 +34,10 @@ class FolderRevisions {
   // size or modification time.
   bool changed_outside();
 
-  // After the studio itself wrote the folder: the next revision, with the folder's fingerprint.
-  std::uint64_t saved();
+  // After the studio itself wrote the folder (semantic.yaml with `semantic_written`): the next
+  // revision, with the folder's fingerprint. When semantic.yaml no longer holds what the studio
+  // wrote, someone wrote it just after: the next look counts that as a change of theirs.
+  std::uint64_t saved(const std::string& semantic_written);
 
   // Why `.studio-revision` could not be written (a read-only folder); empty when it was. The
   // count then lasts as long as the server.

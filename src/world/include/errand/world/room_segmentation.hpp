@@ -53,6 +53,11 @@ struct Segmentation {
 
 [[nodiscard]] Segmentation segment_rooms(const OccupancyGrid& grid, const SegmentationOptions& options = {});
 
+// The proposals' ids (room_1, door_1, ...) give way to ids the world already uses for other
+// entities (an arena's unplaced kitchen, furniture called door_1, ...): a clashing proposal
+// takes the next free number, and its name ("room 5") follows its id.
+void avoid_taken_ids(Segmentation& proposal, const SemanticMap& world);
+
 // How many of the grid's free cells lie inside one of the outlines (cell centres).
 [[nodiscard]] std::size_t free_cells_covered(const OccupancyGrid& grid, const std::vector<Room>& rooms);
 
