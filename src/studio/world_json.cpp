@@ -373,6 +373,18 @@ world::SemanticMap semantic_map_from_json(const nlohmann::json& body, const std:
   return map;
 }
 
+nlohmann::json to_json(const std::vector<world::Point2>& points) { return points_json(points); }
+
+std::vector<world::Point2> points_from_json(const nlohmann::json& list, const std::string& path) {
+  Reader in(list, path);
+  in.expect_array();
+  std::vector<world::Point2> points;
+  for (std::size_t i = 0; i < in.size(); ++i) points.push_back(in.at(i).as_point());
+  return points;
+}
+
+world::Point2 point_from_json(const nlohmann::json& point, const std::string& path) { return Reader(point, path).as_point(); }
+
 nlohmann::json to_json(const std::vector<Diagnostic>& diagnostics) {
   json list = json::array();
   for (const auto& diagnostic : diagnostics) {

@@ -28,12 +28,18 @@ class JsonShapeError : public std::runtime_error {
   std::string reason_;
 };
 
-// {"name", "rooms", "doors", "locations", "objects", "people"}.
+// {"name", "rooms", "doors", "locations", "objects", "people", "unplaced"}.
 [[nodiscard]] nlohmann::json to_json(const world::SemanticMap& map);
 // The inverse of to_json: semantic_map_from_json(to_json(m)) == m. `ignored_keys` are top-level
 // keys that may be present and are skipped (e.g. "revision" of a PUT body).
 [[nodiscard]] world::SemanticMap semantic_map_from_json(const nlohmann::json& body,
                                                         const std::vector<std::string>& ignored_keys = {});
+
+// A list of corners [{"x": 1, "y": 2}, ...] as every outline and footprint is written; reading
+// one says where it is wrong with `path` as the list's place ("a[1].y: expected a number").
+[[nodiscard]] nlohmann::json to_json(const std::vector<world::Point2>& points);
+[[nodiscard]] std::vector<world::Point2> points_from_json(const nlohmann::json& list, const std::string& path);
+[[nodiscard]] world::Point2 point_from_json(const nlohmann::json& point, const std::string& path);
 
 // [{"severity": "error", "entity": "kitchen", "code": "room_overlap", "message": "..."}].
 [[nodiscard]] nlohmann::json to_json(const std::vector<Diagnostic>& diagnostics);
