@@ -1,30 +1,19 @@
 #include "errand/studio/folder_revisions.hpp"
 
-#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <iterator>
 #include <optional>
 #include <system_error>
-#include <vector>
 
 #include "errand/common/atomic_file.hpp"
+#include "errand/common/random.hpp"
 #include "errand/world/occupancy_grid.hpp"
 #include "errand/world/world_folder.hpp"
 
 namespace errand::studio {
 
 namespace {
-
-constexpr std::uint64_t fnv_offset = 14695981039346656037ULL;
-constexpr std::uint64_t fnv_prime = 1099511628211ULL;
-
-void hash_bytes(std::uint64_t& hash, const char* data, std::size_t size) {
-  for (std::size_t i = 0; i < size; ++i) {
-    hash ^= static_cast<unsigned char>(data[i]);
-    hash *= fnv_prime;
-  }
-}
 
 // "revision fingerprint\n", both in decimal; anything else reads as nothing stored.
 bool parse_stored(const std::string& text, std::uint64_t& revision, std::uint64_t& fingerprint) {
@@ -34,17 +23,6 @@ bool parse_stored(const std::string& text, std::uint64_t& revision, std::uint64_
   if (first.ec != std::errc{} || first.ptr == end || *first.ptr != ' ') return false;
   auto second = std::from_chars(first.ptr + 1, end, fingerprint);
   return second.ec == std::errc{} && revision > 0;
-}
-
-void hash_file(std::uint64_t& hash, const std::filesystem::path& file) {
-  std::string name = file.filename().string();
-  hash_bytes(hash, name.data(), name.size() + 1);  // with its terminating zero
-  std::ifstream in(file, std::ios::binary);
-  std::vector<char> buffer(1 << 16);
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    hash_bytes(hash, buffer.data(), static_cast<std::size_t>(in.gcount()));
-  }
 }
 
 // The image map.yaml names (relative paths from map.yaml's folder), when map.yaml parses.
@@ -60,33 +38,42 @@ std::optional<std::filesystem::path> map_image(const std::filesystem::path& fold
   }
 }
 
-std::vector<std::filesystem::path> world_files(const std::filesystem::path& folder) {
-  std::vector<std::filesystem::path> files;
-  for (const char* name : {world::semantic_file_name, world::knowledge_file_name, world::map_file_name}) {
-    files.push_back(folder / name);
+std::uint64_t content_hash(const std::filesystem::path& file) {
+  try {
+    return stable_hash(read_file(file));
+  } catch (const std::exception&) {
+    return 0;  // missing or unreadable: as good as absent
   }
-  if (auto image = map_image(folder)) files.push_back(*image);
-  return files;
 }
 
 }  // namespace
 
-std::uint64_t folder_fingerprint(const std::filesystem::path& folder) {
-  std::uint64_t hash = fnv_offset;
-  for (const auto& file : world_files(folder)) hash_file(hash, file);
-  return hash;
+void FolderRevisions::read_files() {
+  files_.clear();
+  for (const char* name : {world::semantic_file_name, world::knowledge_file_name, world::map_file_name}) {
+    files_.push_back(folder_ / name);
+  }
+  if (auto image = map_image(folder_)) files_.push_back(*image);
+  file_hashes_.clear();
+  std::string all;
+  for (const auto& file : files_) {
+    file_hashes_.push_back(content_hash(file));
+    all += file.filename().string() + " " + std::to_string(file_hashes_.back()) + ";";
+  }
+  fingerprint_ = stable_hash(all);
 }
 
 FolderRevisions::FolderRevisions(std::filesystem::path folder) : folder_(std::move(folder)) {
+  read_files();
   (void)unchanged_since_last_look();
-  fingerprint_ = folder_fingerprint(folder_);
+  const std::uint64_t now = fingerprint_;
   std::ifstream in(folder_ / revision_file_name, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::uint64_t stored_revision = 0;
   std::uint64_t stored_fingerprint = 0;
   if (parse_stored(text, stored_revision, stored_fingerprint)) {
-    revision_ = stored_fingerprint == fingerprint_ ? stored_revision : stored_revision + 1;
-    if (stored_fingerprint != fingerprint_) store();
+    revision_ = stored_fingerprint == now ? stored_revision : stored_revision + 1;
+    if (stored_fingerprint != now) store();
   } else {
     store();
   }
@@ -99,7 +86,7 @@ FolderRevisions::FolderRevisions(std::filesystem::path folder) : folder_(std::mo
 bool FolderRevisions::unchanged_since_last_look() {
   std::string key;
   bool racy = false;
-  for (const auto& file : world_files(folder_)) {
+  for (const auto& file : files_) {
     std::error_code error;
     auto size = std::filesystem::file_size(file, error);
     key += error ? std::string("-") : std::to_string(size);
@@ -118,32 +105,25 @@ bool FolderRevisions::unchanged_since_last_look() {
 
 bool FolderRevisions::changed_outside() {
   if (unchanged_since_last_look()) return false;
-  std::uint64_t now = folder_fingerprint(folder_);
-  if (now == fingerprint_) return false;
-  fingerprint_ = now;
+  std::uint64_t before = fingerprint_;
+  read_files();
+  if (fingerprint_ == before) return false;
   ++revision_;
   store();
   return true;
 }
 
 std::uint64_t FolderRevisions::saved(const std::string& semantic_written) {
+  read_files();
   (void)unchanged_since_last_look();
-  fingerprint_ = folder_fingerprint(folder_);
   ++revision_;
-  store();
   // Someone who wrote semantic.yaml right after the studio did is not the studio: the next look
-  // must see a change, count it and load their version.
-  std::error_code error;
-  if (std::filesystem::exists(folder_ / world::semantic_file_name, error)) {
-    try {
-      if (read_file(folder_ / world::semantic_file_name) != semantic_written) {
-        fingerprint_ = 0;
-        stat_key_.clear();
-      }
-    } catch (const std::exception&) {
-      stat_key_.clear();
-    }
+  // (or the next start) must see a change, count it and load their version.
+  if (file_hashes_.front() != stable_hash(semantic_written)) {
+    fingerprint_ = 0;
+    stat_key_.clear();
   }
+  store();
   return revision_;
 }
 

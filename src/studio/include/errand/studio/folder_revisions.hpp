@@ -13,13 +13,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace errand::studio {
 
 inline constexpr const char* revision_file_name = ".studio-revision";
-
-// A 64-bit FNV-1a hash of the world's files as above. Change detection, not security.
-[[nodiscard]] std::uint64_t folder_fingerprint(const std::filesystem::path& folder);
 
 class FolderRevisions {
  public:
@@ -46,8 +44,13 @@ class FolderRevisions {
  private:
   void store();
   bool unchanged_since_last_look();
+  // Reads the world's files again: their list (map.yaml names the image), each one's hash and
+  // the fingerprint of them all.
+  void read_files();
 
   std::filesystem::path folder_;
+  std::vector<std::filesystem::path> files_;       // semantic.yaml first; the image when map.yaml names one
+  std::vector<std::uint64_t> file_hashes_;         // errand::stable_hash of each one's content
   std::string stat_key_;                            // the files' sizes and times when last looked at
   std::filesystem::file_time_type looked_at_{};     // when that was
   std::uint64_t revision_ = 1;
