@@ -24,7 +24,6 @@
 #include "errand/studio/world_json.hpp"
 #include "evaluation_jobs.hpp"
 #include "errand/world/room_categories.hpp"
-#include "errand/world/semantic_file.hpp"
 #include "errand/world/world_folder.hpp"
 
 namespace errand::studio {
@@ -506,7 +505,8 @@ struct StudioServer::Impl {
     world::OccupancyGrid grid = loaded.world.grid();
     if (body.contains("grid_edits")) apply_grid_edits(body["grid_edits"], grid);
     const bool painted = body.contains("grid_edits") && body["grid_edits"].is_array() && !body["grid_edits"].empty();
-    auto diagnostics = world::validate(map, loaded.knowledge.get());
+    world::World updated(std::move(map), std::move(grid), loaded.knowledge);
+    auto diagnostics = updated.validate();
     if (has_errors(diagnostics)) {
       throw HttpError{422, "not saved: the world has errors; each one names its entity",
                       {{"diagnostics", to_json(diagnostics)}, {"revision", revision}}};
@@ -518,11 +518,9 @@ struct StudioServer::Impl {
       throw HttpError{409, "not saved: the world folder changed outside the studio just now; reload to see it",
                       {{"revision", revisions.revision()}}};
     }
-    world::World updated(std::move(map), std::move(grid), loaded.knowledge);
     world::WorldSaveOptions save;
     save.keep_map = !painted;  // a map being rewritten by someone else is left to them
-    world::save_world(options.world_dir, updated, save);
-    std::string written = world::to_semantic_yaml(updated.semantic());
+    std::string written = world::save_world(options.world_dir, updated, save);
     loaded.world = std::move(updated);
     send_json(res, 200, {{"revision", revisions.saved(written)}, {"diagnostics", to_json(diagnostics)}});
   }
@@ -569,27 +567,20 @@ struct StudioServer::Impl {
   static constexpr double max_coordinate = 1e6;
 
   static world::Polygon outline_of(const json& body, const char* key) {
-    if (!body.is_object() || !body.contains(key) || !body[key].is_array()) {
-      throw HttpError{400, std::string(key) + ": expected a list of {x, y} corners"};
-    }
-    if (body[key].size() > max_outline_corners) {
+    if (!body.is_object() || !body.contains(key)) throw HttpError{400, std::string(key) + ": missing"};
+    if (body[key].is_array() && body[key].size() > max_outline_corners) {
       throw HttpError{400, std::string(key) + ": more than " + std::to_string(max_outline_corners) + " corners"};
     }
-    world::Polygon outline;
-    for (std::size_t i = 0; i < body[key].size(); ++i) {
-      const json& point = body[key][i];
-      std::string where = std::string(key) + "[" + std::to_string(i) + "]";
-      if (!point.is_object() || !point.contains("x") || !point.contains("y") || !point["x"].is_number() ||
-          !point["y"].is_number()) {
-        throw HttpError{400, where + ": expected {x, y}"};
-      }
-      world::Point2 corner{point["x"].get<double>(), point["y"].get<double>()};
-      if (!(std::abs(corner.x) <= max_coordinate) || !(std::abs(corner.y) <= max_coordinate)) {
-        throw HttpError{400, where + ": expected metres within 1000 km of the map's origin"};
-      }
-      outline.push_back(corner);
-    }
+    world::Polygon outline = points_from_json(body[key], key);
+    for (std::size_t i = 0; i < outline.size(); ++i) within_reach(outline[i], std::string(key) + "[" + std::to_string(i) + "]");
     return outline;
+  }
+
+  static world::Point2 within_reach(world::Point2 point, const std::string& where) {
+    if (!(std::abs(point.x) <= max_coordinate) || !(std::abs(point.y) <= max_coordinate)) {
+      throw HttpError{400, where + ": expected metres within 1000 km of the map's origin"};
+    }
+    return point;
   }
 
   // Union and cut need rooms that are proper polygons; the page may hold a room that is not yet.
@@ -597,12 +588,6 @@ struct StudioServer::Impl {
     if (!world::is_simple(outline)) {
       throw HttpError{422, std::string(which) + ": this room's outline crosses itself or has no area; fix its corners first"};
     }
-  }
-
-  static json outline_json(const world::Polygon& outline) {
-    json list = json::array();
-    for (const auto& p : outline) list.push_back({{"x", p.x}, {"y", p.y}});
-    return list;
   }
 
   // {"a": outline, "b": outline} -> {"outline": the room covering both}; 422 when they do not
@@ -615,35 +600,32 @@ struct StudioServer::Impl {
     require_simple(b, "b");
     auto merged = world::merge_outlines(a, b);
     if (!merged) throw HttpError{422, "these rooms share no wall: only rooms side by side can be merged"};
-    send_json(res, 200, {{"outline", outline_json(*merged)}});
+    send_json(res, 200, {{"outline", to_json(*merged)}});
   }
 
   // {"outline": outline, "from": {x, y}, "to": {x, y}} -> {"left", "right", "passage"}; 422 when
   // the line misses the room or cuts it in more than two.
   void split_room(const httplib::Request& req, httplib::Response& res) {
     json body = parse_body(req);
-    json ends = {{"line", json::array()}};
-    for (const char* key : {"from", "to"}) {
+    world::Point2 ends[2];
+    for (int i = 0; i < 2; ++i) {
+      const char* key = i == 0 ? "from" : "to";
       if (!body.is_object() || !body.contains(key)) throw HttpError{400, std::string(key) + ": missing"};
-      ends["line"].push_back(body[key]);
+      ends[i] = within_reach(point_from_json(body[key], key), key);
     }
-    world::Polygon line = outline_of(ends, "line");
     world::Polygon outline = outline_of(body, "outline");
     require_simple(outline, "outline");
-    auto split = world::split_outline(outline, line[0], line[1]);
+    auto split = world::split_outline(outline, ends[0], ends[1]);
     if (!split) throw HttpError{422, "this line does not cut the room in two: draw it across the room, from wall to wall"};
-    send_json(res, 200, {{"left", outline_json(split->left)},
-                         {"right", outline_json(split->right)},
-                         {"passage", outline_json(split->passage)}});
+    send_json(res, 200, {{"left", to_json(split->left)}, {"right", to_json(split->right)}, {"passage", to_json(split->passage)}});
   }
 
   void validate_world(const httplib::Request& req, httplib::Response& res) {
     json body = parse_body(req);
     world::SemanticMap map = semantic_map_from_json(body, {"revision", "diagnostics", "grid_edits", "suggestions"});
     std::lock_guard lock(world_mutex);
-    auto diagnostics = to_json(world::validate(map, loaded.knowledge.get()));
     world::World edited(std::move(map), {}, loaded.knowledge);
-    send_json(res, 200, {{"diagnostics", diagnostics}, {"suggestions", suggestions_json(edited)}});
+    send_json(res, 200, {{"diagnostics", to_json(edited.validate())}, {"suggestions", suggestions_json(edited)}});
   }
 
   void get_map(httplib::Response& res) {

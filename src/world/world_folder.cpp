@@ -68,14 +68,16 @@ World load_world(const std::filesystem::path& folder, std::shared_ptr<const know
   return load_layers(folder, std::move(knowledge));
 }
 
-void save_world(const std::filesystem::path& folder, const World& world, const WorldSaveOptions& options) {
+std::string save_world(const std::filesystem::path& folder, const World& world, const WorldSaveOptions& options) {
   std::filesystem::create_directories(folder);
   const OccupancyGrid& grid = world.grid();
   std::filesystem::path map_path = folder / map_file_name;
   if (!grid.empty() && !options.keep_map && (options.force_map || !folder_holds_grid(map_path, grid))) {
     save_map(grid, map_path, MapSaveOptions{lossless_mode(grid), "map.pgm"});
   }
-  write_file_atomically(folder / semantic_file_name, to_semantic_yaml(world.semantic()));
+  std::string semantic = to_semantic_yaml(world.semantic());
+  write_file_atomically(folder / semantic_file_name, semantic);
+  return semantic;
 }
 
 }  // namespace errand::world

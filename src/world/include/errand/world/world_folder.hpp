@@ -42,6 +42,7 @@ struct WorldSaveOptions {
 // Writes semantic.yaml and, when the grid is not empty and differs from the folder's map (or the
 // folder has none), map.yaml with a trinary PGM like Nav2's map_saver; each file atomically, so
 // a crash leaves every file either old or new, never half-written. Creates the folder.
-void save_world(const std::filesystem::path& folder, const World& world, const WorldSaveOptions& options = {});
+// Returns the text written to semantic.yaml (the studio compares it with what the file holds next).
+std::string save_world(const std::filesystem::path& folder, const World& world, const WorldSaveOptions& options = {});
 
 }  // namespace errand::world
