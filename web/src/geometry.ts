@@ -15,6 +15,16 @@ export function centroid(polygon: Point[]): Point {
   return { x: cx / (3 * area), y: cy / (3 * area) };
 }
 
+// The area enclosed, whatever the corners' order.
+export function area(polygon: Point[]): number {
+  let twice = 0;
+  for (let i = 0; i < polygon.length; i++) {
+    const a = polygon[i], b = polygon[(i + 1) % polygon.length];
+    twice += a.x * b.y - b.x * a.y;
+  }
+  return Math.abs(twice) / 2;
+}
+
 export function contains(polygon: Point[], point: Point): boolean {
   let inside = false;
   for (let i = 0, j = polygon.length - 1; i < polygon.length; j = i++) {

@@ -2,7 +2,7 @@
 // named but did not place: the edits on the working copy behind Accept, Merge, Split and the
 // unplaced list. The geometry itself (union, cut) is the world library's, asked through
 // POST /api/rooms/merge and /api/rooms/split; these functions keep the references right.
-import { centroid, contains, distanceToSegment, roundPoint, square } from './geometry';
+import { area, centroid, contains, distanceToSegment, roundPoint, square } from './geometry';
 import type { Door, Layers, Point, Room } from './types';
 
 function boundaryDistance(outline: Point[], point: Point): number {
@@ -29,15 +29,6 @@ export function acceptRoom(layers: Layers, id: string): void {
 
 export function acceptAllRooms(layers: Layers): void {
   for (const room of layers.rooms) room.proposed = false;
-}
-
-function area(outline: Point[]): number {
-  let twice = 0;
-  for (let i = 0; i < outline.length; i++) {
-    const a = outline[i], b = outline[(i + 1) % outline.length];
-    twice += a.x * b.y - b.x * a.y;
-  }
-  return Math.abs(twice) / 2;
 }
 
 // Whether a person has said what a room is: not a proposal, and not still the plain "room N"
