@@ -22,11 +22,6 @@ function footprintPoint(footprint: Point[]): Point | null {
   return footprint.length >= 3 ? centroid(footprint) : footprint[0] ?? null;
 }
 
-export function acceptRoom(layers: Layers, id: string): void {
-  const room = layers.rooms.find((r) => r.id === id);
-  if (room) room.proposed = false;
-}
-
 export function acceptAllRooms(layers: Layers): void {
   for (const room of layers.rooms) room.proposed = false;
 }
