@@ -560,27 +560,16 @@ struct StudioServer::Impl {
 
   // ---- Room edits: the geometry behind the page's Merge and Split --------------------------
 
-  // A room's outline as the page sends it: at most max_outline_corners corners, each within a
-  // kilometre of the map's origin (a home's coordinates; larger ones are a mistake, and would
-  // overflow the geometry's arithmetic).
+  // A room's outline as the page sends it: at most max_outline_corners corners, each within
+  // world::max_coordinate of the map's origin (points_from_json refuses the rest).
   static constexpr std::size_t max_outline_corners = 5000;
-  static constexpr double max_coordinate = 1e6;
 
   static world::Polygon outline_of(const json& body, const char* key) {
     if (!body.is_object() || !body.contains(key)) throw HttpError{400, std::string(key) + ": missing"};
     if (body[key].is_array() && body[key].size() > max_outline_corners) {
       throw HttpError{400, std::string(key) + ": more than " + std::to_string(max_outline_corners) + " corners"};
     }
-    world::Polygon outline = points_from_json(body[key], key);
-    for (std::size_t i = 0; i < outline.size(); ++i) within_reach(outline[i], std::string(key) + "[" + std::to_string(i) + "]");
-    return outline;
-  }
-
-  static world::Point2 within_reach(world::Point2 point, const std::string& where) {
-    if (!(std::abs(point.x) <= max_coordinate) || !(std::abs(point.y) <= max_coordinate)) {
-      throw HttpError{400, where + ": expected metres within 1000 km of the map's origin"};
-    }
-    return point;
+    return points_from_json(body[key], key);  // corners beyond world::max_coordinate are refused there
   }
 
   // Union and cut need rooms that are proper polygons; the page may hold a room that is not yet.
@@ -611,7 +600,7 @@ struct StudioServer::Impl {
     for (int i = 0; i < 2; ++i) {
       const char* key = i == 0 ? "from" : "to";
       if (!body.is_object() || !body.contains(key)) throw HttpError{400, std::string(key) + ": missing"};
-      ends[i] = within_reach(point_from_json(body[key], key), key);
+      ends[i] = point_from_json(body[key], key);
     }
     world::Polygon outline = outline_of(body, "outline");
     require_simple(outline, "outline");

@@ -171,7 +171,11 @@ class Reader {
   [[nodiscard]] world::Point2 as_point() const {
     expect_object({"x", "y"});
     if (!has("x") || !has("y")) fail("a point needs both x and y");
-    return {field("x").as_number(), field("y").as_number()};
+    world::Point2 point{field("x").as_number(), field("y").as_number()};
+    if (std::abs(point.x) > world::max_coordinate || std::abs(point.y) > world::max_coordinate) {
+      fail("expected metres within 1000 km of the map's origin");
+    }
+    return point;
   }
 
   [[nodiscard]] std::vector<world::Point2> points_field(const char* key) const {

@@ -95,7 +95,7 @@ double distance_to_area(const Polygon& polygon, Point2 point) {
 bool is_simple(const Polygon& polygon) {
   if (polygon.size() < 3 || area(polygon) <= 0.0) return false;
   for (const Point2& p : polygon) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+    if (!(std::abs(p.x) <= max_coordinate) || !(std::abs(p.y) <= max_coordinate)) return false;  // NaN too
   }
   return boost::geometry::is_valid(detail::to_boost(polygon));
 }

@@ -26,7 +26,11 @@ std::string name_from_id(const std::string& id) {
 
 Point2 read_point(const Fields& fields, const YAML::Node& node, const char* key) {
   if (!node.IsSequence() || node.size() != 2) fail(node, fields.file(), "a point of '" + std::string(key) + "' must be [x, y]");
-  return {fields.number(node[0], key), fields.number(node[1], key)};
+  Point2 point{fields.number(node[0], key), fields.number(node[1], key)};
+  if (std::abs(point.x) > max_coordinate || std::abs(point.y) > max_coordinate) {
+    fail(node, fields.file(), "a point of '" + std::string(key) + "' lies more than 1000 km from the map's origin");
+  }
+  return point;
 }
 
 std::vector<Point2> read_points(const Fields& fields, const char* key) {

@@ -177,6 +177,8 @@ TEST(WorldSemanticFile, ShapeErrorsNameTheLine) {
   EXPECT_EQ(error_line("name: flat\nrooms:\n  - id: caf\xc3\n"), 3u);                       // not UTF-8
   EXPECT_GT(error_line("- just\n- a list\n"), 0u);
   EXPECT_EQ(error_line("rooms:\n  - id: a\n    outline: [[0, .nan], [1, 1], [0, 1]]\n"), 3u);
+  // Beyond what Boost.Geometry's robust arithmetic takes (found by fuzz_world_semantic).
+  EXPECT_EQ(error_line("rooms:\n  - id: a\n    outline: [[2e71, 1], [3, 1], [3, 3]]\n"), 3u);
 }
 
 }  // namespace

@@ -7,6 +7,11 @@
 
 namespace errand::world {
 
+// How far from the map's origin a coordinate may be, in metres: a building fits many times over,
+// and Boost.Geometry's robust arithmetic (which rescales coordinates to 64-bit integers) cannot
+// take the likes of 1e71. Readers of points refuse what lies beyond.
+inline constexpr double max_coordinate = 1e6;
+
 struct Point2 {
   double x = 0.0;
   double y = 0.0;
