@@ -15,6 +15,8 @@ std::string readable(std::string_view text) {
   return out;
 }
 
+std::string with_article(const std::string& thing) { return thing.empty() ? std::string("something") : "the " + thing; }
+
 namespace {
 std::string the(const std::string& thing) { return "the " + thing; }
 }  // namespace
@@ -77,41 +79,14 @@ std::string describe_person(const tasks::PersonDescription& person) {
 }
 
 std::string describe_step(const tasks::TaskInfo& info) {
-  const auto& type = info.type;
-  if (const auto* rules = rules_for(type); rules != nullptr && rules->describe != nullptr) return rules->describe(info);
-  auto person = describe_person(info.person);
-  if (type == "navigate") return same_name(info.location, "me") ? std::string("come back to you") : "go to the " + info.location;
-  if (type == "find_object") return "look for " + thing_of(info.object, info.category) + place_phrase("on", info.location);
-  if (type == "grab") return "take " + thing_of(info.object, info.category) + place_phrase("from", info.location);
-  if (type == "place") return "put " + thing_of(info.object, info.category) + place_phrase("on", info.location);
-  if (type == "deliver") {
-    if (!info.location.empty()) return "deliver " + thing_of(info.object, info.category) + place_phrase("to", info.location);
-    return "hand " + thing_of(info.object, info.category) + " to " + (info.person.me ? std::string("you") : person);
-  }
-  return readable(type) + (info.location.empty() ? std::string() : place_phrase("at", info.location));
+  if (const auto* rules = rules_for(info.type); rules != nullptr && rules->describe != nullptr) return rules->describe(info);
+  return readable(info.type) + (info.location.empty() ? std::string() : place_phrase("at", info.location));
 }
 
 std::string describe_frame(const language::Frame& frame) {
   if (const auto* rules = rules_for(frame.task); rules != nullptr && rules->describe_frame != nullptr)
     return rules->describe_frame(frame);
-  const auto& task = frame.task;
-  auto thing = thing_of(frame.object, frame.category);
-  if (task == "navigate") return "go to " + (same_name(frame.to, "me") ? std::string("you") : the(frame.to));
-  if (task == "find_object") return "find " + thing + place_phrase("in", frame.at);
-  if (task == "grab") return "take " + thing + place_phrase("from", frame.from);
-  if (task == "place") return "put " + thing + place_phrase("on", frame.on);
-  if (task == "deliver") {
-    if (frame.to_person) return "bring " + thing + " to " + person_in_frame(frame.to_person);
-    return "bring " + thing + place_phrase("to", frame.to);
-  }
-  if (task == "tell_info" && frame.about_thing) {
-    const auto& about = *frame.about_thing;
-    std::string what = !about.object.empty() ? the(about.object) : !about.category.empty() ? "a " + about.category : "what is there";
-    std::string question = frame.info == "location" ? "where " + what + " is" : "whether " + what + " is" + place_phrase("at", about.at);
-    return "tell " + question + " to " + person_in_frame(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
-  }
-  if (task == "tell_info") return "tell the " + frame.info + " of " + person_in_frame(frame.about) + " to " + person_in_frame(frame.to_person ? frame.to_person : std::optional<language::PersonRef>(operator_person()));
-  return readable(task) + place_phrase("at", frame.at);
+  return readable(frame.task) + place_phrase("at", frame.at);
 }
 
 }  // namespace errand::planner

@@ -6,14 +6,20 @@
 #include <map>
 #include <optional>
 
+#include "errand/planner/task_rules.hpp"
+
 namespace errand::planner {
 namespace {
 
 using language::Frame;
 
-bool uses_hand(const Frame& frame) {
-  return frame.task == "grab" || frame.task == "place" || frame.task == "deliver";
+Hand hand_of(const Frame& frame) {
+  const auto* rules = rules_for(frame.task);
+  return rules == nullptr ? Hand::none : rules->hand;
 }
+
+bool uses_hand(const Frame& frame) { return hand_of(frame) != Hand::none; }
+bool picks_up(const Frame& frame) { return hand_of(frame) == Hand::takes; }
 
 // A run of one command's frames that stays together: the steps between two points where the
 // robot may turn to another command. The only such point is right after a grab: the robot holds
@@ -65,10 +71,10 @@ class Rooms {
     return {};
   }
 
-  // Frames whose planning ends with a report to the operator (plan_observation, tell_info to me).
+  // Frames whose planning ends with a report to the operator (TaskRules::tells_the_operator).
   static bool tells_the_operator(const Frame& frame) {
-    if (frame.task == "count" || frame.task == "describe") return true;
-    return frame.task == "tell_info" && (!frame.to_person || frame.to_person->me);
+    const auto* rules = rules_for(frame.task);
+    return rules != nullptr && rules->tells_the_operator != nullptr && rules->tells_the_operator(frame);
   }
 
   // The room a place is in ("me": the operator's), or "" when it is not known.
@@ -117,7 +123,7 @@ bool makes_rounds(const std::vector<std::vector<Frame>>& commands) {
   // As rounds_for_quantities (plan.hpp): only a grab of two or more is repeated.
   for (const auto& frames : commands)
     for (const auto& frame : frames)
-      if (frame.task == "grab" && frame.quantity >= 2) return true;
+      if (picks_up(frame) && frame.quantity >= 2) return true;
   return false;
 }
 
@@ -127,13 +133,13 @@ std::vector<std::vector<Block>> split(const std::vector<std::vector<Frame>>& com
     const auto& frames = commands[c];
     std::size_t start = 0;
     for (std::size_t i = 0; i < frames.size(); ++i) {
-      bool end_here = i + 1 == frames.size() || frames[i].task == "grab";
+      bool end_here = i + 1 == frames.size() || picks_up(frames[i]);
       if (!end_here) continue;
       Block block;
       block.command = c;
       block.first = start;
       block.last = i;
-      block.picks_up = frames[i].task == "grab";
+      block.picks_up = picks_up(frames[i]);
       block.puts_down = !blocks[c].empty() && blocks[c].back().picks_up;
       for (std::size_t f = start; f <= i; ++f) {
         block.needs_hand = block.needs_hand || uses_hand(frames[f]);

@@ -1,9 +1,31 @@
 // The planner's rules for count and describe: look at the place said (the robot goes there), then
 // tell the operator what was seen ("There are 3 drinks on the counter").
+// The counts other types insert ("find two lemons", "is there milk in the fridge?", "bring me all
+// the drinks") are planned here too (FramePlanning::count_objects, count_twice).
 #include "errand/planner/task_rules.hpp"
 #include "errand/planner/wording.hpp"
 
-namespace errand::planner::rules {
+namespace errand::planner {
+
+namespace {
+constexpr const char* count_type = "count";
+}  // namespace
+
+PlanStep& FramePlanning::count_objects(tasks::TaskInfo info, StepOrigin origin, std::string note) {
+  info.type = count_type;
+  if (tasks::find_parameter(info.parameters, "what") == nullptr) tasks::set_parameter(info.parameters, "what", "objects");
+  return add_step(std::move(info), origin, std::move(note));
+}
+
+void FramePlanning::count_twice(tasks::TaskInfo info, const std::string& why) {
+  info.type = count_type;
+  tasks::TaskInfo again = info;
+  add_step(std::move(info), StepOrigin::command, why);
+  auto& second = add_step(std::move(again), StepOrigin::inserted, "a second look: one look overlooks things");
+  second.second_look = true;
+}
+
+namespace rules {
 
 namespace {
 
@@ -45,9 +67,26 @@ std::string describe_step_words(const tasks::TaskInfo& info) {
          (info.category.empty() ? std::string("object") : info.category) + place_phrase("on", info.location);
 }
 
+// plan_observation ends with the report to the operator.
+bool tells_the_operator(const language::Frame&) { return true; }
+
 }  // namespace
 
-TaskRules count_rules() { return {"count", plan_observation, count_frame, count_step, nullptr}; }
-TaskRules describe_rules() { return {"describe", plan_observation, describe_frame_words, describe_step_words, nullptr}; }
+TaskRules count_rules() {
+  return {.type = count_type,
+          .plan = plan_observation,
+          .describe_frame = count_frame,
+          .describe = count_step,
+          .tells_the_operator = tells_the_operator};
+}
+TaskRules describe_rules() {
+  return {.type = "describe",
+          .plan = plan_observation,
+          .describe_frame = describe_frame_words,
+          .describe = describe_step_words,
+          .tells_the_operator = tells_the_operator};
+}
 
-}  // namespace errand::planner::rules
+}  // namespace rules
+
+}  // namespace errand::planner

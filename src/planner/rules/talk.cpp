@@ -1,13 +1,45 @@
 // The planner's rules for talk: say a text or about a topic ("tell me the time"), to a person
 // when one is named (the robot goes to them first). Nothing to say is refused.
+// The report the planner adds after an observation (FramePlanning::report_to) and an answer the
+// planner gives from what it knows (say_to) are talks too, planned here.
 #include "errand/planner/task_rules.hpp"
 #include "errand/planner/wording.hpp"
 
-namespace errand::planner::rules {
+namespace errand::planner {
 
 namespace {
 
 constexpr const char* type = "talk";
+
+}  // namespace
+
+void FramePlanning::report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key) {
+  if (state().defer_report && recipient.me) {
+    // Told when the robot is back with the operator at the end; the belief stays where the
+    // observation leaves the robot, so the frames in between are planned from there.
+    state().deferred_reports.push_back({frame_index(), recipient, what, info_key});
+    return;
+  }
+  tasks::TaskInfo info;
+  info.type = type;
+  info.person = meet(recipient, type);
+  tasks::set_parameter(info.parameters, "report", what);
+  if (!info_key.empty()) tasks::set_parameter(info.parameters, "info", info_key);
+  auto& step = add_step(std::move(info), StepOrigin::inserted, "tells what the " + readable(what) + " found");
+  step.reports_observation = true;
+}
+
+void FramePlanning::say_to(const language::PersonRef& recipient, std::string text, std::string note) {
+  tasks::TaskInfo info;
+  info.type = type;
+  info.person = meet(recipient, type);
+  info.text = std::move(text);
+  add_step(std::move(info), StepOrigin::command, std::move(note));
+}
+
+namespace rules {
+
+namespace {
 
 void plan(const language::Frame& frame, FramePlanning& planning) {
   if (frame.text.empty() && frame.topic.empty()) {
@@ -39,4 +71,6 @@ std::string describe(const tasks::TaskInfo& info) {
 
 TaskRules talk_rules() { return {type, plan, describe_frame, describe, nullptr}; }
 
-}  // namespace errand::planner::rules
+}  // namespace rules
+
+}  // namespace errand::planner

@@ -1,15 +1,21 @@
 #pragma once
 // What the planner knows of one task type, kept beside that type rather than in branches of the
 // planner (in the spirit of Nav2's nav2_core plugin interfaces): how a frame of the type is
-// verified and completed into steps, how a frame and a step of it are worded, and what its success changes in
-// the robot's belief. A type without rules is passed on to the skills as it was said.
+// verified and completed into steps, how a frame and a step of it are worded, what its success
+// changes in the robot's belief, and which of version 2's additions ("two apples", "the
+// heaviest") it carries out. A type without rules is passed on to the skills as it was said.
 //
 // The rules of each type live in src/planner/rules/<type>.cpp and are listed once in
-// task_rules.cpp. Types move behind this interface one at a time; see docs/adding-a-task.md.
+// task_rules.cpp. What one type inserts for another (the drive before a grab, the search for a
+// person, the report of a count) is planned by the inserted type's own file: the FramePlanning
+// member that inserts it is defined there (see each member's comment). docs/adding-a-task.md.
 
+#include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "errand/language/frame.hpp"
 #include "errand/planner/map_view.hpp"
@@ -18,41 +24,101 @@
 
 namespace errand::planner {
 
-// What a type's rules may use while planning one frame: the map, the belief before the frame,
-// and the planner's own ways to add a step, drive somewhere, or refuse.
+struct TaskRules;
+
+// Planning one frame: the map, the belief before the frame and what planning the frames before
+// it noted (PlanningState), the steps added so far, and the planner's ways to add a step, drive
+// somewhere, meet a person, look for a thing, report, or refuse.
 class FramePlanning {
  public:
-  virtual ~FramePlanning() = default;
-  [[nodiscard]] virtual const MapView& map() const = 0;
-  [[nodiscard]] virtual const PlannerConfig& config() const = 0;
-  [[nodiscard]] virtual RobotBelief& belief() = 0;
+  FramePlanning(std::size_t frame_index, const MapView& map, const PlanContext& context, const PlannerConfig& config,
+                PlanningState& state);
+
+  // The steps of the frame (plan_builder.cpp): by the rules of its type, else as it was said.
+  std::vector<PlanStep> plan(const language::Frame& frame);
+  // The steps added so far, handed over (the planning starts again with none).
+  std::vector<PlanStep> take_steps() { return std::move(steps_); }
+
+  [[nodiscard]] const MapView& map() const { return map_; }
+  [[nodiscard]] const PlanContext& context() const { return context_; }
+  [[nodiscard]] const PlannerConfig& config() const { return config_; }
+  [[nodiscard]] PlanningState& state() { return state_; }
+  [[nodiscard]] RobotBelief& belief() { return state_.robot; }
+  [[nodiscard]] std::size_t frame_index() const { return frame_; }
+  // The steps added for this frame so far.
+  [[nodiscard]] std::span<PlanStep> steps() { return steps_; }
+
   // The person the robot is with ("wait for Jane": Jane, for the frames after), if any.
-  [[nodiscard]] virtual const std::optional<tasks::PersonDescription>& person_at_hand() const = 0;
-  virtual void set_person_at_hand(std::optional<tasks::PersonDescription> person) = 0;
+  [[nodiscard]] const std::optional<tasks::PersonDescription>& person_at_hand() const { return state_.person_at_hand; }
+  void set_person_at_hand(std::optional<tasks::PersonDescription> person) { state_.person_at_hand = std::move(person); }
+
+  // Adds a step; `origin` says whether the person asked for it or the planner inserted it.
+  PlanStep& add_step(tasks::TaskInfo info, StepOrigin origin = StepOrigin::command, std::string note = "");
+  // The frame cannot be done as said: a skipped step with the reason code and a sentence.
+  void refuse(const std::string& task, std::string reason, std::string message);
+
+  // --- navigate (rules/navigate.cpp) ---
+  // Adds a drive unless the robot is believed to be there already; false (with a refusal added)
+  // when the map has no such place. "me" is the operator.
+  bool go_to(const std::string& place, const std::string& why, const std::string& task);
+  // The drive the person asked for ("go to the kitchen"), even where the robot is believed to be.
+  void go_as_told(const std::string& place);
+  // The robot's belief after it has driven (or been led) to `place`.
+  void arrive(const PlaceInfo& place);
+
+  // --- find_person (rules/find_person.cpp) ---
   // Brings the robot to a person first: the drive and the search (room by room) the planner
   // inserts; "me" is the operator. Returns the person as the step should name them.
   // `from`: where the task starts ("guide Jane from the sofa"): she is looked for there first.
-  virtual tasks::PersonDescription meet(const language::PersonRef& person, const std::string& for_task,
-                                        const std::string& from) = 0;
-  // The robot's belief after it has driven (or been led) to `place`.
-  virtual void arrive(const PlaceInfo& place) = 0;
-
+  tasks::PersonDescription meet(const language::PersonRef& person, const std::string& for_task, const std::string& from = "");
   // Whom a frame's task is with: the person it names (met first, looked for from `from`), else
   // the one the robot is already with; nothing when neither.
-  std::optional<tasks::PersonDescription> person_of(const language::Frame& frame, const std::string& from) {
-    if (frame.person && !frame.person->empty()) return meet(*frame.person, frame.task, from);
-    return person_at_hand();
-  }
+  std::optional<tasks::PersonDescription> person_of(const language::Frame& frame, const std::string& from);
+
+  // --- find_object and grab (rules/object_search.cpp) ---
+  enum class Search { to_find, to_take };
+  // The search for the frame's thing near `near` (a room: looked over whole; a place; or the
+  // likely places): the drive there, then the step that looks (to_find) or takes (to_take) with
+  // the other candidates kept for recovery. Returns that step, or null when refused.
+  PlanStep* search_for(const language::Frame& frame, Search search, const std::string& near);
+  // "The heaviest drink", "a drink but not the coke": the frame's steps of `type` choose.
+  void pass_the_choice_on(const language::Frame& frame, const std::string& type);
+  // The latest search looked for what the frame names ("find a drink ... grasp it").
+  [[nodiscard]] bool found_earlier(const language::Frame& frame) const;
+
+  // --- grab (rules/grab.cpp) ---
+  // "find a cup and put it on the table": what a search just found is taken first when the hand
+  // is empty (the grab the command left out).
+  void take_what_was_found(const language::Frame& frame, const std::string& for_task);
+
+  // --- count (rules/observation.cpp) ---
+  // A look that counts (and so names) the things at `location`; what the info says, else all objects.
+  PlanStep& count_objects(tasks::TaskInfo info, StepOrigin origin, std::string note);
+  // A count for an answer, and a second one of the same place whose sightings are added: one look
+  // overlooks things (a robot's perception misses some in every view).
+  void count_twice(tasks::TaskInfo info, const std::string& why);
+
+  // --- talk (rules/talk.cpp) ---
   // Then tells `recipient` what the latest observation of type `what` found (count, describe,
   // tell_info; `info_key`: which of tell_info's answers).
-  virtual void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key) = 0;
-  // Adds a navigate step unless the robot is believed to be there already; false (with a
-  // refusal added) when the map has no such place.
-  virtual bool go_to(const std::string& place, const std::string& why, const std::string& task) = 0;
-  // Adds the frame's own step.
-  virtual PlanStep& add_step(tasks::TaskInfo info) = 0;
-  // The frame cannot be done as said: a skipped step with the reason code and a sentence.
-  virtual void refuse(const std::string& task, std::string reason, std::string message) = 0;
+  void report_to(const language::PersonRef& recipient, const std::string& what, const std::string& info_key);
+  // Goes to `recipient` and says `text`.
+  void say_to(const language::PersonRef& recipient, std::string text, std::string note);
+
+ private:
+  std::size_t frame_;
+  const MapView& map_;
+  const PlanContext& context_;
+  const PlannerConfig& config_;
+  PlanningState& state_;
+  std::vector<PlanStep> steps_;
+};
+
+// Where a thing is taken by a type that handles it.
+enum class Hand {
+  none,      // the type does not handle a thing
+  takes,     // it ends in the hand (grab)
+  puts_down  // it leaves the hand (place, deliver)
 };
 
 struct TaskRules {
@@ -65,9 +131,25 @@ struct TaskRules {
   std::string (*describe)(const tasks::TaskInfo& info) = nullptr;
   // What the step's success tells the robot about the world.
   void (*succeeded)(const tasks::TaskInfo& info, const tasks::TaskStatus& status, RobotBelief& belief) = nullptr;
+
+  // What the type does with the thing the robot carries.
+  Hand hand = Hand::none;
+  // For a type that puts the thing down: where, in the frame (the place of "put it on the
+  // table"); empty when it is handed to a person. A grab before it leaves alone what is there.
+  std::string (*puts_at)(const language::Frame& frame) = nullptr;
+  // Which of version 2's additions the type carries out; the others are refused up front.
+  bool carries_quantities = false;  // "two apples", "all the drinks"
+  bool chooses = false;             // "the heaviest drink", "a drink but not the coke"
+  // A frame of the type keeps "it" referring to the latest search ("find a cup ... grasp it").
+  bool keeps_reference = false;
+  // Whether the frame's planning ends with a report to the operator ("tell me how many drinks
+  // there are"): an interleaved schedule may keep that report until the robot is back.
+  bool (*tells_the_operator)(const language::Frame& frame) = nullptr;
 };
 
 // The rules of a type, or null when the planner passes the type on as said.
 [[nodiscard]] const TaskRules* rules_for(std::string_view type);
+// The rules of every type that has them.
+[[nodiscard]] std::span<const TaskRules> all_rules();
 
 }  // namespace errand::planner

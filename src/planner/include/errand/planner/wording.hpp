@@ -16,6 +16,8 @@ namespace errand::planner {
 [[nodiscard]] std::string place_phrase(const std::string& preposition, const std::string& place);
 // "the plate", "a drink", "an object".
 [[nodiscard]] std::string thing_of(const std::string& object, const std::string& category);
+// "the cup"; "something" when nothing is named.
+[[nodiscard]] std::string with_article(const std::string& thing);
 // A frame's person as said: "Jane at the sofa", "you", "someone".
 [[nodiscard]] std::string person_in_frame(const std::optional<language::PersonRef>& person);
 
