@@ -15,6 +15,19 @@ std::string readable(std::string_view text) {
   return out;
 }
 
+std::string place_words(const std::string& place) { return place.empty() ? std::string("here") : "at the " + place; }
+
+std::string first_of(const std::vector<tasks::Parameter>& results, std::initializer_list<std::string_view> keys) {
+  for (auto key : keys) {
+    if (const auto* value = tasks::find_parameter(results, key); value != nullptr && !value->empty()) return *value;
+  }
+  return {};
+}
+
+bool identifies(const tasks::PersonDescription& p) {
+  return p.me || !p.name.empty() || !p.gesture.empty() || !p.pose.empty() || !p.clothing_garment.empty();
+}
+
 std::string with_article(const std::string& thing) { return thing.empty() ? std::string("something") : "the " + thing; }
 
 namespace {

@@ -2,12 +2,12 @@
 
 #include "errand/planner/task_planner.hpp"
 
-#include "errand/planner/task_rules.hpp"
-
 #include <algorithm>
 #include <cstdlib>
 
 #include "errand/common/text.hpp"
+#include "errand/planner/task_rules.hpp"
+#include "errand/planner/wording.hpp"
 
 namespace errand::planner {
 
@@ -19,16 +19,23 @@ using tasks::Status;
 using tasks::TaskInfo;
 using tasks::TaskStatus;
 
-
-bool identifies(const PersonDescription& p) {
-  return p.me || !p.name.empty() || !p.gesture.empty() || !p.pose.empty() || !p.clothing_garment.empty();
+// The rules of a type; a type without rules has none of their properties.
+const TaskRules& rules_of(const std::string& type) {
+  static const TaskRules none{};
+  const auto* rules = rules_for(type);
+  return rules == nullptr ? none : *rules;
 }
 
+// A step that is done with someone the robot has to find (not the operator).
 bool involves_person(const TaskInfo& info) {
-  return (info.type == "greet" || info.type == "answer" || info.type == "follow" || info.type == "guide" ||
-          info.type == "deliver" || info.type == "talk") &&
-         identifies(info.person) && !info.person.me;
+  return rules_of(info.type).with_person && identifies(info.person) && !info.person.me;
 }
+
+// The search for a thing that ends with it seen, not in the hand (find_object).
+bool finds_object(const TaskRules& rules) { return rules.looks_for == Looks::for_object && rules.hand == Hand::none; }
+
+// The reason code of what an interruption ends, in events and reports ("stop", "continue").
+std::string reason_of(Interrupt kind) { return kind == Interrupt::stop ? "stop" : "continue"; }
 
 // The "count" a count task reported, or nothing when it reported none or no whole number.
 std::optional<long> counted(const std::vector<Parameter>& results) {
@@ -46,8 +53,7 @@ std::optional<long> counted(const std::vector<Parameter>& results) {
 PlanStep drive_step(int id, const std::string& location, std::size_t frame, StepOrigin origin, std::string note) {
   PlanStep drive;
   drive.id = id;
-  drive.info.type = "navigate";
-  drive.info.location = location;
+  drive.info = steps::drive_to(location);
   drive.origin = origin;
   drive.frame = frame;
   drive.note = std::move(note);
@@ -92,20 +98,6 @@ std::vector<Parameter> merged_counts(const std::vector<Parameter>& first, const 
   return merged;
 }
 
-std::string first_of(const std::vector<Parameter>& results, std::initializer_list<std::string_view> keys) {
-  for (auto key : keys) {
-    if (const auto* value = tasks::find_parameter(results, key); value != nullptr && !value->empty()) return *value;
-  }
-  return {};
-}
-
-std::string readable(std::string_view text) {
-  std::string out(text);
-  std::replace(out.begin(), out.end(), '_', ' ');
-  return out;
-}
-
-std::string place_words(const std::string& place) { return place.empty() ? std::string("here") : "at the " + place; }
 
 }  // namespace
 
@@ -368,7 +360,8 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
 
   if (!step.skip_reason.empty()) return skip(step.skip_reason, step.skip_message, true);
   auto& info = step.info;
-  if (info.type == "navigate") {
+  const auto& rules = rules_of(info.type);
+  if (rules.skipped_when_there) {
     auto place = map_.place(info.location);
     bool there = !belief_.location.empty() && same_name(belief_.location, info.location);
     if (!there && place && place->kind == PlaceKind::room && pose_known_) {
@@ -378,7 +371,7 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
     if (there) return skip("already_there", "I am already " + place_words(info.location), false);
     return true;
   }
-  const auto found_room = info.type == "find_object" && !step.place_said ? room_where_found(step) : std::nullopt;
+  const auto found_room = finds_object(rules) && !step.place_said ? room_where_found(step) : std::nullopt;
   if (const auto place = found_room ? map_.place(info.location) : std::nullopt;
       place && place->kind == PlaceKind::room && !same_name(place->name, *found_room)) {
     // "Both cups": the second is looked for first in the room where the first one was found.
@@ -396,7 +389,7 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
     agenda_.push_front(std::move(drive));
     return false;
   }
-  if (info.type == "grab") {
+  if (rules.hand == Hand::takes) {
     if (step.uses_found_object && !found_object_.empty()) {
       info.object = found_object_;
       if (!found_location_.empty()) info.location = found_location_;
@@ -421,23 +414,24 @@ bool TaskPlanner::ready_to_start(PlanStep& step, double now) {
     }
     return true;
   }
-  if (info.type == "place" || info.type == "deliver") {
+  if (rules.hand == Hand::puts_down) {
     if (belief_.holding.empty()) {
       // Thesis 3.2.7: after a failed grab the robot still drives, but skips the arm motion.
       return refuse(std::string(tasks::reason::hand_empty),
                     "I hold nothing, so I went " + (info.location.empty() ? std::string("there") : "to the " + info.location) +
-                        " without " + (info.type == "place" ? "putting" : "handing") + " anything");
+                        " without " + (rules.doing != nullptr ? rules.doing : "putting down") + " anything");
     }
     if (info.object.empty()) info.object = belief_.holding;
   }
   if (involves_person(info) && found_person_ && same_person(*found_person_, info.person) && !found_person_->at.empty()) {
     info.person.at = found_person_->at;  // where the search actually found them
   }
-  if (involves_person(info) || info.type == "find_person") {
+  const bool person_search = rules.looks_for == Looks::for_person;
+  if (involves_person(info) || person_search) {
     // A person searched everywhere without success is not searched again for each later step.
     for (const auto& missing : people_not_found_) {
       if (same_person(missing, info.person) && !(found_person_ && same_person(*found_person_, info.person))) {
-        if (info.type == "find_person" && !info.person.at.empty() && !same_name(info.person.at, missing.at)) break;
+        if (person_search && !info.person.at.empty() && !same_name(info.person.at, missing.at)) break;
         return refuse(std::string(tasks::reason::not_found), "I could not find " + describe_person(info.person));
       }
     }
@@ -510,9 +504,7 @@ void TaskPlanner::put_back_wrong_object(const TaskStatus& status, double now) {
   std::string message = "I took the " + held_name + ", not " + wanted;
   PlanStep put_back;
   put_back.id = next_id();
-  put_back.info.type = "place";
-  put_back.info.object = first_of(status.results, {"object_id", "object_name"});
-  put_back.info.location = from;
+  put_back.info = steps::put_on(first_of(status.results, {"object_id", "object_name"}), from);
   put_back.origin = StepOrigin::recovery;
   put_back.frame = running.step.frame;
   put_back.note = "putting back what I took by mistake";
@@ -533,11 +525,12 @@ void TaskPlanner::put_back_wrong_object(const TaskStatus& status, double now) {
 }
 
 void TaskPlanner::succeed(const TaskStatus& status, double now) {
-  if (current_->step.info.type == "grab" && !took_what_was_asked(current_->step.info, status)) {
+  const auto& running_rules = rules_of(current_->step.info.type);
+  if (running_rules.hand == Hand::takes && !took_what_was_asked(current_->step.info, status)) {
     put_back_wrong_object(status, now);
     return;
   }
-  if (current_->step.info.type == "find_object" && !took_what_was_asked(current_->step.info, status)) {
+  if (finds_object(running_rules) && !took_what_was_asked(current_->step.info, status)) {
     // What the search took for a plate is, looked at again, the instant noodles: not found yet.
     const auto& info = current_->step.info;
     fail_attempt(std::string(tasks::reason::wrong_object),
@@ -563,17 +556,17 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
   const auto& info = running.step.info;
   const auto& type = info.type;
   auto message = status.info.empty() ? "done: " + describe_step(info) : status.info;
-  if (const auto* rules = rules_for(type); rules != nullptr && rules->succeeded != nullptr)
-    rules->succeeded(info, status, belief_);
-  if (type == "navigate" || ((type == "guide" || type == "follow") && !info.location.empty())) {
+  const auto& rules = rules_of(type);
+  if (rules.succeeded != nullptr) rules.succeeded(info, status, belief_);
+  if (rules.moves == Moves::to_location || (rules.moves == Moves::with_person && !info.location.empty())) {
     auto place = map_.place(info.location);
     if (same_name(info.location, "me")) belief_.location = "me";
     else belief_.location = place && place->kind != PlaceKind::room ? place->name : std::string{};
     if (place && !place->room.empty() && !pose_known_) belief_.room = place->room;
-  } else if (type == "follow") {
-    belief_.location.clear();
+  } else if (rules.moves == Moves::with_person) {
+    belief_.location.clear();  // wherever the person led
   }
-  if (type == "find_object") {
+  if (finds_object(rules)) {
     found_object_ = first_of(status.results, {"object_id", "object", "object_name"});
     found_name_ = first_of(status.results, {"object_name", "object", "object_id"});
     found_location_ = first_of(status.results, {"location", "location_name", "where"});
@@ -582,11 +575,11 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
     if (auto place = map_.place(found_location_); place && !place->room.empty())
       found_in_rooms_.emplace_back(info.category.empty() ? info.object : info.category, place->room);
   }
-  if (type == "grab") {
+  if (rules.hand == Hand::takes) {
     found_object_.clear();
     found_location_.clear();
   }
-  if (type == "find_person") {
+  if (rules.looks_for == Looks::for_person) {
     found_person_ = info.person;
     auto name = first_of(status.results, {"name", "person_name"});
     if (!name.empty() && found_person_->name.empty()) found_person_->name = name;
@@ -595,7 +588,7 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
   auto earlier = observations_.find(running.step.frame);
   if (running.step.second_look && earlier != observations_.end() && earlier->second.ok && earlier->second.type == type) {
     earlier->second.results = merged_counts(earlier->second.results, status.results);
-  } else if (type == "count" || type == "describe" || type == "tell_info" || running.step.observed) {
+  } else if (rules.observes || running.step.observed) {
     observations_[running.step.frame] = {type, info, status.results, true};
   }
   auto& record = report_.steps[running.record];
@@ -607,23 +600,23 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
 
 void TaskPlanner::fail_attempt(const std::string& reason, const std::string& message, double now) {
   auto& running = *current_;
-  const auto& type = running.step.info.type;
+  const auto& rules = rules_of(running.step.info.type);
   // Where the command or the map says the thing is, one more look comes before searching
   // elsewhere: people turn away and objects hide behind others, and the way to the next room
   // and back costs far more than a second look.
   bool first_look_here = reason == tasks::reason::not_found && running.step.origin != StepOrigin::recovery &&
                          running.attempts == 1 && running.step.prior_attempts == 0 && config_.max_retries > 0 &&
-                         (type == "find_person" || type == "find_object" || type == "grab");
+                         rules.looks_for != Looks::for_nothing;
   if (!first_look_here && (reason == tasks::reason::not_found || reason == "wrong_object")) {
     // A condition is tested where it was said: not there is the answer, not a reason to search on.
     if (tests_condition(running.step)) {
       fail_step(reason, message, now);
       return;
     }
-    if ((type == "grab" || type == "find_object") && running.step.candidates.empty() && !running.step.place_said)
-      look_further(running.step);
-    if ((type == "grab" || type == "find_object") && try_next_candidate(now)) return;
-    if (type == "find_person" && try_search_elsewhere(now)) return;
+    const bool object_search = rules.looks_for == Looks::for_object;
+    if (object_search && running.step.candidates.empty() && !running.step.place_said) look_further(running.step);
+    if (object_search && try_next_candidate(now)) return;
+    if (rules.looks_for == Looks::for_person && try_search_elsewhere(now)) return;
   }
   if (reason == "out_of_reach" && running.attempts <= config_.max_retries && !running.step.info.location.empty() &&
       map_.place(running.step.info.location)) {
@@ -645,7 +638,7 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
   }
   // A door that stayed shut when the robot tried it (locked, and nobody came when it asked)
   // stays shut when it tries again; a frozen or timed-out try is tried again.
-  const bool door_stays_shut = type == "open_door" && reason == tasks::reason::unreachable;
+  const bool door_stays_shut = running.step.info.type == steps::open_door("").type && reason == tasks::reason::unreachable;
   if (door_stays_shut && running.step.origin == StepOrigin::recovery) {
     // The step it was opened for comes next anyway: it may find another way round.
     auto shut = std::move(*current_);
@@ -668,7 +661,7 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
     report_.steps[running.record].attempts = running.attempts;
     emit(EventKind::decision, now, &running.step,
          "retry " + std::to_string(running.attempts - 1) + " of " + std::to_string(config_.max_retries) + ": " + message, reason);
-    endpoint_.send(tasks::RestartTask{running.request_id, type});
+    endpoint_.send(tasks::RestartTask{running.request_id, running.step.info.type});
     emit(EventKind::step_started, now, &running.step, "again: " + describe_step(running.step.info));
     return;
   }
@@ -771,11 +764,10 @@ bool TaskPlanner::try_search_elsewhere(double now) {
   return true;
 }
 
-PlanStep TaskPlanner::recovery_step(const std::string& type, const std::string& location, std::string note) {
+PlanStep TaskPlanner::recovery_step(tasks::TaskInfo info, std::string note) {
   PlanStep step;
   step.id = next_id();
-  step.info.type = type;
-  step.info.location = location;
+  step.info = std::move(info);
   step.origin = StepOrigin::recovery;
   step.frame = current_->step.frame;
   step.note = std::move(note);
@@ -784,7 +776,8 @@ PlanStep TaskPlanner::recovery_step(const std::string& type, const std::string& 
 
 bool TaskPlanner::open_door_in_the_way(const std::string& door, const std::string& message, double now) {
   auto& running = *current_;
-  if (door.empty() || tasks::find_declaration(served_tasks_, "open_door") == nullptr ||
+  auto open_it = steps::open_door(door);
+  if (door.empty() || tasks::find_declaration(served_tasks_, open_it.type) == nullptr ||
       std::find(doors_tried_.begin(), doors_tried_.end(), door) != doors_tried_.end() ||
       running.attempts > config_.max_retries) {
     return false;
@@ -792,19 +785,20 @@ bool TaskPlanner::open_door_in_the_way(const std::string& door, const std::strin
   doors_tried_.push_back(door);
   auto place = map_.place(door);
   const std::string door_name = place ? place->name : door;
-  PlanStep drive = recovery_step("navigate", door_name, "to the closed door in the way");
-  PlanStep open = recovery_step("open_door", door_name, "it shuts the way");
+  open_it.location = door_name;
+  PlanStep drive = recovery_step(steps::drive_to(door_name), "to the closed door in the way");
+  PlanStep open = recovery_step(std::move(open_it), "it shuts the way");
   PlanStep again = running.step;
   again.id = next_id();
   again.origin = StepOrigin::recovery;
   again.prior_attempts = running.attempts;
   // A person being guided stayed where the robot left them for the door: it fetches them first.
   std::optional<PlanStep> back;
-  if (running.step.info.type == "guide" && !running.step.info.person.empty()) {
-    back = recovery_step("navigate", "", "back to " + describe_person(running.step.info.person) + " to guide them through");
+  if (rules_of(running.step.info.type).leads_person && !running.step.info.person.empty()) {
+    back = recovery_step(steps::drive_to(""), "back to " + describe_person(running.step.info.person) + " to guide them through");
     back->info.person = running.step.info.person;
   }
-  emit(EventKind::decision, now, &running.step, message + "; opening the " + door_name + " and trying again", "open_door");
+  emit(EventKind::decision, now, &running.step, message + "; opening the " + door_name + " and trying again", open.info.type);
   close_record(running.record, Outcome::failed, std::string(tasks::reason::unreachable), message, now);
   belief_.location.clear();
   current_.reset();
@@ -822,11 +816,12 @@ void TaskPlanner::fail_step(const std::string& reason, const std::string& messag
   close_record(running.record, Outcome::failed, reason, message, now);
   emit(EventKind::step_failed, now, &running.step, message, reason);
   // A condition looked only where it was said: the person may well be elsewhere.
-  if (running.step.info.type == "find_person" && !tests_condition(running.step)) {
+  const auto& rules = rules_of(running.step.info.type);
+  if (rules.looks_for == Looks::for_person && !tests_condition(running.step)) {
     people_not_found_.push_back(running.step.info.person);
     if (found_person_ && same_person(*found_person_, running.step.info.person)) found_person_.reset();
   }
-  if (running.step.info.type == "count" || running.step.info.type == "describe" || running.step.info.type == "tell_info") {
+  if (rules.observes) {
     observations_[running.step.frame] = {running.step.info.type, running.step.info, {}, false};
   }
   auto& frame = frame_states_[running.step.frame];
@@ -954,7 +949,7 @@ void TaskPlanner::interrupt(Interrupt kind, double now) {
     return;
   }
   emit(EventKind::interrupt, now, current_ ? &current_->step : nullptr,
-       kind == Interrupt::stop ? "STOP: aborting the command" : "CONTINUE: ending the current task", kind == Interrupt::stop ? "stop" : "continue");
+       kind == Interrupt::stop ? "STOP: aborting the command" : "CONTINUE: ending the current task", reason_of(kind));
   if (phase_ == Phase::discovering) {
     if (kind == Interrupt::stop) {
       report_.stopped = true;
@@ -978,7 +973,7 @@ void TaskPlanner::interrupt(Interrupt kind, double now) {
     return;
   }
   request_stop(kind == Interrupt::stop ? AfterStop::abort : AfterStop::next,
-               kind == Interrupt::stop ? "stop" : "continue", kind == Interrupt::stop ? "stopped by STOP" : "ended by CONTINUE", now);
+               reason_of(kind), kind == Interrupt::stop ? "stopped by STOP" : "ended by CONTINUE", now);
   stop_requested_by_user_ = true;
 }
 
@@ -1021,10 +1016,10 @@ void TaskPlanner::finish_stop(double now) {
     case AfterStop::next: {
       auto running = std::move(*current_);
       current_.reset();
-      close_record(running.record, Outcome::ended, "continue", "ended by CONTINUE", now);
+      close_record(running.record, Outcome::ended, reason_of(Interrupt::continue_task), "ended by CONTINUE", now);
       if (running.step.origin == StepOrigin::command) frame_states_[running.step.frame].ended_by_continue = true;
-      emit(EventKind::step_done, now, &running.step, "ended by CONTINUE; going on", "continue");
-      if (running.step.info.type == "follow") belief_.location.clear();
+      emit(EventKind::step_done, now, &running.step, "ended by CONTINUE; going on", reason_of(Interrupt::continue_task));
+      if (rules_of(running.step.info.type).moves == Moves::with_person) belief_.location.clear();
       begin_next(now);
       return;
     }
@@ -1044,79 +1039,9 @@ const TaskPlanner::Observation* TaskPlanner::observation_for(const PlanStep& rep
 }
 
 std::string TaskPlanner::observation_text(const PlanStep& step, const Observation& observation) const {
-  const auto& results = observation.results;
-  const auto& seen = observation.info;
-  const auto& type = observation.type;
-  auto where = seen.location.empty() ? std::string("here") : "on the " + seen.location;
-  if (type == "count" && tasks::parameter_or(step.info.parameters, "info") == "presence") {
-    // The answer to "is there ...?": none seen is "no", not a failure.
-    auto count = first_of(results, {"count", "number"});
-    bool persons = tasks::parameter_or(seen.parameters, "what") == "persons";
-    auto place = (persons ? "in the " : "on the ") + seen.location;
-    if (persons) {
-      auto who = seen.person;
-      who.at.clear();
-      auto named = describe_person(who);
-      if (count.empty() || count == "0") return "No, I did not see " + named + " " + place;
-      return "Yes, " + named + " is " + place;
-    }
-    std::string what = seen.object.empty() ? seen.category : seen.object;
-    if (count.empty() || count == "0") return "No, I did not see any " + what + " " + place;
-    return "Yes, there is " + (count == "1" ? "a " + what : count + " " + what) + " " + place;
-  }
-  if (type == "count" && tasks::parameter_or(step.info.parameters, "info") == "contents") {
-    // The answer to "what is on ...?": every thing seen there, by name.
-    std::vector<std::string> names;
-    for (const auto& result : results) {
-      if (result.key == "name" && !result.value.empty()) names.push_back(result.value);
-    }
-    const auto place = "on the " + seen.location;
-    if (names.empty()) return "I see nothing " + place;
-    std::string list;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      const bool vowel = std::string_view("aeiouAEIOU").find(names[i].front()) != std::string_view::npos;
-      list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + std::string(vowel ? "an " : "a ") + names[i];
-    }
-    return "On the " + seen.location + " I see " + list;
-  }
-  if (type == "count") {
-    auto count = first_of(results, {"count", "number"});
-    if (count.empty()) count = "no";
-    bool persons = tasks::parameter_or(seen.parameters, "what") == "persons";
-    std::string what = persons ? (identifies(seen.person) ? describe_person(seen.person) : std::string("person"))
-                               : (seen.category.empty() ? std::string("object") : seen.category);
-    if (what.rfind("the ", 0) == 0) what = what.substr(4);
-    auto place = persons ? "in the " + seen.location : where;
-    return "There " + std::string(count == "1" ? "is " : "are ") + count + " " + what + (count == "1" ? "" : "s") + " " + place;
-  }
-  if (type == "find_object") {
-    // The answer to "where is the toy?" after a search: where it was seen.
-    auto name = first_of(results, {"object_name", "object", "object_id"});
-    auto where = first_of(results, {"location", "room"});
-    if (auto place = map_.place(where)) where = place->name;
-    if (name.empty()) name = seen.object.empty() ? seen.category : seen.object;
-    return where.empty() ? "I found the " + name + " here" : "The " + name + " is on the " + where;
-  }
-  if (type == "describe") {
-    auto object = first_of(results, {"object", "object_name", "answer", "description"});
-    auto property = tasks::parameter_or(seen.parameters, "property");
-    if (object.empty()) return "I could not tell which is the " + property + " " + (seen.category.empty() ? "object" : seen.category);
-    return "The " + property + " " + (seen.category.empty() ? std::string("object") : seen.category) + " " + where + " is the " + object;
-  }
-  // tell_info: what the person observed looked like.
-  auto key = tasks::parameter_or(step.info.parameters, "info", tasks::parameter_or(seen.parameters, "info"));
-  auto value = first_of(results, {"value", key, "person_" + key});
-  auto who = "The person " + place_words(seen.location);
-  if (value.empty()) return who + ": I could not tell their " + key;
-  if (key == "name") return who + " is called " + value;
-  if (key == "pose") return who + " is " + readable(value);
-  if (key == "gesture") return who + " is " + readable(value);
-  if (key == "location") {
-    auto person = seen.person;
-    person.at.clear();
-    return describe_person(person) + " is in the " + value;
-  }
-  return who + ": " + key + " " + readable(value);
+  const auto& rules = rules_of(observation.type);
+  if (rules.tell == nullptr) return "The " + readable(observation.type) + " is done";
+  return rules.tell({step.info, observation.info, observation.results, map_});
 }
 
 void TaskPlanner::finish(double now) {
@@ -1166,7 +1091,7 @@ void TaskPlanner::finish(double now) {
       frame.message = any && all ? "done" : "not started: STOP";
     } else if (state.ended_by_continue) {
       frame.outcome = Outcome::ended;
-      frame.reason = "continue";
+      frame.reason = reason_of(Interrupt::continue_task);
       frame.message = "ended by CONTINUE";
     } else {
       frame.outcome = Outcome::done;

@@ -57,7 +57,9 @@ TaskRules deliver_rules() {
           .describe = describe,
           .hand = Hand::puts_down,
           .puts_at = puts_at,
-          .carries_quantities = true};
+          .carries_quantities = true,
+          .with_person = true,
+          .doing = "handing"};
 }
 
 }  // namespace errand::planner::rules

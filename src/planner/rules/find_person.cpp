@@ -128,7 +128,9 @@ std::string describe(const tasks::TaskInfo& info) {
 
 }  // namespace
 
-TaskRules find_person_rules() { return {type, plan, describe_frame, describe, nullptr}; }
+TaskRules find_person_rules() {
+  return {.type = type, .plan = plan, .describe_frame = describe_frame, .describe = describe, .looks_for = Looks::for_person};
+}
 
 }  // namespace rules
 

@@ -65,7 +65,22 @@ std::string describe_guide(const tasks::TaskInfo& info) {
 
 }  // namespace
 
-TaskRules follow_rules() { return {"follow", plan, describe_frame, describe_follow, nullptr}; }
-TaskRules guide_rules() { return {"guide", plan, describe_frame, describe_guide, nullptr}; }
+TaskRules follow_rules() {
+  return {.type = "follow",
+          .plan = plan,
+          .describe_frame = describe_frame,
+          .describe = describe_follow,
+          .moves = Moves::with_person,
+          .with_person = true};
+}
+TaskRules guide_rules() {
+  return {.type = "guide",
+          .plan = plan,
+          .describe_frame = describe_frame,
+          .describe = describe_guide,
+          .moves = Moves::to_location,
+          .with_person = true,
+          .leads_person = true};
+}
 
 }  // namespace errand::planner::rules

@@ -86,7 +86,8 @@ TaskRules grab_rules() {
           .hand = Hand::takes,
           .carries_quantities = true,
           .chooses = true,
-          .keeps_reference = true};
+          .keeps_reference = true,
+          .looks_for = Looks::for_object};
 }
 
 }  // namespace rules

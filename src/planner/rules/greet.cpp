@@ -30,7 +30,11 @@ std::string answer_step(const tasks::TaskInfo& info) {
 
 }  // namespace
 
-TaskRules greet_rules() { return {"greet", plan_with_person, greet_frame, greet_step, nullptr}; }
-TaskRules answer_rules() { return {"answer", plan_with_person, answer_frame, answer_step, nullptr}; }
+TaskRules greet_rules() {
+  return {.type = "greet", .plan = plan_with_person, .describe_frame = greet_frame, .describe = greet_step, .with_person = true};
+}
+TaskRules answer_rules() {
+  return {.type = "answer", .plan = plan_with_person, .describe_frame = answer_frame, .describe = answer_step, .with_person = true};
+}
 
 }  // namespace errand::planner::rules

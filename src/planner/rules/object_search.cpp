@@ -217,6 +217,15 @@ std::string describe(const tasks::TaskInfo& info) {
   return "look for " + thing_of(info.object, info.category) + place_phrase("on", info.location);
 }
 
+// The answer to "where is the toy?" after a search: where it was seen.
+std::string tell(const Observed& observed) {
+  auto name = first_of(observed.results, {"object_name", "object", "object_id"});
+  auto where = first_of(observed.results, {"location", "room"});
+  if (auto place = observed.map.place(where)) where = place->name;
+  if (name.empty()) name = observed.seen.object.empty() ? observed.seen.category : observed.seen.object;
+  return where.empty() ? "I found the " + name + " here" : "The " + name + " is on the " + where;
+}
+
 }  // namespace
 
 TaskRules find_object_rules() {
@@ -226,7 +235,9 @@ TaskRules find_object_rules() {
           .describe = describe,
           .carries_quantities = true,
           .chooses = true,
-          .keeps_reference = true};
+          .keeps_reference = true,
+          .looks_for = Looks::for_object,
+          .tell = tell};
 }
 
 }  // namespace rules

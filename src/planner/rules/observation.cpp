@@ -67,6 +67,61 @@ std::string describe_step_words(const tasks::TaskInfo& info) {
          (info.category.empty() ? std::string("object") : info.category) + place_phrase("on", info.location);
 }
 
+// What a count saw, in the sentence the report tells: the answer to "is there ...?" (none seen is
+// "no", not a failure), to "what is on ...?" (every thing seen there, by name), or how many.
+std::string tell_count(const Observed& observed) {
+  const auto& results = observed.results;
+  const auto& seen = observed.seen;
+  const auto info = tasks::parameter_or(observed.report.parameters, "info");
+  const bool persons = tasks::parameter_or(seen.parameters, "what") == "persons";
+  if (info == "presence") {
+    auto count = first_of(results, {"count", "number"});
+    auto place = (persons ? "in the " : "on the ") + seen.location;
+    if (persons) {
+      auto who = seen.person;
+      who.at.clear();
+      auto named = describe_person(who);
+      if (count.empty() || count == "0") return "No, I did not see " + named + " " + place;
+      return "Yes, " + named + " is " + place;
+    }
+    std::string what = seen.object.empty() ? seen.category : seen.object;
+    if (count.empty() || count == "0") return "No, I did not see any " + what + " " + place;
+    return "Yes, there is " + (count == "1" ? "a " + what : count + " " + what) + " " + place;
+  }
+  if (info == "contents") {
+    std::vector<std::string> names;
+    for (const auto& result : results) {
+      if (result.key == "name" && !result.value.empty()) names.push_back(result.value);
+    }
+    const auto place = "on the " + seen.location;
+    if (names.empty()) return "I see nothing " + place;
+    std::string list;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const bool vowel = std::string_view("aeiouAEIOU").find(names[i].front()) != std::string_view::npos;
+      list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + std::string(vowel ? "an " : "a ") + names[i];
+    }
+    return "On the " + seen.location + " I see " + list;
+  }
+  auto count = first_of(results, {"count", "number"});
+  if (count.empty()) count = "no";
+  std::string what = persons ? (identifies(seen.person) ? describe_person(seen.person) : std::string("person"))
+                             : (seen.category.empty() ? std::string("object") : seen.category);
+  if (what.rfind("the ", 0) == 0) what = what.substr(4);
+  auto place = persons ? "in the " + seen.location : (seen.location.empty() ? std::string("here") : "on the " + seen.location);
+  return "There " + std::string(count == "1" ? "is " : "are ") + count + " " + what + (count == "1" ? "" : "s") + " " + place;
+}
+
+// Which object has the property asked for ("the biggest drink on the shelf").
+std::string tell_described(const Observed& observed) {
+  const auto& seen = observed.seen;
+  auto where = seen.location.empty() ? std::string("here") : "on the " + seen.location;
+  auto object = first_of(observed.results, {"object", "object_name", "answer", "description"});
+  auto property = tasks::parameter_or(seen.parameters, "property");
+  const std::string kind = seen.category.empty() ? std::string("object") : seen.category;
+  if (object.empty()) return "I could not tell which is the " + property + " " + kind;
+  return "The " + property + " " + kind + " " + where + " is the " + object;
+}
+
 // plan_observation ends with the report to the operator.
 bool tells_the_operator(const language::Frame&) { return true; }
 
@@ -77,14 +132,18 @@ TaskRules count_rules() {
           .plan = plan_observation,
           .describe_frame = count_frame,
           .describe = count_step,
-          .tells_the_operator = tells_the_operator};
+          .tells_the_operator = tells_the_operator,
+          .observes = true,
+          .tell = tell_count};
 }
 TaskRules describe_rules() {
   return {.type = "describe",
           .plan = plan_observation,
           .describe_frame = describe_frame_words,
           .describe = describe_step_words,
-          .tells_the_operator = tells_the_operator};
+          .tells_the_operator = tells_the_operator,
+          .observes = true,
+          .tell = tell_described};
 }
 
 }  // namespace rules

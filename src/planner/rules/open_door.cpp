@@ -117,3 +117,14 @@ void succeeded(const tasks::TaskInfo& info, const tasks::TaskStatus& status, Rob
 TaskRules open_door_rules() { return {type, plan, describe_frame, describe, succeeded}; }
 
 }  // namespace errand::planner::rules
+
+namespace errand::planner {
+
+tasks::TaskInfo steps::open_door(const std::string& door) {
+  tasks::TaskInfo info;
+  info.type = rules::type;
+  info.location = door;
+  return info;
+}
+
+}  // namespace errand::planner

@@ -69,7 +69,20 @@ TaskRules place_rules() {
           .describe = describe,
           .hand = Hand::puts_down,
           .puts_at = puts_at,
-          .carries_quantities = true};
+          .carries_quantities = true,
+          .doing = "putting"};
 }
 
 }  // namespace errand::planner::rules
+
+namespace errand::planner {
+
+tasks::TaskInfo steps::put_on(const std::string& object, const std::string& place) {
+  tasks::TaskInfo info;
+  info.type = rules::type;
+  info.object = object;
+  info.location = place;
+  return info;
+}
+
+}  // namespace errand::planner

@@ -69,7 +69,9 @@ std::string describe(const tasks::TaskInfo& info) {
 
 }  // namespace
 
-TaskRules talk_rules() { return {type, plan, describe_frame, describe, nullptr}; }
+TaskRules talk_rules() {
+  return {.type = type, .plan = plan, .describe_frame = describe_frame, .describe = describe, .with_person = true};
+}
 
 }  // namespace rules
 

@@ -179,14 +179,37 @@ std::string describe_frame(const language::Frame& frame) {
   return "tell the " + frame.info + " of " + person_in_frame(frame.about) + " to " + to;
 }
 
+// What the person observed looked like ("The person at the sofa is called Jane"), or where they
+// were found.
+std::string tell(const Observed& observed) {
+  const auto& seen = observed.seen;
+  auto key = tasks::parameter_or(observed.report.parameters, "info", tasks::parameter_or(seen.parameters, "info"));
+  auto value = first_of(observed.results, {"value", key, "person_" + key});
+  auto who = "The person " + place_words(seen.location);
+  if (value.empty()) return who + ": I could not tell their " + key;
+  if (key == "name") return who + " is called " + value;
+  if (key == "pose") return who + " is " + readable(value);
+  if (key == "gesture") return who + " is " + readable(value);
+  if (key == "location") {
+    auto person = seen.person;
+    person.at.clear();
+    return describe_person(person) + " is in the " + value;
+  }
+  return who + ": " + key + " " + readable(value);
+}
+
 // Every answer ends with telling the one who asked: the operator unless someone else is named.
 bool tells_the_operator(const language::Frame& frame) { return !frame.to_person || frame.to_person->me; }
 
 }  // namespace
 
 TaskRules tell_info_rules() {
-  return {
-      .type = type, .plan = plan, .describe_frame = describe_frame, .tells_the_operator = tells_the_operator};
+  return {.type = type,
+          .plan = plan,
+          .describe_frame = describe_frame,
+          .tells_the_operator = tells_the_operator,
+          .observes = true,
+          .tell = tell};
 }
 
 }  // namespace errand::planner::rules

@@ -39,14 +39,22 @@ TEST(TaskRules, EveryTypeHasOneSetOfRulesThatPlansAndWordsIt) {
   EXPECT_EQ(rules_for("wave"), nullptr);  // passed on as said: the skill side alone knows it
 }
 
-// The files that plan, word and interleave frames name no type that has rules: what they know
-// of a type they ask its TaskRules. (A literal here would be knowledge outside the type's file.)
+// The files that plan, word, interleave and run frames name no type that has rules: what they
+// know of a type they ask its TaskRules. (A literal here would be knowledge outside the type's
+// file.) The task planner still says "count" for the count skill's result key and "stop" and
+// "continue" for the reason codes of the interruptions; those are not types.
 TEST(TaskRules, ThePlannersSharedFilesNameNoTaskType) {
-  for (const auto* path :
-       {"src/planner/plan_builder.cpp", "src/planner/describe.cpp", "src/planner/interleave.cpp"}) {
+  struct Shared {
+    const char* path;
+    std::set<std::string> allowed;
+  };
+  for (const auto& [path, allowed] : {Shared{"src/planner/plan_builder.cpp", {}}, Shared{"src/planner/describe.cpp", {}},
+                                      Shared{"src/planner/interleave.cpp", {}},
+                                      Shared{"src/planner/task_planner.cpp", {"count", "stop", "continue"}}}) {
     const auto text = source(path);
     ASSERT_FALSE(text.empty()) << path;
     for (const auto& rules : all_rules()) {
+      if (allowed.contains(std::string(rules.type))) continue;
       const std::string literal = "\"" + std::string(rules.type) + "\"";
       EXPECT_EQ(text.find(literal), std::string::npos) << path << " names " << literal;
     }

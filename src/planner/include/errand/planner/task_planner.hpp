@@ -147,7 +147,7 @@ class TaskPlanner {
   // shut once, or the retries are spent.
   bool open_door_in_the_way(const std::string& door, const std::string& message, double now);
   // A step of `type` at `location` added to recover the running step, for its frame.
-  PlanStep recovery_step(const std::string& type, const std::string& location, std::string note);
+  PlanStep recovery_step(tasks::TaskInfo info, std::string note);
   void start_alternative(std::size_t frame, double now);
   void drop_rest_of_frame(std::size_t frame);
   void request_stop(AfterStop after, std::string reason, std::string message, double now);

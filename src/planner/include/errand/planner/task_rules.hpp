@@ -114,6 +114,27 @@ class FramePlanning {
   std::vector<PlanStep> steps_;
 };
 
+// What a step's observation is told from (TaskRules::tell): the report that tells it, what the
+// observing step was asked, and what it reported.
+struct Observed {
+  const tasks::TaskInfo& report;
+  const tasks::TaskInfo& seen;
+  const std::vector<tasks::Parameter>& results;
+  const MapView& map;
+};
+
+// What a step of the type looks for, for the task planner's recoveries: not found, it is looked
+// once more where it was expected, then at the next candidate (an object) or in the next room (a
+// person).
+enum class Looks { for_nothing, for_object, for_person };
+
+// Where the robot is believed to be after a step of the type.
+enum class Moves {
+  no,           // where it was
+  to_location,  // at the step's location (navigate, guide)
+  with_person   // wherever the person led, or the step's location when it has one (follow)
+};
+
 // Where a thing is taken by a type that handles it.
 enum class Hand {
   none,      // the type does not handle a thing
@@ -145,7 +166,31 @@ struct TaskRules {
   // Whether the frame's planning ends with a report to the operator ("tell me how many drinks
   // there are"): an interleaved schedule may keep that report until the robot is back.
   bool (*tells_the_operator)(const language::Frame& frame) = nullptr;
+
+  // --- while the plan runs (task_planner.cpp) ---
+  Looks looks_for = Looks::for_nothing;
+  Moves moves = Moves::no;
+  // The step only brings the robot to its location (navigate): skipped when it is there already.
+  bool skipped_when_there = false;
+  // The step is done with the person it names: where the search before it found them, and not
+  // looked for again once searched everywhere in vain.
+  bool with_person = false;
+  // The person goes along (guide): left behind at a door the robot opens, they are fetched.
+  bool leads_person = false;
+  // The step's results are an observation that a report after it tells.
+  bool observes = false;
+  // The type as an -ing word, for messages ("I went to the table without putting anything").
+  const char* doing = nullptr;
+  // The observation of a step of the type in a sentence, for the report that tells it.
+  std::string (*tell)(const Observed& observed) = nullptr;
 };
+
+// Steps the task planner inserts while it runs, each made in the file of its type.
+namespace steps {
+tasks::TaskInfo drive_to(const std::string& place);                             // rules/navigate.cpp
+tasks::TaskInfo put_on(const std::string& object, const std::string& place);    // rules/place.cpp
+tasks::TaskInfo open_door(const std::string& door);                             // rules/open_door.cpp
+}  // namespace steps
 
 // The rules of a type, or null when the planner passes the type on as said.
 [[nodiscard]] const TaskRules* rules_for(std::string_view type);

@@ -6,7 +6,11 @@
 #include <string>
 #include <string_view>
 
+#include <initializer_list>
+#include <vector>
+
 #include "errand/language/frame.hpp"
+#include "errand/tasks/messages.hpp"
 
 namespace errand::planner {
 
@@ -18,6 +22,12 @@ namespace errand::planner {
 [[nodiscard]] std::string thing_of(const std::string& object, const std::string& category);
 // "the cup"; "something" when nothing is named.
 [[nodiscard]] std::string with_article(const std::string& thing);
+// "at the kitchen"; "here" for no place.
+[[nodiscard]] std::string place_words(const std::string& place);
+// The first non-empty result under one of `keys` (skills name their results differently).
+[[nodiscard]] std::string first_of(const std::vector<tasks::Parameter>& results, std::initializer_list<std::string_view> keys);
+// Whether a description picks out a person (the operator, a name, a gesture, a pose, clothing).
+[[nodiscard]] bool identifies(const tasks::PersonDescription& person);
 // A frame's person as said: "Jane at the sofa", "you", "someone".
 [[nodiscard]] std::string person_in_frame(const std::optional<language::PersonRef>& person);
 
