@@ -2,8 +2,13 @@
 # scenario up from the frames a command was meant to have (the ground truth differs from the
 # robot's map), and afterwards checks every frame against the ground truth and the robot's own
 # record of what it did and said, never against the planner's verdict.
-errand_module(referee SOURCES scenario.cpp scramble.cpp checks.cpp judge.cpp mutate.cpp evaluation.cpp corpus.cpp scene.cpp
+# The set-up of each task type, one file per type (scenario_builder.hpp, set_up_rules.cpp).
+file(GLOB referee_set_up_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/set_up/*.cpp)
+errand_module(referee SOURCES scenario.cpp set_up_rules.cpp scramble.cpp checks.cpp judge.cpp mutate.cpp evaluation.cpp corpus.cpp scene.cpp
+          ${referee_set_up_sources}
   DEPENDS errand::simulation errand::planner errand::sim errand::language errand::world errand::knowledge errand::common
           nlohmann_json::nlohmann_json)
+# The set-ups include the builder they share (scenario_builder.hpp), which is not public.
+target_include_directories(errand_referee PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 errand_tests(referee SOURCES tests/checks_test.cpp tests/scenario_test.cpp tests/corpus_test.cpp
   DEPENDS errand::referee)
