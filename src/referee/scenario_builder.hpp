@@ -28,6 +28,49 @@ using world::World;
 
 inline constexpr double pi = 3.14159265358979;
 
+// What a false condition before a frame leaves undone ("if you find a coke, bring it to me": no
+// coke taken), checked as must-not.
+enum class Undone {
+  unchecked,        // no check that it was left undone
+  thing_handled,    // the thing not taken, or not put where it was to go (grab, deliver, place)
+  said_to,          // nothing said to the person (talk, greet, answer, tell_info)
+  person_taken_to,  // the person not guided (guide)
+  person_followed   // the person not followed (follow)
+};
+
+// Where a type puts the thing it handles down, for a false condition's check.
+enum class PutsDown { no, to_person, on_place };
+
+class ScenarioBuilder;
+
+// The referee's set-up of one task type: the checks a frame of it gets, and which of version 2's
+// additions they cover.
+struct SetUpRules {
+  std::string_view type;
+  std::string (ScenarioBuilder::*set_up)(const Frame& frame) = nullptr;
+  bool checks_quantities = false;  // "all the drinks"
+  bool checks_choice = false;      // "the heaviest drink", "a drink but not the coke"
+  // A condition on a frame of the type is about a thing ("if you find a coke in the kitchen"):
+  // where the thing is looked for. Null: a condition on it is about its person, if any.
+  std::string (*thing_looked_for_at)(const Frame& frame) = nullptr;
+  Undone undone = Undone::unchecked;
+  PutsDown puts_down = PutsDown::no;
+  bool takes = false;  // the thing ends in the hand (grab): an alternative's taking is ruled out
+};
+
+// The set-up of a type, or null when the referee has no check for it (set_up_rules.cpp).
+[[nodiscard]] const SetUpRules* set_up_rules_for(std::string_view type);
+
+inline Undone undone_of(const Frame& frame) {
+  const auto* rules = set_up_rules_for(frame.task);
+  return rules == nullptr ? Undone::unchecked : rules->undone;
+}
+
+inline PutsDown puts_down(const Frame& frame) {
+  const auto* rules = set_up_rules_for(frame.task);
+  return rules == nullptr ? PutsDown::no : rules->puts_down;
+}
+
 inline std::string readable(std::string text) {
   std::replace(text.begin(), text.end(), '_', ' ');
   return normalize_name(text);
@@ -683,10 +726,11 @@ class ScenarioBuilder {
   // and the alternative is judged as its own frames are.
   std::string set_up_false_condition(const std::vector<Frame>& frames, std::size_t index) {
     const Frame& test = frames[index];
-    const bool thing = test.task == "find_object" || test.task == "grab";
+    const auto* test_rules = set_up_rules_for(test.task);
+    const bool thing = test_rules != nullptr && test_rules->thing_looked_for_at != nullptr;
     const bool person = test.person && !test.person->empty();
     if (!thing && !person) return "no check for a condition on " + test.task;
-    const std::string place = thing ? (test.task == "grab" ? test.from : test.at) : test.person->at;
+    const std::string place = thing ? test_rules->thing_looked_for_at(test) : test.person->at;
     const auto id = place_id(place);
     if (id.empty()) return "a condition needs a place to test it at";
     PersonRef who;
@@ -714,7 +758,8 @@ class ScenarioBuilder {
       frame_ = later;
       const Frame& guarded = frames[later];
       Check* check = nullptr;
-      if (guarded.task == "grab" || guarded.task == "deliver" || guarded.task == "place") {
+      const auto undone = undone_of(guarded);
+      if (undone == Undone::thing_handled) {
         // "bring it": the thing of the condition; "give him a coke": the thing said.
         const bool own = !guarded.object.empty() || !guarded.category.empty();
         const std::string name = own ? guarded.object : thing ? test.object : "";
@@ -732,15 +777,16 @@ class ScenarioBuilder {
         });
         const Frame* destination = nullptr;
         for (std::size_t after = later; after < frames.size() && destination == nullptr; ++after)
-          if (frames[after].task == "deliver" || frames[after].task == "place") destination = &frames[after];
+          if (puts_down(frames[after]) != PutsDown::no) destination = &frames[after];
         if (!handled_otherwise) {
           check = &add_check(CheckKind::object_taken, guarded, "no " + thing_said + " taken, since the condition did not hold");
-        } else if (destination && destination->task == "deliver" && destination->to_person && !destination->to_person->me) {
+        } else if (destination && puts_down(*destination) == PutsDown::to_person && destination->to_person &&
+                   !destination->to_person->me) {
           check = &add_check(CheckKind::object_with_person, guarded, "no " + thing_said + " handed to " + describe(*destination->to_person));
           auto recipient = *destination->to_person;
           if (person && recipient.name.empty() && recipient.gesture.empty() && recipient.pose.empty()) recipient = who;
           check->person = someone({}, recipient);
-        } else if (destination && destination->task == "place" && !place_id(destination->on).empty()) {
+        } else if (destination && puts_down(*destination) == PutsDown::on_place && !place_id(destination->on).empty()) {
           check = &add_check(CheckKind::object_on_place, guarded, "no " + thing_said + " put on the " + destination->on);
           check->place_id = place_id(destination->on);
         } else {
@@ -750,13 +796,13 @@ class ScenarioBuilder {
         }
         check->object_name = name;
         check->object_category = name.empty() ? category : "";
-      } else if (person && (guarded.task == "talk" || guarded.task == "greet" || guarded.task == "answer" ||
-                            guarded.task == "tell_info")) {
+      } else if (person && undone == Undone::said_to) {
         check = &add_check(CheckKind::said_to, guarded, "nothing said to " + what + ", who was not at the " + place);
         check->person = someone({}, who);
-      } else if (person && (guarded.task == "guide" || guarded.task == "follow")) {
-        check = &add_check(guarded.task == "guide" ? CheckKind::person_taken_to : CheckKind::person_followed, guarded,
-                           what + " not " + (guarded.task == "guide" ? "guided" : "followed"));
+      } else if (person && (undone == Undone::person_taken_to || undone == Undone::person_followed)) {
+        const bool guided = undone == Undone::person_taken_to;
+        check = &add_check(guided ? CheckKind::person_taken_to : CheckKind::person_followed, guarded,
+                           what + " not " + (guided ? "guided" : "followed"));
         check->person = someone({}, who);
       } else {
         scenario_.unchecked.push_back("frame " + std::to_string(later + 1) + " (" + guarded.task +
@@ -813,7 +859,9 @@ class ScenarioBuilder {
       return false;
     };
     for (const auto& other : frames[index].otherwise) {
-      if (other.task != "grab" || (other.object.empty() && other.category.empty()) || handled_by_the_rest(other)) continue;
+      const auto* rules = set_up_rules_for(other.task);
+      const bool takes = rules != nullptr && rules->takes;
+      if (!takes || (other.object.empty() && other.category.empty()) || handled_by_the_rest(other)) continue;
       frame_ = index;
       auto& check = add_check(CheckKind::object_taken, frames[index],
                               "no " + (other.object.empty() ? other.category : other.object) +
@@ -898,17 +946,5 @@ class ScenarioBuilder {
   Frame holding_frame_;
   int added_ = 0;
 };
-
-// The referee's set-up of one task type: the checks a frame of it gets, and which of version 2's
-// additions they cover.
-struct SetUpRules {
-  std::string_view type;
-  std::string (ScenarioBuilder::*set_up)(const Frame& frame) = nullptr;
-  bool checks_quantities = false;  // "all the drinks"
-  bool checks_choice = false;      // "the heaviest drink", "a drink but not the coke"
-};
-
-// The set-up of a type, or null when the referee has no check for it.
-[[nodiscard]] const SetUpRules* set_up_rules_for(std::string_view type);
 
 }  // namespace errand::referee::setup

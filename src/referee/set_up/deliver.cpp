@@ -46,7 +46,11 @@ std::string ScenarioBuilder::set_up_deliver(const Frame& frame) {
 }
 
 SetUpRules deliver_set_up() {
-  return {.type = "deliver", .set_up = &ScenarioBuilder::set_up_deliver, .checks_quantities = true};
+  return {.type = "deliver",
+          .set_up = &ScenarioBuilder::set_up_deliver,
+          .checks_quantities = true,
+          .undone = Undone::thing_handled,
+          .puts_down = PutsDown::to_person};
 }
 
 }  // namespace errand::referee::setup

@@ -53,17 +53,30 @@ std::string ScenarioBuilder::set_up_object_search(const Frame& frame) {
   return {};
 }
 
+namespace {
+
+// "If you find a coke in the kitchen": looked for where the find looks; "if you can take a coke
+// from the fridge": where the grab takes from.
+std::string looked_for_at(const Frame& frame) { return frame.at; }
+std::string taken_from(const Frame& frame) { return frame.from; }
+
+}  // namespace
+
 SetUpRules find_object_set_up() {
   return {.type = "find_object",
           .set_up = &ScenarioBuilder::set_up_object_search,
           .checks_quantities = true,
-          .checks_choice = true};
+          .checks_choice = true,
+          .thing_looked_for_at = looked_for_at};
 }
 SetUpRules grab_set_up() {
   return {.type = "grab",
           .set_up = &ScenarioBuilder::set_up_object_search,
           .checks_quantities = true,
-          .checks_choice = true};
+          .checks_choice = true,
+          .thing_looked_for_at = taken_from,
+          .undone = Undone::thing_handled,
+          .takes = true};
 }
 
 }  // namespace errand::referee::setup

@@ -114,10 +114,19 @@ std::string ScenarioBuilder::set_up_person_in_front(const Frame& frame) {
 SetUpRules find_person_set_up() {
   return {.type = "find_person", .set_up = &ScenarioBuilder::set_up_person_task};
 }
-SetUpRules greet_set_up() { return {.type = "greet", .set_up = &ScenarioBuilder::set_up_person_task}; }
-SetUpRules answer_set_up() { return {.type = "answer", .set_up = &ScenarioBuilder::set_up_person_task}; }
-SetUpRules follow_set_up() { return {.type = "follow", .set_up = &ScenarioBuilder::set_up_person_task}; }
-SetUpRules guide_set_up() { return {.type = "guide", .set_up = &ScenarioBuilder::set_up_person_task}; }
+SetUpRules greet_set_up() {
+  return {.type = "greet", .set_up = &ScenarioBuilder::set_up_person_task, .undone = Undone::said_to};
+}
+SetUpRules answer_set_up() {
+  return {.type = "answer", .set_up = &ScenarioBuilder::set_up_person_task, .undone = Undone::said_to};
+}
+SetUpRules follow_set_up() {
+  return {
+      .type = "follow", .set_up = &ScenarioBuilder::set_up_person_task, .undone = Undone::person_followed};
+}
+SetUpRules guide_set_up() {
+  return {.type = "guide", .set_up = &ScenarioBuilder::set_up_person_task, .undone = Undone::person_taken_to};
+}
 SetUpRules learn_set_up() { return {.type = "learn", .set_up = &ScenarioBuilder::set_up_person_task}; }
 SetUpRules recognize_set_up() {
   return {.type = "recognize", .set_up = &ScenarioBuilder::set_up_person_task};

@@ -23,7 +23,11 @@ std::string ScenarioBuilder::set_up_place(const Frame& frame) {
 }
 
 SetUpRules place_set_up() {
-  return {.type = "place", .set_up = &ScenarioBuilder::set_up_place, .checks_quantities = true};
+  return {.type = "place",
+          .set_up = &ScenarioBuilder::set_up_place,
+          .checks_quantities = true,
+          .undone = Undone::thing_handled,
+          .puts_down = PutsDown::on_place};
 }
 
 }  // namespace errand::referee::setup

@@ -20,6 +20,8 @@ std::string ScenarioBuilder::set_up_talk(const Frame& frame) {
   return {};
 }
 
-SetUpRules talk_set_up() { return {.type = "talk", .set_up = &ScenarioBuilder::set_up_talk}; }
+SetUpRules talk_set_up() {
+  return {.type = "talk", .set_up = &ScenarioBuilder::set_up_talk, .undone = Undone::said_to};
+}
 
 }  // namespace errand::referee::setup

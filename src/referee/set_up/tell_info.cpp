@@ -144,6 +144,8 @@ std::string ScenarioBuilder::set_up_tell_info(const Frame& frame) {
   return {};
 }
 
-SetUpRules tell_info_set_up() { return {.type = "tell_info", .set_up = &ScenarioBuilder::set_up_tell_info}; }
+SetUpRules tell_info_set_up() {
+  return {.type = "tell_info", .set_up = &ScenarioBuilder::set_up_tell_info, .undone = Undone::said_to};
+}
 
 }  // namespace errand::referee::setup
