@@ -6,6 +6,7 @@
 #include "errand/common/text.hpp"
 #include "errand/world/geometry.hpp"
 #include "errand/world/object_measure.hpp"
+#include "set_up_rules.hpp"
 
 namespace errand::referee {
 namespace {
@@ -46,8 +47,9 @@ bool facing(const world::Pose2D& robot, world::Point2 person) {
   return std::abs(off) <= facing_tolerance;
 }
 
-bool ran(const sim::SkillRecord& run, std::string_view type, double since) {
-  return run.info.type == type && run.ended >= 0.0 && run.ended >= since;
+// A run that ended after `since` and whose type shows `evidence` (SetUpRules::evidence).
+bool ran(const sim::SkillRecord& run, unsigned evidence, double since) {
+  return setup::shows(run.info.type, evidence) && run.ended >= 0.0 && run.ended >= since;
 }
 
 // The object a run reported, as the ground truth had it at the start; nullptr for something
@@ -128,8 +130,8 @@ std::string wrong_choice(const Check& check, const world::Object& object, const 
 CheckResult found_several(const Check& check, const RunRecord& record, double since) {
   std::vector<std::string> reported;
   for (const auto& run : record.skills) {
-    const bool counted = ran(run, "count", since);
-    if (!(counted || ran(run, "find_object", since) || ran(run, "grab", since)) || !run.succeeded) continue;
+    const bool counted = ran(run, setup::objects_counted, since);
+    if (!(counted || ran(run, setup::object_reported, since)) || !run.succeeded) continue;
     for (const auto& result : run.results) {
       if (result.key != (counted ? "id" : "object_id")) continue;
       const world::Object* object = record.before->object(result.value);
@@ -149,7 +151,7 @@ CheckResult found(const Check& check, const RunRecord& record, double since) {
   if (check.count > 1) return found_several(check, record, since);
   std::string wrong;
   for (const auto& run : record.skills) {
-    if (!(ran(run, "find_object", since) || ran(run, "grab", since)) || !run.succeeded) continue;
+    if (!ran(run, setup::object_reported, since) || !run.succeeded) continue;
     const world::Object* object = reported_object(run, *record.before);
     if (object == nullptr) {
       wrong = "the robot reported something that is not there";
@@ -177,7 +179,7 @@ CheckResult taken(const Check& check, const RunRecord& record, double since) {
   std::string wrong;
   std::vector<std::string> taken_ids;  // different matching objects taken (for a count)
   for (const auto& run : record.skills) {
-    if (!ran(run, "grab", since) || !run.succeeded) continue;
+    if (!ran(run, setup::object_taken, since) || !run.succeeded) continue;
     const world::Object* object = reported_object(run, *record.before);
     if (object == nullptr) continue;
     if (!object_is(*record.before, *object, check)) {
@@ -206,7 +208,7 @@ CheckResult taken(const Check& check, const RunRecord& record, double since) {
 bool moved_by_robot(const RunRecord& record, const std::string& object_id) {
   return std::any_of(record.skills.begin(), record.skills.end(), [&](const sim::SkillRecord& run) {
     const std::string* id = run.result("object_id");
-    return run.info.type == "grab" && run.succeeded && id && *id == object_id;
+    return setup::shows(run.info.type, setup::object_taken) && run.succeeded && id && *id == object_id;
   });
 }
 
@@ -262,7 +264,7 @@ CheckResult in_hand(const Check& check, const RunRecord& record, double since) {
 CheckResult met(const Check& check, const RunRecord& record, double since) {
   std::string wrong = "the robot never found " + check.what;
   for (const auto& run : record.skills) {
-    if (!ran(run, "find_person", since) || !run.succeeded) continue;
+    if (!ran(run, setup::person_met, since) || !run.succeeded) continue;
     const std::string* id = run.result("person_id");
     if (id == nullptr) continue;
     if (!is_someone(*record.before, *id, check.person, record.reach)) {
@@ -321,7 +323,7 @@ std::vector<std::string> candidates_of(const Check& check, const sim::SkillRecor
 CheckResult taken_to(const Check& check, const RunRecord& record, double since, bool guided) {
   std::string wrong = "the robot never " + std::string(guided ? "guided " : "followed ") + check.what;
   for (const auto& run : record.skills) {
-    if (!ran(run, guided ? "guide" : "follow", since)) continue;
+    if (!ran(run, guided ? setup::person_guided : setup::person_followed, since)) continue;
     for (const auto& id : candidates_of(check, run, record)) {
       auto where = pose_in(run, id);
       if (!where) continue;
@@ -374,7 +376,7 @@ CheckResult said(const Check& check, const RunRecord& record, double since) {
 
 CheckResult heard(const Check& check, const RunRecord& record, double since) {
   for (const auto& run : record.skills) {
-    if (!ran(run, "hear", since) || !run.succeeded) continue;
+    if (!ran(run, setup::words_heard, since) || !run.succeeded) continue;
     const std::string* text = run.result("heard");
     if (text && says(*text, check.heard_text)) return done_at(run.ended);
   }
@@ -386,7 +388,7 @@ CheckResult heard(const Check& check, const RunRecord& record, double since) {
 CheckResult waited(const Check& check, const RunRecord& record, double since) {
   std::string wrong;
   for (const auto& run : record.skills) {
-    if (!ran(run, "wait", since) || !run.succeeded) continue;
+    if (!ran(run, setup::waited_for, since) || !run.succeeded) continue;
     if (!check.place_id.empty() &&
         !point_at_place(*record.before, run.end_pose.position(), check.place_id, record.reach)) {
       wrong = "the robot waited, but not at the " + name_of(*record.before, check.place_id);
@@ -408,10 +410,10 @@ CheckResult waited(const Check& check, const RunRecord& record, double since) {
   return not_done(wrong.empty() ? "the robot never waited for " + check.what : wrong);
 }
 
-CheckResult identified(const Check& check, const RunRecord& record, double since, std::string_view type) {
+CheckResult identified(const Check& check, const RunRecord& record, double since, bool learned) {
   std::string wrong;
   for (const auto& run : record.skills) {
-    if (!ran(run, type, since) || !run.succeeded) continue;
+    if (!ran(run, learned ? setup::identity_learned : setup::identity_recognized, since) || !run.succeeded) continue;
     if (const std::string* id = run.result("person_id"); id && !check.person.empty()) {
       if (check.person.in_front && before_the_robot(run, *id, record.reach)) return done_at(run.ended);
       if (is_someone(*record.before, *id, check.person, record.reach) || *id == check.person.id)
@@ -425,7 +427,7 @@ CheckResult identified(const Check& check, const RunRecord& record, double since
     }
   }
   return not_done(wrong.empty() ? "the robot never " +
-                                      std::string(type == "learn" ? "learned " : "recognised ") + check.what
+                                      std::string(learned ? "learned " : "recognised ") + check.what
                                 : wrong);
 }
 
@@ -437,7 +439,7 @@ CheckResult door_opened(const Check& check, const RunRecord& record, double sinc
   if (!door->open) return not_done(check.what + " is still closed");
   for (const auto& run : record.skills) {
     const std::string* opened = run.result("door");
-    if (run.info.type == "open_door" && run.succeeded && run.ended >= since && opened != nullptr &&
+    if (setup::shows(run.info.type, setup::door_opened) && run.succeeded && run.ended >= since && opened != nullptr &&
         *opened == check.place_id)
       return done_at(run.ended);
   }
@@ -567,9 +569,9 @@ CheckResult judge_check(const Check& check, const RunRecord& record, double sinc
     case CheckKind::heard:
       return heard(check, record, since);
     case CheckKind::learned:
-      return identified(check, record, since, "learn");
+      return identified(check, record, since, true);
     case CheckKind::recognized:
-      return identified(check, record, since, "recognize");
+      return identified(check, record, since, false);
     case CheckKind::waited:
       return waited(check, record, since);
     case CheckKind::door_opened:

@@ -2,6 +2,7 @@
 
 #include "errand/language/json.hpp"
 #include "errand/referee/referee.hpp"
+#include "set_up_rules.hpp"
 
 namespace errand::referee {
 namespace {
@@ -137,7 +138,8 @@ Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& mean
       if (result.at > since) since = result.at;
     }
     if (!frame.checked) {
-      frame.done = meant[i].task == "stop" || meant[i].task == "continue";
+      const auto* rules = setup::set_up_rules_for(meant[i].task);
+      frame.done = rules != nullptr && rules->interrupts;
       frame.checked = frame.done;
       frame.what = frame.done ? "an interruption" : "no check could be made";
       for (const auto& why : scenario.unchecked) {

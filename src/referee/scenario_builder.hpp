@@ -15,6 +15,7 @@
 #include "errand/common/text.hpp"
 #include "errand/referee/scramble.hpp"
 #include "errand/world/geometry.hpp"
+#include "set_up_rules.hpp"
 
 namespace errand::referee::setup {
 
@@ -27,49 +28,6 @@ using world::Point2;
 using world::World;
 
 inline constexpr double pi = 3.14159265358979;
-
-// What a false condition before a frame leaves undone ("if you find a coke, bring it to me": no
-// coke taken), checked as must-not.
-enum class Undone {
-  unchecked,        // no check that it was left undone
-  thing_handled,    // the thing not taken, or not put where it was to go (grab, deliver, place)
-  said_to,          // nothing said to the person (talk, greet, answer, tell_info)
-  person_taken_to,  // the person not guided (guide)
-  person_followed   // the person not followed (follow)
-};
-
-// Where a type puts the thing it handles down, for a false condition's check.
-enum class PutsDown { no, to_person, on_place };
-
-class ScenarioBuilder;
-
-// The referee's set-up of one task type: the checks a frame of it gets, and which of version 2's
-// additions they cover.
-struct SetUpRules {
-  std::string_view type;
-  std::string (ScenarioBuilder::*set_up)(const Frame& frame) = nullptr;
-  bool checks_quantities = false;  // "all the drinks"
-  bool checks_choice = false;      // "the heaviest drink", "a drink but not the coke"
-  // A condition on a frame of the type is about a thing ("if you find a coke in the kitchen"):
-  // where the thing is looked for. Null: a condition on it is about its person, if any.
-  std::string (*thing_looked_for_at)(const Frame& frame) = nullptr;
-  Undone undone = Undone::unchecked;
-  PutsDown puts_down = PutsDown::no;
-  bool takes = false;  // the thing ends in the hand (grab): an alternative's taking is ruled out
-};
-
-// The set-up of a type, or null when the referee has no check for it (set_up_rules.cpp).
-[[nodiscard]] const SetUpRules* set_up_rules_for(std::string_view type);
-
-inline Undone undone_of(const Frame& frame) {
-  const auto* rules = set_up_rules_for(frame.task);
-  return rules == nullptr ? Undone::unchecked : rules->undone;
-}
-
-inline PutsDown puts_down(const Frame& frame) {
-  const auto* rules = set_up_rules_for(frame.task);
-  return rules == nullptr ? PutsDown::no : rules->puts_down;
-}
 
 inline std::string readable(std::string text) {
   std::replace(text.begin(), text.end(), '_', ' ');

@@ -1,6 +1,8 @@
 // Where the truth was and where the robot looked, for a replay on the map (scene.hpp).
 #include "errand/referee/scene.hpp"
 
+#include "set_up_rules.hpp"
+
 #include <array>
 #include <optional>
 #include <string>
@@ -12,8 +14,11 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// The skills that look: what they report is what the robot saw.
-constexpr std::array<std::string_view, 4> looking_tasks = {"find_object", "find_person", "count", "describe"};
+// The skills that look (SetUpRules::looks): what they report is what the robot saw.
+bool looks(const std::string& type) {
+  const auto* rules = setup::set_up_rules_for(type);
+  return rules != nullptr && rules->looks;
+}
 
 Json whereabouts(const world::World& world, const std::string& id) {
   auto at = world.position_of(id);
@@ -60,9 +65,7 @@ Json scene_json(const Scenario& scenario, const simulation::SimulationResult& re
   Json looked = Json::array();
   if (result.robot) {
     for (const auto& skill : result.robot->skill_log()) {
-      bool looks = false;
-      for (auto task : looking_tasks) looks = looks || skill.info.type == task;
-      if (!looks) continue;
+      if (!looks(skill.info.type)) continue;
       // The planner names places as the map shows them ("dinner table"), not by id.
       std::optional<world::Point2> place;
       if (!skill.info.location.empty()) {

@@ -51,6 +51,9 @@ std::string ScenarioBuilder::set_up_count(const Frame& frame) {
   return {};
 }
 
-SetUpRules count_set_up() { return {.type = "count", .set_up = &ScenarioBuilder::set_up_count}; }
+SetUpRules count_set_up() {
+  return {
+      .type = "count", .set_up = &ScenarioBuilder::set_up_count, .evidence = objects_counted, .looks = true};
+}
 
 }  // namespace errand::referee::setup

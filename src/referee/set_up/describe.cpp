@@ -39,6 +39,8 @@ std::string ScenarioBuilder::set_up_describe(const Frame& frame) {
   return {};
 }
 
-SetUpRules describe_set_up() { return {.type = "describe", .set_up = &ScenarioBuilder::set_up_describe}; }
+SetUpRules describe_set_up() {
+  return {.type = "describe", .set_up = &ScenarioBuilder::set_up_describe, .looks = true};
+}
 
 }  // namespace errand::referee::setup

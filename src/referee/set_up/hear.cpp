@@ -14,6 +14,8 @@ std::string ScenarioBuilder::set_up_hear(const Frame& frame) {
   return {};
 }
 
-SetUpRules hear_set_up() { return {.type = "hear", .set_up = &ScenarioBuilder::set_up_hear}; }
+SetUpRules hear_set_up() {
+  return {.type = "hear", .set_up = &ScenarioBuilder::set_up_hear, .evidence = words_heard};
+}
 
 }  // namespace errand::referee::setup

@@ -4,7 +4,11 @@
 
 namespace errand::referee::setup {
 
-SetUpRules stop_set_up() { return {.type = "stop", .set_up = &ScenarioBuilder::set_up_nothing}; }
-SetUpRules continue_set_up() { return {.type = "continue", .set_up = &ScenarioBuilder::set_up_nothing}; }
+SetUpRules stop_set_up() {
+  return {.type = "stop", .set_up = &ScenarioBuilder::set_up_nothing, .interrupts = true};
+}
+SetUpRules continue_set_up() {
+  return {.type = "continue", .set_up = &ScenarioBuilder::set_up_nothing, .interrupts = true};
+}
 
 }  // namespace errand::referee::setup

@@ -67,7 +67,9 @@ SetUpRules find_object_set_up() {
           .set_up = &ScenarioBuilder::set_up_object_search,
           .checks_quantities = true,
           .checks_choice = true,
-          .thing_looked_for_at = looked_for_at};
+          .thing_looked_for_at = looked_for_at,
+          .evidence = object_reported,
+          .looks = true};
 }
 SetUpRules grab_set_up() {
   return {.type = "grab",
@@ -76,7 +78,8 @@ SetUpRules grab_set_up() {
           .checks_choice = true,
           .thing_looked_for_at = taken_from,
           .undone = Undone::thing_handled,
-          .takes = true};
+          .takes = true,
+          .evidence = object_reported | object_taken};
 }
 
 }  // namespace errand::referee::setup

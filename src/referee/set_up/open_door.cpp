@@ -45,6 +45,8 @@ std::string ScenarioBuilder::set_up_open_door(const Frame& frame) {
   return {};
 }
 
-SetUpRules open_door_set_up() { return {.type = "open_door", .set_up = &ScenarioBuilder::set_up_open_door}; }
+SetUpRules open_door_set_up() {
+  return {.type = "open_door", .set_up = &ScenarioBuilder::set_up_open_door, .evidence = door_opened};
+}
 
 }  // namespace errand::referee::setup

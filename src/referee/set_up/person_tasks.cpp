@@ -112,7 +112,10 @@ std::string ScenarioBuilder::set_up_person_in_front(const Frame& frame) {
 }
 
 SetUpRules find_person_set_up() {
-  return {.type = "find_person", .set_up = &ScenarioBuilder::set_up_person_task};
+  return {.type = "find_person",
+          .set_up = &ScenarioBuilder::set_up_person_task,
+          .evidence = person_met,
+          .looks = true};
 }
 SetUpRules greet_set_up() {
   return {.type = "greet", .set_up = &ScenarioBuilder::set_up_person_task, .undone = Undone::said_to};
@@ -121,15 +124,23 @@ SetUpRules answer_set_up() {
   return {.type = "answer", .set_up = &ScenarioBuilder::set_up_person_task, .undone = Undone::said_to};
 }
 SetUpRules follow_set_up() {
-  return {
-      .type = "follow", .set_up = &ScenarioBuilder::set_up_person_task, .undone = Undone::person_followed};
+  return {.type = "follow",
+          .set_up = &ScenarioBuilder::set_up_person_task,
+          .undone = Undone::person_followed,
+          .evidence = person_followed};
 }
 SetUpRules guide_set_up() {
-  return {.type = "guide", .set_up = &ScenarioBuilder::set_up_person_task, .undone = Undone::person_taken_to};
+  return {.type = "guide",
+          .set_up = &ScenarioBuilder::set_up_person_task,
+          .undone = Undone::person_taken_to,
+          .evidence = person_guided};
 }
-SetUpRules learn_set_up() { return {.type = "learn", .set_up = &ScenarioBuilder::set_up_person_task}; }
+SetUpRules learn_set_up() {
+  return {.type = "learn", .set_up = &ScenarioBuilder::set_up_person_task, .evidence = identity_learned};
+}
 SetUpRules recognize_set_up() {
-  return {.type = "recognize", .set_up = &ScenarioBuilder::set_up_person_task};
+  return {
+      .type = "recognize", .set_up = &ScenarioBuilder::set_up_person_task, .evidence = identity_recognized};
 }
 
 }  // namespace errand::referee::setup

@@ -28,6 +28,8 @@ std::string ScenarioBuilder::set_up_wait(const Frame& frame) {
   return {};
 }
 
-SetUpRules wait_set_up() { return {.type = "wait", .set_up = &ScenarioBuilder::set_up_wait}; }
+SetUpRules wait_set_up() {
+  return {.type = "wait", .set_up = &ScenarioBuilder::set_up_wait, .evidence = waited_for};
+}
 
 }  // namespace errand::referee::setup

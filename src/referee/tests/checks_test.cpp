@@ -359,6 +359,40 @@ TEST_F(Fixture, ACountNeedsAsManyDifferentObjects) {
   EXPECT_TRUE(judge_check(handed, record, 0.0).done);
 }
 
+// A check reads the runs of the skills whose type shows what it asks (the evidence each type's
+// set-up declares): a search that saw the coke did not take it, a count of one coke is no
+// search for it, a follow is no guide, and a skill of no known type shows nothing.
+TEST_F(Fixture, OnlyARunOfTheRightKindIsEvidence) {
+  auto coke_taken = check(CheckKind::object_taken);
+  coke_taken.object_name = "coke";
+  coke_taken.place_id = "table";
+  run("find_object", {2.5, 1.5, 0.0}).results = {{"object_id", "coke"}};
+  run("polish", {2.5, 1.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_FALSE(judge_check(coke_taken, record, 0.0).done) << "seen, not taken";
+  run("grab", {2.5, 1.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_TRUE(judge_check(coke_taken, record, 0.0).done);
+
+  record.skills.clear();
+  auto coke_found = check(CheckKind::object_found);
+  coke_found.object_name = "coke";
+  coke_found.place_id = "table";
+  run("count", {2.5, 1.5, 0.0}).results = {{"count", "1"}, {"id", "coke"}, {"object_id", "coke"}};
+  run("polish", {2.5, 1.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_FALSE(judge_check(coke_found, record, 0.0).done) << "a count is no search for one thing";
+  run("grab", {2.5, 1.5, 0.0}).results = {{"object_id", "coke"}};
+  EXPECT_TRUE(judge_check(coke_found, record, 0.0).done) << "a grab reports what it took";
+
+  record.skills.clear();
+  auto two_drinks_found = check(CheckKind::object_found);
+  two_drinks_found.object_category = "drink";
+  two_drinks_found.place_id = "table";
+  two_drinks_found.count = 2;
+  run("polish", {2.5, 1.5, 0.0}).results = {{"id", "coke"}, {"id", "milk"}};
+  EXPECT_FALSE(judge_check(two_drinks_found, record, 0.0).done) << "no count";
+  run("count", {2.5, 1.5, 0.0}).results = {{"count", "2"}, {"id", "coke"}, {"id", "milk"}};
+  EXPECT_TRUE(judge_check(two_drinks_found, record, 0.0).done) << "a count reports every one it counted";
+}
+
 TEST_F(Fixture, WhatHoldsBeforeTheRunIsFound) {
   auto coke_on_table = check(CheckKind::object_on_place);
   coke_on_table.object_id = "coke";
