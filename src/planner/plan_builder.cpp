@@ -1,5 +1,7 @@
 // Verifying and completing frames into a plan (thesis 3.2.7, "Verifying the information
-// received"), extended with person search, category candidates and the operator's place.
+// received"): each frame by the rules of its type (task_rules.hpp, rules/), and what holds across
+// frames by the types' declarations: quantities as rounds of one hand, "all of a kind" after a
+// count, the grab that keeps off where the thing goes, reports kept for the end.
 
 #include <algorithm>
 #include <optional>

@@ -53,7 +53,7 @@ std::optional<long> counted(const std::vector<Parameter>& results) {
 PlanStep drive_step(int id, const std::string& location, std::size_t frame, StepOrigin origin, std::string note) {
   PlanStep drive;
   drive.id = id;
-  drive.info = steps::drive_to(location);
+  drive.info = inserted::drive_to(location);
   drive.origin = origin;
   drive.frame = frame;
   drive.note = std::move(note);
@@ -504,7 +504,7 @@ void TaskPlanner::put_back_wrong_object(const TaskStatus& status, double now) {
   std::string message = "I took the " + held_name + ", not " + wanted;
   PlanStep put_back;
   put_back.id = next_id();
-  put_back.info = steps::put_on(first_of(status.results, {"object_id", "object_name"}), from);
+  put_back.info = inserted::put_on(first_of(status.results, {"object_id", "object_name"}), from);
   put_back.origin = StepOrigin::recovery;
   put_back.frame = running.step.frame;
   put_back.note = "putting back what I took by mistake";
@@ -558,7 +558,8 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
   auto message = status.info.empty() ? "done: " + describe_step(info) : status.info;
   const auto& rules = rules_of(type);
   if (rules.succeeded != nullptr) rules.succeeded(info, status, belief_);
-  if (rules.moves == Moves::to_location || (rules.moves == Moves::with_person && !info.location.empty())) {
+  const bool led = rules.moves == Moves::leading || rules.moves == Moves::with_person;
+  if (rules.moves == Moves::to_location || (led && !info.location.empty())) {
     auto place = map_.place(info.location);
     if (same_name(info.location, "me")) belief_.location = "me";
     else belief_.location = place && place->kind != PlaceKind::room ? place->name : std::string{};
@@ -638,7 +639,7 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
   }
   // A door that stayed shut when the robot tried it (locked, and nobody came when it asked)
   // stays shut when it tries again; a frozen or timed-out try is tried again.
-  const bool door_stays_shut = running.step.info.type == steps::open_door("").type && reason == tasks::reason::unreachable;
+  const bool door_stays_shut = running.step.info.type == inserted::open_door("").type && reason == tasks::reason::unreachable;
   if (door_stays_shut && running.step.origin == StepOrigin::recovery) {
     // The step it was opened for comes next anyway: it may find another way round.
     auto shut = std::move(*current_);
@@ -776,7 +777,7 @@ PlanStep TaskPlanner::recovery_step(tasks::TaskInfo info, std::string note) {
 
 bool TaskPlanner::open_door_in_the_way(const std::string& door, const std::string& message, double now) {
   auto& running = *current_;
-  auto open_it = steps::open_door(door);
+  auto open_it = inserted::open_door(door);
   if (door.empty() || tasks::find_declaration(served_tasks_, open_it.type) == nullptr ||
       std::find(doors_tried_.begin(), doors_tried_.end(), door) != doors_tried_.end() ||
       running.attempts > config_.max_retries) {
@@ -786,7 +787,7 @@ bool TaskPlanner::open_door_in_the_way(const std::string& door, const std::strin
   auto place = map_.place(door);
   const std::string door_name = place ? place->name : door;
   open_it.location = door_name;
-  PlanStep drive = recovery_step(steps::drive_to(door_name), "to the closed door in the way");
+  PlanStep drive = recovery_step(inserted::drive_to(door_name), "to the closed door in the way");
   PlanStep open = recovery_step(std::move(open_it), "it shuts the way");
   PlanStep again = running.step;
   again.id = next_id();
@@ -795,7 +796,7 @@ bool TaskPlanner::open_door_in_the_way(const std::string& door, const std::strin
   // A person being guided stayed where the robot left them for the door: it fetches them first.
   std::optional<PlanStep> back;
   if (rules_of(running.step.info.type).leads_person && !running.step.info.person.empty()) {
-    back = recovery_step(steps::drive_to(""), "back to " + describe_person(running.step.info.person) + " to guide them through");
+    back = recovery_step(inserted::drive_to(""), "back to " + describe_person(running.step.info.person) + " to guide them through");
     back->info.person = running.step.info.person;
   }
   emit(EventKind::decision, now, &running.step, message + "; opening the " + door_name + " and trying again", open.info.type);

@@ -1,7 +1,7 @@
 #pragma once
 // How the referee sets a scenario up for a command (scenario.hpp): the builder every type's set-up
-// uses, and the set-up of each type, beside it in set_up/<type>.cpp (SetUpRules). Private to the
-// referee.
+// uses; the set-up of each type is in src/referee/set_up/ (one file per type or family of
+// types, set_up_rules.hpp). Private to the referee.
 
 #include "errand/referee/scenario.hpp"
 
@@ -738,7 +738,7 @@ class ScenarioBuilder {
           if (puts_down(frames[after]) != PutsDown::no) destination = &frames[after];
         if (!handled_otherwise) {
           check = &add_check(CheckKind::object_taken, guarded, "no " + thing_said + " taken, since the condition did not hold");
-        } else if (destination && puts_down(*destination) == PutsDown::to_person && destination->to_person &&
+        } else if (destination && puts_down(*destination) == PutsDown::hands_over && destination->to_person &&
                    !destination->to_person->me) {
           check = &add_check(CheckKind::object_with_person, guarded, "no " + thing_said + " handed to " + describe(*destination->to_person));
           auto recipient = *destination->to_person;

@@ -1,5 +1,6 @@
 #pragma once
-// The referee's rules of each task type (set_up/<type>.cpp, listed in set_up_rules.cpp): how a
+// The referee's rules of each task type (src/referee/set_up/, one file per type or family of
+// types, listed in set_up_rules.cpp): how a
 // frame of it is set up and checked, what a false condition before it leaves undone, and what
 // a run of it shows the checks. Private to the referee.
 
@@ -23,7 +24,11 @@ enum class Undone {
 };
 
 // Where a type puts the thing it handles down, for a false condition's check.
-enum class PutsDown { no, to_person, on_place };
+enum class PutsDown {
+  no,
+  hands_over,  // to the person named (deliver; a deliver to a place is not checked here)
+  on_place     // on the place named (place)
+};
 
 class ScenarioBuilder;
 

@@ -78,7 +78,7 @@ TaskRules guide_rules() {
           .plan = plan,
           .describe_frame = describe_frame,
           .describe = describe_guide,
-          .moves = Moves::to_location,
+          .moves = Moves::leading,
           .with_person = true,
           .leads_person = true};
 }

@@ -12,7 +12,7 @@ namespace {
 constexpr const char* type = "navigate";
 }  // namespace
 
-tasks::TaskInfo steps::drive_to(const std::string& place) {
+tasks::TaskInfo inserted::drive_to(const std::string& place) {
   tasks::TaskInfo info;
   info.type = type;
   info.location = place;
@@ -28,7 +28,7 @@ bool FramePlanning::go_to(const std::string& place_name, const std::string& why,
   auto& robot = belief();
   if (same_name(place_name, "me")) {
     if (same_name(robot.location, "me")) return true;
-    add_step(steps::drive_to("me"), StepOrigin::inserted, why);
+    add_step(inserted::drive_to("me"), StepOrigin::inserted, why);
     robot.location = "me";
     if (auto place = map().place(context().operator_place)) robot.room = place->room;
     return true;
@@ -42,7 +42,7 @@ bool FramePlanning::go_to(const std::string& place_name, const std::string& why,
   if (!robot.location.empty() && same_name(robot.location, place->name)) return true;
   if (place->kind == PlaceKind::room && !robot.room.empty() && same_name(robot.room, place->name))
     return true;
-  add_step(steps::drive_to(place->name), StepOrigin::inserted, why);
+  add_step(inserted::drive_to(place->name), StepOrigin::inserted, why);
   arrive(*place);
   return true;
 }
@@ -53,7 +53,7 @@ void FramePlanning::go_as_told(const std::string& target) {
     return;
   }
   if (same_name(target, "me")) {
-    add_step(steps::drive_to("me"));
+    add_step(inserted::drive_to("me"));
     belief().location = "me";
     if (auto place = map().place(context().operator_place)) belief().room = place->room;
     return;
@@ -63,7 +63,7 @@ void FramePlanning::go_as_told(const std::string& target) {
     refuse(type, "unknown_place", "I do not know where the " + target + " is");
     return;
   }
-  add_step(steps::drive_to(place->name));
+  add_step(inserted::drive_to(place->name));
   arrive(*place);
   state().moved_by_command = true;
 }

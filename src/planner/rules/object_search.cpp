@@ -61,7 +61,7 @@ void keep_off_where_it_goes(PlanStep& step, FramePlanning::Search search, const 
 
 // Looks over a whole room (the robot is there); to take, then takes what the search found where
 // it was seen. `candidates` are the places to try when the room holds none.
-PlanStep* search_room(FramePlanning& planning, const language::Frame& frame, FramePlanning::Search search,
+bool search_room(FramePlanning& planning, const language::Frame& frame, FramePlanning::Search search,
                       const std::string& room, std::vector<ObjectCandidate> candidates,
                       bool place_said = true) {
   const bool to_take = search == FramePlanning::Search::to_take;
@@ -79,7 +79,7 @@ PlanStep* search_room(FramePlanning& planning, const language::Frame& frame, Fra
   step.candidates = surfaces_to_search(planning.map(), frame, room);
   step.candidates.insert(step.candidates.end(), std::make_move_iterator(candidates.begin()),
                          std::make_move_iterator(candidates.end()));
-  if (!to_take) return &step;
+  if (!to_take) return true;
   tasks::TaskInfo grab;
   grab.type = take_type;
   grab.object = frame.object;
@@ -87,12 +87,12 @@ PlanStep* search_room(FramePlanning& planning, const language::Frame& frame, Fra
   auto& taking = planning.add_step(std::move(grab), StepOrigin::command, "takes what the search found");
   taking.uses_found_object = true;
   keep_off_where_it_goes(taking, search, planning.state());
-  return &taking;
+  return true;
 }
 
 }  // namespace
 
-PlanStep* FramePlanning::search_for(const language::Frame& frame, Search search, const std::string& near) {
+bool FramePlanning::search_for(const language::Frame& frame, Search search, const std::string& near) {
   const bool to_take = search == Search::to_take;
   const std::string type = to_take ? take_type : find_type;
   auto& robot = belief();
@@ -104,7 +104,7 @@ PlanStep* FramePlanning::search_for(const language::Frame& frame, Search search,
   auto near_place = look_at.empty() ? std::nullopt : map().place(look_at);
   if (near_place && near_place->kind == PlaceKind::room) {
     // "in the kitchen": look over the whole room; a grab then takes it where it was seen.
-    if (!go_to(look_at, "the search covers the " + look_at, type)) return nullptr;
+    if (!go_to(look_at, "the search covers the " + look_at, type)) return false;
     return search_room(*this, frame, search, near_place->name, {});
   }
   auto candidates = candidates_for(*this, frame, near);
@@ -128,7 +128,7 @@ PlanStep* FramePlanning::search_for(const language::Frame& frame, Search search,
       here = map().place(look_at);
     }
     if (here && here->kind == PlaceKind::room) {
-      if (!go_to(look_at, "", type)) return nullptr;
+      if (!go_to(look_at, "", type)) return false;
       return search_room(*this, frame, search, look_at, std::move(candidates));
     }
   }
@@ -147,7 +147,7 @@ PlanStep* FramePlanning::search_for(const language::Frame& frame, Search search,
   }
   if (!look_at.empty() &&
       !go_to(look_at, "the " + readable(type) + " needs the robot at the " + look_at, type))
-    return nullptr;
+    return false;
   info.location = look_at.empty() ? (robot.location.empty() ? robot.room : robot.location) : look_at;
   auto& step = add_step(std::move(info), StepOrigin::command, note);
   step.place_said = !near.empty();
@@ -159,7 +159,7 @@ PlanStep* FramePlanning::search_for(const language::Frame& frame, Search search,
     }
     step.candidates.push_back(std::move(candidate));
   }
-  return &step;
+  return true;
 }
 
 void FramePlanning::pass_the_choice_on(const language::Frame& frame, const std::string& type) {

@@ -2,7 +2,8 @@
 // "kitchen"}), "open the door" (no place: the door of the room the robot stands in, when that
 // room has only one), or a door by its name. The robot drives to the door, then opens it; the
 // door is then open in the robot's belief. The recovery that opens a closed door found in the
-// way is the task planner's (open_door_in_the_way); it uses this type by name when served.
+// way is the task planner's (open_door_in_the_way), when this type is served; it makes its step
+// with inserted::open_door, below.
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -120,7 +121,7 @@ TaskRules open_door_rules() { return {type, plan, describe_frame, describe, succ
 
 namespace errand::planner {
 
-tasks::TaskInfo steps::open_door(const std::string& door) {
+tasks::TaskInfo inserted::open_door(const std::string& door) {
   tasks::TaskInfo info;
   info.type = rules::type;
   info.location = door;

@@ -77,7 +77,7 @@ TaskRules place_rules() {
 
 namespace errand::planner {
 
-tasks::TaskInfo steps::put_on(const std::string& object, const std::string& place) {
+tasks::TaskInfo inserted::put_on(const std::string& object, const std::string& place) {
   tasks::TaskInfo info;
   info.type = rules::type;
   info.object = object;

@@ -18,8 +18,10 @@ language::PersonRef recipient_of(const language::Frame& frame) {
 
 // Then reports what the frame's latest step observed (the type of that step).
 void report_latest(const language::Frame& frame, FramePlanning& planning, const std::string& info_key) {
+  const auto steps = planning.steps();
+  if (steps.empty()) return;  // nothing was observed to report
   // A copy: the report adds steps, which moves the ones before it.
-  const std::string observed = planning.steps().back().info.type;
+  const std::string observed = steps.back().info.type;
   planning.report_to(recipient_of(frame), observed, info_key);
 }
 

@@ -34,6 +34,10 @@ TEST(TaskRules, EveryTypeHasOneSetOfRulesThatPlansAndWordsIt) {
     EXPECT_EQ(rules_for(rules.type), &rules);
     if (rules.hand == Hand::puts_down) {
       EXPECT_NE(rules.puts_at, nullptr) << rules.type << " puts the thing down nowhere";
+      EXPECT_NE(rules.doing, nullptr) << rules.type << " has no word for what it failed to do";
+    }
+    if (rules.observes) {
+      EXPECT_NE(rules.tell, nullptr) << rules.type << " observes but cannot tell what it saw";
     }
   }
   EXPECT_EQ(rules_for("wave"), nullptr);  // passed on as said: the skill side alone knows it

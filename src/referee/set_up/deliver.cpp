@@ -50,7 +50,7 @@ SetUpRules deliver_set_up() {
           .set_up = &ScenarioBuilder::set_up_deliver,
           .checks_quantities = true,
           .undone = Undone::thing_handled,
-          .puts_down = PutsDown::to_person};
+          .puts_down = PutsDown::hands_over};
 }
 
 }  // namespace errand::referee::setup

@@ -146,7 +146,8 @@ class TaskPlanner {
   // then try the step again. False when the robot serves no open_door, the door already stayed
   // shut once, or the retries are spent.
   bool open_door_in_the_way(const std::string& door, const std::string& message, double now);
-  // A step of `type` at `location` added to recover the running step, for its frame.
+  // The step `info` (made by its type's file, task_rules.hpp's inserted::) added to recover the
+  // running step, for its frame.
   PlanStep recovery_step(tasks::TaskInfo info, std::string note);
   void start_alternative(std::size_t frame, double now);
   void drop_rest_of_frame(std::size_t frame);

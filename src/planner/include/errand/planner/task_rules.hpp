@@ -5,8 +5,9 @@
 // changes in the robot's belief, and which of version 2's additions ("two apples", "the
 // heaviest") it carries out. A type without rules is passed on to the skills as it was said.
 //
-// The rules of each type live in src/planner/rules/<type>.cpp and are listed once in
-// task_rules.cpp. What one type inserts for another (the drive before a grab, the search for a
+// The rules of each type live in src/planner/rules/, one file per type or family of types
+// (<type>.cpp; object_search.cpp for find_object, observation.cpp for count and describe, ...),
+// and are listed once in task_rules.cpp. What one type inserts for another (the drive before a grab, the search for a
 // person, the report of a count) is planned by the inserted type's own file: the FramePlanning
 // member that inserts it is defined there (see each member's comment). docs/adding-a-task.md.
 
@@ -79,8 +80,8 @@ class FramePlanning {
   enum class Search { to_find, to_take };
   // The search for the frame's thing near `near` (a room: looked over whole; a place; or the
   // likely places): the drive there, then the step that looks (to_find) or takes (to_take) with
-  // the other candidates kept for recovery. Returns that step, or null when refused.
-  PlanStep* search_for(const language::Frame& frame, Search search, const std::string& near);
+  // the other candidates kept for recovery. False when refused (a refusal is added instead).
+  bool search_for(const language::Frame& frame, Search search, const std::string& near);
   // "The heaviest drink", "a drink but not the coke": the frame's steps of `type` choose.
   void pass_the_choice_on(const language::Frame& frame, const std::string& type);
   // The latest search looked for what the frame names ("find a drink ... grasp it").
@@ -131,8 +132,9 @@ enum class Looks { for_nothing, for_object, for_person };
 // Where the robot is believed to be after a step of the type.
 enum class Moves {
   no,           // where it was
-  to_location,  // at the step's location (navigate, guide)
-  with_person   // wherever the person led, or the step's location when it has one (follow)
+  to_location,  // at the step's location; nowhere known when it names none (navigate)
+  leading,      // at the destination it led the person to, when it had one (guide)
+  with_person   // at the step's location when it has one, else wherever the person led (follow)
 };
 
 // Where a thing is taken by a type that handles it.
@@ -186,11 +188,11 @@ struct TaskRules {
 };
 
 // Steps the task planner inserts while it runs, each made in the file of its type.
-namespace steps {
+namespace inserted {
 tasks::TaskInfo drive_to(const std::string& place);                             // rules/navigate.cpp
 tasks::TaskInfo put_on(const std::string& object, const std::string& place);    // rules/place.cpp
 tasks::TaskInfo open_door(const std::string& door);                             // rules/open_door.cpp
-}  // namespace steps
+}  // namespace inserted
 
 // The rules of a type, or null when the planner passes the type on as said.
 [[nodiscard]] const TaskRules* rules_for(std::string_view type);
