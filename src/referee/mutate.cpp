@@ -95,10 +95,12 @@ void changes_of(Frame& frame, const Vocabulary& words, const world::World& world
     if (*person && !(*person)->name.empty()) change(&(*person)->name, &words.people, "person");
   }
   static const std::vector<std::string> infos{"name", "pose", "gesture"};
-  if (frame.task == "tell_info") change(&frame.info, &infos, "info");
+  // The slots of a frame are its type's (command-frames.md): only tell_info says an info, only
+  // talk a topic.
+  change(&frame.info, &infos, "info");
   static const std::vector<std::string> topics{"time",      "date_today",   "date_tomorrow",
                                                "team_name", "team_country", "weekday"};
-  if (frame.task == "talk" && !frame.topic.empty()) change(&frame.topic, &topics, "info");
+  change(&frame.topic, &topics, "info");
 }
 
 }  // namespace

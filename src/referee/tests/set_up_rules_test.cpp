@@ -20,7 +20,8 @@ std::string source(const std::string& path) {
   return text.str();
 }
 
-// scene.cpp reads the count skill's result key "count"; that is not a type.
+// scene.cpp reads the count skill's result key "count", and mutate.cpp names the slot "place" it
+// changes; those are not types.
 TEST(RefereeSetUp, TheRefereesSharedFilesNameNoTaskType) {
   struct Shared {
     const char* path;
@@ -29,7 +30,8 @@ TEST(RefereeSetUp, TheRefereesSharedFilesNameNoTaskType) {
   for (const auto& [path, allowed] :
        {Shared{"src/referee/scenario.cpp", {}}, Shared{"src/referee/scenario_builder.hpp", {}},
         Shared{"src/referee/set_up_rules.hpp", {}}, Shared{"src/referee/checks.cpp", {}},
-        Shared{"src/referee/judge.cpp", {}}, Shared{"src/referee/scene.cpp", {"count"}}}) {
+        Shared{"src/referee/judge.cpp", {}}, Shared{"src/referee/scene.cpp", {"count"}},
+        Shared{"src/referee/mutate.cpp", {"place"}}}) {
     const auto text = source(path);
     ASSERT_FALSE(text.empty()) << path;
     for (const auto& rules : planner::all_rules()) {
