@@ -138,6 +138,8 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
       speech_range_db_(options.speech_range_db),
       padding_seconds_(options.padding_seconds),
       shapes_misfit_limit_(options.shapes_misfit_limit),
+      stretched_word_seconds_(options.stretched_word_seconds),
+      stretched_word_seconds_per_letter_(options.stretched_word_seconds_per_letter),
       clauses_margin_(options.clauses_margin) {
   clauses_with_model_ = options.clauses_with_model;
   nbest_ = options.nbest;
@@ -416,7 +418,8 @@ void Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples
     hearing.by = HeardBy::shapes;
     (void)run_search(decoder_->ps, decoder_->config, phones_search, samples, frame_rate, false, &phones_score);
     hearing.shapes_misfit = (phones_score - shapes_score) / frames;
-    if (hearing.shapes_misfit <= shapes_misfit_limit_) return;
+    hearing.stretched_word = stretched_word(hearing.words);
+    if (hearing.shapes_misfit <= shapes_misfit_limit_ && hearing.stretched_word.empty()) return;
   }
   if (model_first_) {
     hear_model(samples, frame_rate, hearing);
@@ -429,6 +432,15 @@ void Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples
     hearing.words = std::move(clauses);
     hearing.by = HeardBy::grammar;
   }
+}
+
+std::string Recognizer::stretched_word(const std::vector<HeardWord>& words) const {
+  if (stretched_word_seconds_ <= 0) return {};
+  for (const auto& word : words) {
+    const double longest = stretched_word_seconds_ + stretched_word_seconds_per_letter_ * static_cast<double>(word.word.size());
+    if (word.end - word.start > longest) return word.word;
+  }
+  return {};
 }
 
 // The language model with its n-best list, each hypothesis with word posteriors from the model's

@@ -97,6 +97,25 @@ TEST_F(Listening, ARewordedCommandIsHeardByTheLanguageModelNotForcedIntoAShape) 
   EXPECT_LT(usual.hearing.shapes_misfit, 24.0);
 }
 
+// "No, from the refrigerator" after a pause: the shapes end in a shape that stretches "cabinet"
+// over the correction, and their misfit, averaged over the command, stays under the limit.
+// Acting on it would bring the coke from the cabinet; a word no one says for that long means
+// the shapes do not fit, and what is heard instead is either the whole command or a question.
+TEST_F(Listening, AWordStretchedOverACorrectionIsNotTakenForTheShape) {
+  auto corrected = incheon_->listen(speak("Bring me a coke from the cabinet. No, from the refrigerator."));
+  EXPECT_EQ(corrected.hearing.stretched_word, "cabinet") << corrected.hearing.text;
+  EXPECT_NE(corrected.hearing.by, HeardBy::shapes) << corrected.hearing.text;
+  const bool acted = corrected.parse.ok && !corrected.ask_back.needed();
+  if (acted) {
+    ASSERT_FALSE(corrected.parse.steps.empty());
+    EXPECT_EQ(corrected.parse.steps.front().from, "refrigerator") << corrected.hearing.text;
+  }
+  // A command said in one go stretches no word.
+  auto usual = incheon_->listen(speak("Bring me a coke from the cabinet"));
+  EXPECT_TRUE(usual.hearing.stretched_word.empty()) << usual.hearing.text;
+  EXPECT_EQ(usual.hearing.by, HeardBy::shapes);
+}
+
 TEST_F(Listening, SilenceIsAskedAgainWithNoFrames) {
   auto understanding = incheon_->listen(make_silence(2.0));
   EXPECT_TRUE(understanding.hearing.empty());

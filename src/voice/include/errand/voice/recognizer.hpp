@@ -66,6 +66,14 @@ struct RecognizerOptions {
   // When the shapes' path score per frame falls this far below a free phone loop's, the command
   // may have been said in other words: the clause grammar is heard too ...
   double shapes_misfit_limit = 24.0;
+  // A word of the shapes that lasts longer than this many seconds, plus the second figure a letter,
+  // has been stretched over speech the shape has no words for: "bring me a coke from the cabinet.
+  // No, from the refrigerator" heard as a shape that ends in "cabinet" lasting 2.7 s. The average
+  // misfit hides it (one word of a long command); acting on it drops what was said after, so the
+  // shapes do not fit then. No English word takes longer at any speaking rate errand hears
+  // (80 to 450 words a minute; 0: no limit).
+  double stretched_word_seconds = 0.6;
+  double stretched_word_seconds_per_letter = 0.15;
   // ... and its words are taken when its path score per frame beats the shapes' by this much.
   // Measured on generator commands in four voices and on reworded ones (docs/voice.md).
   double clauses_margin = 2.0;
@@ -102,6 +110,8 @@ struct Hearing {
   // How much worse than a free phone loop the spoken shapes fit the audio (path score per frame;
   // 0 when the shapes heard nothing).
   double shapes_misfit = 0.0;
+  // The shapes' word stretched over speech they have no words for (RecognizerOptions), if any.
+  std::string stretched_word;
   // The language model's n-best list, best first (the first is `words`), then the spoken shapes'
   // words when they were heard but did not fit; empty when only one search heard anything.
   std::vector<Hypothesis> alternatives;
@@ -139,6 +149,8 @@ class Recognizer {
  private:
   struct Decoder;
   void hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
+  // The first of `words` lasting longer than a word can (stretched_word_seconds), or nothing.
+  [[nodiscard]] std::string stretched_word(const std::vector<HeardWord>& words) const;
   void hear_model(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
   std::unique_ptr<Decoder> decoder_;
   std::filesystem::path cache_folder_;
@@ -154,6 +166,8 @@ class Recognizer {
   double speech_range_db_ = 12.0;
   double padding_seconds_ = 0.0;
   double shapes_misfit_limit_ = 24.0;
+  double stretched_word_seconds_ = 0.6;
+  double stretched_word_seconds_per_letter_ = 0.15;
   double clauses_margin_ = 2.0;
 };
 
