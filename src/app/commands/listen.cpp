@@ -139,6 +139,7 @@ Json to_json(const Understanding& understanding) {
   }
   if (understanding.hearing.shapes_misfit != 0.0)
     record["shapes_misfit"] = std::round(understanding.hearing.shapes_misfit * 10) / 10;
+  if (!understanding.hearing.stretched_word.empty()) record["stretched_word"] = understanding.hearing.stretched_word;
   record["ask_back"] = {{"reason", errand::voice::to_string(understanding.ask_back.reason)},
                         {"question", understanding.ask_back.question}};
   const Json parsed = errand::language::to_json(understanding.parse);
