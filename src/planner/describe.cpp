@@ -92,13 +92,12 @@ std::string describe_person(const tasks::PersonDescription& person) {
 }
 
 std::string describe_step(const tasks::TaskInfo& info) {
-  if (const auto* rules = rules_for(info.type); rules != nullptr && rules->describe != nullptr) return rules->describe(info);
+  if (const auto& rules = rules_of(info.type); rules.describe != nullptr) return rules.describe(info);
   return readable(info.type) + (info.location.empty() ? std::string() : place_phrase("at", info.location));
 }
 
 std::string describe_frame(const language::Frame& frame) {
-  if (const auto* rules = rules_for(frame.task); rules != nullptr && rules->describe_frame != nullptr)
-    return rules->describe_frame(frame);
+  if (const auto& rules = rules_of(frame.task); rules.describe_frame != nullptr) return rules.describe_frame(frame);
   return readable(frame.task) + place_phrase("at", frame.at);
 }
 

@@ -13,13 +13,8 @@ namespace {
 
 using language::Frame;
 
-Hand hand_of(const Frame& frame) {
-  const auto* rules = rules_for(frame.task);
-  return rules == nullptr ? Hand::none : rules->hand;
-}
-
-bool uses_hand(const Frame& frame) { return hand_of(frame) != Hand::none; }
-bool picks_up(const Frame& frame) { return hand_of(frame) == Hand::takes; }
+bool uses_hand(const Frame& frame) { return rules_of(frame.task).hand != Hand::none; }
+bool picks_up(const Frame& frame) { return rules_of(frame.task).hand == Hand::takes; }
 
 // A run of one command's frames that stays together: the steps between two points where the
 // robot may turn to another command. The only such point is right after a grab: the robot holds
@@ -73,8 +68,8 @@ class Rooms {
 
   // Frames whose planning ends with a report to the operator (TaskRules::tells_the_operator).
   static bool tells_the_operator(const Frame& frame) {
-    const auto* rules = rules_for(frame.task);
-    return rules != nullptr && rules->tells_the_operator != nullptr && rules->tells_the_operator(frame);
+    const auto& rules = rules_of(frame.task);
+    return rules.tells_the_operator != nullptr && rules.tells_the_operator(frame);
   }
 
   // The room a place is in ("me": the operator's), or "" when it is not known.

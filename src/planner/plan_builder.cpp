@@ -48,10 +48,7 @@ language::PersonRef operator_person() {
 namespace {
 
 // What a type does with the thing the robot carries (TaskRules::hand).
-Hand hand_of(const language::Frame& frame) {
-  const auto* rules = rules_for(frame.task);
-  return rules == nullptr ? Hand::none : rules->hand;
-}
+Hand hand_of(const language::Frame& frame) { return rules_of(frame.task).hand; }
 
 }  // namespace
 
@@ -60,8 +57,8 @@ FramePlanning::FramePlanning(std::size_t frame_index, const MapView& map, const 
     : frame_(frame_index), map_(map), context_(context), config_(config), state_(state) {}
 
 std::vector<PlanStep> FramePlanning::plan(const language::Frame& frame) {
-  if (const auto* rules = rules_for(frame.task); rules != nullptr && rules->plan != nullptr) {
-    rules->plan(frame, *this);
+  if (const auto& rules = rules_of(frame.task); rules.plan != nullptr) {
+    rules.plan(frame, *this);
   } else {
     // An open set of task types: a type the planner has no rules for is passed on as it is.
     tasks::TaskInfo info;
@@ -101,10 +98,10 @@ namespace {
 // carried out without the part it would drop: bringing one apple for "two apples" is acting on a
 // misunderstanding.
 std::optional<std::string> not_carried_out_yet(const language::Frame& frame) {
-  const auto what = frame.object.empty() ? frame.category : frame.object;
-  const auto* rules = rules_for(frame.task);
-  const bool quantities = rules != nullptr && rules->carries_quantities;
-  const bool chooses = rules != nullptr && rules->chooses;
+  const auto& what = named_thing(frame);
+  const auto& rules = rules_of(frame.task);
+  const bool quantities = rules.carries_quantities;
+  const bool chooses = rules.chooses;
   if (frame.quantity == language::Frame::all && !quantities)
     return "I cannot yet " + readable(frame.task) + " all the " + what + " at once";
   if (!frame.pick.empty() && !chooses)
@@ -140,7 +137,7 @@ std::variant<std::vector<language::Frame>, std::string> rounds_for_quantities(co
       ++end;
     }
     if (end == frames.size() || hand_of(frames[end]) == Hand::takes) {
-      return "I have one hand and can carry one " + (frame.object.empty() ? frame.category : frame.object) +
+      return "I have one hand and can carry one " + named_thing(frame) +
              " at a time: where shall I take each of them?";
     }
     for (int round = 0; round < frame.quantity; ++round) {
@@ -160,7 +157,7 @@ std::vector<PlanStep> plan_frame(const language::Frame& frame, std::size_t frame
   FramePlanning planning(frame_index, map, context, config, state);
   auto steps = planning.plan(frame);
   // "grasp it" refers to the latest find; any other step in between ends that reference.
-  if (const auto* rules = rules_for(frame.task); rules == nullptr || !rules->keeps_reference) state.last_searched.clear();
+  if (!rules_of(frame.task).keeps_reference) state.last_searched.clear();
   return steps;
 }
 
@@ -170,10 +167,9 @@ namespace {
 // deliver goes to, before the next grab; empty when it is handed to a person or kept.
 std::string destination_of_grab(const std::vector<language::Frame>& frames, std::size_t index) {
   for (std::size_t k = index + 1; k < frames.size(); ++k) {
-    const auto* rules = rules_for(frames[k].task);
-    if (rules == nullptr) continue;
-    if (rules->hand == Hand::takes) break;
-    if (rules->hand == Hand::puts_down && rules->puts_at != nullptr) return rules->puts_at(frames[k]);
+    const auto& rules = rules_of(frames[k].task);
+    if (rules.hand == Hand::takes) break;
+    if (rules.hand == Hand::puts_down && rules.puts_at != nullptr) return rules.puts_at(frames[k]);
   }
   return {};
 }
@@ -185,7 +181,7 @@ std::variant<std::pair<std::vector<PlanStep>, std::size_t>, std::string> all_of_
     const std::vector<language::Frame>& frames, std::size_t index, const MapView& map, const PlanContext& context,
     const PlannerConfig& config, PlanningState& state) {
   const auto& grab = frames[index];
-  const auto what = grab.object.empty() ? grab.category : grab.object;
+  const auto& what = named_thing(grab);
   std::size_t last = index;
   for (std::size_t k = index + 1; k < frames.size(); ++k) {
     if (hand_of(frames[k]) == Hand::takes) break;

@@ -19,13 +19,6 @@ using tasks::Status;
 using tasks::TaskInfo;
 using tasks::TaskStatus;
 
-// The rules of a type; a type without rules has none of their properties.
-const TaskRules& rules_of(const std::string& type) {
-  static const TaskRules none{};
-  const auto* rules = rules_for(type);
-  return rules == nullptr ? none : *rules;
-}
-
 // A step that is done with someone the robot has to find (not the operator).
 bool involves_person(const TaskInfo& info) {
   return rules_of(info.type).with_person && identifies(info.person) && !info.person.me;
@@ -639,7 +632,7 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
   }
   // A door that stayed shut when the robot tried it (locked, and nobody came when it asked)
   // stays shut when it tries again; a frozen or timed-out try is tried again.
-  const bool door_stays_shut = running.step.info.type == inserted::open_door("").type && reason == tasks::reason::unreachable;
+  const bool door_stays_shut = rules.opens_door && reason == tasks::reason::unreachable;
   if (door_stays_shut && running.step.origin == StepOrigin::recovery) {
     // The step it was opened for comes next anyway: it may find another way round.
     auto shut = std::move(*current_);

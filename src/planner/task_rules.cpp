@@ -47,4 +47,10 @@ const TaskRules* rules_for(std::string_view type) {
   return nullptr;
 }
 
+const TaskRules& rules_of(std::string_view type) {
+  static const TaskRules none{};
+  const auto* rules = rules_for(type);
+  return rules == nullptr ? none : *rules;
+}
+
 }  // namespace errand::planner

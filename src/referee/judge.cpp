@@ -138,8 +138,7 @@ Verdict judge(const Scenario& scenario, const std::vector<language::Frame>& mean
       if (result.at > since) since = result.at;
     }
     if (!frame.checked) {
-      const auto* rules = setup::set_up_rules_for(meant[i].task);
-      frame.done = rules != nullptr && rules->interrupts;
+      frame.done = setup::set_up_rules_of(meant[i].task).interrupts;
       frame.checked = frame.done;
       frame.what = frame.done ? "an interruption" : "no check could be made";
       for (const auto& why : scenario.unchecked) {

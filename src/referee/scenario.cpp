@@ -7,18 +7,17 @@ namespace errand::referee {
 namespace setup {
 
 std::string ScenarioBuilder::set_up(const Frame& frame) {
-  const auto* rules = set_up_rules_for(frame.task);
+  const auto& rules = set_up_rules_of(frame.task);
   auto unchecked = [&](const std::string& part) {
     scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + frame.task + "): " + part);
     return std::string();
   };
-  const bool quantities = rules != nullptr && rules->checks_quantities;
-  const bool choice = rules != nullptr && rules->checks_choice;
-  if (frame.quantity == Frame::all && !quantities) return unchecked("'all' of a kind is not checked yet");
-  if (!frame.pick.empty() && !choice) return unchecked("finding the " + frame.pick + " is not checked yet");
-  if (!frame.except.empty() && !choice) return unchecked("leaving out the " + frame.except + " is not checked yet");
-  if (rules == nullptr || rules->set_up == nullptr) return unchecked("no check for this task");
-  return (this->*(rules->set_up))(frame);
+  if (frame.quantity == Frame::all && !rules.checks_quantities) return unchecked("'all' of a kind is not checked yet");
+  if (!frame.pick.empty() && !rules.checks_choice) return unchecked("finding the " + frame.pick + " is not checked yet");
+  if (!frame.except.empty() && !rules.checks_choice)
+    return unchecked("leaving out the " + frame.except + " is not checked yet");
+  if (rules.set_up == nullptr) return unchecked("no check for this task");
+  return (this->*(rules.set_up))(frame);
 }
 
 }  // namespace setup

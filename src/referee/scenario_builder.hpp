@@ -684,11 +684,11 @@ class ScenarioBuilder {
   // and the alternative is judged as its own frames are.
   std::string set_up_false_condition(const std::vector<Frame>& frames, std::size_t index) {
     const Frame& test = frames[index];
-    const auto* test_rules = set_up_rules_for(test.task);
-    const bool thing = test_rules != nullptr && test_rules->thing_looked_for_at != nullptr;
+    const auto& test_rules = set_up_rules_of(test.task);
+    const bool thing = test_rules.thing_looked_for_at != nullptr;
     const bool person = test.person && !test.person->empty();
     if (!thing && !person) return "no check for a condition on " + test.task;
-    const std::string place = thing ? test_rules->thing_looked_for_at(test) : test.person->at;
+    const std::string place = thing ? test_rules.thing_looked_for_at(test) : test.person->at;
     const auto id = place_id(place);
     if (id.empty()) return "a condition needs a place to test it at";
     PersonRef who;
@@ -716,7 +716,7 @@ class ScenarioBuilder {
       frame_ = later;
       const Frame& guarded = frames[later];
       Check* check = nullptr;
-      const auto undone = undone_of(guarded);
+      const auto undone = set_up_rules_of(guarded.task).undone;
       if (undone == Undone::thing_handled) {
         // "bring it": the thing of the condition; "give him a coke": the thing said.
         const bool own = !guarded.object.empty() || !guarded.category.empty();
@@ -735,16 +735,18 @@ class ScenarioBuilder {
         });
         const Frame* destination = nullptr;
         for (std::size_t after = later; after < frames.size() && destination == nullptr; ++after)
-          if (puts_down(frames[after]) != PutsDown::no) destination = &frames[after];
+          if (set_up_rules_of(frames[after].task).puts_down != PutsDown::no) destination = &frames[after];
         if (!handled_otherwise) {
           check = &add_check(CheckKind::object_taken, guarded, "no " + thing_said + " taken, since the condition did not hold");
-        } else if (destination && puts_down(*destination) == PutsDown::hands_over && destination->to_person &&
+        } else if (destination && set_up_rules_of(destination->task).puts_down == PutsDown::hands_over &&
+                   destination->to_person &&
                    !destination->to_person->me) {
           check = &add_check(CheckKind::object_with_person, guarded, "no " + thing_said + " handed to " + describe(*destination->to_person));
           auto recipient = *destination->to_person;
           if (person && recipient.name.empty() && recipient.gesture.empty() && recipient.pose.empty()) recipient = who;
           check->person = someone({}, recipient);
-        } else if (destination && puts_down(*destination) == PutsDown::on_place && !place_id(destination->on).empty()) {
+        } else if (destination && set_up_rules_of(destination->task).puts_down == PutsDown::on_place &&
+                   !place_id(destination->on).empty()) {
           check = &add_check(CheckKind::object_on_place, guarded, "no " + thing_said + " put on the " + destination->on);
           check->place_id = place_id(destination->on);
         } else {
@@ -817,9 +819,7 @@ class ScenarioBuilder {
       return false;
     };
     for (const auto& other : frames[index].otherwise) {
-      const auto* rules = set_up_rules_for(other.task);
-      const bool takes = rules != nullptr && rules->takes;
-      if (!takes || (other.object.empty() && other.category.empty()) || handled_by_the_rest(other)) continue;
+      if (!set_up_rules_of(other.task).takes || (other.object.empty() && other.category.empty()) || handled_by_the_rest(other)) continue;
       frame_ = index;
       auto& check = add_check(CheckKind::object_taken, frames[index],
                               "no " + (other.object.empty() ? other.category : other.object) +

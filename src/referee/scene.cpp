@@ -3,7 +3,6 @@
 
 #include "set_up_rules.hpp"
 
-#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -15,10 +14,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // The skills that look (SetUpRules::looks): what they report is what the robot saw.
-bool looks(const std::string& type) {
-  const auto* rules = setup::set_up_rules_for(type);
-  return rules != nullptr && rules->looks;
-}
+bool looks(const std::string& type) { return setup::set_up_rules_of(type).looks; }
 
 Json whereabouts(const world::World& world, const std::string& id) {
   auto at = world.position_of(id);

@@ -27,7 +27,7 @@ SetUpRules talk_set_up();
 SetUpRules tell_info_set_up();
 SetUpRules wait_set_up();
 
-const SetUpRules* set_up_rules_for(std::string_view type) {
+const SetUpRules& set_up_rules_of(std::string_view type) {
   static const std::array all{
       answer_set_up(),      continue_set_up(),    count_set_up(),  deliver_set_up(),  describe_set_up(),
       find_object_set_up(), find_person_set_up(), follow_set_up(), grab_set_up(),     greet_set_up(),
@@ -35,8 +35,9 @@ const SetUpRules* set_up_rules_for(std::string_view type) {
       place_set_up(),       recognize_set_up(),   stop_set_up(),   talk_set_up(),     tell_info_set_up(),
       wait_set_up()};
   for (const auto& rules : all)
-    if (rules.type == type) return &rules;
-  return nullptr;
+    if (rules.type == type) return rules;
+  static const SetUpRules none{};
+  return none;
 }
 
 }  // namespace errand::referee::setup

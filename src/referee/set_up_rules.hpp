@@ -69,23 +69,11 @@ struct SetUpRules {
   bool interrupts = false;
 };
 
-// The set-up of a type, or null when the referee has no check for it (set_up_rules.cpp).
-[[nodiscard]] const SetUpRules* set_up_rules_for(std::string_view type);
+// The set-up of a type (set_up_rules.cpp); for a type the referee has no check for, rules with
+// none of the properties (no set-up, no evidence, nothing undone).
+[[nodiscard]] const SetUpRules& set_up_rules_of(std::string_view type);
 
 // Whether a run of `type` shows any of `evidence`.
-inline bool shows(const std::string& type, unsigned evidence) {
-  const auto* rules = set_up_rules_for(type);
-  return rules != nullptr && (rules->evidence & evidence) != 0;
-}
-
-inline Undone undone_of(const Frame& frame) {
-  const auto* rules = set_up_rules_for(frame.task);
-  return rules == nullptr ? Undone::unchecked : rules->undone;
-}
-
-inline PutsDown puts_down(const Frame& frame) {
-  const auto* rules = set_up_rules_for(frame.task);
-  return rules == nullptr ? PutsDown::no : rules->puts_down;
-}
+inline bool shows(const std::string& type, unsigned evidence) { return (set_up_rules_of(type).evidence & evidence) != 0; }
 
 }  // namespace errand::referee::setup

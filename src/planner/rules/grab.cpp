@@ -13,9 +13,6 @@ namespace {
 
 constexpr const char* type = "grab";
 
-std::string wanted_of(const language::Frame& frame) {
-  return frame.object.empty() ? frame.category : frame.object;
-}
 
 }  // namespace
 
@@ -27,10 +24,10 @@ void FramePlanning::take_what_was_found(const language::Frame& frame, const std:
   info.category = frame.category;
   info.location = belief().location;
   auto& step = add_step(std::move(info), StepOrigin::inserted,
-                        "the " + readable(for_task) + " needs the " + wanted_of(frame) +
+                        "the " + readable(for_task) + " needs the " + named_thing(frame) +
                             " in my hand; I take what the search found");
   step.uses_found_object = true;
-  belief().holding = wanted_of(frame);
+  belief().holding = named_thing(frame);
 }
 
 namespace rules {
@@ -38,7 +35,7 @@ namespace rules {
 namespace {
 
 void plan(const language::Frame& frame, FramePlanning& planning) {
-  const auto wanted = wanted_of(frame);
+  const auto wanted = named_thing(frame);
   auto& state = planning.state();
   auto& belief = planning.belief();
   if (frame.from.empty() && !state.counted_at.empty() && same_name(state.counted_what, wanted)) {

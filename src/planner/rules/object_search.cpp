@@ -16,13 +16,10 @@ namespace {
 constexpr const char* find_type = "find_object";
 constexpr const char* take_type = "grab";
 
-const std::string& wanted_of(const language::Frame& frame) {
-  return frame.object.empty() ? frame.category : frame.object;
-}
 
 std::vector<ObjectCandidate> candidates_for(const FramePlanning& planning, const language::Frame& frame,
                                             const std::string& near) {
-  const auto& wanted = wanted_of(frame);
+  const auto& wanted = named_thing(frame);
   if (wanted.empty()) return {};
   auto candidates = planning.map().object_candidates(wanted, near);
   if (candidates.size() > static_cast<std::size_t>(planning.config().max_candidates)) {
@@ -35,7 +32,7 @@ std::vector<ObjectCandidate> candidates_for(const FramePlanning& planning, const
 std::vector<ObjectCandidate> surfaces_to_search(const MapView& map, const language::Frame& frame,
                                                 const std::string& room) {
   std::vector<ObjectCandidate> surfaces;
-  const auto& wanted = wanted_of(frame);
+  const auto& wanted = named_thing(frame);
   auto usual = wanted.empty() ? std::vector<std::string>{} : map.usual_places(wanted);
   auto in_room = map.surfaces_in(room);
   auto likely = [&](const std::string& surface) {
@@ -143,7 +140,7 @@ bool FramePlanning::search_for(const language::Frame& frame, Search search, cons
     // Nowhere known: look over the room the robot is in, then further (max_search_places).
     return search_room(*this, frame, search, robot.room, {}, false);
   } else if (look_at.empty()) {
-    note = "I know no place for " + with_article(wanted_of(frame)) + "; I look where I am";
+    note = "I know no place for " + with_article(named_thing(frame)) + "; I look where I am";
   }
   if (!look_at.empty() &&
       !go_to(look_at, "the " + readable(type) + " needs the robot at the " + look_at, type))
@@ -171,7 +168,7 @@ void FramePlanning::pass_the_choice_on(const language::Frame& frame, const std::
 }
 
 bool FramePlanning::found_earlier(const language::Frame& frame) const {
-  const auto& wanted = wanted_of(frame);
+  const auto& wanted = named_thing(frame);
   return !wanted.empty() && !state_.last_searched.empty() && same_name(state_.last_searched, wanted);
 }
 
@@ -183,7 +180,7 @@ namespace {
 // count what is there; enough of them (at least one, for all) is the search done. The grabs of
 // them that follow look there.
 void plan_several(const language::Frame& frame, FramePlanning& planning) {
-  const auto what = wanted_of(frame);
+  const auto what = named_thing(frame);
   if (frame.at.empty()) {
     planning.refuse(find_type, "no_place", "I need to know where to look for all the " + what);
     return;
@@ -205,7 +202,7 @@ void plan_several(const language::Frame& frame, FramePlanning& planning) {
 void plan(const language::Frame& frame, FramePlanning& planning) {
   if (frame.quantity >= 2 || frame.quantity == language::Frame::all) return plan_several(frame, planning);
   planning.search_for(frame, FramePlanning::Search::to_find, frame.at);
-  planning.state().last_searched = wanted_of(frame);
+  planning.state().last_searched = named_thing(frame);
   planning.pass_the_choice_on(frame, find_type);
 }
 

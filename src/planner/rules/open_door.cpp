@@ -115,7 +115,14 @@ void succeeded(const tasks::TaskInfo& info, const tasks::TaskStatus& status, Rob
 
 }  // namespace
 
-TaskRules open_door_rules() { return {type, plan, describe_frame, describe, succeeded}; }
+TaskRules open_door_rules() {
+  return {.type = type,
+          .plan = plan,
+          .describe_frame = describe_frame,
+          .describe = describe,
+          .succeeded = succeeded,
+          .opens_door = true};
+}
 
 }  // namespace errand::planner::rules
 

@@ -11,9 +11,6 @@ namespace {
 
 constexpr const char* type = "place";
 
-std::string wanted_of(const language::Frame& frame) {
-  return frame.object.empty() ? frame.category : frame.object;
-}
 
 // The surface of `room` to put `thing` on: where such things are usually kept, else the first.
 std::string surface_in_room(const MapView& map, const std::string& room, const std::string& thing) {
@@ -27,14 +24,14 @@ std::string surface_in_room(const MapView& map, const std::string& room, const s
 
 void plan(const language::Frame& frame, FramePlanning& planning) {
   if (frame.on.empty()) {
-    planning.refuse(type, "no_destination", "I was not told where to put " + with_article(wanted_of(frame)));
+    planning.refuse(type, "no_destination", "I was not told where to put " + with_article(named_thing(frame)));
     return;
   }
   planning.take_what_was_found(frame, type);
   auto on = frame.on;
   std::string note;
   if (auto place = planning.map().place(on); place && place->kind == PlaceKind::room) {
-    auto surface = surface_in_room(planning.map(), place->name, wanted_of(frame));
+    auto surface = surface_in_room(planning.map(), place->name, named_thing(frame));
     if (!surface.empty()) {
       note = "in the " + place->name + ": on the " + surface;
       on = surface;

@@ -1,13 +1,12 @@
 // One place per task type (issue 13): the planner's whole-plan rules ask a type's declared
-// properties rather than its name, and the files that plan, word and interleave name no type.
+// properties rather than its name. (That the planner's shared files name no type is checked with
+// the referee's, in src/referee/tests/set_up_rules_test.cpp.)
 
 #include "errand/planner/task_rules.hpp"
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "errand/planner/plan.hpp"
 #include "fake_robot.hpp"
@@ -18,13 +17,6 @@ namespace {
 using language::Frame;
 using language::PersonRef;
 using testing::FakeMap;
-
-std::string source(const std::string& path) {
-  std::ifstream in(std::string(ERRAND_SOURCE_DIR) + "/" + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 TEST(TaskRules, EveryTypeHasOneSetOfRulesThatPlansAndWordsIt) {
   std::set<std::string_view> seen;
@@ -41,28 +33,6 @@ TEST(TaskRules, EveryTypeHasOneSetOfRulesThatPlansAndWordsIt) {
     }
   }
   EXPECT_EQ(rules_for("wave"), nullptr);  // passed on as said: the skill side alone knows it
-}
-
-// The files that plan, word, interleave and run frames name no type that has rules: what they
-// know of a type they ask its TaskRules. (A literal here would be knowledge outside the type's
-// file.) The task planner still says "count" for the count skill's result key and "stop" and
-// "continue" for the reason codes of the interruptions; those are not types.
-TEST(TaskRules, ThePlannersSharedFilesNameNoTaskType) {
-  struct Shared {
-    const char* path;
-    std::set<std::string> allowed;
-  };
-  for (const auto& [path, allowed] : {Shared{"src/planner/plan_builder.cpp", {}}, Shared{"src/planner/describe.cpp", {}},
-                                      Shared{"src/planner/interleave.cpp", {}},
-                                      Shared{"src/planner/task_planner.cpp", {"count", "stop", "continue"}}}) {
-    const auto text = source(path);
-    ASSERT_FALSE(text.empty()) << path;
-    for (const auto& rules : all_rules()) {
-      if (allowed.contains(std::string(rules.type))) continue;
-      const std::string literal = "\"" + std::string(rules.type) + "\"";
-      EXPECT_EQ(text.find(literal), std::string::npos) << path << " names " << literal;
-    }
-  }
 }
 
 PlanContext in_kitchen() {

@@ -1,10 +1,12 @@
-// One place per task type (issue 13), on the referee's side: the files that set scenarios up,
-// judge checks and draw the scene name no task type; each type's set-up and evidence live in
-// src/referee/set_up/<type>.cpp.
+// One place per task type (issue 13): the files of the planner and the referee that plan, run,
+// set up, judge and draw commands name no task type; what they know of a type they ask its
+// declarations (the planner's TaskRules in src/planner/rules/, the referee's SetUpRules in
+// src/referee/set_up/). A literal in them would be knowledge outside the type's file.
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <initializer_list>
 #include <set>
 #include <sstream>
 
@@ -13,26 +15,17 @@
 namespace errand::referee {
 namespace {
 
-std::string source(const std::string& path) {
-  std::ifstream in(std::string(ERRAND_SOURCE_DIR) + "/" + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+struct Shared {
+  const char* path;
+  std::set<std::string> allowed;  // quoted words that are not types there
+};
 
-// scene.cpp reads the count skill's result key "count", and mutate.cpp names the slot "place" it
-// changes; those are not types.
-TEST(RefereeSetUp, TheRefereesSharedFilesNameNoTaskType) {
-  struct Shared {
-    const char* path;
-    std::set<std::string> allowed;
-  };
-  for (const auto& [path, allowed] :
-       {Shared{"src/referee/scenario.cpp", {}}, Shared{"src/referee/scenario_builder.hpp", {}},
-        Shared{"src/referee/set_up_rules.hpp", {}}, Shared{"src/referee/checks.cpp", {}},
-        Shared{"src/referee/judge.cpp", {}}, Shared{"src/referee/scene.cpp", {"count"}},
-        Shared{"src/referee/mutate.cpp", {"place"}}}) {
-    const auto text = source(path);
+void expect_no_task_type_named(std::initializer_list<Shared> files) {
+  for (const auto& [path, allowed] : files) {
+    std::ifstream in(std::string(ERRAND_SOURCE_DIR) + "/" + path);
+    std::stringstream read;
+    read << in.rdbuf();
+    const auto text = read.str();
     ASSERT_FALSE(text.empty()) << path;
     for (const auto& rules : planner::all_rules()) {
       if (allowed.contains(std::string(rules.type))) continue;
@@ -40,6 +33,27 @@ TEST(RefereeSetUp, TheRefereesSharedFilesNameNoTaskType) {
       EXPECT_EQ(text.find(literal), std::string::npos) << path << " names " << literal;
     }
   }
+}
+
+// The task planner still says "count" for the count skill's result key and "stop" and
+// "continue" for the reason codes of the interruptions; those are not types.
+TEST(TaskRules, ThePlannersSharedFilesNameNoTaskType) {
+  expect_no_task_type_named({{"src/planner/plan_builder.cpp", {}},
+                             {"src/planner/describe.cpp", {}},
+                             {"src/planner/interleave.cpp", {}},
+                             {"src/planner/task_planner.cpp", {"count", "stop", "continue"}}});
+}
+
+// scene.cpp reads the count skill's result key "count", and mutate.cpp names the slot "place" it
+// changes; those are not types.
+TEST(RefereeSetUp, TheRefereesSharedFilesNameNoTaskType) {
+  expect_no_task_type_named({{"src/referee/scenario.cpp", {}},
+                             {"src/referee/scenario_builder.hpp", {}},
+                             {"src/referee/set_up_rules.hpp", {}},
+                             {"src/referee/checks.cpp", {}},
+                             {"src/referee/judge.cpp", {}},
+                             {"src/referee/scene.cpp", {"count"}},
+                             {"src/referee/mutate.cpp", {"place"}}});
 }
 
 }  // namespace

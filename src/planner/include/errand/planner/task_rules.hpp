@@ -179,6 +179,9 @@ struct TaskRules {
   bool with_person = false;
   // The person goes along (guide): left behind at a door the robot opens, they are fetched.
   bool leads_person = false;
+  // The step opens a door (open_door): one that stayed shut when tried ("unreachable") stays
+  // shut when tried again.
+  bool opens_door = false;
   // The step's results are an observation that a report after it tells.
   bool observes = false;
   // The type as an -ing word, for messages ("I went to the table without putting anything").
@@ -196,6 +199,9 @@ tasks::TaskInfo open_door(const std::string& door);                             
 
 // The rules of a type, or null when the planner passes the type on as said.
 [[nodiscard]] const TaskRules* rules_for(std::string_view type);
+// The rules of a type; for a type without rules, rules with none of the properties (no plan, no
+// hand, nothing declared), so that a question about a property needs no null check.
+[[nodiscard]] const TaskRules& rules_of(std::string_view type);
 // The rules of every type that has them.
 [[nodiscard]] std::span<const TaskRules> all_rules();
 

@@ -20,6 +20,11 @@ namespace errand::planner {
 [[nodiscard]] std::string place_phrase(const std::string& preposition, const std::string& place);
 // "the plate", "a drink", "an object".
 [[nodiscard]] std::string thing_of(const std::string& object, const std::string& category);
+// The thing a frame, a step or a question names: its object, else its category (either may be empty).
+template <class Named>
+[[nodiscard]] const std::string& named_thing(const Named& named) {
+  return named.object.empty() ? named.category : named.object;
+}
 // "the cup"; "something" when nothing is named.
 [[nodiscard]] std::string with_article(const std::string& thing);
 // "at the kitchen"; "here" for no place.
