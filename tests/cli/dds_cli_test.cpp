@@ -306,6 +306,8 @@ TEST_F(DdsProcesses, SeveralCommandsAtOnceAreScheduledAsOneRun) {
   EXPECT_NE(result.out.find("1.1 count"), std::string::npos) << "the order is said\n" << result.out;
   EXPECT_NE(result.out.find("I did everything you asked"), std::string::npos) << result.out;
   // The count is told when the robot is back with the operator, after the other command's hello.
+  // The skill server's last lines may reach its output after the command has ended: wait for them.
+  ASSERT_TRUE(skills.wait_for_output("robot: There is 1 object on the counter")) << skills.output();
   const auto said = skills.output();
   const auto hello = said.find("robot: hello");
   const auto count = said.find("robot: There is 1 object on the counter");
