@@ -4,6 +4,21 @@ set(language_sources
   src/language_file.cpp
   src/lexicon.cpp
   src/parser.cpp
+  src/readers/readers.cpp
+  src/readers/answer.cpp
+  src/readers/fetch.cpp
+  src/readers/find.cpp
+  src/readers/follow.cpp
+  src/readers/greet.cpp
+  src/readers/guide.cpp
+  src/readers/hear.cpp
+  src/readers/interruption.cpp
+  src/readers/navigate.cpp
+  src/readers/observation.cpp
+  src/readers/place.cpp
+  src/readers/talk.cpp
+  src/readers/tell_info.cpp
+  src/readers/wait.cpp
   src/json.cpp
   src/generator.cpp
   src/world_vocabulary_files.cpp)

@@ -142,9 +142,7 @@ LanguageFile load_language_file(const std::filesystem::path& file) {
   }
   if (!root.IsMap()) fail(file, root, "a language file must be a map");
   LanguageFile language;
-  static const std::vector<std::string> verb_classes{"navigate", "find", "meet", "grab", "bring", "want", "place", "greet",
-                                                     "follow", "guide", "talk", "answer", "count", "hear", "stop", "continue",
-                                                     "wait"};
+  static const std::vector<std::string> verb_classes = verb_class_names();
   static const std::vector<std::string> roles{"to", "from", "on", "at", "of", "with", "for"};
   static const std::vector<std::string> pronouns{"it", "person", "me", "here", "there", "self"};
   static const std::vector<std::string> word_roles{"article", "filler", "connective", "person_noun", "person_plural", "object_noun",

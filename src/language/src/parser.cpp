@@ -13,132 +13,10 @@
 #include <optional>
 
 #include "errand/common/text.hpp"
+#include "readers/reader.hpp"
 
 namespace errand::language {
-namespace {
-
-enum class Role { none, to, from, on, at, of, with, for_ };
-
-Role role_of(const std::string& value) {
-  if (value == "to") return Role::to;
-  if (value == "from") return Role::from;
-  if (value == "on") return Role::on;
-  if (value == "at") return Role::at;
-  if (value == "of") return Role::of;
-  if (value == "with") return Role::with;
-  if (value == "for") return Role::for_;
-  return Role::none;
-}
-
-struct Item {
-  std::size_t begin = 0, end = 0;  // word span
-  const std::vector<Meaning>* meanings = nullptr;
-  std::string surface;
-  bool comma = false;     // "," or ":"
-  bool full_stop = false; // ".", "!", "?", ";"
-
-  [[nodiscard]] const Meaning* get(WordKind kind) const {
-    if (meanings == nullptr) return nullptr;
-    for (const auto& meaning : *meanings)
-      if (meaning.kind == kind) return &meaning;
-    return nullptr;
-  }
-  [[nodiscard]] bool has(WordKind kind) const { return get(kind) != nullptr; }
-  [[nodiscard]] const std::string& value(WordKind kind) const {
-    static const std::string none;
-    const auto* meaning = get(kind);
-    return meaning == nullptr ? none : meaning->value;
-  }
-  // A number said in words or digits ("thirty", "30"); -1 when the item is none.
-  [[nodiscard]] long number() const {
-    const auto* meaning = get(WordKind::number);
-    if (meaning == nullptr || meaning->value.empty() || meaning->value.size() > 6) return -1;
-    return std::stol(meaning->value);
-  }
-  [[nodiscard]] bool unknown() const { return meanings == nullptr && !comma && !full_stop; }
-  [[nodiscard]] bool boundary() const { return comma || full_stop; }
-  [[nodiscard]] bool is_place() const { return has(WordKind::room) || has(WordKind::location); }
-  [[nodiscard]] bool is_thing() const {
-    return has(WordKind::object) || has(WordKind::category) || has(WordKind::object_noun);
-  }
-  // Words that only hold a sentence together: skipped wherever they stand.
-  [[nodiscard]] bool is_glue() const {
-    return has(WordKind::article) || has(WordKind::filler) || has(WordKind::relative) || has(WordKind::number) ||
-           has(WordKind::quantity) || has(WordKind::arrival);
-  }
-};
-
-enum class ArgKind { person, thing, place, it, me, here, there, self, topic, info, property, count, answer_kind };
-
-struct Arg {
-  Role role = Role::none;
-  ArgKind kind = ArgKind::thing;
-  std::size_t first_item = 0;
-  PersonRef person;        // person (pronoun "them": filled on resolution)
-  bool person_pronoun = false;
-  bool plural = false;
-  std::string object;      // thing
-  std::string category;    // thing
-  Place place;             // place
-  std::string value;       // topic id, info, property, answer kind
-  const Item* item = nullptr;
-  int quantity = Frame::one;  // thing: "two apples", "all the drinks"
-  bool restricts = false;     // place: said of the thing before it ("the apple that is on the counter")
-};
-
-struct Clause {
-  const Item* verb = nullptr;
-  std::vector<std::string> verb_classes;  // from the verb's meanings, in lexicon order
-  std::string simple_task;
-  bool simple_task_of_place = false;  // the simple task takes a place, or none (place_tasks)
-  std::vector<Arg> args;
-  std::vector<std::string> unknown;
-  std::size_t first = 0, last = 0;  // items after the verb: [first, last)
-  bool condition = false;
-  bool negated = false;
-  bool otherwise = false;
-  bool ends_sentence = false;
-  mutable bool words_are_text = false;  // set when the clause's words are what to say or hear
-  // Version 2.
-  bool declined = false;         // "don't bring me the coke": said not to be done
-  std::string order;             // "first", "before", "after": when this clause happens
-  std::string except;            // "but not the milk": the object not to choose
-  std::string ask;               // "location", "contents", "presence": a question
-  std::size_t ask_item = 0;      // where the question word is
-  std::string pick;              // "the heaviest drink": the property to pick by
-  long seconds = 0;              // "wait 30 seconds"
-  bool arrival_me = false;       // "until I come back"
-  bool arrives = false;          // "when Jane arrives"
-  std::vector<std::string> slot_unknown;  // unknown words where a name had to be
-  std::string person_by_person;  // "the person next to Jane": a person placed by another one
-};
-
-struct Context {
-  std::string object, category;   // latest object step
-  bool object_grabbed = false;    // the latest object step holds it (grab), so "bring it" needs no grab
-  int quantity = Frame::one;      // of the latest object step: "them" after "two apples" is two
-  Place object_from;              // where the latest grab took it from
-  std::optional<PersonRef> person;
-  Place place;
-};
-
-PersonRef operator_ref() {
-  PersonRef me;
-  me.me = true;
-  return me;
-}
-
-PersonRef identity(const PersonRef& person) {
-  PersonRef out = person;
-  out.at.clear();
-  return out;
-}
-
-bool has_identity(const PersonRef& person) {
-  return person.me || !person.name.empty() || !person.gesture.empty() || !person.pose.empty() || person.clothing;
-}
-
-class ClauseBuilder;
+namespace reading {
 
 class Run {
  public:
@@ -573,9 +451,6 @@ std::size_t Run::parse_person(std::size_t i, std::size_t end, PersonRef& person,
 // Arguments of one clause, between its verb and its end.
 std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
   Role role = Role::none;
-  auto verb_is = [&](const char* name) {
-    return std::find(clause.verb_classes.begin(), clause.verb_classes.end(), name) != clause.verb_classes.end();
-  };
   auto push = [&](Arg arg, std::size_t at) {
     arg.role = role;
     arg.first_item = at;
@@ -674,7 +549,7 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       ++i;  // "the shirt that is lying on the bed": how the thing lies, not a person
       continue;
     }
-    if (item.has(WordKind::topic) && (item.end - item.begin > 1 || verb_is("talk") || !item.is_thing())) {
+    if (item.has(WordKind::topic) && (item.end - item.begin > 1 || any_class(clause, &VerbClass::says) || !item.is_thing())) {
       Arg arg;
       arg.kind = ArgKind::topic;
       arg.value = item.get(WordKind::topic)->value;
@@ -716,9 +591,10 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
     // A word that is a name and a place: the preposition and the verb decide.
     bool name_is_place = false;
     if (item.has(WordKind::person_name) && item.is_place()) {
+      bool always = any_class(clause, PlaceAfterTo::always);
       name_is_place = role == Role::from || role == Role::on || role == Role::at ||
-                      (role == Role::to && (verb_is("navigate") || (have_person && (verb_is("guide") || verb_is("follow"))))) ||
-                      (role == Role::none && verb_is("navigate") && clause.verb_classes.size() == 1);
+                      (role == Role::to && (always || (have_person && any_class(clause, PlaceAfterTo::with_a_person)))) ||
+                      (role == Role::none && always && clause.verb_classes.size() == 1);
     }
     bool starts_person = (item.has(WordKind::person_name) && !name_is_place) || item.has(WordKind::person_noun) ||
                          ((item.has(WordKind::gesture) || item.has(WordKind::pose)) && !item.is_thing());
@@ -929,8 +805,7 @@ std::vector<Clause> Run::make_clauses() {
       if (item.has(WordKind::connective) && !item.has(WordKind::verb) && connective_ends_clause(end)) break;
       if (item.has(WordKind::otherwise) || (item.has(WordKind::condition) && !item.has(WordKind::verb))) break;
       if (item.has(WordKind::order) && !item.has(WordKind::verb) && end > j) break;  // "grab the coke after you ..."
-      bool waits = std::find(clause.verb_classes.begin(), clause.verb_classes.end(), "wait") != clause.verb_classes.end();
-      if (waits && item.has(WordKind::arrival)) {
+      if (item.has(WordKind::arrival) && any_class(clause, &VerbClass::lasts_until_arrival)) {
         ++end;  // "wait until I come back": coming is how the wait ends, not a new task
         continue;
       }
@@ -973,183 +848,57 @@ void Run::missing(const Clause& clause, const std::string& slot, const std::stri
   if (result_.question.empty()) result_.question = lexicon_.question(slot, thing);
 }
 
-// A pronoun the speaker left out ("take cup, give Michael").
-Arg implicit(ArgKind kind) {
-  Arg arg;
-  arg.kind = kind;
-  arg.person_pronoun = kind == ArgKind::person;
-  return arg;
+bool ClauseBuilder::failed() const { return run_.failed_; }
+
+const Item& ClauseBuilder::item(std::size_t i) const { return run_.items_[i]; }
+
+void ClauseBuilder::lower_confidence(double confidence) {
+  run_.result_.confidence = std::min(run_.result_.confidence, confidence);
 }
 
-// Builds the frames of one clause.
-class ClauseBuilder {
- public:
-  ClauseBuilder(Run& run, const Clause& clause, Context& context, std::vector<Frame>& out)
-      : run_(run), clause_(clause), context_(context), out_(out) {}
+PersonRef ClauseBuilder::resolve(const Arg& arg) {
+  PersonRef person = arg.person;
+  if (arg.person_pronoun) {
+    if (context_.person) {
+      Place at = person.at;
+      person = identity(*context_.person);
+      if (!at.empty()) person.at = at;
+    } else if (person.empty()) {
+      missing("task.person_or_object", "person ('" + (arg.item != nullptr ? arg.item->surface : std::string("them")) +
+                                           "' refers to no one)");
+    }
+  }
+  if (person.at == "there" && !context_.place.empty()) person.at = context_.place;
+  return person;
+}
 
-  void build();
+void ClauseBuilder::emit(Frame frame) {
+  if (!frame.object.empty() || !frame.category.empty()) {
+    const FrameKind& kind = frame_kind(frame.task);
+    context_.object = frame.object;
+    context_.category = frame.category;
+    context_.object_grabbed = kind.holds;
+    context_.quantity = frame.quantity;
+    if (kind.holds) context_.object_from = frame.from;
+    else if (kind.finds) context_.object_from.clear();
+  }
+  auto note_person = [&](const std::optional<PersonRef>& person) {
+    if (person && !person->me && has_identity(*person)) context_.person = *person;
+    else if (person && !person->me && !person->at.empty()) context_.person = *person;
+  };
+  note_person(frame.person);
+  note_person(frame.to_person);
+  note_person(frame.about);
+  note_person(frame.wait_for);
+  for (const Place* place : {&frame.to, &frame.at, &frame.from, &frame.on})
+    if (!place->empty() && *place != "me" && *place != "here") context_.place = *place;
+  if (frame.person && !frame.person->at.empty()) context_.place = frame.person->at;
+  out_.push_back(std::move(frame));
+}
 
- private:
-  [[nodiscard]] bool verb_is(const char* name) const {
-    return std::find(clause_.verb_classes.begin(), clause_.verb_classes.end(), name) != clause_.verb_classes.end();
-  }
-  const Arg* find(ArgKind kind, std::initializer_list<Role> roles = {}) const {
-    for (const auto& arg : clause_.args) {
-      if (arg.kind != kind) continue;
-      if (roles.size() == 0 || std::find(roles.begin(), roles.end(), arg.role) != roles.end()) return &arg;
-    }
-    return nullptr;
-  }
-  const Arg* thing() const {
-    for (const auto& arg : clause_.args)
-      if (arg.kind == ArgKind::thing || arg.kind == ArgKind::it) return &arg;
-    // "grab the drinks and bring them to me": "them" is the object when no person was named.
-    if (!context_.person && (!context_.object.empty() || !context_.category.empty()))
-      for (const auto& arg : clause_.args)
-        if (arg.kind == ArgKind::person && arg.person_pronoun) {
-          implicit_it_.quantity = arg.quantity;  // "both of them"
-          return &implicit_it_;
-        }
-    return nullptr;
-  }
-  // Things named after the first one in the same clause ("the cup and the plate").
-  std::vector<const Arg*> more_things(const Arg& first) const {
-    std::vector<const Arg*> more;
-    if (first.kind != ArgKind::thing) return more;
-    for (const auto& arg : clause_.args)
-      if (&arg != &first && arg.kind == ArgKind::thing && arg.first_item > first.first_item &&
-          (!arg.object.empty() || !arg.category.empty()))
-        more.push_back(&arg);
-    return more;
-  }
-  // The latest object, for a verb said without its object ("take cup, give Michael").
-  const Arg* implicit_thing() const {
-    if (context_.object.empty() && context_.category.empty()) return nullptr;
-    return &implicit_it_;
-  }
-  // The person a clause is about (not "me"); a person verb said without one means the latest.
-  const Arg* person(std::initializer_list<Role> roles = {}) const {
-    bool them_is_thing = !context_.person && thing() == &implicit_it_;
-    for (const auto& arg : clause_.args) {
-      if (arg.kind != ArgKind::person) continue;
-      if (roles.size() != 0 && std::find(roles.begin(), roles.end(), arg.role) == roles.end()) continue;
-      if (arg.person_pronoun && them_is_thing) continue;  // "bring them to Axel": them are the things
-      return &arg;
-    }
-    return nullptr;
-  }
-  // "put them in the dishwasher": "them" read as a person took the place as where they are.
-  Place place_of_them() const {
-    if (thing() != &implicit_it_) return {};
-    for (const auto& arg : clause_.args)
-      if (arg.kind == ArgKind::person && arg.person_pronoun && !arg.person.at.empty()) return arg.person.at;
-    return {};
-  }
-  const Arg* implicit_person() const {
-    if (!context_.person) return nullptr;
-    return &implicit_them_;
-  }
-  // The first place said in one of roles; restricted says whether a place said of a thing
-  // ("the cup that is on the table") may be it.
-  Place place(std::initializer_list<Role> roles, bool restricted = true) const {
-    for (const auto& arg : clause_.args) {
-      if (roles.size() != 0 && std::find(roles.begin(), roles.end(), arg.role) == roles.end()) continue;
-      if (arg.restricts && !restricted) continue;
-      if (arg.kind == ArgKind::place) return arg.place;
-      if (arg.kind == ArgKind::here) return "here";
-      if (arg.kind == ArgKind::there) return context_.place.empty() ? "there" : context_.place;
-    }
-    return {};
-  }
-  PersonRef resolve(const Arg& arg) {
-    PersonRef person = arg.person;
-    if (arg.person_pronoun) {
-      if (context_.person) {
-        Place at = person.at;
-        person = identity(*context_.person);
-        if (!at.empty()) person.at = at;
-      } else if (person.empty()) {
-        missing("task.person_or_object", "person ('" + (arg.item != nullptr ? arg.item->surface : std::string("them")) +
-                                             "' refers to no one)");
-      }
-    }
-    if (person.at == "there" && !context_.place.empty()) person.at = context_.place;
-    return person;
-  }
-  // The object or category a thing argument names; "it" is the latest object step's.
-  bool resolve_thing(const Arg& arg, Frame& frame) {
-    if (arg.kind == ArgKind::it) {
-      if (context_.object.empty() && context_.category.empty()) return false;
-      frame.object = context_.object;
-      frame.category = context_.category;
-      frame.quantity = arg.quantity != Frame::one ? arg.quantity : context_.quantity;
-      return true;
-    }
-    frame.object = arg.object;
-    frame.category = arg.category;
-    frame.quantity = arg.quantity;
-    return !frame.object.empty() || !frame.category.empty();
-  }
-  // What to pick by and what not to choose, said with the thing ("the heaviest drink, but not
-  // the milk"); only for a thing newly named in this clause.
-  void choose(const Arg& arg, Frame& frame) const {
-    if (arg.kind != ArgKind::thing) return;
-    if (const Arg* property = find(ArgKind::property)) frame.pick = property->value;
-    frame.except = clause_.except;
-  }
-  void emit(Frame frame) {
-    if (!frame.object.empty() || !frame.category.empty()) {
-      context_.object = frame.object;
-      context_.category = frame.category;
-      context_.object_grabbed = frame.task == "grab";
-      context_.quantity = frame.quantity;
-      if (frame.task == "grab") context_.object_from = frame.from;
-      else if (frame.task == "find_object") context_.object_from.clear();
-    }
-    auto note_person = [&](const std::optional<PersonRef>& person) {
-      if (person && !person->me && has_identity(*person)) context_.person = *person;
-      else if (person && !person->me && !person->at.empty()) context_.person = *person;
-    };
-    note_person(frame.person);
-    note_person(frame.to_person);
-    note_person(frame.about);
-    note_person(frame.wait_for);
-    for (const Place* place : {&frame.to, &frame.at, &frame.from, &frame.on})
-      if (!place->empty() && *place != "me" && *place != "here") context_.place = *place;
-    if (frame.person && !frame.person->at.empty()) context_.place = frame.person->at;
-    out_.push_back(std::move(frame));
-  }
-  void missing(const std::string& slot, const std::string& what, const std::string& thing = "") {
-    run_.missing(clause_, slot, what, thing);
-  }
-
-  void navigate();
-  void find_target(bool people_only);
-  void fetch(bool delivers);
-  void put();
-  void person_task(const char* task);
-  void guide();
-  void inform();
-  void answer();
-  void count();
-  void describe();
-  void tell_info();
-  void simple_task();
-  void hear();
-  void wait();
-  void ask();
-  void test();
-  // Grab of a newly named object (or of "it" when it was only found), then deliver to a recipient.
-  void grab_then(const Arg& thing_arg, const Place& from, bool deliver, std::optional<PersonRef> to_person, Place to_place);
-  std::string said_text(std::size_t first, std::size_t last) const;
-
-  Run& run_;
-  const Clause& clause_;
-  Context& context_;
-  std::vector<Frame>& out_;
-  mutable Arg implicit_it_ = implicit(ArgKind::it);
-  Arg implicit_them_ = implicit(ArgKind::person);
-};
+void ClauseBuilder::missing(const std::string& slot, const std::string& what, const std::string& thing) {
+  run_.missing(clause_, slot, what, thing);
+}
 
 std::string ClauseBuilder::said_text(std::size_t first, std::size_t last) const {
   std::string text;
@@ -1161,387 +910,8 @@ std::string ClauseBuilder::said_text(std::size_t first, std::size_t last) const 
   return text;
 }
 
-void ClauseBuilder::navigate() {
-  Place to = place({});
-  if (to.empty() && find(ArgKind::me)) to = "me";
-  if (!to.empty()) {
-    Frame frame;
-    frame.task = "navigate";
-    frame.to = to;
-    emit(std::move(frame));
-    return;
-  }
-  if (const auto* who = person()) {  // "go to Jane": find her
-    Frame frame;
-    frame.task = "find_person";
-    frame.person = run_.failed_ ? who->person : resolve(*who);
-    emit(std::move(frame));
-    return;
-  }
-  missing("navigate.to", "place");
-}
-
-void ClauseBuilder::find_target(bool people_only) {
-  const Arg* who = person();
-  const Arg* what = people_only ? nullptr : thing();
-  if (who != nullptr && (what == nullptr || who->first_item < what->first_item)) {
-    Frame frame;
-    frame.task = "find_person";
-    PersonRef target = resolve(*who);
-    if (target.at.empty()) target.at = place({Role::at, Role::on, Role::none, Role::to});
-    frame.person = target;
-    emit(std::move(frame));
-    return;
-  }
-  if (what != nullptr) {
-    Frame frame;
-    frame.task = "find_object";
-    if (!resolve_thing(*what, frame)) {
-      missing("find.target", "object");
-      return;
-    }
-    frame.at = place({Role::at, Role::on, Role::none, Role::from});
-    choose(*what, frame);
-    emit(std::move(frame));
-    return;
-  }
-  missing(people_only ? "greet.person" : "find.target", people_only ? "person" : "object or person");
-}
-
-void ClauseBuilder::grab_then(const Arg& thing_arg, const Place& from, bool deliver, std::optional<PersonRef> to_person,
-                              Place to_place) {
-  Frame grab;
-  grab.task = "grab";
-  if (!resolve_thing(thing_arg, grab)) {
-    missing(deliver ? "bring.object" : "grab.object", "object");
-    return;
-  }
-  bool already_held = thing_arg.kind == ArgKind::it && context_.object_grabbed;
-  std::string object = grab.object, category = grab.category;
-  int quantity = grab.quantity;
-  choose(thing_arg, grab);
-  if (!already_held || !deliver) {
-    grab.from = from.empty() && thing_arg.kind == ArgKind::it ? context_.object_from : from;
-    emit(grab);
-  }
-  if (!deliver) return;
-  Frame frame;
-  frame.task = "deliver";
-  frame.object = object;
-  frame.category = category;
-  frame.quantity = quantity;
-  if (to_person) frame.to_person = to_person;
-  else frame.to = to_place;
-  emit(std::move(frame));
-}
-
-void ClauseBuilder::fetch(bool delivers) {
-  const Arg* what = thing();
-  const Arg* who = person();
-  const Arg* me = find(ArgKind::me);
-  bool generic = what != nullptr && what->kind == ArgKind::thing && what->object.empty() && what->category.empty();
-  if (what == nullptr && !generic && delivers && (who != nullptr || me != nullptr) && place({Role::to}).empty()) {
-    what = implicit_thing();  // "take cup, give Michael": give it
-  }
-  if (what == nullptr || generic) {
-    // "take Jane to the kitchen", "bring them to the exit": a person argument makes it guiding.
-    if (who != nullptr && (verb_is("guide") || delivers)) {
-      guide();
-      return;
-    }
-    Place to = place({Role::to});
-    if (!to.empty() && !generic) {  // "get to the kitchen"
-      Frame frame;
-      frame.task = "navigate";
-      frame.to = to;
-      emit(std::move(frame));
-      return;
-    }
-    missing(delivers ? "bring.object" : "grab.object", "object");
-    return;
-  }
-  Place from = place({Role::from, Role::at, Role::on});
-  for (const auto& arg : clause_.args)
-    if (arg.kind == ArgKind::place && arg.restricts) from = arg.place;  // "the apple that is on the counter"
-  // "take plate tv stand": a place said right after the object, its preposition dropped.
-  if (from.empty() && !delivers) {
-    for (const auto& arg : clause_.args)
-      if (arg.role == Role::none && arg.kind == ArgKind::place && arg.first_item > what->first_item) {
-        from = arg.place;
-        break;
-      }
-  }
-  std::optional<PersonRef> to_person;
-  Place to_place;
-  if (who != nullptr && who->role != Role::of) to_person = resolve(*who);
-  else if (me != nullptr) to_person = operator_ref();
-  Place destination = place({Role::to});
-  if (!to_person && !destination.empty()) to_place = destination;
-  bool deliver = delivers || to_person.has_value() || !to_place.empty();
-  if (deliver && !to_person && to_place.empty()) to_person = operator_ref();  // "bring the cup"
-  grab_then(*what, from, deliver, to_person, to_place);
-  // "bring me the apple and the peach": each thing named, in turn, never only the first.
-  for (const Arg* other : more_things(*what)) grab_then(*other, from, deliver, to_person, to_place);
-}
-
-void ClauseBuilder::put() {
-  const Arg* what = thing();
-  if (what == nullptr && (!place({Role::on, Role::at, Role::to, Role::none}).empty() || !place_of_them().empty()))
-    what = implicit_thing();
-  if (what == nullptr) {
-    missing("place.object", "object");
-    return;
-  }
-  Frame frame;
-  frame.task = "place";
-  if (!resolve_thing(*what, frame)) {
-    missing("place.object", "object");
-    return;
-  }
-  Place on = place({Role::on, Role::at, Role::to, Role::none}, false);
-  if (on.empty()) on = place_of_them();
-  if (on.empty()) {
-    missing("place.on", "place", frame.object.empty() ? "the " + frame.category : "the " + frame.object);
-    return;
-  }
-  // "put the cup on the table": take it first; "find the cup and put it on the table" too.
-  if (what->kind == ArgKind::thing || !context_.object_grabbed) {
-    Frame grab;
-    grab.task = "grab";
-    grab.object = frame.object;
-    grab.category = frame.category;
-    grab.quantity = frame.quantity;
-    grab.from = place({Role::from});
-    for (const auto& arg : clause_.args)
-      if (arg.kind == ArgKind::place && arg.restricts) grab.from = arg.place;
-    if (what->kind != ArgKind::thing && grab.from.empty()) grab.from = context_.object_from;
-    choose(*what, grab);
-    emit(std::move(grab));
-  }
-  frame.on = on;
-  emit(std::move(frame));
-  for (const Arg* other : more_things(*what)) {  // "put the cup and the plate in the sink"
-    Frame grab;
-    grab.task = "grab";
-    resolve_thing(*other, grab);
-    grab.from = place({Role::from});
-    Frame put_down;
-    put_down.task = "place";
-    resolve_thing(*other, put_down);
-    put_down.on = on;
-    emit(std::move(grab));
-    emit(std::move(put_down));
-  }
-}
-
-void ClauseBuilder::person_task(const char* task) {
-  const Arg* who = person();
-  if (who == nullptr) {
-    if (std::string(task) == "greet" && clause_.verb != nullptr && clause_.verb->has(WordKind::topic)) {
-      Frame frame;  // "introduce yourself"
-      frame.task = "talk";
-      frame.topic = clause_.verb->get(WordKind::topic)->value;
-      emit(std::move(frame));
-      return;
-    }
-    if (std::string(task) == "follow" && find(ArgKind::me)) {
-      Frame frame;
-      frame.task = task;
-      frame.person = operator_ref();
-      emit(std::move(frame));
-      return;
-    }
-    who = implicit_person();
-    if (who == nullptr) {
-      missing(std::string(task) + ".person", "person");
-      return;
-    }
-  }
-  Frame frame;
-  frame.task = task;
-  PersonRef target = resolve(*who);
-  if (std::string(task) == "follow") {
-    frame.from = place({Role::from});
-    frame.to = place({Role::to});
-    if (target.at.empty()) target.at = place({Role::at});
-  } else if (target.at.empty()) {
-    target.at = place({Role::at, Role::none});
-  }
-  frame.person = target;
-  emit(std::move(frame));
-}
-
-void ClauseBuilder::guide() {
-  const Arg* who = person();
-  if (who == nullptr) who = implicit_person();
-  if (who == nullptr) {
-    missing("guide.person", "person");
-    return;
-  }
-  Frame frame;
-  frame.task = "guide";
-  frame.person = resolve(*who);
-  frame.from = place({Role::from});
-  frame.to = place({Role::to, Role::none});
-  if (frame.to.empty() && find(ArgKind::me)) frame.to = "me";
-  if (frame.to.empty() && frame.person && !frame.person->at.empty() && who->role == Role::none) {
-    frame.to = frame.person->at;  // "guide jane kitchen": the only place said is the destination
-    frame.person->at.clear();
-  }
-  if (frame.to.empty()) {
-    missing("guide.to", "place", "them");
-    return;
-  }
-  emit(std::move(frame));
-}
-
-void ClauseBuilder::count() {
-  Frame frame;
-  frame.task = "count";
-  const Arg* who = person();
-  const Arg* what = thing();
-  if (who != nullptr && (what == nullptr || who->first_item < what->first_item)) {
-    frame.what = "persons";
-    PersonRef filter = resolve(*who);
-    frame.at = filter.at;
-    filter.at.clear();
-    if (!filter.empty()) frame.person = filter;
-  } else if (what != nullptr) {
-    frame.what = "objects";
-    resolve_thing(*what, frame);
-  } else {
-    missing("count.what", "what to count");
-    return;
-  }
-  if (frame.at.empty()) frame.at = place({Role::at, Role::on, Role::none});
-  if (frame.at.empty()) {
-    missing("count.at", "place", frame.what == "persons" ? "the people" : "them");
-    return;
-  }
-  emit(std::move(frame));
-}
-
-
-void ClauseBuilder::describe() {
-  Frame frame;
-  frame.task = "describe";
-  frame.property = find(ArgKind::property)->value;
-  if (const Arg* what = thing(); what != nullptr && what->kind == ArgKind::thing) {
-    frame.category = what->category;
-    if (frame.category.empty()) frame.object = what->object;
-  }
-  frame.at = place({Role::at, Role::on, Role::none, Role::from});
-  // "how many dishes are on the table and what the biggest one is": the same things, same place.
-  bool follows_count = !out_.empty() && (out_.back().task == "count" || out_.back().task == "describe");
-  if (frame.at.empty() && follows_count) {
-    frame.at = out_.back().at;
-    if (frame.category.empty() && frame.object.empty()) frame.category = out_.back().category;
-  }
-  if (frame.at.empty()) {
-    missing("describe.at", "place");
-    return;
-  }
-  emit(std::move(frame));
-}
-
-void ClauseBuilder::tell_info() {
-  Frame frame;
-  frame.task = "tell_info";
-  const Arg* info = find(ArgKind::info);
-  frame.info = info->value;
-  const Arg* about = nullptr;
-  const Arg* to = nullptr;
-  for (const auto& arg : clause_.args) {
-    if (arg.kind != ArgKind::person) continue;
-    bool after_info = arg.first_item > info->first_item;
-    if (arg.role == Role::to || arg.role == Role::for_) to = to != nullptr ? to : &arg;
-    else if (about == nullptr && (arg.role == Role::of || after_info)) about = &arg;
-    else if (to == nullptr && !after_info) to = &arg;  // "tell Jane the name of ..."
-    else if (about == nullptr) about = &arg;
-  }
-  if (about == nullptr) {
-    missing("tell_info.about", "person");
-    return;
-  }
-  frame.about = resolve(*about);
-  if (to != nullptr) frame.to_person = resolve(*to);
-  else frame.to_person = operator_ref();
-  emit(std::move(frame));
-}
-
-void ClauseBuilder::answer() {
-  Frame frame;
-  frame.task = "answer";
-  const Arg* kind = find(ArgKind::answer_kind);
-  frame.kind = kind != nullptr ? kind->value : "question";
-  if (const Arg* who = person()) {
-    PersonRef target = resolve(*who);
-    if (target.at.empty()) target.at = place({Role::at});
-    frame.person = target;
-  } else if (kind == nullptr) {
-    missing("answer.kind", "question or quiz");
-    return;
-  }
-  emit(std::move(frame));
-}
-
-// say / tell / no verb: talking, or telling a count, a property or a person's information.
-void ClauseBuilder::inform() {
-  if (find(ArgKind::count) != nullptr) return count();
-  if (find(ArgKind::property) != nullptr) return describe();
-  if (const Arg* info = find(ArgKind::info); info != nullptr) {
-    for (const auto& arg : clause_.args)
-      if (arg.kind == ArgKind::person && (arg.role == Role::of || arg.first_item > info->first_item)) return tell_info();
-  }
-  if (find(ArgKind::it) != nullptr && find(ArgKind::topic) == nullptr && !out_.empty()) {
-    // "find out the name of the person at the shelf and tell it to the person at the sink"
-    Frame& told = out_.back();
-    bool informed = told.task == "tell_info" || told.task == "count" || told.task == "describe";
-    const Arg* to = person({Role::to, Role::none});
-    if (informed && to != nullptr) {
-      told.to_person = resolve(*to);
-      return;
-    }
-    if (informed && find(ArgKind::me) != nullptr) return;
-  }
-  Frame frame;
-  frame.task = "talk";
-  std::size_t text_end = clause_.last;
-  if (const Arg* topic = find(ArgKind::topic)) {
-    frame.topic = topic->value;
-  }
-  const Arg* to = nullptr;
-  for (const auto& arg : clause_.args)
-    if (arg.kind == ArgKind::person && (arg.role == Role::to || arg.role == Role::none)) {
-      to = &arg;
-      break;
-    }
-  if (to != nullptr) {
-    frame.to_person = resolve(*to);
-    if (to->role == Role::to && to->first_item > clause_.first) text_end = std::min(text_end, to->first_item - 1);
-  } else if (const Arg* me = find(ArgKind::me); me != nullptr && (frame.topic.empty() || me->role != Role::none || true)) {
-    frame.to_person = operator_ref();
-    if (me->role == Role::to) text_end = std::min(text_end, me->first_item);
-  }
-  if (frame.topic.empty()) {
-    if (clause_.verb == nullptr) {
-      missing("none", "task");
-      return;
-    }
-    std::size_t first = clause_.first;
-    if (frame.to_person && frame.to_person->me && first < clause_.last && run_.items_[first].has(WordKind::pronoun) &&
-        run_.items_[first].get(WordKind::pronoun)->value == "me")
-      ++first;  // "tell me hello": the text starts after "me"
-    frame.text = said_text(first, text_end);
-    clause_.words_are_text = true;
-    if (frame.text.empty()) {
-      missing("talk.content", "what to say");
-      return;
-    }
-  }
-  emit(std::move(frame));
-}
-
+// A task of the language file's simple_tasks or place_tasks: the task and one person, object
+// or place, with no reader of its own.
 void ClauseBuilder::simple_task() {
   Frame frame;
   frame.task = clause_.simple_task;
@@ -1576,7 +946,7 @@ void ClauseBuilder::simple_task() {
     for (const auto& word : clause_.unknown) target.name += (target.name.empty() ? "" : " ") + word;
     frame.person = target;
     clause_.words_are_text = true;  // the unknown words are the name, not dropped
-    run_.result_.confidence = std::min(run_.result_.confidence, 0.5);
+    lower_confidence(0.5);
   } else {
     missing("task.person_or_object", "person or object");
     return;
@@ -1584,124 +954,25 @@ void ClauseBuilder::simple_task() {
   emit(std::move(frame));
 }
 
-void ClauseBuilder::hear() {
-  Frame frame;
-  frame.task = "hear";
-  frame.text = said_text(clause_.first, clause_.last);
-  clause_.words_are_text = true;
-  emit(std::move(frame));
-}
-
-// "wait for me at the entrance", "wait until Jane comes", "wait here for two minutes".
-void ClauseBuilder::wait() {
-  Frame frame;
-  frame.task = "wait";
-  frame.seconds = static_cast<int>(clause_.seconds);
-  if (const Arg* who = person()) {
-    PersonRef target = resolve(*who);
-    frame.at = target.at;  // "wait for Jane at the entrance": where to wait
-    target.at.clear();
-    frame.wait_for = target;
-  } else if (find(ArgKind::me) != nullptr || clause_.arrival_me) {
-    frame.wait_for = operator_ref();
-  }
-  if (frame.at.empty()) frame.at = place({Role::at, Role::on, Role::none, Role::from});
-  if (frame.at == "here") frame.at.clear();  // where the robot is
-  if (!frame.wait_for && frame.seconds <= 0) {
-    missing("wait.what", "whom or how long to wait for");
-    return;
-  }
-  emit(std::move(frame));
-}
-
-// A question the robot answers: where a thing or person is, what is on a place, whether a
-// thing or person is somewhere. Told to the person named before the question, else the operator.
-void ClauseBuilder::ask() {
-  Frame frame;
-  frame.task = "tell_info";
-  frame.info = clause_.ask;
-  const Arg* to = nullptr;
-  const Arg* about_person = nullptr;
-  const Arg* about_thing = nullptr;
-  for (const auto& arg : clause_.args) {
-    bool before = arg.first_item < clause_.ask_item;
-    if (arg.kind == ArgKind::person) {
-      if (before) {
-        if (to == nullptr) to = &arg;  // "tell Jane where the cornflakes are"
-      } else if (about_person == nullptr && arg.role != Role::for_) {
-        about_person = &arg;
-      } else if (to == nullptr) {
-        to = &arg;
-      }
-    } else if ((arg.kind == ArgKind::thing || arg.kind == ArgKind::it) && about_thing == nullptr && !before) {
-      about_thing = &arg;
-    }
-  }
-  Place at = place({Role::at, Role::on, Role::none, Role::from, Role::to});
-  if (at == "here") at.clear();
-  // "is there anything on the counter?": a question about what is there.
-  bool anything = about_thing != nullptr && about_thing->kind == ArgKind::thing && about_thing->object.empty() &&
-                  about_thing->category.empty();
-  if (anything && about_person == nullptr && !at.empty()) frame.info = "contents";
-  if (frame.info == "contents") {
-    if (at.empty()) {
-      missing("ask.about", "place");
-      return;
-    }
-    frame.about_thing = ThingRef{"", "", at};
-  } else if (about_person != nullptr && (about_thing == nullptr || about_person->first_item < about_thing->first_item)) {
-    PersonRef target = resolve(*about_person);
-    if (target.at.empty()) target.at = at;
-    frame.about = target;
-  } else if (about_thing != nullptr) {
-    Frame thing;
-    if (!resolve_thing(*about_thing, thing)) {
-      missing("ask.about", "object ('" + about_thing->item->surface + "' refers to nothing)");
-      return;
-    }
-    frame.about_thing = ThingRef{thing.object, thing.object.empty() ? thing.category : "", at};
-  } else {
-    missing("ask.about", "what the question is about");
-    return;
-  }
-  frame.to_person = to != nullptr ? resolve(*to) : operator_ref();
-  std::string object = frame.about_thing ? frame.about_thing->object : "";
-  std::string category = frame.about_thing ? frame.about_thing->category : "";
-  emit(std::move(frame));
-  if (!object.empty() || !category.empty()) {  // "where is the coke? bring it to me"
-    context_.object = object;
-    context_.category = category;
-    context_.object_grabbed = false;
-    context_.quantity = Frame::one;
-    context_.object_from.clear();
-  }
-}
-
-// The test of "if there is a coke in the kitchen", "if Jane is in the kitchen": looking for it.
-void ClauseBuilder::test() {
-  const Arg* who = person();
-  const Arg* what = thing();
-  if (who != nullptr && (what == nullptr || who->first_item < what->first_item)) return find_target(true);
-  if (what != nullptr) return find_target(false);
-  missing("find.target", "object or person");
-}
-
 void ClauseBuilder::build() {
   if (!clause_.simple_task.empty() && clause_.verb_classes.empty()) return simple_task();
   bool informs = find(ArgKind::count) || find(ArgKind::property) || find(ArgKind::info);
-  bool asks = !clause_.ask.empty() && !informs &&
-              (clause_.verb_classes.empty() || clause_.verb_classes.front() == "talk");
-  if (asks && clause_.condition) return test();
-  if (asks) return ask();
-  if (clause_.verb_classes.empty() && clause_.condition && (person() != nullptr || thing() != nullptr)) return test();
+  // A question is said with no verb or with a verb of saying ("tell me where the coke is").
+  const VerbClass* first = clause_.verb_classes.empty() ? nullptr : verb_class(clause_.verb_classes.front());
+  bool asks = !clause_.ask.empty() && !informs && (clause_.verb_classes.empty() || (first != nullptr && first->says));
+  if (asks && clause_.condition) return readers::test(*this);
+  if (asks) return readers::ask(*this);
+  if (clause_.verb_classes.empty() && clause_.condition && (person() != nullptr || thing() != nullptr))
+    return readers::test(*this);
   if (clause_.verb_classes.empty() && !clause_.order.empty() && clause_.arrives && (person() || clause_.arrival_me))
-    return wait();  // "when Jane arrives, greet her": wait for her first
+    return readers::wait(*this);  // "when Jane arrives, greet her": wait for her first
   if (clause_.verb_classes.empty() && !clause_.order.empty() && !place({}).empty() && person() == nullptr &&
       thing() == nullptr)
-    return navigate();  // "once you are in the kitchen, ..."
+    return readers::go_to(*this, place({}));  // "once you are in the kitchen, ..."
   if (clause_.verb_classes.empty()) {
     // No verb: a question ("how many drinks are on the shelf?") or the previous verb's arguments.
-    if (find(ArgKind::count) || find(ArgKind::property) || find(ArgKind::info) || find(ArgKind::topic)) return inform();
+    if (find(ArgKind::count) || find(ArgKind::property) || find(ArgKind::info) || find(ArgKind::topic))
+      return readers::inform(*this);
     if (clause_.args.empty()) {
       if (!clause_.unknown.empty()) missing("none", "task");
       return;
@@ -1709,38 +980,26 @@ void ClauseBuilder::build() {
     missing("none", "task");
     return;
   }
-  const std::string& first = clause_.verb_classes.front();
   bool has_person = person() != nullptr;
   const Arg* what = thing();
-  bool has_thing = what != nullptr && !(what->kind == ArgKind::thing && what->object.empty() && what->category.empty() &&
-                                        !verb_is("count"));
-  if (first == "navigate") return navigate();
-  if (first == "find") return find_target(false);
-  if (first == "meet") return find_target(true);
-  if (first == "grab") {
-    if (has_person && !has_thing && verb_is("guide")) return guide();
-    return fetch(false);
+  bool has_thing = what != nullptr && !(what->kind == ArgKind::thing && what->object.empty() && what->category.empty());
+  const VerbClass* reading = verb_class(clause_.verb_classes.front());
+  if (reading == nullptr) return missing("none", "task");
+  // A verb of several classes said of the other kind of argument only ("take Jane to the
+  // kitchen": guide, not grab): the verb's class that is about it reads the clause.
+  About said_of = About::anything;
+  if (reading->about == About::thing && has_person && !has_thing) said_of = About::person;
+  if (reading->about == About::person && !has_person && has_thing) said_of = About::thing;
+  if (said_of != About::anything) {
+    for (const auto& name : clause_.verb_classes) {
+      const VerbClass* other = verb_class(name);
+      if (other != nullptr && other->about == said_of) {
+        reading = other;
+        break;
+      }
+    }
   }
-  if (first == "bring" || first == "want") return fetch(true);
-  if (first == "place") return put();
-  if (first == "greet") return person_task("greet");
-  if (first == "follow") return person_task("follow");
-  if (first == "guide") {
-    if (!has_person && has_thing && verb_is("grab")) return fetch(false);
-    return guide();
-  }
-  if (first == "talk") return inform();
-  if (first == "answer") return answer();
-  if (first == "count") return count();
-  if (first == "hear") return hear();
-  if (first == "wait") return wait();
-  if (first == "stop" || first == "continue") {
-    Frame frame;
-    frame.task = first;
-    emit(std::move(frame));
-    return;
-  }
-  missing("none", "task");
+  reading->read(*this);
 }
 
 bool same_target(const Frame& a, const Frame& b) {
@@ -1789,9 +1048,11 @@ ParseResult Run::parse() {
     return probe.size() == 1 && probe.front().task == steps.back().task && same_target(probe.front(), steps.back());
   };
   auto says_nothing_more = [](const Clause& clause, const std::vector<Frame>& steps) {
-    if (steps.empty() || clause.verb_classes.empty() || clause.verb_classes.front() != "talk") return false;
-    const auto& last = steps.back().task;
-    bool informed = last == "tell_info" || last == "count" || last == "describe" || last == "talk";
+    if (steps.empty() || clause.verb_classes.empty()) return false;
+    const VerbClass* verb = verb_class(clause.verb_classes.front());
+    if (verb == nullptr || !verb->says) return false;
+    const FrameKind& last = frame_kind(steps.back().task);
+    bool informed = last.reports || last.says;
     bool only_me = std::all_of(clause.args.begin(), clause.args.end(), [](const Arg& arg) { return arg.kind == ArgKind::me; });
     return informed && only_me && clause.unknown.empty();
   };
@@ -1846,7 +1107,7 @@ ParseResult Run::parse() {
     }
     // A bare "go" before another clause ("go and find the cup") adds nothing.
     if (clause.verb != nullptr && clause.args.empty() && clause.verb_classes.size() == 1 &&
-        clause.verb_classes.front() == "navigate" && c + 1 < clauses.size() && clause.unknown.empty())
+        any_class(clause, &VerbClass::adds_nothing_alone) && c + 1 < clauses.size() && clause.unknown.empty())
       continue;
     bool alternative = clause.otherwise || (clause.condition && clause.negated);
     bool verbless = clause.verb == nullptr && clause.simple_task.empty();
@@ -1856,7 +1117,7 @@ ParseResult Run::parse() {
         clause.ask.empty() && clause.unknown.empty()) {
       std::string except = !clause.except.empty() ? clause.except : clause.args.front().object;
       auto chooser = std::find_if(steps.rbegin(), steps.rend(),
-                                  [](const Frame& f) { return f.task == "grab" || f.task == "find_object"; });
+                                  [](const Frame& f) { return frame_kind(f.task).chooses; });
       if (chooser != steps.rend() && !except.empty() && (clause.except.empty() || clause.args.empty())) {
         chooser->except = except;
         note_unknown(clause);
@@ -1992,7 +1253,9 @@ ParseResult Run::parse() {
   return std::move(result_);
 }
 
-}  // namespace
+}  // namespace reading
+
+using reading::Run;
 
 Parser::Parser(const Vocabulary& vocabulary, const LanguageFile& language)
     : lexicon_(std::make_shared<Lexicon>(vocabulary, language)) {}

@@ -14,7 +14,7 @@ namespace errand::language {
 struct LanguageFile {
   // Word lists by role; every list maps a key (a verb class, a preposition role, ...) to phrases.
   // Keys the parser knows are listed in docs/language.md; unknown keys are a LoadError.
-  std::map<std::string, std::vector<std::string>> verbs;         // "navigate": ["go", "move", ...]
+  std::map<std::string, std::vector<std::string>> verbs;         // verb class: verbs ("go", "move", ...)
   std::map<std::string, std::vector<std::string>> simple_tasks;  // task: verbs, one person/object
   std::map<std::string, std::vector<std::string>> place_tasks;   // task: phrases, one place or none
   std::map<std::string, std::vector<std::string>> prepositions;  // "to", "from", "on", "at", "of", "with"
@@ -38,6 +38,10 @@ struct LanguageFile {
   // Kept as written; the loader has checked the brackets and names.
   std::map<std::string, std::vector<std::string>> spoken;
 };
+
+// The verb classes errand's parser has a reader for (src/language/src/readers/): the keys a
+// language file's `verbs:` section may use.
+std::vector<std::string> verb_class_names();
 
 // Throws errand::LoadError with file and line when the file cannot be read or has a bad shape.
 [[nodiscard]] LanguageFile load_language_file(const std::filesystem::path& file);

@@ -1,0 +1,41 @@
+// Reading "follow Jane from the kitchen to the bedroom", "follow me".
+#include "reader.hpp"
+
+namespace errand::language::reading {
+namespace {
+
+void follow(ClauseBuilder& b) {
+  const Arg* who = b.person();
+  if (who == nullptr) {
+    if (b.find(ArgKind::me)) {
+      Frame frame;
+      frame.task = "follow";
+      frame.person = operator_ref();
+      b.emit(std::move(frame));
+      return;
+    }
+    who = b.implicit_person();
+    if (who == nullptr) {
+      b.missing("follow.person", "person");
+      return;
+    }
+  }
+  Frame frame;
+  frame.task = "follow";
+  PersonRef target = b.resolve(*who);
+  frame.from = b.place({Role::from});
+  frame.to = b.place({Role::to});
+  if (target.at.empty()) target.at = b.place({Role::at});
+  frame.person = target;
+  b.emit(std::move(frame));
+}
+
+}  // namespace
+
+Reading follow_reading() {
+  VerbClass follows{"follow", follow};
+  follows.place_after_to = PlaceAfterTo::with_a_person;  // "follow Jane to the kitchen"
+  return {{follows}, {FrameKind{"follow"}}};
+}
+
+}  // namespace errand::language::reading
