@@ -98,3 +98,42 @@ function(errand_check_module_order)
     endforeach()
   endforeach()
 endfunction()
+
+# errand_task_type_parts(PART OUT): the task types that live in a folder of their own
+# (src/task_types/<type>/, docs/adding-a-task.md), each with its file PART (planning.cpp in the
+# planner, set_up.cpp in the referee, skill.cpp in the simulated robot). The module compiles
+# OUT_files and registers every type in OUT_types through errand_task_type_list.
+function(errand_task_type_parts part out)
+  file(GLOB files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/task_types/*/${part})
+  list(SORT files)
+  set(types "")
+  foreach(file IN LISTS files)
+    get_filename_component(folder ${file} DIRECTORY)
+    get_filename_component(type ${folder} NAME)
+    list(APPEND types ${type})
+  endforeach()
+  set(${out}_files ${files} PARENT_SCOPE)
+  set(${out}_types ${types} PARENT_SCOPE)
+endfunction()
+
+# errand_task_type_list(TEMPLATE file.in OUTPUT file TYPES ... DECLARE pattern CALL pattern):
+# writes the module's registration of those types from its template, in which @declarations@
+# becomes DECLARE once per type (each ended by ";") and @calls@ CALL once per type, joined by
+# ", "; "@type@" in the patterns is the type's name. The file is rewritten only when it
+# changes, so a build redoes nothing for it.
+function(errand_task_type_list)
+  cmake_parse_arguments(ARG "" "TEMPLATE;OUTPUT;DECLARE;CALL" "TYPES" ${ARGN})
+  set(declarations "")
+  set(calls "")
+  foreach(type IN LISTS ARG_TYPES)
+    string(REPLACE "@type@" "${type}" declaration "${ARG_DECLARE}")
+    string(REPLACE "@type@" "${type}" call "${ARG_CALL}")
+    string(APPEND declarations "${declaration}\;\n")
+    if(calls)
+      string(APPEND calls ", ")
+    endif()
+    string(APPEND calls "${call}")
+  endforeach()
+  string(REPLACE "\\;" ";" declarations "${declarations}")
+  configure_file(${ARG_TEMPLATE} ${ARG_OUTPUT} @ONLY)
+endfunction()

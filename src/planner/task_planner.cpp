@@ -632,7 +632,7 @@ void TaskPlanner::fail_attempt(const std::string& reason, const std::string& mes
   }
   // A door that stayed shut when the robot tried it (locked, and nobody came when it asked)
   // stays shut when it tries again; a frozen or timed-out try is tried again.
-  const bool door_stays_shut = rules.opens_door && reason == tasks::reason::unreachable;
+  const bool door_stays_shut = rules.opens_door != nullptr && reason == tasks::reason::unreachable;
   if (door_stays_shut && running.step.origin == StepOrigin::recovery) {
     // The step it was opened for comes next anyway: it may find another way round.
     auto shut = std::move(*current_);
@@ -770,12 +770,19 @@ PlanStep TaskPlanner::recovery_step(tasks::TaskInfo info, std::string note) {
 
 bool TaskPlanner::open_door_in_the_way(const std::string& door, const std::string& message, double now) {
   auto& running = *current_;
-  auto open_it = inserted::open_door(door);
-  if (door.empty() || tasks::find_declaration(served_tasks_, open_it.type) == nullptr ||
-      std::find(doors_tried_.begin(), doors_tried_.end(), door) != doors_tried_.end() ||
+  if (door.empty() || std::find(doors_tried_.begin(), doors_tried_.end(), door) != doors_tried_.end() ||
       running.attempts > config_.max_retries) {
     return false;
   }
+  // A served type that opens doors makes the step (open_door); without one the way stays shut.
+  std::optional<tasks::TaskInfo> opener;
+  for (const auto& rules : all_rules())
+    if (rules.opens_door != nullptr && tasks::find_declaration(served_tasks_, std::string(rules.type)) != nullptr) {
+      opener = rules.opens_door(door);
+      break;
+    }
+  if (!opener) return false;
+  auto open_it = std::move(*opener);
   doors_tried_.push_back(door);
   auto place = map_.place(door);
   const std::string door_name = place ? place->name : door;

@@ -4,8 +4,12 @@
 # record of what it did and said, never against the planner's verdict.
 # The set-up of each task type, one file per type (scenario_builder.hpp, set_up_rules.cpp).
 file(GLOB referee_set_up_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/set_up/*.cpp)
+# And the set-up of each type in a folder of its own (src/task_types/<type>/set_up.cpp).
+errand_task_type_parts(set_up.cpp set_up)
+errand_task_type_list(TEMPLATE task_type_set_ups.cpp.in OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/task_type_set_ups.cpp
+  TYPES ${set_up_types} DECLARE "SetUpRules @type@_set_up()" CALL "@type@_set_up()")
 errand_module(referee SOURCES scenario.cpp set_up_rules.cpp scramble.cpp checks.cpp judge.cpp mutate.cpp evaluation.cpp corpus.cpp scene.cpp
-          ${referee_set_up_sources}
+          ${referee_set_up_sources} ${set_up_files} ${CMAKE_CURRENT_BINARY_DIR}/task_type_set_ups.cpp
   DEPENDS errand::simulation errand::planner errand::sim errand::language errand::world errand::knowledge errand::common
           nlohmann_json::nlohmann_json)
 # The set-ups include the builder they share (scenario_builder.hpp), which is not public.

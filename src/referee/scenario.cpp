@@ -16,6 +16,7 @@ std::string ScenarioBuilder::set_up(const Frame& frame) {
   if (!frame.pick.empty() && !rules.checks_choice) return unchecked("finding the " + frame.pick + " is not checked yet");
   if (!frame.except.empty() && !rules.checks_choice)
     return unchecked("leaving out the " + frame.except + " is not checked yet");
+  if (rules.set_up_by != nullptr) return rules.set_up_by(*this, frame);
   if (rules.set_up == nullptr) return unchecked("no check for this task");
   return (this->*(rules.set_up))(frame);
 }

@@ -154,10 +154,23 @@ class ScenarioBuilder {
   std::string set_up_count(const Frame& frame);
   std::string set_up_describe(const Frame& frame);
   std::string set_up_tell_info(const Frame& frame);
-  std::string set_up_open_door(const Frame& frame);
   std::string set_up_wait(const Frame& frame);
   // Nothing to check (stop, continue: the task planner obeys them, no frame is left to judge).
   std::string set_up_nothing(const Frame&) { return {}; }
+
+  // What the set-up of a type in a folder of its own (src/task_types/<type>/set_up.cpp, given as
+  // SetUpRules::set_up_by) uses of the builder.
+  World& ground_truth() { return truth(); }
+  [[nodiscard]] std::string place_id_of(const std::string& word) const { return place_id(word); }
+  [[nodiscard]] std::string robot_room() const { return room_here(); }  // where the robot is by then
+  Check& check_that(CheckKind kind, const Frame& frame, std::string what) {
+    return add_check(kind, frame, std::move(what));
+  }
+  // The frame cannot be judged (which door is meant is not clear): reported, not failed.
+  void leave_unchecked(const Frame& frame, const std::string& why) {
+    scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + frame.task + "): " + why);
+  }
+  void robot_goes_to(std::string place) { current_place_ = std::move(place); }
 
  private:
   // Helpers of the set-ups of one type, defined beside it.

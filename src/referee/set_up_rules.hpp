@@ -54,6 +54,9 @@ enum Evidence : unsigned {
 struct SetUpRules {
   std::string_view type;
   std::string (ScenarioBuilder::*set_up)(const Frame& frame) = nullptr;
+  // The set-up of a type in a folder of its own (src/task_types/<type>/set_up.cpp), which uses
+  // the builder's public part; used instead of set_up.
+  std::string (*set_up_by)(ScenarioBuilder& builder, const Frame& frame) = nullptr;
   bool checks_quantities = false;  // "all the drinks"
   bool checks_choice = false;      // "the heaviest drink", "a drink but not the coke"
   // A condition on a frame of the type is about a thing ("if you find a coke in the kitchen"):

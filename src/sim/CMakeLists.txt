@@ -1,6 +1,12 @@
 # errand_sim: the simulated robot (ground-truth world, sim tasks for every task type, faults).
+# The skills of the task types in a folder of their own (src/task_types/<type>/skill.cpp).
+errand_task_type_parts(skill.cpp skill)
+errand_task_type_list(TEMPLATE task_type_skills.cpp.in OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/task_type_skills.cpp
+  TYPES ${skill_types} DECLARE "void add_@type@_skill(tasks::TaskRegistry& registry, RobotBody& body)"
+  CALL "&add_@type@_skill")
 errand_module(sim
   SOURCES config.cpp grid_planner.cpp body.cpp sim_task.cpp sim_tasks.cpp simulated_robot.cpp
+          ${skill_files} ${CMAKE_CURRENT_BINARY_DIR}/task_type_skills.cpp
   DEPENDS errand::tasks errand::transport errand::world errand::knowledge errand::common yaml-cpp)
 target_include_directories(errand_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

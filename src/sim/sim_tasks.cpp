@@ -15,7 +15,6 @@
 #include "tasks/hear_task.hpp"
 #include "tasks/learn_task.hpp"
 #include "tasks/navigate_task.hpp"
-#include "tasks/open_door_task.hpp"
 #include "tasks/place_task.hpp"
 #include "tasks/recognize_task.hpp"
 #include "tasks/talk_task.hpp"
@@ -24,6 +23,8 @@
 #include "tasks/wave_task.hpp"
 
 namespace errand::sim {
+
+void add_task_type_skills(tasks::TaskRegistry& registry, RobotBody& body);  // task_type_skills.cpp
 
 void register_sim_tasks(tasks::TaskRegistry& registry, RobotBody& body) {
   registry.add<NavigateTask>("navigate", body);
@@ -45,7 +46,7 @@ void register_sim_tasks(tasks::TaskRegistry& registry, RobotBody& body) {
   registry.add<HearTask>("hear", body);
   registry.add<WaveTask>("wave", body);
   registry.add<WaitTask>("wait", body);
-  registry.add<OpenDoorTask>("open_door", body);
+  add_task_type_skills(registry, body);  // src/task_types/<type>/skill.cpp, listed by the build
 }
 
 }  // namespace errand::sim

@@ -5,12 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <regex>
 #include <initializer_list>
 #include <set>
 #include <sstream>
 
 #include "errand/planner/task_rules.hpp"
+#include "../set_up_rules.hpp"
 
 namespace errand::referee {
 namespace {
@@ -54,6 +57,48 @@ TEST(RefereeSetUp, TheRefereesSharedFilesNameNoTaskType) {
                              {"src/referee/judge.cpp", {}},
                              {"src/referee/scene.cpp", {"count"}},
                              {"src/referee/mutate.cpp", {"place"}}});
+}
+
+// A task type with meaning for the planner, in one place (issue 13's proof): open_door's skill,
+// planning rules and referee set-up are all in src/task_types/open_door/, which the simulated
+// robot, the planner and the referee compile and register by themselves. Outside that folder
+// no code of errand names the type: only comments may, and its words and timeout in data/.
+TEST(TaskTypes, NoCodeOutsideItsFolderNamesOpenDoor) {
+  namespace fs = std::filesystem;
+  const fs::path src = fs::path(ERRAND_SOURCE_DIR) / "src";
+  const std::regex name(R"(\bopen_door\b)");
+  std::size_t files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(src)) {
+    const auto& path = entry.path();
+    const auto relative = fs::relative(path, src).generic_string();
+    if (!entry.is_regular_file() || relative.starts_with("task_types/") || relative.find("/tests/") != std::string::npos)
+      continue;
+    const auto ext = path.extension().string();
+    if (ext != ".cpp" && ext != ".hpp" && ext != ".in" && path.filename() != "CMakeLists.txt") continue;
+    ++files;
+    const bool cmake = path.filename() == "CMakeLists.txt";
+    std::ifstream in(path);
+    std::string line;
+    for (std::size_t number = 1; std::getline(in, line); ++number) {
+      const auto code = line.substr(0, line.find(cmake ? "#" : "//"));
+      EXPECT_FALSE(std::regex_search(code, name)) << relative << ":" << number << ": " << line;
+    }
+  }
+  EXPECT_GT(files, 100U);
+  EXPECT_TRUE(fs::exists(src / "task_types" / "open_door" / "planning.cpp"));
+  EXPECT_TRUE(fs::exists(src / "task_types" / "open_door" / "set_up.cpp"));
+  EXPECT_TRUE(fs::exists(src / "task_types" / "open_door" / "skill.cpp"));
+}
+
+// What the folder declares is registered: the planner plans it, the referee sets it up.
+TEST(TaskTypes, ATypeInItsOwnFolderIsRegisteredWithEveryModule) {
+  const auto* planning = planner::rules_for("open_door");
+  ASSERT_NE(planning, nullptr);
+  EXPECT_NE(planning->plan, nullptr);
+  EXPECT_NE(planning->opens_door, nullptr);
+  EXPECT_EQ(planning->opens_door("kitchen door").location, "kitchen door");
+  EXPECT_NE(setup::set_up_rules_of("open_door").set_up_by, nullptr);
+  EXPECT_EQ(setup::set_up_rules_of("close_door").set_up_by, nullptr);
 }
 
 }  // namespace

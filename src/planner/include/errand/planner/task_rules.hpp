@@ -179,9 +179,10 @@ struct TaskRules {
   bool with_person = false;
   // The person goes along (guide): left behind at a door the robot opens, they are fetched.
   bool leads_person = false;
-  // The step opens a door (open_door): one that stayed shut when tried ("unreachable") stays
-  // shut when tried again.
-  bool opens_door = false;
+  // The type opens doors (open_door): the step that opens this door, which the task planner
+  // inserts when a closed door shuts the robot's way. A door that stayed shut when tried
+  // ("unreachable") stays shut when tried again.
+  tasks::TaskInfo (*opens_door)(const std::string& door) = nullptr;
   // The step's results are an observation that a report after it tells.
   bool observes = false;
   // The type as an -ing word, for messages ("I went to the table without putting anything").
@@ -194,7 +195,6 @@ struct TaskRules {
 namespace inserted {
 tasks::TaskInfo drive_to(const std::string& place);                             // rules/navigate.cpp
 tasks::TaskInfo put_on(const std::string& object, const std::string& place);    // rules/place.cpp
-tasks::TaskInfo open_door(const std::string& door);                             // rules/open_door.cpp
 }  // namespace inserted
 
 // The rules of a type, or null when the planner passes the type on as said.

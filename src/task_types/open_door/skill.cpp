@@ -1,4 +1,3 @@
-#pragma once
 // open_door: opens the closed door named in `location` (its id or name; empty: the nearest
 // door within reach). The robot must stand at it (out_of_reach otherwise). An open door
 // succeeds at once. A door the fault config locked the robot cannot open: it asks aloud for
@@ -6,10 +5,13 @@
 // config's door_help_rate, drawn once per door) and opens it after doors.help_time, else the
 // task fails "unreachable" (and the robot's later ways go round that door).
 // Results: door, opened_by ("robot", "someone", or "" when it was open already).
+// Compiled into errand_sim (src/sim/CMakeLists.txt, from src/task_types/*/skill.cpp).
 
 #include "errand/sim/sim_task.hpp"
+#include "errand/sim/simulated_robot.hpp"
 
 namespace errand::sim {
+namespace {
 
 class OpenDoorTask : public SimTask {
  public:
@@ -20,8 +22,9 @@ class OpenDoorTask : public SimTask {
   void begin(const tasks::TaskInfo& info, double now) override {
     const world::Door* door = body().door_named(info.location);
     if (door == nullptr) {
-      return fail(tasks::Reason::not_found, info.location.empty() ? "there is no door near me"
-                                                                  : "there is no door called '" + info.location + "'");
+      return fail(tasks::Reason::not_found, info.location.empty()
+                                                ? "there is no door near me"
+                                                : "there is no door called '" + info.location + "'");
     }
     door_ = door->id;
     name_ = "the " + body().world().name_of(door_);
@@ -67,5 +70,11 @@ class OpenDoorTask : public SimTask {
   std::string name_;
   std::string opener_;
 };
+
+}  // namespace
+
+void add_open_door_skill(tasks::TaskRegistry& registry, RobotBody& body) {
+  registry.add<OpenDoorTask>("open_door", body);
+}
 
 }  // namespace errand::sim

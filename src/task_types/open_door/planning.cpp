@@ -1,9 +1,9 @@
 // The planner's rules for open_door: "open the door to the kitchen" ({"task": "open_door", "at":
 // "kitchen"}), "open the door" (no place: the door of the room the robot stands in, when that
 // room has only one), or a door by its name. The robot drives to the door, then opens it; the
-// door is then open in the robot's belief. The recovery that opens a closed door found in the
-// way is the task planner's (open_door_in_the_way), when this type is served; it makes its step
-// with inserted::open_door, below.
+// door is then open in the robot's belief. When a closed door is found in the way, the task
+// planner inserts the step `opens_door` makes (open_door_in_the_way), if the type is served.
+// Compiled into errand_planner (src/planner/CMakeLists.txt, from src/task_types/*/planning.cpp).
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -69,7 +69,8 @@ std::optional<DoorInfo> the_door(const language::Frame& frame, FramePlanning& pl
     }
   } else {
     if (here.empty()) {
-      planning.refuse(type, "which_door", "I do not know which door you mean: I do not know which room I am in");
+      planning.refuse(type, "which_door",
+                      "I do not know which door you mean: I do not know which room I am in");
       return std::nullopt;
     }
     doors = doors_of(map, here);
@@ -113,6 +114,14 @@ void succeeded(const tasks::TaskInfo& info, const tasks::TaskStatus& status, Rob
     belief.opened_doors.push_back(door);
 }
 
+// The step that opens that door, inserted when it shuts the robot's way.
+tasks::TaskInfo open(const std::string& door) {
+  tasks::TaskInfo info;
+  info.type = type;
+  info.location = door;
+  return info;
+}
+
 }  // namespace
 
 TaskRules open_door_rules() {
@@ -121,18 +130,7 @@ TaskRules open_door_rules() {
           .describe_frame = describe_frame,
           .describe = describe,
           .succeeded = succeeded,
-          .opens_door = true};
+          .opens_door = open};
 }
 
 }  // namespace errand::planner::rules
-
-namespace errand::planner {
-
-tasks::TaskInfo inserted::open_door(const std::string& door) {
-  tasks::TaskInfo info;
-  info.type = rules::type;
-  info.location = door;
-  return info;
-}
-
-}  // namespace errand::planner
