@@ -27,19 +27,12 @@ bool involves_person(const TaskInfo& info) {
 // The search for a thing that ends with it seen, not in the hand (find_object).
 bool finds_object(const TaskRules& rules) { return rules.looks_for == Looks::for_object && rules.hand == Hand::none; }
 
-// The reason code of what an interruption ends, in events and reports ("stop", "continue").
-std::string reason_of(Interrupt kind) { return kind == Interrupt::stop ? "stop" : "continue"; }
-
-// The "count" a count task reported, or nothing when it reported none or no whole number.
-std::optional<long> counted(const std::vector<Parameter>& results) {
-  for (const auto& result : results) {
-    if (result.key != "count") continue;
-    char* end = nullptr;
-    const long value = std::strtol(result.value.c_str(), &end, 10);
-    if (result.value.empty() || *end != '\0') return std::nullopt;
-    return value;
-  }
-  return std::nullopt;
+// The reason code of what an interruption ends, in events and reports: the name of the type
+// that declares it (rules/interruption.cpp).
+std::string reason_of(Interrupt kind) {
+  for (const auto& rules : all_rules())
+    if (rules.interrupts == kind) return std::string(rules.type);
+  return {};
 }
 
 // A drive the planner puts before a step: to where the step needs the robot.
@@ -59,38 +52,6 @@ bool hopeless(std::string_view reason) {
          reason == tasks::reason::hand_full || reason == tasks::reason::hand_empty ||
          reason == tasks::reason::not_placeable;
 }
-
-// Two counts of the same place as one: every entity either saw, by id (a count names objects in
-// the order of their ids), and their number.
-std::vector<Parameter> merged_counts(const std::vector<Parameter>& first, const std::vector<Parameter>& second) {
-  auto entities = [](const std::vector<Parameter>& results) {
-    std::vector<std::pair<std::string, std::string>> seen;  // id, name (empty for a person)
-    std::vector<std::string> names;
-    for (const auto& result : results) {
-      if (result.key == "id") seen.emplace_back(result.value, "");
-      if (result.key == "name") names.push_back(result.value);
-    }
-    for (std::size_t i = 0; i < names.size() && i < seen.size(); ++i) seen[i].second = names[i];
-    return seen;
-  };
-  auto count_of = [](const std::vector<Parameter>& results) { return counted(results).value_or(0); };
-  auto all = entities(first);
-  auto more = entities(second);
-  if ((all.empty() && count_of(first) > 0) || (more.empty() && count_of(second) > 0)) {
-    // A skill that does not name what it counted: the look that saw more.
-    return count_of(second) > count_of(first) ? second : first;
-  }
-  for (auto& entity : more) {
-    if (std::none_of(all.begin(), all.end(), [&](const auto& known) { return known.first == entity.first; }))
-      all.push_back(std::move(entity));
-  }
-  std::vector<Parameter> merged{{"count", std::to_string(all.size())}};
-  for (const auto& entity : all) merged.push_back({"id", entity.first});
-  for (const auto& entity : all)
-    if (!entity.second.empty()) merged.push_back({"name", entity.second});
-  return merged;
-}
-
 
 }  // namespace
 
@@ -534,7 +495,7 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
   }
   if (const int needed = current_->step.needs_at_least; needed > 0) {
     // "Find two lemons": fewer seen than asked for is not found yet (perception misses some).
-    const auto seen = counted(status.results);
+    const auto seen = running_rules.how_many != nullptr ? running_rules.how_many(status.results) : std::nullopt;
     if (!seen || *seen < needed) {
       const auto& asked = current_->step.info;
       fail_attempt(std::string(tasks::reason::not_found),
@@ -580,8 +541,9 @@ void TaskPlanner::succeed(const TaskStatus& status, double now) {
   }
   if (!running.step.for_each_found.empty()) plan_for_each_found(running.step, status, now);
   auto earlier = observations_.find(running.step.frame);
-  if (running.step.second_look && earlier != observations_.end() && earlier->second.ok && earlier->second.type == type) {
-    earlier->second.results = merged_counts(earlier->second.results, status.results);
+  if (running.step.second_look && rules.with_second_look != nullptr && earlier != observations_.end() &&
+      earlier->second.ok && earlier->second.type == type) {
+    earlier->second.results = rules.with_second_look(earlier->second.results, status.results);
   } else if (rules.observes || running.step.observed) {
     observations_[running.step.frame] = {type, info, status.results, true};
   }

@@ -14,7 +14,9 @@ void plan(const language::Frame& frame, FramePlanning& planning) {
 
 }  // namespace
 
-TaskRules stop_rules() { return {.type = "stop", .plan = plan}; }
-TaskRules continue_rules() { return {.type = "continue", .plan = plan}; }
+TaskRules stop_rules() { return {.type = "stop", .plan = plan, .interrupts = Interrupt::stop}; }
+TaskRules continue_rules() {
+  return {.type = "continue", .plan = plan, .interrupts = Interrupt::continue_task};
+}
 
 }  // namespace errand::planner::rules

@@ -35,6 +35,32 @@ TEST(TaskRules, EveryTypeHasOneSetOfRulesThatPlansAndWordsIt) {
   EXPECT_EQ(rules_for("wave"), nullptr);  // passed on as said: the skill side alone knows it
 }
 
+// What the task planner reads of a type instead of its name: one type per interruption (its
+// name is the reason code), and a count's number and second look from the count's own rules.
+TEST(TaskRules, TheTaskPlannerFindsInterruptionsCountsAndDoorOpenersByDeclaration) {
+  for (const auto kind : {Interrupt::stop, Interrupt::continue_task}) {
+    int declaring = 0;
+    for (const auto& rules : all_rules()) declaring += rules.interrupts == kind ? 1 : 0;
+    EXPECT_EQ(declaring, 1);
+  }
+  const auto* count = rules_for("count");
+  ASSERT_NE(count, nullptr);
+  ASSERT_NE(count->how_many, nullptr);
+  EXPECT_EQ(count->how_many({{"count", "3"}}), 3);
+  EXPECT_EQ(count->how_many({{"count", "three"}}), std::nullopt);  // no whole number: none seen
+  EXPECT_EQ(count->how_many({{"id", "apple_1"}}), std::nullopt);
+  ASSERT_NE(count->with_second_look, nullptr);
+  auto both = count->with_second_look(
+      {{"count", "1"}, {"id", "apple_1"}, {"name", "apple"}},
+      {{"count", "2"}, {"id", "apple_1"}, {"id", "apple_2"}, {"name", "apple"}, {"name", "apple"}});
+  ASSERT_FALSE(both.empty());
+  EXPECT_EQ(both.front().key, "count");
+  EXPECT_EQ(both.front().value, "2") << "the apple both looks saw is one apple";
+  int openers = 0;
+  for (const auto& rules : all_rules()) openers += rules.opens_door != nullptr ? 1 : 0;
+  EXPECT_EQ(openers, 1);
+}
+
 PlanContext in_kitchen() {
   PlanContext context;
   context.robot.room = "kitchen";

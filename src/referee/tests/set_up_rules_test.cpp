@@ -38,13 +38,13 @@ void expect_no_task_type_named(std::initializer_list<Shared> files) {
   }
 }
 
-// The task planner still says "count" for the count skill's result key and "stop" and
-// "continue" for the reason codes of the interruptions; those are not types.
+// The task planner reads what a type's rules declare (the count's number, the reason code of an
+// interruption is the interrupting type's name); it names no type.
 TEST(TaskRules, ThePlannersSharedFilesNameNoTaskType) {
   expect_no_task_type_named({{"src/planner/plan_builder.cpp", {}},
                              {"src/planner/describe.cpp", {}},
                              {"src/planner/interleave.cpp", {}},
-                             {"src/planner/task_planner.cpp", {"count", "stop", "continue"}}});
+                             {"src/planner/task_planner.cpp", {}}});
 }
 
 // scene.cpp reads the count skill's result key "count", and mutate.cpp names the slot "place" it

@@ -24,14 +24,10 @@
 #include "errand/planner/map_view.hpp"
 #include "errand/planner/plan.hpp"
 #include "errand/planner/report.hpp"
+#include "errand/planner/task_rules.hpp"  // Interrupt
 #include "errand/transport/transport.hpp"
 
 namespace errand::planner {
-
-enum class Interrupt {
-  stop,          // abort the whole sequence
-  continue_task  // end the running task (e.g. following) and go on with the next
-};
 
 class TaskPlanner {
  public:

@@ -27,6 +27,12 @@ namespace errand::planner {
 
 struct TaskRules;
 
+// What the operator's STOP or CONTINUE does to a running command (TaskPlanner::interrupt).
+enum class Interrupt {
+  stop,          // abort the whole sequence
+  continue_task  // end the running task (e.g. following) and go on with the next
+};
+
 // Planning one frame: the map, the belief before the frame and what planning the frames before
 // it noted (PlanningState), the steps added so far, and the planner's ways to add a step, drive
 // somewhere, meet a person, look for a thing, report, or refuse.
@@ -183,8 +189,18 @@ struct TaskRules {
   // inserts when a closed door shuts the robot's way. A door that stayed shut when tried
   // ("unreachable") stays shut when tried again.
   tasks::TaskInfo (*opens_door)(const std::string& door) = nullptr;
+  // The type is the operator's interruption of a running command (stop, continue): its name is
+  // the reason code of what the interruption ends.
+  std::optional<Interrupt> interrupts = std::nullopt;
   // The step's results are an observation that a report after it tells.
   bool observes = false;
+  // How many things a step of the type saw, from its results (count): "find two lemons" is not
+  // found while fewer are seen. Nothing when it reported no number.
+  std::optional<long> (*how_many)(const std::vector<tasks::Parameter>& results) = nullptr;
+  // A second look at the same place, with the first, as one observation (count: everything
+  // either look saw; one look overlooks things).
+  std::vector<tasks::Parameter> (*with_second_look)(const std::vector<tasks::Parameter>& first,
+                                                    const std::vector<tasks::Parameter>& second) = nullptr;
   // The type as an -ing word, for messages ("I went to the table without putting anything").
   const char* doing = nullptr;
   // The observation of a step of the type in a sentence, for the report that tells it.
