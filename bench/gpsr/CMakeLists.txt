@@ -1,4 +1,2 @@
 # One GPSR test of three commands: CPU per test and the time interleaving saves against one by one.
-if(TARGET errand_gpsr)
-  errand_benchmark(gpsr SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/gpsr_bench.cpp DEPENDS errand::gpsr)
-endif()
+errand_benchmark(gpsr SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/gpsr_bench.cpp DEPENDS errand::gpsr)

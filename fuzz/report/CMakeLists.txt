@@ -1,9 +1,7 @@
 # The report's reader of run files: any bytes give a report (and a comparison with itself) that
 # says what it could not read; nothing throws, nothing crashes.
-if(TARGET errand_report)
-  errand_fuzzer(report_run_file
-    SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/run_file_fuzz.cpp
-    DEPENDS errand::report
-    CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_file
-    RUNS 20000)
-endif()
+errand_fuzzer(report_run_file
+  SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/run_file_fuzz.cpp
+  DEPENDS errand::report
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_file
+  RUNS 20000)

@@ -3,15 +3,10 @@
 set(gpsr_sources score_sheet.cpp gpsr_test.cpp)
 set(gpsr_dependencies errand::simulation errand::planner errand::sim errand::language errand::world errand::knowledge
     errand::common nlohmann_json::nlohmann_json)
-# GPSR tests are judged by errand's referee (src/referee) when it is built.
-if(TARGET errand_referee)
-  list(APPEND gpsr_sources referee_judge.cpp)
-  list(APPEND gpsr_dependencies errand::referee)
-endif()
+# GPSR tests are judged by errand's referee (src/referee).
+list(APPEND gpsr_sources referee_judge.cpp)
+list(APPEND gpsr_dependencies errand::referee)
 errand_module(gpsr SOURCES ${gpsr_sources} DEPENDS ${gpsr_dependencies})
-if(TARGET errand_referee)
-  target_compile_definitions(errand_gpsr PUBLIC ERRAND_GPSR_HAS_REFEREE=1)
-endif()
 
 file(GLOB gpsr_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
 if(gpsr_test_sources)

@@ -12,7 +12,7 @@
 #include "errand/common/random.hpp"
 #include "errand/common/text.hpp"
 #include "errand/language/json.hpp"
-#include "errand/planner/frame_json.hpp"
+#include "errand/frames/json.hpp"
 #include "errand/planner/interleave.hpp"
 #include "errand/planner/world_map_view.hpp"
 
@@ -43,7 +43,7 @@ std::vector<GpsrCommand> load_gpsr_corpus(const std::filesystem::path& file) {
     command.type = entry.value("type", "");
     command.text = entry["text"].get<std::string>();
     try {
-      command.expected = planner::frames_from_json(entry["expected"]);
+      command.expected = frames::frames_from_json(entry["expected"]);
     } catch (const std::exception& e) {
       throw LoadError(where, std::string("bad \"expected\" frames: ") + e.what());
     }

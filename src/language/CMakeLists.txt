@@ -21,28 +21,17 @@ set(language_sources
   src/readers/wait.cpp
   src/json.cpp
   src/generator.cpp
-  src/world_vocabulary_files.cpp)
-set(language_dependencies errand::frames errand::common yaml-cpp nlohmann_json::nlohmann_json)
-# vocabulary_from_world needs the world and knowledge modules; it is built once they exist.
-if(TARGET errand_world AND TARGET errand_knowledge AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/world_vocabulary.cpp)
-  list(APPEND language_sources src/world_vocabulary.cpp)
-  list(APPEND language_dependencies errand::world errand::knowledge)
-  set(ERRAND_LANGUAGE_HAS_WORLD ON)
-endif()
+  src/world_vocabulary_files.cpp
+  src/world_vocabulary.cpp)
+# The vocabulary of a world (vocabulary_from_world) reads the world and the knowledge base.
+set(language_dependencies errand::frames errand::common errand::world errand::knowledge yaml-cpp
+    nlohmann_json::nlohmann_json)
 errand_module(language SOURCES ${language_sources} DEPENDS ${language_dependencies})
-if(ERRAND_LANGUAGE_HAS_WORLD)
-  target_compile_definitions(errand_language PUBLIC ERRAND_LANGUAGE_HAS_WORLD=1)
-endif()
 
 # A tool that maps a GPSR corpus onto another arena's entities (see docs/language.md).
 add_executable(errand_map_corpus tools/map_corpus.cpp)
 target_link_libraries(errand_map_corpus PRIVATE errand::language)
 
 file(GLOB language_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
-if(language_test_sources)
-  # The generator's tests parse back commands of a procedural home (errand::arena).
-  if(NOT TARGET errand_arena)
-    list(FILTER language_test_sources EXCLUDE REGEX "generator_test.cpp$")
-  endif()
-  errand_tests(language SOURCES ${language_test_sources} DEPENDS errand::language $<TARGET_NAME_IF_EXISTS:errand_arena>)
-endif()
+# The generator's tests parse back commands of a procedural home (errand::arena).
+errand_tests(language SOURCES ${language_test_sources} DEPENDS errand::language errand::arena)

@@ -8,26 +8,10 @@ pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 set(studio_sources world_json.cpp static_files.cpp map_image.cpp evaluation_jobs.cpp folder_revisions.cpp studio_server.cpp)
 set(studio_dependencies errand::common errand::world errand::knowledge nlohmann_json::nlohmann_json PNG::PNG
     PkgConfig::CPP_HTTPLIB)
-# Commands run through errand's parser, planner and simulator when this build has them.
-set(studio_command_modules frames language tasks transport sim planner simulation referee)
-set(studio_has_commands ON)
-if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/simulated_commands.cpp)
-  set(studio_has_commands OFF)
-endif()
-foreach(module ${studio_command_modules})
-  if(NOT TARGET errand_${module})
-    set(studio_has_commands OFF)
-  endif()
-endforeach()
-if(studio_has_commands)
-  list(APPEND studio_sources simulated_commands.cpp)
-  foreach(module ${studio_command_modules})
-    list(APPEND studio_dependencies errand::${module})
-  endforeach()
-else()
-  list(APPEND studio_sources no_commands.cpp)
-  message(STATUS "errand studio: commands disabled until the language, planner and sim modules are built")
-endif()
+# Commands run through errand's parser, planner and simulator, judged by its referee.
+list(APPEND studio_sources simulated_commands.cpp)
+list(APPEND studio_dependencies errand::frames errand::language errand::tasks errand::transport errand::sim
+     errand::planner errand::simulation errand::referee)
 
 errand_module(studio SOURCES ${studio_sources} DEPENDS ${studio_dependencies})
 
@@ -54,8 +38,6 @@ else()
 endif()
 target_compile_definitions(errand_studio PUBLIC ERRAND_STUDIO_WEB_DIR="${studio_web_output}")
 
-set(studio_tests tests/world_json_test.cpp tests/static_files_test.cpp tests/map_image_test.cpp tests/api_test.cpp)
-if(studio_has_commands)
-  list(APPEND studio_tests tests/simulated_commands_test.cpp)
-endif()
+set(studio_tests tests/world_json_test.cpp tests/static_files_test.cpp tests/map_image_test.cpp tests/api_test.cpp
+    tests/simulated_commands_test.cpp)
 errand_tests(studio SOURCES ${studio_tests} DEPENDS errand::studio PkgConfig::CPP_HTTPLIB)

@@ -656,7 +656,7 @@ struct StudioServer::Impl {
   // ---- Commands ------------------------------------------------------------------------------
 
   void require_commands() const {
-    if (!commands) throw HttpError{503, "this errand was built without the planner and simulator: commands cannot run"};
+    if (!commands) throw HttpError{503, "this studio has no robot to run commands on"};
   }
 
   void parse_command(const httplib::Request& req, httplib::Response& res) {

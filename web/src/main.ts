@@ -340,8 +340,8 @@ async function start(): Promise<void> {
     if (!status.commands) {
       byId<HTMLButtonElement>('run-command').disabled = true;
       byId<HTMLButtonElement>('parse-command').disabled = true;
-      byId('run-status').textContent = 'This errand was built without the planner and simulator: commands cannot run.';
-      evaluation.disable('This errand was built without the planner and simulator: corpora cannot be evaluated.');
+      byId('run-status').textContent = 'This studio has no robot to run commands on.';
+      evaluation.disable('This studio has no robot to evaluate corpora on.');
     }
     noticedRevision = editor.revision;
     window.setTimeout(() => void watchFolder(), 2000);

@@ -26,14 +26,9 @@
 #include "command_registry.hpp"
 #include "speech_options.hpp"
 
-#if __has_include("errand/transport/dds/dds_transport.hpp")
-#define ERRAND_DDS_PROCESSES_HAVE_DDS 1
 #include "errand/transport/dds/command_channel.hpp"
 #include "errand/transport/dds/dds_transport.hpp"
 #include "errand/transport/dds/entities.hpp"
-#endif
-#if defined(ERRAND_DDS_PROCESSES_HAVE_DDS) && ERRAND_DDS_HAVE_PLANNER && ERRAND_DDS_HAVE_SIM
-#define ERRAND_DDS_PROCESSES_COMPLETE 1
 #include "errand/common/text.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/parser.hpp"
@@ -43,7 +38,6 @@
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/tasks/clock.hpp"
 #include "errand/world/world_folder.hpp"
-#endif
 
 namespace {
 
@@ -74,7 +68,6 @@ void add_dds_options(CLI::App* command, DdsCommandOptions& options) {
       ->required();
 }
 
-#ifdef ERRAND_DDS_PROCESSES_HAVE_DDS
 namespace dds = errand::transport::dds;
 
 dds::DdsOptions transport_options(const DdsCommandOptions& options, const std::string& role) {
@@ -163,9 +156,7 @@ int run_command(const CommandOptions& options) {
     sleep_seconds(0.005);
   }
 }
-#endif  // ERRAND_DDS_PROCESSES_HAVE_DDS
 
-#ifdef ERRAND_DDS_PROCESSES_COMPLETE
 using errand::tasks::TaskRequest;
 using errand::tasks::TaskStatus;
 using errand::tasks::TaskType;
@@ -530,12 +521,10 @@ int run_planner(const PlannerOptions& options) {
   PlannerProcess process(options, loaded, parser);
   return process.run();
 }
-#endif  // ERRAND_DDS_PROCESSES_COMPLETE
 
 // Runs a process body, turning DDS and namespace errors into a clear message and exit code 2.
 template <typename Body>
 void guarded(int& exit_code, const char* command, Body body) {
-#ifdef ERRAND_DDS_PROCESSES_HAVE_DDS
   try {
     exit_code = body();
   } catch (const dds::DdsError& error) {
@@ -545,16 +534,6 @@ void guarded(int& exit_code, const char* command, Body body) {
     std::fprintf(stderr, "errand %s: %s\n", command, error.what());
     exit_code = 2;
   }
-#else
-  (void)body;
-  std::fprintf(stderr, "errand %s: this errand was built without the DDS transport (cyclonedds-dev)\n", command);
-  exit_code = 2;
-#endif
-}
-
-[[maybe_unused]] void not_built(int& exit_code, const char* command) {
-  std::fprintf(stderr, "errand %s: this errand was built without the planner, simulator or DDS modules\n", command);
-  exit_code = 2;
 }
 
 void setup(CLI::App& root, int& exit_code) {
@@ -569,13 +548,9 @@ void setup(CLI::App& root, int& exit_code) {
   planner->add_option("--speed", planner_dds.speed, "The planner's clock runs F times real time (default 1)")
       ->check(CLI::PositiveNumber);
   planner->callback([&exit_code] {
-#ifdef ERRAND_DDS_PROCESSES_COMPLETE
     guarded(exit_code, "planner", [] {
       return run_planner({planner_dds, planner_language, operator_place});
     });
-#else
-    not_built(exit_code, "planner");
-#endif
   });
 
   static DdsCommandOptions skill_dds;
@@ -595,13 +570,9 @@ void setup(CLI::App& root, int& exit_code) {
   skills->add_option("--seed", seed, "Seed of the simulated robot");
   errand::app::add_speech_options(skills, skill_speech);
   skills->callback([&exit_code] {
-#ifdef ERRAND_DDS_PROCESSES_COMPLETE
     guarded(exit_code, "skill-server", [] {
       return run_skill_server({skill_dds, sim, task_types, faults, seed, skill_speech});
     });
-#else
-    not_built(exit_code, "skill-server");
-#endif
   });
 
   static DdsCommandOptions command_dds;
@@ -618,16 +589,12 @@ void setup(CLI::App& root, int& exit_code) {
   command->add_option("--timeout", timeout, "Seconds to wait for the outcome (default 900)")->check(CLI::PositiveNumber);
   command->add_flag("--json", json, "Print the command's events as JSON lines");
   command->callback([&exit_code] {
-#ifdef ERRAND_DDS_PROCESSES_HAVE_DDS
     guarded(exit_code, "command", [] {
       // One line a command: the planner reads several lines as several commands at once.
       std::string text;
       for (const auto& one : texts) text += (text.empty() ? "" : "\n") + one;
       return run_command({command_dds, text, wait, timeout, json});
     });
-#else
-    not_built(exit_code, "command");
-#endif
   });
 }
 

@@ -26,16 +26,14 @@
 #include "errand/language/parser.hpp"
 #include "errand/language/world_vocabulary.hpp"
 #include "errand/planner/events.hpp"
-#include "errand/planner/frame_json.hpp"
+#include "errand/frames/json.hpp"
 #include "errand/report/report.hpp"
 #include "errand/voice/audio.hpp"
 #include "errand/voice/listener.hpp"
 #include "errand/voice/synthesizer.hpp"
 #include "errand/world/world_folder.hpp"
 #include "simulation_run.hpp"
-#ifdef ERRAND_GPSR_HAS_REFEREE
 #include "errand/gpsr/referee_judge.hpp"
-#endif
 
 namespace {
 
@@ -123,7 +121,7 @@ std::vector<GpsrCommand> generated_corpus(const std::filesystem::path& world, st
     command.id = generated.id;
     command.type = generated.type;
     command.text = generated.text;
-    command.expected = errand::planner::frames_from_json(nlohmann::json::parse(generated.expected.dump()));
+    command.expected = errand::frames::frames_from_json(nlohmann::json::parse(generated.expected.dump()));
     corpus.push_back(std::move(command));
   }
   return corpus;
@@ -180,15 +178,11 @@ int run() {
                                 folder.string());
 
   std::unique_ptr<errand::gpsr::Judge> judge;
-#ifdef ERRAND_GPSR_HAS_REFEREE
   errand::referee::RefereeOptions referee_options;
   referee_options.scramble = !o.no_scramble;
   referee_options.reach = test_options.sim.config.reach;
   referee_options.sim = test_options.sim.config;
   judge = std::make_unique<errand::gpsr::RefereeJudge>(loaded.world, referee_options);
-#else
-  throw std::runtime_error("errand was built without its referee (src/referee): eval gpsr cannot judge");
-#endif
 
   std::unique_ptr<errand::language::Parser> parser;
   std::unique_ptr<errand::gpsr::FrontEnd> front_end;

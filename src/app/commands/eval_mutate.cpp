@@ -13,7 +13,7 @@
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
 #include "errand/language/json.hpp"
-#include "errand/planner/frame_json.hpp"
+#include "errand/frames/json.hpp"
 #include "errand/referee/mutate.hpp"
 #include "errand/world/world_folder.hpp"
 #include "simulation_run.hpp"
@@ -47,7 +47,7 @@ int mutate_corpus(const MutateOptions& o) {
     if (errand::trim(line).empty()) continue;
     try {
       auto entry = nlohmann::ordered_json::parse(line);
-      auto frames = errand::planner::frames_from_json(entry.at("expected"));
+      auto frames = errand::frames::frames_from_json(entry.at("expected"));
       auto mutation = errand::referee::mutate_one_slot(frames, loaded.world, random);
       if (!mutation) {
         ++skipped;

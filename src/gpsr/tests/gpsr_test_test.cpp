@@ -10,7 +10,7 @@
 #include "errand/common/error.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/world_vocabulary.hpp"
-#include "errand/planner/frame_json.hpp"
+#include "errand/frames/json.hpp"
 #include "errand/planner/report.hpp"
 #include "errand/world/world_folder.hpp"
 
@@ -61,7 +61,7 @@ GpsrCommand command(const std::string& text, const std::string& expected,
   c.type = "test";
   c.text = text;
   c.rephrasings = std::move(rephrasings);
-  c.expected = planner::frames_from_json(nlohmann::json::parse(expected));
+  c.expected = frames::frames_from_json(nlohmann::json::parse(expected));
   return c;
 }
 

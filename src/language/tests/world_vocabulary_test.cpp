@@ -5,7 +5,6 @@
 
 #include "test_support.hpp"
 
-#ifdef ERRAND_LANGUAGE_HAS_WORLD
 #include "errand/knowledge/knowledge_base.hpp"
 #include "errand/world/world.hpp"
 
@@ -88,4 +87,3 @@ TEST(WorldVocabulary, DevCorpusParsesWithTheKnowledgeBasesPhrases) {
 
 }  // namespace
 }  // namespace errand::language::testing
-#endif

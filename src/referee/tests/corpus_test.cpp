@@ -11,7 +11,7 @@
 #include "errand/language/parser.hpp"
 #include "errand/language/world_vocabulary.hpp"
 #include "errand/planner/config.hpp"
-#include "errand/planner/frame_json.hpp"
+#include "errand/frames/json.hpp"
 #include "errand/referee/corpus.hpp"
 #include "errand/referee/evaluation.hpp"
 #include "errand/referee/mutate.hpp"
@@ -33,7 +33,7 @@ std::vector<Line> sample_of_dev_corpus(std::size_t step) {
   for (std::size_t number = 0; std::getline(in, text); ++number) {
     if (number % step != 0) continue;
     auto entry = nlohmann::json::parse(text);
-    lines.push_back({entry["text"], planner::frames_from_json(entry["expected"])});
+    lines.push_back({entry["text"], frames::frames_from_json(entry["expected"])});
   }
   return lines;
 }
@@ -113,9 +113,9 @@ TEST_F(Corpus, ACommandMeantOtherwiseIsJudgedFailed) {
 }
 
 TEST(Misunderstanding, NamesTheSlotThatDiffers) {
-  auto meant = planner::frames_from_json(
+  auto meant = frames::frames_from_json(
       nlohmann::json::parse(R"([{"task": "grab", "object": "pepsi", "from": "cabinet"}])"));
-  auto understood = planner::frames_from_json(
+  auto understood = frames::frames_from_json(
       nlohmann::json::parse(R"([{"task": "grab", "object": "coke", "from": "cabinet"}])"));
   EXPECT_EQ(misunderstood_slot(meant, understood), "object");
   EXPECT_EQ(misunderstood_slot(meant, meant), std::nullopt);

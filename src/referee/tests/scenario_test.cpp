@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../../sim/tests/test_home.hpp"
-#include "errand/planner/frame_json.hpp"
+#include "errand/frames/json.hpp"
 #include "errand/referee/checks.hpp"
 #include "errand/referee/scramble.hpp"
 
@@ -17,7 +17,7 @@ using sim::testing::home_world;
 
 // Frames as the spec writes them.
 std::vector<Frame> frames_of(const char* json) {
-  return planner::frames_from_json(nlohmann::json::parse(json));
+  return frames::frames_from_json(nlohmann::json::parse(json));
 }
 
 RefereeOptions quiet(bool scramble = false, std::uint64_t seed = 3) {

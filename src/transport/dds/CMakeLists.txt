@@ -35,9 +35,3 @@ errand_tests(transport_dds
   DEPENDS errand::transport_dds)
 target_compile_definitions(errand_transport_dds_tests PRIVATE
   ERRAND_DDS_LOOPBACK_CONFIG="${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml")
-
-# The `errand planner`/`skill-server` processes (src/app/commands/dds_processes.cpp) need the
-# planner and the simulator, which are added after this folder: decided at generate time.
-target_compile_definitions(errand_transport_dds INTERFACE
-  ERRAND_DDS_HAVE_PLANNER=$<AND:$<TARGET_EXISTS:errand_planner>,$<TARGET_EXISTS:errand_language>,$<TARGET_EXISTS:errand_world>>
-  ERRAND_DDS_HAVE_SIM=$<TARGET_EXISTS:errand_sim>)

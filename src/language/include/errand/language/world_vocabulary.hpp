@@ -19,7 +19,6 @@ namespace errand::language {
 
 }  // namespace errand::language
 
-#ifdef ERRAND_LANGUAGE_HAS_WORLD
 #include "errand/knowledge/knowledge_base.hpp"
 #include "errand/world/world.hpp"
 
@@ -33,4 +32,3 @@ namespace errand::language {
 [[nodiscard]] Vocabulary vocabulary_from_world(const world::World& world, const knowledge::KnowledgeBase& knowledge);
 
 }  // namespace errand::language
-#endif

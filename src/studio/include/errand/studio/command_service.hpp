@@ -86,8 +86,7 @@ class CommandService {
 };
 
 // errand's own command service: its parser, its planner and the simulated home. `speed` is how
-// many times faster than real time the simulation runs (0: as fast as possible). Returns nullptr
-// when errand was built without the planner and simulator.
+// many times faster than real time the simulation runs (0: as fast as possible).
 [[nodiscard]] std::unique_ptr<CommandService> make_simulated_command_service(double speed);
 
 }  // namespace errand::studio
