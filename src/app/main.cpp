@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "command_registry.hpp"
+#include "errand/common/diagnostics.hpp"
 #include "errand/common/error.hpp"
 
 int main(int argc, char** argv) {
@@ -17,19 +18,19 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "errand 0.1.0");
   int exit_code = 0;
   errand::app::setup_all_commands(app, exit_code);
-  spdlog::set_level(spdlog::level::warn);
+  errand::print_diagnostics_to_stderr();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error) == 0 ? 0 : 2;
   } catch (const errand::LoadError& error) {
-    std::fprintf(stderr, "errand: %s\n", error.what());
+    spdlog::error("errand: {}", error.what());
     return 2;
   } catch (const std::system_error& error) {
-    std::fprintf(stderr, "errand: %s\n", error.what());
+    spdlog::error("errand: {}", error.what());
     return 2;
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "errand: %s\n", error.what());
+    spdlog::error("errand: {}", error.what());
     return 2;
   }
   return exit_code;

@@ -1,6 +1,6 @@
 errand_module(common
-  SOURCES error.cpp text.cpp atomic_file.cpp data_dir.cpp progress.cpp
-  DEPENDS fmt::fmt yaml-cpp)
+  SOURCES error.cpp text.cpp atomic_file.cpp data_dir.cpp progress.cpp diagnostics.cpp
+  DEPENDS fmt::fmt spdlog::spdlog yaml-cpp)
 target_compile_definitions(errand_common PRIVATE ERRAND_BUILT_DATA_DIR="${ERRAND_SOURCE_DATA_DIR}")
 
 errand_tests(common

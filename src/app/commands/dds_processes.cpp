@@ -7,6 +7,7 @@
 //   errand command --transport dds --ns robot1 "go to the kitchen"
 //
 // The domain is --domain, else ROS_DOMAIN_ID, else 0; Cyclone reads CYCLONEDDS_URI itself.
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -24,11 +25,6 @@
 #include <vector>
 
 #include "command_registry.hpp"
-#include "speech_options.hpp"
-
-#include "errand/transport/dds/command_channel.hpp"
-#include "errand/transport/dds/dds_transport.hpp"
-#include "errand/transport/dds/entities.hpp"
 #include "errand/common/text.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/parser.hpp"
@@ -37,7 +33,11 @@
 #include "errand/planner/world_map_view.hpp"
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/tasks/clock.hpp"
+#include "errand/transport/dds/command_channel.hpp"
+#include "errand/transport/dds/dds_transport.hpp"
+#include "errand/transport/dds/entities.hpp"
 #include "errand/world/world_folder.hpp"
+#include "speech_options.hpp"
 
 namespace {
 
@@ -112,8 +112,8 @@ int run_command(const CommandOptions& options) {
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   while (!client.planner_present()) {
     if (elapsed() > options.wait || stop_requested) {
-      std::fprintf(stderr, "errand command: no errand planner answers on namespace '%s' (domain %u) after %.0f s\n",
-                   ns.c_str(), transport.domain(), options.wait);
+      spdlog::error("errand command: no errand planner answers on namespace '{}' (domain {}) after {:.0f} s",
+                    ns, transport.domain(), options.wait);
       return 1;
     }
     sleep_seconds(0.01);
@@ -138,19 +138,19 @@ int run_command(const CommandOptions& options) {
       if (event.final()) return event.event == "done" && event.success ? 0 : 1;
     }
     if (client.planner_lost()) {
-      std::fprintf(stderr,
-                   "errand command: the planner on '%s' went away (it stopped or froze) before the command "
-                   "was carried out; it was not finished\n",
-                   ns.c_str());
+      spdlog::error(
+          "errand command: the planner on '{}' went away (it stopped or froze) before the command was "
+          "carried out; it was not finished",
+          ns);
       return 1;
     }
     if (elapsed() > options.timeout) {
-      std::fprintf(stderr, "errand command: no outcome within %.0f s; the command may still be running on '%s'\n",
-                   options.timeout, ns.c_str());
+      spdlog::warn("errand command: no outcome within {:.0f} s; the command may still be running on '{}'",
+                   options.timeout, ns);
       return 1;
     }
     if (stop_requested) {
-      std::fprintf(stderr, "errand command: interrupted; the planner on '%s' goes on with the command\n", ns.c_str());
+      spdlog::warn("errand command: interrupted; the planner on '{}' goes on with the command", ns);
       return 1;
     }
     sleep_seconds(0.005);
@@ -226,9 +226,9 @@ std::string join(const std::vector<TaskType>& types) {
 
 int run_skill_server(const SkillServerOptions& options) {
   if (!options.sim) {
-    std::fprintf(stderr,
-                 "errand skill-server: only the simulated robot is built in (--sim); a robot's own skills "
-                 "run in its own skill server (docs/skill-server.md)\n");
+    spdlog::error(
+        "errand skill-server: only the simulated robot is built in (--sim); a robot's own skills run in its "
+        "own skill server (docs/skill-server.md)");
     return 2;
   }
   auto world_dir = options.dds.world.empty() ? errand::language::default_world_dir() : std::filesystem::path(options.dds.world);
@@ -242,8 +242,8 @@ int run_skill_server(const SkillServerOptions& options) {
     allowed.clear();
     for (const auto& type : options.tasks) {
       if (std::find(all_types.begin(), all_types.end(), type) == all_types.end()) {
-        std::fprintf(stderr, "errand skill-server: --tasks: the simulated robot has no task '%s'; it has: %s\n",
-                     type.c_str(), join(all_types).c_str());
+        spdlog::error("errand skill-server: --tasks: the simulated robot has no task '{}'; it has: {}", type,
+                      join(all_types));
         return 2;
       }
       allowed.insert(type);
@@ -528,10 +528,10 @@ void guarded(int& exit_code, const char* command, Body body) {
   try {
     exit_code = body();
   } catch (const dds::DdsError& error) {
-    std::fprintf(stderr, "errand %s: DDS: %s (check CYCLONEDDS_URI and --domain)\n", command, error.what());
+    spdlog::error("errand {}: DDS: {} (check CYCLONEDDS_URI and --domain)", command, error.what());
     exit_code = 2;
   } catch (const std::invalid_argument& error) {
-    std::fprintf(stderr, "errand %s: %s\n", command, error.what());
+    spdlog::error("errand {}: {}", command, error.what());
     exit_code = 2;
   }
 }

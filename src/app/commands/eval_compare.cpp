@@ -6,6 +6,8 @@
 //
 //   errand eval compare baseline.jsonl new-config.jsonl --report compare.html
 //   errand eval report run.jsonl -o run.html
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -71,7 +73,7 @@ int run_compare(const CompareOptions& o) {
   auto model = errand::report::compare(errand::report::read_run(o.a), errand::report::read_run(o.b));
   if (!o.report.empty()) {
     errand::report::write_report(o.report, model);
-    std::fprintf(stderr, "report: %s\n", o.report.c_str());
+    spdlog::info("report: {}", o.report);
   }
   if (o.json) {
     std::printf("%s\n", model.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
@@ -132,8 +134,7 @@ void setup(CLI::App& root, int& exit_code) {
     errand::app::guarded(exit_code, [&] {
       auto model = errand::report::summarize(errand::report::read_run(*report_input));
       errand::report::write_report(*report_output, model);
-      for (const auto& note : model["notes"])
-        std::fprintf(stderr, "note: %s\n", note.get<std::string>().c_str());
+      for (const auto& note : model["notes"]) spdlog::info("note: {}", note.get<std::string>());
       return model["kind"] == "unknown" ? 2 : 0;
     });
   });

@@ -4,11 +4,13 @@
 //   errand eval gpsr --corpus data/corpora/gpsr-incheon2026-dev-rephrased.jsonl --tests 100 --faults default
 //   errand eval gpsr --corpus ... --spoken --voice en-us --noise -45 --json
 //   errand eval gpsr --world my_lab --generate --tests 20
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <fmt/format.h>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -20,20 +22,20 @@
 #include "errand/common/error.hpp"
 #include "errand/common/progress.hpp"
 #include "errand/common/random.hpp"
+#include "errand/frames/json.hpp"
 #include "errand/gpsr/gpsr_test.hpp"
+#include "errand/gpsr/referee_judge.hpp"
 #include "errand/language/generator.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/parser.hpp"
 #include "errand/language/world_vocabulary.hpp"
 #include "errand/planner/events.hpp"
-#include "errand/frames/json.hpp"
 #include "errand/report/report.hpp"
 #include "errand/voice/audio.hpp"
 #include "errand/voice/listener.hpp"
 #include "errand/voice/synthesizer.hpp"
 #include "errand/world/world_folder.hpp"
 #include "simulation_run.hpp"
-#include "errand/gpsr/referee_judge.hpp"
 
 namespace {
 
@@ -170,7 +172,7 @@ int run() {
   test_options.measure_one_by_one = o.compare;
   if (o.trace) {
     test_options.sink = [](const errand::planner::PlannerEvent& event) {
-      std::fprintf(stderr, "%s\n", errand::planner::to_text_line(event).c_str());
+      spdlog::info("{}", errand::planner::to_text_line(event));
     };
   }
   if (!o.instruction_point.empty() && !loaded.world.find(o.instruction_point))
@@ -203,7 +205,7 @@ int run() {
   std::size_t ratios = 0, out_of_time = 0, bonus = 0, bonus_longer = 0;
   for (std::size_t t = 0; t < o.tests; ++t) {
     auto commands = draw(corpus, o.seed, t);
-    if (o.trace) std::fprintf(stderr, "== test %zu\n", t + 1);
+    if (o.trace) spdlog::info("== test {}", t + 1);
     std::clock_t cpu_start = std::clock();
     auto result = errand::gpsr::run_gpsr_test(loaded.world, loaded.knowledge, commands, *front_end, *judge,
                                               test_options, o.seed * 1000 + t);
@@ -311,13 +313,13 @@ void setup(CLI::App& root, int& exit_code) {
     try {
       exit_code = run();
     } catch (const errand::LoadError& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
+      spdlog::error("error: {}", e.what());
       exit_code = 2;
     } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
+      spdlog::error("error: {}", e.what());
       exit_code = 2;
     } catch (const std::runtime_error& e) {
-      std::fprintf(stderr, "error: %s\n", e.what());
+      spdlog::error("error: {}", e.what());
       exit_code = 2;
     }
   });

@@ -3,6 +3,8 @@
 // referee says "no" to a misunderstanding carried out perfectly (docs/evaluation.md).
 //
 //   errand eval mutate --corpus dev.jsonl --out dev-mutated.jsonl
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,8 +14,8 @@
 #include "command_registry.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
-#include "errand/language/json.hpp"
 #include "errand/frames/json.hpp"
+#include "errand/language/json.hpp"
 #include "errand/referee/mutate.hpp"
 #include "errand/world/world_folder.hpp"
 #include "simulation_run.hpp"
@@ -61,12 +63,12 @@ int mutate_corpus(const MutateOptions& o) {
                    entry.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
       ++written;
     } catch (const std::exception& error) {
-      std::fprintf(stderr, "%s:%zu: skipped: %s\n", o.corpus.c_str(), number, error.what());
+      spdlog::warn("{}:{}: skipped: {}", o.corpus, number, error.what());
       ++skipped;
     }
   }
   if (out != stdout) std::fclose(out);
-  std::fprintf(stderr, "%zu lines mutated, %zu without a slot to change or unreadable\n", written, skipped);
+  spdlog::info("{} lines mutated, {} without a slot to change or unreadable", written, skipped);
   return 0;
 }
 

@@ -5,10 +5,12 @@
 //
 //   errand eval run --corpus /work/shared/gpsr/dev.jsonl
 //   errand eval run --corpus commands.jsonl --faults rough --json
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fmt/format.h>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -16,7 +18,6 @@
 #include <vector>
 
 #include "command_registry.hpp"
-#include "simulation_run.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/progress.hpp"
 #include "errand/common/text.hpp"
@@ -27,6 +28,7 @@
 #include "errand/report/report.hpp"
 #include "errand/sim/simulated_robot.hpp"
 #include "errand/world/world_folder.hpp"
+#include "simulation_run.hpp"
 
 namespace {
 
@@ -87,7 +89,7 @@ class Evaluation {
     bench.oracle = o.oracle;
     if (o.trace) {
       bench.sink = [](const errand::planner::PlannerEvent& event) {
-        std::fprintf(stderr, "%s\n", errand::planner::to_text_line(event).c_str());
+        spdlog::info("{}", errand::planner::to_text_line(event));
       };
     }
     evaluator_ = std::make_unique<errand::referee::CorpusEvaluator>(std::move(bench), parser_.get(), settings_of(o));
@@ -104,7 +106,7 @@ class Evaluation {
   }
 
   LineOutcome evaluate(const std::string& line, std::size_t line_number, bool trace) {
-    if (trace) std::fprintf(stderr, "== %s\n", id_of(line, line_number).c_str());
+    if (trace) spdlog::info("== {}", id_of(line, line_number));
     return evaluator_->evaluate(line, line_number);
   }
 
@@ -149,7 +151,7 @@ int summarise(const EvalOptions& o, const std::vector<LineOutcome>& outcomes, co
       if (shown++ == 0) std::printf("\nFailures (first 20):\n");
       std::printf("  %s: [%s] %s\n", outcome.id.c_str(), outcome.cause.c_str(), outcome.reason.c_str());
     }
-    std::fprintf(stderr, "%zu commands in %.1f s\n", outcomes.size(), seconds);
+    spdlog::info("{} commands in {:.1f} s", outcomes.size(), seconds);
   }
   return tally.rate() + 1e-12 >= o.min_rate ? 0 : 1;
 }

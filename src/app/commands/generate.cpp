@@ -1,6 +1,8 @@
 // `errand generate`: GPSR commands for any world, with their expected frames, as JSON lines
 // (docs/gpsr-test.md). The shapes come from the language file, their meanings from the frames
 // file, the names from the world and its knowledge base.
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <iostream>
 #include <set>
@@ -53,7 +55,7 @@ int run() {
                                                  meanings, generator_options);
     std::FILE* out = o.out == "-" ? stdout : std::fopen(o.out.c_str(), "wb");
     if (out == nullptr) {
-      std::fprintf(stderr, "error: cannot write %s\n", o.out.c_str());
+      spdlog::error("error: cannot write {}", o.out);
       return 2;
     }
     std::string line;
@@ -65,14 +67,14 @@ int run() {
     bool written = std::fflush(out) == 0;
     if (out != stdout) written = std::fclose(out) == 0 && written;
     if (!written) {
-      std::fprintf(stderr, "error: could not write all of %s\n", o.out.c_str());
+      spdlog::error("error: could not write all of {}", o.out);
       return 2;
     }
     return 0;
   } catch (const errand::LoadError& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    spdlog::error("error: {}", e.what());
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    spdlog::error("error: {}", e.what());
   }
   return 2;
 }

@@ -4,6 +4,8 @@
 //   errand listen --world data/worlds/incheon2026 command.wav
 //   errand listen --world data/worlds/incheon2026 --jsonl recordings.jsonl heard.jsonl
 //   errand eval listen --corpus data/corpora/gpsr-incheon2026-dev.jsonl --voice en-us --noise -45
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -181,12 +183,12 @@ int listen_file(Listener& listener, const ListenOptions& options) {
 int listen_jsonl(Listener& listener, const std::string& in_path, const std::string& out_path, bool quiet) {
   std::ifstream in(in_path, std::ios::binary);
   if (!in) {
-    std::fprintf(stderr, "error: cannot read %s\n", in_path.c_str());
+    spdlog::error("error: cannot read {}", in_path);
     return 2;
   }
   std::FILE* out = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "wb");
   if (out == nullptr) {
-    std::fprintf(stderr, "error: cannot write %s\n", out_path.c_str());
+    spdlog::error("error: cannot write {}", out_path);
     return 2;
   }
   auto folder = std::filesystem::path(in_path).parent_path();
@@ -281,7 +283,7 @@ Json tally_json(const Tally& t) {
 int evaluate(Listener& listener, const ListenOptions& options) {
   std::ifstream in(options.corpus, std::ios::binary);
   if (!in) {
-    std::fprintf(stderr, "error: cannot read %s\n", options.corpus.c_str());
+    spdlog::error("error: cannot read {}", options.corpus);
     return 2;
   }
   struct Command {
@@ -299,8 +301,8 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     bool refusal = input.is_object() && input.contains("ok") && input["ok"].is_boolean() && !input["ok"].get<bool>();
     if (input.is_discarded() || !input.is_object() || !input.contains("text") || !input["text"].is_string() ||
         (!input.contains("expected") && !refusal)) {
-      std::fprintf(stderr, "error: %s:%zu: a corpus line needs \"text\" and \"expected\" (or \"ok\": false)\n",
-                   options.corpus.c_str(), number);
+      spdlog::error("error: {}:{}: a corpus line needs \"text\" and \"expected\" (or \"ok\": false)",
+                    options.corpus, number);
       return 2;
     }
     commands.push_back({input.value("id", std::to_string(number)), input["text"].get<std::string>(),
@@ -465,13 +467,13 @@ int listen_device(const ListenOptions& options, bool keep_listening) {
   try {
     device = std::make_unique<errand::voice::CaptureDevice>();
   } catch (const errand::voice::AudioDeviceError& error) {
-    std::fprintf(stderr, "error: no capture device to listen on: %s\n", error.what());
+    spdlog::error("error: no capture device to listen on: {}", error.what());
     return 1;
   }
   auto listener = make_listener(options);
   errand::voice::UtteranceSegmenter segmenter;
   errand::voice::UtteranceListener utterances(*device, segmenter);
-  std::fprintf(stderr, "listening on %s ...\n", device->settings().device.c_str());
+  spdlog::info("listening on {} ...", device->settings().device);
   int code = 1;
   while (auto utterance = utterances.next()) {
     auto understanding = listener->listen(utterance->audio);
@@ -502,7 +504,7 @@ void setup(CLI::App& root, int& exit_code) {
     errand::app::guarded(exit_code, [&] {
       if (options->file.empty() && options->jsonl.empty()) return listen_device(*options, options->keep_listening);
       if (!options->file.empty() && !std::filesystem::exists(options->file)) {
-        std::fprintf(stderr, "error: %s: no such file\n", options->file.c_str());
+        spdlog::error("error: {}: no such file", options->file);
         return 2;
       }
       auto listener = make_listener(*options);

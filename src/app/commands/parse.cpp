@@ -1,5 +1,7 @@
 // `errand parse` and `errand eval parse`: commands to task frames, and the parser's accuracy on
 // a corpus of commands with expected frames (docs/language.md).
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -49,12 +51,12 @@ void add_world_options(CLI::App* command, ParseOptions& options) {
 int parse_jsonl(const Parser& parser, const std::string& in_path, const std::string& out_path, bool quiet) {
   std::ifstream in(in_path, std::ios::binary);
   if (!in) {
-    std::fprintf(stderr, "error: cannot read %s\n", in_path.c_str());
+    spdlog::error("error: cannot read {}", in_path);
     return 2;
   }
   std::FILE* out = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "wb");
   if (out == nullptr) {
-    std::fprintf(stderr, "error: cannot write %s\n", out_path.c_str());
+    spdlog::error("error: cannot write {}", out_path);
     return 2;
   }
   std::string line;
@@ -99,7 +101,7 @@ int parse_jsonl(const Parser& parser, const std::string& in_path, const std::str
 int evaluate(const Parser& parser, const std::string& corpus_path, bool json, const ParseOptions& options) {
   std::ifstream in(corpus_path, std::ios::binary);
   if (!in) {
-    std::fprintf(stderr, "error: cannot read %s\n", corpus_path.c_str());
+    spdlog::error("error: cannot read {}", corpus_path);
     return 2;
   }
   // "acted on a wrong understanding": the parser said ok but its steps are not the expected
@@ -119,7 +121,7 @@ int evaluate(const Parser& parser, const std::string& corpus_path, bool json, co
     auto input = nlohmann::json::parse(line, nullptr, false);
     if (input.is_discarded() || !input.is_object() || !input.contains("text") || !input["text"].is_string() ||
         !input.contains("expected")) {
-      std::fprintf(stderr, "error: %s:%zu: a corpus line needs \"text\" and \"expected\"\n", corpus_path.c_str(), number);
+      spdlog::error("error: {}:{}: a corpus line needs \"text\" and \"expected\"", corpus_path, number);
       return 2;
     }
     // GPSR corpora say "type", everyday-request corpora "phenomenon".
@@ -205,7 +207,7 @@ void setup(CLI::App& root, int& exit_code) {
   parse->callback([options, &exit_code] {
     errand::app::guarded(exit_code, [&] {
       if (options->jsonl.empty() && options->text.empty()) {
-        std::fprintf(stderr, "error: give a command, or --jsonl IN OUT\n");
+        spdlog::error("error: give a command, or --jsonl IN OUT");
         return 2;
       }
       auto parser = make_parser(*options);

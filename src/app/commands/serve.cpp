@@ -2,6 +2,7 @@
 // watching the simulated robot carry out commands (docs/studio.md, docs/api.md).
 #include <pthread.h>
 #include <signal.h>
+#include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -50,8 +51,9 @@ int serve(const ServeOptions& options) {
   studio.static_dir = options.web.empty() ? std::filesystem::path(ERRAND_STUDIO_WEB_DIR) : std::filesystem::path(options.web);
   studio.max_body_bytes = options.max_body;
   if (!std::filesystem::is_regular_file(studio.static_dir / "index.html")) {
-    std::fprintf(stderr, "errand serve: warning: no page in %s (build the errand_studio_web target); the API still works\n",
-                 studio.static_dir.c_str());
+    spdlog::warn(
+        "errand serve: warning: no page in {} (build the errand_studio_web target); the API still works",
+        studio.static_dir.string());
   }
 
   // Ctrl-C and SIGTERM stop the server cleanly: the signals are blocked in every thread and one
@@ -67,7 +69,7 @@ int serve(const ServeOptions& options) {
   try {
     port = server.bind();
   } catch (const errand::studio::StudioError& error) {
-    std::fprintf(stderr, "errand serve: %s\n", error.what());
+    spdlog::error("errand serve: {}", error.what());
     return 2;
   }
   const bool ipv6 = studio.host.find(':') != std::string::npos;

@@ -6,6 +6,8 @@
 //   errand world info --json data/worlds/home
 //
 // Other command files add more subcommands to the same `world` group.
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -66,7 +68,7 @@ int run_check(const WorldOptions& options) {
       for (const auto& id : s.because) because += (because.empty() ? "" : ", ") + id;
       std::printf("hint %s room_category: its furniture (%s) says %s\n", s.room.c_str(), because.c_str(), s.category.c_str());
     }
-    std::fprintf(stderr, "%s: %zu errors, %zu warnings\n", options.folder.c_str(), errors, diagnostics.size() - errors);
+    spdlog::warn("{}: {} errors, {} warnings", options.folder, errors, diagnostics.size() - errors);
   }
   return errors > 0 ? 1 : 0;
 }

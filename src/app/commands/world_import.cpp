@@ -6,6 +6,8 @@
 //
 // Both print what they wrote and the notes on what was repaired or inferred (stderr), validate
 // the result and exit 0 when it is valid, 1 when validation found errors, 2 on bad input.
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -102,11 +104,11 @@ int write_and_report(const errand::arena::HomeWorld& home, const std::string& ou
   } else {
     for (const auto& n : home.notes) {
       std::string where = n.where.file.empty() ? std::string() : n.where.to_string() + ": ";
-      std::fprintf(stderr, "note: %s%s\n", where.c_str(), n.message.c_str());
+      spdlog::info("note: {}{}", where, n.message);
     }
     for (const auto& d : diagnostics) {
-      std::fprintf(stderr, "%s %s %s: %s\n", errand::to_string(d.severity).c_str(), d.entity.empty() ? "-" : d.entity.c_str(),
-                   d.code.c_str(), d.message.c_str());
+      spdlog::info("{} {} {}: {}", errand::to_string(d.severity), d.entity.empty() ? "-" : d.entity, d.code,
+                   d.message);
     }
     std::printf("wrote %s: %zu rooms, %zu doors, %zu locations, %zu objects, %zu people, %zu categories; grid %zu x %zu at %g m\n",
                 out.c_str(), map.rooms.size(), map.doors.size(), map.locations.size(), map.objects.size(),

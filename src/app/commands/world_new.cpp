@@ -9,6 +9,8 @@
 // the doors between them. `segment` proposes the rooms of an existing world. Both print what
 // they wrote; exit 0, or 2 on bad input (a missing or unreadable image, a map without free
 // space, a folder that already holds a world).
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -110,7 +112,7 @@ void report(const std::string& folder, const errand::world::SemanticMap& map,
   }
   std::printf("\n");
   if (segmentation != nullptr && !segmentation->reason.empty()) {
-    std::fprintf(stderr, "note: %s\n", segmentation->reason.c_str());
+    spdlog::info("note: {}", segmentation->reason);
   }
 }
 

@@ -8,6 +8,8 @@
 //
 // A world is a world folder or a vocabulary YAML file (see world_vocabulary.hpp). Names the two
 // worlds share (entrance, exit) map to themselves.
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "errand/common/atomic_file.hpp"
+#include "errand/common/diagnostics.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
 #include "errand/language/world_vocabulary.hpp"
@@ -167,8 +170,9 @@ std::string map_text(const std::string& text, const Mapping& mapping, const std:
 }  // namespace
 
 int main(int argc, char** argv) {
+  errand::print_diagnostics_to_stderr();
   if (argc != 5) {
-    std::fprintf(stderr, "usage: %s SOURCE_WORLD TARGET_WORLD IN.jsonl OUT.jsonl\n", argv[0]);
+    spdlog::error("usage: {} SOURCE_WORLD TARGET_WORLD IN.jsonl OUT.jsonl", argv[0]);
     return 2;
   }
   try {
@@ -195,10 +199,10 @@ int main(int argc, char** argv) {
     }
     errand::write_file_atomically(argv[4], out);
   } catch (const errand::LoadError& error) {
-    std::fprintf(stderr, "error: %s: %s\n", error.where().to_string().c_str(), error.reason().c_str());
+    spdlog::error("error: {}: {}", error.where().to_string(), error.reason());
     return 2;
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "error: %s\n", error.what());
+    spdlog::error("error: {}", error.what());
     return 2;
   }
   return 0;

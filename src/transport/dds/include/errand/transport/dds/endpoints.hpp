@@ -66,7 +66,7 @@ class Reader {
             on_message(from_wire(sample), info);
             ++handed;
           } catch (const BadMessage& error) {
-            spdlog::warn("{}: dropped a sample: {}", topic_name_, error.what());
+            spdlog::warn("warning: {}: dropped a sample: {}", topic_name_, error.what());
           }
         });
     return handed;
