@@ -5,4 +5,5 @@ target_compile_definitions(errand_common PRIVATE ERRAND_BUILT_DATA_DIR="${ERRAND
 
 errand_tests(common
   SOURCES tests/text_test.cpp tests/atomic_file_test.cpp tests/utf8_test.cpp tests/progress_test.cpp tests/yaml_text_test.cpp
+          tests/diagnostics_test.cpp
   DEPENDS errand::common)
