@@ -148,7 +148,14 @@ class ScenarioBuilder {
   std::string set_up_object_search(const Frame& frame);  // find_object and grab
   std::string set_up_place(const Frame& frame);
   std::string set_up_deliver(const Frame& frame);
-  std::string set_up_person_task(const Frame& frame);  // find_person, greet, answer, follow, guide, learn, recognize
+  // The tasks with a person (set_up/person_tasks.cpp).
+  std::string set_up_find_person(const Frame& frame);
+  std::string set_up_greet(const Frame& frame);
+  std::string set_up_answer(const Frame& frame);
+  std::string set_up_follow(const Frame& frame);
+  std::string set_up_guide(const Frame& frame);
+  std::string set_up_learn(const Frame& frame);
+  std::string set_up_recognize(const Frame& frame);
   std::string set_up_talk(const Frame& frame);
   std::string set_up_hear(const Frame& frame);
   std::string set_up_count(const Frame& frame);
@@ -174,7 +181,15 @@ class ScenarioBuilder {
 
  private:
   // Helpers of the set-ups of one type, defined beside it.
-  std::string set_up_person_in_front(const Frame& frame);                  // set_up/person_tasks.cpp
+  struct PersonSlot;
+  // What the tasks with a person share (set_up/person_tasks.cpp).
+  [[nodiscard]] bool means_whoever_is_in_front(const Frame& frame) const;
+  std::string place_person(const Frame& frame, PersonSlot& person);
+  [[nodiscard]] Someone who_is(const PersonSlot& person) const;
+  std::string person_done(const PersonSlot& person);
+  std::string whoever_is_in_front(const Frame& frame, std::optional<CheckKind> kind, const std::string& what);
+  std::string set_up_person_moved(const Frame& frame, CheckKind kind, bool needs_destination);
+  std::string set_up_identity(const Frame& frame, CheckKind kind);
   std::string set_up_location_question(const Frame& frame);                // set_up/tell_info.cpp
   std::string set_up_presence_question(const Frame& frame);                // set_up/tell_info.cpp
   std::string set_up_contents_question(const Frame& frame);                // set_up/tell_info.cpp
