@@ -12,6 +12,7 @@
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/random.hpp"
+#include "errand/common/yaml_location.hpp"
 #include "errand/language/lexicon.hpp"
 
 namespace errand::language {
@@ -24,12 +25,7 @@ namespace {
 // The frames file
 
 [[noreturn]] void fail(const std::filesystem::path& file, const YAML::Node& node, const std::string& why) {
-  SourceLocation where{file.string(), 0, 0};
-  if (node.IsDefined() && node.Mark().line >= 0) {
-    where.line = static_cast<std::size_t>(node.Mark().line) + 1;
-    where.column = static_cast<std::size_t>(node.Mark().column) + 1;
-  }
-  throw LoadError(where, why);
+  throw LoadError(yaml_location(file.string(), node), why);
 }
 
 // A template as JSON: maps, lists and strings (numbers and booleans stay text, as YAML wrote them).
@@ -56,7 +52,7 @@ ShapeMeaning read_meaning(const std::filesystem::path& file, const std::string& 
                           const YAML::Node& node) {
   if (!node.IsMap()) fail(file, node, where + " must be a map with frames or value");
   ShapeMeaning meaning;
-  meaning.line = node.Mark().line >= 0 ? static_cast<std::size_t>(node.Mark().line) + 1 : 0;
+  meaning.line = yaml_location(file.string(), node).line;
   for (const auto& item : node) {
     const auto& key = item.first.Scalar();
     if (key == "type") {
@@ -240,8 +236,7 @@ ShapeMeanings load_shape_meanings(const std::filesystem::path& file) {
   } catch (const YAML::BadFile&) {
     throw LoadError({file.string(), 0, 0}, "cannot read the file");
   } catch (const YAML::Exception& e) {
-    throw LoadError({file.string(), static_cast<std::size_t>(e.mark.line + 1),
-                     static_cast<std::size_t>(e.mark.column + 1)},
+    throw LoadError(yaml_location(file.string(), e.mark),
                     e.msg);
   }
   if (!root.IsMap()) fail(file, root, "a frames file is a map of spoken rule to its shapes' meanings");

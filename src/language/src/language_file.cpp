@@ -8,17 +8,13 @@
 #include "errand/common/data_dir.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
+#include "errand/common/yaml_location.hpp"
 
 namespace errand::language {
 namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& file, const YAML::Node& node, const std::string& why) {
-  SourceLocation where{file.string(), 0, 0};
-  if (node.IsDefined() && node.Mark().line >= 0) {
-    where.line = static_cast<std::size_t>(node.Mark().line) + 1;
-    where.column = static_cast<std::size_t>(node.Mark().column) + 1;
-  }
-  throw LoadError(where, why);
+  throw LoadError(yaml_location(file.string(), node), why);
 }
 
 std::vector<std::string> phrases(const std::filesystem::path& file, const YAML::Node& node, const std::string& what) {
@@ -137,7 +133,7 @@ LanguageFile load_language_file(const std::filesystem::path& file) {
   } catch (const YAML::BadFile&) {
     throw LoadError({file.string(), 0, 0}, "cannot read the language file");
   } catch (const YAML::Exception& error) {
-    throw LoadError({file.string(), static_cast<std::size_t>(error.mark.line + 1), static_cast<std::size_t>(error.mark.column + 1)},
+    throw LoadError(yaml_location(file.string(), error.mark),
                     error.msg);
   }
   if (!root.IsMap()) fail(file, root, "a language file must be a map");
