@@ -5,23 +5,15 @@ namespace errand::language::reading {
 namespace {
 
 void follow(ClauseBuilder& b) {
-  const Arg* who = b.person();
-  if (who == nullptr) {
-    if (b.find(ArgKind::me)) {
-      Frame frame;
-      frame.task = "follow";
-      frame.person = operator_ref();
-      b.emit(std::move(frame));
-      return;
-    }
-    who = b.implicit_person();
-    if (who == nullptr) {
-      b.missing("follow.person", "person");
-      return;
-    }
-  }
   Frame frame;
   frame.task = "follow";
+  const Arg* who = b.person();
+  if (who == nullptr && b.find(ArgKind::me)) {
+    frame.person = operator_ref();  // "follow me"
+    return b.emit(std::move(frame));
+  }
+  if (who == nullptr) who = b.implicit_person();  // "follow them", said of the latest person
+  if (who == nullptr) return b.missing("follow.person", "person");
   PersonRef target = b.resolve(*who);
   frame.from = b.place({Role::from});
   frame.to = b.place({Role::to});

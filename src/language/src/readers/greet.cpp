@@ -7,16 +7,11 @@ namespace {
 
 void greet(ClauseBuilder& b) {
   const Arg* who = b.person();
-  if (who == nullptr) {
-    const Item* verb = b.clause().verb;
-    if (verb != nullptr && verb->has(WordKind::topic))
-      return readers::say_topic(b, verb->get(WordKind::topic)->value);
-    who = b.implicit_person();
-    if (who == nullptr) {
-      b.missing("greet.person", "person");
-      return;
-    }
-  }
+  const Item* verb = b.clause().verb;
+  if (who == nullptr && verb != nullptr && verb->has(WordKind::topic))
+    return readers::say_topic(b, verb->get(WordKind::topic)->value);  // "introduce yourself"
+  if (who == nullptr) who = b.implicit_person();  // "greet them", said of the latest person
+  if (who == nullptr) return b.missing("greet.person", "person");
   Frame frame;
   frame.task = "greet";
   PersonRef target = b.resolve(*who);
