@@ -9,7 +9,7 @@ namespace setup {
 std::string ScenarioBuilder::set_up(const Frame& frame) {
   const auto& rules = set_up_rules_of(frame.task);
   auto unchecked = [&](const std::string& part) {
-    scenario_.unchecked.push_back("frame " + std::to_string(frame_ + 1) + " (" + frame.task + "): " + part);
+    leave_unchecked(frame, part);
     return std::string();
   };
   if (frame.quantity == Frame::all && !rules.checks_quantities) return unchecked("'all' of a kind is not checked yet");

@@ -86,14 +86,19 @@ std::optional<DoorInfo> the_door(const language::Frame& frame, FramePlanning& pl
   return doors.front();
 }
 
+// The step that opens that door, planned when asked and inserted when it shuts the robot's way.
+tasks::TaskInfo open(const std::string& door) {
+  tasks::TaskInfo info;
+  info.type = type;
+  info.location = door;
+  return info;
+}
+
 void plan(const language::Frame& frame, FramePlanning& planning) {
   auto door = the_door(frame, planning);
   if (!door) return;
   if (!planning.go_to(door->name, "to open it", type)) return;
-  tasks::TaskInfo info;
-  info.type = type;
-  info.location = door->name;
-  planning.add_step(std::move(info));
+  planning.add_step(open(door->name));
   planning.belief().opened_doors.push_back(door->name);
 }
 
@@ -114,13 +119,6 @@ void succeeded(const tasks::TaskInfo& info, const tasks::TaskStatus& status, Rob
     belief.opened_doors.push_back(door);
 }
 
-// The step that opens that door, inserted when it shuts the robot's way.
-tasks::TaskInfo open(const std::string& door) {
-  tasks::TaskInfo info;
-  info.type = type;
-  info.location = door;
-  return info;
-}
 
 }  // namespace
 
