@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <fstream>
 #include <utility>
 
 namespace errand {
@@ -58,16 +57,6 @@ std::string format_progress(const ProgressState& state) {
   }
   if (!state.figure.empty()) line += "  " + state.figure;
   return line;
-}
-
-std::size_t count_lines(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::size_t lines = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
-  }
-  return lines;
 }
 
 Progress::Progress(std::string label, std::size_t total, std::FILE* out)

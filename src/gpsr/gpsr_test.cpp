@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 #include <stdexcept>
 
+#include "errand/common/corpus.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/random.hpp"
 #include "errand/common/text.hpp"
@@ -22,39 +22,32 @@ using language::Frame;
 using Json = nlohmann::ordered_json;
 
 std::vector<GpsrCommand> load_gpsr_corpus(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError({file.string(), 0, 0}, "cannot read the corpus");
-  std::vector<GpsrCommand> commands;
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (trim(line).empty()) continue;
-    auto where = SourceLocation{file.string(), number, 0};
-    auto entry = nlohmann::json::parse(line, nullptr, false);
-    if (entry.is_discarded() || !entry.is_object()) throw LoadError(where, "not a JSON object");
-    if (!entry.contains("text") || !entry["text"].is_string() ||
-        trim(entry["text"].get<std::string>()).empty())
-      throw LoadError(where, "no \"text\" with the command");
-    if (!entry.contains("expected"))
-      throw LoadError(where, "no \"expected\" frames: a GPSR test is judged from them");
-    GpsrCommand command;
-    command.id = entry.value("id", "line-" + std::to_string(number));
-    command.type = entry.value("type", "");
-    command.text = entry["text"].get<std::string>();
+  CorpusShape shape{.fields = {{"id", FieldKind::string},
+                               {"type", FieldKind::string},
+                               {"text", FieldKind::text, true},
+                               {"expected", FieldKind::array, true},
+                               {"rephrasings", FieldKind::array}}};
+  shape.check = [](const nlohmann::ordered_json& entry) {
+    // A GPSR test is judged from the expected frames.
+    std::vector<Frame> expected;
     try {
-      command.expected = frames::frames_from_json(entry["expected"]);
+      expected = frames::frames_from_json(entry["expected"]);
     } catch (const std::exception& e) {
-      throw LoadError(where, std::string("bad \"expected\" frames: ") + e.what());
+      throw std::invalid_argument(std::string("bad \"expected\" frames: ") + e.what());
     }
-    if (command.expected.empty()) throw LoadError(where, "\"expected\" has no frames");
-    if (entry.contains("rephrasings")) {
-      if (!entry["rephrasings"].is_array()) throw LoadError(where, "\"rephrasings\" must be a list of texts");
-      for (const auto& text : entry["rephrasings"]) {
-        if (!text.is_string()) throw LoadError(where, "\"rephrasings\" must be a list of texts");
-        command.rephrasings.push_back(text.get<std::string>());
-      }
-    }
+    if (expected.empty()) throw std::invalid_argument("\"expected\" has no frames");
+    for (const auto& text : entry.value("rephrasings", nlohmann::ordered_json::array()))
+      if (!text.is_string()) throw std::invalid_argument("\"rephrasings\" must be a list of texts");
+  };
+  std::vector<GpsrCommand> commands;
+  for (const auto& line : read_corpus(file, shape).lines) {
+    GpsrCommand command;
+    command.id = line.string("id", "line-" + std::to_string(line.number));
+    command.type = line.string("type");
+    command.text = line.string("text");
+    command.expected = frames::frames_from_json(line.entry["expected"]);
+    for (const auto& text : line.entry.value("rephrasings", nlohmann::ordered_json::array()))
+      command.rephrasings.push_back(text.get<std::string>());
     commands.push_back(std::move(command));
   }
   if (commands.size() < 3)

@@ -17,18 +17,11 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// A command's frames nest a few levels (otherwise, persons, clothing): 64 is far beyond them.
-constexpr int max_line_depth = 64;
-
 LineOutcome failed(LineOutcome outcome, std::string cause, std::string reason) {
   if (outcome.type.empty()) outcome.type = cause == "not_understood" ? "unparsed" : cause;
   outcome.cause = std::move(cause);
   outcome.reason = std::move(reason);
   return outcome;
-}
-
-std::string string_field(const nlohmann::json& entry, const char* key, std::string fallback = {}) {
-  return entry.contains(key) && entry[key].is_string() ? entry[key].get<std::string>() : fallback;
 }
 
 }  // namespace
@@ -58,31 +51,31 @@ CorpusEvaluator::CorpusEvaluator(Bench bench, const language::Parser* parser, Co
   }
 }
 
-LineOutcome CorpusEvaluator::evaluate(std::string_view line, std::size_t line_number) {
+CorpusShape CorpusEvaluator::line_shape() {
+  CorpusShape shape;
+  shape.fields = {{"id", FieldKind::string},         {"type", FieldKind::string}, {"phenomenon", FieldKind::string},
+                  {"text", FieldKind::string, true}, {"ok", FieldKind::boolean},  {"expected", FieldKind::array}};
+  shape.check = [](const nlohmann::ordered_json& entry) {
+    if (!entry.contains("expected")) return;
+    try {
+      (void)frames::frames_from_json(entry["expected"]);
+    } catch (const std::exception& error) {
+      throw std::invalid_argument(std::string("bad expected frames: ") + error.what());
+    }
+  };
+  return shape;
+}
+
+LineOutcome CorpusEvaluator::evaluate(const CorpusLine& line) {
+  const std::size_t line_number = line.number;
   LineOutcome outcome;
-  outcome.id = "line-" + std::to_string(line_number);
-  const std::string where = settings_.source + ":" + std::to_string(line_number);
-  nlohmann::json entry;
-  try {
-    // Deeper than any command needs: refused before it is copied and dumped (recursively).
-    nlohmann::json::parser_callback_t limit_depth = [](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-      if (depth > max_line_depth) throw std::invalid_argument("nested deeper than " + std::to_string(max_line_depth) + " levels");
-      return true;
-    };
-    entry = nlohmann::json::parse(line, limit_depth);
-    if (!entry.is_object()) throw std::invalid_argument("a line must be a JSON object");
-  } catch (const std::exception& error) {
-    return failed(std::move(outcome), "malformed", where + ": not a JSON object: " + error.what());
-  }
-  outcome.id = string_field(entry, "id", outcome.id);
-  outcome.type = string_field(entry, "type");
-  outcome.text = string_field(entry, "text");
+  outcome.id = line.string("id", "line-" + std::to_string(line_number));
+  outcome.type = line.string("type");
+  outcome.text = line.string("text");
+  // In the key order the records have always had.
+  const nlohmann::json entry = line.entry;
   std::vector<language::Frame> meant, acted_on;
-  try {
-    if (entry.contains("expected")) meant = frames::frames_from_json(entry["expected"]);
-  } catch (const std::exception& error) {
-    return failed(std::move(outcome), "setup", where + ": bad expected frames: " + error.what());
-  }
+  if (entry.contains("expected")) meant = frames::frames_from_json(entry["expected"]);
   outcome.judged_from = entry.contains("expected") ? "expected" : "parse";
   // What a replay needs to set the same scene again (the studio's Results panel): the frames
   // meant and the seed of this line's scenario and run.

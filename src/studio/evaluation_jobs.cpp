@@ -14,25 +14,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
-bool blank(const std::string& line) { return line.find_first_not_of(" \t\r") == std::string::npos; }
-
 }  // namespace
-
-CorpusLines corpus_lines(std::string name, const std::string& text, std::size_t limit) {
-  CorpusLines corpus;
-  corpus.name = std::move(name);
-  std::size_t number = 0;
-  std::size_t start = 0;
-  while (start <= text.size() && (limit == 0 || corpus.lines.size() < limit)) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    ++number;
-    std::string line = text.substr(start, end - start);
-    if (!blank(line)) corpus.lines.emplace_back(number, std::move(line));
-    start = end + 1;
-  }
-  return corpus;
-}
 
 struct EvaluationJobs::Job {
   std::string id;
@@ -58,11 +40,11 @@ struct EvaluationJobs::Job {
     return state == "running";
   }
 
-  void work(const CorpusLines& corpus) {
+  void work(const Corpus& corpus) {
     try {
-      for (const auto& [number, line] : corpus.lines) {
+      for (const auto& line : corpus.lines) {
         if (cancel) break;
-        Json record = evaluation->evaluate(line, number);
+        Json record = evaluation->evaluate(line);
         std::lock_guard lock(mutex);
         if (!record.value("trivial", false)) {
           ++judged;
@@ -136,7 +118,7 @@ EvaluationJobs::~EvaluationJobs() {
   }
 }
 
-Json EvaluationJobs::start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusLines corpus, Json settings) {
+Json EvaluationJobs::start(std::unique_ptr<CorpusEvaluation> evaluation, Corpus corpus, Json settings) {
   auto job = std::make_shared<Job>();
   job->name = corpus.name;
   job->settings = std::move(settings);

@@ -20,17 +20,6 @@
 
 namespace errand::studio {
 
-// The corpus lines to evaluate: each with its number in the file the page read, blank lines
-// already left out.
-struct CorpusLines {
-  std::string name;  // the file's name, as the page gave it
-  std::vector<std::pair<std::size_t, std::string>> lines;
-};
-
-// Splits a JSON-lines text into its non-blank lines with their numbers; at most `limit` lines
-// (0: all).
-[[nodiscard]] CorpusLines corpus_lines(std::string name, const std::string& text, std::size_t limit = 0);
-
 // Another evaluation is still running; `id` says which.
 struct EvaluationBusy : std::runtime_error {
   explicit EvaluationBusy(std::string running) : std::runtime_error("an evaluation is running"), id(std::move(running)) {}
@@ -49,7 +38,7 @@ class EvaluationJobs {
   // Starts evaluating `corpus` with `evaluation` on a worker thread and returns the job's status;
   // `settings` (faults, scramble, seed) are echoed in every status. Throws EvaluationBusy while
   // another one runs.
-  nlohmann::ordered_json start(std::unique_ptr<CorpusEvaluation> evaluation, CorpusLines corpus,
+  nlohmann::ordered_json start(std::unique_ptr<CorpusEvaluation> evaluation, Corpus corpus,
                                nlohmann::ordered_json settings = nlohmann::ordered_json::object());
 
   // The job's progress, and its records from index `since` on, at most `records_per_answer`

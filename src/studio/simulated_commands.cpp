@@ -52,8 +52,10 @@ class SimulatedEvaluation final : public CorpusEvaluation {
         settings_(settings(options)),
         scramble_(options.scramble) {}
 
-  nlohmann::ordered_json evaluate(const std::string& line, std::size_t line_number) override {
-    auto outcome = evaluator_.evaluate(line, line_number);
+  [[nodiscard]] CorpusShape line_shape() const override { return referee::CorpusEvaluator::line_shape(); }
+
+  nlohmann::ordered_json evaluate(const CorpusLine& line) override {
+    auto outcome = evaluator_.evaluate(line);
     tally_.add(outcome);
     return outcome.record();
   }
@@ -74,7 +76,6 @@ class SimulatedEvaluation final : public CorpusEvaluation {
   }
   static referee::CorpusSettings settings(const EvaluationOptions& options) {
     referee::CorpusSettings made;
-    made.source = options.source;
     made.faults = options.faults;
     made.seed = options.seed;
     return made;

@@ -141,9 +141,24 @@ RunOptions run_options(const json& body) {
 // A POST /api/evaluations body: corpus (the JSON-lines text), and optionally name, faults,
 // scramble, seed and limit (the first N lines).
 struct EvaluationRequest {
-  CorpusLines corpus;
+  std::string name;  // the corpus file's, in the errors about its lines
+  std::string text;  // its JSON lines, read once the evaluation says what a line must be
+  std::size_t limit = 0;
   EvaluationOptions options;
 };
+
+// The corpus's non-blank lines, at most `limit` of them (0: all) and at most one more than an
+// evaluation may have: counted before any is parsed.
+std::size_t count_commands(std::string_view text, std::size_t limit) {
+  const std::size_t most = limit == 0 ? max_evaluation_lines + 1 : limit;
+  std::size_t lines = 0;
+  for (std::size_t start = 0; start < text.size() && lines < most;) {
+    auto end = std::min(text.find('\n', start), text.size());
+    if (text.substr(start, end - start).find_first_not_of(" \t\r") != std::string_view::npos) ++lines;
+    start = end + 1;
+  }
+  return lines;
+}
 
 EvaluationRequest evaluation_request(const json& body) {
   if (!body.is_object()) throw HttpError{400, "expected an object {\"corpus\": \"<JSON lines>\", ...}"};
@@ -169,10 +184,12 @@ EvaluationRequest evaluation_request(const json& body) {
   // Each line's seed is seed * 1000003 + its number: kept below 2^53 so the page's replay
   // (JavaScript numbers) sends it back exactly.
   read_unsigned(body, "seed", request.options.seed, max_evaluation_seed);
-  request.options.source = name;
-  request.corpus = corpus_lines(name, body["corpus"].get<std::string>(), limit == 0 ? max_evaluation_lines + 1 : limit);
-  if (request.corpus.lines.empty()) throw HttpError{400, "corpus: no lines to evaluate (the file is empty or blank)"};
-  if (request.corpus.lines.size() > max_evaluation_lines) {
+  request.name = name;
+  request.text = body["corpus"].get<std::string>();
+  request.limit = limit;
+  const std::size_t lines = count_commands(request.text, limit);
+  if (lines == 0) throw HttpError{400, "corpus: no lines to evaluate (the file is empty or blank)"};
+  if (lines > max_evaluation_lines) {
     throw HttpError{400, "corpus: more than " + std::to_string(max_evaluation_lines) +
                              " lines; evaluate it in parts (\"limit\") or with errand eval run"};
   }
@@ -826,11 +843,19 @@ struct StudioServer::Impl {
     } catch (const std::invalid_argument& error) {
       throw HttpError{400, error.what()};
     }
+    CorpusShape shape = evaluation->line_shape();
+    shape.limit = request.limit;
+    Corpus corpus;
+    try {
+      corpus = read_corpus_text(request.name, request.text, shape);
+    } catch (const LoadError& bad_line) {
+      throw HttpError{400, "corpus: " + bad_line.where().to_string() + ": " + bad_line.reason()};
+    }
     try {
       nlohmann::ordered_json settings = {{"faults", request.options.faults},
                                          {"scramble", request.options.scramble},
                                          {"seed", request.options.seed}};
-      send_ordered(res, 202, evaluations.start(std::move(evaluation), std::move(request.corpus), std::move(settings)));
+      send_ordered(res, 202, evaluations.start(std::move(evaluation), std::move(corpus), std::move(settings)));
     } catch (const EvaluationBusy& busy) {
       throw HttpError{409, "evaluation " + busy.id + " is still running; stop it or wait for it", {{"evaluation", busy.id}}};
     }

@@ -122,18 +122,26 @@ TEST_F(ErrandListen, JsonLinesNameTheirWavFilesRelativeToTheirFolder) {
   std::ofstream(in) << R"({"id": "a", "wav": "go.wav"})" << "\n"
                     << R"({"id": "b", "wav": "nowhere.wav"})" << "\n"
                     << "not json\n";
+  // A line that is no JSON object is refused before any is heard.
+  auto refused = run_errand({"listen", "--jsonl", in.string(), out.string()});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("in.jsonl:3:2: not valid JSON"), std::string::npos) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::ofstream(in) << R"({"id": "a", "wav": "go.wav"})" << "\n"
+                    << R"({"id": "b", "wav": "nowhere.wav"})" << "\n";
+  // A sound line whose recording cannot be read says so in its result, and the rest go on.
   auto result = run_errand({"listen", "--jsonl", in.string(), out.string()});
   EXPECT_EQ(result.exit_code, 1) << result.err;
   std::ifstream lines(out);
   std::string line;
   std::vector<nlohmann::json> records;
   while (std::getline(lines, line)) records.push_back(nlohmann::json::parse(line));
-  ASSERT_EQ(records.size(), 3u);
+  ASSERT_EQ(records.size(), 2u);
   EXPECT_EQ(records[0]["id"], "a");
   EXPECT_EQ(records[0]["steps"][0]["task"], "navigate");
   EXPECT_EQ(records[1]["ok"], false);
+  EXPECT_NE(records[1]["error"].get<std::string>().find("in.jsonl:2: "), std::string::npos) << records[1].dump();
   EXPECT_NE(records[1]["error"].get<std::string>().find("nowhere.wav"), std::string::npos);
-  EXPECT_NE(records[2]["error"].get<std::string>().find(":3"), std::string::npos);
 }
 
 TEST_F(ErrandListen, WithoutAFileOrDeviceItSaysSo) {

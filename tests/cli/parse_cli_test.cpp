@@ -53,25 +53,34 @@ TEST(ParseCommand, MissingWorldIsBadInput) {
   EXPECT_NE(result.err.find("/no/such/world"), std::string::npos) << result.err;
 }
 
-TEST(ParseCommand, JsonlKeepsOrderCopiesFieldsAndNamesBadLines) {
+// A bad line is refused with its place before any line is parsed: no output is written, so no
+// result file ever stands for part of its input.
+TEST(ParseCommand, JsonlKeepsOrderCopiesFieldsAndRefusesABadLineWhole) {
   auto in = temp_file("in.jsonl");
   auto out = temp_file("out.jsonl");
+  std::filesystem::remove(out);
   std::ofstream(in) << R"({"id": "a", "text": "Go to the kitchen"})" "\n"
                     << "this is not json\n"
                     << R"({"id": "c", "text": "Follow Jane"})" "\n";
+  auto refused = run_errand({"parse", "--world", world_arg(), "--jsonl", in.string(), out.string()});
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find(in.string() + ":2:2: not valid JSON"), std::string::npos) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::ofstream(in) << R"({"id": "a", "text": "Go to the kitchen"})" "\n"
+                    << "\n"
+                    << R"({"id": "c", "text": "Follow Jane", "note": 3})" "\n";
   auto result = run_errand({"parse", "--world", world_arg(), "--jsonl", in.string(), out.string()});
-  EXPECT_EQ(result.exit_code, 1) << result.err;
+  EXPECT_EQ(result.exit_code, 0) << result.err;
   std::ifstream lines(out);
   std::vector<nlohmann::json> records;
   std::string line;
   while (std::getline(lines, line)) records.push_back(nlohmann::json::parse(line));
-  ASSERT_EQ(records.size(), 3u);
+  ASSERT_EQ(records.size(), 2u);
   EXPECT_EQ(records[0]["id"], "a");
   EXPECT_EQ(records[0]["ok"], true);
-  EXPECT_EQ(records[1]["ok"], false);
-  EXPECT_NE(records[1]["error"].get<std::string>().find(":2:"), std::string::npos) << records[1].dump();
-  EXPECT_EQ(records[2]["id"], "c");
-  EXPECT_EQ(records[2]["steps"][0]["task"], "follow");
+  EXPECT_EQ(records[1]["id"], "c");
+  EXPECT_EQ(records[1]["note"], 3);
+  EXPECT_EQ(records[1]["steps"][0]["task"], "follow");
   std::filesystem::remove(in);
   std::filesystem::remove(out);
 }

@@ -187,20 +187,35 @@ TEST(ErrandEvalRun, AMisunderstandingCarriedOutPerfectlyIsAFailure) {
     std::ofstream out(corpus);
     out << R"({"id": "meant-pepsi", "text": "Take the coke from the cabinet and bring it to me", "expected": [{"task": "grab", "object": "pepsi", "from": "cabinet"}, {"task": "deliver", "object": "pepsi", "to": "me"}]})" << "\n";
     out << R"({"id": "meant-coke", "text": "Take the coke from the cabinet and bring it to me", "expected": [{"task": "grab", "object": "coke", "from": "cabinet"}, {"task": "deliver", "object": "coke", "to": "me"}]})" << "\n";
-    out << "this line is not JSON\n";
     out << R"({"id": "unknown", "text": "go to the kitchen", "expected": [{"task": "grab", "object": "unicorn", "from": "moon"}]})" << "\n";
   }
   auto result = run_errand({"eval", "run", "--corpus", corpus.string(), "--json", "--no-scramble"});
   auto lines = json_lines(result.out);
-  ASSERT_EQ(lines.size(), 5u) << result.out;
+  ASSERT_EQ(lines.size(), 4u) << result.out;
   EXPECT_FALSE(lines[0]["ok"].get<bool>()) << lines[0].dump();
   EXPECT_EQ(lines[0]["cause"], "misunderstood: [1].object") << lines[0].dump();
   EXPECT_FALSE(lines[0]["checks_passed"].get<bool>()) << "the outcome checks catch it too: " << lines[0].dump();
   EXPECT_TRUE(lines[1]["ok"].get<bool>()) << lines[1].dump();
   EXPECT_EQ(lines[1]["judged_from"], "expected");
-  EXPECT_EQ(lines[2]["cause"], "malformed");
-  EXPECT_NE(lines[2]["reason"].get<std::string>().find(":3:"), std::string::npos) << "names its line: " << lines[2].dump();
-  EXPECT_EQ(lines[3]["cause"], "setup") << "unknown names in expected get their own reason: " << lines[3].dump();
+  EXPECT_EQ(lines[2]["cause"], "setup") << "unknown names in expected get their own reason: " << lines[2].dump();
+  std::filesystem::remove(corpus);
+}
+
+// A line that is no command is refused with its place before any command runs: it is never
+// counted as the robot's failure, and no figure is printed for part of a corpus.
+TEST(ErrandEvalRun, ACorpusLineThatIsNoCommandStopsTheEvaluationBeforeItStarts) {
+  auto corpus = std::filesystem::temp_directory_path() / ("errand_eval_bad_line_" + std::to_string(::getpid()) + ".jsonl");
+  auto refused = [&](const std::string& line, const std::string& says) {
+    std::ofstream(corpus) << R"({"id": "a", "text": "go to the kitchen"})" << "\n\n" << line << "\n";
+    auto result = run_errand({"eval", "run", "--corpus", corpus.string(), "--json", "--no-oracle"});
+    EXPECT_EQ(result.exit_code, 2) << line;
+    EXPECT_TRUE(result.out.empty()) << result.out;
+    EXPECT_NE(result.err.find(corpus.string() + ":3" + says), std::string::npos) << result.err;
+  };
+  refused("this line is not JSON", ":2: not valid JSON");
+  refused(R"({"id": "b", "expected": []})", ": no \"text\" field");
+  refused(R"({"id": "b", "text": "go", "expected": [{"object": "coke"}]})", ": bad expected frames: ");
+  refused(R"({"id": "b", "text": "go", "ok": "false"})", ": \"ok\" must be true or false, not a string");
   std::filesystem::remove(corpus);
 }
 

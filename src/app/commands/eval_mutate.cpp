@@ -6,16 +6,16 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 
 #include "command_registry.hpp"
 #include "errand/common/error.hpp"
-#include "errand/common/text.hpp"
+#include "errand/common/corpus.hpp"
 #include "errand/frames/json.hpp"
 #include "errand/language/json.hpp"
+#include "errand/referee/corpus.hpp"
 #include "errand/referee/mutate.hpp"
 #include "errand/world/world_folder.hpp"
 #include "simulation_run.hpp"
@@ -35,40 +35,34 @@ MutateOptions& options() {
 }
 
 int mutate_corpus(const MutateOptions& o) {
+  // eval run's lines, with the frames to change required; checked before the world is loaded.
+  auto shape = errand::referee::CorpusEvaluator::line_shape();
+  for (auto& field : shape.fields)
+    if (field.name == "expected") field.required = true;
+  const auto corpus = errand::read_corpus(o.corpus, shape);
   auto folder = o.world.empty() ? errand::app::default_world_folder() : std::filesystem::path(o.world);
   auto loaded = errand::world::load_world(folder);
-  std::ifstream in(o.corpus, std::ios::binary);
-  if (!in) throw errand::LoadError({o.corpus, 0, 0}, "cannot read the corpus");
   std::FILE* out = o.out == "-" ? stdout : std::fopen(o.out.c_str(), "wb");
   if (out == nullptr) throw errand::LoadError({o.out, 0, 0}, "cannot write the mutated corpus");
   std::mt19937_64 random(o.seed);
-  std::string line;
-  std::size_t number = 0, written = 0, skipped = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (errand::trim(line).empty()) continue;
-    try {
-      auto entry = nlohmann::ordered_json::parse(line);
-      auto frames = errand::frames::frames_from_json(entry.at("expected"));
-      auto mutation = errand::referee::mutate_one_slot(frames, loaded.world, random);
-      if (!mutation) {
-        ++skipped;
-        continue;
-      }
-      auto expected = nlohmann::ordered_json::array();
-      for (const auto& frame : mutation->frames) expected.push_back(errand::language::to_json(frame));
-      entry["expected"] = expected;
-      entry["mutation"] = {{"slot", mutation->slot}, {"from", mutation->from}, {"to", mutation->to}};
-      std::fprintf(out, "%s\n",
-                   entry.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
-      ++written;
-    } catch (const std::exception& error) {
-      spdlog::warn("{}:{}: skipped: {}", o.corpus, number, error.what());
+  std::size_t written = 0, skipped = 0;
+  for (const auto& line : corpus.lines) {
+    auto entry = line.entry;
+    auto frames = errand::frames::frames_from_json(entry["expected"]);
+    auto mutation = errand::referee::mutate_one_slot(frames, loaded.world, random);
+    if (!mutation) {
       ++skipped;
+      continue;
     }
+    auto expected = nlohmann::ordered_json::array();
+    for (const auto& frame : mutation->frames) expected.push_back(errand::language::to_json(frame));
+    entry["expected"] = expected;
+    entry["mutation"] = {{"slot", mutation->slot}, {"from", mutation->from}, {"to", mutation->to}};
+    std::fprintf(out, "%s\n", entry.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace).c_str());
+    ++written;
   }
   if (out != stdout) std::fclose(out);
-  spdlog::info("{} lines mutated, {} without a slot to change or unreadable", written, skipped);
+  spdlog::info("{} lines mutated, {} without a slot to change", written, skipped);
   return 0;
 }
 

@@ -11,16 +11,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "command_registry.hpp"
-#include "errand/common/error.hpp"
+#include "errand/common/corpus.hpp"
 #include "errand/common/progress.hpp"
-#include "errand/common/text.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/parser.hpp"
 #include "errand/language/world_vocabulary.hpp"
@@ -61,13 +59,6 @@ using errand::referee::CorpusTally;
 using errand::referee::LineOutcome;
 using errand::referee::percentile;
 
-// The line's id for the --trace header, before it is evaluated.
-std::string id_of(const std::string& line, std::size_t line_number) {
-  auto entry = nlohmann::json::parse(line, nullptr, false);
-  if (entry.is_object() && entry.contains("id") && entry["id"].is_string()) return entry["id"].get<std::string>();
-  return "line-" + std::to_string(line_number);
-}
-
 // The corpus's lines through errand::referee::CorpusEvaluator, on the world, planner config and
 // faults the options name.
 class Evaluation {
@@ -97,7 +88,6 @@ class Evaluation {
 
   static errand::referee::CorpusSettings settings_of(const EvalOptions& o) {
     errand::referee::CorpusSettings settings;
-    settings.source = o.corpus;
     settings.faults = o.faults;
     settings.seed = o.seed;
     settings.from_expected = o.from_expected;
@@ -105,9 +95,9 @@ class Evaluation {
     return settings;
   }
 
-  LineOutcome evaluate(const std::string& line, std::size_t line_number, bool trace) {
-    if (trace) spdlog::info("== {}", id_of(line, line_number));
-    return evaluator_->evaluate(line, line_number);
+  LineOutcome evaluate(const errand::CorpusLine& line, bool trace) {
+    if (trace) spdlog::info("== {}", line.string("id", "line-" + std::to_string(line.number)));
+    return evaluator_->evaluate(line);
   }
 
  private:
@@ -157,22 +147,18 @@ int summarise(const EvalOptions& o, const std::vector<LineOutcome>& outcomes, co
 }
 
 int run_eval(const EvalOptions& o) {
+  // Every line is checked before the world is loaded or a command runs (errand/common/corpus.hpp).
+  auto shape = errand::referee::CorpusEvaluator::line_shape();
+  shape.limit = o.limit;
+  const auto corpus = errand::read_corpus(o.corpus, shape);
   Evaluation evaluation(o);
-  std::ifstream in(o.corpus, std::ios::binary);
-  if (!in) throw errand::LoadError({o.corpus, 0, 0}, "cannot read the corpus");
   std::vector<LineOutcome> outcomes;
   CorpusTally tally;
-  std::string line;
-  std::size_t line_number = 0;
   auto started = std::chrono::steady_clock::now();
-  auto lines = errand::count_lines(o.corpus);
-  errand::Progress progress("eval run", o.limit > 0 ? std::min(o.limit, lines) : lines, o.quiet || o.trace);
+  errand::Progress progress("eval run", corpus.lines.size(), o.quiet || o.trace);
   errand::report::RunRecorder report(o.report, o.corpus);
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (errand::trim(line).empty()) continue;
-    if (o.limit > 0 && outcomes.size() >= o.limit) break;
-    auto outcome = evaluation.evaluate(line, line_number, o.trace);
+  for (const auto& line : corpus.lines) {
+    auto outcome = evaluation.evaluate(line, o.trace);
     // Every command gets its line in --json and in the report, whatever became of it.
     if (o.json || report.enabled()) {
       auto out = outcome.record();

@@ -8,17 +8,19 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "command_errors.hpp"
 #include "command_registry.hpp"
+#include "errand/common/corpus.hpp"
 #include "errand/common/data_dir.hpp"
+#include "errand/common/edit_distance.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/progress.hpp"
 #include "errand/language/json.hpp"
@@ -181,45 +183,29 @@ int listen_file(Listener& listener, const ListenOptions& options) {
 // JSON lines with a "wav" field (relative to IN's folder) to one result line each; other fields
 // are copied. A line that cannot be read, or whose WAV cannot, gets an error result naming it.
 int listen_jsonl(Listener& listener, const std::string& in_path, const std::string& out_path, bool quiet) {
-  std::ifstream in(in_path, std::ios::binary);
-  if (!in) {
-    spdlog::error("error: cannot read {}", in_path);
-    return 2;
-  }
+  const auto corpus = errand::read_corpus(in_path, {.fields = {{"wav", errand::FieldKind::text, true}}});
   std::FILE* out = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "wb");
   if (out == nullptr) {
     spdlog::error("error: cannot write {}", out_path);
     return 2;
   }
   auto folder = std::filesystem::path(in_path).parent_path();
-  std::string line;
-  std::size_t number = 0;
   bool all_ok = true;
-  errand::Progress progress("listen", errand::count_lines(in_path), quiet);
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+  errand::Progress progress("listen", corpus.lines.size(), quiet);
+  for (const auto& line : corpus.lines) {
     Json record;
-    auto input = Json::parse(line, nullptr, false);
-    std::string where = in_path + ":" + std::to_string(number);
-    if (input.is_discarded() || !input.is_object() || !input.contains("wav") || !input["wav"].is_string()) {
-      record["line"] = number;
+    for (auto& [key, value] : line.entry.items()) record[key] = value;
+    try {
+      auto wav = std::filesystem::path(line.entry["wav"].get<std::string>());
+      auto understanding = listener.listen(errand::voice::read_wav(wav.is_absolute() ? wav : folder / wav));
+      const Json heard = to_json(understanding);
+      for (const auto& [key, value] : heard.items()) record[key] = value;
+      all_ok = all_ok && exit_code_of(understanding) == 0;
+    } catch (const errand::LoadError& error) {
+      // The line is sound; the recording it names is not: said in its result, and the rest go on.
       record["ok"] = false;
-      record["error"] = where + (input.is_discarded() ? ": not valid JSON" : ": no \"wav\" field with a string");
+      record["error"] = corpus.where(line).to_string() + ": " + error.where().to_string() + ": " + error.reason();
       all_ok = false;
-    } else {
-      for (auto& [key, value] : input.items()) record[key] = value;
-      try {
-        auto wav = std::filesystem::path(input["wav"].get<std::string>());
-        auto understanding = listener.listen(errand::voice::read_wav(wav.is_absolute() ? wav : folder / wav));
-        const Json heard = to_json(understanding);
-        for (const auto& [key, value] : heard.items()) record[key] = value;
-        all_ok = all_ok && exit_code_of(understanding) == 0;
-      } catch (const errand::LoadError& error) {
-        record["ok"] = false;
-        record["error"] = where + ": " + error.where().to_string() + ": " + error.reason();
-        all_ok = false;
-      }
     }
     progress.step(record.value("ok", false) && !record.contains("error"));
     auto text = record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
@@ -227,19 +213,6 @@ int listen_jsonl(Listener& listener, const std::string& in_path, const std::stri
   }
   if (out != stdout) std::fclose(out);
   return all_ok ? 0 : 1;
-}
-
-// Word error rate's numerator: word-level edit distance.
-std::size_t word_errors(const std::vector<std::string>& reference, const std::vector<std::string>& heard) {
-  std::vector<std::size_t> row(heard.size() + 1), next(heard.size() + 1);
-  for (std::size_t j = 0; j <= heard.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= reference.size(); ++i) {
-    next[0] = i;
-    for (std::size_t j = 1; j <= heard.size(); ++j)
-      next[j] = std::min({row[j] + 1, next[j - 1] + 1, row[j - 1] + (reference[i - 1] == heard[j - 1] ? 0 : 1)});
-    std::swap(row, next);
-  }
-  return row[heard.size()];
 }
 
 std::vector<std::string> spoken_words(const std::string& text) {
@@ -281,32 +254,24 @@ Json tally_json(const Tally& t) {
 }
 
 int evaluate(Listener& listener, const ListenOptions& options) {
-  std::ifstream in(options.corpus, std::ios::binary);
-  if (!in) {
-    spdlog::error("error: cannot read {}", options.corpus);
-    return 2;
-  }
   struct Command {
     std::string id, text;
     nlohmann::json expected;
     bool ok = true;  // false: a request errand must refuse or ask about, never act on
   };
+  errand::CorpusShape shape{.fields = {{"id", errand::FieldKind::string},
+                                       {"text", errand::FieldKind::string, true},
+                                       {"ok", errand::FieldKind::boolean},
+                                       {"expected", errand::FieldKind::any}}};
+  shape.check = [](const nlohmann::ordered_json& entry) {
+    if (!entry.contains("expected") && entry.value("ok", true))
+      throw std::invalid_argument("no \"expected\" frames, and not a request to refuse (\"ok\": false)");
+  };
   std::vector<Command> commands;
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    auto input = nlohmann::json::parse(line, nullptr, false);
-    bool refusal = input.is_object() && input.contains("ok") && input["ok"].is_boolean() && !input["ok"].get<bool>();
-    if (input.is_discarded() || !input.is_object() || !input.contains("text") || !input["text"].is_string() ||
-        (!input.contains("expected") && !refusal)) {
-      spdlog::error("error: {}:{}: a corpus line needs \"text\" and \"expected\" (or \"ok\": false)",
-                    options.corpus, number);
-      return 2;
-    }
-    commands.push_back({input.value("id", std::to_string(number)), input["text"].get<std::string>(),
-                        input.value("expected", nlohmann::json::array()), !refusal});
+  for (const auto& line : errand::read_corpus(options.corpus, shape).lines) {
+    commands.push_back({line.string("id", std::to_string(line.number)), line.string("text"),
+                        nlohmann::json(line.entry.value("expected", nlohmann::ordered_json::array())),
+                        line.entry.value("ok", true)});
   }
   // A fixed sample for a seed: the same commands on every run and machine.
   if (options.limit > 0 && options.limit < commands.size()) {
@@ -356,7 +321,7 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       tally.rescored += understanding.hearing.chosen > 0 ? 1 : 0;
       tally.by_fallback += understanding.hearing.by == errand::voice::HeardBy::language_model ? 1 : 0;
       tally.reference_words += reference.size();
-      tally.word_errors += word_errors(reference, heard);
+      tally.word_errors += errand::edit_distance(reference, heard);  // the word error rate's numerator
       tally.audio_seconds += understanding.hearing.audio_seconds;
       tally.cpu_seconds += understanding.hearing.cpu_seconds;
       if (!right)

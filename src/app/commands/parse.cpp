@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -12,7 +11,7 @@
 
 #include "command_errors.hpp"
 #include "command_registry.hpp"
-#include "errand/common/error.hpp"
+#include "errand/common/corpus.hpp"
 #include "errand/common/progress.hpp"
 #include "errand/language/json.hpp"
 #include "errand/language/language_file.hpp"
@@ -47,44 +46,26 @@ void add_world_options(CLI::App* command, ParseOptions& options) {
 }
 
 // Reads JSON lines with a "text" field, writes one result per line in order; other fields of the
-// input (such as "id") are copied. A malformed line gets an error result naming its line.
+// input (such as "id") are copied. A line without a "text" is refused, with its place, before
+// any line is parsed (errand/common/corpus.hpp).
 int parse_jsonl(const Parser& parser, const std::string& in_path, const std::string& out_path, bool quiet) {
-  std::ifstream in(in_path, std::ios::binary);
-  if (!in) {
-    spdlog::error("error: cannot read {}", in_path);
-    return 2;
-  }
+  const auto corpus = errand::read_corpus(in_path, {.fields = {{"text", errand::FieldKind::string, true}}});
   std::FILE* out = out_path == "-" ? stdout : std::fopen(out_path.c_str(), "wb");
   if (out == nullptr) {
     spdlog::error("error: cannot write {}", out_path);
     return 2;
   }
-  std::string line;
-  std::size_t number = 0;
   bool all_ok = true;
   std::string buffer;
-  errand::Progress progress("parse", errand::count_lines(in_path), quiet);
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+  errand::Progress progress("parse", corpus.lines.size(), quiet);
+  for (const auto& line : corpus.lines) {
     nlohmann::ordered_json record;
-    auto input = nlohmann::ordered_json::parse(line, nullptr, false);
-    if (input.is_discarded() || !input.is_object() || !input.contains("text") || !input["text"].is_string()) {
-      record["line"] = number;
-      record["ok"] = false;
-      record["steps"] = nlohmann::ordered_json::array();
-      record["error"] = input.is_discarded() ? in_path + ":" + std::to_string(number) + ": not valid JSON"
-                                             : in_path + ":" + std::to_string(number) + ": no \"text\" field with a string";
-      all_ok = false;
-    } else {
-      auto result = parser.parse(input["text"].get<std::string>());
-      all_ok = all_ok && result.ok;
-      auto parsed = errand::language::to_json(result);
-      for (auto& [key, value] : input.items())
-        if (key != "text" && !parsed.contains(key)) record[key] = value;
-      for (auto& [key, value] : parsed.items()) record[key] = value;
-    }
+    auto result = parser.parse(line.entry["text"].get<std::string>());
+    all_ok = all_ok && result.ok;
+    auto parsed = errand::language::to_json(result);
+    for (auto& [key, value] : line.entry.items())
+      if (key != "text" && !parsed.contains(key)) record[key] = value;
+    for (auto& [key, value] : parsed.items()) record[key] = value;
     progress.step(record.value("ok", false));
     buffer += record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     buffer += '\n';
@@ -99,11 +80,12 @@ int parse_jsonl(const Parser& parser, const std::string& in_path, const std::str
 }
 
 int evaluate(const Parser& parser, const std::string& corpus_path, bool json, const ParseOptions& options) {
-  std::ifstream in(corpus_path, std::ios::binary);
-  if (!in) {
-    spdlog::error("error: cannot read {}", corpus_path);
-    return 2;
-  }
+  const auto corpus = errand::read_corpus(corpus_path, {.fields = {{"id", errand::FieldKind::string},
+                                                                   {"type", errand::FieldKind::string},
+                                                                   {"phenomenon", errand::FieldKind::string},
+                                                                   {"text", errand::FieldKind::string, true},
+                                                                   {"ok", errand::FieldKind::boolean},
+                                                                   {"expected", errand::FieldKind::any, true}}});
   // "acted on a wrong understanding": the parser said ok but its steps are not the expected
   // ones, or it said ok where the robot should have asked back. Worse than a refusal, which
   // at least asks; counted apart from plain misses.
@@ -112,27 +94,17 @@ int evaluate(const Parser& parser, const std::string& corpus_path, bool json, co
   };
   std::map<std::string, Tally> by_type;
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
-  std::string line;
-  std::size_t number = 0;
-  errand::Progress progress("eval parse", errand::count_lines(corpus_path), options.quiet);
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    auto input = nlohmann::json::parse(line, nullptr, false);
-    if (input.is_discarded() || !input.is_object() || !input.contains("text") || !input["text"].is_string() ||
-        !input.contains("expected")) {
-      spdlog::error("error: {}:{}: a corpus line needs \"text\" and \"expected\"", corpus_path, number);
-      return 2;
-    }
+  errand::Progress progress("eval parse", corpus.lines.size(), options.quiet);
+  for (const auto& line : corpus.lines) {
+    // In the key order its failures have always been printed with.
+    const nlohmann::json input = line.entry;
+    const std::size_t number = line.number;
     // GPSR corpora say "type", everyday-request corpora "phenomenon".
-    std::string type = input.contains("type") && input["type"].is_string() ? input["type"].get<std::string>()
-                       : input.contains("phenomenon") && input["phenomenon"].is_string()
-                           ? input["phenomenon"].get<std::string>()
-                           : std::string("(none)");
+    std::string type = line.string("type", line.string("phenomenon", "(none)"));
     auto result = parser.parse(input["text"].get<std::string>());
     auto got = errand::language::to_json(result);
     std::string why;
-    bool expect_ok = !input.contains("ok") || !input["ok"].is_boolean() || input["ok"].get<bool>();
+    bool expect_ok = input.value("ok", true);
     bool pass = expect_ok ? (result.ok && errand::language::json_matches(input["expected"], got["steps"], &why))
                           : !result.ok;
     if (!pass && why.empty()) why = expect_ok ? "not understood: " + result.error : "expected not to be understood";

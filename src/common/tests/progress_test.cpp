@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <string>
 
 namespace {
@@ -87,14 +86,6 @@ TEST(Progress, DrawsInPlaceAndEndsTheLineOnce) {
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1);
   EXPECT_NE(text.find("3/3  100.0%"), std::string::npos) << text;
   EXPECT_NE(text.find("ok 66.7%"), std::string::npos) << text;
-}
-
-TEST(Progress, CountsNonBlankLines) {
-  auto path = std::filesystem::temp_directory_path() / "errand_progress_lines.jsonl";
-  std::ofstream(path) << "{}\n\n  \n{}\r\n{}";
-  EXPECT_EQ(errand::count_lines(path), 3U);
-  EXPECT_EQ(errand::count_lines(path.string() + ".missing"), 0U);
-  std::filesystem::remove(path);
 }
 
 }  // namespace

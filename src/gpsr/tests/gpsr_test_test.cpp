@@ -232,7 +232,8 @@ TEST(GpsrCorpus, RefusesBadCorpora) {
   refuses(line + line, "needs three commands");
   refuses(line + R"({"id": "b", "text": "Bring me a coke"})" + "\n" + line, ":2");
   refuses(line + R"({"id": "b", "text": "Bring me a coke"})" + "\n" + line, "no \"expected\"");
-  refuses(line + "not json\n" + line, "not a JSON object");
+  refuses(line + "not json\n" + line, "not valid JSON");
+  refuses(line + "[1]\n" + line, "not an object");
   refuses(line + R"({"text": "x", "expected": [], "rephrasings": "one"})" + "\n" + line, ":2");
 }
 

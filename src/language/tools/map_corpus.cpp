@@ -11,7 +11,6 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -19,6 +18,7 @@
 #include <vector>
 
 #include "errand/common/atomic_file.hpp"
+#include "errand/common/corpus.hpp"
 #include "errand/common/diagnostics.hpp"
 #include "errand/common/error.hpp"
 #include "errand/common/text.hpp"
@@ -179,16 +179,11 @@ int main(int argc, char** argv) {
     auto mapping = build_mapping(errand::language::vocabulary_for_world(argv[1]), errand::language::vocabulary_for_world(argv[2]));
     std::size_t longest = 1;
     for (const auto& [phrase, mapped] : mapping.phrase_to) longest = std::max(longest, errand::split_words(phrase).size());
-    std::ifstream in(argv[3]);
-    if (!in) throw errand::LoadError({argv[3], 0, 0}, "cannot read the corpus");
-    std::string line, out;
-    std::size_t number = 0;
-    while (std::getline(in, line)) {
-      ++number;
-      if (line.empty()) continue;
-      auto record = nlohmann::ordered_json::parse(line, nullptr, false);
-      if (record.is_discarded() || !record.contains("text") || !record.contains("expected"))
-        throw errand::LoadError({argv[3], number, 0}, "a corpus line needs \"text\" and \"expected\"");
+    std::string out;
+    const auto corpus = errand::read_corpus(argv[3], {.fields = {{"text", errand::FieldKind::string, true},
+                                                                 {"expected", errand::FieldKind::array, true}}});
+    for (const auto& line : corpus.lines) {
+      auto record = line.entry;
       nlohmann::ordered_json expected = record["expected"];
       std::set<std::string> values;
       collect_values(expected, values);

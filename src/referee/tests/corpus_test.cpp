@@ -4,7 +4,6 @@
 // outcome checks alone must catch nearly all of them, not only the comparison of the parse.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "errand/language/language_file.hpp"
@@ -16,6 +15,7 @@
 #include "errand/referee/evaluation.hpp"
 #include "errand/referee/mutate.hpp"
 #include "errand/world/world_folder.hpp"
+#include "referee_testing.hpp"
 
 namespace errand::referee {
 namespace {
@@ -27,43 +27,17 @@ struct Line {
 
 // Every `step`-th line of the dev corpus, so every command kind is among them.
 std::vector<Line> sample_of_dev_corpus(std::size_t step) {
-  std::ifstream in(std::string(ERRAND_SOURCE_DIR) + "/data/corpora/gpsr-incheon2026-dev.jsonl");
+  const auto corpus = read_corpus(std::string(ERRAND_SOURCE_DIR) + "/data/corpora/gpsr-incheon2026-dev.jsonl",
+                                  CorpusEvaluator::line_shape());
   std::vector<Line> lines;
-  std::string text;
-  for (std::size_t number = 0; std::getline(in, text); ++number) {
-    if (number % step != 0) continue;
-    auto entry = nlohmann::json::parse(text);
+  for (std::size_t i = 0; i < corpus.lines.size(); i += step) {
+    const auto& entry = corpus.lines[i].entry;
     lines.push_back({entry["text"], frames::frames_from_json(entry["expected"])});
   }
   return lines;
 }
 
-struct Corpus : ::testing::Test {
-  static void SetUpTestSuite() {
-    folder_ = std::string(ERRAND_SOURCE_DIR) + "/data/worlds/incheon2026";
-    loaded_ = new world::LoadedWorld(world::load_world(folder_));
-    parser_ = new language::Parser(language::vocabulary_for_world(folder_),
-                                   language::load_language_file(language::default_language_file()));
-  }
-  static void TearDownTestSuite() {
-    delete parser_;
-    delete loaded_;
-  }
-
-  Bench bench(bool scramble) const {
-    Bench made;
-    made.map = &loaded_->world;
-    made.knowledge = loaded_->knowledge;
-    made.sim = sim::default_sim_options("none");
-    made.planner = planner::default_planner_config();
-    made.scramble = scramble;
-    return made;
-  }
-
-  static inline std::filesystem::path folder_;
-  static inline world::LoadedWorld* loaded_ = nullptr;
-  static inline language::Parser* parser_ = nullptr;
-};
+using Corpus = testing::IncheonBench;
 
 TEST_F(Corpus, UnchangedCommandsAreSolved) {
   auto lines = sample_of_dev_corpus(25);
@@ -122,41 +96,24 @@ TEST(Misunderstanding, NamesTheSlotThatDiffers) {
   EXPECT_EQ(misunderstood_slot(meant, {}), "steps");
 }
 
-// open_door end to end: said, planned by its rules, done by the simulated robot at a door the
-// referee shut (the robot's map still says open), and judged from the ground truth.
-TEST_F(Corpus, TheDoorToARoomIsOpenedWhenAsked) {
-  auto parsed = parser_->parse("open the door to the kitchen");
-  ASSERT_TRUE(parsed.ok) << parsed.error;
-  auto refereed = referee_command(bench(false), parsed.steps, parsed.steps, 1);
-  ASSERT_TRUE(refereed.scenario.unchecked.empty()) << refereed.scenario.unchecked.front();
-  ASSERT_TRUE(refereed.verdict.has_value()) << refereed.scenario.problem;
-  EXPECT_TRUE(refereed.verdict->solved) << refereed.verdict->reason;
-  // Meant another door: opening the kitchen's is no success.
-  auto other = parsed.steps;
-  other[0].at = "laundry";
-  auto wrong = referee_command(bench(false), other, parsed.steps, 1);
-  ASSERT_TRUE(wrong.verdict.has_value()) << wrong.scenario.problem;
-  EXPECT_FALSE(wrong.verdict->solved);
-}
-
 // CorpusEvaluator, line by line as eval run and the studio's evaluations read a corpus: it says
-// "no" to a request that should have been asked back, to a line meant otherwise, and to bad
-// lines, each with its cause, and the tally counts them.
+// "no" to a request that should have been asked back and to a line meant otherwise, each with
+// its cause, and the tally counts them.
 TEST_F(Corpus, TheCorpusEvaluatorJudgesEachLineAndTheTallyCountsThem) {
   CorpusSettings settings;
-  settings.source = "test.jsonl";
   settings.details = true;
   CorpusEvaluator evaluator(bench(true), parser_, settings);
-  const auto kitchen = R"({"task":"navigate","to":"kitchen"})";
-  std::vector<LineOutcome> outcomes = {
-      evaluator.evaluate(std::string(R"({"id":"a","text":"go to the kitchen","expected":[)") + kitchen + "]}", 1),
-      evaluator.evaluate(R"({"id":"b","text":"go to the bedroom","expected":[{"task":"navigate","to":"kitchen"}]})", 2),
-      evaluator.evaluate(R"({"id":"c","text":"cook dinner","ok":false})", 3),
-      evaluator.evaluate(R"({"id":"d","text":"go to the kitchen","ok":false})", 4),
-      evaluator.evaluate(R"({"id":"e","text":"go to the moon"})", 5),
-      evaluator.evaluate(R"({"id":"f","text":"go to the kitchen","expected":"the kitchen"})", 6),
-      evaluator.evaluate("{\"id\": \"g\", \"te", 7),
-  };
+  const auto corpus = read_corpus_text("test.jsonl",
+                                       R"({"id":"a","text":"go to the kitchen","expected":[{"task":"navigate","to":"kitchen"}]}
+{"id":"b","text":"go to the bedroom","expected":[{"task":"navigate","to":"kitchen"}]}
+{"id":"c","text":"cook dinner","ok":false}
+
+{"id":"d","text":"go to the kitchen","ok":false}
+{"text":"go to the moon"})",
+                                       CorpusEvaluator::line_shape());
+  std::vector<LineOutcome> outcomes;
+  for (const auto& line : corpus.lines) outcomes.push_back(evaluator.evaluate(line));
+  ASSERT_EQ(outcomes.size(), 5U);
   EXPECT_TRUE(outcomes[0].ok) << outcomes[0].reason;
   EXPECT_EQ(outcomes[0].type, "navigate");
   EXPECT_GT(outcomes[0].sim_time, 0.0);
@@ -167,27 +124,42 @@ TEST_F(Corpus, TheCorpusEvaluatorJudgesEachLineAndTheTallyCountsThem) {
   EXPECT_FALSE(outcomes[3].ok) << "acted on a request it should have asked back about";
   EXPECT_EQ(outcomes[3].cause, "misunderstood: steps");
   EXPECT_EQ(outcomes[4].cause, "not_understood");
-  EXPECT_EQ(outcomes[5].cause, "setup");
-  EXPECT_EQ(outcomes[6].cause, "malformed");
-  EXPECT_NE(outcomes[6].reason.find("test.jsonl:7"), std::string::npos) << outcomes[6].reason;
-  EXPECT_EQ(outcomes[6].id, "line-7");
-  // A line nested beyond any command is refused before it is copied or dumped (recursion).
-  auto deep = evaluator.evaluate(R"({"text":"go to the kitchen","expected":[{"task":"navigate","to":"kitchen","x":)" +
-                                     std::string(5000, '[') + std::string(5000, ']') + "}]}",
-                                 8);
-  EXPECT_EQ(deep.cause, "malformed");
-  EXPECT_NE(deep.reason.find("nested deeper than"), std::string::npos) << deep.reason;
+  EXPECT_EQ(outcomes[4].id, "line-6") << "a line without an id is named by its line in the file";
 
   CorpusTally tally;
   for (const auto& outcome : outcomes) tally.add(outcome);
-  EXPECT_EQ(tally.all().total, 7U);
+  EXPECT_EQ(tally.all().total, 5U);
   EXPECT_EQ(tally.all().ok, 2U);
-  EXPECT_EQ(tally.causes().at("malformed"), 1U);
+  EXPECT_EQ(tally.causes().at("not_understood"), 1U);
   auto summary = tally.summary(settings, true, 1.5);
-  EXPECT_EQ(summary["total"], 7);
+  EXPECT_EQ(summary["total"], 5);
   EXPECT_EQ(summary["ok"], 2);
   EXPECT_EQ(summary["judged_from"], "expected and parse");
   EXPECT_EQ(summary["by_type"]["navigate"]["total"], 2);
+}
+
+// A line that is no command is refused with its place before any command runs: never counted
+// as the robot's failure.
+TEST_F(Corpus, ACorpusLineThatIsNoCommandIsRefusedBeforeAnyRuns) {
+  auto refusal = [](const std::string& line) {
+    try {
+      (void)read_corpus_text("test.jsonl", R"({"text":"go to the kitchen"})" "\n" + line, CorpusEvaluator::line_shape());
+    } catch (const LoadError& error) {
+      return error.where().to_string() + ": " + error.reason();
+    }
+    return std::string();
+  };
+  EXPECT_EQ(refusal(R"({"id":"f","text":"go to the kitchen","expected":"the kitchen"})"),
+            "test.jsonl:2: \"expected\" must be a list, not a string");
+  EXPECT_EQ(refusal(R"({"id":"f","text":"go to the kitchen","expected":[{"to":"kitchen"}]})").substr(0, 35),
+            "test.jsonl:2: bad expected frames: ");
+  EXPECT_EQ(refusal(R"({"id":"g","expected":[]})"), "test.jsonl:2: no \"text\" field");
+  EXPECT_EQ(refusal(R"({"text":"go","ok":"no"})"), "test.jsonl:2: \"ok\" must be true or false, not a string");
+  EXPECT_EQ(refusal("{\"id\": \"g\", \"te").substr(0, 31), "test.jsonl:2:16: not valid JSON");
+  EXPECT_EQ(refusal(R"({"text":"go to the kitchen","expected":[{"task":"navigate","to":"kitchen","x":)" +
+                    std::string(5000, '[') + std::string(5000, ']') + "}]}"),
+            "test.jsonl:2: nested deeper than 64 levels");
+  EXPECT_EQ(refusal(R"({"id":"a","text":"go to the kitchen","expected":[{"task":"navigate","to":"kitchen"}]})"), "");
 }
 
 }  // namespace

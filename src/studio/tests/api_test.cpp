@@ -455,7 +455,12 @@ class GatedEvaluation : public CorpusEvaluation {
     }
   };
   explicit GatedEvaluation(std::shared_ptr<Gate> gate) : gate_(std::move(gate)) {}
-  nlohmann::ordered_json evaluate(const std::string& line, std::size_t line_number) override {
+  [[nodiscard]] CorpusShape line_shape() const override {
+    return {.fields = {{"text", FieldKind::string, true}}};
+  }
+  nlohmann::ordered_json evaluate(const CorpusLine& corpus_line) override {
+    const std::string line = corpus_line.string("text");
+    const std::size_t line_number = corpus_line.number;
     std::unique_lock lock(gate_->mutex);
     gate_->changed.wait_for(lock, std::chrono::seconds(20), [&] { return gate_->permits > 0; });
     if (gate_->permits > 0) --gate_->permits;
@@ -546,7 +551,6 @@ TEST_F(StudioApi, AnEvaluationShowsItsProgressAndRecordsAsTheyCome) {
     EXPECT_EQ(gate->options.faults, "default");
     EXPECT_EQ(gate->options.seed, 7U);
     EXPECT_FALSE(gate->options.scramble);
-    EXPECT_EQ(gate->options.source, "dev.jsonl");
   }
   // Finished: another may start.
   gate->allow(100);
@@ -594,6 +598,10 @@ TEST_F(StudioApi, BadEvaluationRequestsSayWhatIsWrong) {
   refused(R"({"corpus": "{}", "faults": "stormy"})", "faults: no such profile");
   refused(R"({"corpus": "{}", "name": 3})", "name:");
   refused(R"({"corpus": "{}", "speed": 3})", "speed: unknown field");
+  // A line that is no command is refused with its place, before any line is evaluated.
+  refused(R"({"corpus": "{\"text\": \"a\"}\n\n{\"text\": go}", "name": "dev.jsonl"})", "corpus: dev.jsonl:3:10: not valid JSON");
+  refused(R"({"corpus": "{\"text\": \"a\"}\n{\"id\": \"b\"}"})", "corpus: corpus:2: no ");
+  refused(R"({"corpus": "[1]"})", "corpus: corpus:1: a JSON array, not an object");
   refused(R"([1, 2])", "expected an object");
   EXPECT_EQ(client.Get("/api/evaluations/evaluation-1?since=abc")->status, 400);
 }

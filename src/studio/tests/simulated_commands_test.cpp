@@ -162,22 +162,27 @@ TEST(SimulatedCommands, RefusesRunOptionsItCannotRun) {
 TEST(SimulatedCommands, EvaluatesACorpusAsEvalRunDoes) {
   auto service = make_simulated_command_service(4.0);
   EvaluationOptions options;
-  options.source = "mine.jsonl";
   EvaluationOptions stormy = options;
   stormy.faults = "stormy";
   EXPECT_THROW((void)service->evaluate_corpus(shipped_world(), stormy), std::invalid_argument);
   auto evaluation = service->evaluate_corpus(shipped_world(), options);
-  auto solved = evaluation->evaluate(R"({"id":"a","text":"go to the kitchen","expected":[{"task":"navigate","to":"kitchen"}]})", 1);
-  auto meant_otherwise =
-      evaluation->evaluate(R"({"id":"b","text":"go to the bedroom","expected":[{"task":"navigate","to":"kitchen"}]})", 2);
-  auto asked_back = evaluation->evaluate(R"({"id":"c","text":"cook dinner","ok":false})", 3);
-  auto malformed = evaluation->evaluate("not json", 4);
+  const auto shape = evaluation->line_shape();
+  const auto corpus = read_corpus_text("mine.jsonl", R"({"id":"a","text":"go to the kitchen","expected":[{"task":"navigate","to":"kitchen"}]}
+{"id":"b","text":"go to the bedroom","expected":[{"task":"navigate","to":"kitchen"}]}
+{"id":"c","text":"cook dinner","ok":false}
+{"id":"d","text":"go to the moon"})",
+                                       shape);
+  auto solved = evaluation->evaluate(corpus.lines[0]);
+  auto meant_otherwise = evaluation->evaluate(corpus.lines[1]);
+  auto asked_back = evaluation->evaluate(corpus.lines[2]);
+  auto not_understood = evaluation->evaluate(corpus.lines[3]);
   EXPECT_TRUE(solved["ok"].get<bool>()) << solved.dump();
   EXPECT_GT(solved["sim_time"].get<double>(), 0.0);
   EXPECT_FALSE(meant_otherwise["ok"].get<bool>());
   EXPECT_TRUE(asked_back["ok"].get<bool>()) << asked_back.dump();
-  EXPECT_EQ(malformed["cause"], "malformed");
-  EXPECT_NE(malformed["reason"].get<std::string>().find("mine.jsonl:4"), std::string::npos);
+  EXPECT_EQ(not_understood["cause"], "not_understood");
+  // The evaluation's lines are eval run's: a line with expected frames that are no frames is refused.
+  EXPECT_THROW((void)read_corpus_text("mine.jsonl", R"({"text":"go","expected":[{"to":"kitchen"}]})", shape), LoadError);
   auto summary = evaluation->summary(2.0);
   EXPECT_EQ(summary["total"], 4);
   EXPECT_EQ(summary["ok"], 2);

@@ -7,6 +7,7 @@
 #include <set>
 #include <nlohmann/json.hpp>
 
+#include "errand/common/corpus.hpp"
 #include "errand/language/json.hpp"
 #include "errand/language/lexicon.hpp"
 
@@ -80,13 +81,9 @@ AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& par
 
 std::vector<std::string> corpus_sentences(const std::filesystem::path& jsonl) {
   std::vector<std::string> sentences;
-  std::ifstream in(jsonl, std::ios::binary);
-  std::string line;
-  while (std::getline(in, line)) {
-    auto record = nlohmann::json::parse(line, nullptr, false);
-    if (record.is_discarded() || !record.is_object() || !record.contains("text") || !record["text"].is_string()) continue;
+  for (const auto& line : read_corpus(jsonl, {.fields = {{"text", FieldKind::string, true}}}).lines) {
     std::string sentence;
-    for (const auto& token : language::tokenize(record["text"].get<std::string>()))
+    for (const auto& token : language::tokenize(line.entry["text"].get<std::string>()))
       if (token != "," && token != ".") sentence += (sentence.empty() ? "" : " ") + token;
     if (!sentence.empty()) sentences.push_back(std::move(sentence));
   }

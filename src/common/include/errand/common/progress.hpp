@@ -6,7 +6,7 @@
 //
 // Calling it from a command is three lines:
 //
-//   errand::Progress progress("eval run", errand::count_lines(corpus), options.quiet);
+//   errand::Progress progress("eval run", corpus.lines.size(), options.quiet);
 //   for (...) { ...; progress.step(ok); }     // step() without an argument: nothing to count as success
 //   progress.finish();                        // or let the destructor do it
 //
@@ -18,7 +18,6 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -42,10 +41,6 @@ struct ProgressState {
 
 // "0:07", "12:34", "1:02:03".
 [[nodiscard]] std::string format_duration(double seconds);
-
-// Non-blank lines of a file (the items of a JSON-lines corpus); 0 when it cannot be read, so a
-// bad path shows as an unknown total and the command reports the real error itself.
-[[nodiscard]] std::size_t count_lines(const std::filesystem::path& path);
 
 class Progress {
  public:

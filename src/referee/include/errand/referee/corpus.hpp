@@ -5,8 +5,9 @@
 // turned into one record; the records tallied into the run's summary (docs/evaluation.md).
 //
 //   CorpusEvaluator evaluator(bench, &parser, settings);
+//   auto corpus = errand::read_corpus(path, evaluator.line_shape());  // refuses a bad line
 //   CorpusTally tally;
-//   for each line: auto outcome = evaluator.evaluate(line, number); tally.add(outcome);
+//   for (const auto& line : corpus.lines) tally.add(evaluator.evaluate(line));
 //   auto summary = tally.summary(settings, seconds);
 
 #include <cstddef>
@@ -17,13 +18,13 @@
 #include <string_view>
 #include <vector>
 
+#include "errand/common/corpus.hpp"
 #include "errand/language/parser.hpp"
 #include "errand/referee/evaluation.hpp"
 
 namespace errand::referee {
 
 struct CorpusSettings {
-  std::string source;           // the corpus's name in messages ("dev.jsonl:12: ...")
   std::string faults = "none";  // as named by the user, for the summary
   std::uint64_t seed = 1;       // each line's run gets its own seed from this and its line number
   bool from_expected = false;   // act on the expected frames instead of parsing the text
@@ -58,10 +59,14 @@ class CorpusEvaluator {
   CorpusEvaluator(const CorpusEvaluator&) = delete;
   CorpusEvaluator& operator=(const CorpusEvaluator&) = delete;
 
-  // Never throws on the line's content: a malformed line is an outcome with cause "malformed".
-  // The record carries the line's `expected` frames and `seed`: judging the same frames with
-  // that seed (referee_command) sets the same scene and run again.
-  [[nodiscard]] LineOutcome evaluate(std::string_view line, std::size_t line_number);
+  // What a line of the corpus may hold: id, type, phenomenon, text (required), ok, and expected
+  // frames that are frames. read_corpus refuses any other line before a command runs.
+  [[nodiscard]] static CorpusShape line_shape();
+
+  // A line of a corpus read with line_shape(). The record carries the line's `expected` frames
+  // and `seed`: judging the same frames with that seed (referee_command) sets the same scene
+  // and run again.
+  [[nodiscard]] LineOutcome evaluate(const CorpusLine& line);
 
   // The seed of a line's scenario and run.
   [[nodiscard]] std::uint64_t line_seed(std::size_t line_number) const { return settings_.seed * 1000003 + line_number; }

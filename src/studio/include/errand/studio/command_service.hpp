@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "errand/common/corpus.hpp"
 #include "errand/world/world.hpp"
 
 namespace errand::studio {
@@ -44,16 +45,18 @@ struct EvaluationOptions {
   std::string faults = "none";  // none, default, rough
   bool scramble = true;
   std::uint64_t seed = 1;
-  std::string source = "corpus";  // the corpus's name in messages ("dev.jsonl:12: not a JSON object")
 };
 
 // A corpus being evaluated, a line at a time, by one thread.
 class CorpusEvaluation {
  public:
   virtual ~CorpusEvaluation() = default;
+  // What a line of the corpus must be: the studio reads the corpus with it, and refuses the
+  // request naming the first line that is not, before any line is evaluated.
+  [[nodiscard]] virtual CorpusShape line_shape() const = 0;
   // The line's record as `errand eval run --json` prints it: id, type, text, ok, reason, cause,
-  // judged_from, trivial, sim_time, checks... Never throws on the line's content.
-  virtual nlohmann::ordered_json evaluate(const std::string& line, std::size_t line_number) = 0;
+  // judged_from, trivial, sim_time, checks...
+  virtual nlohmann::ordered_json evaluate(const CorpusLine& line) = 0;
   // eval run's summary line over the lines evaluated so far.
   [[nodiscard]] virtual nlohmann::ordered_json summary(double seconds) const = 0;
 };

@@ -98,8 +98,9 @@ class Listener {
   bool act_on_misfit_shapes_;
 };
 
-// The "text" of every JSON line of a file (rewordings for the n-gram model), tokenised as the
-// parser does; lines that are not JSON objects with a text are skipped. Missing file: empty.
+// The "text" of every JSON line of a corpus (rewordings for the n-gram model), tokenised as the
+// parser does. Throws LoadError, naming the line, for a file that cannot be read or a line
+// without a text (errand/common/corpus.hpp): a model is never built from part of a corpus.
 [[nodiscard]] std::vector<std::string> corpus_sentences(const std::filesystem::path& jsonl);
 
 }  // namespace errand::voice
