@@ -515,6 +515,9 @@ std::vector<RoomPlacement> parse_location_rooms(std::string_view text, const std
   } catch (const nlohmann::json::parse_error& error) {
     fail(file, line_of_offset(text, error.byte == 0 ? 0 : error.byte - 1),
          std::string("not valid JSON: ") + error.what());
+  } catch (const nlohmann::json::exception& error) {
+    // The parser's other refusal: a number no double holds (1e99999); it says which.
+    fail(file, 0, std::string("not valid JSON: ") + error.what());
   }
   if (!document.is_object() || !document.contains("rooms")) {
     fail(file, 1, "expected an object {\"rooms\": {\"room\": [\"location\", ...], ...}}");

@@ -112,6 +112,8 @@ RunFile parse_run(std::string_view text, std::string source) {
     } catch (const Json::parse_error& error) {
       run.problems.push_back("the file is one JSON document that cannot be read past byte " +
                              std::to_string(error.byte) + " (cut short or damaged)");
+    } catch (const Json::exception& error) {
+      run.problems.push_back(std::string("the file is one JSON document that cannot be read: ") + error.what());
     }
   }
   return run;

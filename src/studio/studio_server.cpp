@@ -77,6 +77,9 @@ json parse_body(const httplib::Request& req) {
     throw HttpError{400, std::string("malformed JSON: ") + error.what()};
   } catch (const JsonShapeError& error) {
     throw HttpError{400, error.what()};
+  } catch (const json::exception& error) {
+    // The parser's other refusal: a number no double holds (1e99999).
+    throw HttpError{400, std::string("malformed JSON: ") + error.what()};
   }
 }
 

@@ -261,6 +261,9 @@ TEST(RoomsFile, ReportsBadJsonAndDoublePlacementsWithLines) {
   EXPECT_EQ(twice.where().line, 3u);
   EXPECT_THAT(twice.reason(), HasSubstr("twice"));
   EXPECT_EQ(load_error([] { (void)parse_location_rooms("[1]", "r.json"); }).where().line, 1u);
+  // A number no double holds is bad JSON too, not an escaping exception.
+  EXPECT_THAT(load_error([] { (void)parse_location_rooms("{\"rooms\": {\"a\": [1e99999]}}", "r.json"); }).reason(),
+              HasSubstr("number overflow"));
   EXPECT_EQ(load_error([] { (void)parse_location_rooms("{\"rooms\": {\n\"a\": \"sofa\"}}", "r.json"); })
                 .where()
                 .line,

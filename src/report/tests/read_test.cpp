@@ -59,6 +59,13 @@ TEST(ReadRun, CutShortDocumentSaysWhere) {
   EXPECT_NE(run.problems.back().find("one JSON document"), std::string::npos);
 }
 
+TEST(ReadRun, ADocumentWithANumberNoDoubleHoldsIsSaidNotThrown) {
+  auto run = parse_run("{\n  \"corpus\": \"c\",\n  \"total\": 1e99999\n}\n", "doc.json");
+  EXPECT_TRUE(run.records.empty());
+  ASSERT_FALSE(run.problems.empty());
+  EXPECT_NE(run.problems.back().find("number overflow"), std::string::npos) << run.problems.back();
+}
+
 TEST(ReadRun, EmptyFileIsSaid) {
   auto run = parse_run("  \n", "empty");
   EXPECT_TRUE(run.records.empty());

@@ -161,6 +161,10 @@ TEST_F(StudioApi, MalformedBodiesGetA400ThatSaysWhere) {
   ASSERT_TRUE(not_json);
   EXPECT_EQ(not_json->status, 400);
   EXPECT_NE(body_of(not_json)["error"].get<std::string>().find("malformed JSON"), std::string::npos);
+  auto overflow = client.Post("/api/evaluations", R"({"corpus": "{}", "seed": 1e99999})", "application/json");
+  ASSERT_TRUE(overflow);
+  EXPECT_EQ(overflow->status, 400) << "a number no double holds is malformed JSON, not a server error";
+  EXPECT_NE(body_of(overflow)["error"].get<std::string>().find("number overflow"), std::string::npos);
 
   json wrong_type = body_of(client.Get("/api/world"));
   wrong_type["rooms"][1]["outline"][2]["x"] = "ten";
