@@ -103,7 +103,7 @@ words:
              "which is", "which are",
              "that has", "who have", has, have, having,
              "somewhere", "while", "being"]
-  count: ["how many", "the number of", "number of", "how much", "the amount of", "count of"]
+  how_many: ["how many", "the number of", "number of", "how much", "the amount of", "count of"]
   condition: [if, "in case", "should", "check if", "check whether", "see if", "see whether", "if you see",
               "if you find", "in case you find"]
   negation: [cannot, cant, "can not", "are unable to", "fail to", "dont", "do not", "couldnt", "could not",

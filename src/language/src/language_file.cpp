@@ -142,7 +142,7 @@ LanguageFile load_language_file(const std::filesystem::path& file) {
   static const std::vector<std::string> roles{"to", "from", "on", "at", "of", "with", "for"};
   static const std::vector<std::string> pronouns{"it", "person", "me", "here", "there", "self"};
   static const std::vector<std::string> word_roles{"article", "filler", "connective", "person_noun", "person_plural", "object_noun",
-                                                   "wearing", "relative", "count", "condition", "negation", "otherwise",
+                                                   "wearing", "relative", "how_many", "condition", "negation", "otherwise",
                                                    "number", "known_words", "correction", "except", "first",
                                                    "before", "after", "arrival", "arrival_me"};
   static const std::vector<std::string> infos{"name", "pose", "gesture"};

@@ -276,7 +276,7 @@ Lexicon::Lexicon(const Vocabulary& vocabulary, const LanguageFile& language) : q
   static const std::vector<std::pair<std::string, WordKind>> roles{
       {"article", WordKind::article},         {"filler", WordKind::filler},       {"connective", WordKind::connective},
       {"person_noun", WordKind::person_noun}, {"object_noun", WordKind::object_noun}, {"wearing", WordKind::wearing},
-      {"relative", WordKind::relative},       {"count", WordKind::count},         {"condition", WordKind::condition},
+      {"relative", WordKind::relative},       {"how_many", WordKind::how_many},   {"condition", WordKind::condition},
       {"negation", WordKind::negation},       {"otherwise", WordKind::otherwise}, {"number", WordKind::number},
       {"correction", WordKind::correction},   {"except", WordKind::except},       {"first", WordKind::order},
       {"before", WordKind::order},            {"after", WordKind::order},         {"arrival", WordKind::arrival},

@@ -557,7 +557,7 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       ++i;
       continue;
     }
-    if (item.has(WordKind::count)) {
+    if (item.has(WordKind::how_many)) {
       Arg arg;
       arg.kind = ArgKind::count;
       push(arg, i);
@@ -723,7 +723,7 @@ bool Run::connective_ends_clause(std::size_t i) const {
     const auto& item = items_[j];
     if (item.boundary()) return true;
     if (item.has(WordKind::verb) || item.has(WordKind::simple_task) || item.has(WordKind::condition) ||
-        item.has(WordKind::otherwise) || item.has(WordKind::count))
+        item.has(WordKind::otherwise) || item.has(WordKind::how_many))
       return true;
     if (item.has(WordKind::connective) || item.has(WordKind::filler) ||
         (item.has(WordKind::pronoun) && item.get(WordKind::pronoun)->value == "self") || item.has(WordKind::relative))
@@ -778,7 +778,7 @@ std::vector<Clause> Run::make_clauses() {
       }
       if (item.has(WordKind::pronoun) && item.get(WordKind::pronoun)->value == "self" && !item.has(WordKind::verb)) continue;
       if ((item.has(WordKind::filler) || item.has(WordKind::relative)) && !item.has(WordKind::verb) && !item.is_place() &&
-          !item.is_thing() && !item.has(WordKind::topic) && !item.has(WordKind::count))
+          !item.is_thing() && !item.has(WordKind::topic) && !item.has(WordKind::how_many))
         continue;
       break;
     }

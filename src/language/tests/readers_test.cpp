@@ -32,13 +32,13 @@ std::set<std::string> declared_names() {
   return names;
 }
 
-// parser.cpp says "place" for what a place task lacks ("missing place in ..."); the language
-// file and the lexicon name the word role "count" (the words "how many"). Neither is a type.
+// parser.cpp says "place" for what a place task lacks ("missing place in ..."): a noun of its
+// message, not the type.
 TEST(Readers, TheParsersSharedFilesNameNoVerbClassAndNoTaskType) {
   const std::map<std::string, std::set<std::string>> files{
       {"src/language/src/parser.cpp", {"place"}},        {"src/language/src/readers/reader.hpp", {}},
       {"src/language/src/readers/clause.hpp", {}},       {"src/language/src/readers/readers.cpp", {}},
-      {"src/language/src/language_file.cpp", {"count"}}, {"src/language/src/lexicon.cpp", {"count"}},
+      {"src/language/src/language_file.cpp", {}},       {"src/language/src/lexicon.cpp", {}},
   };
   const auto names = declared_names();
   ASSERT_GT(names.size(), 20U);

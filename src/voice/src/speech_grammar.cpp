@@ -163,7 +163,7 @@ void add_word_rules(GrammarBuilder& b, const Vocabulary& vocabulary, const Langu
   for (const auto& [info, words] : language.info) b.phrases("i_" + info, first(words, limit));
   for (const auto& [kind, words] : language.answer_kinds) b.phrases("k_" + kind, first(words, limit));
   for (const auto& key : {"article", "filler", "connective", "person_noun", "person_plural", "object_noun", "wearing",
-                          "relative", "count"})
+                          "relative", "how_many"})
     b.phrases(std::string("w_") + key, first(list_of(language.words, key), limit));
 }
 
@@ -249,10 +249,10 @@ void add_clause_rules(GrammarBuilder& b, const LanguageFile& language) {
   b.alternatives("what_is", {{word("what"), word("is")}, {word("which"), word("is")}, {word("whats")}});
   b.alternatives("superlative", {{maybe("what_is"), maybe("w_article"), rule("property"), rule("w_object_noun"), rule("where")},
                                  {maybe("what_is"), maybe("w_article"), rule("property"), rule("category"), rule("where")}});
-  b.alternatives("count_body", {{rule("w_count"), rule("things"), maybe("there_are"), rule("where")},
-                                {rule("w_count"), rule("people"), maybe("w_relative"), rule("where"), maybe("w_relative"),
+  b.alternatives("count_body", {{rule("w_how_many"), rule("things"), maybe("there_are"), rule("where")},
+                                {rule("w_how_many"), rule("people"), maybe("w_relative"), rule("where"), maybe("w_relative"),
                                  maybe("clothings")},
-                                {rule("w_count"), rule("people"), maybe("w_relative"), rule("attribute"), maybe("where")}});
+                                {rule("w_how_many"), rule("people"), maybe("w_relative"), rule("attribute"), maybe("where")}});
   std::vector<GrammarAlternative> single{
       {rule("v_bring"), rule("r_me"), rule("obj_np"), maybe("from_place")},
       {rule("v_bring"), rule("obj_np"), maybe("from_place"), maybe("target")},

@@ -39,7 +39,7 @@ enum class WordKind : std::uint8_t {
   object_noun,
   wearing,
   relative,
-  count,
+  how_many,      // "how many", "the number of": a question of quantity
   info,          // value: "name", "pose", "gesture"
   property,      // value: "biggest", ...
   answer_kind,   // value: "question", "quiz"
