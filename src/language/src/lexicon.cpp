@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 
+#include "errand/common/edit_distance.hpp"
 #include "errand/common/text.hpp"
 
 namespace errand::language {
@@ -36,27 +37,6 @@ std::vector<std::string> tokenize(std::string_view text) {
   }
   flush();
   return words;
-}
-
-int edit_distance(std::string_view a, std::string_view b, int limit) {
-  if (a.size() > b.size()) std::swap(a, b);
-  if (static_cast<int>(b.size() - a.size()) > limit) return limit + 1;
-  if (b.size() > 64) return limit + 1;  // only words are compared; a 64-letter word is no name
-  std::array<int, 65> previous{};
-  std::array<int, 65> current{};
-  for (std::size_t i = 0; i <= a.size(); ++i) previous[i] = static_cast<int>(i);
-  for (std::size_t j = 1; j <= b.size(); ++j) {
-    current[0] = static_cast<int>(j);
-    int row_best = current[0];
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      current[i] = std::min({previous[i] + 1, current[i - 1] + 1, previous[i - 1] + cost});
-      row_best = std::min(row_best, current[i]);
-    }
-    if (row_best > limit) return limit + 1;
-    std::swap(previous, current);
-  }
-  return previous[a.size()];
 }
 
 std::string soundex(std::string_view word) {
@@ -337,8 +317,11 @@ std::optional<WordCorrection> Lexicon::correct(std::string_view word) const {
     const auto& known = words_[static_cast<std::size_t>(candidate.id)];
     if (known.size() + 2 < word.size() || word.size() + 2 < known.size()) continue;
     bool same_sound = candidate.soundex == key;
-    int distance = edit_distance(word, known, same_sound ? 2 : limit);
-    if (distance > (same_sound ? 2 : limit)) continue;
+    // Only words are compared: a word of more than 64 letters is no name.
+    const auto most = static_cast<std::size_t>(same_sound ? 2 : limit);
+    if (word.size() > 64 || known.size() > 64) continue;
+    const auto distance = edit_distance(std::string_view(word), std::string_view(known), most);
+    if (distance > most) continue;
     // A word is rarely misheard in its first sound: differing first letters need the same key.
     if (!same_sound && known[0] != word[0]) continue;
     double score = 1.0 - static_cast<double>(distance) / static_cast<double>(std::max(word.size(), known.size()));

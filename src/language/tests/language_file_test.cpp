@@ -104,8 +104,6 @@ TEST(Lexicon, TokenizerAndPhoneticKey) {
   EXPECT_EQ(tokenize("Team's T-shirt, ok."), (std::vector<std::string>{"teams", "t", "shirt", ",", "ok", "."}));
   EXPECT_EQ(soundex("robert"), "R163");
   EXPECT_EQ(soundex("rupert"), "R163");
-  EXPECT_EQ(edit_distance("kitten", "sitting", 5), 3);
-  EXPECT_EQ(edit_distance("kitten", "sitting", 1), 2);
 }
 
 }  // namespace

@@ -125,8 +125,6 @@ class Lexicon {
 // '-', '_' and other symbols split words; sentence punctuation (, . ; : ! ?) becomes the word ",".
 [[nodiscard]] std::vector<std::string> tokenize(std::string_view text);
 
-// Levenshtein distance, giving up (returning limit + 1) once it exceeds limit.
-[[nodiscard]] int edit_distance(std::string_view a, std::string_view b, int limit);
 // American Soundex key ("robert" -> "R163"), the phonetic key for misheard words.
 [[nodiscard]] std::string soundex(std::string_view word);
 
