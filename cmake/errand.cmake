@@ -116,6 +116,15 @@ function(errand_task_type_parts part out)
   set(${out}_types ${types} PARENT_SCOPE)
 endfunction()
 
+# errand_task_type_tests(MODULE OUT): the tests of each task type's part in MODULE, in the type's
+# own folder (src/task_types/<type>/tests/MODULE_test.cpp), for the module's test program to
+# compile with its own; they may include the module's test helpers (its tests/ folder).
+function(errand_task_type_tests module out)
+  file(GLOB files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/task_types/*/tests/${module}_test.cpp)
+  list(SORT files)
+  set(${out} ${files} PARENT_SCOPE)
+endfunction()
+
 # errand_task_type_list(TEMPLATE file.in OUTPUT file TYPES ... DECLARE pattern CALL pattern):
 # writes the module's registration of those types from its template, in which @declarations@
 # becomes DECLARE once per type (each ended by ";") and @calls@ CALL once per type, joined by

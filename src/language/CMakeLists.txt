@@ -33,5 +33,7 @@ add_executable(errand_map_corpus tools/map_corpus.cpp)
 target_link_libraries(errand_map_corpus PRIVATE errand::language)
 
 file(GLOB language_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
+errand_task_type_tests(language language_type_tests)
 # The generator's tests parse back commands of a procedural home (errand::arena).
-errand_tests(language SOURCES ${language_test_sources} DEPENDS errand::language errand::arena)
+errand_tests(language SOURCES ${language_test_sources} ${language_type_tests} DEPENDS errand::language errand::arena)
+target_include_directories(errand_language_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -14,9 +14,11 @@ errand_module(planner
           yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 
 file(GLOB planner_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp)
+errand_task_type_tests(planner planner_type_tests)
 if(planner_test_sources)
   # End-to-end tests drive the simulated robot; only tests may link it (the planner never does).
-  errand_tests(planner SOURCES ${planner_test_sources} DEPENDS errand::planner errand::sim)
+  errand_tests(planner SOURCES ${planner_test_sources} ${planner_type_tests} DEPENDS errand::planner errand::sim)
+  target_include_directories(errand_planner_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   # Tests build frames with designated initializers naming only the fields they need.
   target_compile_options(errand_planner_tests PRIVATE -Wno-missing-field-initializers)
   target_compile_definitions(errand_planner_tests PRIVATE ERRAND_HAVE_SIM=1)

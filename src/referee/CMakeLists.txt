@@ -14,5 +14,8 @@ errand_module(referee SOURCES scenario.cpp set_up_rules.cpp scramble.cpp checks.
           nlohmann_json::nlohmann_json)
 # The set-ups include the builder they share (scenario_builder.hpp), which is not public.
 target_include_directories(errand_referee PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+errand_task_type_tests(referee referee_type_tests)
 errand_tests(referee SOURCES tests/checks_test.cpp tests/scenario_test.cpp tests/corpus_test.cpp tests/set_up_rules_test.cpp
+  ${referee_type_tests}
   DEPENDS errand::referee)
+target_include_directories(errand_referee_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -10,8 +10,10 @@ errand_module(sim
   DEPENDS errand::tasks errand::transport errand::world errand::knowledge errand::common yaml-cpp)
 target_include_directories(errand_sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
+errand_task_type_tests(sim sim_type_tests)
 errand_tests(sim
   SOURCES tests/grid_planner_test.cpp tests/config_test.cpp tests/sim_tasks_test.cpp
           tests/stop_test.cpp tests/faults_test.cpp tests/wave_task_test.cpp tests/shipped_worlds_test.cpp
+          ${sim_type_tests}
   DEPENDS errand::sim errand::transport)
-target_include_directories(errand_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(errand_sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tests)

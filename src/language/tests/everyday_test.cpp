@@ -12,22 +12,6 @@
 namespace errand::language::testing {
 namespace {
 
-// The steps exactly (no extra fields, nothing missing), as the spec's JSON.
-std::string exactly(const std::string& text) {
-  auto result = incheon().parse(text);
-  return std::string(result.ok ? "" : "REFUSED ") + steps(result).dump();
-}
-
-nlohmann::json json(const char* text) { return nlohmann::json::parse(text); }
-
-// The parse refuses and asks back.
-void expect_refused(const std::string& text) {
-  auto result = incheon().parse(text);
-  EXPECT_FALSE(result.ok) << text << " -> " << steps(result).dump();
-  EXPECT_FALSE(result.error.empty()) << text;
-  EXPECT_FALSE(result.question.empty()) << text;
-}
-
 TEST(Quantities, NumbersAndQuantityWordsGoOnEveryStepOfTheThing) {
   EXPECT_EQ(
       exactly("fetch three forks and put them in the dishwasher"),
@@ -200,24 +184,11 @@ TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("take the knife from the kitchen drawer");  // "kitchen" + an unknown word is no place
 }
 
-// place_tasks in the language file: a task said of one place, or of none.
-TEST(PlaceTasks, OpenTheDoorToARoomOrTheDoorHere) {
-  EXPECT_EQ(exactly("open the door to the kitchen"), json(R"([{"task":"open_door","at":"kitchen"}])").dump());
-  EXPECT_EQ(exactly("please open the door of the bedroom"), json(R"([{"task":"open_door","at":"bedroom"}])").dump());
-  EXPECT_EQ(exactly("open the door"), json(R"([{"task":"open_door"}])").dump());
-  EXPECT_EQ(exactly("open the door and go to the kitchen"),
-            json(R"([{"task":"open_door"},{"task":"navigate","to":"kitchen"}])").dump());
-  // A place that is no door is the planner's to refuse; the parse says what was said.
-  EXPECT_EQ(exactly("open the dishwasher"), json(R"([{"task":"open_door","at":"dishwasher"}])").dump());
-  // wave (docs/adding-a-task.md) is a place task said of no place.
+// place_tasks in the language file: a task said of no place (open_door, said of one place or
+// of none, is tested in its own folder: src/task_types/open_door/tests/language_test.cpp).
+TEST(PlaceTasks, WaveIsSaidOfNoPlaceAndWavingToSomeoneIsAGreeting) {
   EXPECT_EQ(exactly("robot, wave your hand"), json(R"([{"task":"wave"}])").dump());
   EXPECT_EQ(exactly("wave to jane"), json(R"([{"task":"greet","person":{"name":"jane"}}])").dump());
-}
-
-TEST(PlaceTasks, WhatIsNoPlaceIsAskedBackNotDropped) {
-  expect_refused("open the window");   // an unknown word where the place must be
-  expect_refused("open the door for Jane");  // about a place, not a person
-  expect_refused("open the coke");
 }
 
 TEST(Restrictive, ARoomBeforeALocationNamesTheLocation) {

@@ -1,6 +1,8 @@
 #pragma once
 // Parsers over the shipped language file and the test vocabularies, shared by the language tests.
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -49,6 +51,22 @@ inline std::string mismatch(const Parser& parser, const std::string& text, const
   if (!result.ok) return "not understood: " + result.error + " | got " + steps(result).dump();
   if (!json_matches(expected, steps(result), &why)) return why + " | got " + steps(result).dump();
   return "";
+}
+
+// The steps exactly (no extra fields, nothing missing), as the spec's JSON.
+inline std::string exactly(const std::string& text) {
+  auto result = incheon().parse(text);
+  return std::string(result.ok ? "" : "REFUSED ") + steps(result).dump();
+}
+
+inline nlohmann::json json(const char* text) { return nlohmann::json::parse(text); }
+
+// The parse refuses and asks back.
+inline void expect_refused(const std::string& text) {
+  auto result = incheon().parse(text);
+  EXPECT_FALSE(result.ok) << text << " -> " << steps(result).dump();
+  EXPECT_FALSE(result.error.empty()) << text;
+  EXPECT_FALSE(result.question.empty()) << text;
 }
 
 }  // namespace errand::language::testing

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "errand/planner/task_planner.hpp"
-#include "fake_robot.hpp"
+#include "planner_testing.hpp"
 
 namespace errand::planner {
 namespace {
@@ -14,36 +14,6 @@ namespace {
 using language::Frame;
 using language::PersonRef;
 using namespace testing;
-
-struct Fixture {
-  FakeMap map;
-  FakeSkills skills{map};
-  PlannerConfig config;
-  std::unique_ptr<TaskPlanner> planner;
-
-  Fixture() {
-    config.max_retries = 2;
-    config.watchdog_timeout = 5.0;
-    skills.set_robot(7, 2);  // in the kitchen
-  }
-
-  const Report& run_frames(const std::vector<Frame>& frames, std::vector<std::size_t> reports_at_end = {}) {
-    planner = std::make_unique<TaskPlanner>(skills, map, config);
-    PlanContext context;
-    context.operator_place = "living room";
-    context.reports_at_end = std::move(reports_at_end);
-    planner->start(frames, context, 0.0);
-    run(skills, *planner);
-    return planner->report();
-  }
-
-  [[nodiscard]] bool has_decision(const std::string& reason) const {
-    for (const auto& event : planner->events()) {
-      if (event.kind == EventKind::decision && event.reason == reason) return true;
-    }
-    return false;
-  }
-};
 
 Frame bring_plate_to_me_1() { return Frame{.task = "grab", .object = "plate", .from = "tv stand"}; }
 Frame bring_plate_to_me_2() { return Frame{.task = "deliver", .object = "plate", .to_person = PersonRef{.me = true}}; }
@@ -181,23 +151,6 @@ TEST(Execution, TriesTheNextCandidateWhenTheObjectIsNotThere) {
   EXPECT_EQ(f.skills.holding, "juice");
 }
 
-TEST(Execution, AClosedDoorInTheWayIsOpenedAndTheDriveTriedAgain) {
-  Fixture f;
-  f.skills.add_type("open_door");
-  f.skills.script("navigate", {fail("unreachable", 1.0, {{"door", "bedroom door"}})});
-  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
-  EXPECT_TRUE(report.carried_out) << report.to_text();
-  EXPECT_TRUE(f.has_decision("open_door"));
-  auto starts = f.skills.starts();
-  ASSERT_EQ(starts.size(), 4u) << ::testing::PrintToString(f.skills.started_types()) << report.to_text();
-  EXPECT_EQ(starts[1].info.type, "navigate");
-  EXPECT_EQ(starts[1].info.location, "bedroom door") << "to the door first";
-  EXPECT_EQ(starts[2].info.type, "open_door");
-  EXPECT_EQ(starts[2].info.location, "bedroom door");
-  EXPECT_EQ(starts[3].info.type, "navigate");
-  EXPECT_EQ(starts[3].info.location, "bedroom");
-}
-
 // Not where the map and the knowledge base put it, and no place said: it was moved, and the robot
 // looks over the surfaces of the nearest rooms; said where it is, it does not.
 TEST(Execution, AThingMovedFromWhereTheMapSawItIsLookedForFurther) {
@@ -276,71 +229,6 @@ TEST(Execution, WhereIsAThingNeverSeenIsAnsweredFromTheSearch) {
   EXPECT_EQ(starts.back().info.type, "talk");
   EXPECT_EQ(starts.back().info.text, "The teddy is on the bed");
   EXPECT_TRUE(starts.back().info.person.me);
-}
-
-TEST(Execution, ADoorOpenedOnRequestIsOpenInTheRobotsBelief) {
-  Fixture f;
-  f.skills.add_type("open_door");
-  const auto& report = f.run_frames({Frame{.task = "open_door", .at = "bedroom"}});
-  EXPECT_TRUE(report.carried_out) << report.to_text();
-  EXPECT_EQ(f.skills.started_types(), (std::vector<std::string>{"navigate", "open_door"}));
-  EXPECT_EQ(f.planner->belief().opened_doors, (std::vector<std::string>{"bedroom door"}));
-  EXPECT_NE(report.to_text().find("open the door to the bedroom"), std::string::npos) << report.to_text();
-}
-
-TEST(Execution, ADoorThatStaysShutIsNotInTheBelief) {
-  Fixture f;
-  f.skills.add_type("open_door");
-  f.skills.script("open_door", {fail("unreachable"), fail("unreachable"), fail("unreachable")});
-  const auto& report = f.run_frames({Frame{.task = "open_door", .at = "bedroom"}});
-  EXPECT_FALSE(report.carried_out) << report.to_text();
-  EXPECT_TRUE(f.planner->belief().opened_doors.empty());
-}
-
-// Locked, and nobody came: asking again brings nobody, but the drive may find another way round.
-TEST(Execution, ADoorThatStaysShutIsNotAskedAgainAndTheWayRoundIsTried) {
-  Fixture f;
-  f.skills.add_type("open_door");
-  f.skills.script("navigate", {fail("unreachable", 1.0, {{"door", "bedroom door"}}), succeed(), succeed()});
-  f.skills.script("open_door", {fail("unreachable")});
-  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
-  EXPECT_TRUE(report.carried_out) << report.to_text();
-  auto types = f.skills.started_types();
-  EXPECT_EQ(std::count(types.begin(), types.end(), "open_door"), 1);
-  EXPECT_EQ(f.skills.count<tasks::RestartTask>(), 0);
-  EXPECT_EQ(f.skills.starts().back().info.location, "bedroom");
-}
-
-TEST(Execution, ADoorThatStaysShutWithNoWayRoundFailsTheStep) {
-  Fixture f;
-  f.skills.add_type("open_door");
-  const Behaviour shut = fail("unreachable", 1.0, {{"door", "bedroom door"}});
-  f.skills.script("navigate", {shut, succeed(), shut, shut, shut, shut});
-  f.skills.script("open_door", {fail("unreachable"), fail("unreachable")});
-  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
-  EXPECT_FALSE(report.carried_out);
-  auto types = f.skills.started_types();
-  EXPECT_EQ(std::count(types.begin(), types.end(), "open_door"), 1) << "the same door is not tried twice";
-}
-
-TEST(Execution, AnOpenDoorThatTimedOutIsTriedAgain) {
-  Fixture f;
-  f.skills.add_type("open_door");
-  f.skills.script("navigate", {fail("unreachable", 1.0, {{"door", "bedroom door"}})});
-  f.skills.script("open_door", {fail("timeout")});
-  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
-  EXPECT_TRUE(report.carried_out) << report.to_text();
-  EXPECT_EQ(f.skills.count<tasks::RestartTask>(), 1);
-}
-
-TEST(Execution, ARobotWithoutOpenDoorDoesNotGetOne) {
-  Fixture f;
-  f.skills.script("navigate", {fail("unreachable", 1.0, {{"door", "bedroom door"}})});
-  const auto& report = f.run_frames({Frame{.task = "navigate", .to = "bedroom"}});
-  EXPECT_TRUE(report.carried_out) << "a plain retry: " << report.to_text();
-  EXPECT_FALSE(f.has_decision("open_door"));
-  auto types = f.skills.started_types();
-  EXPECT_EQ(std::count(types.begin(), types.end(), "open_door"), 0);
 }
 
 TEST(Execution, AWrongObjectAlsoMovesToTheNextCandidate) {

@@ -3,28 +3,16 @@
 #include <gtest/gtest.h>
 
 #include "errand/planner/plan.hpp"
-#include "fake_robot.hpp"
+#include "planner_testing.hpp"
 
 namespace errand::planner {
 namespace {
 
 using language::Frame;
 using language::PersonRef;
+using testing::context_in;
 using testing::FakeMap;
-
-PlanContext context_in(const std::string& room, const std::string& location = "") {
-  PlanContext context;
-  context.robot.room = room;
-  context.robot.location = location;
-  context.operator_place = "living room";
-  return context;
-}
-
-std::vector<std::string> types_of(const Plan& plan) {
-  std::vector<std::string> types;
-  for (const auto& step : plan.steps) types.push_back(step.info.type);
-  return types;
-}
+using testing::types_of;
 
 TEST(Verification, InsertsNavigationBeforeAGrabAndADeliveryToMe) {
   FakeMap map;
@@ -377,55 +365,6 @@ TEST(Verification, APersonNotAtTheirLocationIsLookedForInItsRoomFirst) {
   EXPECT_EQ(plan.steps[1].info.location, "sofa");
   ASSERT_FALSE(plan.steps[1].search_rooms.empty());
   EXPECT_EQ(plan.steps[1].search_rooms.front(), "living room");
-}
-
-// open_door's rules (rules/open_door.cpp): which door a frame means, then drive there and open it.
-TEST(OpenDoor, TheDoorToARoomIsTheOneOnTheWayThere) {
-  FakeMap map;
-  auto plan = build_plan({Frame{.task = "open_door", .at = "kitchen"}}, map, context_in("living room"));
-  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "open_door"}));
-  EXPECT_EQ(plan.steps[0].info.location, "kitchen door");
-  EXPECT_EQ(plan.steps[1].info.location, "kitchen door");
-  EXPECT_EQ(plan.steps[1].origin, StepOrigin::command);
-  EXPECT_EQ(describe_step(plan.steps[1].info), "open the kitchen door");
-  // From the bedroom, the kitchen's other door.
-  auto from_bedroom = build_plan({Frame{.task = "open_door", .at = "kitchen"}}, map, context_in("bedroom"));
-  ASSERT_EQ(types_of(from_bedroom), (std::vector<std::string>{"navigate", "open_door"}));
-  EXPECT_EQ(from_bedroom.steps[1].info.location, "bedroom door");
-  // A room with one door: that door, from anywhere.
-  auto bedroom = build_plan({Frame{.task = "open_door", .at = "bedroom"}}, map, context_in("living room"));
-  ASSERT_EQ(types_of(bedroom), (std::vector<std::string>{"navigate", "open_door"}));
-  EXPECT_EQ(bedroom.steps[1].info.location, "bedroom door");
-  // A door by its name.
-  auto named = build_plan({Frame{.task = "open_door", .at = "bedroom door"}}, map, context_in("kitchen"));
-  ASSERT_EQ(types_of(named), (std::vector<std::string>{"navigate", "open_door"}));
-  EXPECT_EQ(named.steps[1].info.location, "bedroom door");
-}
-
-TEST(OpenDoor, TheDoorHereIsTheRoomsOnlyDoor) {
-  FakeMap map;
-  auto plan = build_plan({Frame{.task = "open_door"}}, map, context_in("bedroom"));
-  ASSERT_EQ(types_of(plan), (std::vector<std::string>{"navigate", "open_door"}));
-  EXPECT_EQ(plan.steps[1].info.location, "bedroom door");
-  EXPECT_TRUE(plan.steps[1].skip_reason.empty());
-}
-
-TEST(OpenDoor, AnUnclearOrWrongDoorIsRefusedNotGuessed) {
-  FakeMap map;
-  auto expect_refused = [&](const Frame& frame, const std::string& room, const std::string& reason) {
-    auto plan = build_plan({frame}, map, context_in(room));
-    ASSERT_EQ(plan.steps.size(), 1u) << room << ": " << ::testing::PrintToString(types_of(plan));
-    EXPECT_EQ(plan.steps[0].info.type, "open_door");
-    EXPECT_EQ(plan.steps[0].skip_reason, reason) << plan.steps[0].skip_message;
-    EXPECT_FALSE(plan.steps[0].skip_message.empty());
-  };
-  expect_refused(Frame{.task = "open_door"}, "kitchen", "which_door");         // two doors here
-  expect_refused(Frame{.task = "open_door"}, "", "which_door");                // where is "here"?
-  expect_refused(Frame{.task = "open_door"}, "office", "no_door");             // none here
-  expect_refused(Frame{.task = "open_door", .at = "kitchen"}, "office", "which_door");  // not next door
-  expect_refused(Frame{.task = "open_door", .at = "sofa"}, "living room", "not_a_door");
-  expect_refused(Frame{.task = "open_door", .at = "attic"}, "living room", "unknown_place");
-  expect_refused(Frame{.task = "open_door", .at = "office"}, "living room", "no_door");
 }
 
 }  // namespace

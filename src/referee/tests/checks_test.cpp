@@ -5,56 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include "../../sim/tests/test_home.hpp"
 #include "errand/referee/referee.hpp"
+#include "referee_testing.hpp"
 
 namespace errand::referee {
 namespace {
 
-using sim::testing::home_world;
-
-struct Fixture : ::testing::Test {
-  world::World before = home_world();
-  world::World after = home_world();
-  RunRecord record;
-  std::map<std::string, std::string> holders;
-
-  void SetUp() override {
-    record.before = &before;
-    record.after = &after;
-    record.reach = 1.2;
-    record.final_pose = {3.5, 2.5, 0.0};
-    record.holder = [this](const std::string& id) {
-      auto found = holders.find(id);
-      return found == holders.end() ? std::string() : found->second;
-    };
-  }
-
-  sim::SkillRecord& run(const std::string& type, world::Pose2D end, bool succeeded = true) {
-    sim::SkillRecord skill;
-    skill.info.type = type;
-    skill.started = static_cast<double>(record.skills.size()) * 10.0;
-    skill.ended = skill.started + 5.0;
-    skill.start_pose = record.final_pose;
-    skill.end_pose = end;
-    skill.succeeded = succeeded;
-    for (const auto& person : after.semantic().people) skill.people.emplace_back(person.id, person.position);
-    record.skills.push_back(skill);
-    record.final_pose = end;
-    return record.skills.back();
-  }
-
-  void say(const std::string& text, const std::string& to, double time = 50.0) {
-    record.speech.push_back({time, text, to, to.empty() ? 0.0 : 1.0});
-  }
-
-  Check check(CheckKind kind) {
-    Check made;
-    made.kind = kind;
-    made.what = "it";
-    return made;
-  }
-};
+using testing::Fixture;
 
 TEST_F(Fixture, NavigateIsDoneOnlyWhereTheRobotReallyStood) {
   auto inside_bedroom = check(CheckKind::reached_place);
@@ -404,33 +361,6 @@ TEST_F(Fixture, WhatHoldsBeforeTheRunIsFound) {
   kitchen.place_id = "kitchen";
   EXPECT_TRUE(holds_before_the_run(kitchen, before, {3.5, 2.5, 0.0}, 1.2));
   EXPECT_FALSE(holds_before_the_run(kitchen, before, {7.5, 2.5, 0.0}, 1.2));
-}
-
-TEST_F(Fixture, ADoorIsOpenedOnlyWhenItIsReallyOpenAndTheRobotOpenedIt) {
-  auto shut = [](world::World& world, bool open) {
-    world::UpdateRequest update;
-    update.set_door_open("door_kl", open);
-    ASSERT_TRUE(world.apply(update).applied);
-  };
-  shut(before, false);
-  auto kitchen_door = check(CheckKind::door_opened);
-  kitchen_door.place_id = "door_kl";
-  EXPECT_FALSE(holds_before_the_run(kitchen_door, before, {3.5, 2.5, 0.0}, 1.2));
-
-  shut(after, false);
-  run("open_door", {5.0, 1.5, 0.0}).results = {{"door", "door_kl"}};
-  EXPECT_FALSE(judge_check(kitchen_door, record, 0.0).done) << "the robot said so, but the door is shut";
-
-  shut(after, true);
-  EXPECT_TRUE(judge_check(kitchen_door, record, 0.0).done);
-  EXPECT_FALSE(judge_check(kitchen_door, record, 100.0).done) << "opened before the frame's turn";
-
-  auto bedroom_door = kitchen_door;
-  bedroom_door.place_id = "door_kb";
-  EXPECT_FALSE(judge_check(bedroom_door, record, 0.0).done) << "another door was opened";
-
-  record.skills.back().succeeded = false;
-  EXPECT_FALSE(judge_check(kitchen_door, record, 0.0).done) << "open now, but not by this robot's open_door";
 }
 
 TEST_F(Fixture, FindingSeveralNeedsThatManyDifferentOnesReallyThere) {

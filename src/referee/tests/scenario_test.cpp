@@ -8,6 +8,7 @@
 #include "errand/frames/json.hpp"
 #include "errand/referee/checks.hpp"
 #include "errand/referee/scramble.hpp"
+#include "referee_testing.hpp"
 
 namespace errand::referee {
 namespace {
@@ -15,18 +16,8 @@ namespace {
 using language::Frame;
 using sim::testing::home_world;
 
-// Frames as the spec writes them.
-std::vector<Frame> frames_of(const char* json) {
-  return frames::frames_from_json(nlohmann::json::parse(json));
-}
-
-RefereeOptions quiet(bool scramble = false, std::uint64_t seed = 3) {
-  RefereeOptions options;
-  options.seed = seed;
-  options.scramble = scramble;
-  options.sim.answers["what is the capital of korea"] = "Seoul";
-  return options;
-}
+using testing::frames_of;
+using testing::quiet;
 
 TEST(Scenario, PutsWhatTheCommandNamesWhereItSays) {
   auto map = home_world();
@@ -211,33 +202,6 @@ TEST(Scenario, AllOfAKindMeansEveryOneThatStandsThere) {
   ASSERT_EQ(scenario.checks.size(), 2u);
   EXPECT_EQ(scenario.checks[0].count, drinks_there) << "the grab: every one";
   EXPECT_EQ(scenario.checks[1].count, drinks_there) << "the deliver: every one";
-}
-
-TEST(Scenario, TheDoorToBeOpenedIsShutAndTheOneOnTheRobotsWay) {
-  auto map = home_world();
-  auto scenario = set_up_scenario(map, frames_of(R"([{"task": "open_door", "at": "kitchen"}])"), quiet());
-  ASSERT_TRUE(scenario.problem.empty()) << scenario.problem;
-  ASSERT_TRUE(scenario.unchecked.empty()) << scenario.unchecked.front();
-  ASSERT_EQ(scenario.checks.size(), 1u);
-  const auto& check = scenario.checks[0];
-  EXPECT_EQ(check.kind, CheckKind::door_opened);
-  const auto* start = scenario.truth.room_at(scenario.start_pose.position());
-  ASSERT_NE(start, nullptr);
-  const auto* door = scenario.truth.door(check.place_id);
-  ASSERT_NE(door, nullptr);
-  EXPECT_TRUE((door->room_a == "kitchen" && door->room_b == start->id) ||
-              (door->room_b == "kitchen" && door->room_a == start->id))
-      << check.place_id << " from " << start->id;
-  EXPECT_FALSE(door->open) << "shut in the truth";
-  EXPECT_TRUE(map.door(check.place_id)->open) << "the robot's map still says open";
-  EXPECT_FALSE(scenario.trivial);
-}
-
-TEST(Scenario, AnUnclearDoorIsNotCheckedAsIfItWereClear) {
-  auto map = home_world();  // every room of the test home has two doors
-  auto scenario = set_up_scenario(map, frames_of(R"([{"task": "open_door"}])"), quiet());
-  ASSERT_EQ(scenario.unchecked.size(), 1u);
-  EXPECT_NE(scenario.unchecked[0].find("which door"), std::string::npos) << scenario.unchecked[0];
 }
 
 TEST(Scenario, AFrameWithoutCheckSaysWhy) {

@@ -73,6 +73,13 @@ class Harness {
   std::uint64_t last_id = 0;
 };
 
+// The quiet options with these faults.
+inline SimOptions with_faults(FaultConfig faults, std::uint64_t seed = 7) {
+  SimOptions options = quiet_options(seed);
+  options.faults = std::move(faults);
+  return options;
+}
+
 inline std::string result(const tasks::TaskStatus& status, std::string_view key) {
   return tasks::parameter_or(status.results, key);
 }
