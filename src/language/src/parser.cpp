@@ -722,6 +722,9 @@ bool Run::connective_ends_clause(std::size_t i) const {
   for (std::size_t j = i + 1; j < items_.size(); ++j) {
     const auto& item = items_[j];
     if (item.boundary()) return true;
+    // "... but don't touch the knife", "... and not the milk": what a negation after a connective
+    // says no to is a clause of its own, as it is after a comma. Speech has no commas.
+    if (item.has(WordKind::negation)) return true;
     if (item.has(WordKind::verb) || item.has(WordKind::simple_task) || item.has(WordKind::condition) ||
         item.has(WordKind::otherwise) || item.has(WordKind::how_many))
       return true;

@@ -157,6 +157,21 @@ TEST(Negation, WhatIsSaidNotToBeDoneGivesNoStep) {
       json(R"([{"task":"grab","object":"sponge"},{"task":"place","object":"sponge","on":"shelf"}])").dump());
 }
 
+// Speech has no commas: "but don't ..." after a connective is said no to as after a comma, and
+// never carried out (found by eval listen: "dont bother greeting anyone" was a greeting).
+TEST(Negation, ANegationAfterAConnectiveIsSaidNoToWithoutAComma) {
+  EXPECT_EQ(exactly("go to the living room but dont bother greeting anyone"),
+            json(R"([{"task":"navigate","to":"living room"}])").dump());
+  EXPECT_EQ(exactly("put the plate in the dishwasher but don't touch the knife"),
+            json(R"([{"task":"grab","object":"plate"},{"task":"place","object":"plate","on":"dishwasher"}])").dump());
+  EXPECT_EQ(exactly("tell Robin the time but don't tell her the date"),
+            json(R"([{"task":"talk","topic":"time","to":{"name":"robin"}}])").dump());
+  // An exception without a comma is still an exception of the choice before it.
+  EXPECT_EQ(exactly("bring me a drink but not the milk"),
+            json(R"([{"task":"grab","category":"drink","except":"milk"},{"task":"deliver","category":"drink","to":"me"}])")
+                .dump());
+}
+
 TEST(Conditions, TheTestCarriesConditionAndTheAlternative) {
   EXPECT_EQ(
       exactly("if Axel is at the entrance, greet him, otherwise go to the kitchen"),
