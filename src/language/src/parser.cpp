@@ -708,6 +708,12 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
   return i;
 }
 
+// A name of a person, a thing, a place or of how a person looks: what a condition is about.
+static bool names(const Item& item) {
+  return item.has(WordKind::person_name) || item.is_thing() || item.is_place() || item.has(WordKind::garment) ||
+         item.has(WordKind::pose) || item.has(WordKind::gesture);
+}
+
 // After a comma: words that go on describing the person before it ("..., who is sitting").
 bool Run::continues_person(std::size_t i) const {
   const auto& item = items_[i];
@@ -813,8 +819,15 @@ std::vector<Clause> Run::make_clauses() {
         continue;
       }
       bool after_glue = end > j && (items_[end - 1].has(WordKind::article) || items_[end - 1].has(WordKind::preposition));
+      // "if Jane is in the kitchen (could you) tell her the time": a verb right after the name a
+      // verbless condition ends on, or after fillers that follow it, starts what to do: speech
+      // has no comma there. (Parses of texts with their commas are unchanged by this.)
+      std::size_t said = end;
+      while (said > j && items_[said - 1].has(WordKind::filler) && !names(items_[said - 1])) --said;
+      bool ends_condition = clause.condition && clause.verb == nullptr && said > j && names(items_[said - 1]);
       if ((item.has(WordKind::verb) || item.has(WordKind::simple_task)) && !after_glue &&
-          !item.has(WordKind::person_name) && !item.is_thing() && !item.is_place() && clause.verb != nullptr) {
+          !item.has(WordKind::person_name) && !item.is_thing() && !item.is_place() &&
+          (clause.verb != nullptr || ends_condition)) {
         break;
       }
       ++end;

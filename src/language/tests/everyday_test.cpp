@@ -184,6 +184,26 @@ TEST(Conditions, TheTestCarriesConditionAndTheAlternative) {
             "");
 }
 
+// Speech has no commas: what to do after a condition starts at the verb after the name the
+// condition ends on (found by eval listen: the consequent was dropped, the robot only looked).
+TEST(Conditions, WhatToDoAfterAConditionNeedsNoComma) {
+  for (const std::string text : {"if jane is in the kitchen, tell her the time", "if jane is in the kitchen tell her the time",
+                                 "if jane is in the kitchen could you tell her the time"})
+    EXPECT_EQ(exactly(text),
+              json(R"([{"task":"find_person","person":{"name":"jane","at":"kitchen"},"condition":true},)"
+                   R"({"task":"talk","topic":"time","to":{"name":"jane"}}])")
+                  .dump())
+        << text;
+  EXPECT_EQ(exactly("if the cornflakes are on the shelf put them on the dinner table"),
+            json(R"([{"task":"find_object","object":"cornflakes","at":"shelf","condition":true},)"
+                 R"({"task":"grab","object":"cornflakes"},{"task":"place","object":"cornflakes","on":"dinner table"}])")
+                .dump());
+  // Without its comma, a condition said of what someone does reads as it does with it.
+  EXPECT_EQ(exactly("if jane is waiting in the kitchen greet her"), exactly("if jane is waiting in the kitchen, greet her"));
+  EXPECT_EQ(exactly("if someone is waving in the kitchen greet them"),
+            exactly("if someone is waving in the kitchen, greet them"));
+}
+
 TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("bring me the remote control");    // an object the world does not have
   expect_refused("take the cup from the balcony");  // a place it does not have, in the from slot
