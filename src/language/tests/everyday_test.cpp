@@ -204,6 +204,14 @@ TEST(Conditions, WhatToDoAfterAConditionNeedsNoComma) {
             exactly("if someone is waving in the kitchen, greet them"));
 }
 
+// A grab verb said of a place is going there; a verb of handing over said of nothing to hand is
+// asked about (heard by eval listen: "whats hand me all to the cabinet" was a drive).
+TEST(Refusals, HandingOverNothingIsAskedNotDriven) {
+  EXPECT_EQ(exactly("get to the kitchen"), json(R"([{"task":"navigate","to":"kitchen"}])").dump());
+  expect_refused("hand me to the cabinet");
+  expect_refused("whats hand me all to the cabinet");
+}
+
 TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("bring me the remote control");    // an object the world does not have
   expect_refused("take the cup from the balcony");  // a place it does not have, in the from slot

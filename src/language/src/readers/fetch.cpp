@@ -64,7 +64,9 @@ void fetch(ClauseBuilder& b, bool delivers) {
     // person alone, "take Jane to the kitchen", was read as guiding already: VerbClass::about.)
     if (who != nullptr && delivers) return readers::guide(b);
     Place to = b.place({Role::to});
-    if (!to.empty() && !generic) return readers::go_to(b, to);  // "get to the kitchen"
+    // "get to the kitchen": a grab verb said of a place is going there. A verb of handing over
+    // said of none ("hand me to the cabinet") names nothing to hand: asked, not driven.
+    if (!to.empty() && !generic && !delivers) return readers::go_to(b, to);
     b.missing(delivers ? "bring.object" : "grab.object", "object");
     return;
   }
