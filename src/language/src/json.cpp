@@ -15,6 +15,7 @@ nlohmann::ordered_json to_json(const ParseResult& result) {
   if (!result.error.empty()) out["error"] = result.error;
   if (!result.question.empty()) out["question"] = result.question;
   if (!result.unknown_words.empty()) out["unknown_words"] = result.unknown_words;
+  if (!result.unknown_names.empty()) out["unknown_names"] = result.unknown_names;
   if (!result.corrections.empty()) {
     auto& corrections = out["corrections"] = nlohmann::ordered_json::array();
     for (const auto& correction : result.corrections)

@@ -868,8 +868,9 @@ bool ClauseBuilder::failed() const { return run_.failed_; }
 
 const Item& ClauseBuilder::item(std::size_t i) const { return run_.items_[i]; }
 
-void ClauseBuilder::lower_confidence(double confidence) {
-  run_.result_.confidence = std::min(run_.result_.confidence, confidence);
+void ClauseBuilder::take_unknown_words_as_name(const std::string& name) {
+  run_.result_.unknown_names.push_back(name);
+  run_.result_.confidence = std::min(run_.result_.confidence, 0.5);
 }
 
 PersonRef ClauseBuilder::resolve(const Arg& arg) {
@@ -960,9 +961,9 @@ void ClauseBuilder::simple_task() {
     // "learn Alyssa": a person errand does not know yet, named by the words after the verb.
     PersonRef target;
     for (const auto& word : clause_.unknown) target.name += (target.name.empty() ? "" : " ") + word;
+    take_unknown_words_as_name(target.name);
     frame.person = target;
     clause_.words_are_text = true;  // the unknown words are the name, not dropped
-    lower_confidence(0.5);
   } else {
     missing("task.person_or_object", "person or object");
     return;

@@ -165,6 +165,12 @@ TEST(NotUnderstood, GarbageEmptyHugeAndBinaryInput) {
 
 TEST(SimpleTasks, LearnRecognizeStopContinue) {
   EXPECT_EQ(mismatch(incheon(), "memorize the cup", R"([{"task":"learn","object":"cup"}])"), "");
+  // A person errand does not know is named by the words said, and the result says it guessed.
+  auto stranger = incheon().parse("learn Alyssa");
+  ASSERT_TRUE(stranger.ok) << stranger.error;
+  EXPECT_EQ(stranger.unknown_names, std::vector<std::string>{"alyssa"});
+  EXPECT_LT(stranger.confidence, 1.0);
+  EXPECT_TRUE(incheon().parse("learn Jane").unknown_names.empty());
   EXPECT_EQ(mismatch(incheon(), "identify the person in front of you", R"([{"task":"recognize","person":{"at":"here"}}])"), "");
   EXPECT_EQ(mismatch(incheon(), "stop", R"([{"task":"stop"}])"), "");
   EXPECT_EQ(mismatch(incheon(), "continue", R"([{"task":"continue"}])"), "");

@@ -22,12 +22,30 @@ std::string question_or(const language::LanguageFile& language, const std::strin
   return text;
 }
 
+// Heard words the steps do not account for: words the parser does not know, left out ("go to the
+// kitchen and zorbly") or taken for a person's name ("learn on the tv": a person called "tv"),
+// and names no step holds ("tail the person at the dishwasher but over the person at the
+// cooking table"). Correct parses of the corpora's texts have next to none (docs/voice.md).
+std::vector<std::string> unexplained_words(const Hearing& hearing, const language::ParseResult& parse,
+                                           const language::Lexicon* lexicon) {
+  std::vector<std::string> words = parse.unknown_words;
+  words.insert(words.end(), parse.unknown_names.begin(), parse.unknown_names.end());
+  if (lexicon != nullptr) {
+    std::vector<std::string> heard;
+    for (const auto& w : hearing.words) heard.push_back(w.word);
+    auto left_out = language::names_left_out(*lexicon, heard, parse);
+    words.insert(words.end(), left_out.begin(), left_out.end());
+  }
+  return words;
+}
+
 }  // namespace
 
 std::string to_string(AskBack::Reason reason) {
   switch (reason) {
     case AskBack::Reason::none: return "none";
     case AskBack::Reason::nothing_heard: return "nothing_heard";
+    case AskBack::Reason::unexplained_words: return "unexplained_words";
     case AskBack::Reason::unsure_name: return "unsure_name";
     case AskBack::Reason::unsure_names: return "unsure_names";
     case AskBack::Reason::unsure_meaning: return "unsure_meaning";
@@ -46,6 +64,14 @@ AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& par
     return ask;
   };
   if (hearing.empty()) return repeat(AskBack::Reason::nothing_heard);
+  // Confirming a name would not help: the command would still rest on words nobody explained.
+  if (parse.ok && !parse.steps.empty()) {
+    auto unexplained = unexplained_words(hearing, parse, lexicon);
+    if (!unexplained.empty()) {
+      ask.word = unexplained.front();
+      return repeat(AskBack::Reason::unexplained_words);
+    }
+  }
   // The least sure name first: it is the one most likely swapped for another.
   const language::Correction* unsure = nullptr;
   for (const auto& correction : parse.corrections)
@@ -120,10 +146,12 @@ Understanding Listener::listen(const Audio& audio) { return understand_best(reco
 namespace {
 
 // 2: frames that can be acted on with no word guessed; 1: frames, with a word guessed (a
-// correction); 0: no frames.
-int groundedness(const language::ParseResult& parse) {
+// correction) or left unexplained; 0: no frames.
+int groundedness(const Understanding& understanding) {
+  const auto& parse = understanding.parse;
   if (!parse.ok || parse.steps.empty()) return 0;
-  return parse.corrections.empty() ? 2 : 1;
+  bool unexplained = understanding.ask_back.reason == AskBack::Reason::unexplained_words;
+  return parse.corrections.empty() && !unexplained ? 2 : 1;
 }
 
 }  // namespace
@@ -151,7 +179,7 @@ Understanding Listener::understand_best(Hearing hearing) const {
     heard.by = alternative.by;
     heard.chosen = i;
     auto understanding = understand(std::move(heard));
-    int grounded = groundedness(understanding.parse);
+    int grounded = groundedness(understanding);
     std::string frames;
     for (const auto& step : understanding.parse.steps) frames += language::to_json(step).dump() + "\n";
     ways.push_back({i, std::move(understanding), grounded, std::move(frames)});

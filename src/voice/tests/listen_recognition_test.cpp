@@ -250,6 +250,45 @@ TEST_F(Listening, AMisfitShapeAloneIsAskedAgainNotActedOn) {
   EXPECT_EQ(understanding.ask_back.reason, AskBack::Reason::unsure_meaning);
 }
 
+// Words the parser does not know, taken for a name or left out, make a command from a text ("learn
+// Alyssa", "um"), but from a recogniser they are most often a garbled hypothesis: asked again,
+// and a hypothesis that explains every word is taken over one that does not.
+TEST_F(Listening, HeardWordsACommandLeavesUnexplainedAreAskedAgainNotActedOn) {
+  auto named = incheon_->understand(heard_as({said("learn on the tv and living room", -80)}));
+  ASSERT_TRUE(named.parse.ok) << "the parser takes the unknown word for a person's name";
+  EXPECT_EQ(named.parse.unknown_names, std::vector<std::string>{"tv"});
+  EXPECT_EQ(named.ask_back.reason, AskBack::Reason::unexplained_words) << named.ask_back.question;
+  EXPECT_EQ(named.ask_back.question, "Please repeat the command.");
+
+  auto skipped = incheon_->understand(heard_as({said("go to the kitchen and zorbly", -80)}));
+  ASSERT_TRUE(skipped.parse.ok);
+  EXPECT_EQ(skipped.parse.unknown_words, std::vector<std::string>{"zorbly"});
+  EXPECT_EQ(skipped.ask_back.reason, AskBack::Reason::unexplained_words);
+
+  // A name no step holds: the command rests on the other words alone.
+  auto dropped = incheon_->understand(
+      heard_as({said("tail the person at the dishwasher but over the person at the cooking table", -80)}));
+  ASSERT_TRUE(dropped.parse.ok);
+  EXPECT_EQ(dropped.ask_back.reason, AskBack::Reason::unexplained_words);
+  EXPECT_EQ(dropped.ask_back.word, "cooking table");
+  auto count_dropped = incheon_->understand(heard_as({said("go me how many drinks on the cabinet", -80)}));
+  EXPECT_EQ(count_dropped.ask_back.reason, AskBack::Reason::unexplained_words) << language::to_json(count_dropped.parse);
+  // What a command says no to, or corrects, is left out on purpose.
+  for (const char* text : {"go to the living room but dont greet jane", "bring me the coke no the pepsi",
+                           "bring me a drink but not the milk"}) {
+    auto said_no = incheon_->understand(heard_as({said(text, -80)}));
+    EXPECT_FALSE(said_no.ask_back.needed()) << text << ": " << said_no.ask_back.question;
+  }
+
+  auto known = incheon_->understand(heard_as({said("learn jane", -80)}));
+  EXPECT_FALSE(known.ask_back.needed()) << "a person the world knows is no guess: " << known.ask_back.question;
+
+  auto best = incheon_->understand_best(heard_as(
+      {said("go to the kitchen and zorbly", -80), said("go to the kitchen", -81), said("go to the kitchen now", -81)}));
+  EXPECT_EQ(best.hearing.chosen, 1u) << best.hearing.text;
+  EXPECT_FALSE(best.ask_back.needed()) << best.ask_back.question;
+}
+
 // Two unsure names: the robot asks for the command again instead of confirming guesses one by one.
 TEST_F(Listening, TwoUnsureNamesAskForTheCommandAgain) {
   auto hearing = heard_as({said("bring the sponge to the kitchen", -80)});

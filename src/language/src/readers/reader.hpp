@@ -32,7 +32,9 @@ class ClauseBuilder {
   std::vector<Frame>& steps() { return out_; }  // the steps read so far, this clause's last
   [[nodiscard]] bool failed() const;            // an earlier clause could not be read
   [[nodiscard]] const Item& item(std::size_t i) const;
-  void lower_confidence(double confidence);
+  // Words the lexicon does not know, taken for a person's name ("learn Alyssa"): said in the
+  // result (unknown_names), and the parse is less sure.
+  void take_unknown_words_as_name(const std::string& name);
 
   const Arg* find(ArgKind kind, std::initializer_list<Role> roles = {}) const {
     for (const auto& arg : clause_.args) {

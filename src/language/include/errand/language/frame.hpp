@@ -32,7 +32,10 @@ struct ParseResult {
   std::vector<Frame> steps;          // what was understood, even when ok is false
   std::string error;                 // when !ok: what was not understood, in plain words
   std::string question;              // when a slot is missing: what the robot would ask back
-  std::vector<std::string> unknown_words;
+  std::vector<std::string> unknown_words;  // words the parser does not know, left out of the steps
+  // Words the parser does not know, taken for a person's name ("learn Alyssa"): a guess that a
+  // listener must not act on when the words were heard, not read.
+  std::vector<std::string> unknown_names;
   std::vector<Correction> corrections;
   double confidence = 1.0;
 };

@@ -8,9 +8,11 @@
 // language library's build.
 
 #include <algorithm>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "errand/language/json.hpp"
 #include "errand/language/parser.hpp"
 
 namespace errand::language {
@@ -79,6 +81,63 @@ struct ConfidentWord {
     pos = end;
   }
   return result;
+}
+
+namespace detail {
+
+inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::string>& names,
+                            std::vector<std::string>& texts) {
+  if (value.is_string()) {
+    names.insert(value.get<std::string>());
+    texts.push_back(" " + value.get<std::string>() + " ");
+  } else if (value.is_array() || value.is_object()) {
+    for (const auto& item : value) collect_strings(item, names, texts);
+  }
+}
+
+}  // namespace detail
+
+// The world names heard ("the cooking table", "plate") that no step of the parse holds: neither
+// as a value of a frame, nor (for an object) by its category, nor inside words a step says. A
+// parse that leaves out a name it heard rests on the other words alone: "tail the person at the
+// dishwasher but over the person at the cooking table" is no command about the cooking table.
+// Empty when the words say no to something or correct themselves ("don't ...", "no, the pepsi",
+// "but not the milk"): what they leave out is then what was said no to.
+[[nodiscard]] inline std::vector<std::string> names_left_out(const Lexicon& lexicon, const std::vector<std::string>& heard,
+                                                             const ParseResult& result) {
+  std::vector<std::string> left_out;
+  if (!result.ok || result.steps.empty()) return left_out;
+  std::vector<int> ids;
+  ids.reserve(heard.size());
+  for (const auto& word : heard) ids.push_back(lexicon.word_id(word));
+  std::set<std::string> values;
+  std::vector<std::string> texts;
+  for (const auto& step : result.steps) detail::collect_strings(to_json(step), values, texts);
+  for (std::size_t pos = 0; pos < heard.size();) {
+    auto match = ids[pos] < 0 ? LexiconMatch{} : lexicon.longest_match(ids, pos);
+    if (match.length <= 0 || match.meanings == nullptr) {
+      ++pos;
+      continue;
+    }
+    const auto end = pos + static_cast<std::size_t>(match.length);
+    std::string phrase;
+    for (std::size_t i = pos; i < end; ++i) phrase += (phrase.empty() ? "" : " ") + heard[i];
+    pos = end;
+    bool name = false, held = false;
+    for (const auto& meaning : *match.meanings) {
+      if (meaning.kind == WordKind::negation || meaning.kind == WordKind::correction ||
+          meaning.kind == WordKind::except)
+        return {};
+      if (!is_world_name(meaning.kind)) continue;
+      name = true;
+      held = held || values.count(meaning.value) > 0 || (!meaning.category.empty() && values.count(meaning.category) > 0) ||
+             (!meaning.clothing_color.empty() && values.count(meaning.clothing_color) > 0);  // "a white shirt" worn
+    }
+    held = held || std::any_of(texts.begin(), texts.end(),
+                               [&](const std::string& text) { return text.find(" " + phrase + " ") != std::string::npos; });
+    if (name && !held) left_out.push_back(phrase);
+  }
+  return left_out;
 }
 
 }  // namespace errand::language

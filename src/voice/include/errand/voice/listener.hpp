@@ -3,7 +3,8 @@
 // world, parses the words with their confidences (language::parse_heard) and decides whether the
 // robot may act or must ask back first: nothing heard -> "Please repeat the command", a world
 // name heard with low confidence -> "Did you say the sponge?", a missing slot -> the parser's own
-// question, words that make no command -> "Please repeat the command".
+// question, words that make no command -> "Please repeat the command", and so do words that make
+// a command only by leaving heard words unexplained.
 
 #include <memory>
 #include <string>
@@ -25,10 +26,23 @@ struct AskBack {
   // command again (in other words) rather than confirming each guess.
   // unsure_meaning: the words make a command, but the recogniser's other hypotheses mostly mean
   // something else (or only a shape that fits the audio badly made one): asked again.
-  enum class Reason { none, nothing_heard, unsure_name, unsure_names, unsure_meaning, missing_slot, not_understood };
+  // unexplained_words: the words make a command only by leaving out heard words (words the
+  // parser does not know, or names no step holds) or by taking unknown words for a name; in a
+  // text that may be an "um" or a new name, in what a recogniser heard it is most often a
+  // garbled hypothesis: asked again.
+  enum class Reason {
+    none,
+    nothing_heard,
+    unexplained_words,
+    unsure_name,
+    unsure_names,
+    unsure_meaning,
+    missing_slot,
+    not_understood
+  };
   Reason reason = Reason::none;
   std::string question;  // what the robot says; empty when it may act
-  std::string word;      // unsure_name: the name it is not sure of
+  std::string word;      // unsure_name: the name it is not sure of; unexplained_words: the first
   [[nodiscard]] bool needed() const { return reason != Reason::none; }
 };
 

@@ -1,0 +1,79 @@
+// Parsing what a recogniser heard: names_left_out, the check that a parse of heard words holds
+// every world name heard (errand/language/heard.hpp). It must say "left out" for a garbled
+// hypothesis the parser reads by skipping a name, and nothing for the right parse of a command
+// as it is said (no punctuation: speech has none).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "errand/language/heard.hpp"
+#include "test_support.hpp"
+
+namespace errand::language::testing {
+namespace {
+
+std::vector<std::string> spoken_words(const std::string& text) {
+  std::vector<std::string> words;
+  for (auto& token : tokenize(text))
+    if (token != "," && token != ".") words.push_back(token);
+  return words;
+}
+
+std::vector<std::string> left_out(const std::string& text) {
+  auto words = spoken_words(text);
+  std::string said;
+  for (const auto& word : words) said += (said.empty() ? "" : " ") + word;
+  return names_left_out(incheon().lexicon(), words, incheon().parse(said));
+}
+
+using Names = std::vector<std::string>;
+
+TEST(NamesLeftOut, ANameNoStepHoldsIsSaid) {
+  EXPECT_EQ(left_out("tail the person at the dishwasher but over the person at the cooking table"), Names{"cooking table"});
+  EXPECT_EQ(left_out("okay over theres an plate in the laundry time"), (Names{"plate", "laundry"}));
+  EXPECT_EQ(left_out("wave at the entrance until the person wearing a red coats sofa"), Names{"entrance"});
+}
+
+TEST(NamesLeftOut, EveryNameOfARightParseIsHeld) {
+  EXPECT_EQ(left_out("bring me a drink from the cabinet"), Names{});
+  EXPECT_EQ(left_out("guide the person wearing a white shirt to the kitchen"), Names{}) << "the shirt is worn";
+  EXPECT_EQ(left_out("say hello to the person in the kitchen and tell them the time"), Names{});
+  EXPECT_EQ(left_out("if jane is in the kitchen tell her the time"), Names{});
+}
+
+TEST(NamesLeftOut, WhatACommandSaysNoToOrCorrectsIsLeftOutOnPurpose) {
+  EXPECT_EQ(left_out("go to the living room but dont greet jane"), Names{});
+  EXPECT_EQ(left_out("bring me the coke no the pepsi"), Names{});
+  EXPECT_EQ(left_out("bring me a drink but not the milk"), Names{});
+}
+
+TEST(NamesLeftOut, NothingForAParseThatIsNotOk) {
+  EXPECT_EQ(left_out("bring me the"), Names{});
+  EXPECT_EQ(names_left_out(incheon().lexicon(), {}, ParseResult{}), Names{});
+}
+
+// Said without punctuation, the corpora's commands parse right and hold every name they name:
+// the check would ask back about none of them.
+TEST(NamesLeftOut, TheCorporasRightParsesLeaveOutNoName) {
+  for (const char* corpus : {"gpsr-incheon2026-dev.jsonl", "rewordings.jsonl", "gpsr-incheon2026-dev-rephrased.jsonl"}) {
+    std::ifstream in(corpora() / corpus);
+    std::size_t right = 0;
+    for (std::string line; std::getline(in, line);) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      auto entry = nlohmann::json::parse(line);
+      const auto text = entry["text"].get<std::string>();
+      auto words = spoken_words(text);
+      std::string said;
+      for (const auto& word : words) said += (said.empty() ? "" : " ") + word;
+      auto result = incheon().parse(said);
+      if (!result.ok) continue;
+      ++right;
+      EXPECT_EQ(names_left_out(incheon().lexicon(), words, result), Names{}) << corpus << ": " << text;
+    }
+    EXPECT_GT(right, 200U) << corpus;
+  }
+}
+
+}  // namespace
+}  // namespace errand::language::testing
