@@ -42,6 +42,7 @@ class Run {
   std::vector<Clause> make_clauses();
   bool connective_ends_clause(std::size_t i) const;
   bool continues_person(std::size_t i) const;
+  bool ends_condition(const Clause& clause, std::size_t first, std::size_t at) const;
   std::size_t parse_args(Clause& clause, std::size_t i, std::size_t end);
   std::size_t parse_person(std::size_t i, std::size_t end, PersonRef& person, bool& plural);
   std::size_t parse_place_after(std::size_t i, std::size_t end, Place& place) const;
@@ -714,6 +715,16 @@ static bool names(const Item& item) {
          item.has(WordKind::pose) || item.has(WordKind::gesture);
 }
 
+// "if Jane is in the kitchen (could you) tell her the time": a verb right after the name a
+// verbless condition ends on, or after fillers that follow it, starts what to do: speech has no
+// comma there. (Parses of texts with their commas are unchanged by this.)
+bool Run::ends_condition(const Clause& clause, std::size_t first, std::size_t at) const {
+  if (!clause.condition || clause.verb != nullptr) return false;
+  std::size_t said = at;
+  while (said > first && items_[said - 1].has(WordKind::filler) && !names(items_[said - 1])) --said;
+  return said > first && names(items_[said - 1]);
+}
+
 // After a comma: words that go on describing the person before it ("..., who is sitting").
 bool Run::continues_person(std::size_t i) const {
   const auto& item = items_[i];
@@ -819,15 +830,9 @@ std::vector<Clause> Run::make_clauses() {
         continue;
       }
       bool after_glue = end > j && (items_[end - 1].has(WordKind::article) || items_[end - 1].has(WordKind::preposition));
-      // "if Jane is in the kitchen (could you) tell her the time": a verb right after the name a
-      // verbless condition ends on, or after fillers that follow it, starts what to do: speech
-      // has no comma there. (Parses of texts with their commas are unchanged by this.)
-      std::size_t said = end;
-      while (said > j && items_[said - 1].has(WordKind::filler) && !names(items_[said - 1])) --said;
-      bool ends_condition = clause.condition && clause.verb == nullptr && said > j && names(items_[said - 1]);
       if ((item.has(WordKind::verb) || item.has(WordKind::simple_task)) && !after_glue &&
           !item.has(WordKind::person_name) && !item.is_thing() && !item.is_place() &&
-          (clause.verb != nullptr || ends_condition)) {
+          (clause.verb != nullptr || ends_condition(clause, j, end))) {
         break;
       }
       ++end;

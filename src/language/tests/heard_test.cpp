@@ -20,11 +20,15 @@ std::vector<std::string> spoken_words(const std::string& text) {
   return words;
 }
 
-std::vector<std::string> left_out(const std::string& text) {
-  auto words = spoken_words(text);
+std::string joined(const std::vector<std::string>& words) {
   std::string said;
   for (const auto& word : words) said += (said.empty() ? "" : " ") + word;
-  return names_left_out(incheon().lexicon(), words, incheon().parse(said));
+  return said;
+}
+
+std::vector<std::string> left_out(const std::string& text) {
+  auto words = spoken_words(text);
+  return names_left_out(incheon().lexicon(), words, incheon().parse(joined(words)));
 }
 
 using Names = std::vector<std::string>;
@@ -64,9 +68,7 @@ TEST(NamesLeftOut, TheCorporasRightParsesLeaveOutNoName) {
       auto entry = nlohmann::json::parse(line);
       const auto text = entry["text"].get<std::string>();
       auto words = spoken_words(text);
-      std::string said;
-      for (const auto& word : words) said += (said.empty() ? "" : " ") + word;
-      auto result = incheon().parse(said);
+      auto result = incheon().parse(joined(words));
       if (!result.ok) continue;
       ++right;
       EXPECT_EQ(names_left_out(incheon().lexicon(), words, result), Names{}) << corpus << ": " << text;
