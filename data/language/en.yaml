@@ -309,6 +309,7 @@ questions:
   ask.about: "What do you want to know about?"
   unknown_word: "I do not know '{thing}'. What do you mean?"
   unknown_task: "I cannot do that. What else should I do?"
+  unused_verb: "I did not understand the part with '{thing}'. What should I do?"
   person_by_person: "I can only find a person by their name, look or place. Where is {thing}?"
   reference: "Which one do you mean by '{thing}'?"
   did_you_mean: "Did you mean '{thing}'?"

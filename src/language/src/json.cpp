@@ -16,6 +16,7 @@ nlohmann::ordered_json to_json(const ParseResult& result) {
   if (!result.question.empty()) out["question"] = result.question;
   if (!result.unknown_words.empty()) out["unknown_words"] = result.unknown_words;
   if (!result.unknown_names.empty()) out["unknown_names"] = result.unknown_names;
+  if (!result.unused_verbs.empty()) out["unused_verbs"] = result.unused_verbs;
   if (!result.corrections.empty()) {
     auto& corrections = out["corrections"] = nlohmann::ordered_json::array();
     for (const auto& correction : result.corrections)

@@ -40,6 +40,7 @@ class Run {
   }
   [[nodiscard]] int slot_kind(std::size_t i) const;
   std::vector<Clause> make_clauses();
+  void note_unused_verbs(const std::vector<Clause>& clauses);
   bool connective_ends_clause(std::size_t i) const;
   bool continues_person(std::size_t i) const;
   bool ends_condition(const Clause& clause, std::size_t first, std::size_t at) const;
@@ -830,6 +831,11 @@ std::vector<Clause> Run::make_clauses() {
         continue;
       }
       bool after_glue = end > j && (items_[end - 1].has(WordKind::article) || items_[end - 1].has(WordKind::preposition));
+      // "go to the bedroom to look for jane": a verb after "to" is what the first task is for, a
+      // task of its own; after a verb of saying it is what to say ("tell jane to follow you").
+      bool purpose = after_glue && clause.verb != nullptr && items_[end - 1].value(WordKind::preposition) == "to" &&
+                     !any_class(clause, &VerbClass::says);
+      after_glue = after_glue && !purpose;
       if ((item.has(WordKind::verb) || item.has(WordKind::simple_task)) && !after_glue &&
           !item.has(WordKind::person_name) && !item.is_thing() && !item.is_place() &&
           (clause.verb != nullptr || ends_condition(clause, j, end))) {
@@ -1238,6 +1244,7 @@ ParseResult Run::parse() {
       alt.condition = false;
       ClauseBuilder(*this, alt, branch, otherwise).build();
       note_unknown(alt);
+      clauses[next].words_are_text = clauses[next].words_are_text || alt.words_are_text;
       stop = alt.ends_sentence;
     }
     if (anchor != nullptr) {
@@ -1270,9 +1277,36 @@ ParseResult Run::parse() {
     }
     result_.question = lexicon_.question("none");
   }
+  note_unused_verbs(clauses);
   result_.ok = !failed_;
   if (!result_.unknown_words.empty()) result_.confidence = std::min(result_.confidence, 0.8);
   return std::move(result_);
+}
+
+// Verbs said that head no clause: "can you to release where the toothpaste is" is a question
+// about the toothpaste only if "release" is dropped, "how many people in guiding living room" a
+// count only if "guiding" is. Steps that leave out a task asked for are not what was asked:
+// the robot asks instead. The corpora's texts have none, with or without punctuation; heard
+// words have them where the recogniser swapped a word for a verb.
+void Run::note_unused_verbs(const std::vector<Clause>& clauses) {
+  std::vector<bool> explained(items_.size(), false);
+  for (const auto& clause : clauses) {
+    if (clause.verb != nullptr) explained[static_cast<std::size_t>(clause.verb - items_.data())] = true;
+    if (clause.words_are_text)
+      for (std::size_t i = clause.first; i < clause.last && i < items_.size(); ++i) explained[i] = true;
+  }
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    const auto& item = items_[i];
+    if (explained[i] || !(item.has(WordKind::verb) || item.has(WordKind::simple_task))) continue;
+    bool names = std::any_of(item.meanings->begin(), item.meanings->end(),
+                             [](const Meaning& meaning) { return is_world_name(meaning.kind); });
+    if (!names && !item.is_thing()) result_.unused_verbs.push_back(item.surface);
+  }
+  if (result_.unused_verbs.empty() || result_.steps.empty()) return;
+  failed_ = true;
+  const auto& verb = result_.unused_verbs.front();
+  result_.error += std::string(result_.error.empty() ? "" : "; ") + "no task for the verb '" + verb + "'";
+  if (result_.question.empty()) result_.question = lexicon_.question("unused_verb", verb);
 }
 
 }  // namespace reading

@@ -212,6 +212,37 @@ TEST(Refusals, HandingOverNothingIsAskedNotDriven) {
   expect_refused("whats hand me all to the cabinet");
 }
 
+// A verb that heads no step would leave out a task asked for: the steps of the other words are
+// not what was asked.
+TEST(Refusals, AVerbNoStepStandsForIsAskedAbout) {
+  for (const char* text : {"can you to release where the toothpaste is", "head to the kitchen with find a cup",
+                           "how many people in guiding living room", "tail the waving person in the kitchen with find a"}) {
+    auto result = incheon().parse(text);
+    EXPECT_FALSE(result.ok) << text << " -> " << steps(result).dump();
+    ASSERT_EQ(result.unused_verbs.size(), 1U) << text;
+    EXPECT_EQ(result.question, "I did not understand the part with '" + result.unused_verbs.front() + "'. What should I do?");
+  }
+  EXPECT_EQ(incheon().parse("can you to release where the toothpaste is").unused_verbs, std::vector<std::string>{"release"});
+  // Verbs that head steps, are what to say, or are what was said no to are used.
+  for (const char* text : {"go and find the cup", "tell jane to go to the kitchen", "dont go to the kitchen",
+                           "bring me the coke and then follow jane", "i want you to bring me a coke"}) {
+    auto result = incheon().parse(text);
+    EXPECT_TRUE(result.ok) << text << ": " << result.error;
+    EXPECT_TRUE(result.unused_verbs.empty()) << text;
+  }
+}
+
+// "go to the bedroom to look for jane": what the first task is for is a task of its own.
+TEST(Order, AVerbAfterToIsATaskOfItsOwn) {
+  EXPECT_EQ(exactly("please go to the bedroom to look for jane"),
+            json(R"([{"task":"navigate","to":"bedroom"},{"task":"find_person","person":{"name":"jane"}}])").dump());
+  EXPECT_EQ(exactly("could you go to the kitchen to grab me a coke"),
+            json(R"([{"task":"navigate","to":"kitchen"},{"task":"grab","object":"coke"},)"
+                 R"({"task":"deliver","object":"coke","to":"me"}])").dump());
+  EXPECT_EQ(exactly("take the cup to the kitchen"),
+            json(R"([{"task":"grab","object":"cup"},{"task":"deliver","object":"cup","to":"kitchen"}])").dump());
+}
+
 TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("bring me the remote control");    // an object the world does not have
   expect_refused("take the cup from the balcony");  // a place it does not have, in the from slot

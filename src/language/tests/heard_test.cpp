@@ -57,8 +57,8 @@ TEST(NamesLeftOut, NothingForAParseThatIsNotOk) {
   EXPECT_EQ(names_left_out(incheon().lexicon(), {}, ParseResult{}), Names{});
 }
 
-// Said without punctuation, the corpora's commands parse right and hold every name they name:
-// the check would ask back about none of them.
+// Said without punctuation, the corpora's commands parse right, hold every name they name and
+// use every verb: the checks would ask back about none of them.
 TEST(NamesLeftOut, TheCorporasRightParsesLeaveOutNoName) {
   for (const char* corpus : {"gpsr-incheon2026-dev.jsonl", "rewordings.jsonl", "gpsr-incheon2026-dev-rephrased.jsonl"}) {
     std::ifstream in(corpora() / corpus);
@@ -69,6 +69,7 @@ TEST(NamesLeftOut, TheCorporasRightParsesLeaveOutNoName) {
       const auto text = entry["text"].get<std::string>();
       auto words = spoken_words(text);
       auto result = incheon().parse(joined(words));
+      EXPECT_EQ(result.unused_verbs, Names{}) << corpus << ": every verb said heads a step: " << text;
       if (!result.ok) continue;
       ++right;
       EXPECT_EQ(names_left_out(incheon().lexicon(), words, result), Names{}) << corpus << ": " << text;

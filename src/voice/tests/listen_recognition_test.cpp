@@ -273,6 +273,10 @@ TEST_F(Listening, HeardWordsACommandLeavesUnexplainedAreAskedAgainNotActedOn) {
   EXPECT_EQ(dropped.ask_back.word, "cooking table");
   auto count_dropped = incheon_->understand(heard_as({said("go me how many drinks on the cabinet", -80)}));
   EXPECT_EQ(count_dropped.ask_back.reason, AskBack::Reason::unexplained_words) << language::to_json(count_dropped.parse);
+  // A verb that heads no step: the parse itself asks what it is for.
+  auto verb_dropped = incheon_->understand(heard_as({said("can you to release where the toothpaste is", -80)}));
+  EXPECT_TRUE(verb_dropped.ask_back.needed());
+  EXPECT_FALSE(verb_dropped.parse.ok);
   // What a command says no to, or corrects, is left out on purpose.
   for (const char* text : {"go to the living room but dont greet jane", "bring me the coke no the pepsi",
                            "bring me a drink but not the milk"}) {

@@ -36,6 +36,9 @@ struct ParseResult {
   // Words the parser does not know, taken for a person's name ("learn Alyssa"): a guess that a
   // listener must not act on when the words were heard, not read.
   std::vector<std::string> unknown_names;
+  // Verbs said that head no step ("can you to release where the toothpaste is"): steps that
+  // leave out a task asked for are not what was asked, so the parse is not ok and asks back.
+  std::vector<std::string> unused_verbs;
   std::vector<Correction> corrections;
   double confidence = 1.0;
 };

@@ -22,25 +22,6 @@ struct ConfidentWord {
   double confidence = 1.0;  // 0..1
 };
 
-// True for the meanings a world gives names to (what a mishearing would swap for another).
-[[nodiscard]] inline bool is_world_name(WordKind kind) {
-  switch (kind) {
-    case WordKind::room:
-    case WordKind::location:
-    case WordKind::object:
-    case WordKind::category:
-    case WordKind::person_name:
-    case WordKind::gesture:
-    case WordKind::pose:
-    case WordKind::color:
-    case WordKind::garment:
-    case WordKind::topic:
-      return true;
-    default:
-      return false;
-  }
-}
-
 // Parses the heard words as a command. A name phrase's confidence is that of its least sure
 // word; phrases below `threshold` become corrections as described above. Words the lexicon
 // does not know are left to the parser's own misheard-word handling.

@@ -57,6 +57,25 @@ enum class WordKind : std::uint8_t {
   arrival,       // value: "" ("comes", "shows up") or "me" ("i come back", "im back")
 };
 
+// True for the meanings a world gives names to (what a mishearing would swap for another).
+[[nodiscard]] inline bool is_world_name(WordKind kind) {
+  switch (kind) {
+    case WordKind::room:
+    case WordKind::location:
+    case WordKind::object:
+    case WordKind::category:
+    case WordKind::person_name:
+    case WordKind::gesture:
+    case WordKind::pose:
+    case WordKind::color:
+    case WordKind::garment:
+    case WordKind::topic:
+      return true;
+    default:
+      return false;
+  }
+}
+
 struct Meaning {
   WordKind kind{};
   std::string value;     // canonical name or id
