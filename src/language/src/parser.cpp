@@ -41,6 +41,7 @@ class Run {
   [[nodiscard]] int slot_kind(std::size_t i) const;
   std::vector<Clause> make_clauses();
   void note_unused_verbs(const std::vector<Clause>& clauses);
+  void note_condition_without_consequence();
   bool connective_ends_clause(std::size_t i) const;
   bool continues_person(std::size_t i) const;
   bool ends_condition(const Clause& clause, std::size_t first, std::size_t at) const;
@@ -891,9 +892,13 @@ PersonRef ClauseBuilder::resolve(const Arg& arg) {
       Place at = person.at;
       person = identity(*context_.person);
       if (!at.empty()) person.at = at;
-    } else if (person.empty()) {
-      missing("task.person_or_object", "person ('" + (arg.item != nullptr ? arg.item->surface : std::string("them")) +
-                                           "' refers to no one)");
+    } else {
+      // "follow them in the kitchen" with no one said before: where they are does not say who.
+      PersonRef described = person;
+      described.at.clear();
+      if (described.empty())
+        missing("task.person_or_object", "person ('" + (arg.item != nullptr ? arg.item->surface : std::string("them")) +
+                                             "' refers to no one)");
     }
   }
   if (person.at == "there" && !context_.place.empty()) person.at = context_.place;
@@ -1278,9 +1283,20 @@ ParseResult Run::parse() {
     result_.question = lexicon_.question("none");
   }
   note_unused_verbs(clauses);
+  note_condition_without_consequence();
   result_.ok = !failed_;
   if (!result_.unknown_words.empty()) result_.confidence = std::min(result_.confidence, 0.8);
   return std::move(result_);
+}
+
+// "if the milk is in the refrigerator", and nothing after it: a test with nothing to do when it
+// holds (and no alternative) is half a command, which the robot asks the rest of.
+void Run::note_condition_without_consequence() {
+  const auto& steps = result_.steps;
+  if (failed_ || steps.empty() || !steps.back().condition || !steps.back().otherwise.empty()) return;
+  failed_ = true;
+  result_.error += std::string(result_.error.empty() ? "" : "; ") + "nothing to do when the condition holds";
+  if (result_.question.empty()) result_.question = lexicon_.question("condition.then");
 }
 
 // Verbs said that head no clause: "can you to release where the toothpaste is" is a question

@@ -204,6 +204,20 @@ TEST(Conditions, WhatToDoAfterAConditionNeedsNoComma) {
             exactly("if someone is waving in the kitchen, greet them"));
 }
 
+// A test with nothing to do when it holds is half a command: asked about, never only looked for
+// (heard by eval listen: "if the milk it the refrigerator" was a search with nothing after it).
+TEST(Conditions, ATestWithNothingToDoWhenItHoldsIsAskedAbout) {
+  for (const char* text : {"if the milk is in the refrigerator", "if jane is in the kitchen",
+                           "please dont give jane the soju if theres a milk"}) {
+    auto result = incheon().parse(text);
+    EXPECT_FALSE(result.ok) << text << " -> " << steps(result).dump();
+    EXPECT_EQ(result.question, "What should I do if so?") << text;
+  }
+  // A test whose alternative is what to do, and one followed by what to do, are whole.
+  EXPECT_TRUE(incheon().parse("if you cannot find the cup bring me a spoon").ok);
+  EXPECT_TRUE(incheon().parse("if jane is in the kitchen greet her").ok);
+}
+
 // A grab verb said of a place is going there; a verb of handing over said of nothing to hand is
 // asked about (heard by eval listen: "whats hand me all to the cabinet" was a drive).
 TEST(Refusals, HandingOverNothingIsAskedNotDriven) {
@@ -252,6 +266,7 @@ TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("greet the man beside Robin");  // people are not found by other people
   expect_refused("give it to Jane");             // "it" refers to nothing
   expect_refused("guide them to the exit");      // "them" refers to no one
+  expect_refused("follow them in the kitchen");  // where "them" are does not say who
   expect_refused("put them in the dishwasher");
   expect_refused("bring me a purple");         // a colour alone is no thing and no one's clothes
   expect_refused("recharge yourself");         // an unknown word where the verb must be
