@@ -267,6 +267,8 @@ TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("give it to Jane");             // "it" refers to nothing
   expect_refused("guide them to the exit");      // "them" refers to no one
   expect_refused("follow them in the kitchen");  // where "them" are does not say who
+  expect_refused("tell me the kitchen");         // a name alone is no message
+  EXPECT_EQ(exactly("say the kitchen is clean"), json(R"([{"task":"talk","text":"the kitchen is clean"}])").dump());
   expect_refused("put them in the dishwasher");
   expect_refused("bring me a purple");         // a colour alone is no thing and no one's clothes
   expect_refused("recharge yourself");         // an unknown word where the verb must be

@@ -12,6 +12,23 @@ void readers::say_topic(ClauseBuilder& b, const std::string& topic) {
   b.emit(std::move(frame));
 }
 
+namespace {
+
+// Words that only name something of the world ("the kitchen", "jane"): no message to say.
+bool only_names(const ClauseBuilder& b, std::size_t first, std::size_t end) {
+  bool named = false;
+  for (std::size_t i = first; i < end; ++i) {
+    const Item& item = b.item(i);
+    if (item.meanings == nullptr) return false;
+    bool name = item.is_place() || item.is_thing() || item.has(WordKind::person_name);
+    if (!name && !item.has(WordKind::article)) return false;
+    named = named || name;
+  }
+  return named;
+}
+
+}  // namespace
+
 // say / tell / no verb: talking, or telling a count, a property or a person's information.
 void readers::inform(ClauseBuilder& b) {
   if (b.find(ArgKind::count) != nullptr) return count(b);
@@ -64,7 +81,7 @@ void readers::inform(ClauseBuilder& b) {
       ++first;  // "tell me hello": the text starts after "me"
     frame.text = b.said_text(first, text_end);
     b.clause().words_are_text = true;
-    if (frame.text.empty()) {
+    if (frame.text.empty() || only_names(b, first, text_end)) {  // "tell me the kitchen" says nothing
       b.missing("talk.content", "what to say");
       return;
     }
