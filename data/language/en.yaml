@@ -311,6 +311,7 @@ questions:
   unknown_task: "I cannot do that. What else should I do?"
   unused_verb: "I did not understand the part with '{thing}'. What should I do?"
   condition.then: "What should I do if so?"
+  declined.what: "What should I not do?"
   person_by_person: "I can only find a person by their name, look or place. Where is {thing}?"
   reference: "Which one do you mean by '{thing}'?"
   did_you_mean: "Did you mean '{thing}'?"

@@ -42,6 +42,7 @@ class Run {
   std::vector<Clause> make_clauses();
   void note_unused_verbs(const std::vector<Clause>& clauses);
   void note_condition_without_consequence();
+  void says_no_to_nothing(const Clause& clause);
   bool connective_ends_clause(std::size_t i) const;
   bool continues_person(std::size_t i) const;
   bool ends_condition(const Clause& clause, std::size_t first, std::size_t at) const;
@@ -1169,6 +1170,9 @@ ParseResult Run::parse() {
       result_.question = question;
       context.object_grabbed = false;
       declined_ = true;
+      // "follow jane but dont": no verb, no word of a task errand lacks ("don't touch the knife").
+      if (not_done.empty() && clause.verb == nullptr && clause.simple_task.empty() && clause.unknown.empty())
+        says_no_to_nothing(clause);
       continue;
     }
     if (verbless && !alternative && c + 1 < clauses.size() && clause.order.empty() && clause.ask.empty() &&
@@ -1287,6 +1291,18 @@ ParseResult Run::parse() {
   result_.ok = !failed_;
   if (!result_.unknown_words.empty()) result_.confidence = std::min(result_.confidence, 0.8);
   return std::move(result_);
+}
+
+// A "don't" that names no task ("follow jane but dont", "... but dont it is"): what it takes
+// back is not clear, so nothing said around it can be acted on.
+void Run::says_no_to_nothing(const Clause& clause) {
+  failed_ = true;
+  std::string said;
+  const std::size_t from = clause.verb != nullptr ? static_cast<std::size_t>(clause.verb - items_.data()) : clause.first;
+  for (std::size_t i = from; i < clause.last; ++i) said += " " + items_[i].surface;
+  result_.error += std::string(result_.error.empty() ? "" : "; ") + "says not to do a task it does not name" +
+                   (said.empty() ? std::string() : " ('" + said.substr(1) + "')");
+  if (result_.question.empty()) result_.question = lexicon_.question("declined.what");
 }
 
 // "if the milk is in the refrigerator", and nothing after it: a test with nothing to do when it

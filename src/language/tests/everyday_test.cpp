@@ -157,6 +157,20 @@ TEST(Negation, WhatIsSaidNotToBeDoneGivesNoStep) {
       json(R"([{"task":"grab","object":"sponge"},{"task":"place","object":"sponge","on":"shelf"}])").dump());
 }
 
+// A "don't" that names no task takes back something unclear: asked about, not ignored (heard by
+// eval listen: "tail the waving person in the laundry but dont it is" was a follow).
+TEST(Negation, SayingNoToNothingNamedIsAskedAbout) {
+  for (const char* text : {"follow jane but dont", "tail the waving person in the laundry but dont it is"}) {
+    auto result = incheon().parse(text);
+    EXPECT_FALSE(result.ok) << text << " -> " << steps(result).dump();
+    EXPECT_EQ(result.question, "What should I not do?") << text;
+  }
+  // A task said no to, known or not, is no question.
+  EXPECT_EQ(exactly("put the plate in the dishwasher but dont touch the knife"),
+            json(R"([{"task":"grab","object":"plate"},{"task":"place","object":"plate","on":"dishwasher"}])").dump());
+  EXPECT_EQ(exactly("dont go to the kitchen"), "[]");
+}
+
 // Speech has no commas: "but don't ..." after a connective is said no to as after a comma, and
 // never carried out (found by eval listen: "dont bother greeting anyone" was a greeting).
 TEST(Negation, ANegationAfterAConnectiveIsSaidNoToWithoutAComma) {
