@@ -57,6 +57,17 @@ TEST(NamesLeftOut, NothingForAParseThatIsNotOk) {
   EXPECT_EQ(names_left_out(incheon().lexicon(), {}, ParseResult{}), Names{});
 }
 
+TEST(ArticlesThatDisagree, AnArticleOfOneBeforeAPluralIsSaid) {
+  auto disagree = [](const std::string& text) { return articles_that_disagree(incheon().lexicon(), spoken_words(text)); };
+  EXPECT_EQ(disagree("grab a drinks from the cabinet and bring it to me"), Names{"a drinks"});
+  EXPECT_EQ(disagree("bring me an apples"), Names{"an apples"});
+  EXPECT_EQ(disagree("grab all the drinks from the cabinet"), Names{});
+  EXPECT_EQ(disagree("grab a drink from the cabinet"), Names{});
+  EXPECT_EQ(disagree("bring me a couple of apples"), Names{}) << "a quantity, not an article";
+  EXPECT_EQ(disagree("get a cornflakes from the shelf"), Names{}) << "an object named in the plural is one thing";
+  EXPECT_EQ(disagree(""), Names{});
+}
+
 // Said without punctuation, the corpora's commands parse right, hold every name they name and
 // use every verb: the checks would ask back about none of them.
 TEST(NamesLeftOut, TheCorporasRightParsesLeaveOutNoName) {
@@ -73,6 +84,7 @@ TEST(NamesLeftOut, TheCorporasRightParsesLeaveOutNoName) {
       if (!result.ok) continue;
       ++right;
       EXPECT_EQ(names_left_out(incheon().lexicon(), words, result), Names{}) << corpus << ": " << text;
+      EXPECT_EQ(articles_that_disagree(incheon().lexicon(), words), Names{}) << corpus << ": " << text;
     }
     EXPECT_GT(right, 200U) << corpus;
   }

@@ -24,8 +24,9 @@ std::string question_or(const language::LanguageFile& language, const std::strin
 
 // Heard words the steps do not account for: words the parser does not know, left out ("go to the
 // kitchen and zorbly") or taken for a person's name ("learn on the tv": a person called "tv"),
-// and names no step holds ("tail the person at the dishwasher but over the person at the
-// cooking table"). (A verb that heads no step fails the parse itself.) Correct parses of the
+// names no step holds ("tail the person at the dishwasher but over the person at the cooking
+// table"), and "a" before a plural ("grab a drinks"). (A verb that heads no step fails the parse
+// itself.) Correct parses of the
 // corpora's texts have next to none (docs/voice.md).
 std::vector<std::string> unexplained_words(const Hearing& hearing, const language::ParseResult& parse,
                                            const language::Lexicon* lexicon) {
@@ -36,6 +37,8 @@ std::vector<std::string> unexplained_words(const Hearing& hearing, const languag
     for (const auto& w : hearing.words) heard.push_back(w.word);
     auto left_out = language::names_left_out(*lexicon, heard, parse);
     words.insert(words.end(), left_out.begin(), left_out.end());
+    auto disagree = language::articles_that_disagree(*lexicon, heard);
+    words.insert(words.end(), disagree.begin(), disagree.end());
   }
   return words;
 }

@@ -121,4 +121,32 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
   return left_out;
 }
 
+// "a" or "an" heard before a name said only in the plural ("grab a drinks from the cabinet"):
+// people do not say it, a recogniser does, when it fits "all the drinks" into the words it knows.
+// Each is returned as heard ("a drinks").
+[[nodiscard]] inline std::vector<std::string> articles_that_disagree(const Lexicon& lexicon,
+                                                                     const std::vector<std::string>& heard) {
+  std::vector<std::string> found;
+  std::vector<int> ids;
+  ids.reserve(heard.size());
+  for (const auto& word : heard) ids.push_back(lexicon.word_id(word));
+  auto match_at = [&](std::size_t pos) { return ids[pos] < 0 ? LexiconMatch{} : lexicon.longest_match(ids, pos); };
+  for (std::size_t pos = 0; pos + 1 < heard.size(); ++pos) {
+    if (heard[pos] != "a" && heard[pos] != "an") continue;
+    if (match_at(pos).length != 1) continue;  // "a couple of", "a single"
+    auto next = match_at(pos + 1);
+    if (next.length <= 0 || next.meanings == nullptr) continue;
+    bool plural = false, singular = false;
+    for (const auto& meaning : *next.meanings) {
+      if (!is_world_name(meaning.kind)) continue;
+      (meaning.plural ? plural : singular) = true;
+    }
+    if (!plural || singular) continue;
+    std::string said = heard[pos];
+    for (std::size_t i = pos + 1; i < pos + 1 + static_cast<std::size_t>(next.length); ++i) said += " " + heard[i];
+    found.push_back(std::move(said));
+  }
+  return found;
+}
+
 }  // namespace errand::language
