@@ -1170,9 +1170,10 @@ ParseResult Run::parse() {
       result_.question = question;
       context.object_grabbed = false;
       declined_ = true;
-      // "follow jane but dont": no verb, no word of a task errand lacks ("don't touch the knife").
-      if (not_done.empty() && clause.verb == nullptr && clause.simple_task.empty() && clause.unknown.empty())
-        says_no_to_nothing(clause);
+      // "follow jane but dont", "dont count" said of nothing: no task named, and no word of a task
+      // errand lacks ("don't touch the knife").
+      bool names_nothing = (clause.verb == nullptr && clause.simple_task.empty()) || clause.args.empty();
+      if (not_done.empty() && clause.unknown.empty() && names_nothing) says_no_to_nothing(clause);
       continue;
     }
     if (verbless && !alternative && c + 1 < clauses.size() && clause.order.empty() && clause.ask.empty() &&

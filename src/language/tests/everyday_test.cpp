@@ -160,7 +160,8 @@ TEST(Negation, WhatIsSaidNotToBeDoneGivesNoStep) {
 // A "don't" that names no task takes back something unclear: asked about, not ignored (heard by
 // eval listen: "tail the waving person in the laundry but dont it is" was a follow).
 TEST(Negation, SayingNoToNothingNamedIsAskedAbout) {
-  for (const char* text : {"follow jane but dont", "tail the waving person in the laundry but dont it is"}) {
+  for (const char* text : {"follow jane but dont", "tail the waving person in the laundry but dont it is",
+                           "dont count wait for me"}) {
     auto result = incheon().parse(text);
     EXPECT_FALSE(result.ok) << text << " -> " << steps(result).dump();
     EXPECT_EQ(result.question, "What should I not do?") << text;
@@ -169,6 +170,7 @@ TEST(Negation, SayingNoToNothingNamedIsAskedAbout) {
   EXPECT_EQ(exactly("put the plate in the dishwasher but dont touch the knife"),
             json(R"([{"task":"grab","object":"plate"},{"task":"place","object":"plate","on":"dishwasher"}])").dump());
   EXPECT_EQ(exactly("dont go to the kitchen"), "[]");
+  EXPECT_EQ(exactly("you dont have to wait for me"), "[]");
 }
 
 // Speech has no commas: "but don't ..." after a connective is said no to as after a comma, and
@@ -282,6 +284,7 @@ TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("guide them to the exit");      // "them" refers to no one
   expect_refused("follow them in the kitchen");  // where "them" are does not say who
   expect_refused("tell me the kitchen");         // a name alone is no message
+  expect_refused("state in the kitchen");
   EXPECT_EQ(exactly("say the kitchen is clean"), json(R"([{"task":"talk","text":"the kitchen is clean"}])").dump());
   expect_refused("put them in the dishwasher");
   expect_refused("bring me a purple");         // a colour alone is no thing and no one's clothes

@@ -12,7 +12,7 @@
 namespace errand::language {
 
 // {"text", "ok", "steps", ["error"], ["question"], ["unknown_words"], ["unknown_names"],
-// ["corrections"], ["confidence"]}; each step holds only the fields its frame has. PERSON is an
+// ["unused_verbs"], ["corrections"], ["confidence"]}; each step holds only the fields its frame has. PERSON is an
 // object or the string "me".
 [[nodiscard]] nlohmann::ordered_json to_json(const ParseResult& result);
 // Frames and persons: the frames contract's JSON (errand/frames/json.hpp).
