@@ -285,6 +285,7 @@ TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("follow them in the kitchen");  // where "them" are does not say who
   expect_refused("tell me the kitchen");         // a name alone is no message
   expect_refused("state in the kitchen");
+  expect_refused("hand me a fork and say at them");
   EXPECT_EQ(exactly("say the kitchen is clean"), json(R"([{"task":"talk","text":"the kitchen is clean"}])").dump());
   expect_refused("put them in the dishwasher");
   expect_refused("bring me a purple");         // a colour alone is no thing and no one's clothes

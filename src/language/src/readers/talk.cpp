@@ -14,14 +14,14 @@ void readers::say_topic(ClauseBuilder& b, const std::string& topic) {
 
 namespace {
 
-// Words that only name something of the world ("the kitchen", "in the kitchen", "jane"): no
+// Words that only name or point at something ("the kitchen", "in the kitchen", "at them"): no
 // message to say.
 bool only_names(const ClauseBuilder& b, std::size_t first, std::size_t end) {
   bool named = false;
   for (std::size_t i = first; i < end; ++i) {
     const Item& item = b.item(i);
     if (item.meanings == nullptr) return false;
-    bool name = item.is_place() || item.is_thing() || item.has(WordKind::person_name);
+    bool name = item.is_place() || item.is_thing() || item.has(WordKind::person_name) || item.has(WordKind::pronoun);
     // A one-word preposition only: "to go to" holds a verb ("tell jane to go to the kitchen").
     bool preposition = item.has(WordKind::preposition) && item.surface.find(' ') == std::string::npos;
     if (!name && !item.has(WordKind::article) && !preposition) return false;
