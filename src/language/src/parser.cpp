@@ -43,9 +43,11 @@ class Run {
   void note_unused_verbs(const std::vector<Clause>& clauses);
   void note_condition_without_consequence();
   void says_no_to_nothing(const Clause& clause);
+  void refuse(const std::string& error, const std::string& question, const std::string& thing = "");
   bool connective_ends_clause(std::size_t i) const;
   bool continues_person(std::size_t i) const;
   bool ends_condition(const Clause& clause, std::size_t first, std::size_t at) const;
+  bool ends_arrival(const Clause& clause, std::size_t first, std::size_t at) const;
   std::size_t parse_args(Clause& clause, std::size_t i, std::size_t end);
   std::size_t parse_person(std::size_t i, std::size_t end, PersonRef& person, bool& plural);
   std::size_t parse_place_after(std::size_t i, std::size_t end, Place& place) const;
@@ -728,6 +730,12 @@ bool Run::ends_condition(const Clause& clause, std::size_t first, std::size_t at
   return said > first && names(items_[said - 1]);
 }
 
+// "when jane arrives greet her": a verbless "when" clause ends at the arrival it waits for, as it
+// does at a comma. Speech has no commas.
+bool Run::ends_arrival(const Clause& clause, std::size_t first, std::size_t at) const {
+  return clause.verb == nullptr && at > first && items_[at - 1].has(WordKind::arrival);
+}
+
 // After a comma: words that go on describing the person before it ("..., who is sitting").
 bool Run::continues_person(std::size_t i) const {
   const auto& item = items_[i];
@@ -834,13 +842,16 @@ std::vector<Clause> Run::make_clauses() {
       }
       bool after_glue = end > j && (items_[end - 1].has(WordKind::article) || items_[end - 1].has(WordKind::preposition));
       // "go to the bedroom to look for jane": a verb after "to" is what the first task is for, a
-      // task of its own; after a verb of saying it is what to say ("tell jane to follow you").
+      // task of its own. Not after a verb of saying (what to say: "tell jane to follow you"), nor
+      // right after the verb ("i would like to get a coke"), nor in what is said no to or tested
+      // ("dont go to the kitchen to get the coke", "if you cannot go ... to get ...").
       bool purpose = after_glue && clause.verb != nullptr && items_[end - 1].value(WordKind::preposition) == "to" &&
-                     !any_class(clause, &VerbClass::says);
+                     end - 1 > j && !any_class(clause, &VerbClass::says) && !clause.negated && !clause.condition &&
+                     !clause.otherwise;
       after_glue = after_glue && !purpose;
       if ((item.has(WordKind::verb) || item.has(WordKind::simple_task)) && !after_glue &&
           !item.has(WordKind::person_name) && !item.is_thing() && !item.is_place() &&
-          (clause.verb != nullptr || ends_condition(clause, j, end))) {
+          (clause.verb != nullptr || ends_condition(clause, j, end) || ends_arrival(clause, j, end))) {
         break;
       }
       ++end;
@@ -1170,9 +1181,9 @@ ParseResult Run::parse() {
       result_.question = question;
       context.object_grabbed = false;
       declined_ = true;
-      // "follow jane but dont", "dont count" said of nothing: no task named, and no word of a task
-      // errand lacks ("don't touch the knife").
-      bool names_nothing = (clause.verb == nullptr && clause.simple_task.empty()) || clause.args.empty();
+      // "follow jane but dont": no verb, and no word of a task errand lacks ("don't touch the
+      // knife"). "dont talk" names its task, done or not.
+      bool names_nothing = clause.verb == nullptr && clause.simple_task.empty();
       if (not_done.empty() && clause.unknown.empty() && names_nothing) says_no_to_nothing(clause);
       continue;
     }
@@ -1297,13 +1308,17 @@ ParseResult Run::parse() {
 // A "don't" that names no task ("follow jane but dont", "... but dont it is"): what it takes
 // back is not clear, so nothing said around it can be acted on.
 void Run::says_no_to_nothing(const Clause& clause) {
-  failed_ = true;
   std::string said;
-  const std::size_t from = clause.verb != nullptr ? static_cast<std::size_t>(clause.verb - items_.data()) : clause.first;
-  for (std::size_t i = from; i < clause.last; ++i) said += " " + items_[i].surface;
-  result_.error += std::string(result_.error.empty() ? "" : "; ") + "says not to do a task it does not name" +
-                   (said.empty() ? std::string() : " ('" + said.substr(1) + "')");
-  if (result_.question.empty()) result_.question = lexicon_.question("declined.what");
+  for (std::size_t i = clause.first; i < clause.last; ++i) said += " " + items_[i].surface;
+  refuse("says not to do a task it does not name" + (said.empty() ? std::string() : " ('" + said.substr(1) + "')"),
+         "declined.what");
+}
+
+// The parse is refused: one more error, and the first question asked back.
+void Run::refuse(const std::string& error, const std::string& question, const std::string& thing) {
+  failed_ = true;
+  result_.error += (result_.error.empty() ? "" : "; ") + error;
+  if (result_.question.empty()) result_.question = lexicon_.question(question, thing);
 }
 
 // "if the milk is in the refrigerator", and nothing after it: a test with nothing to do when it
@@ -1311,9 +1326,7 @@ void Run::says_no_to_nothing(const Clause& clause) {
 void Run::note_condition_without_consequence() {
   const auto& steps = result_.steps;
   if (failed_ || steps.empty() || !steps.back().condition || !steps.back().otherwise.empty()) return;
-  failed_ = true;
-  result_.error += std::string(result_.error.empty() ? "" : "; ") + "nothing to do when the condition holds";
-  if (result_.question.empty()) result_.question = lexicon_.question("condition.then");
+  refuse("nothing to do when the condition holds", "condition.then");
 }
 
 // Verbs said that head no clause: "can you to release where the toothpaste is" is a question
@@ -1331,15 +1344,18 @@ void Run::note_unused_verbs(const std::vector<Clause>& clauses) {
   for (std::size_t i = 0; i < items_.size(); ++i) {
     const auto& item = items_[i];
     if (explained[i] || !(item.has(WordKind::verb) || item.has(WordKind::simple_task))) continue;
+    if (item.has(WordKind::arrival)) continue;  // "wait for jane to come": how the wait ends
+    // "i would like to get a coke": the verb right after "verb to" is what the first verb wants.
+    if (i >= 2 && explained[i - 2] && items_[i - 2].has(WordKind::verb) &&
+        items_[i - 1].value(WordKind::preposition) == "to" && items_[i - 1].surface == "to")
+      continue;
     bool names = std::any_of(item.meanings->begin(), item.meanings->end(),
                              [](const Meaning& meaning) { return is_world_name(meaning.kind); });
     if (!names && !item.is_thing()) result_.unused_verbs.push_back(item.surface);
   }
   if (result_.unused_verbs.empty() || result_.steps.empty()) return;
-  failed_ = true;
   const auto& verb = result_.unused_verbs.front();
-  result_.error += std::string(result_.error.empty() ? "" : "; ") + "no task for the verb '" + verb + "'";
-  if (result_.question.empty()) result_.question = lexicon_.question("unused_verb", verb);
+  refuse("no task for the verb '" + verb + "'", "unused_verb", verb);
 }
 
 }  // namespace reading

@@ -76,6 +76,10 @@ TEST(Wait, WhenSomeoneArrivesIsWaitingForThem) {
       exactly("when Adel comes, tell him the time"),
       json(R"([{"task":"wait","for":{"name":"adel"}},{"task":"talk","topic":"time","to":{"name":"adel"}}])")
           .dump());
+  // Speech has no commas: the "when" clause ends at the arrival it waits for.
+  EXPECT_EQ(exactly("when Adel comes tell him the time"), exactly("when Adel comes, tell him the time"));
+  EXPECT_EQ(exactly("once jane arrives greet her"),
+            json(R"([{"task":"wait","for":{"name":"jane"}},{"task":"greet","person":{"name":"jane"}}])").dump());
 }
 
 TEST(Questions, WhereWhatAndWhether) {
@@ -160,8 +164,7 @@ TEST(Negation, WhatIsSaidNotToBeDoneGivesNoStep) {
 // A "don't" that names no task takes back something unclear: asked about, not ignored (heard by
 // eval listen: "tail the waving person in the laundry but dont it is" was a follow).
 TEST(Negation, SayingNoToNothingNamedIsAskedAbout) {
-  for (const char* text : {"follow jane but dont", "tail the waving person in the laundry but dont it is",
-                           "dont count wait for me"}) {
+  for (const char* text : {"follow jane but dont", "tail the waving person in the laundry but dont it is"}) {
     auto result = incheon().parse(text);
     EXPECT_FALSE(result.ok) << text << " -> " << steps(result).dump();
     EXPECT_EQ(result.question, "What should I not do?") << text;
@@ -171,6 +174,7 @@ TEST(Negation, SayingNoToNothingNamedIsAskedAbout) {
             json(R"([{"task":"grab","object":"plate"},{"task":"place","object":"plate","on":"dishwasher"}])").dump());
   EXPECT_EQ(exactly("dont go to the kitchen"), "[]");
   EXPECT_EQ(exactly("you dont have to wait for me"), "[]");
+  EXPECT_EQ(exactly("follow me and dont talk"), json(R"([{"task":"follow","person":"me"}])").dump());
 }
 
 // Speech has no commas: "but don't ..." after a connective is said no to as after a comma, and
@@ -253,9 +257,11 @@ TEST(Refusals, AVerbNoStepStandsForIsAskedAbout) {
     EXPECT_EQ(result.question, "I did not understand the part with '" + result.unused_verbs.front() + "'. What should I do?");
   }
   EXPECT_EQ(incheon().parse("can you to release where the toothpaste is").unused_verbs, std::vector<std::string>{"release"});
-  // Verbs that head steps, are what to say, or are what was said no to are used.
-  for (const char* text : {"go and find the cup", "tell jane to go to the kitchen", "dont go to the kitchen",
-                           "bring me the coke and then follow jane", "i want you to bring me a coke"}) {
+  // Verbs that head steps, are what to say, are what was said no to, say how a wait ends, or are
+  // what a verb of wanting wants are used.
+  for (const char* text : {"go and find the cup", "tell jane to go to the kitchen", "tell jane to follow you",
+                           "dont go to the kitchen", "bring me the coke and then follow jane", "wait for jane to come",
+                           "i would like to get a coke", "id like to get a coke"}) {
     auto result = incheon().parse(text);
     EXPECT_TRUE(result.ok) << text << ": " << result.error;
     EXPECT_TRUE(result.unused_verbs.empty()) << text;
@@ -271,6 +277,12 @@ TEST(Order, AVerbAfterToIsATaskOfItsOwn) {
                  R"({"task":"deliver","object":"coke","to":"me"}])").dump());
   EXPECT_EQ(exactly("take the cup to the kitchen"),
             json(R"([{"task":"grab","object":"cup"},{"task":"deliver","object":"cup","to":"kitchen"}])").dump());
+  // Not in what is said no to, nor right after the verb, nor after a verb of saying.
+  EXPECT_EQ(exactly("dont go to the kitchen to get the coke"), "[]");
+  EXPECT_EQ(exactly("id like to get a coke"),
+            json(R"([{"task":"grab","object":"coke"},{"task":"deliver","object":"coke","to":"me"}])").dump());
+  EXPECT_EQ(exactly("tell jane to follow you"),
+            json(R"([{"task":"talk","text":"jane to follow you","to":{"name":"jane"}}])").dump());
 }
 
 TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {

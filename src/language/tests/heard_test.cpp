@@ -70,7 +70,7 @@ TEST(ArticlesThatDisagree, AnArticleOfOneBeforeAPluralIsSaid) {
 
 // Said without punctuation, the corpora's commands parse right, hold every name they name and
 // use every verb: the checks would ask back about none of them.
-TEST(NamesLeftOut, TheCorporasRightParsesLeaveOutNoName) {
+TEST(NamesLeftOut, TheCorporasRightParsesExplainEveryNameVerbAndArticle) {
   for (const char* corpus : {"gpsr-incheon2026-dev.jsonl", "rewordings.jsonl", "gpsr-incheon2026-dev-rephrased.jsonl"}) {
     std::ifstream in(corpora() / corpus);
     std::size_t right = 0;

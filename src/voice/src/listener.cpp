@@ -25,9 +25,8 @@ std::string question_or(const language::LanguageFile& language, const std::strin
 // Heard words the steps do not account for: words the parser does not know, left out ("go to the
 // kitchen and zorbly") or taken for a person's name ("learn on the tv": a person called "tv"),
 // names no step holds ("tail the person at the dishwasher but over the person at the cooking
-// table"), and "a" before a plural ("grab a drinks"). (A verb that heads no step fails the parse
-// itself.) Correct parses of the
-// corpora's texts have next to none (docs/voice.md).
+// table"), and "a" before a plural ("grab a drinks"). A verb that heads no step fails the parse
+// itself. Correct parses of the corpora's texts have next to none (docs/voice.md).
 std::vector<std::string> unexplained_words(const Hearing& hearing, const language::ParseResult& parse,
                                            const language::Lexicon* lexicon) {
   std::vector<std::string> words = parse.unknown_words;

@@ -131,10 +131,14 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
   ids.reserve(heard.size());
   for (const auto& word : heard) ids.push_back(lexicon.word_id(word));
   auto match_at = [&](std::size_t pos) { return ids[pos] < 0 ? LexiconMatch{} : lexicon.longest_match(ids, pos); };
-  for (std::size_t pos = 0; pos + 1 < heard.size(); ++pos) {
-    if (heard[pos] != "a" && heard[pos] != "an") continue;
-    if (match_at(pos).length != 1) continue;  // "a couple of", "a single"
-    auto next = match_at(pos + 1);
+  for (std::size_t pos = 0; pos + 1 < heard.size();) {
+    const auto here = match_at(pos);
+    const auto length = static_cast<std::size_t>(std::max(here.length, 1));
+    // Only "a" said as a word of its own: not inside "a couple of", "a single" or a name.
+    const bool article = length == 1 && (heard[pos] == "a" || heard[pos] == "an");
+    pos += length;
+    if (!article || pos >= heard.size()) continue;
+    auto next = match_at(pos);
     if (next.length <= 0 || next.meanings == nullptr) continue;
     bool plural = false, singular = false;
     for (const auto& meaning : *next.meanings) {
@@ -142,8 +146,8 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
       (meaning.plural ? plural : singular) = true;
     }
     if (!plural || singular) continue;
-    std::string said = heard[pos];
-    for (std::size_t i = pos + 1; i < pos + 1 + static_cast<std::size_t>(next.length); ++i) said += " " + heard[i];
+    std::string said = heard[pos - 1];
+    for (std::size_t i = pos; i < pos + static_cast<std::size_t>(next.length); ++i) said += " " + heard[i];
     found.push_back(std::move(said));
   }
   return found;
