@@ -43,6 +43,7 @@ class Run {
   void note_unused_verbs(const std::vector<Clause>& clauses);
   void note_condition_without_consequence();
   void says_no_to_nothing(const Clause& clause);
+  [[nodiscard]] std::string said(std::size_t first, std::size_t last) const;
   void refuse(const std::string& error, const std::string& question, const std::string& thing = "");
   bool connective_ends_clause(std::size_t i) const;
   bool continues_person(std::size_t i) const;
@@ -875,13 +876,8 @@ void Run::missing(const Clause& clause, const std::string& slot, const std::stri
   if (!clause.unknown.empty()) {
     error = "unknown " + what + " '" + clause.unknown.front() + "'";
   } else {
-    std::string said;
-    for (std::size_t i = clause.verb != nullptr ? static_cast<std::size_t>(clause.verb - items_.data()) : clause.first;
-         i < clause.last; ++i) {
-      if (!said.empty()) said += ' ';
-      said += items_[i].surface;
-    }
-    error = "missing " + what + " in '" + said + "'";
+    auto from = clause.verb != nullptr ? static_cast<std::size_t>(clause.verb - items_.data()) : clause.first;
+    error = "missing " + what + " in '" + said(from, clause.last) + "'";
   }
   if (result_.error.empty()) result_.error = error;
   else result_.error += "; " + error;
@@ -1308,10 +1304,16 @@ ParseResult Run::parse() {
 // A "don't" that names no task ("follow jane but dont", "... but dont it is"): what it takes
 // back is not clear, so nothing said around it can be acted on.
 void Run::says_no_to_nothing(const Clause& clause) {
-  std::string said;
-  for (std::size_t i = clause.first; i < clause.last; ++i) said += " " + items_[i].surface;
-  refuse("says not to do a task it does not name" + (said.empty() ? std::string() : " ('" + said.substr(1) + "')"),
+  const auto words = said(clause.first, clause.last);
+  refuse("says not to do a task it does not name" + (words.empty() ? std::string() : " ('" + words + "')"),
          "declined.what");
+}
+
+// The words of items [first, last) as they were said.
+std::string Run::said(std::size_t first, std::size_t last) const {
+  std::string words;
+  for (std::size_t i = first; i < last; ++i) words += (words.empty() ? "" : " ") + items_[i].surface;
+  return words;
 }
 
 // The parse is refused: one more error, and the first question asked back.

@@ -22,44 +22,63 @@ struct ConfidentWord {
   double confidence = 1.0;  // 0..1
 };
 
+namespace detail {
+
+// One lexicon phrase of heard words ("cooking table"), or one word the lexicon does not know
+// (meanings null): heard words read phrase by phrase, longest first, as the parser reads them.
+struct HeardPhrase {
+  std::size_t begin = 0, end = 0;
+  const std::vector<Meaning>* meanings = nullptr;
+};
+
+inline std::vector<HeardPhrase> heard_phrases(const Lexicon& lexicon, const std::vector<std::string>& heard) {
+  std::vector<int> ids;
+  ids.reserve(heard.size());
+  for (const auto& word : heard) ids.push_back(lexicon.word_id(word));
+  std::vector<HeardPhrase> phrases;
+  for (std::size_t pos = 0; pos < heard.size();) {
+    auto match = ids[pos] < 0 ? LexiconMatch{} : lexicon.longest_match(ids, pos);
+    const bool known = match.length > 0 && match.meanings != nullptr;
+    const std::size_t end = pos + (known ? static_cast<std::size_t>(match.length) : 1);
+    phrases.push_back({pos, end, known ? match.meanings : nullptr});
+    pos = end;
+  }
+  return phrases;
+}
+
+inline std::string words_of(const std::vector<std::string>& heard, const HeardPhrase& phrase) {
+  std::string said;
+  for (std::size_t i = phrase.begin; i < phrase.end; ++i) said += (said.empty() ? "" : " ") + heard[i];
+  return said;
+}
+
+}  // namespace detail
+
 // Parses the heard words as a command. A name phrase's confidence is that of its least sure
 // word; phrases below `threshold` become corrections as described above. Words the lexicon
 // does not know are left to the parser's own misheard-word handling.
 [[nodiscard]] inline ParseResult parse_heard(const Parser& parser, const std::vector<ConfidentWord>& heard,
                                              double threshold = 0.5) {
   std::string text;
-  for (const auto& w : heard) text += (text.empty() ? "" : " ") + w.word;
+  std::vector<std::string> words;
+  words.reserve(heard.size());
+  for (const auto& w : heard) {
+    text += (text.empty() ? "" : " ") + w.word;
+    words.push_back(w.word);
+  }
   ParseResult result = parser.parse(text);
-  const Lexicon& lexicon = parser.lexicon();
-  std::vector<int> ids;
-  ids.reserve(heard.size());
-  for (const auto& w : heard) ids.push_back(lexicon.word_id(w.word));
-  for (std::size_t pos = 0; pos < heard.size();) {
-    if (ids[pos] < 0) {
-      ++pos;
-      continue;
-    }
-    auto match = lexicon.longest_match(ids, pos);
-    if (match.length <= 0 || match.meanings == nullptr) {
-      ++pos;
-      continue;
-    }
-    auto end = pos + static_cast<std::size_t>(match.length);
-    bool names = std::any_of(match.meanings->begin(), match.meanings->end(),
+  for (const auto& phrase : detail::heard_phrases(parser.lexicon(), words)) {
+    if (phrase.meanings == nullptr) continue;
+    bool names = std::any_of(phrase.meanings->begin(), phrase.meanings->end(),
                              [](const Meaning& m) { return is_world_name(m.kind); });
-    if (names) {
-      double least = 1.0;
-      std::string phrase;
-      for (std::size_t i = pos; i < end; ++i) {
-        least = std::min(least, heard[i].confidence);
-        phrase += (phrase.empty() ? "" : " ") + heard[i].word;
-      }
-      if (least < threshold) {
-        result.corrections.push_back(Correction{phrase, phrase, least});
-        result.confidence = std::min(result.confidence, least);
-      }
+    if (!names) continue;
+    double least = 1.0;
+    for (std::size_t i = phrase.begin; i < phrase.end; ++i) least = std::min(least, heard[i].confidence);
+    if (least < threshold) {
+      const auto said = detail::words_of(words, phrase);
+      result.corrections.push_back(Correction{said, said, least});
+      result.confidence = std::min(result.confidence, least);
     }
-    pos = end;
   }
   return result;
 }
@@ -88,24 +107,14 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
                                                              const ParseResult& result) {
   std::vector<std::string> left_out;
   if (!result.ok || result.steps.empty()) return left_out;
-  std::vector<int> ids;
-  ids.reserve(heard.size());
-  for (const auto& word : heard) ids.push_back(lexicon.word_id(word));
   std::set<std::string> values;
   std::vector<std::string> texts;
   for (const auto& step : result.steps) detail::collect_strings(to_json(step), values, texts);
-  for (std::size_t pos = 0; pos < heard.size();) {
-    auto match = ids[pos] < 0 ? LexiconMatch{} : lexicon.longest_match(ids, pos);
-    if (match.length <= 0 || match.meanings == nullptr) {
-      ++pos;
-      continue;
-    }
-    const auto end = pos + static_cast<std::size_t>(match.length);
-    std::string phrase;
-    for (std::size_t i = pos; i < end; ++i) phrase += (phrase.empty() ? "" : " ") + heard[i];
-    pos = end;
+  for (const auto& heard_phrase : detail::heard_phrases(lexicon, heard)) {
+    if (heard_phrase.meanings == nullptr) continue;
+    const auto phrase = detail::words_of(heard, heard_phrase);
     bool name = false, held = false;
-    for (const auto& meaning : *match.meanings) {
+    for (const auto& meaning : *heard_phrase.meanings) {
       if (meaning.kind == WordKind::negation || meaning.kind == WordKind::correction ||
           meaning.kind == WordKind::except)
         return {};
@@ -127,28 +136,19 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
 [[nodiscard]] inline std::vector<std::string> articles_that_disagree(const Lexicon& lexicon,
                                                                      const std::vector<std::string>& heard) {
   std::vector<std::string> found;
-  std::vector<int> ids;
-  ids.reserve(heard.size());
-  for (const auto& word : heard) ids.push_back(lexicon.word_id(word));
-  auto match_at = [&](std::size_t pos) { return ids[pos] < 0 ? LexiconMatch{} : lexicon.longest_match(ids, pos); };
-  for (std::size_t pos = 0; pos + 1 < heard.size();) {
-    const auto here = match_at(pos);
-    const auto length = static_cast<std::size_t>(std::max(here.length, 1));
+  const auto phrases = detail::heard_phrases(lexicon, heard);
+  for (std::size_t i = 0; i + 1 < phrases.size(); ++i) {
     // Only "a" said as a word of its own: not inside "a couple of", "a single" or a name.
-    const bool article = length == 1 && (heard[pos] == "a" || heard[pos] == "an");
-    pos += length;
-    if (!article || pos >= heard.size()) continue;
-    auto next = match_at(pos);
-    if (next.length <= 0 || next.meanings == nullptr) continue;
+    const auto& first = phrases[i];
+    const bool article = first.end - first.begin == 1 && (heard[first.begin] == "a" || heard[first.begin] == "an");
+    const auto& next = phrases[i + 1];
+    if (!article || next.meanings == nullptr) continue;
     bool plural = false, singular = false;
     for (const auto& meaning : *next.meanings) {
       if (!is_world_name(meaning.kind)) continue;
       (meaning.plural ? plural : singular) = true;
     }
-    if (!plural || singular) continue;
-    std::string said = heard[pos - 1];
-    for (std::size_t i = pos; i < pos + static_cast<std::size_t>(next.length); ++i) said += " " + heard[i];
-    found.push_back(std::move(said));
+    if (plural && !singular) found.push_back(heard[first.begin] + " " + detail::words_of(heard, next));
   }
   return found;
 }
