@@ -28,6 +28,8 @@ spoken:
     - "[{said_open}] {said_except}"
     - "{said_wait}"
     - "if {said_condition} [{said_open}] {said_request} [{said_otherwise}]"
+    - "{said_request} if {said_condition}"
+    - "check if {said_condition} and if it is {said_request}"
     - "[{said_open}] {said_restricted}"
   said_open: [please, "could you", "could you please", "can you", "can you please", "would you",
               "would you please", "i need you to", "i want you to", "hey robot", "robot", "um",
@@ -86,6 +88,15 @@ spoken:
     - "{v_bring} me {said_number} {object} [from the {placement}]"
     - "{v_place} {said_number} {object} on the {placement}"
     - "{v_place} all the {categories} [from the {placement}] in the {placement}"
+    - "{v_bring} {said_the} {object} from the {placement} to {said_person}"
+    - "{v_bring} {said_person} the {property} {category} [on the {placement}]"
+    - "{v_place} the {property} {category} from the {placement} in the {placement}"
+    - "{v_talk} {said_person} where the {object} is"
+    - "{v_talk} {said_person} whats on the {placement}"
+    - "{v_talk} {said_person} whats in the {placement}"
+    - "{v_talk} me whether {said_condition}"
+    - "{v_talk} {name} whether {said_condition}"
+    - "{said_wait}"
   said_number: [two, three, four, "a couple of", both, all, "all the"]
   said_person:
     - "{name}"
@@ -111,6 +122,8 @@ spoken:
     - "before you go to the {place}"
     - "after you {said_request}"
     - "once youve {said_done}"
+    - "after youve {said_done}"
+    - "when youve {said_done}"
     - "before {said_doing}"
   said_done:
     - "found {said_person}"
@@ -133,12 +146,18 @@ spoken:
     - "actually make it {said_number}"
     - "no wait make it three"
     - "no i mean {name}"
+    - "or rather to the {place}"
+    - "sorry i mean {name}"
+    - "no make it {said_duration}"
+    - "i mean the {room}"
   said_negated:
     - "dont {said_request}"
     - "dont {said_request} {said_request} instead"
     - "{said_request} but dont {said_request}"
     - "{said_request} but dont bother {said_doing_plain}"
     - "dont {v_follow} me just wait here [until im back]"
+    - "no need to {said_request} just {said_request}"
+    - "you dont have to {said_request}"
   said_doing_plain: ["greeting anyone", "greeting {name}", "going to the {place}", "bringing it"]
   said_except:
     - "{v_bring} me any {category} except the {object}"
@@ -160,6 +179,17 @@ spoken:
     - "wait here until im back"
     - "wait {said_number} seconds and then {said_request}"
     - "wait for {name} at the {location} then {said_request}"
+    - "{v_wait} at the {place} until {said_person} {said_arrives}"
+    - "{v_wait} [for] {said_duration} [at the {location}] [then {said_request}]"
+    - "{v_wait} in the {room} for {said_duration}"
+    - "{v_wait} there for {name}"
+    - "{v_wait} here for {name}"
+    - "{v_wait} by the {location} until {said_arrival_me}"
+  said_duration: ["ten seconds", "twenty seconds", "thirty seconds", "fifteen seconds", "a minute",
+                  "one minute", "two minutes", "five minutes", "a minute and a half", "half a minute",
+                  "forty five seconds", "ten minutes"]
+  said_arrives: [comes, arrives, "shows up", "gets here", "comes back", "is back"]
+  said_arrival_me: ["i come back", "im back", "i return", "i get back"]
   said_question:
     - "where is the {object}"
     - "wheres the {object}"
@@ -182,6 +212,12 @@ spoken:
     - "is {name} in the {room}"
     - "is anyone {pose_word} on the {placement}"
     - "is someone in the {room}"
+    - "where in the {room} is the {object}"
+    - "any idea where the {object} is"
+    - "what have we got in the {placement}"
+    - "what do we have on the {placement}"
+    - "do we have any {categories} on the {placement}"
+    - "can you tell me whether {said_condition}"
   said_condition:
     - "there is {a} {object} in the {room}"
     - "theres {a} {object} on the {placement}"
@@ -189,7 +225,15 @@ spoken:
     - "{name} is in the {room}"
     - "you see {a} {described_person} in the {room}"
     - "you find the {object}"
+    - "the {object} is on the {placement}"
+    - "the {object} is in the {placement}"
+    - "there is {a} {object} on the {placement}"
+    - "you find {a} {object} at the {placement}"
+    - "you can find {name} in the {room}"
+    - "someone is {pose_word} on the {placement}"
+    - "{name} is at the {location}"
   said_otherwise:
     - "otherwise {said_request}"
     - "otherwise just {said_request}"
     - "if not {said_request}"
+    - "else {said_request}"

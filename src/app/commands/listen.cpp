@@ -401,7 +401,7 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
   command->add_flag("--no-confidence", options.no_confidence, "Skip per-word posteriors (half the CPU; every word gets confidence 1)");
   command->add_flag("--no-shapes", options.no_shapes, "Listen with the clause grammar only, not the language file's spoken shapes first");
   command->add_option("--shapes-misfit-limit", options.misfit_limit,
-                      "Also hear the clause grammar when the shapes fit this much worse than a phone loop (score per frame, default 24)");
+                      "Also hear the clause grammar when the shapes fit this much worse than a phone loop (score per frame, default 20)");
   command->add_option("--clauses-margin", options.clauses_margin,
                       "Take the clause grammar's words when they fit this much better than the shapes' (score per frame, default 2)");
   command->add_flag("--no-everyday-model", options.no_everyday_model,

@@ -87,14 +87,51 @@ TEST_F(Listening, ARewordedCommandIsHeardByTheLanguageModelNotForcedIntoAShape) 
   ASSERT_GE(reworded.hearing.alternatives.size(), 2u);
   EXPECT_EQ(reworded.hearing.alternatives.back().by, HeardBy::shapes);
   EXPECT_TRUE(reworded.parse.ok) << reworded.hearing.text;
-  EXPECT_GT(reworded.hearing.shapes_misfit, 24.0) << reworded.hearing.text;
+  const double limit = RecognizerOptions{}.shapes_misfit_limit;
+  EXPECT_GT(reworded.hearing.shapes_misfit, limit) << reworded.hearing.text;
   ASSERT_FALSE(reworded.parse.steps.empty()) << reworded.hearing.text;
   EXPECT_EQ(reworded.parse.steps.front().task, "grab") << reworded.hearing.text;
   // The generator's wording of the same command fits a shape well.
   auto usual = incheon_->listen(speak("Take a plate from the tv stand and deliver it to Robin in the bedroom"));
   EXPECT_EQ(usual.hearing.by, HeardBy::shapes);
   EXPECT_GT(usual.hearing.shapes_misfit, 0.0);
-  EXPECT_LT(usual.hearing.shapes_misfit, 24.0);
+  EXPECT_LT(usual.hearing.shapes_misfit, limit);
+}
+
+// Reworded commands the shapes cannot say end in the nearest shape, fitting only a little worse
+// than a generator command does (misfit 20-24): "take the person wearing a white coat from the
+// entrance to the shelf, please" as the shape "... to the sofa", "guide the person who is standing
+// from the cabinet ..." as "... the person pointing to the left ...". Above 20 the language model
+// hears them; acting on the shape would take the person to the wrong place or guide someone else.
+TEST_F(Listening, ARewordingForcedIntoANearShapeIsNotActedOnAsThatShape) {
+  const double limit = RecognizerOptions{}.shapes_misfit_limit;
+  struct Said {
+    const char* text;
+    const char* frames;
+  };
+  for (const Said& said :
+       {Said{"Take the person wearing a white coat from the entrance to the shelf, please.",
+             R"([{"task": "guide", "person": {"clothing": {"color": "white", "garment": "coat"}}, "from": "entrance", "to": "shelf"}])"},
+        Said{"Guide the person who is standing from the cabinet to the cabinet.",
+             R"([{"task": "guide", "person": {"pose": "standing"}, "from": "cabinet", "to": "cabinet"}])"}}) {
+    auto heard = incheon_->listen(speak(said.text));
+    EXPECT_GT(heard.hearing.shapes_misfit, limit) << said.text << " heard as " << heard.hearing.text;
+    const bool acted = heard.parse.ok && !heard.ask_back.needed();
+    EXPECT_FALSE(acted && heard.hearing.by == HeardBy::shapes) << said.text << " heard as " << heard.hearing.text;
+    if (acted) {
+      EXPECT_TRUE(frames_match(heard, said.frames)) << said.text;
+    }
+  }
+}
+
+// The language model is sampled from data/voice/said.yaml, templates of how people ask a robot
+// for things: waiting for a time or until someone comes is said in words no generator shape has.
+// Without those templates "wait" is heard as "wave" and "thirty seconds" as "the peach".
+TEST_F(Listening, WaitingIsHeardInTheWordsPeopleSayItIn) {
+  auto time = incheon_->listen(speak("Wait for thirty seconds."));
+  EXPECT_EQ(time.hearing.text, "wait for thirty seconds");
+  auto until = incheon_->listen(speak("Wait at the exit until Robin arrives."));
+  EXPECT_EQ(until.hearing.text.rfind("wait at the exit until robin", 0), 0u) << until.hearing.text;
 }
 
 // "No, from the refrigerator" after a pause: the shapes end in a shape that stretches "cabinet"

@@ -64,8 +64,10 @@ struct RecognizerOptions {
   // first second and the search ends in a shorter shape that stretches its last word over the
   // rest. The shapes are tight enough to afford it; the broader grammar is not (docs/voice.md).
   // When the shapes' path score per frame falls this far below a free phone loop's, the command
-  // may have been said in other words: the clause grammar is heard too ...
-  double shapes_misfit_limit = 24.0;
+  // may have been said in other words: the clause grammar is heard too ... Generator commands
+  // measure 3-20 in en-us; 20 rather than 24 lets the language model hear everyday requests and
+  // rewordings forced into a shape at 20-24, which the robot acted on wrongly (docs/voice.md).
+  double shapes_misfit_limit = 20.0;
   // A word of the shapes that lasts longer than this many seconds, plus the second figure a letter,
   // has been stretched over speech the shape has no words for: "bring me a coke from the cabinet.
   // No, from the refrigerator" heard as a shape that ends in "cabinet" lasting 2.7 s. The average
@@ -165,7 +167,7 @@ class Recognizer {
   double speech_threshold_db_ = -45.0;
   double speech_range_db_ = 12.0;
   double padding_seconds_ = 0.0;
-  double shapes_misfit_limit_ = 24.0;
+  double shapes_misfit_limit_ = 20.0;
   double stretched_word_seconds_ = 0.6;
   double stretched_word_seconds_per_letter_ = 0.15;
   double clauses_margin_ = 2.0;
