@@ -65,6 +65,10 @@ TEST(ArticlesThatDisagree, AnArticleOfOneBeforeAPluralIsSaid) {
   EXPECT_EQ(disagree("grab a drink from the cabinet"), Names{});
   EXPECT_EQ(disagree("bring me a couple of apples"), Names{}) << "a quantity, not an article";
   EXPECT_EQ(disagree("get a cornflakes from the shelf"), Names{}) << "an object named in the plural is one thing";
+  EXPECT_EQ(disagree("put both milk in the dishwasher"), Names{"both milk"});
+  EXPECT_EQ(disagree("put both apples in the dishwasher"), Names{});
+  EXPECT_EQ(disagree("bring me both the soju"), Names{"both the soju"});
+  EXPECT_EQ(disagree("bring me both the cups"), Names{});
   EXPECT_EQ(disagree(""), Names{});
 }
 

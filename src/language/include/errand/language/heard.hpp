@@ -130,9 +130,10 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
   return left_out;
 }
 
-// "a" or "an" heard before a name said only in the plural ("grab a drinks from the cabinet"):
-// people do not say it, a recogniser does, when it fits "all the drinks" into the words it knows.
-// Each is returned as heard ("a drinks").
+// "a" or "an" heard before a name said only in the plural ("grab a drinks from the cabinet"), or
+// "both" ("both the") before one said only in the singular ("put both milk in the dishwasher"):
+// people do not say it, a recogniser does, when it fits "all the drinks" or "both of them" into
+// the words it knows. Each is returned as heard ("a drinks").
 [[nodiscard]] inline std::vector<std::string> articles_that_disagree(const Lexicon& lexicon,
                                                                      const std::vector<std::string>& heard) {
   std::vector<std::string> found;
@@ -140,15 +141,18 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
   for (std::size_t i = 0; i + 1 < phrases.size(); ++i) {
     // Only "a" said as a word of its own: not inside "a couple of", "a single" or a name.
     const auto& first = phrases[i];
-    const bool article = first.end - first.begin == 1 && (heard[first.begin] == "a" || heard[first.begin] == "an");
+    const std::string said = detail::words_of(heard, first);
+    const bool of_one = said == "a" || said == "an";
+    const bool of_two = said == "both" || said == "both the" || said == "both of the";
     const auto& next = phrases[i + 1];
-    if (!article || next.meanings == nullptr) continue;
+    if ((!of_one && !of_two) || next.meanings == nullptr) continue;
     bool plural = false, singular = false;
     for (const auto& meaning : *next.meanings) {
       if (!is_world_name(meaning.kind)) continue;
       (meaning.plural ? plural : singular) = true;
     }
-    if (plural && !singular) found.push_back(heard[first.begin] + " " + detail::words_of(heard, next));
+    if (of_one ? plural && !singular : singular && !plural)
+      found.push_back(said + " " + detail::words_of(heard, next));
   }
   return found;
 }
