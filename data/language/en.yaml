@@ -12,8 +12,8 @@ verbs:
          "try to find", finding, locating, "look out for", "find out where", detect, "check for",
          found, located, see, spot, "look around", "looked for", "searched for"]
   meet: [meet, "meet with", "go meet", "meet up with", meeting, met, approach, "go up to", "walk up to", "come up to"]
-  grab: [take, grab, grasp, grip, get, fetch, "pick up", collect, retrieve, obtain, "pick", taking,
-         grabbing, fetching, getting, "get hold of", "take hold of", took, taken, grabbed, got, fetched,
+  grab: [take, grab, grasp, grip, get, fetch, "pick up", collect, obtain, "pick", taking,
+         grabbing, retrieve, fetching, getting, "get hold of", "take hold of", took, taken, grabbed, got, fetched,
          "picked up", collected, clear, "clear away"]
   bring: [bring, deliver, give, hand, carry, serve, "hand over", "pass", bringing, delivering,
           giving, "bring over", "bring back", return, brought, delivered, gave, given, handed, carried, served]
@@ -23,7 +23,7 @@ verbs:
   greet: [greet, salute, "say hello to", "say hi to", "introduce yourself to", "introduce yourself",
           "present yourself to", "present yourself", "wave to", "wave at", "greeting", greeted, "said hello to",
           saluted, "introduced yourself to"]
-  follow: [follow, "go after", "walk behind", "walk after", trail, following, "come after", "tail", followed]
+  follow: [follow, "go after", "walk behind", "walk after", following, "come after", followed, "tail", trail]
   guide: [guide, escort, lead, take, bring, accompany, "show the way", guiding, escorting, leading,
           taking, accompanying, conduct, usher, walk, guided, escorted, led, took, accompanied]
   talk: [say, tell, speak, talk, state, inform, report, "let know", announce, telling, saying, share, "find out"]
@@ -310,6 +310,8 @@ questions:
   unknown_word: "I do not know '{thing}'. What do you mean?"
   unknown_task: "I cannot do that. What else should I do?"
   unused_verb: "I did not understand the part with '{thing}'. What should I do?"
+  unused_time: "I did not understand what the time is for. What should I do?"
+  thing_as_place: "I did not understand the part with 'from the {thing}'. Where should I take it from?"
   condition.then: "What should I do if so?"
   declined.what: "What should I not do?"
   person_by_person: "I can only find a person by their name, look or place. Where is {thing}?"

@@ -31,6 +31,7 @@ class Run {
   void apply_corrections();
   bool apply_correction(std::size_t marker, std::size_t& resume);
   bool retell_tail(std::size_t marker, std::size_t r0, std::size_t r1, std::size_t& resume);
+  bool retell_request(std::size_t marker, std::size_t r0, std::size_t head, std::size_t& resume);
   // After a correction: where the rest of the command goes on. "..., sorry, their right arm, in
   // the living room": the pause before a preposition goes, so the place still belongs to it.
   [[nodiscard]] std::size_t rest_after(std::size_t r1) const {
@@ -42,10 +43,19 @@ class Run {
   std::vector<Clause> make_clauses();
   void note_unused_verbs(const std::vector<Clause>& clauses);
   void note_condition_without_consequence();
+  void note_time_unused(const Clause& clause, const std::vector<Frame>& steps, std::size_t start);
   void says_no_to_nothing(const Clause& clause);
   [[nodiscard]] std::string said(std::size_t first, std::size_t last) const;
   void refuse(const std::string& error, const std::string& question, const std::string& thing = "");
   bool connective_ends_clause(std::size_t i) const;
+  bool says_no_to_what_follows(const Clause& clause, std::size_t i) const;
+  // A verb that starts a task where it stands: not a word that also names a person, a thing or a
+  // place, which the arguments read instead.
+  [[nodiscard]] bool starts_task(std::size_t i) const {
+    const auto& item = items_[i];
+    return (item.has(WordKind::verb) || item.has(WordKind::simple_task)) && !item.has(WordKind::person_name) &&
+           !item.is_thing() && !item.is_place();
+  }
   bool continues_person(std::size_t i) const;
   bool ends_condition(const Clause& clause, std::size_t first, std::size_t at) const;
   bool ends_arrival(const Clause& clause, std::size_t first, std::size_t at) const;
@@ -204,7 +214,7 @@ bool Run::apply_correction(std::size_t marker, std::size_t& resume) {
     if (item.has(WordKind::preposition) && preposition == n) preposition = head;
     bool skippable = item.is_glue() || item.has(WordKind::preposition) || item.has(WordKind::negation) ||
                      item.has(WordKind::except) || item.has(WordKind::pronoun);
-    if (!skippable) return retell_tail(marker, r0, r1, resume);
+    if (!skippable) return retell_request(marker, r0, head, resume) || retell_tail(marker, r0, r1, resume);
     ++head;
   }
   if (head >= r1) return retell_tail(marker, r0, r1, resume);
@@ -302,6 +312,46 @@ bool Run::retell_tail(std::size_t marker, std::size_t r0, std::size_t r1, std::s
     return true;
   }
   return false;
+}
+
+// "bring me the coke no bring me the pepsi": a correction followed by a verb of the same class
+// says the request again, and replaces the one said last (from its verb to the marker). Read as
+// two requests, the robot would bring both; "go to the kitchen and bring me the coke, no, bring
+// me the pepsi" still goes to the kitchen. Where the request taken back is unclear (a verb of
+// what is said, "tell jane to wait, no, ..."; a verb of an order or condition; another task,
+// "follow me, sorry, bring me the coke") the command is asked about, never guessed.
+bool Run::retell_request(std::size_t marker, std::size_t r0, std::size_t head, std::size_t& resume) {
+  if (!starts_task(head)) return false;
+  // "go to the kitchen and then, sorry, bring me the coke": said between two requests, the
+  // marker takes nothing back.
+  std::size_t before = marker;
+  while (before > 0 && items_[before - 1].boundary()) --before;
+  if (before == 0 || (items_[before - 1].has(WordKind::connective) && !items_[before - 1].has(WordKind::verb))) return false;
+  std::size_t t = before;
+  // "bring me the coke, wait, no, bring me the pepsi": a verb said alone before the marker
+  // hesitates; the request is the one before it.
+  if (t > 0 && starts_task(t - 1) && (t - 1 == 0 || items_[t - 2].boundary())) --t;
+  while (t > 0 && !starts_task(t - 1)) --t;
+  if (t == 0) return false;
+  const std::size_t verb = t - 1;
+  const auto& taken_back = items_[verb];
+  bool same_task = false;
+  for (const auto& old_meaning : *taken_back.meanings)
+    for (const auto& new_meaning : *items_[head].meanings)
+      same_task = same_task || (old_meaning.kind == new_meaning.kind && old_meaning.value == new_meaning.value &&
+                                (old_meaning.kind == WordKind::verb || old_meaning.kind == WordKind::simple_task));
+  auto introduces_part = [](const Item& item) {  // "to", "after you", "if", "otherwise" before the verb
+    return item.value(WordKind::preposition) == "to" || item.has(WordKind::order) || item.has(WordKind::condition) ||
+           item.has(WordKind::otherwise);
+  };
+  bool subordinate = verb > 0 && introduces_part(items_[verb - 1]);
+  if (!same_task || subordinate) {
+    refuse("a correction takes back a request that is not clear", "none");
+    return false;
+  }
+  items_.erase(items_.begin() + static_cast<std::ptrdiff_t>(verb), items_.begin() + static_cast<std::ptrdiff_t>(r0));
+  resume = std::max<std::size_t>(1, verb);
+  return true;
 }
 
 void Run::apply_corrections() {
@@ -623,6 +673,14 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       ++i;
       continue;
     }
+    if (item.is_thing() && role == Role::from && !item.is_place()) {
+      // "take the cup from the milk" (heard for "from the balcony"): a thing is not where things
+      // are taken from; read as one more thing to take, the robot would bring the milk too.
+      refuse("'" + item.surface + "' is said where a place should be", "thing_as_place", item.surface);
+      role = Role::none;
+      ++i;
+      continue;
+    }
     if (item.is_thing()) {
       Arg arg;
       arg.kind = ArgKind::thing;
@@ -771,6 +829,27 @@ bool Run::connective_ends_clause(std::size_t i) const {
   return true;
 }
 
+// "bring the apple dont follow me", "go dont wait for me": speech has no commas, and a negation
+// right before a verb says no to the task that verb starts, not to the one already said. Left in
+// the clause before, the negation would say no to nothing and the robot would follow. "no" as
+// a correction ("the coke no bring me the pepsi") replaces instead; the correction reader decides.
+bool Run::says_no_to_what_follows(const Clause& clause, std::size_t i) const {
+  const auto& item = items_[i];
+  // "tell robin to please not go to the kitchen": what is said holds its own negation.
+  if (clause.verb == nullptr || !item.has(WordKind::negation) || item.has(WordKind::correction) || i + 1 >= items_.size() ||
+      any_class(clause, &VerbClass::says))
+    return false;
+  if (starts_task(i + 1)) return true;
+  // "bring me a drink not the milk": a thing said no to after the clause's own thing is the
+  // exception of that choice, as after a comma; in the clause it would be one more thing to bring.
+  std::size_t k = i + 1;
+  while (k < items_.size() && items_[k].has(WordKind::article) && !items_[k].is_thing()) ++k;
+  if (k >= items_.size() || !items_[k].is_thing()) return false;
+  for (auto m = static_cast<std::size_t>(clause.verb - items_.data()) + 1; m < i; ++m)
+    if (items_[m].is_thing()) return true;
+  return false;
+}
+
 std::vector<Clause> Run::make_clauses() {
   std::vector<Clause> clauses;
   std::size_t i = 0;
@@ -837,11 +916,15 @@ std::vector<Clause> Run::make_clauses() {
       if (item.has(WordKind::connective) && !item.has(WordKind::verb) && connective_ends_clause(end)) break;
       if (item.has(WordKind::otherwise) || (item.has(WordKind::condition) && !item.has(WordKind::verb))) break;
       if (item.has(WordKind::order) && !item.has(WordKind::verb) && end > j) break;  // "grab the coke after you ..."
+      if (says_no_to_what_follows(clause, end)) break;  // "bring the apple dont follow me"
       if (item.has(WordKind::arrival) && any_class(clause, &VerbClass::lasts_until_arrival)) {
         ++end;  // "wait until I come back": coming is how the wait ends, not a new task
         continue;
       }
-      bool after_glue = end > j && (items_[end - 1].has(WordKind::article) || items_[end - 1].has(WordKind::preposition));
+      // "tell jane not to follow you", "tell jane dont follow me": a negation in what is said is
+      // part of the message, as "to" is.
+      bool after_glue = end > j && (items_[end - 1].has(WordKind::article) || items_[end - 1].has(WordKind::preposition) ||
+                                    (items_[end - 1].has(WordKind::negation) && any_class(clause, &VerbClass::says)));
       // "go to the bedroom to look for jane": a verb after "to" is what the first task is for, a
       // task of its own. Not after a verb of saying (what to say: "tell jane to follow you"), nor
       // right after the verb ("i would like to get a coke"), nor in what is said no to or tested
@@ -850,8 +933,7 @@ std::vector<Clause> Run::make_clauses() {
                      end - 1 > j && !any_class(clause, &VerbClass::says) && !clause.negated && !clause.condition &&
                      !clause.otherwise;
       after_glue = after_glue && !purpose;
-      if ((item.has(WordKind::verb) || item.has(WordKind::simple_task)) && !after_glue &&
-          !item.has(WordKind::person_name) && !item.is_thing() && !item.is_place() &&
+      if (starts_task(end) && !after_glue &&
           (clause.verb != nullptr || ends_condition(clause, j, end) || ends_arrival(clause, j, end))) {
         break;
       }
@@ -1208,6 +1290,7 @@ ParseResult Run::parse() {
       std::size_t start = steps.size();
       ClauseBuilder(*this, clause, context, steps).build();
       note_unknown(clause);
+      note_time_unused(clause, steps, start);
       if (clause.condition && steps.size() > start) steps[start].condition = true;  // the step that tests
       bool moves_ahead = clause.order == "after" || clause.order == "first";
       if (moves_ahead && have_previous && steps.size() > start) {
@@ -1314,6 +1397,15 @@ std::string Run::said(std::size_t first, std::size_t last) const {
   std::string words;
   for (std::size_t i = first; i < last; ++i) words += (words.empty() ? "" : " ") + items_[i].surface;
   return words;
+}
+
+// "pass me a dish from the dinner table just off one minute": a time said in a clause whose
+// steps take no time is a word of something misheard, not a detail to drop.
+void Run::note_time_unused(const Clause& clause, const std::vector<Frame>& steps, std::size_t start) {
+  if (clause.seconds <= 0 || steps.size() <= start) return;
+  for (std::size_t s = start; s < steps.size(); ++s)
+    if (steps[s].seconds > 0) return;
+  refuse("a time is said for a task that takes none", "unused_time");
 }
 
 // The parse is refused: one more error, and the first question asked back.

@@ -61,6 +61,27 @@ TEST(Restrictive, APlaceSaidOfTheThingIsWhereItIsTakenFrom) {
                 .dump());
 }
 
+// "take the cup from the milk" (heard for "from the balcony"): a thing where a place should be
+// is asked about; read as one more thing, the robot brought the milk as well.
+TEST(Fetch, AThingSaidWhereThePlaceShouldBeIsAskedAbout) {
+  auto result = incheon().parse("take the cup from the milk to me");
+  EXPECT_FALSE(result.ok) << steps(result).dump();
+  EXPECT_EQ(result.question, "I did not understand the part with 'from the milk'. Where should I take it from?");
+  EXPECT_EQ(exactly("take the milk out of the refrigerator"), json(R"([{"task":"grab","object":"milk","from":"refrigerator"}])").dump());
+}
+
+// A time said for a task that takes none ("... just off one minute", heard for "just not the
+// knife") is asked about, not dropped.
+TEST(Wait, ATimeOnlyAWaitTakesIsAskedAboutElsewhere) {
+  auto result = incheon().parse("pass me a dish from the dinner table just off one minute");
+  EXPECT_FALSE(result.ok) << steps(result).dump();
+  EXPECT_EQ(result.question, "I did not understand what the time is for. What should I do?");
+  expect_refused("follow jane for two minutes");
+  EXPECT_EQ(exactly("wait 30 seconds and then bring me a coke"),
+            json(R"([{"task":"wait","seconds":30},{"task":"grab","object":"coke"},{"task":"deliver","object":"coke","to":"me"}])")
+                .dump());
+}
+
 TEST(Wait, ForAPersonOrForATime) {
   EXPECT_EQ(exactly("stay by the coat rack until Adel shows up"),
             json(R"([{"task":"wait","for":{"name":"adel"},"at":"coat rack"}])").dump());
@@ -69,6 +90,9 @@ TEST(Wait, ForAPersonOrForATime) {
   EXPECT_EQ(exactly("wait at the exit until i get back"),
             json(R"([{"task":"wait","for":"me","at":"exit"}])").dump());
   expect_refused("wait");  // for whom, or how long?
+  // A thing is never waited for: "wait it to me" was heard for "bring it to me".
+  expect_refused("wait it to me");
+  expect_refused("wait the coke");
 }
 
 TEST(Wait, WhenSomeoneArrivesIsWaitingForThem) {
@@ -139,6 +163,35 @@ TEST(Corrections, HeardWithoutCommasAndNumbersThatCorrectTheirThing) {
   EXPECT_EQ(exactly("sorry, go to the kitchen"), json(R"([{"task":"navigate","to":"kitchen"}])").dump());
 }
 
+// A correction followed by a verb says the request again: it replaces the request said last, and
+// never adds to it (heard without commas, "bring me the coke no bring me the pepsi" brought both).
+TEST(Corrections, ARequestSaidAgainReplacesTheOneBeforeIt) {
+  const auto pepsi = json(R"([{"task":"grab","object":"pepsi"},{"task":"deliver","object":"pepsi","to":"me"}])").dump();
+  EXPECT_EQ(exactly("bring me the coke no bring me the pepsi"), pepsi);
+  EXPECT_EQ(exactly("Bring me the coke. No, bring me the pepsi."), pepsi);
+  EXPECT_EQ(exactly("go to the bedroom, actually, go to the laundry"), json(R"([{"task":"navigate","to":"laundry"}])").dump());
+  // Only the request said last is taken back.
+  EXPECT_EQ(exactly("go to the kitchen and bring me the coke, no, bring me the pepsi"),
+            json(R"([{"task":"navigate","to":"kitchen"},{"task":"grab","object":"pepsi"},)"
+                 R"({"task":"deliver","object":"pepsi","to":"me"}])")
+                .dump());
+  // Said between two requests, after "and then", the marker takes nothing back.
+  EXPECT_EQ(exactly("go to the kitchen and then, sorry, bring me the coke"),
+            json(R"([{"task":"navigate","to":"kitchen"},{"task":"grab","object":"coke"},)"
+                 R"({"task":"deliver","object":"coke","to":"me"}])")
+                .dump());
+  // A "wait" said alone before the correction hesitates; a "don't" after it still says no.
+  EXPECT_EQ(exactly("bring me the coke, wait, no, bring me the pepsi"), pepsi);
+  EXPECT_EQ(exactly("go to the kitchen, no, dont go to the kitchen"), "[]");
+  EXPECT_EQ(exactly("bring me the coke no dont bring me the pepsi"), "[]");
+  // Where what is taken back is unclear, the robot asks: another task, a verb of what is said,
+  // a verb of an order.
+  for (const char* unclear : {"follow me, sorry, bring me the coke", "go to the kitchen and grab the coke, no, go to the bedroom",
+                              "tell jane to wait, no, tell robin to wait", "tell jane no follow me",
+                              "bring me the coke after you go to the kitchen, no, bring me the pepsi"})
+    expect_refused(unclear);
+}
+
 TEST(Corrections, LongContradictoryRequestsEndInBoundedTimeWithTheLastWord) {
   std::string text = "bring me the coke";
   for (int i = 0; i < 120; ++i) text += i % 2 == 0 ? ", no, the pepsi" : ", no, the coke";
@@ -188,6 +241,25 @@ TEST(Negation, ANegationAfterAConnectiveIsSaidNoToWithoutAComma) {
             json(R"([{"task":"talk","topic":"time","to":{"name":"robin"}}])").dump());
   // An exception without a comma is still an exception of the choice before it.
   EXPECT_EQ(exactly("bring me a drink but not the milk"),
+            json(R"([{"task":"grab","category":"drink","except":"milk"},{"task":"deliver","category":"drink","to":"me"}])")
+                .dump());
+}
+
+// With no comma and no connective a negation before a verb still says no to that verb's task,
+// not to the one said before it (heard by eval listen: "bring the apple dont tail me" followed
+// the operator, "go dont have to wait for me" waited).
+TEST(Negation, ANegationBeforeAVerbSaysNoToThatTaskWithoutAComma) {
+  EXPECT_EQ(exactly("bring the apple dont follow me"),
+            json(R"([{"task":"grab","object":"apple"},{"task":"deliver","object":"apple","to":"me"}])").dump());
+  EXPECT_EQ(exactly("go to the kitchen dont wait for me"), json(R"([{"task":"navigate","to":"kitchen"}])").dump());
+  EXPECT_EQ(exactly("go dont have to wait for me"), "[]");
+  EXPECT_EQ(exactly("dont bring the apple dont follow me"), "[]");
+  // In what is said, a negation is part of the message: nothing else is done.
+  EXPECT_EQ(exactly("tell jane dont follow me"), json(R"([{"task":"talk","text":"jane dont follow me","to":{"name":"jane"}}])").dump());
+  EXPECT_EQ(exactly("tell jane to not follow you"),
+            json(R"([{"task":"talk","text":"jane to not follow you","to":{"name":"jane"}}])").dump());
+  // Said of a thing, a negation is still the exception of the choice before it.
+  EXPECT_EQ(exactly("bring me a drink not the milk"),
             json(R"([{"task":"grab","category":"drink","except":"milk"},{"task":"deliver","category":"drink","to":"me"}])")
                 .dump());
 }

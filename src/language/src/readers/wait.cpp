@@ -5,6 +5,12 @@
 namespace errand::language::reading {
 
 void readers::wait(ClauseBuilder& b) {
+  // Nothing is waited for with a thing: "wait it to me" was heard for "bring it to me", and
+  // waiting for "me" would leave the thing unexplained.
+  if (b.thing() != nullptr || b.find(ArgKind::it) != nullptr) {
+    b.missing("wait.what", "whom or how long to wait for");
+    return;
+  }
   Frame frame;
   frame.task = "wait";
   frame.seconds = static_cast<int>(b.clause().seconds);
