@@ -44,6 +44,7 @@ class Run {
   void note_unused_verbs(const std::vector<Clause>& clauses);
   void note_condition_without_consequence();
   void note_time_unused(const Clause& clause, const std::vector<Frame>& steps, std::size_t start);
+  void note_negation_unused(const Clause& clause);
   void says_no_to_nothing(const Clause& clause);
   [[nodiscard]] std::string said(std::size_t first, std::size_t last) const;
   void refuse(const std::string& error, const std::string& question, const std::string& thing = "");
@@ -520,6 +521,7 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
   int quantity = Frame::one;        // "both", "all the"
   long last_unit = 0;               // seconds of the latest unit, for "and a half"
   bool excepting = false;           // after "but not": the next thing is not to be chosen
+  std::size_t except_at = 0;
   bool restricting = false;         // after "the apple that is": a place said of that thing
   std::size_t restricted_thing = 0;  // args index of that thing
   auto take_quantity = [&] {
@@ -549,11 +551,13 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
     }
     if (item.has(WordKind::negation)) {
       clause.negated = true;
+      if (clause.negation_in_args == 0) clause.negation_in_args = i + 1;
       ++i;
       continue;
     }
     if (item.has(WordKind::except)) {
       excepting = true;
+      except_at = i;
       ++i;
       continue;
     }
@@ -770,6 +774,8 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
     }
     ++i;  // glue, connectives inside a clause, verbs past the first
   }
+  // "bring me a coke but not from the kitchen": an exception with no thing after it.
+  if (excepting && clause.negation_in_args == 0) clause.negation_in_args = except_at + 1;
   return i;
 }
 
@@ -1291,6 +1297,7 @@ ParseResult Run::parse() {
       ClauseBuilder(*this, clause, context, steps).build();
       note_unknown(clause);
       note_time_unused(clause, steps, start);
+      note_negation_unused(clause);
       if (clause.condition && steps.size() > start) steps[start].condition = true;  // the step that tests
       bool moves_ahead = clause.order == "after" || clause.order == "first";
       if (moves_ahead && have_previous && steps.size() > start) {
@@ -1406,6 +1413,16 @@ void Run::note_time_unused(const Clause& clause, const std::vector<Frame>& steps
   for (std::size_t s = start; s < steps.size(); ++s)
     if (steps[s].seconds > 0) return;
   refuse("a time is said for a task that takes none", "unused_time");
+}
+
+// "bring me the coke not from the kitchen", "find someone who is not sitting": a negation inside
+// a request says no to a detail no frame holds (a place or a look to avoid). Dropped, it would
+// turn the request into its opposite: the robot would take the coke from the kitchen.
+void Run::note_negation_unused(const Clause& clause) {
+  if (clause.negation_in_args == 0 || clause.declined || clause.condition || clause.otherwise || !clause.ask.empty() ||
+      any_class(clause, &VerbClass::says))
+    return;
+  refuse("a negation is said of a detail", "negated_detail", said(clause.negation_in_args - 1, clause.last));
 }
 
 // The parse is refused: one more error, and the first question asked back.

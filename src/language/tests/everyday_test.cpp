@@ -264,6 +264,28 @@ TEST(Negation, ANegationBeforeAVerbSaysNoToThatTaskWithoutAComma) {
                 .dump());
 }
 
+// No frame says where not to take a thing from, or what a person must not be doing: a negation
+// of such a detail is asked about. Dropped, "bring me the coke not from the kitchen" took the
+// coke from the kitchen.
+TEST(Negation, ANegationOfADetailNoFrameHoldsIsAskedAbout) {
+  auto result = incheon().parse("bring me the coke not from the kitchen");
+  EXPECT_FALSE(result.ok) << steps(result).dump();
+  EXPECT_EQ(result.question, "I cannot do the part with 'not from the kitchen'. What should I do?");
+  for (const char* detail : {"bring me a coke but not from the kitchen", "bring me a coke except from the kitchen",
+                             "bring me a coke, but not from the kitchen", "find someone who is not sitting in the kitchen"})
+    expect_refused(detail);
+  // A negation a frame holds is still read: the exception of a choice, a test, what is said.
+  EXPECT_EQ(exactly("bring me a drink but not the milk"),
+            json(R"([{"task":"grab","category":"drink","except":"milk"},{"task":"deliver","category":"drink","to":"me"}])")
+                .dump());
+  EXPECT_EQ(exactly("if jane is not in the kitchen go to the bedroom"),
+            json(R"([{"task":"find_person","person":{"name":"jane","at":"kitchen"},"condition":true,)"
+                 R"("otherwise":[{"task":"navigate","to":"bedroom"}]}])")
+                .dump());
+  EXPECT_EQ(exactly("tell robin to please not go to the kitchen"),
+            json(R"([{"task":"talk","text":"robin to please not go to the kitchen","to":{"name":"robin"}}])").dump());
+}
+
 TEST(Conditions, TheTestCarriesConditionAndTheAlternative) {
   EXPECT_EQ(
       exactly("if Axel is at the entrance, greet him, otherwise go to the kitchen"),

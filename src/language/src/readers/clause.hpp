@@ -110,6 +110,7 @@ struct Clause {
   mutable bool words_are_text = false;  // set when the clause's words are what to say or hear
   // Version 2.
   bool declined = false;                  // "don't bring me the coke": said not to be done
+  std::size_t negation_in_args = 0;       // "bring me the coke not from the kitchen": 1 + where
   std::string order;                      // "first", "before", "after": when this clause happens
   std::string except;                     // "but not the milk": the object not to choose
   std::string ask;                        // "location", "contents", "presence": a question
