@@ -120,7 +120,8 @@ words:
                "no wait", "wait no", "sorry i mean", "no sorry", oops, "scratch that", "correction",
                "or actually", "no no", "not that", "change that to"]
   except: ["but not", except, "except for", "anything but", "just not", "other than", "apart from",
-           "excluding", "anything except", "but no", "only not", "any but", "but never"]
+           "excluding", "anything except", "but no", "only not", "any but", "but never", "instead of",
+           "rather than", "in place of"]
   # Word order: "but first X" and "before that, X" happen before what was said; "before X, Y"
   # puts Y first; "after you X", "once you X" put X first.
   first: ["but first", "but before that", "before that", "but before", "first though"]
@@ -311,6 +312,7 @@ questions:
   unknown_task: "I cannot do that. What else should I do?"
   unused_verb: "I did not understand the part with '{thing}'. What should I do?"
   unused_time: "I did not understand what the time is for. What should I do?"
+  unused_half: "I cannot do the part with '{thing}'. How many do you mean?"
   negated_detail: "I cannot do the part with '{thing}'. What should I do?"
   thing_as_place: "I did not understand the part with 'from the {thing}'. Where should I take it from?"
   condition.then: "What should I do if so?"

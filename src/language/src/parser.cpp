@@ -58,6 +58,11 @@ class Run {
            !item.is_thing() && !item.is_place();
   }
   bool continues_person(std::size_t i) const;
+  // A verb said as a doing ("following"), as in "stop following me".
+  [[nodiscard]] bool names_a_doing(std::size_t i) const {
+    const auto& surface = items_[i].surface;
+    return starts_task(i) && surface.size() > 4 && surface.ends_with("ing");
+  }
   bool ends_condition(const Clause& clause, std::size_t first, std::size_t at) const;
   bool ends_arrival(const Clause& clause, std::size_t first, std::size_t at) const;
   std::size_t parse_args(Clause& clause, std::size_t i, std::size_t end);
@@ -520,6 +525,8 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
   long number = -1;                 // a number said before its noun or unit
   int quantity = Frame::one;        // "both", "all the"
   long last_unit = 0;               // seconds of the latest unit, for "and a half"
+  std::size_t half_at = 0;          // 1 + where a "half" waits for its unit ("half a minute")
+  bool plus_half = false;           // "two and a half" waits for its unit
   bool excepting = false;           // after "but not": the next thing is not to be chosen
   std::size_t except_at = 0;
   bool restricting = false;         // after "the apple that is": a place said of that thing
@@ -575,11 +582,23 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
     }
     if (item.has(WordKind::duration)) {
       const auto& unit = item.value(WordKind::duration);
-      if (unit == "half") {
-        clause.seconds += last_unit / 2;
+      const bool and_a_half = unit == "half" && item.surface.rfind("and", 0) == 0;
+      if (and_a_half && (number >= 0 || last_unit == 0)) {
+        plus_half = true;  // "two and a half minutes", "one and a half": the number waits for its unit
+        ++i;
+        continue;
+      }
+      if (and_a_half) {
+        clause.seconds += last_unit / 2;  // "a minute and a half"
+      } else if (unit == "half") {
+        half_at = i + 1;  // "half a minute": half of the unit that follows
       } else {
         last_unit = unit == "hour" ? 3600 : unit == "minute" ? 60 : 1;
-        clause.seconds = std::min<long>(clause.seconds + (number >= 0 ? number : 1) * last_unit, 24L * 3600);
+        long add = (number >= 0 ? number : 1) * last_unit + (plus_half ? last_unit / 2 : 0);
+        if (half_at != 0) add /= 2;
+        half_at = 0;
+        plus_half = false;
+        clause.seconds = std::min<long>(clause.seconds + add, 24L * 3600);
       }
       number = -1;
       ++i;
@@ -774,6 +793,9 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
     }
     ++i;  // glue, connectives inside a clause, verbs past the first
   }
+  // "bring me half of the apples": no frame holds a part of the things, and one is not half.
+  if (half_at != 0) refuse("'half' is said of no time", "unused_half", said(half_at - 1, end));
+  if (plus_half) refuse("'and a half' is said of no time", "unused_half", "and a half");
   // "bring me a coke but not from the kitchen": an exception with no thing after it.
   if (excepting && clause.negation_in_args == 0) clause.negation_in_args = except_at + 1;
   return i;
@@ -939,7 +961,11 @@ std::vector<Clause> Run::make_clauses() {
                      end - 1 > j && !any_class(clause, &VerbClass::says) && !clause.negated && !clause.condition &&
                      !clause.otherwise;
       after_glue = after_glue && !purpose;
-      if (starts_task(end) && !after_glue &&
+      // "stop following me": the task said right after the verb is what it stops ("stop go to the
+      // kitchen", heard without a comma, is two requests).
+      const bool named_by_verb = end == j && clause.verb != nullptr && any_class(clause, &VerbClass::names_a_task) &&
+                                 names_a_doing(end);
+      if (starts_task(end) && !after_glue && !named_by_verb &&
           (clause.verb != nullptr || ends_condition(clause, j, end) || ends_arrival(clause, j, end))) {
         break;
       }
@@ -1456,6 +1482,10 @@ void Run::note_unused_verbs(const std::vector<Clause>& clauses) {
     const auto& item = items_[i];
     if (explained[i] || !(item.has(WordKind::verb) || item.has(WordKind::simple_task))) continue;
     if (item.has(WordKind::arrival)) continue;  // "wait for jane to come": how the wait ends
+    // "stop following me": the task stopped.
+    if (i >= 1 && explained[i - 1] && names_a_doing(i) && verb_class(items_[i - 1].value(WordKind::verb)) != nullptr &&
+        verb_class(items_[i - 1].value(WordKind::verb))->names_a_task)
+      continue;
     // "i would like to get a coke": the verb right after "verb to" is what the first verb wants.
     if (i >= 2 && explained[i - 2] && items_[i - 2].has(WordKind::verb) &&
         items_[i - 1].value(WordKind::preposition) == "to" && items_[i - 1].surface == "to")

@@ -95,6 +95,22 @@ TEST(Wait, ForAPersonOrForATime) {
   expect_refused("wait the coke");
 }
 
+// "half a minute" is half of the unit after it; "and a half" half of the unit said with it. A
+// half of things is asked about: "bring me half of the apples" brought one apple.
+TEST(Wait, AHalfIsHalfOfItsUnit) {
+  auto seconds = [](const char* text) { return nlohmann::json::parse(exactly(text)).at(0).at("seconds").get<int>(); };
+  EXPECT_EQ(seconds("wait half a minute"), 30);  // was 60
+  EXPECT_EQ(seconds("wait for half an hour"), 1800);
+  EXPECT_EQ(seconds("wait a minute and a half"), 90);
+  EXPECT_EQ(seconds("wait one and a half minutes"), 90);    // was 30
+  EXPECT_EQ(seconds("wait two and a half minutes"), 150);   // was 120
+  EXPECT_EQ(seconds("wait five minutes and thirty seconds"), 330);
+  auto half = incheon().parse("bring me half of the apples");
+  EXPECT_FALSE(half.ok) << steps(half).dump();
+  EXPECT_EQ(half.question, "I cannot do the part with 'half of the apples'. How many do you mean?");
+  expect_refused("bring me two and a half apples");
+}
+
 TEST(Wait, WhenSomeoneArrivesIsWaitingForThem) {
   EXPECT_EQ(
       exactly("when Adel comes, tell him the time"),
@@ -284,6 +300,27 @@ TEST(Negation, ANegationOfADetailNoFrameHoldsIsAskedAbout) {
                 .dump());
   EXPECT_EQ(exactly("tell robin to please not go to the kitchen"),
             json(R"([{"task":"talk","text":"robin to please not go to the kitchen","to":{"name":"robin"}}])").dump());
+}
+
+// "instead of" and "rather than" name what is not chosen: "bring me the pepsi instead of the
+// coke" brought both. Said of a place, no frame holds it, and the robot asks.
+TEST(Negation, WhatIsSaidInsteadIsNotChosen) {
+  EXPECT_EQ(exactly("bring me the pepsi instead of the coke"),
+            json(R"([{"task":"grab","object":"pepsi","except":"coke"},{"task":"deliver","object":"pepsi","to":"me"}])").dump());
+  EXPECT_EQ(exactly("bring me a drink rather than the coke"),
+            json(R"([{"task":"grab","category":"drink","except":"coke"},{"task":"deliver","category":"drink","to":"me"}])")
+                .dump());
+  expect_refused("go to the kitchen instead of the bedroom");
+}
+
+// "stop following me": the doing after "stop" or "continue" is what is stopped or let go on, not
+// a task of its own (the robot stopped and then followed). Without "-ing" it is a new request.
+TEST(Interruptions, TheTaskStoppedIsNotStarted) {
+  EXPECT_EQ(exactly("stop following me"), json(R"([{"task":"stop"}])").dump());
+  EXPECT_EQ(exactly("please stop bringing me the coke"), json(R"([{"task":"stop"}])").dump());
+  EXPECT_EQ(exactly("continue following me"), json(R"([{"task":"continue"}])").dump());
+  EXPECT_EQ(exactly("stop go to the kitchen"), json(R"([{"task":"stop"},{"task":"navigate","to":"kitchen"}])").dump());
+  EXPECT_EQ(exactly("stop and go to the kitchen"), json(R"([{"task":"stop"},{"task":"navigate","to":"kitchen"}])").dump());
 }
 
 TEST(Conditions, TheTestCarriesConditionAndTheAlternative) {

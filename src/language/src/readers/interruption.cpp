@@ -12,10 +12,13 @@ void interrupt(ClauseBuilder& b, const char* task) {
 
 }  // namespace
 
+// "stop following me", "continue following me": the task said right after the verb is the one
+// interrupted or let go on, not a new one. Read as two tasks, "stop following me" followed.
 Reading interruption_reading() {
-  return {{VerbClass{"stop", [](ClauseBuilder& b) { interrupt(b, "stop"); }},
-           VerbClass{"continue", [](ClauseBuilder& b) { interrupt(b, "continue"); }}},
-          {FrameKind{"stop"}, FrameKind{"continue"}}};
+  VerbClass stop{"stop", [](ClauseBuilder& b) { interrupt(b, "stop"); }};
+  VerbClass go_on{"continue", [](ClauseBuilder& b) { interrupt(b, "continue"); }};
+  stop.names_a_task = go_on.names_a_task = true;
+  return {{stop, go_on}, {FrameKind{"stop"}, FrameKind{"continue"}}};
 }
 
 }  // namespace errand::language::reading

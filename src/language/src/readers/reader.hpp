@@ -165,6 +165,7 @@ struct VerbClass {
   bool says = false;                 // its words may be what to say ("say hello"); it asks questions
   bool lasts_until_arrival = false;  // "wait until I come back": the coming ends it, it is no new task
   bool adds_nothing_alone = false;   // said alone before another clause ("go and find the cup")
+  bool names_a_task = false;         // a verb right after it is what it is about ("stop following me")
 };
 
 // What a later clause may read of a step of this task type. Types without a declaration
