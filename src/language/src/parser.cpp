@@ -11,8 +11,10 @@
 #include <list>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "errand/common/text.hpp"
+#include "errand/language/json.hpp"
 #include "readers/reader.hpp"
 
 namespace errand::language {
@@ -42,6 +44,8 @@ class Run {
   [[nodiscard]] int slot_kind(std::size_t i) const;
   std::vector<Clause> make_clauses();
   void note_unused_verbs(const std::vector<Clause>& clauses);
+  void note_names_unused(const std::vector<Clause>& clauses);
+  [[nodiscard]] bool lies_where_it_is(std::size_t i) const;
   void note_condition_without_consequence();
   void note_time_unused(const Clause& clause, const std::vector<Frame>& steps, std::size_t start);
   void note_negation_unused(const Clause& clause);
@@ -529,6 +533,16 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
   bool plus_half = false;           // "two and a half" waits for its unit
   bool excepting = false;           // after "but not": the next thing is not to be chosen
   std::size_t except_at = 0;
+  std::size_t excepted_until = 0;   // just after the thing excepted ("except the lemon")
+  // Only a connective and articles between [from, to): "the lemon and the apple".
+  auto only_joined = [this](std::size_t from, std::size_t to) {
+    bool joined = false;
+    for (std::size_t k = from; k < to; ++k) {
+      if (items_[k].has(WordKind::connective) && !items_[k].has(WordKind::verb)) joined = true;
+      else if (!items_[k].has(WordKind::article) || items_[k].is_thing()) return false;
+    }
+    return joined;
+  };
   bool restricting = false;         // after "the apple that is": a place said of that thing
   std::size_t restricted_thing = 0;  // args index of that thing
   auto take_quantity = [&] {
@@ -688,8 +702,16 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       push(arg, at);
       continue;
     }
+    if (item.is_thing() && excepted_until != 0 && only_joined(excepted_until, i)) {
+      // "any fruit except the lemon and the apple": a frame holds one exception; read as one
+      // more thing to bring, the robot would bring the apple.
+      refuse("more than one exception", "negated_detail", said(except_at, i + 1));
+      ++i;
+      continue;
+    }
     if (item.is_thing() && excepting) {
       excepting = false;
+      excepted_until = i + 1;
       const auto* object = item.get(WordKind::object);
       clause.except = object != nullptr ? object->value : item.value(WordKind::category);
       if (clause.except.empty()) clause.slot_unknown.push_back(item.surface);  // "but not anything"
@@ -726,6 +748,10 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
         ++i;
         continue;
       }
+      // "a coke and a pepsi, no, just the coke": the same object twice is no request for two.
+      for (const auto& said_before : clause.args)
+        if (said_before.kind == ArgKind::thing && !arg.object.empty() && said_before.object == arg.object)
+          refuse("'" + item.surface + "' is said twice", "reference", item.surface);
       push(arg, i);
       ++i;
       if (!clause.args.back().object.empty()) clause.args.back().category.clear();
@@ -1411,6 +1437,7 @@ ParseResult Run::parse() {
     result_.question = lexicon_.question("none");
   }
   note_unused_verbs(clauses);
+  note_names_unused(clauses);
   note_condition_without_consequence();
   result_.ok = !failed_;
   if (!result_.unknown_words.empty()) result_.confidence = std::min(result_.confidence, 0.8);
@@ -1449,6 +1476,64 @@ void Run::note_negation_unused(const Clause& clause) {
       any_class(clause, &VerbClass::says))
     return;
   refuse("a negation is said of a detail", "negated_detail", said(clause.negation_in_args - 1, clause.last));
+}
+
+namespace {
+
+void collect_values(const nlohmann::ordered_json& value, std::set<std::string>& values, std::string& texts) {
+  if (value.is_string()) {
+    values.insert(value.get<std::string>());
+    texts += " " + value.get<std::string>() + " ";
+  } else if (value.is_array() || value.is_object()) {
+    for (const auto& item : value) collect_values(item, values, texts);
+  }
+}
+
+}  // namespace
+
+// "the blue shirt that's lying on the bed": a pose said of a thing says only where it is.
+bool Run::lies_where_it_is(std::size_t i) const {
+  if (!items_[i].has(WordKind::pose) || items_[i].is_thing() || items_[i].is_place()) return false;
+  std::size_t before = i;
+  while (before > 0 && items_[before - 1].has(WordKind::relative)) --before;
+  return before > 0 && items_[before - 1].is_thing();
+}
+
+// "take jane to the kitchen and the coke to the bedroom", "go to the kitchen and the bedroom":
+// a name that no step holds was dropped, and the steps rest on the other words alone (the robot
+// took the coke to Jane). A name is held as a frame's value, by its category, by a colour worn,
+// or inside words a step says. Names of what is said no to are held by nothing, rightly; names
+// a correction took back are gone from the items.
+void Run::note_names_unused(const std::vector<Clause>& clauses) {
+  if (failed_ || result_.steps.empty()) return;
+  std::vector<bool> skip(items_.size(), false);
+  for (const auto& clause : clauses) {
+    if (clause.verb != nullptr) skip[static_cast<std::size_t>(clause.verb - items_.data())] = true;
+    // "stop bringing me the coke": what the interruption is about is no task to hold names.
+    if (clause.declined || clause.words_are_text || (clause.verb != nullptr && any_class(clause, &VerbClass::names_a_task)))
+      for (std::size_t i = clause.first; i < clause.last && i < items_.size(); ++i) skip[i] = true;
+  }
+  std::set<std::string> values;
+  std::string texts;
+  for (const auto& step : result_.steps) collect_values(to_json(step), values, texts);
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    const auto& item = items_[i];
+    if (skip[i] || item.meanings == nullptr || lies_where_it_is(i)) continue;
+    // "the kitchen shelf": the room names the location after it.
+    if (item.has(WordKind::room) && i + 1 < items_.size() && items_[i + 1].has(WordKind::location)) continue;
+    bool name = false, held = false;
+    for (const auto& meaning : *item.meanings) {
+      if (!is_world_name(meaning.kind)) continue;
+      name = true;
+      held = held || values.contains(meaning.value) || (!meaning.category.empty() && values.contains(meaning.category)) ||
+             (!meaning.clothing_color.empty() && values.contains(meaning.clothing_color));
+    }
+    held = held || texts.find(" " + item.surface + " ") != std::string::npos;
+    if (name && !held) {
+      refuse("'" + item.surface + "' is said but no step holds it", "unused_name", item.surface);
+      return;
+    }
+  }
 }
 
 // The parse is refused: one more error, and the first question asked back.

@@ -416,6 +416,37 @@ TEST(Order, AVerbAfterToIsATaskOfItsOwn) {
             json(R"([{"task":"talk","text":"jane to follow you","to":{"name":"jane"}}])").dump());
 }
 
+// A name no step holds was dropped, and the steps rest on the other words alone: "take jane to
+// the kitchen and the coke to the bedroom" took the coke to Jane. The robot asks instead.
+TEST(Refusals, ANameNoStepHoldsIsAskedAbout) {
+  auto result = incheon().parse("take jane to the kitchen and the coke to the bedroom");
+  EXPECT_FALSE(result.ok) << steps(result).dump();
+  EXPECT_EQ(result.question, "I did not understand what 'kitchen' is for. What should I do?");
+  for (const char* dropped : {"go to the kitchen and the bedroom", "bring the coke to jane or robin"})
+    expect_refused(dropped);
+  // Names said no to, said in a message, or said of where a thing lies are held by nothing, rightly.
+  EXPECT_EQ(exactly("dont bring me the coke bring me the pepsi"),
+            json(R"([{"task":"grab","object":"pepsi"},{"task":"deliver","object":"pepsi","to":"me"}])").dump());
+  EXPECT_EQ(exactly("put the blue shirt that's lying on the bed on the laundry table"),
+            json(R"([{"task":"grab","object":"blue shirt","from":"bed"},{"task":"place","object":"blue shirt","on":"laundry table"}])")
+                .dump());
+}
+
+// A frame holds one exception, and one thing once: "any fruit except the lemon and the apple"
+// brought the apple; "a coke and a pepsi, no, just the coke" brought two cokes.
+TEST(Refusals, TwoExceptionsOrOneThingTwiceAreAskedAbout) {
+  auto two = incheon().parse("bring me any fruit except the lemon and the apple");
+  EXPECT_FALSE(two.ok) << steps(two).dump();
+  EXPECT_EQ(two.question, "I cannot do the part with 'except the lemon and the apple'. What should I do?");
+  auto twice = incheon().parse("bring me a coke and a pepsi, no, just the coke");
+  EXPECT_FALSE(twice.ok) << steps(twice).dump();
+  EXPECT_EQ(twice.question, "Which one do you mean by 'coke'?");
+  EXPECT_EQ(exactly("bring me any fruit except the lemon and then follow me"),
+            json(R"([{"task":"grab","category":"fruit","except":"lemon"},{"task":"deliver","category":"fruit","to":"me"},)"
+                 R"({"task":"follow","person":"me"}])")
+                .dump());
+}
+
 TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("bring me the remote control");    // an object the world does not have
   expect_refused("take the cup from the balcony");  // a place it does not have, in the from slot

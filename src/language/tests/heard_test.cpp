@@ -33,10 +33,22 @@ std::vector<std::string> left_out(const std::string& text) {
 
 using Names = std::vector<std::string>;
 
+// The parser refuses a parse that leaves a name out itself (everyday_test.cpp,
+// Refusals.ANameNoStepHoldsIsAskedAbout); names_left_out checks the heard words again, phrase by
+// phrase, for the listener. Here it is given the parse's steps as if they had been accepted.
+std::vector<std::string> left_out_of_steps(const std::string& text) {
+  auto words = spoken_words(text);
+  auto result = incheon().parse(joined(words));
+  EXPECT_FALSE(result.ok) << text << ": the parser asks about the name itself";
+  result.ok = true;
+  return names_left_out(incheon().lexicon(), words, result);
+}
+
 TEST(NamesLeftOut, ANameNoStepHoldsIsSaid) {
-  EXPECT_EQ(left_out("tail the person at the dishwasher but over the person at the cooking table"), Names{"cooking table"});
-  EXPECT_EQ(left_out("okay over theres an plate in the laundry time"), (Names{"plate", "laundry"}));
-  EXPECT_EQ(left_out("wave at the entrance until the person wearing a red coats sofa"), Names{"entrance"});
+  EXPECT_EQ(left_out_of_steps("tail the person at the dishwasher but over the person at the cooking table"),
+            Names{"cooking table"});
+  EXPECT_EQ(left_out_of_steps("okay over theres an plate in the laundry time"), (Names{"plate", "laundry"}));
+  EXPECT_EQ(left_out_of_steps("wave at the entrance until the person wearing a red coats sofa"), Names{"entrance"});
 }
 
 TEST(NamesLeftOut, EveryNameOfARightParseIsHeld) {

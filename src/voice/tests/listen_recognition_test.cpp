@@ -302,14 +302,15 @@ TEST_F(Listening, HeardWordsACommandLeavesUnexplainedAreAskedAgainNotActedOn) {
   EXPECT_EQ(skipped.parse.unknown_words, std::vector<std::string>{"zorbly"});
   EXPECT_EQ(skipped.ask_back.reason, AskBack::Reason::unexplained_words);
 
-  // A name no step holds: the command rests on the other words alone.
+  // A name no step holds: the command rests on the other words alone, and the parse asks.
   auto dropped = incheon_->understand(
       heard_as({said("tail the person at the dishwasher but over the person at the cooking table", -80)}));
-  ASSERT_TRUE(dropped.parse.ok);
-  EXPECT_EQ(dropped.ask_back.reason, AskBack::Reason::unexplained_words);
-  EXPECT_EQ(dropped.ask_back.word, "cooking table");
+  EXPECT_FALSE(dropped.parse.ok);
+  EXPECT_TRUE(dropped.ask_back.needed());
+  EXPECT_EQ(dropped.parse.question, "I did not understand what 'cooking table' is for. What should I do?");
   auto count_dropped = incheon_->understand(heard_as({said("go me how many drinks on the cabinet", -80)}));
-  EXPECT_EQ(count_dropped.ask_back.reason, AskBack::Reason::unexplained_words) << language::to_json(count_dropped.parse);
+  EXPECT_FALSE(count_dropped.parse.ok) << language::to_json(count_dropped.parse);
+  EXPECT_TRUE(count_dropped.ask_back.needed());
   // A verb that heads no step: the parse itself asks what it is for.
   auto verb_dropped = incheon_->understand(heard_as({said("can you to release where the toothpaste is", -80)}));
   EXPECT_TRUE(verb_dropped.ask_back.needed());
