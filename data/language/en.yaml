@@ -314,6 +314,7 @@ questions:
   unused_time: "I did not understand what the time is for. What should I do?"
   unused_half: "I cannot do the part with '{thing}'. How many do you mean?"
   unused_name: "I did not understand what '{thing}' is for. What should I do?"
+  how_many_things: "How many {thing} do you mean?"
   negated_detail: "I cannot do the part with '{thing}'. What should I do?"
   thing_as_place: "I did not understand the part with 'from the {thing}'. Where should I take it from?"
   condition.then: "What should I do if so?"

@@ -46,9 +46,11 @@ class Run {
   void note_unused_verbs(const std::vector<Clause>& clauses);
   void note_names_unused(const std::vector<Clause>& clauses);
   [[nodiscard]] bool lies_where_it_is(std::size_t i) const;
+  [[nodiscard]] bool said_as_one(std::size_t i) const;
   void note_condition_without_consequence();
   void note_time_unused(const Clause& clause, const std::vector<Frame>& steps, std::size_t start);
   void note_negation_unused(const Clause& clause);
+  void note_count_unsaid(const Clause& clause, const std::vector<Frame>& steps, std::size_t start);
   void says_no_to_nothing(const Clause& clause);
   [[nodiscard]] std::string said(std::size_t first, std::size_t last) const;
   void refuse(const std::string& error, const std::string& question, const std::string& thing = "");
@@ -733,9 +735,11 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       if (const auto* object = item.get(WordKind::object)) {
         arg.object = object->value;
         arg.category = object->category;
+        arg.object_in_plural = object->plural && !said_as_one(i);
       } else if (const auto* category = item.get(WordKind::category)) {
         arg.category = category->value;
         arg.plural = category->plural;
+        arg.object_in_plural = category->plural && !said_as_one(i);
       } else {
         arg.plural = item.get(WordKind::object_noun)->value.back() == 's';
       }
@@ -1349,6 +1353,7 @@ ParseResult Run::parse() {
       ClauseBuilder(*this, clause, context, steps).build();
       note_unknown(clause);
       note_time_unused(clause, steps, start);
+      note_count_unsaid(clause, steps, start);
       note_negation_unused(clause);
       if (clause.condition && steps.size() > start) steps[start].condition = true;  // the step that tests
       bool moves_ahead = clause.order == "after" || clause.order == "first";
@@ -1532,6 +1537,31 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
     if (name && !held) {
       refuse("'" + item.surface + "' is said but no step holds it", "unused_name", item.surface);
       return;
+    }
+  }
+}
+
+// "a linens" (the generator's words), "one of the fabrics": a name in the plural said of one.
+bool Run::said_as_one(std::size_t i) const {
+  std::size_t k = i;
+  while (k > 0 && (items_[k - 1].surface == "the" || items_[k - 1].surface == "of")) --k;
+  if (k == 0) return false;
+  const auto& before = items_[k - 1].surface;
+  return before == "a" || before == "an" || before == "one" || before == "any one" || before == "either";
+}
+
+// "put the apples in the dishwasher", "bring me some apples": an object said in the plural with
+// no number is more than one, but how many is not said; taking one would do a part of it.
+void Run::note_count_unsaid(const Clause& clause, const std::vector<Frame>& steps, std::size_t start) {
+  for (const auto& arg : clause.args) {
+    if (arg.kind != ArgKind::thing || !arg.object_in_plural || arg.quantity != Frame::one) continue;
+    for (std::size_t s = start; s < steps.size(); ++s) {
+      const auto& step = steps[s];
+      const bool same = arg.object.empty() ? step.object.empty() && step.category == arg.category : step.object == arg.object;
+      if (same && step.quantity == Frame::one && frame_kind(step.task).holds) {
+        refuse("how many '" + items_[arg.first_item].surface + "' is not said", "how_many_things", items_[arg.first_item].surface);
+        return;
+      }
     }
   }
 }

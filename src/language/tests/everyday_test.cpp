@@ -33,6 +33,23 @@ TEST(Quantities, NumbersAndQuantityWordsGoOnEveryStepOfTheThing) {
       "");
 }
 
+// Things said in the plural with no number are more than one, but how many is not said: the
+// robot asks ("put the apples in the dishwasher" put one apple away). Said of one ("a linens",
+// the generator's words, "one of the fabrics") they are one.
+TEST(Quantities, APluralWithoutANumberIsAskedHowMany) {
+  auto apples = incheon().parse("put the apples in the dishwasher");
+  EXPECT_FALSE(apples.ok) << steps(apples).dump();
+  EXPECT_EQ(apples.question, "How many apples do you mean?");
+  for (const char* unsaid : {"bring me some apples", "bring me the drinks", "take the apples and put them in the dishwasher"})
+    expect_refused(unsaid);
+  EXPECT_EQ(exactly("bring me one of the apples"),
+            json(R"([{"task":"grab","object":"apple"},{"task":"deliver","object":"apple","to":"me"}])").dump());
+  EXPECT_EQ(exactly("bring me one of the drinks"),
+            json(R"([{"task":"grab","category":"drink"},{"task":"deliver","category":"drink","to":"me"}])").dump());
+  EXPECT_EQ(exactly("find the apples in the kitchen"), json(R"([{"task":"find_object","object":"apple","at":"kitchen"}])").dump())
+      << "nothing is taken";
+}
+
 TEST(Quantities, OneThingHasNoQuantity) {
   auto result = incheon().parse("bring me a fork");
   ASSERT_TRUE(result.ok);

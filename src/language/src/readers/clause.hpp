@@ -92,6 +92,7 @@ struct Arg {
   std::string value;     // topic id, info, property, answer kind
   const Item* item = nullptr;
   int quantity = Frame::one;  // thing: "two apples", "all the drinks"
+  bool object_in_plural = false;  // thing: an object or category said in the plural, not of one ("the apples")
   bool restricts = false;     // place: said of the thing before it ("the apple that is on the counter")
 };
 
