@@ -1323,8 +1323,13 @@ ParseResult Run::parse() {
       declined_ = true;
       // "follow jane but dont": no verb, and no word of a task errand lacks ("don't touch the
       // knife"). "dont talk" names its task, done or not.
+      // "but dont and then to me tomorrows date" (heard for "tell me the time and then tell me
+      // tomorrow's date"): a "don't" before words with no verb says no to nothing it names either.
       bool names_nothing = clause.verb == nullptr && clause.simple_task.empty();
-      if (not_done.empty() && clause.unknown.empty() && names_nothing) says_no_to_nothing(clause);
+      if (clause.unknown.empty() && names_nothing) says_no_to_nothing(clause);
+      // "... dont put a minute" (heard for "just not the knife"): a time no task it declines takes.
+      bool takes_time = std::any_of(not_done.begin(), not_done.end(), [](const Frame& f) { return f.seconds > 0; });
+      if (clause.seconds > 0 && !takes_time) refuse("a time is said for a task that takes none", "unused_time");
       continue;
     }
     if (verbless && !alternative && c + 1 < clauses.size() && clause.order.empty() && clause.ask.empty() &&

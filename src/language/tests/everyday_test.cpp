@@ -265,6 +265,16 @@ TEST(Negation, SayingNoToNothingNamedIsAskedAbout) {
 
 // Speech has no commas: "but don't ..." after a connective is said no to as after a comma, and
 // never carried out (found by eval listen: "dont bother greeting anyone" was a greeting).
+// What a "don't" says no to must be a task it names, and a time it says must be one that task
+// takes: heard for other words, "tail me but dont and then to me tomorrows date" followed the
+// operator and "... dont put a minute" brought the dish.
+TEST(Negation, ADeclinedClauseNamesItsTaskAndItsTime) {
+  expect_refused("tail me but dont and then to me tomorrows date");
+  expect_refused("pass me a dish from the dinner table dont put a minute");
+  EXPECT_EQ(exactly("dont wait for five minutes, bring me a coke"),
+            json(R"([{"task":"grab","object":"coke"},{"task":"deliver","object":"coke","to":"me"}])").dump());
+}
+
 TEST(Negation, ANegationAfterAConnectiveIsSaidNoToWithoutAComma) {
   EXPECT_EQ(exactly("go to the living room but dont bother greeting anyone"),
             json(R"([{"task":"navigate","to":"living room"}])").dump());

@@ -81,6 +81,7 @@ TEST(ArticlesThatDisagree, AnArticleOfOneBeforeAPluralIsSaid) {
   EXPECT_EQ(disagree("put both apples in the dishwasher"), Names{});
   EXPECT_EQ(disagree("bring me both the soju"), Names{"both the soju"});
   EXPECT_EQ(disagree("bring me both the cups"), Names{});
+  EXPECT_EQ(disagree("give morgan a drink it anything both a soju"), Names{"both a"});
   EXPECT_EQ(disagree(""), Names{});
 }
 

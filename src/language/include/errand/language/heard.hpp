@@ -131,7 +131,8 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
 }
 
 // "a" or "an" heard before a name said only in the plural ("grab a drinks from the cabinet"), or
-// "both" ("both the") before one said only in the singular ("put both milk in the dishwasher"):
+// "both" ("both the") before one said only in the singular ("put both milk in the dishwasher")
+// or before "a" ("anything both a soju", heard for "anything but the soju"):
 // people do not say it, a recogniser does, when it fits "all the drinks" or "both of them" into
 // the words it knows. Each is returned as heard ("a drinks").
 [[nodiscard]] inline std::vector<std::string> articles_that_disagree(const Lexicon& lexicon,
@@ -145,6 +146,11 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
     const bool of_one = said == "a" || said == "an";
     const bool of_two = said == "both" || said == "both the" || said == "both of the";
     const auto& next = phrases[i + 1];
+    const std::string next_said = detail::words_of(heard, next);
+    if (of_two && (next_said == "a" || next_said == "an")) {  // "both a soju": never said
+      found.push_back(said + " " + next_said);
+      continue;
+    }
     if ((!of_one && !of_two) || next.meanings == nullptr) continue;
     bool plural = false, singular = false;
     for (const auto& meaning : *next.meanings) {
