@@ -45,6 +45,7 @@ class Run {
   std::vector<Clause> make_clauses();
   void note_unused_verbs(const std::vector<Clause>& clauses);
   void note_names_unused(const std::vector<Clause>& clauses);
+  void note_person_unsaid();
   [[nodiscard]] bool lies_where_it_is(std::size_t i) const;
   [[nodiscard]] bool said_as_one(std::size_t i) const;
   void note_condition_without_consequence();
@@ -1448,6 +1449,7 @@ ParseResult Run::parse() {
   }
   note_unused_verbs(clauses);
   note_names_unused(clauses);
+  note_person_unsaid();
   note_condition_without_consequence();
   result_.ok = !failed_;
   if (!result_.unknown_words.empty()) result_.confidence = std::min(result_.confidence, 0.8);
@@ -1568,6 +1570,22 @@ void Run::note_count_unsaid(const Clause& clause, const std::vector<Frame>& step
         return;
       }
     }
+  }
+}
+
+// "meet man that find robin" (heard for "greet the man beside Robin"): a person with no name, no
+// look and no place is anyone anywhere; no request the robot can serve means that. After a trip
+// ("go to the kitchen and find a person") it is anyone there.
+void Run::note_person_unsaid() {
+  if (failed_) return;
+  for (const auto& step : result_.steps) {
+    const bool anyone = (step.person && step.person->empty()) || (step.to_person && step.to_person->empty()) ||
+                        (step.about && step.about->empty());
+    if (anyone) {
+      refuse("a person is said with nothing that tells who", "task.person_or_object");
+      return;
+    }
+    if (!step.to.empty()) return;  // the robot went somewhere: anyone there
   }
 }
 

@@ -474,6 +474,16 @@ TEST(Refusals, TwoExceptionsOrOneThingTwiceAreAskedAbout) {
                 .dump());
 }
 
+// A person with no name, no look and no place is anyone anywhere: heard for "greet the man beside
+// Robin", "meet man that find robin" went looking for anyone. After a trip it is anyone there.
+TEST(Refusals, APersonSaidOfNothingIsAskedAbout) {
+  for (const char* anyone : {"meet man that find robin", "greet the person", "guide the person to the kitchen"})
+    expect_refused(anyone);
+  EXPECT_EQ(exactly("go to the kitchen and find a person"),
+            json(R"([{"task":"navigate","to":"kitchen"},{"task":"find_person","person":{}}])").dump());
+  EXPECT_EQ(exactly("find a person in the kitchen"), json(R"([{"task":"find_person","person":{"at":"kitchen"}}])").dump());
+}
+
 TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("bring me the remote control");    // an object the world does not have
   expect_refused("take the cup from the balcony");  // a place it does not have, in the from slot

@@ -8,6 +8,7 @@
 // language library's build.
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 #include <string>
 #include <vector>
@@ -132,11 +133,21 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
 
 // "a" or "an" heard before a name said only in the plural ("grab a drinks from the cabinet"), or
 // "both" ("both the") before one said only in the singular ("put both milk in the dishwasher")
-// or before "a" ("anything both a soju", heard for "anything but the soju"):
+// or before "a" ("anything both a soju", heard for "anything but the soju"), or a number of two
+// or more before a name in the singular ("get three food from the counter"):
 // people do not say it, a recogniser does, when it fits "all the drinks" or "both of them" into
 // the words it knows. Each is returned as heard ("a drinks").
 [[nodiscard]] inline std::vector<std::string> articles_that_disagree(const Lexicon& lexicon,
                                                                      const std::vector<std::string>& heard) {
+  // "three food" (heard for "three spoons"): a number of two or more before a name.
+  auto of_many = [](const detail::HeardPhrase& phrase) {
+    if (phrase.meanings == nullptr) return false;
+    return std::any_of(phrase.meanings->begin(), phrase.meanings->end(), [](const Meaning& meaning) {
+      if (meaning.kind != WordKind::number && meaning.kind != WordKind::quantity) return false;
+      return !meaning.value.empty() && std::all_of(meaning.value.begin(), meaning.value.end(), [](unsigned char c) { return std::isdigit(c) != 0; }) &&
+             std::stol(meaning.value.substr(0, 6)) >= 2;
+    });
+  };
   std::vector<std::string> found;
   const auto phrases = detail::heard_phrases(lexicon, heard);
   for (std::size_t i = 0; i + 1 < phrases.size(); ++i) {
@@ -144,7 +155,7 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
     const auto& first = phrases[i];
     const std::string said = detail::words_of(heard, first);
     const bool of_one = said == "a" || said == "an";
-    const bool of_two = said == "both" || said == "both the" || said == "both of the";
+    const bool of_two = said == "both" || said == "both the" || said == "both of the" || of_many(first);
     const auto& next = phrases[i + 1];
     const std::string next_said = detail::words_of(heard, next);
     if (of_two && (next_said == "a" || next_said == "an")) {  // "both a soju": never said
@@ -157,8 +168,10 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
       if (!is_world_name(meaning.kind)) continue;
       (meaning.plural ? plural : singular) = true;
     }
-    if (of_one ? plural && !singular : singular && !plural)
-      found.push_back(said + " " + detail::words_of(heard, next));
+    // A name said in the singular that ends in "s" ("cornflakes") is its plural too.
+    const bool ends_in_s = !next_said.empty() && next_said.back() == 's';
+    if (of_one ? plural && !singular : singular && !plural && !ends_in_s)
+      found.push_back(said + " " + next_said);
   }
   return found;
 }
