@@ -46,6 +46,8 @@ class Run {
   void note_unused_verbs(const std::vector<Clause>& clauses);
   void note_names_unused(const std::vector<Clause>& clauses);
   void note_person_unsaid();
+  void note_question_unanswered();
+  void note_repeated_grab();
   [[nodiscard]] bool lies_where_it_is(std::size_t i) const;
   [[nodiscard]] bool said_as_one(std::size_t i) const;
   void note_condition_without_consequence();
@@ -65,10 +67,18 @@ class Run {
            !item.is_thing() && !item.is_place();
   }
   bool continues_person(std::size_t i) const;
+  [[nodiscard]] static bool any_meaning_names_a_task(const Item& item) {
+    for (const auto& meaning : *item.meanings)
+      if (meaning.kind == WordKind::verb && verb_class(meaning.value) != nullptr && verb_class(meaning.value)->names_a_task)
+        return true;
+    return false;
+  }
   // A verb said as a doing ("following"), as in "stop following me".
   [[nodiscard]] bool names_a_doing(std::size_t i) const {
+    // "going", "taking", not 'bring': the word before "ing" has a vowel.
     const auto& surface = items_[i].surface;
-    return starts_task(i) && surface.size() > 4 && surface.ends_with("ing");
+    if (!starts_task(i) || surface.find(' ') != std::string::npos || !surface.ends_with("ing")) return false;
+    return surface.substr(0, surface.size() - 3).find_first_of("aeiouy") != std::string::npos;
   }
   bool ends_condition(const Clause& clause, std::size_t first, std::size_t at) const;
   bool ends_arrival(const Clause& clause, std::size_t first, std::size_t at) const;
@@ -1450,6 +1460,8 @@ ParseResult Run::parse() {
   note_unused_verbs(clauses);
   note_names_unused(clauses);
   note_person_unsaid();
+  note_question_unanswered();
+  note_repeated_grab();
   note_condition_without_consequence();
   result_.ok = !failed_;
   if (!result_.unknown_words.empty()) result_.confidence = std::min(result_.confidence, 0.8);
@@ -1586,6 +1598,40 @@ void Run::note_person_unsaid() {
       return;
     }
     if (!step.to.empty()) return;  // the robot went somewhere: anyone there
+  }
+}
+
+// "what is move over the person at the sink" (heard for "what is the pose of the person at the
+// sink"): a command said as a question is answered, or it was not understood. So is a command
+// that starts with a doing ("following the person ...", heard for "how many persons ..."):
+// people ask a robot in the imperative.
+void Run::note_question_unanswered() {
+  if (failed_ || items_.empty()) return;
+  const auto& first = items_[0];
+  static const std::set<std::string> question_words{"what", "what is", "whats", "which", "which is", "who", "who is"};
+  const bool question = question_words.contains(first.surface) || first.has(WordKind::how_many);
+  const bool answers = std::any_of(result_.steps.begin(), result_.steps.end(), [](const Frame& step) {
+    return frame_kind(step.task).reports || frame_kind(step.task).says;
+  });
+  if (question && !answers) {
+    refuse("a question with no answer", "none");
+    return;
+  }
+  if (names_a_doing(0) && !any_meaning_names_a_task(first)) refuse("a command that starts with a doing", "none");
+}
+
+// "give a grey shirt on the washing machine and give it to me": the same object taken twice is
+// one request heard twice, or two taken for one; a category ("a drink, then a drink for Jane") may be.
+void Run::note_repeated_grab() {
+  if (failed_) return;
+  const auto& steps = result_.steps;
+  for (std::size_t a = 0; a < steps.size(); ++a) {
+    if (!frame_kind(steps[a].task).holds || steps[a].object.empty()) continue;
+    for (std::size_t b = a + 1; b < steps.size(); ++b)
+      if (steps[b].task == steps[a].task && steps[b].object == steps[a].object) {
+        refuse("'" + steps[a].object + "' is taken twice", "reference", steps[a].object);
+        return;
+      }
   }
 }
 

@@ -484,6 +484,26 @@ TEST(Refusals, APersonSaidOfNothingIsAskedAbout) {
   EXPECT_EQ(exactly("find a person in the kitchen"), json(R"([{"task":"find_person","person":{"at":"kitchen"}}])").dump());
 }
 
+// Heard for other words, each of these was acted on: a question with no answer ("what is move
+// over the person at the sink" went to the sink), a command starting with a doing ("following
+// the person ..." for "how many persons ..."), one object taken twice ("give a grey shirt on the
+// washing machine and give it to me" fetched it twice).
+TEST(Refusals, AQuestionUnansweredADoingOrOneObjectTakenTwiceIsAskedAbout) {
+  for (const char* heard : {"what is move over the person at the sink",
+                            "following the person pointing to the left in the living room",
+                            "could you give a grey shirt on the washing machine and give it to me"})
+    expect_refused(heard);
+  EXPECT_EQ(exactly("what is the pose of the person at the sink"),
+            json(R"([{"task":"tell_info","info":"pose","about":{"at":"sink"},"to":"me"}])").dump());
+  EXPECT_EQ(exactly("bring me a coke from the sofa"),
+            json(R"([{"task":"grab","object":"coke","from":"sofa"},{"task":"deliver","object":"coke","to":"me"}])").dump())
+      << "'bring' is no doing";
+  EXPECT_EQ(exactly("bring me a drink and then bring jane a drink"),
+            json(R"([{"task":"grab","category":"drink"},{"task":"deliver","category":"drink","to":"me"},)"
+                 R"({"task":"grab","category":"drink"},{"task":"deliver","category":"drink","to":{"name":"jane"}}])")
+                .dump());
+}
+
 TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("bring me the remote control");    // an object the world does not have
   expect_refused("take the cup from the balcony");  // a place it does not have, in the from slot
