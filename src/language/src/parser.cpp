@@ -49,6 +49,7 @@ class Run {
   void note_question_unanswered();
   void note_repeated_grab();
   [[nodiscard]] bool lies_where_it_is(std::size_t i) const;
+  [[nodiscard]] bool narrows_place_before(std::size_t i) const;
   [[nodiscard]] bool said_as_one(std::size_t i) const;
   void note_condition_without_consequence();
   void note_time_unused(const Clause& clause, const std::vector<Frame>& steps, std::size_t start);
@@ -609,7 +610,9 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
     }
     if (item.has(WordKind::duration)) {
       const auto& unit = item.value(WordKind::duration);
-      const bool and_a_half = unit == "half" && item.surface.rfind("and", 0) == 0;
+      // "and a half", or "and" then "half" ("a minute and half").
+      const bool and_a_half = unit == "half" && (item.surface.rfind("and", 0) == 0 ||
+                                                 (i > 0 && items_[i - 1].surface == "and" && last_unit > 0));
       if (and_a_half && (number >= 0 || last_unit == 0)) {
         plus_half = true;  // "two and a half minutes", "one and a half": the number waits for its unit
         ++i;
@@ -1315,6 +1318,8 @@ ParseResult Run::parse() {
       auto chooser = std::find_if(steps.rbegin(), steps.rend(),
                                   [](const Frame& f) { return frame_kind(f.task).chooses; });
       if (chooser != steps.rend() && !except.empty() && (clause.except.empty() || clause.args.empty())) {
+        // "any fruit but not the lemon and not the apple": a frame holds one exception.
+        if (!chooser->except.empty() && chooser->except != except) refuse("more than one exception", "negated_detail", said(clause.first, clause.last));
         chooser->except = except;
         note_unknown(clause);
         continue;
@@ -1515,6 +1520,16 @@ void collect_values(const nlohmann::ordered_json& value, std::set<std::string>& 
 
 }  // namespace
 
+// "the shelf in the kitchen": a place after a preposition right after another place.
+bool Run::narrows_place_before(std::size_t i) const {
+  std::size_t k = i;
+  while (k > 0 && items_[k - 1].has(WordKind::article)) --k;
+  if (k == 0 || !items_[k - 1].has(WordKind::preposition)) return false;
+  --k;
+  while (k > 0 && items_[k - 1].has(WordKind::preposition)) --k;  // "next to"
+  return k > 0 && items_[k - 1].is_place();
+}
+
 // "the blue shirt that's lying on the bed": a pose said of a thing says only where it is.
 bool Run::lies_where_it_is(std::size_t i) const {
   if (!items_[i].has(WordKind::pose) || items_[i].is_thing() || items_[i].is_place()) return false;
@@ -1533,8 +1548,11 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
   std::vector<bool> skip(items_.size(), false);
   for (const auto& clause : clauses) {
     if (clause.verb != nullptr) skip[static_cast<std::size_t>(clause.verb - items_.data())] = true;
-    // "stop bringing me the coke": what the interruption is about is no task to hold names.
-    if (clause.declined || clause.words_are_text || (clause.verb != nullptr && any_class(clause, &VerbClass::names_a_task)))
+    // "stop bringing me the coke": what the interruption is about is no task to hold names
+    // ("continue to the kitchen" is no doing: its place must be held).
+    const bool about_a_doing = clause.verb != nullptr && any_class(clause, &VerbClass::names_a_task) &&
+                               clause.first < items_.size() && names_a_doing(clause.first);
+    if (clause.declined || clause.words_are_text || about_a_doing)
       for (std::size_t i = clause.first; i < clause.last && i < items_.size(); ++i) skip[i] = true;
   }
   std::set<std::string> values;
@@ -1545,7 +1563,18 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
     if (skip[i] || item.meanings == nullptr || lies_where_it_is(i)) continue;
     // "the kitchen shelf": the room names the location after it.
     if (item.has(WordKind::room) && i + 1 < items_.size() && items_[i + 1].has(WordKind::location)) continue;
+    // "the shelf in the kitchen", "the coke from the shelf next to the sink": a place said of the
+    // place before it narrows that place.
+    if (item.is_place() && narrows_place_before(i)) continue;
     bool name = false, held = false;
+    // "bring a drink to jane and a drink to me": the operator is a name too.
+    if (item.has(WordKind::pronoun) && item.value(WordKind::pronoun) == "me" && !item.is_thing() && !item.is_place()) {
+      name = true;
+      // "tell me how many ...": a count or a description is told to the operator.
+      held = values.contains("me") || std::any_of(result_.steps.begin(), result_.steps.end(), [](const Frame& step) {
+               return frame_kind(step.task).reports && !step.to_person;
+             });
+    }
     for (const auto& meaning : *item.meanings) {
       if (!is_world_name(meaning.kind)) continue;
       name = true;
@@ -1560,13 +1589,15 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
   }
 }
 
-// "a linens" (the generator's words), "one of the fabrics": a name in the plural said of one.
+// "a linens" (the generator's words), "one of the fabrics", "any of the apples": a name in the
+// plural said of one.
 bool Run::said_as_one(std::size_t i) const {
   std::size_t k = i;
   while (k > 0 && (items_[k - 1].surface == "the" || items_[k - 1].surface == "of")) --k;
   if (k == 0) return false;
   const auto& before = items_[k - 1].surface;
-  return before == "a" || before == "an" || before == "one" || before == "any one" || before == "either";
+  const bool of = k < i && items_[k].surface == "of";
+  return before == "a" || before == "an" || before == "one" || (of && before == "any");
 }
 
 // "put the apples in the dishwasher", "bring me some apples": an object said in the plural with
@@ -1591,6 +1622,8 @@ void Run::note_count_unsaid(const Clause& clause, const std::vector<Frame>& step
 void Run::note_person_unsaid() {
   if (failed_) return;
   for (const auto& step : result_.steps) {
+    // "find the person in the kitchen and follow them": "them" is the person found.
+    if ((step.person && !step.person->empty()) || (step.to_person && !step.to_person->empty())) return;
     const bool anyone = (step.person && step.person->empty()) || (step.to_person && step.to_person->empty()) ||
                         (step.about && step.about->empty());
     if (anyone) {
@@ -1627,8 +1660,13 @@ void Run::note_repeated_grab() {
   const auto& steps = result_.steps;
   for (std::size_t a = 0; a < steps.size(); ++a) {
     if (!frame_kind(steps[a].task).holds || steps[a].object.empty()) continue;
+    // Taken again to go elsewhere ("take the coke to the kitchen and then bring it back to me",
+    // "bring me a coke and bring jane a coke") is no repeat: only the same pair of steps is.
+    const auto pair_at = [&steps](std::size_t at) {
+      return to_json(steps[at]).dump() + (at + 1 < steps.size() ? to_json(steps[at + 1]).dump() : "");
+    };
     for (std::size_t b = a + 1; b < steps.size(); ++b)
-      if (steps[b].task == steps[a].task && steps[b].object == steps[a].object) {
+      if (steps[b].task == steps[a].task && steps[b].object == steps[a].object && pair_at(a) == pair_at(b)) {
         refuse("'" + steps[a].object + "' is taken twice", "reference", steps[a].object);
         return;
       }

@@ -504,6 +504,25 @@ TEST(Refusals, AQuestionUnansweredADoingOrOneObjectTakenTwiceIsAskedAbout) {
                 .dump());
 }
 
+// What the checks above must not ask about: a person "them" found by place, a place said of the
+// place before it, an object taken again to go elsewhere, "any of", "a minute and half".
+TEST(Refusals, WhatTheChecksOfDroppedWordsLeaveAlone) {
+  EXPECT_EQ(exactly("find the person in the kitchen and follow them"),
+            json(R"([{"task":"find_person","person":{"at":"kitchen"}},{"task":"follow","person":{}}])").dump());
+  EXPECT_EQ(exactly("go to the shelf in the kitchen"), json(R"([{"task":"navigate","to":"shelf"}])").dump());
+  EXPECT_EQ(exactly("bring me the coke from the shelf next to the sink"),
+            json(R"([{"task":"grab","object":"coke","from":"shelf"},{"task":"deliver","object":"coke","to":"me"}])").dump());
+  for (const char* again : {"take the coke to the kitchen and then bring it back to me", "bring me a coke and bring jane a coke",
+                            "bring me any of the apples", "wait for a minute and half",
+                            "tell me how many people in the kitchen are wearing yellow jackets"})
+    EXPECT_TRUE(incheon().parse(again).ok) << again;
+  // And what they still catch: a second exception, a place an interruption drops, the operator
+  // dropped ("bring a drink to jane and a drink to me" took both to Jane).
+  for (const char* dropped : {"bring me any fruit but not the lemon and not the apple", "continue to the kitchen",
+                              "stop at the entrance", "bring a drink to jane and a drink to me"})
+    expect_refused(dropped);
+}
+
 TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("bring me the remote control");    // an object the world does not have
   expect_refused("take the cup from the balcony");  // a place it does not have, in the from slot

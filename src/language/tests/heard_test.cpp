@@ -82,9 +82,9 @@ TEST(ArticlesThatDisagree, AnArticleOfOneBeforeAPluralIsSaid) {
   EXPECT_EQ(disagree("bring me both the soju"), Names{"both the soju"});
   EXPECT_EQ(disagree("bring me both the cups"), Names{});
   EXPECT_EQ(disagree("give morgan a drink it anything both a soju"), Names{"both a"});
-  EXPECT_EQ(disagree("get three food from the counter"), Names{"three food"});
-  EXPECT_EQ(disagree("get three spoons from the counter"), Names{});
-  EXPECT_EQ(disagree("bring me two cornflakes"), Names{}) << "named in the plural";
+  EXPECT_EQ(disagree("bring me both a coke and a pepsi"), Names{});
+  // A number before a name in the singular is most often a plural "s" not heard: "two apple".
+  EXPECT_EQ(disagree("could you bring me two apple"), Names{});
   EXPECT_EQ(disagree("bring me a couple of cups"), Names{});
   EXPECT_EQ(disagree(""), Names{});
 }

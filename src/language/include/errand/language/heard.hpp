@@ -8,7 +8,6 @@
 // language library's build.
 
 #include <algorithm>
-#include <cctype>
 #include <set>
 #include <string>
 #include <vector>
@@ -133,21 +132,11 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
 
 // "a" or "an" heard before a name said only in the plural ("grab a drinks from the cabinet"), or
 // "both" ("both the") before one said only in the singular ("put both milk in the dishwasher")
-// or before "a" ("anything both a soju", heard for "anything but the soju"), or a number of two
-// or more before a name in the singular ("get three food from the counter"):
+// or before "a" ("anything both a soju", heard for "anything but the soju"):
 // people do not say it, a recogniser does, when it fits "all the drinks" or "both of them" into
 // the words it knows. Each is returned as heard ("a drinks").
 [[nodiscard]] inline std::vector<std::string> articles_that_disagree(const Lexicon& lexicon,
                                                                      const std::vector<std::string>& heard) {
-  // "three food" (heard for "three spoons"): a number of two or more before a name.
-  auto of_many = [](const detail::HeardPhrase& phrase) {
-    if (phrase.meanings == nullptr) return false;
-    return std::any_of(phrase.meanings->begin(), phrase.meanings->end(), [](const Meaning& meaning) {
-      if (meaning.kind != WordKind::number && meaning.kind != WordKind::quantity) return false;
-      return !meaning.value.empty() && std::all_of(meaning.value.begin(), meaning.value.end(), [](unsigned char c) { return std::isdigit(c) != 0; }) &&
-             std::stol(meaning.value.substr(0, 6)) >= 2;
-    });
-  };
   std::vector<std::string> found;
   const auto phrases = detail::heard_phrases(lexicon, heard);
   for (std::size_t i = 0; i + 1 < phrases.size(); ++i) {
@@ -155,10 +144,12 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
     const auto& first = phrases[i];
     const std::string said = detail::words_of(heard, first);
     const bool of_one = said == "a" || said == "an";
-    const bool of_two = said == "both" || said == "both the" || said == "both of the" || of_many(first);
+    const bool of_two = said == "both" || said == "both the" || said == "both of the";
     const auto& next = phrases[i + 1];
     const std::string next_said = detail::words_of(heard, next);
-    if (of_two && (next_said == "a" || next_said == "an")) {  // "both a soju": never said
+    // "both a soju": never said; "both a coke and a pepsi" is.
+    const bool and_follows = std::find(heard.begin() + static_cast<std::ptrdiff_t>(next.end), heard.end(), "and") != heard.end();
+    if (of_two && (next_said == "a" || next_said == "an") && !and_follows) {
       found.push_back(said + " " + next_said);
       continue;
     }
