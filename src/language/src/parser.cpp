@@ -559,6 +559,7 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
   };
   bool restricting = false;         // after "the apple that is": a place said of that thing
   std::size_t restricted_thing = 0;  // args index of that thing
+  std::size_t both_at = 0;          // 1 + where "both" was said ("both the coke and the pepsi")
   auto take_quantity = [&] {
     int taken = quantity != Frame::one ? quantity : (number >= 2 ? static_cast<int>(std::min<long>(number, 1000)) : Frame::one);
     quantity = Frame::one;
@@ -624,7 +625,10 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
         half_at = i + 1;  // "half a minute": half of the unit that follows
       } else {
         last_unit = unit == "hour" ? 3600 : unit == "minute" ? 60 : 1;
-        long add = (number >= 0 ? number : 1) * last_unit + (plus_half ? last_unit / 2 : 0);
+        // "a couple of minutes": a quantity before a unit counts it.
+        const long count = number >= 0 ? number : (quantity > 1 ? quantity : 1);
+        quantity = Frame::one;
+        long add = count * last_unit + (plus_half ? last_unit / 2 : 0);
         if (half_at != 0) add /= 2;
         half_at = 0;
         plus_half = false;
@@ -644,6 +648,7 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
     if (item.has(WordKind::quantity) && !item.is_thing()) {
       const auto& value = item.value(WordKind::quantity);
       quantity = value == "all" ? Frame::all : std::stoi(value);
+      both_at = item.surface.rfind("both", 0) == 0 ? i + 1 : 0;
       ++i;
       continue;
     }
@@ -742,9 +747,23 @@ std::size_t Run::parse_args(Clause& clause, std::size_t i, std::size_t end) {
       ++i;
       continue;
     }
+    if (item.is_thing() && role == Role::at && !item.is_place() && !clause.args.empty() &&
+        clause.args.back().kind == ArgKind::thing) {
+      // "bring me the coke next to the pepsi": no frame finds a thing by the thing beside it;
+      // read as one more thing, the robot brought the pepsi too.
+      refuse("'" + item.surface + "' is said where a place should be", "task.place");
+      role = Role::none;
+      ++i;
+      continue;
+    }
     if (item.is_thing()) {
       Arg arg;
       arg.kind = ArgKind::thing;
+      // "both the coke and the pepsi": "both" counts the two things, not the first one twice.
+      const auto* named = item.get(WordKind::object);
+      const bool and_follows = i + 1 < end && items_[i + 1].has(WordKind::connective) && !items_[i + 1].has(WordKind::verb);
+      if (both_at != 0 && quantity == 2 && named != nullptr && !named->plural && and_follows) quantity = Frame::one;
+      both_at = 0;
       arg.quantity = take_quantity();
       if (const auto* object = item.get(WordKind::object)) {
         arg.object = object->value;

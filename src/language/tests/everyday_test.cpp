@@ -523,6 +523,22 @@ TEST(Refusals, WhatTheChecksOfDroppedWordsLeaveAlone) {
     expect_refused(dropped);
 }
 
+// A thing found by the thing beside it has no frame: "bring me the coke next to the pepsi"
+// brought both. "both the coke and the pepsi" is one of each (it was two cokes and a pepsi), and
+// "a couple of minutes" two minutes (it was one).
+TEST(Refusals, AThingBesideAThingIsAskedAboutAndBothCountsTwoThings) {
+  auto beside = incheon().parse("bring me the coke next to the pepsi");
+  EXPECT_FALSE(beside.ok) << steps(beside).dump();
+  EXPECT_EQ(beside.question, "Where do you mean?");
+  EXPECT_EQ(exactly("bring me both the coke and the pepsi"),
+            json(R"([{"task":"grab","object":"coke"},{"task":"deliver","object":"coke","to":"me"},)"
+                 R"({"task":"grab","object":"pepsi"},{"task":"deliver","object":"pepsi","to":"me"}])")
+                .dump());
+  EXPECT_EQ(exactly("bring me both cups"),
+            json(R"([{"task":"grab","object":"cup","quantity":2},{"task":"deliver","object":"cup","quantity":2,"to":"me"}])").dump());
+  EXPECT_EQ(exactly("wait for a couple of minutes"), json(R"([{"task":"wait","seconds":120}])").dump());
+}
+
 TEST(Refusals, UnknownThingsPlacesAndTasksAreAskedBack) {
   expect_refused("bring me the remote control");    // an object the world does not have
   expect_refused("take the cup from the balcony");  // a place it does not have, in the from slot
