@@ -1586,6 +1586,13 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
     // place before it narrows that place.
     if (item.is_place() && narrows_place_before(i)) continue;
     bool name = false, held = false;
+    // "go meet name of the person at the entrance" (heard for "tell me the name of ..."): what is
+    // asked about (a name, a pose, the biggest) is held as the step's info or property.
+    for (const auto kind : {WordKind::info, WordKind::property}) {
+      if (!item.has(kind) || item.has(WordKind::verb)) continue;
+      name = true;
+      held = held || values.contains(item.value(kind));
+    }
     // "bring a drink to jane and a drink to me": the operator is a name too.
     if (item.has(WordKind::pronoun) && item.value(WordKind::pronoun) == "me" && !item.is_thing() && !item.is_place()) {
       name = true;

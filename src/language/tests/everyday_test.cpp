@@ -449,7 +449,10 @@ TEST(Refusals, ANameNoStepHoldsIsAskedAbout) {
   auto result = incheon().parse("take jane to the kitchen and the coke to the bedroom");
   EXPECT_FALSE(result.ok) << steps(result).dump();
   EXPECT_EQ(result.question, "I did not understand what 'kitchen' is for. What should I do?");
-  for (const char* dropped : {"go to the kitchen and the bedroom", "bring the coke to jane or robin"})
+  // What is asked about is held too: "go meet name of the person at the entrance" (heard for
+  // "tell me the name of ...") went to find the person.
+  for (const char* dropped : {"go to the kitchen and the bedroom", "bring the coke to jane or robin",
+                              "go meet name of the person at the entrance"})
     expect_refused(dropped);
   // Names said no to, said in a message, or said of where a thing lies are held by nothing, rightly.
   EXPECT_EQ(exactly("dont bring me the coke bring me the pepsi"),
