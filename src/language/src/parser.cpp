@@ -14,6 +14,7 @@
 #include <set>
 
 #include "errand/common/text.hpp"
+#include "errand/language/heard.hpp"
 #include "errand/language/json.hpp"
 #include "readers/reader.hpp"
 
@@ -1526,19 +1527,6 @@ void Run::note_negation_unused(const Clause& clause) {
   refuse("a negation is said of a detail", "negated_detail", said(clause.negation_in_args - 1, clause.last));
 }
 
-namespace {
-
-void collect_values(const nlohmann::ordered_json& value, std::set<std::string>& values, std::string& texts) {
-  if (value.is_string()) {
-    values.insert(value.get<std::string>());
-    texts += " " + value.get<std::string>() + " ";
-  } else if (value.is_array() || value.is_object()) {
-    for (const auto& item : value) collect_values(item, values, texts);
-  }
-}
-
-}  // namespace
-
 // "the shelf in the kitchen": a place after a preposition right after another place.
 bool Run::narrows_place_before(std::size_t i) const {
   std::size_t k = i;
@@ -1575,8 +1563,8 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
       for (std::size_t i = clause.first; i < clause.last && i < items_.size(); ++i) skip[i] = true;
   }
   std::set<std::string> values;
-  std::string texts;
-  for (const auto& step : result_.steps) collect_values(to_json(step), values, texts);
+  std::vector<std::string> texts;
+  for (const auto& step : result_.steps) detail::collect_strings(to_json(step), values, texts);
   for (std::size_t i = 0; i < items_.size(); ++i) {
     const auto& item = items_[i];
     if (skip[i] || item.meanings == nullptr || lies_where_it_is(i)) continue;
@@ -1607,7 +1595,9 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
       held = held || values.contains(meaning.value) || (!meaning.category.empty() && values.contains(meaning.category)) ||
              (!meaning.clothing_color.empty() && values.contains(meaning.clothing_color));
     }
-    held = held || texts.find(" " + item.surface + " ") != std::string::npos;
+    held = held || std::any_of(texts.begin(), texts.end(), [&](const std::string& text) {
+             return text.find(" " + item.surface + " ") != std::string::npos;
+           });
     if (name && !held) {
       refuse("'" + item.surface + "' is said but no step holds it", "unused_name", item.surface);
       return;
@@ -1688,11 +1678,12 @@ void Run::note_repeated_grab() {
     if (!frame_kind(steps[a].task).holds || steps[a].object.empty()) continue;
     // Taken again to go elsewhere ("take the coke to the kitchen and then bring it back to me",
     // "bring me a coke and bring jane a coke") is no repeat: only the same pair of steps is.
-    const auto pair_at = [&steps](std::size_t at) {
-      return to_json(steps[at]).dump() + (at + 1 < steps.size() ? to_json(steps[at + 1]).dump() : "");
+    const auto same_pair = [&steps](std::size_t a, std::size_t b) {
+      const bool a_last = a + 1 == steps.size(), b_last = b + 1 == steps.size();
+      return steps[a] == steps[b] && a_last == b_last && (a_last || steps[a + 1] == steps[b + 1]);
     };
     for (std::size_t b = a + 1; b < steps.size(); ++b)
-      if (steps[b].task == steps[a].task && steps[b].object == steps[a].object && pair_at(a) == pair_at(b)) {
+      if (same_pair(a, b)) {
         refuse("'" + steps[a].object + "' is taken twice", "reference", steps[a].object);
         return;
       }
@@ -1731,9 +1722,7 @@ void Run::note_unused_verbs(const std::vector<Clause>& clauses) {
     if (explained[i] || !(item.has(WordKind::verb) || item.has(WordKind::simple_task))) continue;
     if (item.has(WordKind::arrival)) continue;  // "wait for jane to come": how the wait ends
     // "stop following me": the task stopped.
-    if (i >= 1 && explained[i - 1] && names_a_doing(i) && verb_class(items_[i - 1].value(WordKind::verb)) != nullptr &&
-        verb_class(items_[i - 1].value(WordKind::verb))->names_a_task)
-      continue;
+    if (i >= 1 && explained[i - 1] && names_a_doing(i) && any_meaning_names_a_task(items_[i - 1])) continue;
     // "i would like to get a coke": the verb right after "verb to" is what the first verb wants.
     if (i >= 2 && explained[i - 2] && items_[i - 2].has(WordKind::verb) &&
         items_[i - 1].value(WordKind::preposition) == "to" && items_[i - 1].surface == "to")
