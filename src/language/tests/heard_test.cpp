@@ -79,6 +79,9 @@ TEST(ArticlesThatDisagree, AnArticleOfOneBeforeAPluralIsSaid) {
   EXPECT_EQ(disagree("get a cornflakes from the shelf"), Names{}) << "an object named in the plural is one thing";
   EXPECT_EQ(disagree("put both milk in the dishwasher"), Names{"both milk"});
   EXPECT_EQ(disagree("put both apples in the dishwasher"), Names{});
+  EXPECT_EQ(disagree("put my cup to the sink put both of milk in the dishwasher"), Names{"both of milk"});
+  EXPECT_EQ(disagree("put both of them in the dishwasher"), Names{});
+  EXPECT_EQ(disagree("put both of the cups in the dishwasher"), Names{});
   EXPECT_EQ(disagree("bring me both the soju"), Names{"both the soju"});
   EXPECT_EQ(disagree("bring me both the cups"), Names{});
   EXPECT_EQ(disagree("give morgan a drink it anything both a soju"), Names{"both a"});

@@ -131,7 +131,7 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
 }
 
 // "a" or "an" heard before a name said only in the plural ("grab a drinks from the cabinet"), or
-// "both" ("both the") before one said only in the singular ("put both milk in the dishwasher")
+// "both" ("both the", "both of") before one said only in the singular ("put both milk in the dishwasher")
 // or before "a" ("anything both a soju", heard for "anything but the soju"):
 // people do not say it, a recogniser does, when it fits "all the drinks" or "both of them" into
 // the words it knows. Each is returned as heard ("a drinks").
@@ -144,7 +144,8 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
     const auto& first = phrases[i];
     const std::string said = detail::words_of(heard, first);
     const bool of_one = said == "a" || said == "an";
-    const bool of_two = said == "both" || said == "both the" || said == "both of the";
+    // "both of milk" too, heard for "both of them".
+    const bool of_two = said == "both" || said == "both the" || said == "both of" || said == "both of the";
     const auto& next = phrases[i + 1];
     const std::string next_said = detail::words_of(heard, next);
     // "both a soju": never said; "both a coke and a pepsi" is.
