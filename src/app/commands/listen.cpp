@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -64,6 +65,7 @@ struct ListenOptions {
   bool no_confidence = false;
   bool no_shapes = false;
   double misfit_limit = errand::voice::RecognizerOptions{}.shapes_misfit_limit;
+  double doubt_from = errand::voice::RecognizerOptions{}.shapes_doubt_from;
   double clauses_margin = errand::voice::RecognizerOptions{}.clauses_margin;
   bool keep_listening = false;
   bool quiet = false;
@@ -98,6 +100,7 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
   listener_options.recognizer.nbest = options.nbest;
   listener_options.recognizer.clauses_with_model = options.clauses_with_model;
   listener_options.recognizer.shapes_misfit_limit = options.misfit_limit;
+  listener_options.recognizer.shapes_doubt_from = options.doubt_from;
   listener_options.recognizer.clauses_margin = options.clauses_margin;
   if (options.padding >= 0) listener_options.recognizer.padding_seconds = options.padding;
   listener_options.recognizer.word_confidence = !options.no_confidence;
@@ -324,10 +327,15 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       tally.word_errors += errand::edit_distance(reference, heard);  // the word error rate's numerator
       tally.audio_seconds += understanding.hearing.audio_seconds;
       tally.cpu_seconds += understanding.hearing.cpu_seconds;
-      if (!right)
+      if (!right) {
+        // Each heard word with its confidence, so a wrong action can be traced to the words that led to it.
+        Json words = Json::array();
+        for (const auto& w : understanding.hearing.words) words.push_back({w.word, std::round(w.confidence * 1000.0) / 1000.0});
         failures.push_back({{"id", command.id}, {"voice", voice}, {"text", command.text}, {"heard", understanding.hearing.text},
-                            {"heard_by", heard_by(understanding.hearing.by)},
+                            {"heard_by", heard_by(understanding.hearing.by)}, {"words", words},
+                            {"shapes_misfit", understanding.hearing.shapes_misfit},
                             {"ask_back", understanding.ask_back.question}, {"why", why.empty() ? understanding.parse.error : why}});
+      }
     }
   }
   Tally all;
@@ -402,6 +410,9 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
   command->add_flag("--no-shapes", options.no_shapes, "Listen with the clause grammar only, not the language file's spoken shapes first");
   command->add_option("--shapes-misfit-limit", options.misfit_limit,
                       "Also hear the clause grammar when the shapes fit this much worse than a phone loop (score per frame, default 20)");
+  command->add_option("--shapes-doubt-from", options.doubt_from,
+                      "Check shapes that fit worse than this (up to the misfit limit) against the language model, and ask "
+                      "again when it hears another command (default 15; 0: no check)");
   command->add_option("--clauses-margin", options.clauses_margin,
                       "Take the clause grammar's words when they fit this much better than the shapes' (score per frame, default 2)");
   command->add_flag("--no-everyday-model", options.no_everyday_model,

@@ -2,6 +2,7 @@
 #include "errand/voice/listener.hpp"
 
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <fstream>
 #include <set>
@@ -42,6 +43,22 @@ std::vector<std::string> unexplained_words(const Hearing& hearing, const languag
   return words;
 }
 
+// The first heard word below the threshold that says what is done (a verb) or that the parser
+// drops (a filler): a guessed verb makes another task, and a guessed filler may stand where
+// words were said that the command then goes without.
+std::optional<std::string> unsure_deciding_word(const Hearing& hearing, const language::Lexicon& lexicon, double threshold) {
+  for (const auto& heard : hearing.words) {
+    if (heard.confidence >= threshold) continue;
+    auto match = lexicon.longest_match({lexicon.word_id(heard.word)}, 0);
+    if (match.meanings == nullptr) continue;
+    for (const auto& meaning : *match.meanings)
+      if (meaning.kind == language::WordKind::verb || meaning.kind == language::WordKind::simple_task ||
+          meaning.kind == language::WordKind::filler)
+        return heard.word;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string to_string(AskBack::Reason reason) {
@@ -51,6 +68,7 @@ std::string to_string(AskBack::Reason reason) {
     case AskBack::Reason::unexplained_words: return "unexplained_words";
     case AskBack::Reason::unsure_name: return "unsure_name";
     case AskBack::Reason::unsure_names: return "unsure_names";
+    case AskBack::Reason::unsure_word: return "unsure_word";
     case AskBack::Reason::unsure_meaning: return "unsure_meaning";
     case AskBack::Reason::missing_slot: return "missing_slot";
     case AskBack::Reason::not_understood: return "not_understood";
@@ -59,7 +77,7 @@ std::string to_string(AskBack::Reason reason) {
 }
 
 AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& parse, const language::LanguageFile& language,
-                        const language::Lexicon* lexicon) {
+                        const language::Lexicon* lexicon, double word_threshold) {
   AskBack ask;
   auto repeat = [&](AskBack::Reason reason) {
     ask.reason = reason;
@@ -74,6 +92,11 @@ AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& par
       ask.word = unexplained.front();
       return repeat(AskBack::Reason::unexplained_words);
     }
+    if (lexicon != nullptr)
+      if (auto word = unsure_deciding_word(hearing, *lexicon, word_threshold)) {
+        ask.word = *word;
+        return repeat(AskBack::Reason::unsure_word);
+      }
   }
   // The least sure name first: it is the one most likely swapped for another.
   const language::Correction* unsure = nullptr;
@@ -157,25 +180,42 @@ int groundedness(const Understanding& understanding) {
   return parse.corrections.empty() && !unexplained ? 2 : 1;
 }
 
+// One hypothesis of a hearing, understood.
+struct Way {
+  std::size_t index;
+  Understanding understanding;
+  int grounded;
+  std::string frames;  // the steps as JSON, to compare meanings
+};
+
+// Whether the language model, heard as a check of shapes that fit only just (the first way),
+// makes a command and none of its hypotheses means what the shapes' words mean. A model that
+// makes no command at all says nothing against the shapes: long generator commands are often
+// beyond it.
+bool model_means_otherwise(const std::vector<Way>& ways) {
+  bool makes_frames = false;
+  for (const auto& way : ways) {
+    if (way.understanding.hearing.by != HeardBy::language_model || way.grounded == 0) continue;
+    if (way.frames == ways.front().frames) return false;
+    makes_frames = true;
+  }
+  return makes_frames;
+}
+
 }  // namespace
 
 Understanding Listener::understand_best(Hearing hearing) const {
   if (hearing.alternatives.size() < 2) return understand(std::move(hearing));
   auto alternatives = std::move(hearing.alternatives);
   hearing.alternatives.clear();
-  const double best_score = alternatives.front().score_per_frame;
   const HeardBy best_by = alternatives.front().by;
-  struct Way {
-    std::size_t index;
-    Understanding understanding;
-    int grounded;
-    std::string frames;  // the steps as JSON, to compare meanings
-  };
+  // Scores compare within one search only: each hypothesis against its own search's best.
+  std::map<HeardBy, double> best_score;
+  for (const auto& alternative : alternatives) best_score.try_emplace(alternative.by, alternative.score_per_frame);
   std::vector<Way> ways;
   for (std::size_t i = 0; i < alternatives.size(); ++i) {
     const auto& alternative = alternatives[i];
-    // Scores compare within one search only.
-    if (alternative.by == best_by && best_score - alternative.score_per_frame > meaning_margin_) continue;
+    if (best_score[alternative.by] - alternative.score_per_frame > meaning_margin_) continue;
     Hearing heard = hearing;
     heard.words = alternative.words;
     heard.text = alternative.text;
@@ -194,6 +234,18 @@ Understanding Listener::understand_best(Hearing hearing) const {
       if (accept(way)) return &way;
     return nullptr;
   };
+  // Shapes that fit only just come first, the language model's list after them as a check: the
+  // shapes' words are acted on unless the model hears another command in the same audio.
+  if (best_by == HeardBy::shapes) {
+    const bool otherwise = ways.front().grounded > 0 && model_means_otherwise(ways);
+    auto understanding = std::move(ways.front().understanding);
+    if (!understanding.ask_back.needed() && otherwise) {
+      understanding.ask_back.reason = AskBack::Reason::unsure_meaning;
+      understanding.ask_back.question = question_or(language_, "repeat", "Please repeat the command.");
+    }
+    understanding.hearing.alternatives = std::move(alternatives);
+    return understanding;
+  }
   Way* chosen = pick([&](const Way& w) { return w.understanding.hearing.by == best_by && w.grounded == 2; });
   if (chosen == nullptr) chosen = pick([&](const Way& w) { return w.understanding.hearing.by == best_by && w.grounded == 1; });
   bool other_search = false;
@@ -230,7 +282,7 @@ Understanding Listener::understand(Hearing hearing) const {
   understanding.parse = words.empty() ? language::ParseResult{} : language::parse_heard(parser_, words, threshold_);
   if (words.empty()) understanding.parse.error = "nothing was heard";
   understanding.hearing = std::move(hearing);
-  understanding.ask_back = decide_ask_back(understanding.hearing, understanding.parse, language_, &parser_.lexicon());
+  understanding.ask_back = decide_ask_back(understanding.hearing, understanding.parse, language_, &parser_.lexicon(), threshold_);
   return understanding;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -138,6 +139,7 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
       speech_range_db_(options.speech_range_db),
       padding_seconds_(options.padding_seconds),
       shapes_misfit_limit_(options.shapes_misfit_limit),
+      shapes_doubt_from_(options.shapes_doubt_from),
       stretched_word_seconds_(options.stretched_word_seconds),
       stretched_word_seconds_per_letter_(options.stretched_word_seconds_per_letter),
       clauses_margin_(options.clauses_margin) {
@@ -413,13 +415,21 @@ bool may_hold_speech(const std::vector<std::int16_t>& samples, double threshold_
 void Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing) {
   const double frames = static_cast<double>(samples.size()) / recognition_sample_rate * frame_rate;
   int shapes_score = 0, phones_score = 0, clauses_score = 0;
-  hearing.words = run_search(decoder_->ps, decoder_->config, shapes_search, samples, frame_rate, word_confidence_, &shapes_score);
+  // The phone loop first, so that the shapes' lattice is still there for their word posteriors,
+  // which are worth their CPU only when the shapes fit: the lattice of shapes that do not fit is
+  // many times larger, and their words then only follow the language model's hypotheses.
+  (void)run_search(decoder_->ps, decoder_->config, phones_search, samples, frame_rate, false, &phones_score);
+  hearing.words = run_search(decoder_->ps, decoder_->config, shapes_search, samples, frame_rate, false, &shapes_score);
   if (!hearing.words.empty()) {
     hearing.by = HeardBy::shapes;
-    (void)run_search(decoder_->ps, decoder_->config, phones_search, samples, frame_rate, false, &phones_score);
     hearing.shapes_misfit = (phones_score - shapes_score) / frames;
     hearing.stretched_word = stretched_word(hearing.words);
-    if (hearing.shapes_misfit <= shapes_misfit_limit_ && hearing.stretched_word.empty()) return;
+    if (hearing.shapes_misfit <= shapes_misfit_limit_ && hearing.stretched_word.empty()) {
+      if (word_confidence_) add_posteriors(decoder_->ps, decoder_->config, hearing.words, frame_rate);
+      if (model_first_ && shapes_doubt_from_ > 0 && hearing.shapes_misfit > shapes_doubt_from_)
+        check_shapes_with_model(samples, frame_rate, shapes_score / frames, hearing);
+      return;
+    }
   }
   if (model_first_) {
     hear_model(samples, frame_rate, hearing);
@@ -465,6 +475,17 @@ void Recognizer::hear_model(const std::vector<std::int16_t>& samples, int frame_
   hearing.words = alternatives.front().words;
   hearing.by = HeardBy::language_model;
   hearing.alternatives = std::move(alternatives);
+}
+
+void Recognizer::check_shapes_with_model(const std::vector<std::int16_t>& samples, int frame_rate,
+                                         double shapes_score_per_frame, Hearing& hearing) {
+  Hearing check;
+  hear_model(samples, frame_rate, check);
+  if (check.alternatives.empty()) return;
+  hearing.alternatives.clear();
+  hearing.alternatives.push_back({hearing.words, text_of(hearing.words), HeardBy::shapes, shapes_score_per_frame});
+  hearing.alternatives.insert(hearing.alternatives.end(), std::make_move_iterator(check.alternatives.begin()),
+                              std::make_move_iterator(check.alternatives.end()));
 }
 
 Hearing Recognizer::recognize(const Audio& audio) {

@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "errand/language/json.hpp"
@@ -24,8 +27,9 @@ std::filesystem::path test_cache() {
   return std::filesystem::temp_directory_path() / ("errand_listen_test_cache_" + std::to_string(::getpid()));
 }
 
-std::unique_ptr<Listener> make_listener(const std::string& world_name) {
+std::unique_ptr<Listener> make_listener(const std::string& world_name, double shapes_doubt_from = RecognizerOptions{}.shapes_doubt_from) {
   ListenerOptions options;
+  options.recognizer.shapes_doubt_from = shapes_doubt_from;
   options.recognizer.cache_dir = test_cache();
   options.recognizer.sampled_sentences = 2000;  // a small fallback model keeps the test quick
   options.model.shape_sentences = 3000;          // ... and so does a small language model
@@ -122,6 +126,29 @@ TEST_F(Listening, ARewordingForcedIntoANearShapeIsNotActedOnAsThatShape) {
       EXPECT_TRUE(frames_match(heard, said.frames)) << said.text;
     }
   }
+}
+
+// Shapes whose misfit is over shapes_doubt_from (and within the limit) are heard by the language
+// model too: its n-best list follows the shapes' words, which are acted on when it agrees. Here
+// every misfit is in doubt; with the check off the same shapes come alone.
+TEST_F(Listening, ShapesThatFitOnlyJustAreHeardByTheLanguageModelToo) {
+  const std::string said = "Take a plate from the tv stand and deliver it to Robin in the bedroom";
+  const char* frames = R"([{"task": "grab", "object": "plate", "from": "tv stand"}, {"task": "deliver", "to": {"name": "robin", "at": "bedroom"}}])";
+  auto doubting = make_listener("incheon2026", 0.001);
+  auto checked = doubting->listen(speak(said));
+  EXPECT_EQ(checked.hearing.by, HeardBy::shapes) << checked.hearing.text;
+  ASSERT_GE(checked.hearing.alternatives.size(), 2u);
+  EXPECT_EQ(checked.hearing.alternatives.front().by, HeardBy::shapes);
+  EXPECT_EQ(checked.hearing.alternatives.front().text, checked.hearing.text);
+  EXPECT_EQ(checked.hearing.alternatives[1].by, HeardBy::language_model);
+  EXPECT_FALSE(checked.ask_back.needed()) << checked.ask_back.question;
+  EXPECT_TRUE(frames_match(checked, frames));
+
+  auto trusting = make_listener("incheon2026", 0.0);
+  auto alone = trusting->listen(speak(said));
+  EXPECT_EQ(alone.hearing.by, HeardBy::shapes);
+  EXPECT_TRUE(alone.hearing.alternatives.empty());
+  EXPECT_TRUE(frames_match(alone, frames));
 }
 
 // The language model is sampled from data/voice/said.yaml, templates of how people ask a robot
@@ -285,6 +312,61 @@ TEST_F(Listening, AMisfitShapeAloneIsAskedAgainNotActedOn) {
       incheon_->understand_best(heard_as({said("tick tock the", -80), said("go to the kitchen", 0, HeardBy::shapes)}));
   EXPECT_TRUE(understanding.ask_back.needed());
   EXPECT_EQ(understanding.ask_back.reason, AskBack::Reason::unsure_meaning);
+}
+
+// Shapes that fit the audio only just come with the language model's n-best list as a check
+// (RecognizerOptions::shapes_doubt_from): acted on when the model hears the same command, or no
+// command at all; asked again when it hears another ("take ... to the sofa", heard by the shapes
+// for "... to the shelf").
+TEST_F(Listening, ShapesThatFitOnlyJustAreActedOnOnlyWhenTheLanguageModelAgrees) {
+  auto otherwise = incheon_->understand_best(heard_as({said("go to the kitchen", -50, HeardBy::shapes),
+                                                       said("go to the bedroom", -80), said("go to the bedroom please", -81)}));
+  EXPECT_EQ(otherwise.hearing.by, HeardBy::shapes);
+  EXPECT_EQ(otherwise.ask_back.reason, AskBack::Reason::unsure_meaning) << otherwise.hearing.text;
+  EXPECT_EQ(otherwise.ask_back.question, "Please repeat the command.");
+
+  auto agrees = incheon_->understand_best(heard_as({said("go to the kitchen", -50, HeardBy::shapes),
+                                                    said("go to the bedroom", -80), said("please go to the kitchen", -81)}));
+  EXPECT_FALSE(agrees.ask_back.needed()) << "one of the model's hypotheses means the same: " << agrees.ask_back.question;
+  EXPECT_EQ(agrees.hearing.text, "go to the kitchen");
+  EXPECT_TRUE(frames_match(agrees, R"([{"task": "navigate", "to": "kitchen"}])"));
+
+  auto silent = incheon_->understand_best(
+      heard_as({said("go to the kitchen", -50, HeardBy::shapes), said("tick tock the", -80), said("go to tick", -81)}));
+  EXPECT_FALSE(silent.ask_back.needed()) << "a model that makes no command says nothing against the shapes";
+  EXPECT_TRUE(silent.parse.ok);
+
+  // A hypothesis of the model far below its best (the meaning margin) is no evidence either way.
+  auto far = incheon_->understand_best(heard_as({said("go to the kitchen", -50, HeardBy::shapes), said("tick tock the", -80),
+                                                 said("go to the bedroom", -500)}));
+  EXPECT_FALSE(far.ask_back.needed()) << far.ask_back.question;
+}
+
+// A verb decides what is done, and a filler is dropped: heard with a confidence below the
+// threshold, either is a guess about the words said there, and the command is asked again.
+TEST_F(Listening, AGuessedVerbOrFillerIsAskedAgainNotActedOn) {
+  auto with = [](const std::string& text, const std::string& unsure, double confidence) {
+    auto hearing = heard_as({said(text, -80)});
+    hearing.alternatives.clear();
+    for (auto& w : hearing.words)
+      if (w.word == unsure) w.confidence = confidence;
+    return incheon_->understand(hearing);
+  };
+  auto filler = with("okay what is on the counter", "okay", 0.2);
+  EXPECT_EQ(filler.ask_back.reason, AskBack::Reason::unsure_word) << filler.ask_back.question;
+  EXPECT_EQ(filler.ask_back.word, "okay");
+  EXPECT_EQ(filler.ask_back.question, "Please repeat the command.");
+  auto verb = with("follow the person in the kitchen", "follow", 0.2);
+  EXPECT_EQ(verb.ask_back.reason, AskBack::Reason::unsure_word) << verb.ask_back.question;
+  EXPECT_EQ(verb.ask_back.word, "follow");
+
+  // Heard surely, the same words are acted on; so are words of no consequence heard unsurely.
+  for (const auto& [word, confidence] : std::vector<std::pair<std::string, double>>{{"okay", 0.9}, {"the", 0.2}}) {
+    auto sure = with("okay go to the kitchen", word, confidence);
+    EXPECT_FALSE(sure.ask_back.needed()) << word << ": " << sure.ask_back.question;
+    EXPECT_TRUE(sure.parse.ok);
+  }
+  EXPECT_FALSE(with("follow the person in the kitchen", "follow", 0.9).ask_back.needed());
 }
 
 // Words the parser does not know, taken for a name or left out, make a command from a text ("learn

@@ -30,12 +30,16 @@ struct AskBack {
   // parser does not know, or names no step holds) or by taking unknown words for a name; in a
   // text that may be an "um" or a new name, in what a recogniser heard it is most often a
   // garbled hypothesis: asked again.
+  // unsure_word: a word that says what is done (a verb) or that the parser drops (a filler such
+  // as "okay") heard with a low confidence: what was said there is a guess ("okay, what's on
+  // the counter" heard for "tell Jane what's on the counter"), so the command is asked again.
   enum class Reason {
     none,
     nothing_heard,
     unexplained_words,
     unsure_name,
     unsure_names,
+    unsure_word,
     unsure_meaning,
     missing_slot,
     not_understood
@@ -80,10 +84,11 @@ struct ListenerOptions {
 
 // The ask-back decision for a parse of heard words. The questions come from the language file
 // ("repeat" and "confirm" under questions, "{thing}" filled in), in English when it has none.
-// With a lexicon, a person's name is asked about without an article ("Did you say Robin?").
+// With a lexicon, a person's name is asked about without an article ("Did you say Robin?"), and
+// a verb or filler heard with a confidence below word_threshold has the command asked again.
 [[nodiscard]] AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& parse,
                                       const language::LanguageFile& language,
-                                      const language::Lexicon* lexicon = nullptr);
+                                      const language::Lexicon* lexicon = nullptr, double word_threshold = 0.0);
 
 class Listener {
  public:

@@ -76,6 +76,14 @@ struct RecognizerOptions {
   // (80 to 450 words a minute; 0: no limit).
   double stretched_word_seconds = 0.6;
   double stretched_word_seconds_per_letter = 0.15;
+  // Shapes that fit, but only just (a misfit above this and at most the limit), are checked
+  // against the language model: its n-best list follows the shapes' words in
+  // Hearing::alternatives, and the listener acts on the shapes only when the model means the same
+  // or makes no command at all. Generator commands measure 3-20, but shapes that forced a
+  // reworded or everyday command into a nearby shape ("take ... to the sofa" for "... to the
+  // shelf") measure 15-20 too; there the shapes' word posteriors say nothing (docs/voice.md).
+  // 0: no check.
+  double shapes_doubt_from = 15.0;
   // ... and its words are taken when its path score per frame beats the shapes' by this much.
   // Measured on generator commands in four voices and on reworded ones (docs/voice.md).
   double clauses_margin = 2.0;
@@ -115,7 +123,9 @@ struct Hearing {
   // The shapes' word stretched over speech they have no words for (RecognizerOptions), if any.
   std::string stretched_word;
   // The language model's n-best list, best first (the first is `words`), then the spoken shapes'
-  // words when they were heard but did not fit; empty when only one search heard anything.
+  // words when they were heard but did not fit; or, for shapes that fit only just
+  // (RecognizerOptions::shapes_doubt_from), the shapes' words first and the model's list after
+  // them as a check. Empty when only one search heard anything.
   std::vector<Hypothesis> alternatives;
   // Which alternative a listener took (0: the recogniser's own best).
   std::size_t chosen = 0;
@@ -154,6 +164,9 @@ class Recognizer {
   // The first of `words` lasting longer than a word can (stretched_word_seconds), or nothing.
   [[nodiscard]] std::string stretched_word(const std::vector<HeardWord>& words) const;
   void hear_model(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
+  // The language model's n-best list after the words of shapes that fit only just.
+  void check_shapes_with_model(const std::vector<std::int16_t>& samples, int frame_rate, double shapes_score_per_frame,
+                               Hearing& hearing);
   std::unique_ptr<Decoder> decoder_;
   std::filesystem::path cache_folder_;
   std::vector<std::string> unpronounceable_;
@@ -168,6 +181,7 @@ class Recognizer {
   double speech_range_db_ = 12.0;
   double padding_seconds_ = 0.0;
   double shapes_misfit_limit_ = 20.0;
+  double shapes_doubt_from_ = 15.0;
   double stretched_word_seconds_ = 0.6;
   double stretched_word_seconds_per_letter_ = 0.15;
   double clauses_margin_ = 2.0;
