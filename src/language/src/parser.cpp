@@ -1565,6 +1565,12 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
   std::set<std::string> values;
   std::vector<std::string> texts;
   for (const auto& step : result_.steps) detail::collect_strings(to_json(step), values, texts);
+  // Whether a step is about a thing at all, so that an object noun ("item", "things") has
+  // something to stand for.
+  const bool holds_a_thing = std::any_of(result_.steps.begin(), result_.steps.end(), [](const Frame& step) {
+    return !step.object.empty() || !step.category.empty() || step.what == "objects" || step.about_thing ||
+           !step.property.empty() || !step.topic.empty() || !step.text.empty() || !step.info.empty() || !step.otherwise.empty();
+  });
   for (std::size_t i = 0; i < items_.size(); ++i) {
     const auto& item = items_[i];
     if (skip[i] || item.meanings == nullptr || lies_where_it_is(i)) continue;
@@ -1580,6 +1586,12 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
       if (!item.has(kind) || item.has(WordKind::verb)) continue;
       name = true;
       held = held || values.contains(item.value(kind));
+    }
+    // "how many people item living room" (heard for "... are lying in the living room"): an
+    // object noun said where no step is about a thing stands for words that were lost.
+    if (item.has(WordKind::object_noun) && !item.has(WordKind::verb)) {
+      name = true;
+      held = held || holds_a_thing;
     }
     // "bring a drink to jane and a drink to me": the operator is a name too.
     if (item.has(WordKind::pronoun) && item.value(WordKind::pronoun) == "me" && !item.is_thing() && !item.is_place()) {

@@ -462,6 +462,21 @@ TEST(Refusals, ANameNoStepHoldsIsAskedAbout) {
                 .dump());
 }
 
+// An object noun where no step is about a thing stands for lost words: "how many people item
+// living room" was heard for "how many people are lying in the living room" and counted everyone.
+TEST(Refusals, AnObjectNounNoStepIsAboutIsAskedAbout) {
+  auto lost = incheon().parse("how many people item living room");
+  EXPECT_FALSE(lost.ok) << steps(lost).dump();
+  EXPECT_EQ(lost.question, "I did not understand what 'item' is for. What should I do?");
+  expect_refused("follow me item");
+  // An object noun that a step is about, or that a message or topic holds, is no lost word.
+  for (const char* held : {"how many items are on the shelf", "tell me something about yourself", "find something to drink",
+                           "tell me what the biggest object on the shelf is"}) {
+    auto result = incheon().parse(held);
+    EXPECT_TRUE(result.ok) << held << ": " << result.error;
+  }
+}
+
 // A frame holds one exception, and one thing once: "any fruit except the lemon and the apple"
 // brought the apple; "a coke and a pepsi, no, just the coke" brought two cokes.
 TEST(Refusals, TwoExceptionsOrOneThingTwiceAreAskedAbout) {
