@@ -1589,7 +1589,9 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
     }
     // "how many people item living room" (heard for "... are lying in the living room"): an
     // object noun said where no step is about a thing stands for words that were lost.
-    if (item.has(WordKind::object_noun) && !item.has(WordKind::verb)) {
+    // So does "it" ("tail the waving person in the laundry whats on it is").
+    const bool it = item.has(WordKind::pronoun) && item.value(WordKind::pronoun) == "it";
+    if ((item.has(WordKind::object_noun) || it) && !item.has(WordKind::verb)) {
       name = true;
       held = held || holds_a_thing;
     }

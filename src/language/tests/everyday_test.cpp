@@ -462,16 +462,20 @@ TEST(Refusals, ANameNoStepHoldsIsAskedAbout) {
                 .dump());
 }
 
-// An object noun where no step is about a thing stands for lost words: "how many people item
+// An object noun or "it" where no step is about a thing stands for lost words: "how many people item
 // living room" was heard for "how many people are lying in the living room" and counted everyone.
 TEST(Refusals, AnObjectNounNoStepIsAboutIsAskedAbout) {
   auto lost = incheon().parse("how many people item living room");
   EXPECT_FALSE(lost.ok) << steps(lost).dump();
   EXPECT_EQ(lost.question, "I did not understand what 'item' is for. What should I do?");
   expect_refused("follow me item");
+  // So does "it" where no step is about a thing.
+  expect_refused("tail the waving person in the laundry whats on it is");
+  expect_refused("follow me what is on it");
   // An object noun that a step is about, or that a message or topic holds, is no lost word.
   for (const char* held : {"how many items are on the shelf", "tell me something about yourself", "find something to drink",
-                           "tell me what the biggest object on the shelf is"}) {
+                           "tell me what the biggest object on the shelf is", "grab the coke and bring it to me",
+                           "tell me what time it is"}) {
     auto result = incheon().parse(held);
     EXPECT_TRUE(result.ok) << held << ": " << result.error;
   }
