@@ -324,6 +324,10 @@ questions:
   did_you_mean: "Did you mean '{thing}'?"
   none: "What should I do?"
 
+# Understood when typed, not listened for: each sounds like a phrase commands say far more often,
+# and a recogniser that may hear it hears it mostly for that one ("tail" for "tell").
+unheard: [tail]
+
 # The shapes commands are usually said in: what the robot listens for first (docs/voice.md). These
 # are the RoboCup@Home GPSR generator's command shapes in errand's words. Each rule is a list of
 # alternatives made of words, {rule} references and [optional parts]; "command" is a whole

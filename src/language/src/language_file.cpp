@@ -179,6 +179,8 @@ LanguageFile load_language_file(const std::filesystem::path& file) {
       }
     } else if (key == "spoken") {
       language.spoken = spoken_shapes(file, node);
+    } else if (key == "unheard") {
+      language.unheard = phrases(file, node, key);
     } else {
       fail(file, item.first, "unknown section '" + key + "'");
     }

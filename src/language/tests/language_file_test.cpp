@@ -33,6 +33,24 @@ TEST(LanguageFile, UnknownVerbClassNamesFileAndLine) {
   std::filesystem::remove(path);
 }
 
+// Phrases understood when typed but not listened for: a list of phrases, else an error with the line.
+TEST(LanguageFile, UnheardPhrasesAreAListOfPhrases) {
+  auto shipped = load_language_file(source_dir() / "data" / "language" / "en.yaml");
+  EXPECT_EQ(shipped.unheard, std::vector<std::string>{"tail"});
+  auto good = write_temp("unheard.yaml", "verbs:\n  follow: [follow, tail]\nunheard: [tail]\n");
+  EXPECT_EQ(load_language_file(good).unheard, std::vector<std::string>{"tail"});
+  std::filesystem::remove(good);
+  auto bad = write_temp("unheard_bad.yaml", "verbs:\n  follow: [follow]\nunheard:\n  follow: tail\n");
+  try {
+    (void)load_language_file(bad);
+    FAIL() << "expected a LoadError";
+  } catch (const LoadError& error) {
+    EXPECT_EQ(error.where().line, 4u) << error.what();
+    EXPECT_NE(error.reason().find("unheard"), std::string::npos) << error.reason();
+  }
+  std::filesystem::remove(bad);
+}
+
 TEST(LanguageFile, ShippedFileHasSpokenShapes) {
   auto language = load_language_file(source_dir() / "data" / "language" / "en.yaml");
   ASSERT_TRUE(language.spoken.contains("command"));

@@ -122,6 +122,14 @@ std::vector<std::string> first(std::vector<std::string> list, std::size_t limit)
   return list;
 }
 
+// The first `limit` phrases of a language-file list that are listened for (not `unheard`).
+std::vector<std::string> first_heard(std::vector<std::string> list, const LanguageFile& language, std::size_t limit) {
+  std::erase_if(list, [&](const std::string& phrase) {
+    return std::find(language.unheard.begin(), language.unheard.end(), phrase) != language.unheard.end();
+  });
+  return first(std::move(list), limit);
+}
+
 void add_word_rules(GrammarBuilder& b, const Vocabulary& vocabulary, const LanguageFile& language, std::size_t limit) {
   b.phrases("room", names_of(vocabulary.rooms));
   b.phrases("location", names_of(vocabulary.locations));
@@ -155,16 +163,16 @@ void add_word_rules(GrammarBuilder& b, const Vocabulary& vocabulary, const Langu
       if (phrase_words(phrase).size() == 1) attribute_words.push_back(phrase);
   b.phrases("attribute_word", attribute_words);
 
-  for (const auto& [verb_class, verbs] : language.verbs) b.phrases("v_" + verb_class, first(verbs, limit));
-  for (const auto& [task, verbs] : language.simple_tasks) b.phrases("t_" + task, first(verbs, limit));
-  for (const auto& [role, words] : language.prepositions) b.phrases("p_" + role, first(words, limit));
-  for (const auto& [role, words] : language.pronouns) b.phrases("r_" + role, first(words, limit));
-  for (const auto& [property, words] : language.properties) b.phrases("q_" + property, first(words, limit));
-  for (const auto& [info, words] : language.info) b.phrases("i_" + info, first(words, limit));
-  for (const auto& [kind, words] : language.answer_kinds) b.phrases("k_" + kind, first(words, limit));
+  for (const auto& [verb_class, verbs] : language.verbs) b.phrases("v_" + verb_class, first_heard(verbs, language, limit));
+  for (const auto& [task, verbs] : language.simple_tasks) b.phrases("t_" + task, first_heard(verbs, language, limit));
+  for (const auto& [role, words] : language.prepositions) b.phrases("p_" + role, first_heard(words, language, limit));
+  for (const auto& [role, words] : language.pronouns) b.phrases("r_" + role, first_heard(words, language, limit));
+  for (const auto& [property, words] : language.properties) b.phrases("q_" + property, first_heard(words, language, limit));
+  for (const auto& [info, words] : language.info) b.phrases("i_" + info, first_heard(words, language, limit));
+  for (const auto& [kind, words] : language.answer_kinds) b.phrases("k_" + kind, first_heard(words, language, limit));
   for (const auto& key : {"article", "filler", "connective", "person_noun", "person_plural", "object_noun", "wearing",
                           "relative", "how_many"})
-    b.phrases(std::string("w_") + key, first(list_of(language.words, key), limit));
+    b.phrases(std::string("w_") + key, first_heard(list_of(language.words, key), language, limit));
 }
 
 // One rule whose alternatives are all the rules named with a prefix ("v_" verbs, "q_" ...).

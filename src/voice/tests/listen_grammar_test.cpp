@@ -49,6 +49,23 @@ TEST(SpeechGrammar, AnotherWorldGivesAnotherGrammarWithNoCodeChange) {
   EXPECT_EQ(make_speech_grammar(language::vocabulary_for_world(world("incheon2026")), language).key, incheon.key);
 }
 
+// "tail" (a way to say follow) sounds like "tell", which commands say far more often: a recogniser
+// that may hear it heard "tail the person at the dishwasher" for "tell the person ...". The
+// language file's unheard phrases are understood when typed but not listened for.
+TEST(SpeechGrammar, UnheardPhrasesAreUnderstoodButNotListenedFor) {
+  auto language = language::load_language_file(language::default_language_file());
+  ASSERT_NE(std::find(language.unheard.begin(), language.unheard.end(), "tail"), language.unheard.end());
+  auto vocabulary = language::vocabulary_for_world(world("incheon2026"));
+  auto grammar = make_speech_grammar(vocabulary, language, {.phrases_per_list = 0});
+  EXPECT_FALSE(has_word(grammar, "tail"));
+  EXPECT_TRUE(has_word(grammar, "trail")) << "the other follow verbs are still listened for";
+  EXPECT_TRUE(has_word(grammar, "tell"));
+  language.unheard.clear();
+  EXPECT_TRUE(has_word(make_speech_grammar(vocabulary, language, {.phrases_per_list = 0}), "tail"));
+  language.unheard = {"follow"};
+  EXPECT_FALSE(has_word(make_speech_grammar(vocabulary, language, {.phrases_per_list = 0}), "follow"));
+}
+
 TEST(SpeechGrammar, ASmallerWordListMeansFewerVerbs) {
   auto language = language::load_language_file(language::default_language_file());
   auto vocabulary = language::vocabulary_for_world(world("incheon2026"));

@@ -37,6 +37,10 @@ struct LanguageFile {
   // alternatives, each words, {rule} references and [optional parts]. "command" is the top rule.
   // Kept as written; the loader has checked the brackets and names.
   std::map<std::string, std::vector<std::string>> spoken;
+  // Phrases understood when typed but not listened for: each sounds like a phrase commands say
+  // far more often ("tail" like "tell"), so a recogniser that may hear it hears it mostly for
+  // the other (docs/voice.md).
+  std::vector<std::string> unheard;
 };
 
 // The verb classes errand's parser has a reader for (src/language/src/readers/): the keys a
