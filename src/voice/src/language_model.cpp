@@ -50,8 +50,32 @@ std::map<std::string, std::vector<std::string>> load_templates(const std::filesy
   return templates;
 }
 
-std::string language_model_key(const LanguageModelSources& sources) {
-  std::string key = "lm2\n";
+namespace {
+
+// The grammar the model's sentences are sampled from: the language file's lists and shapes, the
+// world's names and the templates' rules.
+SpeechGrammar model_grammar(const language::Vocabulary& vocabulary, const language::LanguageFile& language,
+                            const LanguageModelSources& sources) {
+  language::LanguageFile with_templates = language;
+  if (!sources.templates.empty())
+    for (auto& [name, shapes] : load_templates(sources.templates)) {
+      if (with_templates.spoken.contains(name))
+        throw GrammarError("the templates' rule '" + name + "' (" + sources.templates.string() +
+                           ") is also a spoken rule of the language file: name templates' rules said_...");
+      with_templates.spoken[name] = shapes;
+    }
+  GrammarOptions options;
+  options.phrases_per_list = sources.phrases_per_list;
+  return make_speech_grammar(vocabulary, with_templates, options);
+}
+
+}  // namespace
+
+std::string language_model_key(const language::Vocabulary& vocabulary, const language::LanguageFile& language,
+                               const LanguageModelSources& sources) {
+  // The grammar's key covers the language file's lists as the model uses them (more phrases per
+  // list than the recogniser's own grammar) and its unheard phrases.
+  std::string key = "lm3\n" + model_grammar(vocabulary, language, sources).key + "\n";
   if (!sources.templates.empty()) key += file_text(sources.templates) + "\n";
   if (!sources.rewordings.empty()) key += file_text(sources.rewordings) + "\n";
   for (auto n : {sources.shape_sentences, sources.clause_sentences, sources.template_sentences,
@@ -64,17 +88,7 @@ std::string language_model_key(const LanguageModelSources& sources) {
 std::vector<std::string> language_model_sentences(const language::Vocabulary& vocabulary,
                                                   const language::LanguageFile& language,
                                                   const LanguageModelSources& sources) {
-  language::LanguageFile with_templates = language;
-  if (!sources.templates.empty())
-    for (auto& [name, shapes] : load_templates(sources.templates)) {
-      if (with_templates.spoken.contains(name))
-        throw GrammarError("the templates' rule '" + name + "' (" + sources.templates.string() +
-                           ") is also a spoken rule of the language file: name templates' rules said_...");
-      with_templates.spoken[name] = shapes;
-    }
-  GrammarOptions options;
-  options.phrases_per_list = sources.phrases_per_list;
-  auto grammar = make_speech_grammar(vocabulary, with_templates, options);
+  auto grammar = model_grammar(vocabulary, language, sources);
   std::vector<std::string> sentences;
   if (!grammar.shaped_rule.empty())
     add_samples(grammar, grammar.shaped_rule, sources.shape_sentences, sources.seed, sentences);

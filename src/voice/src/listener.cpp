@@ -155,7 +155,7 @@ Listener::Listener(const language::Vocabulary& vocabulary, const language::Langu
   if (options.everyday_model && recognizer_options.fallback) {
     auto sources = options.model;
     sources.rewordings = options.rewordings;
-    recognizer_options.model_key = language_model_key(sources);
+    recognizer_options.model_key = language_model_key(vocabulary, language, sources);
     // Called only while the recogniser is made, and only when its model is not cached.
     recognizer_options.model_sentences = [&vocabulary, &language, sources] {
       return language_model_sentences(vocabulary, language, sources);

@@ -10,6 +10,7 @@
 #include "errand/common/error.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/world_vocabulary.hpp"
+#include "errand/voice/language_model.hpp"
 #include "errand/voice/listener.hpp"
 #include "errand/voice/pronunciation.hpp"
 #include "errand/voice/speech_grammar.hpp"
@@ -64,6 +65,31 @@ TEST(SpeechGrammar, UnheardPhrasesAreUnderstoodButNotListenedFor) {
   EXPECT_TRUE(has_word(make_speech_grammar(vocabulary, language, {.phrases_per_list = 0}), "tail"));
   language.unheard = {"follow"};
   EXPECT_FALSE(has_word(make_speech_grammar(vocabulary, language, {.phrases_per_list = 0}), "follow"));
+}
+
+// The language model's sentences come from the language file's lists, so its cache key must follow
+// them: with the key of the templates and counts alone, marking "tail" unheard left the cached
+// model hearing "tail".
+TEST(LanguageModel, ItsSentencesAndKeyFollowTheLanguageFile) {
+  auto language = language::load_language_file(language::default_language_file());
+  auto vocabulary = language::vocabulary_for_world(world("incheon2026"));
+  auto sources = with_default_templates();
+  sources.shape_sentences = 300;
+  sources.clause_sentences = 300;
+  sources.template_sentences = 3000;
+  const auto key = language_model_key(vocabulary, language, sources);
+  EXPECT_EQ(language_model_key(vocabulary, language, sources), key) << "the same inputs, the same key";
+  auto heard = [](const std::vector<std::string>& sentences, const std::string& word) {
+    return std::count_if(sentences.begin(), sentences.end(), [&](const std::string& sentence) {
+      return (" " + sentence + " ").find(" " + word + " ") != std::string::npos;
+    });
+  };
+  auto sentences = language_model_sentences(vocabulary, language, sources);
+  EXPECT_EQ(heard(sentences, "tail"), 0);
+  EXPECT_GT(heard(sentences, "follow"), 0);
+  language.unheard.clear();
+  EXPECT_NE(language_model_key(vocabulary, language, sources), key);
+  EXPECT_GT(heard(language_model_sentences(vocabulary, language, sources), "tail"), 0);
 }
 
 TEST(SpeechGrammar, ASmallerWordListMeansFewerVerbs) {

@@ -42,9 +42,11 @@ struct LanguageModelSources {
 // The default sources with the default templates file.
 [[nodiscard]] LanguageModelSources with_default_templates();
 
-// A stable key of everything the sentences are made from (the templates' and rewordings' text,
-// the counts and the seed): the grammar's key is added by the recogniser.
-[[nodiscard]] std::string language_model_key(const LanguageModelSources& sources);
+// A stable key of everything the sentences are made from: the grammar they are sampled from
+// (the world's names, the language file's lists and shapes, the templates), the rewordings' text,
+// the counts and the seed. The recogniser adds its own grammar's key.
+[[nodiscard]] std::string language_model_key(const language::Vocabulary& vocabulary, const language::LanguageFile& language,
+                                             const LanguageModelSources& sources);
 
 // The sentences, tokenised as the parser tokenises commands (no punctuation). Throws LoadError
 // for a bad templates file, GrammarError for a template naming a rule errand does not know.
