@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto sentences = errand::voice::language_model_sentences(vocabulary(), language(), sources);
     for (const auto& sentence : sentences)
       if (sentence.empty()) __builtin_trap();
-    if (errand::voice::language_model_key(sources).size() != 16) __builtin_trap();
+    if (errand::voice::language_model_key(vocabulary(), language(), sources).size() != 16) __builtin_trap();
   } catch (const errand::LoadError& error) {
     if (error.reason().empty()) __builtin_trap();
   } catch (const errand::voice::GrammarError& error) {

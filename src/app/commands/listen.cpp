@@ -77,6 +77,7 @@ struct ListenOptions {
   double meaning_margin = errand::voice::ListenerOptions{}.meaning_margin;
   std::size_t nbest = errand::voice::RecognizerOptions{}.nbest;
   double name_threshold = errand::voice::ListenerOptions{}.name_confidence_threshold;
+  double word_threshold = errand::voice::ListenerOptions{}.deciding_word_threshold;
   double min_agreement = errand::voice::ListenerOptions{}.min_agreement;
   bool act_on_misfit_shapes = false;
 };
@@ -97,6 +98,7 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
   listener_options.min_agreement = options.min_agreement;
   listener_options.act_on_misfit_shapes = options.act_on_misfit_shapes;
   listener_options.name_confidence_threshold = options.name_threshold;
+  listener_options.deciding_word_threshold = options.word_threshold;
   listener_options.recognizer.nbest = options.nbest;
   listener_options.recognizer.clauses_with_model = options.clauses_with_model;
   listener_options.recognizer.shapes_misfit_limit = options.misfit_limit;
@@ -433,6 +435,8 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
   command->add_flag("--clauses-with-model", options.clauses_with_model, "Also hear the clause grammar when the language model is heard");
   command->add_option("--name-threshold", options.name_threshold,
                       "Confirm a world name heard with a lower confidence before acting (default 0.35)");
+  command->add_option("--word-threshold", options.word_threshold,
+                      "Ask for the command again when a verb or filler is heard with a lower confidence (default 0.6)");
   command->add_option("--decoder", options.decoder, "pocketsphinx setting over errand's own, as -FLAG=VALUE (e.g. -beam=1e-40)");
 }
 

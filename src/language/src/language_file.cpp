@@ -124,6 +124,14 @@ std::map<std::string, std::vector<std::string>> spoken_shapes(const std::filesys
   return out;
 }
 
+bool in_a_list(const LanguageFile& language, const std::string& phrase) {
+  for (const auto* lists : {&language.verbs, &language.simple_tasks, &language.place_tasks, &language.prepositions,
+                            &language.pronouns, &language.words, &language.properties, &language.info, &language.answer_kinds})
+    for (const auto& [_, list] : *lists)
+      if (std::find(list.begin(), list.end(), phrase) != list.end()) return true;
+  return false;
+}
+
 }  // namespace
 
 LanguageFile load_language_file(const std::filesystem::path& file) {
@@ -147,6 +155,7 @@ LanguageFile load_language_file(const std::filesystem::path& file) {
                                                    "before", "after", "arrival", "arrival_me"};
   static const std::vector<std::string> infos{"name", "pose", "gesture"};
   static const std::vector<std::string> kinds{"question", "quiz"};
+  YAML::Node unheard_node;
   for (const auto& item : root) {
     const auto& key = item.first.Scalar();
     const auto& node = item.second;
@@ -181,10 +190,14 @@ LanguageFile load_language_file(const std::filesystem::path& file) {
       language.spoken = spoken_shapes(file, node);
     } else if (key == "unheard") {
       language.unheard = phrases(file, node, key);
+      unheard_node = node;
     } else {
       fail(file, item.first, "unknown section '" + key + "'");
     }
   }
+  // An unheard phrase no list has would silently leave everything listened for (a typo).
+  for (const auto& phrase : language.unheard)
+    if (!in_a_list(language, phrase)) fail(file, unheard_node, "unheard phrase '" + phrase + "' is in no list of this file");
   return language;
 }
 

@@ -1561,6 +1561,10 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
                                clause.first < items_.size() && names_a_doing(clause.first);
     if (clause.declined || clause.words_are_text || about_a_doing)
       for (std::size_t i = clause.first; i < clause.last && i < items_.size(); ++i) skip[i] = true;
+    // "stop it", "go on with it": what is stopped or let go on is the task under way.
+    if (clause.verb != nullptr && any_class(clause, &VerbClass::names_a_task))
+      for (std::size_t i = clause.first; i < clause.last && i < items_.size(); ++i)
+        if (items_[i].has(WordKind::pronoun) && items_[i].value(WordKind::pronoun) == "it") skip[i] = true;
   }
   std::set<std::string> values;
   std::vector<std::string> texts;
@@ -1568,8 +1572,11 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
   // Whether a step is about a thing at all, so that an object noun ("item", "things") has
   // something to stand for.
   const bool holds_a_thing = std::any_of(result_.steps.begin(), result_.steps.end(), [](const Frame& step) {
-    return !step.object.empty() || !step.category.empty() || step.what == "objects" || step.about_thing ||
-           !step.property.empty() || !step.topic.empty() || !step.text.empty() || !step.info.empty() || !step.otherwise.empty();
+    auto about_a_thing = [](const Frame& frame) {
+      return !frame.object.empty() || !frame.category.empty() || frame.what == "objects" || frame.about_thing ||
+             !frame.property.empty() || !frame.topic.empty() || !frame.text.empty() || !frame.info.empty();
+    };
+    return about_a_thing(step) || std::any_of(step.otherwise.begin(), step.otherwise.end(), about_a_thing);
   });
   for (std::size_t i = 0; i < items_.size(); ++i) {
     const auto& item = items_[i];

@@ -475,7 +475,7 @@ TEST(Refusals, AnObjectNounNoStepIsAboutIsAskedAbout) {
   // An object noun that a step is about, or that a message or topic holds, is no lost word.
   for (const char* held : {"how many items are on the shelf", "tell me something about yourself", "find something to drink",
                            "tell me what the biggest object on the shelf is", "grab the coke and bring it to me",
-                           "tell me what time it is"}) {
+                           "tell me what time it is", "stop it", "go on with it"}) {
     auto result = incheon().parse(held);
     EXPECT_TRUE(result.ok) << held << ": " << result.error;
   }

@@ -81,6 +81,7 @@ TEST(ArticlesThatDisagree, AnArticleOfOneBeforeAPluralIsSaid) {
   EXPECT_EQ(disagree("put both apples in the dishwasher"), Names{});
   EXPECT_EQ(disagree("put my cup to the sink put both of milk in the dishwasher"), Names{"both of milk"});
   EXPECT_EQ(disagree("put both of them in the dishwasher"), Names{});
+  EXPECT_EQ(disagree("put both some milk in the dishwasher"), Names{"both some"});
   EXPECT_EQ(disagree("put both of the cups in the dishwasher"), Names{});
   EXPECT_EQ(disagree("bring me both the soju"), Names{"both the soju"});
   EXPECT_EQ(disagree("bring me both the cups"), Names{});

@@ -49,6 +49,15 @@ TEST(LanguageFile, UnheardPhrasesAreAListOfPhrases) {
     EXPECT_NE(error.reason().find("unheard"), std::string::npos) << error.reason();
   }
   std::filesystem::remove(bad);
+  auto typo = write_temp("unheard_typo.yaml", "verbs:\n  follow: [follow, tail]\nunheard: [tial]\n");
+  try {
+    (void)load_language_file(typo);
+    FAIL() << "expected a LoadError";
+  } catch (const LoadError& error) {
+    EXPECT_EQ(error.where().line, 3u) << error.what();
+    EXPECT_NE(error.reason().find("'tial' is in no list"), std::string::npos) << error.reason();
+  }
+  std::filesystem::remove(typo);
 }
 
 TEST(LanguageFile, ShippedFileHasSpokenShapes) {

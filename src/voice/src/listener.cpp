@@ -43,18 +43,26 @@ std::vector<std::string> unexplained_words(const Hearing& hearing, const languag
   return words;
 }
 
-// The first heard word below the threshold that says what is done (a verb) or that the parser
-// drops (a filler): a guessed verb makes another task, and a guessed filler may stand where
-// words were said that the command then goes without.
+// The first heard phrase below the threshold (its least sure word) that says what is done (a
+// verb) or that the parser drops (a filler): a guessed verb makes another task, and a guessed
+// filler may stand where words were said that the command then goes without. Phrases, not words:
+// "left" is a filler on its own but part of the gesture "raising their left arm", and "hand" a
+// verb but part of "hand towel"; an unsure name is confirmed instead.
 std::optional<std::string> unsure_deciding_word(const Hearing& hearing, const language::Lexicon& lexicon, double threshold) {
-  for (const auto& heard : hearing.words) {
-    if (heard.confidence >= threshold) continue;
-    auto match = lexicon.longest_match({lexicon.word_id(heard.word)}, 0);
-    if (match.meanings == nullptr) continue;
-    for (const auto& meaning : *match.meanings)
-      if (meaning.kind == language::WordKind::verb || meaning.kind == language::WordKind::simple_task ||
-          meaning.kind == language::WordKind::filler)
-        return heard.word;
+  std::vector<std::string> heard;
+  for (const auto& w : hearing.words) heard.push_back(w.word);
+  for (const auto& phrase : language::detail::heard_phrases(lexicon, heard)) {
+    if (phrase.meanings == nullptr) continue;
+    double least = 1.0;
+    for (std::size_t i = phrase.begin; i < phrase.end; ++i) least = std::min(least, hearing.words[i].confidence);
+    if (least >= threshold) continue;
+    bool deciding = false, name = false;
+    for (const auto& meaning : *phrase.meanings) {
+      name = name || language::is_world_name(meaning.kind);
+      deciding = deciding || meaning.kind == language::WordKind::verb || meaning.kind == language::WordKind::simple_task ||
+                 meaning.kind == language::WordKind::filler;
+    }
+    if (deciding && !name) return language::detail::words_of(heard, phrase);
   }
   return std::nullopt;
 }
@@ -148,6 +156,7 @@ Listener::Listener(const language::Vocabulary& vocabulary, const language::Langu
       parser_(vocabulary, language),
       grammar_(make_speech_grammar(vocabulary, language, options.grammar)),
       threshold_(options.name_confidence_threshold),
+      deciding_word_threshold_(options.deciding_word_threshold),
       meaning_margin_(options.meaning_margin),
       min_agreement_(options.min_agreement),
       act_on_misfit_shapes_(options.act_on_misfit_shapes) {
@@ -176,7 +185,9 @@ namespace {
 int groundedness(const Understanding& understanding) {
   const auto& parse = understanding.parse;
   if (!parse.ok || parse.steps.empty()) return 0;
-  bool unexplained = understanding.ask_back.reason == AskBack::Reason::unexplained_words;
+  // A hypothesis that means the same without a guessed verb or filler is taken over one with it.
+  bool unexplained = understanding.ask_back.reason == AskBack::Reason::unexplained_words ||
+                     understanding.ask_back.reason == AskBack::Reason::unsure_word;
   return parse.corrections.empty() && !unexplained ? 2 : 1;
 }
 
@@ -193,13 +204,14 @@ struct Way {
 // makes no command at all says nothing against the shapes: long generator commands are often
 // beyond it.
 bool model_means_otherwise(const std::vector<Way>& ways) {
-  bool makes_frames = false;
+  bool another_command = false;
   for (const auto& way : ways) {
     if (way.understanding.hearing.by != HeardBy::language_model || way.grounded == 0) continue;
     if (way.frames == ways.front().frames) return false;
-    makes_frames = true;
+    // A hypothesis with a guessed or unexplained word is too garbled to speak against the shapes.
+    another_command = another_command || way.grounded == 2;
   }
-  return makes_frames;
+  return another_command;
 }
 
 }  // namespace
@@ -227,6 +239,8 @@ Understanding Listener::understand_best(Hearing hearing) const {
     for (const auto& step : understanding.parse.steps) frames += language::to_json(step).dump() + "\n";
     ways.push_back({i, std::move(understanding), grounded, std::move(frames)});
   }
+  // Only with a negative margin is even the best left out.
+  if (ways.empty()) return understand(std::move(hearing));
   // The best search's first hypothesis with grounded frames and no guessed word, else its first
   // with frames at all, else another search's (a shape that did not fit), else its best words.
   auto pick = [&](auto accept) -> Way* {
@@ -239,7 +253,9 @@ Understanding Listener::understand_best(Hearing hearing) const {
   if (best_by == HeardBy::shapes) {
     const bool otherwise = ways.front().grounded > 0 && model_means_otherwise(ways);
     auto understanding = std::move(ways.front().understanding);
-    if (!understanding.ask_back.needed() && otherwise) {
+    // Confirming one name would not help either: a "yes" would act on shapes the model contradicts.
+    const bool confirms = understanding.ask_back.reason == AskBack::Reason::unsure_name;
+    if ((!understanding.ask_back.needed() || confirms) && otherwise) {
       understanding.ask_back.reason = AskBack::Reason::unsure_meaning;
       understanding.ask_back.question = question_or(language_, "repeat", "Please repeat the command.");
     }
@@ -282,7 +298,8 @@ Understanding Listener::understand(Hearing hearing) const {
   understanding.parse = words.empty() ? language::ParseResult{} : language::parse_heard(parser_, words, threshold_);
   if (words.empty()) understanding.parse.error = "nothing was heard";
   understanding.hearing = std::move(hearing);
-  understanding.ask_back = decide_ask_back(understanding.hearing, understanding.parse, language_, &parser_.lexicon(), threshold_);
+  understanding.ask_back = decide_ask_back(understanding.hearing, understanding.parse, language_, &parser_.lexicon(),
+                                           deciding_word_threshold_);
   return understanding;
 }
 

@@ -415,17 +415,19 @@ bool may_hold_speech(const std::vector<std::int16_t>& samples, double threshold_
 void Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing) {
   const double frames = static_cast<double>(samples.size()) / recognition_sample_rate * frame_rate;
   int shapes_score = 0, phones_score = 0, clauses_score = 0;
-  // The phone loop first, so that the shapes' lattice is still there for their word posteriors,
-  // which are worth their CPU only when the shapes fit: the lattice of shapes that do not fit is
-  // many times larger, and their words then only follow the language model's hypotheses.
+  // The phone loop first, so that the shapes' lattice is still there for their word posteriors.
+  // They are worth their CPU unless the language model hears the command instead: the lattice of
+  // shapes that do not fit is many times larger, and their words then only follow the model's
+  // hypotheses.
   (void)run_search(decoder_->ps, decoder_->config, phones_search, samples, frame_rate, false, &phones_score);
   hearing.words = run_search(decoder_->ps, decoder_->config, shapes_search, samples, frame_rate, false, &shapes_score);
   if (!hearing.words.empty()) {
     hearing.by = HeardBy::shapes;
     hearing.shapes_misfit = (phones_score - shapes_score) / frames;
     hearing.stretched_word = stretched_word(hearing.words);
-    if (hearing.shapes_misfit <= shapes_misfit_limit_ && hearing.stretched_word.empty()) {
-      if (word_confidence_) add_posteriors(decoder_->ps, decoder_->config, hearing.words, frame_rate);
+    const bool fits = hearing.shapes_misfit <= shapes_misfit_limit_ && hearing.stretched_word.empty();
+    if (word_confidence_ && (fits || !model_first_)) add_posteriors(decoder_->ps, decoder_->config, hearing.words, frame_rate);
+    if (fits) {
       if (model_first_ && shapes_doubt_from_ > 0 && hearing.shapes_misfit > shapes_doubt_from_)
         check_shapes_with_model(samples, frame_rate, shapes_score / frames, hearing);
       return;
@@ -433,6 +435,8 @@ void Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples
   }
   if (model_first_) {
     hear_model(samples, frame_rate, hearing);
+    // The model heard nothing: the shapes' words stand alone after all, so they need posteriors.
+    if (hearing.by == HeardBy::shapes && word_confidence_) shapes_posteriors_again(samples, frame_rate, hearing);
     if (!clauses_with_model_ || hearing.by != HeardBy::language_model) return;
     shapes_score = static_cast<int>(hearing.alternatives.front().score_per_frame * frames);
   }
@@ -475,6 +479,16 @@ void Recognizer::hear_model(const std::vector<std::int16_t>& samples, int frame_
   hearing.words = alternatives.front().words;
   hearing.by = HeardBy::language_model;
   hearing.alternatives = std::move(alternatives);
+}
+
+void Recognizer::shapes_posteriors_again(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing) {
+  auto again = run_search(decoder_->ps, decoder_->config, shapes_search, samples, frame_rate, true);
+  if (text_of(again) == text_of(hearing.words)) {
+    hearing.words = std::move(again);
+    return;
+  }
+  // Heard otherwise the second time: no word of it is sure.
+  for (auto& word : hearing.words) word.confidence = 0.0;
 }
 
 void Recognizer::check_shapes_with_model(const std::vector<std::int16_t>& samples, int frame_rate,

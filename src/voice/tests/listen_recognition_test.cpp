@@ -343,7 +343,8 @@ TEST_F(Listening, ShapesThatFitOnlyJustAreActedOnOnlyWhenTheLanguageModelAgrees)
 }
 
 // A verb decides what is done, and a filler is dropped: heard with a confidence below the
-// threshold, either is a guess about the words said there, and the command is asked again.
+// threshold (0.6: more than half the hypotheses agree), either is a guess about the words said
+// there, and the command is asked again.
 TEST_F(Listening, AGuessedVerbOrFillerIsAskedAgainNotActedOn) {
   auto with = [](const std::string& text, const std::string& unsure, double confidence) {
     auto hearing = heard_as({said(text, -80)});
@@ -352,7 +353,8 @@ TEST_F(Listening, AGuessedVerbOrFillerIsAskedAgainNotActedOn) {
       if (w.word == unsure) w.confidence = confidence;
     return incheon_->understand(hearing);
   };
-  auto filler = with("okay what is on the counter", "okay", 0.2);
+  // Half the hypotheses hearing another word there is a coin flip ("okay" at 0.5, heard for "tell jane").
+  auto filler = with("okay what is on the counter", "okay", 0.5);
   EXPECT_EQ(filler.ask_back.reason, AskBack::Reason::unsure_word) << filler.ask_back.question;
   EXPECT_EQ(filler.ask_back.word, "okay");
   EXPECT_EQ(filler.ask_back.question, "Please repeat the command.");

@@ -150,7 +150,8 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
     const std::string next_said = detail::words_of(heard, next);
     // "both a soju": never said; "both a coke and a pepsi" is.
     const bool and_follows = std::find(heard.begin() + static_cast<std::ptrdiff_t>(next.end), heard.end(), "and") != heard.end();
-    if (of_two && (next_said == "a" || next_said == "an") && !and_follows) {
+    // "both some milk" (heard for "both of them") is never said either.
+    if (of_two && (next_said == "some" || ((next_said == "a" || next_said == "an") && !and_follows))) {
       found.push_back(said + " " + next_said);
       continue;
     }

@@ -63,6 +63,10 @@ struct ListenerOptions {
   RecognizerOptions recognizer;
   // World names heard with a lower posterior are confirmed before acting.
   double name_confidence_threshold = 0.35;
+  // A verb or filler heard with a lower confidence has the command asked again (unsure_word):
+  // one that half the hypotheses hear otherwise is a coin flip on what is done, or on words
+  // said there that the command would go without.
+  double deciding_word_threshold = 0.6;
   // Rewordings of commands for the n-gram model (JSON lines with a "text" field, e.g.
   // data/corpora/rewordings.jsonl); missing file: none.
   std::filesystem::path rewordings;
@@ -112,6 +116,7 @@ class Listener {
   SpeechGrammar grammar_;
   std::unique_ptr<Recognizer> recognizer_;
   double threshold_;
+  double deciding_word_threshold_;
   double meaning_margin_;
   double min_agreement_;
   bool act_on_misfit_shapes_;

@@ -164,6 +164,9 @@ class Recognizer {
   // The first of `words` lasting longer than a word can (stretched_word_seconds), or nothing.
   [[nodiscard]] std::string stretched_word(const std::vector<HeardWord>& words) const;
   void hear_model(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
+  // The shapes heard again for their words' posteriors, when they did not fit but the language
+  // model heard nothing.
+  void shapes_posteriors_again(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
   // The language model's n-best list after the words of shapes that fit only just.
   void check_shapes_with_model(const std::vector<std::int16_t>& samples, int frame_rate, double shapes_score_per_frame,
                                Hearing& hearing);
