@@ -143,6 +143,16 @@ TEST_F(Listening, ShapesThatFitOnlyJustAreHeardByTheLanguageModelToo) {
   EXPECT_EQ(checked.hearing.alternatives[1].by, HeardBy::language_model);
   EXPECT_FALSE(checked.ask_back.needed()) << checked.ask_back.question;
   EXPECT_TRUE(frames_match(checked, frames));
+  // ... because the model heard the same command (not merely none).
+  bool same = false;
+  for (const auto& alternative : checked.hearing.alternatives) {
+    if (alternative.by != HeardBy::language_model) continue;
+    Hearing heard;
+    heard.words = alternative.words;
+    auto understood = doubting->understand(heard);
+    same = same || (understood.parse.ok && language::to_json(understood.parse)["steps"] == language::to_json(checked.parse)["steps"]);
+  }
+  EXPECT_TRUE(same) << "no hypothesis of the model means what the shapes heard";
 
   auto trusting = make_listener("incheon2026", 0.0);
   auto alone = trusting->listen(speak(said));
@@ -336,6 +346,18 @@ TEST_F(Listening, ShapesThatFitOnlyJustAreActedOnOnlyWhenTheLanguageModelAgrees)
   EXPECT_FALSE(silent.ask_back.needed()) << "a model that makes no command says nothing against the shapes";
   EXPECT_TRUE(silent.parse.ok);
 
+  // Each search's hypotheses are weighed against that search's own best: model hypotheses far
+  // below the shapes' score but at the model's best still speak.
+  auto own_scale = incheon_->understand_best(heard_as({said("go to the kitchen", -50, HeardBy::shapes),
+                                                       said("go to the bedroom", -100), said("go to the bedroom please", -101)}));
+  EXPECT_EQ(own_scale.ask_back.reason, AskBack::Reason::unsure_meaning) << own_scale.hearing.text;
+  // A name the shapes are unsure of is not confirmed when the model hears another command.
+  auto unsure = heard_as({said("go to the kitchen", -50, HeardBy::shapes), said("go to the bedroom", -80)});
+  for (auto& w : unsure.alternatives.front().words)
+    if (w.word == "kitchen") w.confidence = 0.1;
+  unsure.words = unsure.alternatives.front().words;
+  EXPECT_EQ(incheon_->understand_best(unsure).ask_back.reason, AskBack::Reason::unsure_meaning);
+
   // A hypothesis of the model far below its best (the meaning margin) is no evidence either way.
   auto far = incheon_->understand_best(heard_as({said("go to the kitchen", -50, HeardBy::shapes), said("tick tock the", -80),
                                                  said("go to the bedroom", -500)}));
@@ -369,6 +391,15 @@ TEST_F(Listening, AGuessedVerbOrFillerIsAskedAgainNotActedOn) {
     EXPECT_TRUE(sure.parse.ok);
   }
   EXPECT_FALSE(with("follow the person in the kitchen", "follow", 0.9).ask_back.needed());
+  // A filler or verb word inside a name is the name's: confirmed, not asked again.
+  auto gesture = with("follow the person raising their left arm in the kitchen", "left", 0.2);
+  EXPECT_EQ(gesture.ask_back.reason, AskBack::Reason::unsure_name) << gesture.ask_back.question;
+  // Of two hypotheses that mean the same, the one without the guessed filler is taken.
+  auto hearing = heard_as({said("okay go to the kitchen", -80), said("go to the kitchen", -81)});
+  hearing.alternatives.front().words.front().confidence = 0.5;
+  auto best = incheon_->understand_best(hearing);
+  EXPECT_EQ(best.hearing.chosen, 1u) << best.hearing.text;
+  EXPECT_FALSE(best.ask_back.needed()) << best.ask_back.question;
 }
 
 // Words the parser does not know, taken for a name or left out, make a command from a text ("learn
