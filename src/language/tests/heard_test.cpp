@@ -73,6 +73,8 @@ TEST(ArticlesThatDisagree, AnArticleOfOneBeforeAPluralIsSaid) {
   auto disagree = [](const std::string& text) { return articles_that_disagree(incheon().lexicon(), spoken_words(text)); };
   EXPECT_EQ(disagree("grab a drinks from the cabinet and bring it to me"), Names{"a drinks"});
   EXPECT_EQ(disagree("bring me an apples"), Names{"an apples"});
+  EXPECT_EQ(disagree("afterwards spot a angel to the dishwasher"), Names{"a angel"});
+  EXPECT_EQ(disagree("follow angel to the dishwasher"), Names{});
   EXPECT_EQ(disagree("grab all the drinks from the cabinet"), Names{});
   EXPECT_EQ(disagree("grab a drink from the cabinet"), Names{});
   EXPECT_EQ(disagree("bring me a couple of apples"), Names{}) << "a quantity, not an article";

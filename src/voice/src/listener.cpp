@@ -208,8 +208,10 @@ bool model_means_otherwise(const std::vector<Way>& ways) {
   for (const auto& way : ways) {
     if (way.understanding.hearing.by != HeardBy::language_model || way.grounded == 0) continue;
     if (way.frames == ways.front().frames) return false;
-    // A hypothesis with a guessed or unexplained word is too garbled to speak against the shapes.
-    another_command = another_command || way.grounded == 2;
+    // Even a hypothesis with a guessed word speaks against the shapes: it makes other frames of
+    // the same audio (counting only surer ones let "bring me a coke from the sofa", heard for
+    // "bring me the coke, no, the pepsi", be acted on again).
+    another_command = true;
   }
   return another_command;
 }

@@ -130,7 +130,8 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
   return left_out;
 }
 
-// "a" or "an" heard before a name said only in the plural ("grab a drinks from the cabinet"), or
+// "a" or "an" heard before a name said only in the plural ("grab a drinks from the cabinet") or
+// before a person's name ("spot a angel"), or
 // "both" ("both the", "both of") before one said only in the singular ("put both milk in the dishwasher")
 // or before "a" ("anything both a soju", heard for "anything but the soju"):
 // people do not say it, a recogniser does, when it fits "all the drinks" or "both of them" into
@@ -156,6 +157,13 @@ inline void collect_strings(const nlohmann::ordered_json& value, std::set<std::s
       continue;
     }
     if ((!of_one && !of_two) || next.meanings == nullptr) continue;
+    // "spot a angel" (heard for "follow angel"): a person is not "a" anyone.
+    const bool only_a_person = std::all_of(next.meanings->begin(), next.meanings->end(),
+                                           [](const Meaning& m) { return m.kind == WordKind::person_name; });
+    if (of_one && only_a_person) {
+      found.push_back(said + " " + next_said);
+      continue;
+    }
     bool plural = false, singular = false;
     for (const auto& meaning : *next.meanings) {
       if (!is_world_name(meaning.kind)) continue;
