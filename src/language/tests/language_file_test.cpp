@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <tuple>
 
 #include "errand/common/error.hpp"
 #include "test_support.hpp"
@@ -40,24 +41,21 @@ TEST(LanguageFile, UnheardPhrasesAreAListOfPhrases) {
   auto good = write_temp("unheard.yaml", "verbs:\n  follow: [follow, tail]\nunheard: [tail]\n");
   EXPECT_EQ(load_language_file(good).unheard, std::vector<std::string>{"tail"});
   std::filesystem::remove(good);
-  auto bad = write_temp("unheard_bad.yaml", "verbs:\n  follow: [follow]\nunheard:\n  follow: tail\n");
-  try {
-    (void)load_language_file(bad);
-    FAIL() << "expected a LoadError";
-  } catch (const LoadError& error) {
-    EXPECT_EQ(error.where().line, 4u) << error.what();
-    EXPECT_NE(error.reason().find("unheard"), std::string::npos) << error.reason();
+  // A map where a list belongs, and a phrase in no list (a typo): each names its line.
+  const std::vector<std::tuple<std::string, std::size_t, std::string>> bad{
+      {"verbs:\n  follow: [follow]\nunheard:\n  follow: tail\n", 4, "unheard"},
+      {"verbs:\n  follow: [follow, tail]\nunheard: [tial]\n", 3, "'tial' is in no list"}};
+  for (const auto& [text, line, why] : bad) {
+    auto path = write_temp("unheard_bad.yaml", text);
+    try {
+      (void)load_language_file(path);
+      ADD_FAILURE() << "expected a LoadError for " << text;
+    } catch (const LoadError& error) {
+      EXPECT_EQ(error.where().line, line) << error.what();
+      EXPECT_NE(error.reason().find(why), std::string::npos) << error.reason();
+    }
+    std::filesystem::remove(path);
   }
-  std::filesystem::remove(bad);
-  auto typo = write_temp("unheard_typo.yaml", "verbs:\n  follow: [follow, tail]\nunheard: [tial]\n");
-  try {
-    (void)load_language_file(typo);
-    FAIL() << "expected a LoadError";
-  } catch (const LoadError& error) {
-    EXPECT_EQ(error.where().line, 3u) << error.what();
-    EXPECT_NE(error.reason().find("'tial' is in no list"), std::string::npos) << error.reason();
-  }
-  std::filesystem::remove(typo);
 }
 
 TEST(LanguageFile, ShippedFileHasSpokenShapes) {
