@@ -103,7 +103,9 @@ class Listener {
   // Understanding of words already heard (by this listener's recogniser or any other).
   [[nodiscard]] Understanding understand(Hearing hearing) const;
   // Of a hearing's alternatives, the first that parses into grounded frames (ok, no guessed word)
-  // within meaning_margin of the best; else the first that parses at all; else the best.
+  // within meaning_margin of its own search's best; else the first that parses at all; else the
+  // best. Shapes that fit only just (their words first, the language model's list after them) are
+  // taken, or asked again when the model makes only other frames.
   [[nodiscard]] Understanding understand_best(Hearing hearing) const;
 
   [[nodiscard]] const SpeechGrammar& grammar() const { return grammar_; }
