@@ -90,6 +90,7 @@ std::filesystem::path make_home() {
   namespace fs = std::filesystem;
   fs::path folder = fs::temp_directory_path() / ("errand_dds_home_" + std::to_string(::getpid()));
   fs::create_directories(folder);
+  errand::testing::remove_at_exit(folder);
   auto write = [&](const char* name, const std::string& text) {
     std::ofstream out(folder / name, std::ios::binary);
     out << text;

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "temp_folders.hpp"
+
 namespace errand::testing {
 
 struct CommandResult {

@@ -31,6 +31,7 @@ std::filesystem::path small_world() {
                 ("errand_serve_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
+  errand::testing::remove_at_exit(folder);
   std::ofstream(folder / "semantic.yaml") << "version: 1\n"
                                              "name: cli home\n"
                                              "rooms:\n"

@@ -12,9 +12,11 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "errand/studio/studio_server.hpp"
 #include "errand/world/world_folder.hpp"
+#include "temp_folders.hpp"
 
 namespace errand::studio::testing {
 
@@ -52,6 +54,7 @@ inline std::filesystem::path fresh_folder(const std::string& name) {
                 ("errand_studio_" + name + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
+  errand::testing::remove_at_exit(folder);
   return folder;
 }
 

@@ -1,0 +1,22 @@
+#pragma once
+// Test support shared by errand's test programs: folders a test makes in the system's temporary
+// folder are removed when the test program ends, so that the suite leaves nothing behind.
+
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+namespace errand::testing {
+
+inline void remove_at_exit(const std::filesystem::path& folder) {
+  static struct Folders {
+    std::vector<std::filesystem::path> all;
+    ~Folders() {
+      std::error_code ignored;
+      for (const auto& f : all) std::filesystem::remove_all(f, ignored);
+    }
+  } made;
+  made.all.push_back(folder);
+}
+
+}  // namespace errand::testing
