@@ -117,17 +117,13 @@ std::vector<std::string> attribute_phrases(const std::vector<language::Attribute
   return phrases;
 }
 
-std::vector<std::string> first(std::vector<std::string> list, std::size_t limit) {
-  if (limit > 0 && list.size() > limit) list.resize(limit);
-  return list;
-}
-
-// The first `limit` phrases of a language-file list that are listened for (not `unheard`).
+// The first `limit` phrases (0: all) of a language-file list that are listened for (not `unheard`).
 std::vector<std::string> first_heard(std::vector<std::string> list, const LanguageFile& language, std::size_t limit) {
   std::erase_if(list, [&](const std::string& phrase) {
     return std::find(language.unheard.begin(), language.unheard.end(), phrase) != language.unheard.end();
   });
-  return first(std::move(list), limit);
+  if (limit > 0 && list.size() > limit) list.resize(limit);
+  return list;
 }
 
 void add_word_rules(GrammarBuilder& b, const Vocabulary& vocabulary, const LanguageFile& language, std::size_t limit) {
