@@ -1553,6 +1553,7 @@ bool Run::lies_where_it_is(std::size_t i) const {
 void Run::note_names_unused(const std::vector<Clause>& clauses) {
   if (failed_ || result_.steps.empty()) return;
   std::vector<bool> skip(items_.size(), false);
+  const auto is_it = [](const auto& item) { return item.has(WordKind::pronoun) && item.value(WordKind::pronoun) == "it"; };
   for (const auto& clause : clauses) {
     if (clause.verb != nullptr) skip[static_cast<std::size_t>(clause.verb - items_.data())] = true;
     // "stop bringing me the coke": what the interruption is about is no task to hold names
@@ -1564,7 +1565,7 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
     // "stop it", "go on with it": what is stopped or let go on is the task under way.
     if (clause.verb != nullptr && any_class(clause, &VerbClass::names_a_task))
       for (std::size_t i = clause.first; i < clause.last && i < items_.size(); ++i)
-        if (items_[i].has(WordKind::pronoun) && items_[i].value(WordKind::pronoun) == "it") skip[i] = true;
+        if (is_it(items_[i])) skip[i] = true;
   }
   std::set<std::string> values;
   std::vector<std::string> texts;
@@ -1597,8 +1598,7 @@ void Run::note_names_unused(const std::vector<Clause>& clauses) {
     // "how many people item living room" (heard for "... are lying in the living room"): an
     // object noun said where no step is about a thing stands for words that were lost.
     // So does "it" ("tail the waving person in the laundry whats on it is").
-    const bool it = item.has(WordKind::pronoun) && item.value(WordKind::pronoun) == "it";
-    if ((item.has(WordKind::object_noun) || it) && !item.has(WordKind::verb)) {
+    if ((item.has(WordKind::object_noun) || is_it(item)) && !item.has(WordKind::verb)) {
       name = true;
       held = held || holds_a_thing;
     }
