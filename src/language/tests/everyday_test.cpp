@@ -481,6 +481,21 @@ TEST(Refusals, AnObjectNounNoStepIsAboutIsAskedAbout) {
   }
 }
 
+// A question said of a person with no verb does not say to tell them: "if someone is sitting on
+// the sofa, tell them what day it is tomorrow" was heard as "someone is sitting on the sofa to him
+// what day is tomorrow", and the robot told them unasked, whatever the condition.
+TEST(Refusals, AQuestionSaidOfAPersonWithNoVerbIsAskedAbout) {
+  auto heard = incheon().parse("someone is sitting on the sofa to him what day is tomorrow");
+  EXPECT_FALSE(heard.ok) << steps(heard).dump();
+  EXPECT_EQ(heard.question, "What should I do?");
+  expect_refused("jane is in the kitchen what time is it");
+  expect_refused("the person sitting on the sofa what day is tomorrow");
+  // A verb of saying, or no person at all, says who is told.
+  EXPECT_EQ(exactly("tell jane what day is tomorrow"),
+            json(R"([{"task":"talk","topic":"date_tomorrow","to":{"name":"jane"}}])").dump());
+  EXPECT_EQ(exactly("what day is tomorrow"), json(R"([{"task":"talk","topic":"date_tomorrow"}])").dump());
+}
+
 // A frame holds one exception, and one thing once: "any fruit except the lemon and the apple"
 // brought the apple; "a coke and a pepsi, no, just the coke" brought two cokes.
 TEST(Refusals, TwoExceptionsOrOneThingTwiceAreAskedAbout) {

@@ -64,6 +64,12 @@ void readers::inform(ClauseBuilder& b) {
       to = &arg;
       break;
     }
+  if (to != nullptr && to->role == Role::none && b.clause().verb == nullptr) {
+    // "someone is sitting on the sofa, what day is tomorrow": no verb says the robot is to tell
+    // them. Often an "if" or a "tell" went unheard, so it asks rather than guessing either.
+    b.missing("none", "task");
+    return;
+  }
   if (to != nullptr) {
     frame.to_person = b.resolve(*to);
     if (to->role == Role::to && to->first_item > b.clause().first)
