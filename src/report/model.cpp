@@ -310,6 +310,18 @@ Json summarize_eval_parse(const RunFile& run) {
   return model;
 }
 
+// The heard words with their confidences, as [word, confidence] pairs; anything else in the
+// record's "words" is left out rather than shown as a word.
+Json heard_words(const Json& failure) {
+  Json words = Json::array();
+  if (!failure.contains("words") || !failure["words"].is_array()) return words;
+  for (const auto& word : failure["words"]) {
+    if (!word.is_array() || word.size() != 2 || !word[0].is_string() || !word[1].is_number()) continue;
+    words.push_back(word);
+  }
+  return words;
+}
+
 Json summarize_eval_listen(const RunFile& run) {
   Json model = new_model(run, RunKind::eval_listen);
   Json voices = Json::array();
@@ -322,8 +334,12 @@ Json summarize_eval_listen(const RunFile& run) {
       for (const auto& [voice, tally] : record["voices"].items()) {
         Json row = {{"voice", voice}, {"noise_db", noise}};
         for (const char* key : {"commands", "frame_accuracy", "word_error_rate", "empty_results", "ask_backs",
-                                "acted_on_wrong_frames", "heard_by_fallback", "real_time_factor"})
+                                "acted_on_wrong_frames", "heard_by_language_model", "to_refuse", "refused_or_asked",
+                                "real_time_factor"})
           row[key] = number_or_null(number_of(tally, key));
+        // Reports before the language model of what people say called it the fallback.
+        if (row["heard_by_language_model"].is_null())
+          row["heard_by_language_model"] = number_or_null(number_of(tally, "heard_by_fallback"));
         voices.push_back(std::move(row));
       }
     }
@@ -343,6 +359,8 @@ Json summarize_eval_listen(const RunFile& run) {
                             {"heard", text_of(failure, "heard")},
                             {"heard_by", text_of(failure, "heard_by")},
                             {"ask_back", text_of(failure, "ask_back")},
+                            {"words", heard_words(failure)},
+                            {"shapes_misfit", number_or_null(number_of(failure, "shapes_misfit"))},
                             {"reason", why},
                             {"class", reason_class(why.empty() ? "not understood" : why)}});
       }

@@ -64,11 +64,13 @@ function listenReport() {
   const voices = {};
   for (const voice of ['en-us', 'en-gb', 'en-us+f3']) {
     voices[voice] = { commands: count, frames_right: Math.floor(count * 0.8), frame_accuracy: 0.8 + random() * 0.1,
-      word_error_rate: 0.02 + random() * 0.05, empty_results: 0, ask_backs: 2, acted_on_wrong_frames: 3, heard_by_fallback: 1,
+      word_error_rate: 0.02 + random() * 0.05, empty_results: 0, ask_backs: 2, acted_on_wrong_frames: 3, heard_by_language_model: 1,
+      to_refuse: 4, refused_or_asked: 3,
       audio_seconds: count * 3, real_time_factor: 0.2 };
   }
   const failures = Array.from({ length: Math.ceil(count / 5) }, (_, i) => ({ id: `dev-${i + 1}`, voice: pick(Object.keys(voices)),
     text: `Greet ${pick(names)} in the kitchen`, heard: `greet ${pick(names)} in the kitchen`, heard_by: 'shapes', ask_back: '',
+    words: [['greet', 1], ['jane', 0.42]], shapes_misfit: 16.4,
     why: '[1].person.name: expected "robin", got "jane"' }));
   return `${JSON.stringify({ corpus: 'dev.jsonl', speed: 175, noise_db: -45, seed: 1, voices,
     all: { commands: count * 3, frames_right: Math.floor(count * 2.4), frame_accuracy: 0.8, word_error_rate: 0.04 }, failures }, null, 2)}\n`;

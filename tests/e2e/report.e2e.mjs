@@ -123,8 +123,16 @@ test('an eval gpsr report draws the score distribution, the items per test and w
 test('an eval listen report draws WER and frame accuracy per voice and noise level', async () => {
   const { page } = await open('listen.html');
   await assertChartsDrawn(page, ['voices']);
-  assert.ok((await page.locator('#voices').innerText()).includes('-45 dB'));
+  const voices = await page.locator('#voices').innerText();
+  assert.ok(voices.includes('-45 dB'));
+  assert.ok(voices.includes('3 of 4'), voices);
   assert.ok(await page.locator('#failures details.failure').count() > 0);
+  // A failing command shows how sure the recogniser was of each word and how the shapes fitted.
+  const failure = page.locator('#failures details.failure').first();
+  await failure.locator('summary').click();
+  const details = await failure.innerText();
+  assert.ok(details.includes('jane 0.42'), details);
+  assert.ok(details.includes('shapes misfit 16.4 per frame'), details);
   await page.close();
 });
 

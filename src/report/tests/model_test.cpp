@@ -178,6 +178,29 @@ TEST(SummarizeListen, VoicesWithTheirNoiseLevel) {
   EXPECT_DOUBLE_EQ(model["totals"]["rate"].get<double>(), 0.85);
   ASSERT_EQ(model["failures"].size(), 1U);
   EXPECT_EQ(model["failures"][0]["heard"], "no");
+  EXPECT_EQ(model["failures"][0]["words"], Json::array());
+  EXPECT_TRUE(model["failures"][0]["shapes_misfit"].is_null());
+}
+
+// What decided between acting and asking again: each heard word's confidence, the shapes'
+// misfit, how many were heard by the language model and how many requests to refuse were.
+TEST(SummarizeListen, WordConfidencesMisfitAndRefusals) {
+  auto model = summarize(parse_run(R"({"voices":{"en-us":{"commands":4,"frames_right":2,"frame_accuracy":0.5,
+    "heard_by_language_model":3,"to_refuse":2,"refused_or_asked":1}},
+    "failures":[{"id":"1","voice":"en-us","text":"tell jane","heard":"okay jane","heard_by":"language_model",
+      "words":[["okay",0.2],["jane",1.0],"stray",[1,2],["x"]],"shapes_misfit":26.7,"ask_back":"","why":"x"}]})",
+                                   "listen.json"));
+  ASSERT_EQ(model["voices"].size(), 1U);
+  EXPECT_EQ(model["voices"][0]["heard_by_language_model"], 3);
+  EXPECT_EQ(model["voices"][0]["to_refuse"], 2);
+  EXPECT_EQ(model["voices"][0]["refused_or_asked"], 1);
+  ASSERT_EQ(model["failures"].size(), 1U);
+  // Only [word, confidence] pairs are words.
+  EXPECT_EQ(model["failures"][0]["words"], Json::parse(R"([["okay",0.2],["jane",1.0]])"));
+  EXPECT_DOUBLE_EQ(model["failures"][0]["shapes_misfit"].get<double>(), 26.7);
+  // A report from before the language model of what people say counted it as the fallback.
+  auto older = summarize(parse_run(R"({"voices":{"en-us":{"commands":1,"heard_by_fallback":1}}})", "old.json"));
+  EXPECT_EQ(older["voices"][0]["heard_by_language_model"], 1);
 }
 
 TEST(SummarizeGpsr, ScoresItemsAndDistribution) {

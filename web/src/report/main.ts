@@ -102,6 +102,7 @@ function failureItem(failure: Failure): HTMLElement {
         failure.judged_from ? `judged from ${failure.judged_from}` : ''].filter((s) => s).join(' · ')),
       ...detailBlock('command', failure.text),
       ...detailBlock('heard', failure.heard ? `${failure.heard} (${failure.heard_by ?? ''})` : ''),
+      ...detailBlock('word confidences', heardWords(failure)),
       ...detailBlock('asked back', failure.ask_back),
       ...detailBlock('parse (what the robot understood)', failure.parse),
       ...detailBlock('expected', failure.expected),
@@ -186,6 +187,15 @@ function drawRun(root: HTMLElement, model: RunModel): void {
   }
 }
 
+// Each heard word with its confidence ("okay 0.20 · whats 1.00"), and how badly the spoken shapes
+// fitted: what decided between acting, confirming a name and asking again.
+function heardWords(failure: Failure): string {
+  const words = (failure.words ?? []).map(([word, confidence]) => `${word} ${confidence.toFixed(2)}`).join(' · ');
+  const misfit = failure.shapes_misfit !== undefined && failure.shapes_misfit !== null
+    ? `shapes misfit ${failure.shapes_misfit.toFixed(1)} per frame` : '';
+  return [words, misfit].filter((s) => s).join('\n');
+}
+
 function drawVoices(main: HTMLElement, model: RunModel): void {
   const voices = model.voices ?? [];
   if (voices.length === 0) return;
@@ -205,6 +215,8 @@ function drawVoices(main: HTMLElement, model: RunModel): void {
     { title: 'WER', value: (v) => percent(v.word_error_rate), numeric: true },
     { title: 'asked back', value: (v) => `${v.ask_backs ?? '–'}`, numeric: true },
     { title: 'acted on wrong frames', value: (v) => `${v.acted_on_wrong_frames ?? '–'}`, numeric: true },
+    { title: 'refused or asked of those to refuse', value: (v) => (v.to_refuse ? `${v.refused_or_asked ?? 0} of ${v.to_refuse}` : '–'), numeric: true },
+    { title: 'heard by the language model', value: (v) => `${v.heard_by_language_model ?? '–'}`, numeric: true },
     { title: 'real-time factor', value: (v) => (v.real_time_factor ?? 0).toFixed(3), numeric: true },
   ]));
 }

@@ -10,12 +10,14 @@ export interface Failure {
   sim_time?: number | null; oracle_time?: number | null; frames_done?: number | null; frames_total?: number | null;
   judged_from?: string | null; checks?: unknown; parse?: unknown; expected?: unknown; plan?: unknown; events?: unknown;
   voice?: string; noise_db?: number | null; heard?: string; heard_by?: string; ask_back?: string;
+  words?: [string, number][]; shapes_misfit?: number | null;
 }
 export interface Reason { reason: string; count: number; failures: number[] }
 export interface VoiceRow {
   voice: string; noise_db: number | null; commands: number | null; frame_accuracy: number | null;
   word_error_rate: number | null; empty_results: number | null; ask_backs: number | null;
   acted_on_wrong_frames: number | null; real_time_factor: number | null;
+  heard_by_language_model?: number | null; to_refuse?: number | null; refused_or_asked?: number | null;
 }
 export interface GpsrTest { test: number | string; score: number | null; items: Record<string, number>; lost?: string[]; commands: unknown; order?: string | null; interleaved?: boolean | null; sim_time: number | null }
 export interface LostPoints { item: string; points: number; tests: number }
