@@ -23,6 +23,8 @@ function(errand_tests name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(errand_${name}_tests ${ARG_SOURCES})
   target_link_libraries(errand_${name}_tests PRIVATE ${ARG_DEPENDS} GTest::gtest GTest::gtest_main)
+  # Test support shared by errand's test programs (tests/support: temporary files removed at exit).
+  target_include_directories(errand_${name}_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(errand_${name}_tests PRIVATE
     ERRAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ERRAND_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(errand_${name}_tests

@@ -41,5 +41,3 @@ target_compile_definitions(errand_studio PUBLIC ERRAND_STUDIO_WEB_DIR="${studio_
 set(studio_tests tests/world_json_test.cpp tests/static_files_test.cpp tests/map_image_test.cpp tests/api_test.cpp
     tests/simulated_commands_test.cpp)
 errand_tests(studio SOURCES ${studio_tests} DEPENDS errand::studio PkgConfig::CPP_HTTPLIB)
-# Test support shared by errand's test programs (tests/support: temporary folders removed at exit).
-target_include_directories(errand_studio_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

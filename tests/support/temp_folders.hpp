@@ -1,6 +1,6 @@
 #pragma once
-// Test support shared by errand's test programs: folders a test makes in the system's temporary
-// folder are removed when the test program ends, so that the suite leaves nothing behind.
+// Test support shared by errand's test programs: folders and files a test makes in the system's
+// temporary folder are removed when the test program ends, so that the suite leaves nothing behind.
 
 #include <filesystem>
 #include <system_error>
@@ -8,6 +8,7 @@
 
 namespace errand::testing {
 
+// A folder with all it holds, or a file.
 inline void remove_at_exit(const std::filesystem::path& folder) {
   static struct Folders {
     std::vector<std::filesystem::path> all;

@@ -3,6 +3,7 @@
 #include "errand/gpsr/gpsr_test.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "errand/frames/json.hpp"
 #include "errand/planner/report.hpp"
 #include "errand/world/world_folder.hpp"
+#include "temp_folders.hpp"
 
 namespace errand::gpsr {
 namespace {
@@ -212,7 +214,8 @@ TEST(GpsrTest, OneByOneNeverClaimsTheBonus) {
 }
 
 std::filesystem::path write(const std::string& text) {
-  auto file = std::filesystem::temp_directory_path() / "errand-gpsr-corpus.jsonl";
+  auto file = std::filesystem::temp_directory_path() / ("errand-gpsr-corpus-" + std::to_string(::getpid()) + ".jsonl");
+  errand::testing::remove_at_exit(file);
   std::ofstream(file) << text;
   return file;
 }

@@ -12,6 +12,7 @@
 #include "errand/arena/home_generator.hpp"
 #include "errand/arena/robocup_import.hpp"
 #include "errand/common/error.hpp"
+#include "temp_folders.hpp"
 #include "test_support.hpp"
 
 namespace errand::language::testing {
@@ -132,6 +133,7 @@ std::filesystem::path write(const std::string& name, const std::string& text) {
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
   auto file = std::filesystem::temp_directory_path() /
               (std::string(test->name()) + "-" + std::to_string(::getpid()) + "-" + name);
+  errand::testing::remove_at_exit(file);
   std::ofstream(file) << text;
   return file;
 }

@@ -4,12 +4,14 @@
 // verb class and no task type; a literal in them would be knowledge outside the reader's file.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "../src/readers/reader.hpp"
+#include "temp_folders.hpp"
 #include "test_support.hpp"
 
 namespace errand::language {
@@ -75,7 +77,8 @@ TEST(Readers, EveryVerbClassOfTheLanguageFileHasOneReader) {
 // The verb classes a language file may use are the readers' names: one with no reader is
 // refused where it is written, and a reader's name is taken.
 TEST(Readers, TheLanguageFileTakesTheReadersVerbClassesAndNoOther) {
-  auto dir = std::filesystem::temp_directory_path() / "errand_readers_test";
+  auto dir = std::filesystem::temp_directory_path() / ("errand_readers_test_" + std::to_string(::getpid()));
+  errand::testing::remove_at_exit(dir);
   std::filesystem::create_directories(dir);
   {
     std::ofstream(dir / "fly.yaml") << "verbs:\n  navigate: [go]\n  fly: [soar]\n";
