@@ -58,6 +58,7 @@ struct ListenOptions {
   std::size_t limit = 0;
   bool show_failures = false;
   std::vector<std::string> decoder;
+  std::string mllr;  // speaker adaptation of the acoustic model
   std::size_t phrases_per_list = errand::voice::GrammarOptions{}.phrases_per_list;
   double padding = -1;
   double floor = 0;
@@ -107,6 +108,7 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
   if (options.padding >= 0) listener_options.recognizer.padding_seconds = options.padding;
   listener_options.recognizer.word_confidence = !options.no_confidence;
   if (options.floor_set) listener_options.recognizer.noise_floor_db = options.floor;
+  listener_options.recognizer.mllr = options.mllr;
   for (const auto& setting : options.decoder) {
     auto equals = setting.find('=');
     if (equals == std::string::npos || setting.front() != '-')
@@ -366,6 +368,8 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     report["speed"] = options.speed;
     if (options.noisy) report["noise_db"] = options.noise;
     report["seed"] = options.seed;
+    // A recogniser adapted to a voice hears it better: a report says which adaptation it used.
+    if (!options.mllr.empty()) report["mllr"] = options.mllr;
     auto& per_voice = report["voices"] = Json::object();
     for (const auto& [voice, t] : by_voice) per_voice[voice] = tally_json(t);
     report["all"] = tally_json(all);
@@ -437,6 +441,8 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
                       "Confirm a world name heard with a lower confidence before acting (default 0.35)");
   command->add_option("--word-threshold", options.word_threshold,
                       "Ask for the command again when a verb or filler is heard with a lower confidence (default 0.6)");
+  command->add_option("--mllr", options.mllr,
+                      "Speaker adaptation of the acoustic model: an MLLR transform (scripts/voice/adapt_voice.sh)");
   command->add_option("--decoder", options.decoder, "pocketsphinx setting over errand's own, as -FLAG=VALUE (e.g. -beam=1e-40)");
 }
 

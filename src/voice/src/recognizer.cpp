@@ -15,6 +15,8 @@
 #include <sstream>
 
 #include "errand/common/atomic_file.hpp"
+#include "errand/common/error.hpp"
+#include "errand/voice/mllr.hpp"
 #include "errand/voice/pronunciation.hpp"
 
 // Debian's pocketsphinx 5prealpha leaks the JSGF grammar it parses in ps_set_jsgf_string (the
@@ -109,6 +111,25 @@ int with_float_settings(cmd_ln_t* config, const std::map<std::string, std::strin
   int result = make_search();
   for (const auto& [flag, number] : restore) cmd_ln_set_float_r(config, flag.c_str(), number);
   return result;
+}
+
+// The transform, once errand has read it and found that it fits the model's feature streams.
+std::filesystem::path checked_mllr(const std::filesystem::path& file, const std::filesystem::path& model) {
+  auto text = [](const std::vector<std::size_t>& lengths) {
+    std::string joined;
+    for (auto length : lengths) joined += (joined.empty() ? "" : "/") + std::to_string(length);
+    return joined;
+  };
+  try {
+    auto lengths = read_mllr(file).stream_lengths();
+    auto expected = model_stream_lengths(model);
+    if (lengths != expected)
+      throw RecognizerError("the MLLR transform " + file.string() + " adapts feature streams of " + text(lengths) +
+                            " values, the acoustic model " + model.string() + " has " + text(expected));
+  } catch (const LoadError& error) {
+    throw RecognizerError(error.what());
+  }
+  return file;
 }
 
 }  // namespace
@@ -216,6 +237,7 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
   for (const auto& [flag, value] : options.decoder_settings) settings[flag] = value;
   settings["-hmm"] = model.string();
   settings["-dict"] = dict_path.string();
+  if (!options.mllr.empty()) settings["-mllr"] = checked_mllr(options.mllr, model).string();
   // cmd_ln_parse_r reads arguments from argv[1], as a program's main would.
   std::vector<std::string> arguments{"errand"};
   for (const auto& [flag, value] : settings) {

@@ -3,7 +3,10 @@
 // end in a question back, never in acting on a guess.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -27,9 +30,11 @@ std::filesystem::path test_cache() {
   return std::filesystem::temp_directory_path() / ("errand_listen_test_cache_" + std::to_string(::getpid()));
 }
 
-std::unique_ptr<Listener> make_listener(const std::string& world_name, double shapes_doubt_from = RecognizerOptions{}.shapes_doubt_from) {
+std::unique_ptr<Listener> make_listener(const std::string& world_name, double shapes_doubt_from = RecognizerOptions{}.shapes_doubt_from,
+                                        const std::filesystem::path& mllr = {}) {
   ListenerOptions options;
   options.recognizer.shapes_doubt_from = shapes_doubt_from;
+  options.recognizer.mllr = mllr;
   options.recognizer.cache_dir = test_cache();
   options.recognizer.sampled_sentences = 2000;  // a small fallback model keeps the test quick
   options.model.shape_sentences = 3000;          // ... and so does a small language model
@@ -454,6 +459,46 @@ TEST_F(Listening, TwoUnsureNamesAskForTheCommandAgain) {
     if (w.word == "sponge" || w.word == "kitchen") w.confidence = 0.1;
   auto understanding = incheon_->understand(hearing);
   EXPECT_EQ(understanding.ask_back.reason, AskBack::Reason::unsure_names) << understanding.ask_back.question;
+}
+
+// An MLLR transform of the model's three streams of 13: A = I, every offset `shift`.
+std::filesystem::path shifted_means(const std::string& name, double shift) {
+  auto file = test_cache().parent_path() / ("errand_listen_" + name + "_" + std::to_string(::getpid()) + ".mllr");
+  std::ofstream out(file);
+  out << "1\n3\n";
+  for (int stream = 0; stream < 3; ++stream) {
+    out << "13\n";
+    for (int i = 0; i < 13; ++i) {
+      for (int j = 0; j < 13; ++j) out << (i == j ? "1 " : "0 ");
+      out << "\n";
+    }
+    for (int i = 0; i < 13; ++i) out << shift << " ";
+    out << "\n";
+    for (int i = 0; i < 13; ++i) out << "1 ";
+    out << "\n";
+  }
+  return file;
+}
+
+// A speaker adaptation reaches pocketsphinx: the identity transform hears what the model alone
+// hears, one that moves every mean far away does not, and one for other feature streams is
+// refused before pocketsphinx could read past them.
+TEST_F(Listening, ASpeakerAdaptationIsAppliedAndChecked) {
+  auto command = speak("Take a plate from the tv stand and deliver it to Robin in the bedroom");
+  auto alone = incheon_->listen(command);
+  auto same = make_listener("incheon2026", RecognizerOptions{}.shapes_doubt_from, shifted_means("identity", 0));
+  EXPECT_EQ(same->listen(command).hearing.text, alone.hearing.text);
+  auto moved = make_listener("incheon2026", RecognizerOptions{}.shapes_doubt_from, shifted_means("moved", 40));
+  EXPECT_NE(moved->listen(command).hearing.text, alone.hearing.text);
+  auto other = test_cache().parent_path() / ("errand_listen_other_" + std::to_string(::getpid()) + ".mllr");
+  std::ofstream(other) << "1\n1\n1\n1\n0\n1\n";
+  try {
+    (void)make_listener("incheon2026", RecognizerOptions{}.shapes_doubt_from, other);
+    ADD_FAILURE() << "a transform of one stream of 1 was taken";
+  } catch (const RecognizerError& error) {
+    EXPECT_NE(std::string(error.what()).find("adapts feature streams of 1 values"), std::string::npos) << error.what();
+  }
+  for (const auto& file : {shifted_means("identity", 0), shifted_means("moved", 40), other}) std::filesystem::remove(file);
 }
 
 }  // namespace

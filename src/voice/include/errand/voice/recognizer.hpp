@@ -58,6 +58,10 @@ struct RecognizerOptions {
   double padding_seconds = 0.0;
   // pocketsphinx settings by flag ("-beam" -> "1e-60"), over errand's defaults.
   std::map<std::string, std::string> decoder_settings;
+  // A speaker adaptation of the acoustic model (an MLLR transform, errand/voice/mllr.hpp), made
+  // from recordings of the operator or the microphone; empty: none. Read and checked against the
+  // model's feature streams before pocketsphinx is given it (RecognizerError if it does not fit).
+  std::filesystem::path mllr;
   // Beams of the spoken-shapes search only (float settings; decoder_settings win). Wider than
   // pocketsphinx's defaults (1e-48, 1e-48, 7e-29): with those the right path of a long command
   // ("tell the gesture of the person at the bed to the person at the exit") is pruned in its

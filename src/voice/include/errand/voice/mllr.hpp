@@ -1,0 +1,42 @@
+#pragma once
+// A speaker adaptation of the acoustic model: an MLLR transform of its Gaussian means, as
+// sphinxtrain's mllr_solve writes it and pocketsphinx applies it (-mllr). A team makes one from
+// recordings of its operator or its microphone (scripts/voice/adapt_voice.sh, docs/voice.md);
+// errand reads it first, because pocketsphinx reads it with fscanf and neither says which number
+// is wrong nor checks it against the model, and a transform for other streams reads past them.
+//
+// The text format: the number of classes, the number of feature streams, then per stream its
+// length n followed, per class, by the n x n matrix A, the n-vector b and the n-vector of
+// variance scales h. Numbers are separated by white space.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace errand::voice {
+
+struct MllrStream {
+  std::size_t length = 0;
+  // Per class: A (length x length, row by row), b and h (length each).
+  std::vector<std::vector<double>> matrices, offsets, scales;
+};
+
+struct MllrTransform {
+  std::size_t classes = 0;
+  std::vector<MllrStream> streams;
+  // The stream lengths, in order ({13, 13, 13} for errand's model).
+  [[nodiscard]] std::vector<std::size_t> stream_lengths() const;
+};
+
+// Throws LoadError naming the source and the line of what is wrong: a count that is no whole
+// number or out of range, a value that is no finite number, too few values or anything after them.
+[[nodiscard]] MllrTransform parse_mllr(std::string_view text, const std::string& source);
+[[nodiscard]] MllrTransform read_mllr(const std::filesystem::path& file);
+
+// The feature streams' lengths of a pocketsphinx acoustic model, from the -svspec of its
+// feat.params ("0-12/13-25/26-38" -> {13, 13, 13}); one stream of 39 when it has none (the
+// 1s_c_d_dd features of every model errand knows). Throws LoadError for a -svspec it cannot read.
+[[nodiscard]] std::vector<std::size_t> model_stream_lengths(const std::filesystem::path& acoustic_model);
+
+}  // namespace errand::voice
