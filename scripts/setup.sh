@@ -11,6 +11,8 @@ packages=(
   libcpp-httplib-dev libpng-dev wordnet-base cyclonedds-dev cyclonedds-tools
   clang libclang-rt-14-dev chromium
   libpocketsphinx-dev pocketsphinx-en-us libespeak-ng-dev espeak-ng libasound2-dev
+  # Speaker adaptation (scripts/voice/adapt_voice.sh): resampling, features, Baum-Welch, MLLR.
+  sox sphinxbase-utils sphinxtrain pocketsphinx python3
 )
 sudo_cmd=""
 [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"

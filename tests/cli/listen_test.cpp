@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
@@ -225,6 +226,47 @@ TEST_F(ErrandListen, EvalListenReportsAccuracyAndRealTimeFactorPerVoice) {
 
   auto bad = run_errand({"eval", "listen", "--corpus", scratch("none.jsonl").string()});
   EXPECT_EQ(bad.exit_code, 2);
+}
+
+// A speaker adaptation made with Debian's sphinxtrain from spoken commands
+// (scripts/voice/adapt_to_espeak.sh, a few commands to keep the test short) is taken by
+// `errand listen --mllr` and recorded in `eval listen`'s report; a file that is no transform,
+// or one for other feature streams, is a clear error before anything is heard.
+TEST_F(ErrandListen, ASpeakerAdaptationMadeFromRecordingsIsTakenAndABadOneRefused) {
+  auto wav = spoken("adapted.wav", "Bring me a peach from the dinner table");
+  if (wav.empty()) GTEST_SKIP() << "espeak-ng's program is not installed";
+  auto transform = scratch("en-gb.mllr");
+  std::string adapt = shell_quote(std::string(ERRAND_SOURCE_DIR) + "/scripts/voice/adapt_to_espeak.sh") +
+                      " en-gb " + shell_quote(transform.string()) + " 12 " + shell_quote(ERRAND_EXECUTABLE) +
+                      " >" + shell_quote(scratch("adapt.log").string()) + " 2>&1";
+  ASSERT_EQ(std::system(adapt.c_str()), 0) << [&] {
+    std::ifstream log(scratch("adapt.log"));
+    return std::string(std::istreambuf_iterator<char>(log), {});
+  }();
+  auto heard = run_errand({"listen", "--json", "--mllr", transform.string(), wav.string()});
+  ASSERT_EQ(heard.exit_code, 0) << heard.out << heard.err;
+  auto record = nlohmann::json::parse(heard.out);
+  EXPECT_EQ(record["steps"][0]["task"], "grab") << record["heard"];
+
+  auto corpus = scratch("adapted.jsonl");
+  std::ofstream(corpus) << R"({"id": "c1", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})"
+                        << "\n";
+  auto eval = run_errand({"eval", "listen", "--corpus", corpus.string(), "--json", "--mllr", transform.string()});
+  ASSERT_EQ(eval.exit_code, 0) << eval.out << eval.err;
+  EXPECT_EQ(nlohmann::json::parse(eval.out)["mllr"], transform.string());
+
+  auto garbage = scratch("garbage.mllr");
+  std::ofstream(garbage) << "1\n3\n13\n1 0 zero\n";
+  auto bad = run_errand({"listen", "--mllr", garbage.string(), wav.string()});
+  EXPECT_EQ(bad.exit_code, 2) << bad.out << bad.err;
+  EXPECT_NE(bad.err.find("garbage.mllr:4: MLLR transform: a value of the matrix A must be a finite number, got 'zero'"),
+            std::string::npos)
+      << bad.err;
+  auto other = scratch("other.mllr");
+  std::ofstream(other) << "1\n1\n1\n1\n0\n1\n";
+  auto refused = run_errand({"listen", "--mllr", other.string(), wav.string()});
+  EXPECT_EQ(refused.exit_code, 2) << refused.out << refused.err;
+  EXPECT_NE(refused.err.find("adapts feature streams of 1 values"), std::string::npos) << refused.err;
 }
 
 }  // namespace
