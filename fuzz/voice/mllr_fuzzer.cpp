@@ -18,8 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           stream.scales.size() != transform.classes)
         std::abort();
       for (std::size_t c = 0; c < transform.classes; ++c)
-        if (stream.matrices[c].size() != stream.length * stream.length || stream.offsets[c].size() != stream.length ||
-            stream.scales[c].size() != stream.length)
+        if (stream.matrices[c].size() != stream.length * stream.length ||
+            stream.offsets[c].size() != stream.length || stream.scales[c].size() != stream.length)
           std::abort();
     }
   } catch (const errand::LoadError&) {

@@ -47,7 +47,8 @@ class Numbers {
 
   void expect_end() {
     skip_space();
-    if (at_ < text_.size()) fail(line_, "unexpected text after the transform: '" + std::string(word_at()) + "'");
+    if (at_ < text_.size())
+      fail(line_, "unexpected text after the transform: '" + std::string(word_at()) + "'");
   }
 
  private:
@@ -64,7 +65,8 @@ class Numbers {
 
   [[nodiscard]] std::string_view word_at() const {
     std::size_t end = at_;
-    while (end < text_.size() && std::isspace(static_cast<unsigned char>(text_[end])) == 0 && end - at_ < 40) ++end;
+    while (end < text_.size() && std::isspace(static_cast<unsigned char>(text_[end])) == 0 && end - at_ < 40)
+      ++end;
     return text_.substr(at_, end - at_);
   }
 
@@ -153,7 +155,8 @@ std::vector<std::size_t> model_stream_lengths(const std::filesystem::path& acous
     if (flag == "-svspec" && in >> value) {
       std::vector<std::size_t> lengths;
       std::istringstream groups(value);
-      for (std::string group; std::getline(groups, group, '/');) lengths.push_back(group_length(group, params.string()));
+      for (std::string group; std::getline(groups, group, '/');)
+        lengths.push_back(group_length(group, params.string()));
       return lengths;
     }
   }

@@ -59,14 +59,18 @@ TEST(Mllr, ReadsWhatSphinxtrainWrites) {
 
 TEST(Mllr, RefusesAnythingElseWithItsLine) {
   EXPECT_EQ(refusal("garbage"),
-            "adapted.mllr:1: MLLR transform: the number of classes must be a whole number from 1 to 64, got 'garbage'");
-  EXPECT_EQ(refusal("1\n1\n2\n1 0\n0 1\n0 0\n"), "adapted.mllr:7: MLLR transform: the file ends where a value of the "
-                                                  "variance scale h should be");
+            "adapted.mllr:1: MLLR transform: the number of classes must be a whole number from 1 to 64, got "
+            "'garbage'");
+  EXPECT_EQ(refusal("1\n1\n2\n1 0\n0 1\n0 0\n"),
+            "adapted.mllr:7: MLLR transform: the file ends where a value of the "
+            "variance scale h should be");
   EXPECT_EQ(refusal("1\n1\n2\n1 0\n0 nan\n0 0\n1 1\n"),
             "adapted.mllr:5: MLLR transform: a value of the matrix A must be a finite number, got 'nan'");
-  EXPECT_EQ(refusal("1\n1\n1\n1\n0\n1\n2\n"), "adapted.mllr:7: MLLR transform: unexpected text after the transform: '2'");
-  for (const char* bad : {"0\n1\n1\n1 0 1\n", "65\n1\n", "1\n0\n", "1\n17\n", "1\n1\n0\n", "1\n1\n257\n", "1.5\n1\n",
-                          "-1\n1\n", "1\n1\n1\n1 0\n", "1\n1\n1\ninf 0 1\n", "1\n1\n1\n1x 0 1\n", ""})
+  EXPECT_EQ(refusal("1\n1\n1\n1\n0\n1\n2\n"),
+            "adapted.mllr:7: MLLR transform: unexpected text after the transform: '2'");
+  for (const char* bad :
+       {"0\n1\n1\n1 0 1\n", "65\n1\n", "1\n0\n", "1\n17\n", "1\n1\n0\n", "1\n1\n257\n", "1.5\n1\n", "-1\n1\n",
+        "1\n1\n1\n1 0\n", "1\n1\n1\ninf 0 1\n", "1\n1\n1\n1x 0 1\n", ""})
     EXPECT_FALSE(refusal(bad).empty()) << bad;
 }
 
