@@ -95,4 +95,8 @@ streams=()
   -cepdir "$work/mfc" -cepext mfc -accumdir "$work/accum" >"$work/bw.log" 2>&1 || { tail -20 "$work/bw.log" >&2; exit 1; }
 "$sphinxtrain/mllr_solve" -meanfn "$model/means" -varfn "$model/variances" -outmllrfn "$out" \
   -accumdir "$work/accum" >"$work/mllr_solve.log" 2>&1 || { tail -20 "$work/mllr_solve.log" >&2; exit 1; }
-echo "adapt_voice: $out from $kept recordings ($left_out left out)"
+# Recordings whose words do not fit the model's pronunciations (an accent the dictionary does
+# not spell) are not aligned, and count for nothing.
+unaligned=$(grep -c "Failed to align audio" "$work/bw.log" || true)
+echo "adapt_voice: $out from $((kept - unaligned)) recordings ($left_out left out: words not in the dictionary;" \
+  "$unaligned not aligned to their transcripts)"
