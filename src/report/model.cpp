@@ -322,6 +322,13 @@ Json heard_words(const Json& failure) {
   return words;
 }
 
+// How badly the spoken shapes fitted, when they were heard: eval listen writes 0 for a command
+// the shapes were not heard for.
+Json shapes_misfit(const Json& failure) {
+  auto misfit = number_of(failure, "shapes_misfit");
+  return misfit && *misfit != 0.0 ? Json(*misfit) : Json(nullptr);
+}
+
 Json summarize_eval_listen(const RunFile& run) {
   Json model = new_model(run, RunKind::eval_listen);
   Json voices = Json::array();
@@ -334,8 +341,8 @@ Json summarize_eval_listen(const RunFile& run) {
       for (const auto& [voice, tally] : record["voices"].items()) {
         Json row = {{"voice", voice}, {"noise_db", noise}};
         for (const char* key : {"commands", "frame_accuracy", "word_error_rate", "empty_results", "ask_backs",
-                                "acted_on_wrong_frames", "heard_by_language_model", "to_refuse", "refused_or_asked",
-                                "real_time_factor"})
+                                "acted_on_wrong_frames", "heard_by_language_model", "to_refuse",
+                                "refused_or_asked", "real_time_factor"})
           row[key] = number_or_null(number_of(tally, key));
         // Reports before the language model of what people say called it the fallback.
         if (row["heard_by_language_model"].is_null())
@@ -360,7 +367,7 @@ Json summarize_eval_listen(const RunFile& run) {
                             {"heard_by", text_of(failure, "heard_by")},
                             {"ask_back", text_of(failure, "ask_back")},
                             {"words", heard_words(failure)},
-                            {"shapes_misfit", number_or_null(number_of(failure, "shapes_misfit"))},
+                            {"shapes_misfit", shapes_misfit(failure)},
                             {"reason", why},
                             {"class", reason_class(why.empty() ? "not understood" : why)}});
       }

@@ -235,6 +235,9 @@ TEST_F(ErrandListen, EvalListenReportsAccuracyAndRealTimeFactorPerVoice) {
 TEST_F(ErrandListen, ASpeakerAdaptationMadeFromRecordingsIsTakenAndABadOneRefused) {
   auto wav = spoken("adapted.wav", "Bring me a peach from the dinner table");
   if (wav.empty()) GTEST_SKIP() << "espeak-ng's program is not installed";
+  if (std::system("command -v sox >/dev/null && command -v sphinx_fe >/dev/null && test -x "
+                  "/usr/lib/sphinxtrain/bw") != 0)
+    GTEST_SKIP() << "sox, sphinxbase-utils or sphinxtrain is not installed (scripts/setup.sh installs them)";
   auto transform = scratch("en-gb.mllr");
   std::string adapt = shell_quote(std::string(ERRAND_SOURCE_DIR) + "/scripts/voice/adapt_to_espeak.sh") +
                       " en-gb " + shell_quote(transform.string()) + " 12 " + shell_quote(ERRAND_EXECUTABLE) +
@@ -249,9 +252,11 @@ TEST_F(ErrandListen, ASpeakerAdaptationMadeFromRecordingsIsTakenAndABadOneRefuse
   EXPECT_EQ(record["steps"][0]["task"], "grab") << record["heard"];
 
   auto corpus = scratch("adapted.jsonl");
-  std::ofstream(corpus) << R"({"id": "c1", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})"
-                        << "\n";
-  auto eval = run_errand({"eval", "listen", "--corpus", corpus.string(), "--json", "--mllr", transform.string()});
+  std::ofstream(corpus)
+      << R"({"id": "c1", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})"
+      << "\n";
+  auto eval =
+      run_errand({"eval", "listen", "--corpus", corpus.string(), "--json", "--mllr", transform.string()});
   ASSERT_EQ(eval.exit_code, 0) << eval.out << eval.err;
   EXPECT_EQ(nlohmann::json::parse(eval.out)["mllr"], transform.string());
 
@@ -259,14 +264,23 @@ TEST_F(ErrandListen, ASpeakerAdaptationMadeFromRecordingsIsTakenAndABadOneRefuse
   std::ofstream(garbage) << "1\n3\n13\n1 0 zero\n";
   auto bad = run_errand({"listen", "--mllr", garbage.string(), wav.string()});
   EXPECT_EQ(bad.exit_code, 2) << bad.out << bad.err;
-  EXPECT_NE(bad.err.find("garbage.mllr:4: MLLR transform: a value of the matrix A must be a finite number, got 'zero'"),
-            std::string::npos)
+  EXPECT_NE(
+      bad.err.find(
+          "garbage.mllr:4: MLLR transform: a value of the matrix A must be a decimal number no larger than "
+          "1e6, got 'zero'"),
+      std::string::npos)
       << bad.err;
+  // Given as a decoder setting, a transform would reach pocketsphinx unchecked.
+  auto unchecked = run_errand({"listen", wav.string(), "--decoder", "-mllr=" + transform.string()});
+  EXPECT_EQ(unchecked.exit_code, 2) << unchecked.out << unchecked.err;
+  EXPECT_NE(unchecked.err.find("not as the decoder setting -mllr"), std::string::npos) << unchecked.err;
   auto other = scratch("other.mllr");
   std::ofstream(other) << "1\n1\n1\n1\n0\n1\n";
   auto refused = run_errand({"listen", "--mllr", other.string(), wav.string()});
   EXPECT_EQ(refused.exit_code, 2) << refused.out << refused.err;
-  EXPECT_NE(refused.err.find("adapts feature streams of 1 values"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("is for feature streams of lengths 1, but the acoustic model"),
+            std::string::npos)
+      << refused.err;
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 namespace errand::testing {
 
 // A folder with all it holds, or a file.
-inline void remove_at_exit(const std::filesystem::path& folder) {
+inline void remove_at_exit(const std::filesystem::path& path) {
   static struct Folders {
     std::vector<std::filesystem::path> all;
     ~Folders() {
@@ -17,7 +17,7 @@ inline void remove_at_exit(const std::filesystem::path& folder) {
       for (const auto& f : all) std::filesystem::remove_all(f, ignored);
     }
   } made;
-  made.all.push_back(folder);
+  made.all.push_back(path);
 }
 
 }  // namespace errand::testing

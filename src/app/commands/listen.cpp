@@ -441,8 +441,9 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
                       "Confirm a world name heard with a lower confidence before acting (default 0.35)");
   command->add_option("--word-threshold", options.word_threshold,
                       "Ask for the command again when a verb or filler is heard with a lower confidence (default 0.6)");
-  command->add_option("--mllr", options.mllr,
-                      "Speaker adaptation of the acoustic model: an MLLR transform (scripts/voice/adapt_voice.sh)");
+  command->add_option(
+      "--mllr", options.mllr,
+      "Speaker adaptation of the acoustic model: an MLLR transform (scripts/voice/adapt_voice.sh)");
   command->add_option("--decoder", options.decoder, "pocketsphinx setting over errand's own, as -FLAG=VALUE (e.g. -beam=1e-40)");
 }
 

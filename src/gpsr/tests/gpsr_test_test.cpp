@@ -9,9 +9,9 @@
 #include <fstream>
 
 #include "errand/common/error.hpp"
+#include "errand/frames/json.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/world_vocabulary.hpp"
-#include "errand/frames/json.hpp"
 #include "errand/planner/report.hpp"
 #include "errand/world/world_folder.hpp"
 #include "temp_folders.hpp"
@@ -214,7 +214,8 @@ TEST(GpsrTest, OneByOneNeverClaimsTheBonus) {
 }
 
 std::filesystem::path write(const std::string& text) {
-  auto file = std::filesystem::temp_directory_path() / ("errand-gpsr-corpus-" + std::to_string(::getpid()) + ".jsonl");
+  auto file = std::filesystem::temp_directory_path() /
+              ("errand-gpsr-corpus-" + std::to_string(::getpid()) + ".jsonl");
   errand::testing::remove_at_exit(file);
   std::ofstream(file) << text;
   return file;

@@ -198,8 +198,13 @@ TEST(SummarizeListen, WordConfidencesMisfitAndRefusals) {
   // Only [word, confidence] pairs are words.
   EXPECT_EQ(model["failures"][0]["words"], Json::parse(R"([["okay",0.2],["jane",1.0]])"));
   EXPECT_DOUBLE_EQ(model["failures"][0]["shapes_misfit"].get<double>(), 26.7);
+  // No misfit is shown for a command the shapes were not heard for (written as 0).
+  auto unheard = summarize(
+      parse_run(R"({"failures":[{"id":"2","heard_by":"language_model","shapes_misfit":0}]})", "l.json"));
+  EXPECT_TRUE(unheard["failures"][0]["shapes_misfit"].is_null());
   // A report from before the language model of what people say counted it as the fallback.
-  auto older = summarize(parse_run(R"({"voices":{"en-us":{"commands":1,"heard_by_fallback":1}}})", "old.json"));
+  auto older =
+      summarize(parse_run(R"({"voices":{"en-us":{"commands":1,"heard_by_fallback":1}}})", "old.json"));
   EXPECT_EQ(older["voices"][0]["heard_by_language_model"], 1);
 }
 

@@ -6,13 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "errand/common/atomic_file.hpp"
 #include "errand/common/error.hpp"
@@ -124,8 +124,9 @@ std::filesystem::path checked_mllr(const std::filesystem::path& file, const std:
     auto lengths = read_mllr(file).stream_lengths();
     auto expected = model_stream_lengths(model);
     if (lengths != expected)
-      throw RecognizerError("the MLLR transform " + file.string() + " adapts feature streams of " + text(lengths) +
-                            " values, the acoustic model " + model.string() + " has " + text(expected));
+      throw RecognizerError("the MLLR transform " + file.string() + " is for feature streams of lengths " +
+                            text(lengths) + ", but the acoustic model " + model.string() +
+                            " has streams of " + text(expected));
   } catch (const LoadError& error) {
     throw RecognizerError(error.what());
   }
@@ -171,6 +172,12 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
   if (!std::filesystem::exists(model / "mdef"))
     throw RecognizerError("no pocketsphinx acoustic model in " + model.string() +
                           " (install pocketsphinx-en-us or set ERRAND_SPEECH_MODEL)");
+  // Checked first: a transform that does not fit should not wait for the language model's build.
+  if (options.decoder_settings.contains("-mllr"))
+    throw RecognizerError(
+        "a speaker adaptation is given as RecognizerOptions::mllr (--mllr), which errand checks "
+        "against the model, not as the decoder setting -mllr");
+  const auto mllr = options.mllr.empty() ? std::filesystem::path{} : checked_mllr(options.mllr, model);
   // The model's sentences are made only when the model or dictionary is not cached yet (the cache
   // folder's name covers the grammar, the sentences' sources and how many are sampled).
   std::string key_text = grammar.key + "\n" + dictionary_file.string() + "\n";
@@ -237,7 +244,7 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
   for (const auto& [flag, value] : options.decoder_settings) settings[flag] = value;
   settings["-hmm"] = model.string();
   settings["-dict"] = dict_path.string();
-  if (!options.mllr.empty()) settings["-mllr"] = checked_mllr(options.mllr, model).string();
+  if (!mllr.empty()) settings["-mllr"] = mllr.string();
   // cmd_ln_parse_r reads arguments from argv[1], as a program's main would.
   std::vector<std::string> arguments{"errand"};
   for (const auto& [flag, value] : settings) {

@@ -2,17 +2,16 @@
 // with the world's command grammar and parsed; silence, noise and another arena's commands must
 // end in a question back, never in acting on a guess.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "errand/language/json.hpp"
 #include "errand/language/language_file.hpp"
@@ -20,6 +19,7 @@
 #include "errand/voice/audio.hpp"
 #include "errand/voice/listener.hpp"
 #include "errand/voice/synthesizer.hpp"
+#include "temp_folders.hpp"
 
 namespace errand::voice {
 namespace {
@@ -30,7 +30,8 @@ std::filesystem::path test_cache() {
   return std::filesystem::temp_directory_path() / ("errand_listen_test_cache_" + std::to_string(::getpid()));
 }
 
-std::unique_ptr<Listener> make_listener(const std::string& world_name, double shapes_doubt_from = RecognizerOptions{}.shapes_doubt_from,
+std::unique_ptr<Listener> make_listener(const std::string& world_name,
+                                        double shapes_doubt_from = RecognizerOptions{}.shapes_doubt_from,
                                         const std::filesystem::path& mllr = {}) {
   ListenerOptions options;
   options.recognizer.shapes_doubt_from = shapes_doubt_from;
@@ -463,7 +464,9 @@ TEST_F(Listening, TwoUnsureNamesAskForTheCommandAgain) {
 
 // An MLLR transform of the model's three streams of 13: A = I, every offset `shift`.
 std::filesystem::path shifted_means(const std::string& name, double shift) {
-  auto file = test_cache().parent_path() / ("errand_listen_" + name + "_" + std::to_string(::getpid()) + ".mllr");
+  auto file =
+      test_cache().parent_path() / ("errand_listen_" + name + "_" + std::to_string(::getpid()) + ".mllr");
+  errand::testing::remove_at_exit(file);
   std::ofstream out(file);
   out << "1\n3\n";
   for (int stream = 0; stream < 3; ++stream) {
@@ -486,19 +489,23 @@ std::filesystem::path shifted_means(const std::string& name, double shift) {
 TEST_F(Listening, ASpeakerAdaptationIsAppliedAndChecked) {
   auto command = speak("Take a plate from the tv stand and deliver it to Robin in the bedroom");
   auto alone = incheon_->listen(command);
-  auto same = make_listener("incheon2026", RecognizerOptions{}.shapes_doubt_from, shifted_means("identity", 0));
+  auto same =
+      make_listener("incheon2026", RecognizerOptions{}.shapes_doubt_from, shifted_means("identity", 0));
   EXPECT_EQ(same->listen(command).hearing.text, alone.hearing.text);
-  auto moved = make_listener("incheon2026", RecognizerOptions{}.shapes_doubt_from, shifted_means("moved", 40));
+  auto moved =
+      make_listener("incheon2026", RecognizerOptions{}.shapes_doubt_from, shifted_means("moved", 40));
   EXPECT_NE(moved->listen(command).hearing.text, alone.hearing.text);
   auto other = test_cache().parent_path() / ("errand_listen_other_" + std::to_string(::getpid()) + ".mllr");
+  errand::testing::remove_at_exit(other);
   std::ofstream(other) << "1\n1\n1\n1\n0\n1\n";
   try {
     (void)make_listener("incheon2026", RecognizerOptions{}.shapes_doubt_from, other);
     ADD_FAILURE() << "a transform of one stream of 1 was taken";
   } catch (const RecognizerError& error) {
-    EXPECT_NE(std::string(error.what()).find("adapts feature streams of 1 values"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("is for feature streams of lengths 1, but the acoustic model"),
+              std::string::npos)
+        << error.what();
   }
-  for (const auto& file : {shifted_means("identity", 0), shifted_means("moved", 40), other}) std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -7,8 +7,10 @@
 //
 // The text format: the number of classes, the number of feature streams, then per stream its
 // length n followed, per class, by the n x n matrix A, the n-vector b and the n-vector of
-// variance scales h. Numbers are separated by white space.
+// variance scales h. Numbers are separated by white space. errand takes one class, the only one
+// pocketsphinx 5prealpha applies.
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -30,13 +32,15 @@ struct MllrTransform {
 };
 
 // Throws LoadError naming the source and the line of what is wrong: a count that is no whole
-// number or out of range, a value that is no finite number, too few values or anything after them.
+// number or out of range, a value that is no decimal number or larger than 1e6, a variance scale
+// of 0 or below, too few values or anything after them; read_mllr also for a file that is not a
+// regular file or is larger than any transform.
 [[nodiscard]] MllrTransform parse_mllr(std::string_view text, const std::string& source);
 [[nodiscard]] MllrTransform read_mllr(const std::filesystem::path& file);
 
-// The feature streams' lengths of a pocketsphinx acoustic model, from the -svspec of its
-// feat.params ("0-12/13-25/26-38" -> {13, 13, 13}); one stream of 39 when it has none (the
-// 1s_c_d_dd features of every model errand knows). Throws LoadError for a -svspec it cannot read.
+// The feature streams' lengths of a pocketsphinx acoustic model ({13, 13, 13} for Debian's en-us),
+// from the header of its Gaussian means, as pocketsphinx reads them. Throws LoadError for a
+// means file it cannot read.
 [[nodiscard]] std::vector<std::size_t> model_stream_lengths(const std::filesystem::path& acoustic_model);
 
 }  // namespace errand::voice
