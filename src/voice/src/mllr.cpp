@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <utility>
 
+#include "errand/common/atomic_file.hpp"
 #include "errand/common/error.hpp"
 
 namespace errand::voice {
@@ -160,11 +160,7 @@ MllrTransform read_mllr(const std::filesystem::path& file) {
   if (std::filesystem::file_size(file, error) > largest_file)
     throw LoadError({file.string(), 0, 0},
                     "is no MLLR transform: larger than " + std::to_string(largest_file) + " bytes");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw LoadError({file.string(), 0, 0}, "cannot read the MLLR transform");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_mllr(text.str(), file.string());
+  return parse_mllr(read_file(file), file.string());
 }
 
 std::vector<std::size_t> model_stream_lengths(const std::filesystem::path& acoustic_model) {
