@@ -47,6 +47,7 @@ function(errand_fuzzer name)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPENDS})
   target_compile_definitions(fuzz_${name} PRIVATE ERRAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/support)
   set(corpus_args "")
   if(ARG_CORPUS)
     # Copy the seed corpus so libFuzzer's new inputs never land in the source tree.

@@ -2,12 +2,9 @@
 // shipped spoken shapes and used to generate commands on the Incheon vocabulary. Any input must
 // give commands or a clear error (errand::LoadError with a reason, std::invalid_argument),
 // never a crash or a hang.
-#include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +12,7 @@
 #include "errand/language/generator.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/vocabulary.hpp"
+#include "fuzz_input_file.hpp"
 
 namespace {
 const errand::language::Vocabulary& vocabulary() {
@@ -30,10 +28,8 @@ const errand::language::LanguageFile& language() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const auto path =
-      std::filesystem::temp_directory_path() / ("errand_fuzz_frames_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(path, std::ios::binary | std::ios::trunc)
-      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  static const errand::fuzz::FuzzInputFile input("frames", ".yaml");
+  const auto& path = input.write(data, size);
   try {
     auto meanings = errand::language::load_shape_meanings(path);
     errand::language::CommandGenerator generator(vocabulary(), language(), meanings);

@@ -2,12 +2,9 @@
 // the speech grammar of the Incheon vocabulary (shapes that reference each other, reference
 // themselves, nest optional parts or name no rule). Any input must give a grammar or a clear
 // error, never a crash or a hang.
-#include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -15,6 +12,7 @@
 #include "errand/language/language_file.hpp"
 #include "errand/language/vocabulary.hpp"
 #include "errand/voice/speech_grammar.hpp"
+#include "fuzz_input_file.hpp"
 
 namespace {
 const errand::language::Vocabulary& vocabulary() {
@@ -34,10 +32,8 @@ std::vector<std::string> plain_words(const std::string& shape) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const auto path =
-      std::filesystem::temp_directory_path() / ("errand_fuzz_spoken_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(path, std::ios::binary | std::ios::trunc)
-      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  static const errand::fuzz::FuzzInputFile input("spoken", ".yaml");
+  const auto& path = input.write(data, size);
   errand::language::LanguageFile language;
   try {
     language = errand::language::load_language_file(path);

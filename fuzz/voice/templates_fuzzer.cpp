@@ -2,18 +2,16 @@
 // sampled into language-model sentences with the Incheon vocabulary and errand's language file:
 // templates that reference each other or themselves, clash with the language file's spoken rules
 // or name no rule. Any input must give sentences or a clear error, never a crash or a hang.
-#include <unistd.h>
 
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "errand/common/error.hpp"
 #include "errand/language/language_file.hpp"
 #include "errand/language/vocabulary.hpp"
 #include "errand/voice/language_model.hpp"
+#include "fuzz_input_file.hpp"
 
 namespace {
 const errand::language::Vocabulary& vocabulary() {
@@ -29,10 +27,8 @@ const errand::language::LanguageFile& language() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const auto path = std::filesystem::temp_directory_path() /
-                           ("errand_fuzz_templates_" + std::to_string(::getpid()) + ".yaml");
-  std::ofstream(path, std::ios::binary | std::ios::trunc)
-      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  static const errand::fuzz::FuzzInputFile input("templates", ".yaml");
+  const auto& path = input.write(data, size);
   errand::voice::LanguageModelSources sources;
   sources.templates = path;
   sources.shape_sentences = 2;
