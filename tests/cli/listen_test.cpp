@@ -228,6 +228,40 @@ TEST_F(ErrandListen, EvalListenReportsAccuracyAndRealTimeFactorPerVoice) {
   EXPECT_EQ(bad.exit_code, 2);
 }
 
+// `--failure-audio` keeps what a failing command was heard from, so that `errand listen` can
+// replay it: the replay hears the same words. Commands that pass leave no audio; an id met twice
+// loses neither; a folder that cannot be made is an error before anything is heard.
+TEST_F(ErrandListen, EvalListenKeepsTheAudioOfFailuresForReplay) {
+  auto corpus = scratch("failing.jsonl");
+  std::ofstream(corpus)
+      << R"({"id": "go/1", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "bedroom"}]})" << "\n"
+      << R"({"id": "go/1", "text": "Go to the bedroom", "expected": [{"task": "navigate", "to": "kitchen"}]})" << "\n"
+      << R"({"id": "ok", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})" << "\n";
+  auto folder = scratch("failure_audio");
+  auto result = run_errand({"eval", "listen", "--corpus", corpus.string(), "--json", "--failure-audio", folder.string()});
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  auto report = nlohmann::json::parse(result.out);
+  ASSERT_EQ(report["failures"].size(), 2u) << result.out;
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator{}), 2);
+  EXPECT_NE(report["failures"][0]["wav"], report["failures"][1]["wav"]);
+  for (const auto& failure : report["failures"]) {
+    const fs::path wav = failure["wav"].get<std::string>();
+    EXPECT_EQ(wav.parent_path(), folder);
+    EXPECT_EQ(wav.filename().string().find("go_1.en-us"), 0u) << wav;
+    EXPECT_GT(errand::voice::read_wav(wav).seconds(), 0.5);
+    auto replay = run_errand({"listen", wav.string(), "--json"});
+    ASSERT_NE(replay.exit_code, 2) << replay.err;
+    EXPECT_EQ(nlohmann::json::parse(replay.out)["heard"], failure["heard"]);
+  }
+
+  auto not_a_folder = scratch("a_file");
+  std::ofstream(not_a_folder) << "x";
+  auto bad = run_errand({"eval", "listen", "--corpus", corpus.string(), "--failure-audio", (not_a_folder / "sub").string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--failure-audio"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.out.find("frames"), std::string::npos) << "nothing is heard before the folder is made: " << bad.out;
+}
+
 // A speaker adaptation made with Debian's sphinxtrain from spoken commands
 // (scripts/voice/adapt_to_espeak.sh, a few commands to keep the test short) is taken by
 // `errand listen --mllr` and recorded in `eval listen`'s report; a file that is no transform,

@@ -7,8 +7,10 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -71,6 +73,7 @@ struct ListenOptions {
   bool keep_listening = false;
   bool quiet = false;
   std::string report;  // HTML report file (eval listen)
+  std::string failure_audio;  // folder for the audio of every failing command (eval listen)
   bool no_everyday_model = false;
   bool clauses_with_model = false;
   std::string templates;
@@ -260,6 +263,26 @@ Json tally_json(const Tally& t) {
           {"real_time_factor", ratio(t.cpu_seconds, t.audio_seconds)}};
 }
 
+// The audio a failing command was heard from, as folder/ID.VOICE.wav, so that `errand listen` can
+// replay the failure with the recogniser's own flags and show its alternatives. Characters that
+// cannot be in a file name become '_'; an id met twice gets "-2", "-3", ... so no audio is lost.
+// Returns the file written, or "" when no folder was asked for.
+std::string keep_failure_audio(const std::string& folder, const std::string& id, const std::string& voice,
+                               const errand::voice::Audio& audio) {
+  if (folder.empty()) return {};
+  static std::map<std::string, int> times_named;
+  auto file_safe = [](std::string name) {
+    for (auto& c : name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '+') c = '_';
+    return name;
+  };
+  auto name = file_safe(id) + "." + file_safe(voice);
+  if (const int seen = times_named[name]++; seen > 0) name += "-" + std::to_string(seen + 1);
+  const auto path = std::filesystem::path(folder) / (name + ".wav");
+  errand::voice::write_wav(path, audio);
+  return path.string();
+}
+
 int evaluate(Listener& listener, const ListenOptions& options) {
   struct Command {
     std::string id, text;
@@ -285,6 +308,14 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     std::mt19937_64 random(options.seed);
     for (std::size_t i = commands.size() - 1; i > 0; --i) std::swap(commands[i], commands[random() % (i + 1)]);
     commands.resize(options.limit);
+  }
+  if (!options.failure_audio.empty()) {
+    // Before any command is heard: a folder that cannot be made is an error now, not after an hour.
+    std::error_code error;
+    std::filesystem::create_directories(options.failure_audio, error);
+    if (error || !std::filesystem::is_directory(options.failure_audio))
+      throw std::runtime_error("--failure-audio " + options.failure_audio + ": cannot make a folder there" +
+                               (error ? " (" + error.message() + ")" : std::string()));
   }
   auto voices = options.voices.empty() ? std::vector<std::string>{"en-us"} : options.voices;
   errand::voice::Synthesizer synthesizer;
@@ -332,6 +363,7 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       tally.audio_seconds += understanding.hearing.audio_seconds;
       tally.cpu_seconds += understanding.hearing.cpu_seconds;
       if (!right) {
+        const auto wav = keep_failure_audio(options.failure_audio, command.id, voice, audio);
         // Each heard word with its confidence, so a wrong action can be traced to the words that led to it.
         Json words = Json::array();
         for (const auto& w : understanding.hearing.words) words.push_back({w.word, std::round(w.confidence * 1000.0) / 1000.0});
@@ -339,6 +371,7 @@ int evaluate(Listener& listener, const ListenOptions& options) {
                             {"heard_by", heard_by(understanding.hearing.by)}, {"words", words},
                             {"shapes_misfit", understanding.hearing.shapes_misfit},
                             {"ask_back", understanding.ask_back.question}, {"why", why.empty() ? understanding.parse.error : why}});
+        if (!wav.empty()) failures.back()["wav"] = wav;
       }
     }
   }
@@ -393,10 +426,13 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     if (by_voice.size() > 1) row("all", all);
     if (options.show_failures)
       for (const auto& failure : failures)
+      {
         std::printf("\nFAIL %s [%s] %s\n  heard: %s (%s)\n  ask:   %s\n  why:   %s\n", failure["id"].get<std::string>().c_str(),
                     failure["voice"].get<std::string>().c_str(), failure["text"].get<std::string>().c_str(),
                     failure["heard"].get<std::string>().c_str(), failure["heard_by"].get<std::string>().c_str(),
                     failure["ask_back"].get<std::string>().c_str(), failure["why"].get<std::string>().c_str());
+        if (failure.contains("wav")) std::printf("  audio: %s\n", failure["wav"].get<std::string>().c_str());
+      }
   }
   return 0;
 }
@@ -515,6 +551,8 @@ void setup(CLI::App& root, int& exit_code) {
   eval_listen->add_flag("--json", options->json, "Print the report as JSON");
   eval_listen->add_flag("--quiet", options->quiet, "No progress on standard error");
   eval_listen->add_option("--report", options->report, "Also write an HTML report (one self-contained file)");
+  eval_listen->add_option("--failure-audio", options->failure_audio,
+                          "Write what was heard of every failing command as DIR/ID.VOICE.wav, to replay with errand listen");
   eval_listen->callback([options, &exit_code] {
     errand::app::guarded(exit_code, [&] {
       auto listener = make_listener(*options);
