@@ -63,6 +63,7 @@ struct ListenOptions {
   std::string mllr;  // speaker adaptation of the acoustic model
   std::size_t phrases_per_list = errand::voice::GrammarOptions{}.phrases_per_list;
   double padding = -1;
+  double sound_margin = errand::voice::RecognizerOptions{}.sound_margin_seconds;
   double floor = 0;
   bool floor_set = false;
   bool no_confidence = false;
@@ -109,6 +110,7 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
   listener_options.recognizer.shapes_doubt_from = options.doubt_from;
   listener_options.recognizer.clauses_margin = options.clauses_margin;
   if (options.padding >= 0) listener_options.recognizer.padding_seconds = options.padding;
+  listener_options.recognizer.sound_margin_seconds = options.sound_margin;
   listener_options.recognizer.word_confidence = !options.no_confidence;
   if (options.floor_set) listener_options.recognizer.noise_floor_db = options.floor;
   listener_options.recognizer.mllr = options.mllr;
@@ -445,7 +447,10 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
                       "data/corpora/rewordings.jsonl; 'none' for none)");
   command->add_option("--phrases-per-list", options.phrases_per_list,
                       "Listen for the first N phrases of each language-file list (verbs, articles, ...); 0: all");
-  command->add_option("--padding", options.padding, "Seconds of silence added around each utterance (default 0)");
+  command->add_option("--sound-margin", options.sound_margin,
+                      "The language model hears each utterance from this many seconds before its first loud 20 ms to as long "
+                      "after its last, cut or padded with silence; negative: as it is (default 0.15)");
+  command->add_option("--padding", options.padding, "Seconds of silence added around each utterance for every search (default 0)");
   command->add_option("--noise-floor", options.floor, "Faint noise floor (dBFS) mixed in before recognition; 0: none (default -40)")
       ->each([&options](const std::string&) { options.floor_set = true; });
   command->add_flag("--no-confidence", options.no_confidence, "Skip per-word posteriors (half the CPU; every word gets confidence 1)");

@@ -43,11 +43,43 @@ std::vector<std::string> unexplained_words(const Hearing& hearing, const languag
   return words;
 }
 
-// The first heard phrase below the threshold (its least sure word) that says what is done (a
-// verb) or that the parser drops (a filler): a guessed verb makes another task, and a guessed
-// filler may stand where words were said that the command then goes without. Phrases, not words:
-// "left" is a filler on its own but part of the gesture "raising their left arm", and "hand" a
-// verb but part of "hand towel"; an unsure name is confirmed instead.
+// Whether a word of this kind decides what the command is, so that guessing it changes the task:
+// a verb or simple task says what is done; a filler is dropped, and may stand where words were
+// said that the command then goes without; the words that give a command its structure make a
+// condition ("if"), an "otherwise", a negation, a correction, an exception, an order ("but
+// first"), a quantity ("both"), a question ("where is", "how many"), a slot's role ("to",
+// "from", "on") or a new step ("and", "then") of what was said. Guessed, they made "if morgan is
+// on the sofa if the coke else give the pepsi" (for "..., give him a coke, else ...") a
+// condition on a condition, "till the whats on the counter" (for "tell jane ...") a question for
+// the operator, and "greet axel from all riddle the living room" a greeting in the living room.
+// Articles are not among them: "the" is heard unsurely in most commands and decides nothing.
+bool decides_the_command(language::WordKind kind) {
+  using language::WordKind;
+  switch (kind) {
+    case WordKind::verb:
+    case WordKind::simple_task:
+    case WordKind::filler:
+    case WordKind::condition:
+    case WordKind::otherwise:
+    case WordKind::negation:
+    case WordKind::correction:
+    case WordKind::except:
+    case WordKind::order:
+    case WordKind::quantity:
+    case WordKind::ask:
+    case WordKind::how_many:
+    case WordKind::preposition:
+    case WordKind::connective:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The first heard phrase below the threshold (its least sure word) that decides the command
+// (decides_the_command). Phrases, not words: "left" is a filler on its own but part of the
+// gesture "raising their left arm", and "hand" a verb but part of "hand towel"; an unsure name is
+// confirmed instead.
 std::optional<std::string> unsure_deciding_word(const Hearing& hearing, const language::Lexicon& lexicon, double threshold) {
   std::vector<std::string> heard;
   for (const auto& w : hearing.words) heard.push_back(w.word);
@@ -59,8 +91,7 @@ std::optional<std::string> unsure_deciding_word(const Hearing& hearing, const la
     bool deciding = false, name = false;
     for (const auto& meaning : *phrase.meanings) {
       name = name || language::is_world_name(meaning.kind);
-      deciding = deciding || meaning.kind == language::WordKind::verb || meaning.kind == language::WordKind::simple_task ||
-                 meaning.kind == language::WordKind::filler;
+      deciding = deciding || decides_the_command(meaning.kind);
     }
     if (deciding && !name) return language::detail::words_of(heard, phrase);
   }
@@ -100,12 +131,13 @@ AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& par
       ask.word = unexplained.front();
       return repeat(AskBack::Reason::unexplained_words);
     }
-    if (lexicon != nullptr)
-      if (auto word = unsure_deciding_word(hearing, *lexicon, word_threshold)) {
-        ask.word = *word;
-        return repeat(AskBack::Reason::unsure_word);
-      }
   }
+  // Also when nothing is to be done: a guessed "don't" would drop what was asked.
+  if (parse.ok && lexicon != nullptr)
+    if (auto word = unsure_deciding_word(hearing, *lexicon, word_threshold)) {
+      ask.word = *word;
+      return repeat(AskBack::Reason::unsure_word);
+    }
   // The least sure name first: it is the one most likely swapped for another.
   const language::Correction* unsure = nullptr;
   for (const auto& correction : parse.corrections)

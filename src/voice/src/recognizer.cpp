@@ -159,6 +159,7 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
       word_confidence_(options.word_confidence),
       speech_threshold_db_(options.speech_threshold_db),
       speech_range_db_(options.speech_range_db),
+      sound_margin_seconds_(options.sound_margin_seconds),
       padding_seconds_(options.padding_seconds),
       shapes_misfit_limit_(options.shapes_misfit_limit),
       shapes_doubt_from_(options.shapes_doubt_from),
@@ -441,7 +442,8 @@ bool may_hold_speech(const std::vector<std::int16_t>& samples, double threshold_
 // The spoken shapes first. A reworded command still ends in some shape, but one that fits the
 // audio far worse than a free loop of phones does; then the broader clause grammar is heard too,
 // and kept when it fits clearly better. Scores are pocketsphinx path scores per 10 ms frame.
-void Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing) {
+void Recognizer::hear_shapes_or_clauses(const SearchAudio& audio, int frame_rate, Hearing& hearing) {
+  const auto& samples = audio.grammars;
   const double frames = static_cast<double>(samples.size()) / recognition_sample_rate * frame_rate;
   int shapes_score = 0, phones_score = 0, clauses_score = 0;
   // The phone loop first, so that the shapes' lattice is still there for their word posteriors.
@@ -458,12 +460,12 @@ void Recognizer::hear_shapes_or_clauses(const std::vector<std::int16_t>& samples
     if (word_confidence_ && (fits || !model_first_)) add_posteriors(decoder_->ps, decoder_->config, hearing.words, frame_rate);
     if (fits) {
       if (model_first_ && shapes_doubt_from_ > 0 && hearing.shapes_misfit > shapes_doubt_from_)
-        check_shapes_with_model(samples, frame_rate, shapes_score / frames, hearing);
+        check_shapes_with_model(audio, frame_rate, shapes_score / frames, hearing);
       return;
     }
   }
   if (model_first_) {
-    hear_model(samples, frame_rate, hearing);
+    hear_model(audio, frame_rate, hearing);
     // The model heard nothing: the shapes' words stand alone after all, so they need posteriors.
     if (hearing.by == HeardBy::shapes && word_confidence_) shapes_posteriors_again(samples, frame_rate, hearing);
     if (!clauses_with_model_ || hearing.by != HeardBy::language_model) return;
@@ -488,12 +490,22 @@ std::string Recognizer::stretched_word(const std::vector<HeardWord>& words) cons
 
 // The language model with its n-best list, each hypothesis with word posteriors from the model's
 // lattice. Words the spoken shapes heard (a shape that did not fit) stay as the last alternative.
-void Recognizer::hear_model(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing) {
+void Recognizer::hear_model(const SearchAudio& audio, int frame_rate, Hearing& hearing) {
+  const auto& samples = audio.model;
   const double frames = static_cast<double>(samples.size()) / recognition_sample_rate * frame_rate;
   int score = 0;
   auto best = run_search(decoder_->ps, decoder_->config, fallback_search, samples, frame_rate, false, &score);
   if (best.empty()) return;
   auto alternatives = nbest_hypotheses(decoder_->ps, frame_rate, nbest_, frames);
+  // On the grammars' clock, which the shapes' words are on.
+  auto to_grammars_clock = [&](std::vector<HeardWord>& words) {
+    for (auto& word : words) {
+      word.start += audio.model_start;
+      word.end += audio.model_start;
+    }
+  };
+  to_grammars_clock(best);
+  for (auto& alternative : alternatives) to_grammars_clock(alternative.words);
   // The search's own best path first. Its score is not on the n-best list's scale (the A* search
   // over the lattice scores language and acoustics its own way): it takes the list's best score.
   auto text = text_of(best);
@@ -520,10 +532,10 @@ void Recognizer::shapes_posteriors_again(const std::vector<std::int16_t>& sample
   for (auto& word : hearing.words) word.confidence = 0.0;
 }
 
-void Recognizer::check_shapes_with_model(const std::vector<std::int16_t>& samples, int frame_rate,
-                                         double shapes_score_per_frame, Hearing& hearing) {
+void Recognizer::check_shapes_with_model(const SearchAudio& audio, int frame_rate, double shapes_score_per_frame,
+                                         Hearing& hearing) {
   Hearing check;
-  hear_model(samples, frame_rate, check);
+  hear_model(audio, frame_rate, check);
   if (check.alternatives.empty()) return;
   hearing.alternatives.clear();
   hearing.alternatives.push_back({hearing.words, text_of(hearing.words), HeardBy::shapes, shapes_score_per_frame});
@@ -531,40 +543,43 @@ void Recognizer::check_shapes_with_model(const std::vector<std::int16_t>& sample
                               std::make_move_iterator(check.alternatives.end()));
 }
 
+namespace {
+// The audio as a search hears it: padded with silence, then the faint noise floor added.
+std::vector<std::int16_t> padded_and_floored(std::vector<std::int16_t> samples, double padding_seconds, double floor_db) {
+  if (!samples.empty() && padding_seconds > 0) {
+    auto pad = make_silence(padding_seconds);
+    samples.insert(samples.begin(), pad.samples.begin(), pad.samples.end());
+    samples.insert(samples.end(), pad.samples.begin(), pad.samples.end());
+  }
+  // The same floor for the same audio every time, so that recognition is reproducible.
+  if (!samples.empty() && floor_db < 0) samples = add_noise({recognition_sample_rate, std::move(samples)}, floor_db, 0x5eed).samples;
+  return samples;
+}
+}  // namespace
+
 Hearing Recognizer::recognize(const Audio& audio) {
   Hearing hearing;
   Audio resampled;
   if (audio.sample_rate != recognition_sample_rate) resampled = resample(audio, recognition_sample_rate);
   const auto& spoken = audio.sample_rate == recognition_sample_rate ? audio.samples : resampled.samples;
-  std::vector<std::int16_t> samples;
-  if (!may_hold_speech(spoken, speech_threshold_db_, speech_range_db_)) {
-    hearing.audio_seconds = static_cast<double>(spoken.size()) / recognition_sample_rate;
-    return hearing;
-  }
-  if (!spoken.empty() && padding_seconds_ > 0) {
-    auto pad = make_silence(padding_seconds_);
-    samples.reserve(spoken.size() + 2 * pad.samples.size());
-    samples.insert(samples.end(), pad.samples.begin(), pad.samples.end());
-    samples.insert(samples.end(), spoken.begin(), spoken.end());
-    samples.insert(samples.end(), pad.samples.begin(), pad.samples.end());
-  } else {
-    samples = spoken;
-  }
-  if (!samples.empty() && noise_floor_db_ < 0) {
-    // The same floor for the same audio every time, so that recognition is reproducible.
-    Audio floored{recognition_sample_rate, std::move(samples)};
-    samples = add_noise(floored, noise_floor_db_, 0x5eed).samples;
-  }
   hearing.audio_seconds = static_cast<double>(spoken.size()) / recognition_sample_rate;
+  if (!may_hold_speech(spoken, speech_threshold_db_, speech_range_db_)) return hearing;
+  SearchAudio heard;
+  heard.grammars = padded_and_floored(spoken, padding_seconds_, noise_floor_db_);
+  if (model_first_)
+    heard.model = padded_and_floored(
+        frame_sound({recognition_sample_rate, spoken}, sound_margin_seconds_, &heard.model_start).samples, padding_seconds_,
+        noise_floor_db_);
+  const auto& samples = heard.grammars;
   double started = thread_cpu_seconds();
   int frame_rate = cmd_ln_int32_r(decoder_->config, "-frate");
   if (!samples.empty()) {
     // The usual shapes first: they are tight, so words are hardly ever swapped for others; the
     // broader clause grammar hears what they do not fit.
     if (has_shapes_) {
-      hear_shapes_or_clauses(samples, frame_rate, hearing);
+      hear_shapes_or_clauses(heard, frame_rate, hearing);
     } else if (model_first_) {
-      hear_model(samples, frame_rate, hearing);
+      hear_model(heard, frame_rate, hearing);
     } else {
       hearing.words = run_search(decoder_->ps, decoder_->config, grammar_search, samples, frame_rate, word_confidence_);
       if (!hearing.words.empty()) hearing.by = HeardBy::grammar;
@@ -576,6 +591,17 @@ Hearing Recognizer::recognize(const Audio& audio) {
   }
   hearing.cpu_seconds = thread_cpu_seconds() - started;
   hearing.text = text_of(hearing.words);
+  // Word times in the audio given, not the padded one; a word heard in the silence added before
+  // the audio begins with it.
+  const double padding = spoken.empty() ? 0.0 : std::max(0.0, padding_seconds_);
+  auto to_given_clock = [&](std::vector<HeardWord>& words) {
+    for (auto& word : words) {
+      word.start = std::clamp(word.start - padding, 0.0, hearing.audio_seconds);
+      word.end = std::clamp(word.end - padding, 0.0, hearing.audio_seconds);
+    }
+  };
+  to_given_clock(hearing.words);
+  for (auto& alternative : hearing.alternatives) to_given_clock(alternative.words);
   return hearing;
 }
 

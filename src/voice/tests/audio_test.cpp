@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <span>
 #include <string>
 
 #include "errand/common/error.hpp"
@@ -261,6 +262,49 @@ TEST(Noise, AddNoiseRaisesSilenceToTheFloorAndKeepsLength) {
   EXPECT_EQ(noisy.samples.size(), quiet.samples.size());
   EXPECT_NEAR(rms_dbfs(noisy.samples), -45, 0.1);
   EXPECT_EQ(noisy.samples, add_noise(quiet, -45, 11).samples);
+}
+
+// A recogniser hears every utterance framed alike: a tight synthesized command gets silence
+// around it, a segmenter's utterance loses the room audio beyond the margin, and a soft onset
+// within the margin is kept.
+TEST(FrameSound, PadsTightSoundAndCutsLongRoomAudioToTheMargin) {
+  const Audio tone = sine(440, 1.0, 16000);
+  double start = 1.0;
+  const Audio padded = frame_sound(tone, 0.15, &start);
+  EXPECT_NEAR(padded.seconds(), 1.3, 0.021);
+  EXPECT_NEAR(start, -0.15, 0.021);
+  EXPECT_LT(rms_dbfs(std::span(padded.samples).first(2000)), -100) << "silence before the sound";
+  EXPECT_GT(rms_dbfs(std::span(padded.samples).subspan(2400, 3200)), -20) << "the sound itself";
+
+  // 2 s of a room's floor before the sound and 1 s after it: cut to 0.15 s each side.
+  Audio room = add_noise(make_silence(2.0), -50, 3);
+  append_audio(room, add_noise(tone, -50, 4));
+  append_audio(room, add_noise(make_silence(1.0), -50, 5));
+  const Audio cut = frame_sound(room, 0.15, &start);
+  EXPECT_NEAR(cut.seconds(), 1.3, 0.041);
+  EXPECT_NEAR(start, 1.85, 0.021);
+  EXPECT_NEAR(rms_dbfs(std::span(cut.samples).first(2000)), -50, 1.0) << "the room's floor is kept, not silenced";
+
+  // A soft onset 20 dB under the sound but over the floor is sound too.
+  Audio soft = add_noise(make_silence(1.0), -60, 6);
+  append_audio(soft, sine(3000, 0.1, 16000, 1000));
+  append_audio(soft, tone);
+  append_audio(soft, add_noise(make_silence(1.0), -60, 7));
+  (void)frame_sound(soft, 0.15, &start);
+  EXPECT_NEAR(start, 0.85, 0.021);
+}
+
+TEST(FrameSound, LeavesSilenceShortAudioAndANegativeMarginAsTheyAre) {
+  const Audio hiss = add_noise(make_silence(1.0), -40, 9);
+  double start = 5.0;
+  EXPECT_EQ(frame_sound(make_silence(1.0), 0.15, &start).samples, make_silence(1.0).samples);
+  EXPECT_EQ(start, 0.0);
+  EXPECT_NEAR(frame_sound(hiss, 0.15).seconds(), 1.3, 0.021) << "audio with no quiet part is sound throughout";
+  Audio room = add_noise(make_silence(2.0), -50, 3);
+  append_audio(room, sine(440, 1.0, 16000));
+  EXPECT_EQ(frame_sound(room, -1.0).samples, room.samples);
+  EXPECT_TRUE(frame_sound(Audio{}, 0.15).samples.empty());
+  EXPECT_EQ(frame_sound(sine(440, 0.01, 16000), 0.15).samples.size(), 160u) << "shorter than a frame";
 }
 
 }  // namespace

@@ -196,6 +196,35 @@ TEST_F(Listening, AWordStretchedOverACorrectionIsNotTakenForTheShape) {
   EXPECT_EQ(usual.hearing.by, HeardBy::shapes);
 }
 
+// A synthesized command starts on its first sample, a segmenter's utterance 0.3 s before the
+// speech with 0.7 s of the room after it, a file anything in between: the language model hears
+// each framed alike (RecognizerOptions::sound_margin_seconds), and every search's word times are
+// times in the audio given.
+TEST_F(Listening, TheLanguageModelHearsAnUtteranceAlikeHoweverItWasCut) {
+  const auto tight = speak("Please take the plate from the tv stand and then give it to Robin who is in the bedroom");
+  Audio in_a_room = add_noise(make_silence(1.5, tight.sample_rate), -55, 21);
+  append_audio(in_a_room, add_noise(tight, -55, 22));
+  append_audio(in_a_room, add_noise(make_silence(1.0, tight.sample_rate), -55, 23));
+  auto cut_tight = incheon_->listen(tight);
+  auto cut_loose = incheon_->listen(in_a_room);
+  ASSERT_EQ(cut_loose.hearing.by, HeardBy::language_model) << cut_loose.hearing.text;
+  EXPECT_EQ(cut_tight.hearing.text, cut_loose.hearing.text);
+  EXPECT_TRUE(frames_match(cut_loose, R"([{"task": "grab", "object": "plate", "from": "tv stand"},
+                                          {"task": "deliver", "to": {"name": "robin", "at": "bedroom"}, "object": "plate"}])"));
+  ASSERT_FALSE(cut_tight.hearing.words.empty());
+  ASSERT_FALSE(cut_loose.hearing.words.empty());
+  EXPECT_GE(cut_tight.hearing.words.front().start, 0.0);
+  EXPECT_NEAR(cut_loose.hearing.words.front().start, cut_tight.hearing.words.front().start + 1.5, 0.2);
+  EXPECT_LE(cut_loose.hearing.words.back().end, in_a_room.seconds());
+  for (const auto& alternative : cut_loose.hearing.alternatives) {
+    ASSERT_FALSE(alternative.words.empty());
+    if (alternative.by == HeardBy::language_model) {
+      EXPECT_GT(alternative.words.front().start, 1.0) << alternative.text;
+    }
+  }
+  EXPECT_NEAR(cut_loose.hearing.audio_seconds, in_a_room.seconds(), 0.01) << "the real-time factor is of the audio given";
+}
+
 TEST_F(Listening, SilenceIsAskedAgainWithNoFrames) {
   auto understanding = incheon_->listen(make_silence(2.0));
   EXPECT_TRUE(understanding.hearing.empty());
@@ -406,6 +435,40 @@ TEST_F(Listening, AGuessedVerbOrFillerIsAskedAgainNotActedOn) {
   auto best = incheon_->understand_best(hearing);
   EXPECT_EQ(best.hearing.chosen, 1u) << best.hearing.text;
   EXPECT_FALSE(best.ask_back.needed()) << best.ask_back.question;
+}
+
+// The words that give a command its structure decide it as much as its verb: a guessed "if" makes
+// a condition, a guessed "no" a correction, a guessed "except" an exception, a guessed "don't"
+// a negation, a guessed "but first" another order, a guessed "where is" a question, a guessed
+// "from" a slot's role and a guessed "and" another step. Heard under the threshold, each is asked
+// again; heard surely, the command is acted on.
+TEST_F(Listening, AGuessedWordThatShapesTheCommandIsAskedAgain) {
+  auto with = [](const std::string& text, const std::string& unsure, double confidence) {
+    auto hearing = heard_as({said(text, -80)});
+    hearing.alternatives.clear();
+    for (auto& w : hearing.words)
+      if (w.word == unsure) w.confidence = confidence;
+    return incheon_->understand(hearing);
+  };
+  const std::vector<std::pair<std::string, std::string>> shaped{
+      {"if jane is in the kitchen tell her the time", "if"},
+      {"bring me the coke no the pepsi", "no"},
+      {"bring me a fruit except the lemon", "except"},
+      {"dont bring me the milk", "dont"},
+      {"go to the kitchen but first bring me the coke", "first"},
+      {"where is the apple", "where"},
+      {"take the apple from the dinner table", "from"},
+      {"go to the kitchen and find jane", "and"}};
+  for (const auto& [text, word] : shaped) {
+    auto unsure = with(text, word, 0.3);
+    EXPECT_EQ(unsure.ask_back.reason, AskBack::Reason::unsure_word) << text << ": " << unsure.ask_back.question;
+    EXPECT_EQ(unsure.ask_back.question, "Please repeat the command.") << text;
+    auto sure = with(text, word, 0.9);
+    EXPECT_NE(sure.ask_back.reason, AskBack::Reason::unsure_word) << text;
+  }
+  EXPECT_FALSE(with("if jane is in the kitchen tell her the time", "if", 0.9).ask_back.needed());
+  // An article heard unsurely decides nothing: "the" at 0.2 is acted on.
+  EXPECT_FALSE(with("bring me the coke no the pepsi", "the", 0.2).ask_back.needed());
 }
 
 // Words the parser does not know, taken for a name or left out, make a command from a text ("learn

@@ -82,6 +82,17 @@ enum class NoiseColour { white, pink };
 // RMS level in dBFS; -150 for digital silence or no samples (instead of minus infinity).
 [[nodiscard]] double rms_dbfs(std::span<const std::int16_t> samples);
 
+// The part of the audio that holds its sound, framed the same way however it was cut: from
+// margin_seconds before its first loud 20 ms frame to margin_seconds after its last, cut where
+// the audio has more around it and padded with digital silence where it has less. A frame is
+// loud when it is 6 dB over the audio's quietest tenth of frames (its floor), or at most 6 dB
+// under the loudest frame when the floor is closer to it than that (audio with no quiet part),
+// and never more than 50 dB under the loudest. Digital silence, audio shorter than a frame, or a
+// negative margin is returned as it is.
+// start_seconds, when given, is set to where the framed audio starts in the given one (negative
+// when silence was added before it), so that times heard in the one are times in the other.
+[[nodiscard]] Audio frame_sound(const Audio& audio, double margin_seconds, double* start_seconds = nullptr);
+
 // Appends `tail` to `head` (resampling tail to head's rate when they differ).
 void append_audio(Audio& head, const Audio& tail);
 

@@ -54,6 +54,13 @@ struct RecognizerOptions {
   // ... and audio whose loudest frame is less than this far above its quietest tenth is a
   // steady sound (hum, hiss, fan), not speech.
   double speech_range_db = 12.0;
+  // The language model hears each utterance framed the same way however it was cut (frame_sound):
+  // this many seconds before its first and after its last loud frame, cut or padded with
+  // silence; negative: as it is. A synthesized command starts on its first sample, and the
+  // n-gram search lost the first word of it ("if" of "if there's milk in the refrigerator ...").
+  // The grammars hear the audio as given: their scores, and the misfit limits, were measured on
+  // it, and quiet before the first word made "meet robin" "greet robin" (docs/voice.md).
+  double sound_margin_seconds = 0.15;
   // Seconds of that floor added before and after each utterance (0: none).
   double padding_seconds = 0.0;
   // pocketsphinx settings by flag ("-beam" -> "1e-60"), over errand's defaults.
@@ -164,15 +171,22 @@ class Recognizer {
 
  private:
   struct Decoder;
-  void hear_shapes_or_clauses(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
+  // One utterance as the searches hear it (recognize): the grammars as given, the language model
+  // framed (sound_margin_seconds); model_start is where the model's audio starts in the grammars'
+  // (seconds, negative when silence was added), so that its word times are on the same clock.
+  struct SearchAudio {
+    std::vector<std::int16_t> grammars, model;
+    double model_start = 0.0;
+  };
+  void hear_shapes_or_clauses(const SearchAudio& audio, int frame_rate, Hearing& hearing);
   // The first of `words` lasting longer than a word can (stretched_word_seconds), or nothing.
   [[nodiscard]] std::string stretched_word(const std::vector<HeardWord>& words) const;
-  void hear_model(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
+  void hear_model(const SearchAudio& audio, int frame_rate, Hearing& hearing);
   // The shapes heard again for their words' posteriors, when they did not fit but the language
   // model heard nothing.
   void shapes_posteriors_again(const std::vector<std::int16_t>& samples, int frame_rate, Hearing& hearing);
   // The language model's n-best list after the words of shapes that fit only just.
-  void check_shapes_with_model(const std::vector<std::int16_t>& samples, int frame_rate, double shapes_score_per_frame,
+  void check_shapes_with_model(const SearchAudio& audio, int frame_rate, double shapes_score_per_frame,
                                Hearing& hearing);
   std::unique_ptr<Decoder> decoder_;
   std::filesystem::path cache_folder_;
@@ -186,6 +200,7 @@ class Recognizer {
   bool word_confidence_ = true;
   double speech_threshold_db_ = -45.0;
   double speech_range_db_ = 12.0;
+  double sound_margin_seconds_ = 0.15;
   double padding_seconds_ = 0.0;
   double shapes_misfit_limit_ = 20.0;
   double shapes_doubt_from_ = 15.0;
