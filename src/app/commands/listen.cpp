@@ -64,6 +64,7 @@ struct ListenOptions {
   std::size_t phrases_per_list = errand::voice::GrammarOptions{}.phrases_per_list;
   double padding = -1;
   double sound_margin = errand::voice::RecognizerOptions{}.sound_margin_seconds;
+  double grammar_margin = errand::voice::RecognizerOptions{}.grammar_sound_margin_seconds;
   double floor = 0;
   bool floor_set = false;
   bool no_confidence = false;
@@ -75,6 +76,8 @@ struct ListenOptions {
   bool quiet = false;
   std::string report;  // HTML report file (eval listen)
   std::string failure_audio;  // folder for the audio of every failing command (eval listen)
+  // Seconds of the room before and after each command (eval listen): as a segmenter cuts it.
+  std::vector<double> room = {0.0, 0.0};
   bool no_everyday_model = false;
   bool clauses_with_model = false;
   std::string templates;
@@ -111,6 +114,7 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
   listener_options.recognizer.clauses_margin = options.clauses_margin;
   if (options.padding >= 0) listener_options.recognizer.padding_seconds = options.padding;
   listener_options.recognizer.sound_margin_seconds = options.sound_margin;
+  listener_options.recognizer.grammar_sound_margin_seconds = options.grammar_margin;
   listener_options.recognizer.word_confidence = !options.no_confidence;
   if (options.floor_set) listener_options.recognizer.noise_floor_db = options.floor;
   listener_options.recognizer.mllr = options.mllr;
@@ -285,6 +289,17 @@ std::string keep_failure_audio(const std::string& folder, const std::string& id,
   return path.string();
 }
 
+// A synthesized command starts on its first sample; a robot's segmenter hands the recogniser
+// 0.3 s of the room before the speech and 0.7 s after it (docs/speech.md). --room BEFORE AFTER
+// adds that much quiet around each command, which --noise then fills like a room.
+errand::voice::Audio in_the_room(errand::voice::Audio audio, const std::vector<double>& room) {
+  if (room.size() != 2 || (room[0] <= 0 && room[1] <= 0)) return audio;
+  auto framed = errand::voice::make_silence(room[0], audio.sample_rate);
+  errand::voice::append_audio(framed, audio);
+  errand::voice::append_audio(framed, errand::voice::make_silence(room[1], audio.sample_rate));
+  return framed;
+}
+
 int evaluate(Listener& listener, const ListenOptions& options) {
   struct Command {
     std::string id, text;
@@ -332,6 +347,7 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     for (std::size_t i = 0; i < commands.size(); ++i) {
       const auto& command = commands[i];
       auto audio = synthesizer.synthesize(command.text, settings);
+      audio = in_the_room(std::move(audio), options.room);
       if (options.noisy) audio = errand::voice::add_noise(audio, options.noise, options.seed * 1000003 + i);
       auto understanding = listener.listen(audio);
       auto got = errand::language::to_json(understanding.parse);
@@ -402,6 +418,7 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     report["corpus"] = options.corpus;
     report["speed"] = options.speed;
     if (options.noisy) report["noise_db"] = options.noise;
+    if (options.room[0] > 0 || options.room[1] > 0) report["room_seconds"] = options.room;
     report["seed"] = options.seed;
     // A recogniser adapted to a voice hears it better: a report says which adaptation it used.
     if (!options.mllr.empty()) report["mllr"] = options.mllr;
@@ -450,6 +467,9 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
   command->add_option("--sound-margin", options.sound_margin,
                       "The language model hears each utterance from this many seconds before its first loud 20 ms to as long "
                       "after its last, cut or padded with silence; negative: as it is (default 0.15)");
+  command->add_option("--grammar-sound-margin", options.grammar_margin,
+                      "The grammars hear each utterance cut to this many seconds around its loud 20 ms frames, never padded; "
+                      "negative: as it is (default 0)");
   command->add_option("--padding", options.padding, "Seconds of silence added around each utterance for every search (default 0)");
   command->add_option("--noise-floor", options.floor, "Faint noise floor (dBFS) mixed in before recognition; 0: none (default -40)")
       ->each([&options](const std::string&) { options.floor_set = true; });
@@ -550,6 +570,11 @@ void setup(CLI::App& root, int& exit_code) {
   eval_listen->add_option("--noise", options->noise, "White noise floor in dBFS, e.g. -45 (default: none)")
       ->check(CLI::Range(-120.0, 0.0))
       ->each([options](const std::string&) { options->noisy = true; });
+  eval_listen->add_option("--room", options->room,
+                          "Seconds of quiet before and after each command, as a segmenter cuts an utterance (0.3 0.7); "
+                          "--noise fills it like a room (default 0 0)")
+      ->expected(2)
+      ->check(CLI::Range(0.0, 10.0));
   eval_listen->add_option("--seed", options->seed, "Seed of the noise and of the --limit sample (default 1)");
   eval_listen->add_option("--limit", options->limit, "Evaluate a fixed sample of this many commands (default: all)");
   eval_listen->add_flag("--failures", options->show_failures, "List the commands whose frames were wrong");

@@ -160,6 +160,7 @@ Recognizer::Recognizer(const SpeechGrammar& grammar, const RecognizerOptions& op
       speech_threshold_db_(options.speech_threshold_db),
       speech_range_db_(options.speech_range_db),
       sound_margin_seconds_(options.sound_margin_seconds),
+      grammar_sound_margin_seconds_(options.grammar_sound_margin_seconds),
       padding_seconds_(options.padding_seconds),
       shapes_misfit_limit_(options.shapes_misfit_limit),
       shapes_doubt_from_(options.shapes_doubt_from),
@@ -544,6 +545,21 @@ void Recognizer::check_shapes_with_model(const SearchAudio& audio, int frame_rat
 }
 
 namespace {
+// frame_sound, but never padded: the grammars hear the audio cut to its sound, as tight as the
+// audio their misfit limits were measured on, however much of the room came with it.
+Audio cut_to_sound(const Audio& audio, double margin_seconds, double* start_seconds) {
+  Audio framed = frame_sound(audio, margin_seconds, start_seconds);
+  if (*start_seconds < 0) {
+    const auto added = static_cast<std::size_t>(std::llround(-*start_seconds * audio.sample_rate));
+    framed.samples.erase(framed.samples.begin(), framed.samples.begin() + static_cast<std::ptrdiff_t>(std::min(added, framed.samples.size())));
+    *start_seconds = 0.0;
+  }
+  // Silence added after the audio: the framed audio runs past the end of the given one.
+  const auto longest = audio.samples.size() - static_cast<std::size_t>(std::llround(*start_seconds * audio.sample_rate));
+  if (framed.samples.size() > longest) framed.samples.resize(longest);
+  return framed;
+}
+
 // The audio as a search hears it: padded with silence, then the faint noise floor added.
 std::vector<std::int16_t> padded_and_floored(std::vector<std::int16_t> samples, double padding_seconds, double floor_db) {
   if (!samples.empty() && padding_seconds > 0) {
@@ -565,11 +581,16 @@ Hearing Recognizer::recognize(const Audio& audio) {
   hearing.audio_seconds = static_cast<double>(spoken.size()) / recognition_sample_rate;
   if (!may_hold_speech(spoken, speech_threshold_db_, speech_range_db_)) return hearing;
   SearchAudio heard;
-  heard.grammars = padded_and_floored(spoken, padding_seconds_, noise_floor_db_);
-  if (model_first_)
+  double grammars_start = 0.0;
+  heard.grammars = padded_and_floored(
+      cut_to_sound({recognition_sample_rate, spoken}, grammar_sound_margin_seconds_, &grammars_start).samples,
+      padding_seconds_, noise_floor_db_);
+  if (model_first_) {
     heard.model = padded_and_floored(
         frame_sound({recognition_sample_rate, spoken}, sound_margin_seconds_, &heard.model_start).samples, padding_seconds_,
         noise_floor_db_);
+    heard.model_start -= grammars_start;
+  }
   const auto& samples = heard.grammars;
   double started = thread_cpu_seconds();
   int frame_rate = cmd_ln_int32_r(decoder_->config, "-frate");
@@ -593,11 +614,11 @@ Hearing Recognizer::recognize(const Audio& audio) {
   hearing.text = text_of(hearing.words);
   // Word times in the audio given, not the padded one; a word heard in the silence added before
   // the audio begins with it.
-  const double padding = spoken.empty() ? 0.0 : std::max(0.0, padding_seconds_);
+  const double shift = grammars_start - (spoken.empty() ? 0.0 : std::max(0.0, padding_seconds_));
   auto to_given_clock = [&](std::vector<HeardWord>& words) {
     for (auto& word : words) {
-      word.start = std::clamp(word.start - padding, 0.0, hearing.audio_seconds);
-      word.end = std::clamp(word.end - padding, 0.0, hearing.audio_seconds);
+      word.start = std::clamp(word.start + shift, 0.0, hearing.audio_seconds);
+      word.end = std::clamp(word.end + shift, 0.0, hearing.audio_seconds);
     }
   };
   to_given_clock(hearing.words);

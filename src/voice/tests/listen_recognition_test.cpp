@@ -218,11 +218,26 @@ TEST_F(Listening, TheLanguageModelHearsAnUtteranceAlikeHoweverItWasCut) {
   EXPECT_LE(cut_loose.hearing.words.back().end, in_a_room.seconds());
   for (const auto& alternative : cut_loose.hearing.alternatives) {
     ASSERT_FALSE(alternative.words.empty());
-    if (alternative.by == HeardBy::language_model) {
-      EXPECT_GT(alternative.words.front().start, 1.0) << alternative.text;
-    }
+    EXPECT_GT(alternative.words.front().start, 1.0) << alternative.text;
   }
   EXPECT_NEAR(cut_loose.hearing.audio_seconds, in_a_room.seconds(), 0.01) << "the real-time factor is of the audio given";
+}
+
+// The grammars hear an utterance cut to its sound: with the room's quiet before it, the shapes
+// stretched their first word over it, and "meet" became "greet", whose /g/ closure passes for
+// quiet (docs/voice.md, fifth session).
+TEST_F(Listening, TheShapesHearAGeneratorCommandCutOutOfTheRoom) {
+  for (const std::string text : {"Meet Robin in the bedroom and say your teams name", "Meet Adel in the living room and answer a quiz"}) {
+    const auto tight = speak(text);
+    Audio in_a_room = make_silence(0.3, tight.sample_rate);
+    append_audio(in_a_room, tight);
+    append_audio(in_a_room, make_silence(0.7, tight.sample_rate));
+    auto heard = incheon_->listen(add_noise(in_a_room, -45, 31));
+    EXPECT_EQ(heard.hearing.by, HeardBy::shapes) << heard.hearing.text;
+    ASSERT_FALSE(heard.hearing.words.empty()) << text;
+    EXPECT_EQ(heard.hearing.words.front().word, "meet") << heard.hearing.text;
+    EXPECT_GT(heard.hearing.words.front().start, 0.2) << heard.hearing.text;
+  }
 }
 
 TEST_F(Listening, SilenceIsAskedAgainWithNoFrames) {

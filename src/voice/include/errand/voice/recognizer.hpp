@@ -58,9 +58,12 @@ struct RecognizerOptions {
   // this many seconds before its first and after its last loud frame, cut or padded with
   // silence; negative: as it is. A synthesized command starts on its first sample, and the
   // n-gram search lost the first word of it ("if" of "if there's milk in the refrigerator ...").
-  // The grammars hear the audio as given: their scores, and the misfit limits, were measured on
-  // it, and quiet before the first word made "meet robin" "greet robin" (docs/voice.md).
   double sound_margin_seconds = 0.15;
+  // The grammars hear it cut to its loud frames with this margin, never padded; negative: as it
+  // is. They take no filler words, so quiet before the first word is stretched into it: with a
+  // segmenter's 0.3 s of the room before the speech, "meet robin" was heard "greet robin". Cut,
+  // they hear what their misfit limits were measured on, tight audio (docs/voice.md).
+  double grammar_sound_margin_seconds = 0.0;
   // Seconds of that floor added before and after each utterance (0: none).
   double padding_seconds = 0.0;
   // pocketsphinx settings by flag ("-beam" -> "1e-60"), over errand's defaults.
@@ -171,9 +174,10 @@ class Recognizer {
 
  private:
   struct Decoder;
-  // One utterance as the searches hear it (recognize): the grammars as given, the language model
-  // framed (sound_margin_seconds); model_start is where the model's audio starts in the grammars'
-  // (seconds, negative when silence was added), so that its word times are on the same clock.
+  // One utterance as the searches hear it (recognize): the grammars cut to its sound
+  // (grammar_sound_margin_seconds), the language model framed (sound_margin_seconds); model_start
+  // is where the model's audio starts in the grammars' (seconds, negative when silence was
+  // added), so that its word times are on the same clock.
   struct SearchAudio {
     std::vector<std::int16_t> grammars, model;
     double model_start = 0.0;
@@ -201,6 +205,7 @@ class Recognizer {
   double speech_threshold_db_ = -45.0;
   double speech_range_db_ = 12.0;
   double sound_margin_seconds_ = 0.15;
+  double grammar_sound_margin_seconds_ = 0.0;
   double padding_seconds_ = 0.0;
   double shapes_misfit_limit_ = 20.0;
   double shapes_doubt_from_ = 15.0;
