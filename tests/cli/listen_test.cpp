@@ -262,6 +262,29 @@ TEST_F(ErrandListen, EvalListenKeepsTheAudioOfFailuresForReplay) {
   EXPECT_EQ(bad.out.find("frames"), std::string::npos) << "nothing is heard before the folder is made: " << bad.out;
 }
 
+// `--room BEFORE AFTER` hands the recogniser each command as a segmenter cuts it, with the room's
+// quiet around the speech (filled by --noise), and the report says so.
+TEST_F(ErrandListen, EvalListenPutsEachCommandInTheRoom) {
+  auto corpus = scratch("room.jsonl");
+  std::ofstream(corpus) << R"({"id": "r", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "bedroom"}]})" << "\n";
+  auto seconds_heard = [&](const std::vector<std::string>& room, const std::string& folder) {
+    std::vector<std::string> args{"eval", "listen", "--corpus", corpus.string(), "--json", "--noise", "-50",
+                                  "--failure-audio", scratch(folder).string()};
+    args.insert(args.end(), room.begin(), room.end());
+    auto result = run_errand(args);
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    auto report = nlohmann::json::parse(result.out);
+    EXPECT_EQ(report.contains("room_seconds"), !room.empty());
+    return errand::voice::read_wav(report["failures"][0]["wav"].get<std::string>()).seconds();
+  };
+  const double tight = seconds_heard({}, "tight");
+  const double in_the_room = seconds_heard({"--room", "0.3", "0.7"}, "room");
+  EXPECT_NEAR(in_the_room - tight, 1.0, 0.01);
+  auto bad = run_errand({"eval", "listen", "--corpus", corpus.string(), "--room", "-1", "2"});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--room"), std::string::npos) << bad.err;
+}
+
 // A speaker adaptation made with Debian's sphinxtrain from spoken commands
 // (scripts/voice/adapt_to_espeak.sh, a few commands to keep the test short) is taken by
 // `errand listen --mllr` and recorded in `eval listen`'s report; a file that is no transform,
