@@ -234,11 +234,15 @@ TEST_F(ErrandListen, EvalListenReportsAccuracyAndRealTimeFactorPerVoice) {
 TEST_F(ErrandListen, EvalListenKeepsTheAudioOfFailuresForReplay) {
   auto corpus = scratch("failing.jsonl");
   std::ofstream(corpus)
-      << R"({"id": "go/1", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "bedroom"}]})" << "\n"
-      << R"({"id": "go/1", "text": "Go to the bedroom", "expected": [{"task": "navigate", "to": "kitchen"}]})" << "\n"
-      << R"({"id": "ok", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})" << "\n";
+      << R"({"id": "go/1", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "bedroom"}]})"
+      << "\n"
+      << R"({"id": "go/1", "text": "Go to the bedroom", "expected": [{"task": "navigate", "to": "kitchen"}]})"
+      << "\n"
+      << R"({"id": "ok", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})"
+      << "\n";
   auto folder = scratch("failure_audio");
-  auto result = run_errand({"eval", "listen", "--corpus", corpus.string(), "--json", "--failure-audio", folder.string()});
+  auto result = run_errand(
+      {"eval", "listen", "--corpus", corpus.string(), "--json", "--failure-audio", folder.string()});
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
   auto report = nlohmann::json::parse(result.out);
   ASSERT_EQ(report["failures"].size(), 2u) << result.out;
@@ -256,20 +260,24 @@ TEST_F(ErrandListen, EvalListenKeepsTheAudioOfFailuresForReplay) {
 
   auto not_a_folder = scratch("a_file");
   std::ofstream(not_a_folder) << "x";
-  auto bad = run_errand({"eval", "listen", "--corpus", corpus.string(), "--failure-audio", (not_a_folder / "sub").string()});
+  auto bad = run_errand(
+      {"eval", "listen", "--corpus", corpus.string(), "--failure-audio", (not_a_folder / "sub").string()});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--failure-audio"), std::string::npos) << bad.err;
-  EXPECT_EQ(bad.out.find("frames"), std::string::npos) << "nothing is heard before the folder is made: " << bad.out;
+  EXPECT_EQ(bad.out.find("frames"), std::string::npos)
+      << "nothing is heard before the folder is made: " << bad.out;
 }
 
 // `--room BEFORE AFTER` hands the recogniser each command as a segmenter cuts it, with the room's
 // quiet around the speech (filled by --noise), and the report says so.
 TEST_F(ErrandListen, EvalListenPutsEachCommandInTheRoom) {
   auto corpus = scratch("room.jsonl");
-  std::ofstream(corpus) << R"({"id": "r", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "bedroom"}]})" << "\n";
+  std::ofstream(corpus)
+      << R"({"id": "r", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "bedroom"}]})"
+      << "\n";
   auto seconds_heard = [&](const std::vector<std::string>& room, const std::string& folder) {
-    std::vector<std::string> args{"eval", "listen", "--corpus", corpus.string(), "--json", "--noise", "-50",
-                                  "--failure-audio", scratch(folder).string()};
+    std::vector<std::string> args{"eval",    "listen", "--corpus",        corpus.string(),         "--json",
+                                  "--noise", "-50",    "--failure-audio", scratch(folder).string()};
     args.insert(args.end(), room.begin(), room.end());
     auto result = run_errand(args);
     EXPECT_EQ(result.exit_code, 0) << result.err;

@@ -444,8 +444,7 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     for (const auto& [voice, t] : by_voice) row(voice, t);
     if (by_voice.size() > 1) row("all", all);
     if (options.show_failures)
-      for (const auto& failure : failures)
-      {
+      for (const auto& failure : failures) {
         std::printf("\nFAIL %s [%s] %s\n  heard: %s (%s)\n  ask:   %s\n  why:   %s\n", failure["id"].get<std::string>().c_str(),
                     failure["voice"].get<std::string>().c_str(), failure["text"].get<std::string>().c_str(),
                     failure["heard"].get<std::string>().c_str(), failure["heard_by"].get<std::string>().c_str(),
@@ -464,13 +463,16 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
                       "data/corpora/rewordings.jsonl; 'none' for none)");
   command->add_option("--phrases-per-list", options.phrases_per_list,
                       "Listen for the first N phrases of each language-file list (verbs, articles, ...); 0: all");
-  command->add_option("--sound-margin", options.sound_margin,
-                      "The language model hears each utterance from this many seconds before its first loud 20 ms to as long "
-                      "after its last, cut or padded with silence; negative: as it is (default 0.15)");
-  command->add_option("--grammar-sound-margin", options.grammar_margin,
-                      "The grammars hear each utterance cut to this many seconds around its loud 20 ms frames, never padded; "
-                      "negative: as it is (default 0)");
-  command->add_option("--padding", options.padding, "Seconds of silence added around each utterance for every search (default 0)");
+  command->add_option(
+      "--sound-margin", options.sound_margin,
+      "The language model hears each utterance from this many seconds before its first loud 20 ms to as long "
+      "after its last, cut or padded with silence; negative: as it is (default 0.15)");
+  command->add_option(
+      "--grammar-sound-margin", options.grammar_margin,
+      "The grammars hear each utterance cut to this many seconds around its loud 20 ms frames, never padded; "
+      "negative: as it is (default 0)");
+  command->add_option("--padding", options.padding,
+                      "Seconds of silence added around each utterance for every search (default 0)");
   command->add_option("--noise-floor", options.floor, "Faint noise floor (dBFS) mixed in before recognition; 0: none (default -40)")
       ->each([&options](const std::string&) { options.floor_set = true; });
   command->add_flag("--no-confidence", options.no_confidence, "Skip per-word posteriors (half the CPU; every word gets confidence 1)");
@@ -570,9 +572,11 @@ void setup(CLI::App& root, int& exit_code) {
   eval_listen->add_option("--noise", options->noise, "White noise floor in dBFS, e.g. -45 (default: none)")
       ->check(CLI::Range(-120.0, 0.0))
       ->each([options](const std::string&) { options->noisy = true; });
-  eval_listen->add_option("--room", options->room,
-                          "Seconds of quiet before and after each command, as a segmenter cuts an utterance (0.3 0.7); "
-                          "--noise fills it like a room (default 0 0)")
+  eval_listen
+      ->add_option(
+          "--room", options->room,
+          "Seconds of quiet before and after each command, as a segmenter cuts an utterance (0.3 0.7); "
+          "--noise fills it like a room (default 0 0)")
       ->expected(2)
       ->check(CLI::Range(0.0, 10.0));
   eval_listen->add_option("--seed", options->seed, "Seed of the noise and of the --limit sample (default 1)");
@@ -581,8 +585,9 @@ void setup(CLI::App& root, int& exit_code) {
   eval_listen->add_flag("--json", options->json, "Print the report as JSON");
   eval_listen->add_flag("--quiet", options->quiet, "No progress on standard error");
   eval_listen->add_option("--report", options->report, "Also write an HTML report (one self-contained file)");
-  eval_listen->add_option("--failure-audio", options->failure_audio,
-                          "Write what was heard of every failing command as DIR/ID.VOICE.wav, to replay with errand listen");
+  eval_listen->add_option(
+      "--failure-audio", options->failure_audio,
+      "Write what was heard of every failing command as DIR/ID.VOICE.wav, to replay with errand listen");
   eval_listen->callback([options, &exit_code] {
     errand::app::guarded(exit_code, [&] {
       auto listener = make_listener(*options);

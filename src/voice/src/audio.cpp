@@ -52,14 +52,17 @@ Audio frame_sound(const Audio& audio, double margin_seconds, double* start_secon
   if (first == levels.end()) return audio;
   const auto margin = static_cast<std::ptrdiff_t>(std::llround(margin_seconds * audio.sample_rate));
   // Sample positions, possibly beyond the audio on either side (that part is silence).
-  const auto begin = static_cast<std::ptrdiff_t>(first - levels.begin()) * static_cast<std::ptrdiff_t>(frame) - margin;
-  const auto end = static_cast<std::ptrdiff_t>(levels.rend() - last) * static_cast<std::ptrdiff_t>(frame) + margin;
+  const auto begin =
+      static_cast<std::ptrdiff_t>(first - levels.begin()) * static_cast<std::ptrdiff_t>(frame) - margin;
+  const auto end =
+      static_cast<std::ptrdiff_t>(levels.rend() - last) * static_cast<std::ptrdiff_t>(frame) + margin;
   const auto size = static_cast<std::ptrdiff_t>(audio.samples.size());
   Audio framed;
   framed.sample_rate = audio.sample_rate;
   framed.samples.assign(static_cast<std::size_t>(end - begin), 0);
   const auto from = std::max<std::ptrdiff_t>(begin, 0), to = std::min(end, size);
-  std::copy(audio.samples.begin() + from, audio.samples.begin() + to, framed.samples.begin() + (from - begin));
+  std::copy(audio.samples.begin() + from, audio.samples.begin() + to,
+            framed.samples.begin() + (from - begin));
   if (start_seconds != nullptr) *start_seconds = static_cast<double>(begin) / audio.sample_rate;
   return framed;
 }

@@ -533,8 +533,8 @@ void Recognizer::shapes_posteriors_again(const std::vector<std::int16_t>& sample
   for (auto& word : hearing.words) word.confidence = 0.0;
 }
 
-void Recognizer::check_shapes_with_model(const SearchAudio& audio, int frame_rate, double shapes_score_per_frame,
-                                         Hearing& hearing) {
+void Recognizer::check_shapes_with_model(const SearchAudio& audio, int frame_rate,
+                                         double shapes_score_per_frame, Hearing& hearing) {
   Hearing check;
   hear_model(audio, frame_rate, check);
   if (check.alternatives.empty()) return;
@@ -551,24 +551,29 @@ Audio cut_to_sound(const Audio& audio, double margin_seconds, double* start_seco
   Audio framed = frame_sound(audio, margin_seconds, start_seconds);
   if (*start_seconds < 0) {
     const auto added = static_cast<std::size_t>(std::llround(-*start_seconds * audio.sample_rate));
-    framed.samples.erase(framed.samples.begin(), framed.samples.begin() + static_cast<std::ptrdiff_t>(std::min(added, framed.samples.size())));
+    framed.samples.erase(
+        framed.samples.begin(),
+        framed.samples.begin() + static_cast<std::ptrdiff_t>(std::min(added, framed.samples.size())));
     *start_seconds = 0.0;
   }
   // Silence added after the audio: the framed audio runs past the end of the given one.
-  const auto longest = audio.samples.size() - static_cast<std::size_t>(std::llround(*start_seconds * audio.sample_rate));
+  const auto longest =
+      audio.samples.size() - static_cast<std::size_t>(std::llround(*start_seconds * audio.sample_rate));
   if (framed.samples.size() > longest) framed.samples.resize(longest);
   return framed;
 }
 
 // The audio as a search hears it: padded with silence, then the faint noise floor added.
-std::vector<std::int16_t> padded_and_floored(std::vector<std::int16_t> samples, double padding_seconds, double floor_db) {
+std::vector<std::int16_t> padded_and_floored(std::vector<std::int16_t> samples, double padding_seconds,
+                                             double floor_db) {
   if (!samples.empty() && padding_seconds > 0) {
     auto pad = make_silence(padding_seconds);
     samples.insert(samples.begin(), pad.samples.begin(), pad.samples.end());
     samples.insert(samples.end(), pad.samples.begin(), pad.samples.end());
   }
   // The same floor for the same audio every time, so that recognition is reproducible.
-  if (!samples.empty() && floor_db < 0) samples = add_noise({recognition_sample_rate, std::move(samples)}, floor_db, 0x5eed).samples;
+  if (!samples.empty() && floor_db < 0)
+    samples = add_noise({recognition_sample_rate, std::move(samples)}, floor_db, 0x5eed).samples;
   return samples;
 }
 }  // namespace
@@ -587,8 +592,8 @@ Hearing Recognizer::recognize(const Audio& audio) {
       padding_seconds_, noise_floor_db_);
   if (model_first_) {
     heard.model = padded_and_floored(
-        frame_sound({recognition_sample_rate, spoken}, sound_margin_seconds_, &heard.model_start).samples, padding_seconds_,
-        noise_floor_db_);
+        frame_sound({recognition_sample_rate, spoken}, sound_margin_seconds_, &heard.model_start).samples,
+        padding_seconds_, noise_floor_db_);
     heard.model_start -= grammars_start;
   }
   const auto& samples = heard.grammars;

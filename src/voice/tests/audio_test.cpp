@@ -283,7 +283,8 @@ TEST(FrameSound, PadsTightSoundAndCutsLongRoomAudioToTheMargin) {
   const Audio cut = frame_sound(room, 0.15, &start);
   EXPECT_NEAR(cut.seconds(), 1.3, 0.041);
   EXPECT_NEAR(start, 1.85, 0.021);
-  EXPECT_NEAR(rms_dbfs(std::span(cut.samples).first(2000)), -50, 1.0) << "the room's floor is kept, not silenced";
+  EXPECT_NEAR(rms_dbfs(std::span(cut.samples).first(2000)), -50, 1.0)
+      << "the room's floor is kept, not silenced";
 
   // A soft onset 20 dB under the sound but over the floor is sound too.
   Audio soft = add_noise(make_silence(1.0), -60, 6);
@@ -299,7 +300,8 @@ TEST(FrameSound, LeavesSilenceShortAudioAndANegativeMarginAsTheyAre) {
   double start = 5.0;
   EXPECT_EQ(frame_sound(make_silence(1.0), 0.15, &start).samples, make_silence(1.0).samples);
   EXPECT_EQ(start, 0.0);
-  EXPECT_NEAR(frame_sound(hiss, 0.15).seconds(), 1.3, 0.021) << "audio with no quiet part is sound throughout";
+  EXPECT_NEAR(frame_sound(hiss, 0.15).seconds(), 1.3, 0.021)
+      << "audio with no quiet part is sound throughout";
   Audio room = add_noise(make_silence(2.0), -50, 3);
   append_audio(room, sine(440, 1.0, 16000));
   EXPECT_EQ(frame_sound(room, -1.0).samples, room.samples);

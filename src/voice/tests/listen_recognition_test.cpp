@@ -201,7 +201,8 @@ TEST_F(Listening, AWordStretchedOverACorrectionIsNotTakenForTheShape) {
 // each framed alike (RecognizerOptions::sound_margin_seconds), and every search's word times are
 // times in the audio given.
 TEST_F(Listening, TheLanguageModelHearsAnUtteranceAlikeHoweverItWasCut) {
-  const auto tight = speak("Please take the plate from the tv stand and then give it to Robin who is in the bedroom");
+  const auto tight =
+      speak("Please take the plate from the tv stand and then give it to Robin who is in the bedroom");
   Audio in_a_room = add_noise(make_silence(1.5, tight.sample_rate), -55, 21);
   append_audio(in_a_room, add_noise(tight, -55, 22));
   append_audio(in_a_room, add_noise(make_silence(1.0, tight.sample_rate), -55, 23));
@@ -220,14 +221,16 @@ TEST_F(Listening, TheLanguageModelHearsAnUtteranceAlikeHoweverItWasCut) {
     ASSERT_FALSE(alternative.words.empty());
     EXPECT_GT(alternative.words.front().start, 1.0) << alternative.text;
   }
-  EXPECT_NEAR(cut_loose.hearing.audio_seconds, in_a_room.seconds(), 0.01) << "the real-time factor is of the audio given";
+  EXPECT_NEAR(cut_loose.hearing.audio_seconds, in_a_room.seconds(), 0.01)
+      << "the real-time factor is of the audio given";
 }
 
 // The grammars hear an utterance cut to its sound: with the room's quiet before it, the shapes
 // stretched their first word over it, and "meet" became "greet", whose /g/ closure passes for
 // quiet (docs/voice.md, fifth session).
 TEST_F(Listening, TheShapesHearAGeneratorCommandCutOutOfTheRoom) {
-  for (const std::string text : {"Meet Robin in the bedroom and say your teams name", "Meet Adel in the living room and answer a quiz"}) {
+  for (const std::string text : {"Meet Robin in the bedroom and say your teams name",
+                                 "Meet Adel in the living room and answer a quiz"}) {
     const auto tight = speak(text);
     Audio in_a_room = make_silence(0.3, tight.sample_rate);
     append_audio(in_a_room, tight);
@@ -476,7 +479,8 @@ TEST_F(Listening, AGuessedWordThatShapesTheCommandIsAskedAgain) {
       {"go to the kitchen and find jane", "and"}};
   for (const auto& [text, word] : shaped) {
     auto unsure = with(text, word, 0.3);
-    EXPECT_EQ(unsure.ask_back.reason, AskBack::Reason::unsure_word) << text << ": " << unsure.ask_back.question;
+    EXPECT_EQ(unsure.ask_back.reason, AskBack::Reason::unsure_word)
+        << text << ": " << unsure.ask_back.question;
     EXPECT_EQ(unsure.ask_back.question, "Please repeat the command.") << text;
     auto sure = with(text, word, 0.9);
     EXPECT_NE(sure.ask_back.reason, AskBack::Reason::unsure_word) << text;
