@@ -46,6 +46,10 @@ std::unique_ptr<Listener> make_listener(const std::string& world_name,
 }
 
 class Listening : public ::testing::Test {
+ public:
+  // The Incheon listener, for helpers outside the tests.
+  static Listener& listener() { return *incheon_; }
+
  protected:
   static void SetUpTestSuite() { incheon_ = make_listener("incheon2026").release(); }
   static void TearDownTestSuite() {
@@ -417,17 +421,20 @@ TEST_F(Listening, ShapesThatFitOnlyJustAreActedOnOnlyWhenTheLanguageModelAgrees)
   EXPECT_FALSE(far.ask_back.needed()) << far.ask_back.question;
 }
 
+// The words of one hypothesis understood, every word sure but `unsure`, heard with `confidence`.
+Understanding understood_with(const std::string& text, const std::string& unsure, double confidence) {
+  auto hearing = heard_as({said(text, -80)});
+  hearing.alternatives.clear();
+  for (auto& w : hearing.words)
+    if (w.word == unsure) w.confidence = confidence;
+  return Listening::listener().understand(hearing);
+}
+
 // A verb decides what is done, and a filler is dropped: heard with a confidence below the
 // threshold (0.6: more than half the hypotheses agree), either is a guess about the words said
 // there, and the command is asked again.
 TEST_F(Listening, AGuessedVerbOrFillerIsAskedAgainNotActedOn) {
-  auto with = [](const std::string& text, const std::string& unsure, double confidence) {
-    auto hearing = heard_as({said(text, -80)});
-    hearing.alternatives.clear();
-    for (auto& w : hearing.words)
-      if (w.word == unsure) w.confidence = confidence;
-    return incheon_->understand(hearing);
-  };
+  auto with = understood_with;
   // Half the hypotheses hearing another word there is a coin flip ("okay" at 0.5, heard for "tell jane").
   auto filler = with("okay what is on the counter", "okay", 0.5);
   EXPECT_EQ(filler.ask_back.reason, AskBack::Reason::unsure_word) << filler.ask_back.question;
@@ -461,13 +468,7 @@ TEST_F(Listening, AGuessedVerbOrFillerIsAskedAgainNotActedOn) {
 // "from" a slot's role and a guessed "and" another step. Heard under the threshold, each is asked
 // again; heard surely, the command is acted on.
 TEST_F(Listening, AGuessedWordThatShapesTheCommandIsAskedAgain) {
-  auto with = [](const std::string& text, const std::string& unsure, double confidence) {
-    auto hearing = heard_as({said(text, -80)});
-    hearing.alternatives.clear();
-    for (auto& w : hearing.words)
-      if (w.word == unsure) w.confidence = confidence;
-    return incheon_->understand(hearing);
-  };
+  auto with = understood_with;
   const std::vector<std::pair<std::string, std::string>> shaped{
       {"if jane is in the kitchen tell her the time", "if"},
       {"bring me the coke no the pepsi", "no"},
