@@ -342,7 +342,7 @@ Json summarize_eval_listen(const RunFile& run) {
         Json row = {{"voice", voice}, {"noise_db", noise}};
         for (const char* key : {"commands", "frame_accuracy", "word_error_rate", "empty_results", "ask_backs",
                                 "acted_on_wrong_frames", "heard_by_language_model", "to_refuse",
-                                "refused_or_asked", "real_time_factor"})
+                                "refused_or_asked", "to_serve", "served_accuracy", "real_time_factor"})
           row[key] = number_or_null(number_of(tally, key));
         // Reports before the language model of what people say called it the fallback.
         if (row["heard_by_language_model"].is_null())

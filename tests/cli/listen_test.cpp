@@ -228,6 +228,29 @@ TEST_F(ErrandListen, EvalListenReportsAccuracyAndRealTimeFactorPerVoice) {
   EXPECT_EQ(bad.exit_code, 2);
 }
 
+// Issue 16's everyday goal counts the requests to be served (ok: true lines) only: a request to
+// refuse that is refused is right, but it must not lift the figure of those served.
+TEST_F(ErrandListen, EvalListenCountsTheRequestsToServeApartFromThoseToRefuse) {
+  auto corpus = scratch("serve.jsonl");
+  std::ofstream(corpus)
+      << R"({"id": "wrong", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "bedroom"}]})" << "\n"
+      << R"({"id": "right", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})" << "\n"
+      << R"({"id": "refuse", "text": "Go to the garage", "ok": false, "expected": []})" << "\n";
+  auto result = run_errand({"eval", "listen", "--corpus", corpus.string(), "--noise", "-50", "--json"});
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  const auto all = nlohmann::json::parse(result.out)["all"];
+  EXPECT_EQ(all["frames_right"], 2) << all;
+  EXPECT_EQ(all["refused_or_asked"], 1) << all;
+  EXPECT_EQ(all["to_serve"], 2) << all;
+  EXPECT_EQ(all["served_right"], 1) << all;
+  EXPECT_DOUBLE_EQ(all["served_accuracy"].get<double>(), 0.5);
+
+  auto text = run_errand({"eval", "listen", "--corpus", corpus.string(), "--noise", "-50"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("served"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("66.7%    50.0%"), std::string::npos) << text.out;
+}
+
 // `--failure-audio` keeps what a failing command was heard from, so that `errand listen` can
 // replay it: the replay hears the same words. Commands that pass leave no audio; an id met twice
 // loses neither; a folder that cannot be made is an error before anything is heard.

@@ -65,7 +65,7 @@ function listenReport() {
   for (const voice of ['en-us', 'en-gb', 'en-us+f3']) {
     voices[voice] = { commands: count, frames_right: Math.floor(count * 0.8), frame_accuracy: 0.8 + random() * 0.1,
       word_error_rate: 0.02 + random() * 0.05, empty_results: 0, ask_backs: 2, acted_on_wrong_frames: 3, heard_by_language_model: 1,
-      to_refuse: 4, refused_or_asked: 3,
+      to_refuse: 4, refused_or_asked: 3, to_serve: count - 4, served_accuracy: 0.625,
       audio_seconds: count * 3, real_time_factor: 0.2 };
   }
   const failures = Array.from({ length: Math.ceil(count / 5) }, (_, i) => ({ id: `dev-${i + 1}`, voice: pick(Object.keys(voices)),

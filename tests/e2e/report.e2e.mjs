@@ -126,6 +126,7 @@ test('an eval listen report draws WER and frame accuracy per voice and noise lev
   const voices = await page.locator('#voices').innerText();
   assert.ok(voices.includes('-45 dB'));
   assert.ok(voices.includes('3 of 4'), voices);
+  assert.ok(voices.includes('frames right of those to serve') && voices.includes('62.5'), voices);
   assert.ok(await page.locator('#failures details.failure').count() > 0);
   // A failing command shows how sure the recogniser was of each word and how the shapes fitted.
   const failure = page.locator('#failures details.failure').first();

@@ -243,6 +243,9 @@ struct Tally {
   // Requests to refuse (ok: false lines), how many were refused or asked about; commands whose
   // words came from another hypothesis than the recogniser's best.
   std::size_t refusals = 0, refused_right = 0, rescored = 0;
+  // Commands to be served (ok: true lines) and how many of those have the right frames: the
+  // figure issue 16's everyday goal counts, without the refusals that are right by asking.
+  std::size_t to_serve = 0, served_right = 0;
   // Commands the parser gets right from their text, and how many of those speech gets right.
   std::size_t text_right = 0, right_where_text_right = 0;
   std::size_t reference_words = 0, word_errors = 0;
@@ -261,6 +264,9 @@ Json tally_json(const Tally& t) {
           {"heard_by_language_model", t.by_fallback},
           {"to_refuse", t.refusals},
           {"refused_or_asked", t.refused_right},
+          {"to_serve", t.to_serve},
+          {"served_right", t.served_right},
+          {"served_accuracy", ratio(static_cast<double>(t.served_right), static_cast<double>(t.to_serve))},
           {"acted_on_wrongly_ratio", ratio(static_cast<double>(t.wrong_acted), static_cast<double>(t.commands))},
           {"rescored", t.rescored},
           {"right_from_text", t.text_right},
@@ -374,6 +380,8 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       tally.wrong_acted += !right && acted ? 1 : 0;
       tally.refusals += command.ok ? 0 : 1;
       tally.refused_right += !command.ok && right ? 1 : 0;
+      tally.to_serve += command.ok ? 1 : 0;
+      tally.served_right += command.ok && right ? 1 : 0;
       tally.rescored += understanding.hearing.chosen > 0 ? 1 : 0;
       tally.by_fallback += understanding.hearing.by == errand::voice::HeardBy::language_model ? 1 : 0;
       tally.reference_words += reference.size();
@@ -403,6 +411,8 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     all.by_fallback += t.by_fallback;
     all.refusals += t.refusals;
     all.refused_right += t.refused_right;
+    all.to_serve += t.to_serve;
+    all.served_right += t.served_right;
     all.rescored += t.rescored;
     all.text_right += t.text_right;
     all.right_where_text_right += t.right_where_text_right;
@@ -431,12 +441,12 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     if (options.json) std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   }
   if (!options.json) {
-    std::printf("%-18s %8s %8s %7s %6s %6s %6s %7s %6s %6s %9s %10s\n", "voice", "commands", "frames", "WER", "empty", "ask",
+    std::printf("%-18s %8s %8s %8s %7s %6s %6s %6s %7s %6s %6s %9s %10s\n", "voice", "commands", "frames", "served", "WER", "empty", "ask",
                 "wrong", "wrong%", "lm", "RTF", "refused", "text/spoken");
     auto row = [](const std::string& name, const Tally& t) {
       auto percent = [](std::size_t a, std::size_t b) { return b == 0 ? 0.0 : 100.0 * static_cast<double>(a) / static_cast<double>(b); };
-      std::printf("%-18s %8zu %7.1f%% %6.1f%% %6zu %6zu %6zu %6.1f%% %6zu %6.3f %4zu/%-4zu %4zu/%-4zu\n", name.c_str(), t.commands,
-                  percent(t.frames_right, t.commands), percent(t.word_errors, t.reference_words), t.empty, t.ask_backs,
+      std::printf("%-18s %8zu %7.1f%% %7.1f%% %6.1f%% %6zu %6zu %6zu %6.1f%% %6zu %6.3f %4zu/%-4zu %4zu/%-4zu\n", name.c_str(), t.commands,
+                  percent(t.frames_right, t.commands), percent(t.served_right, t.to_serve), percent(t.word_errors, t.reference_words), t.empty, t.ask_backs,
                   t.wrong_acted, percent(t.wrong_acted, t.commands), t.by_fallback,
                   t.audio_seconds == 0 ? 0.0 : t.cpu_seconds / t.audio_seconds, t.refused_right, t.refusals, t.text_right,
                   t.right_where_text_right);

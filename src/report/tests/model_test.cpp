@@ -186,7 +186,7 @@ TEST(SummarizeListen, VoicesWithTheirNoiseLevel) {
 // misfit, how many were heard by the language model and how many requests to refuse were.
 TEST(SummarizeListen, WordConfidencesMisfitAndRefusals) {
   auto model = summarize(parse_run(R"({"voices":{"en-us":{"commands":4,"frames_right":2,"frame_accuracy":0.5,
-    "heard_by_language_model":3,"to_refuse":2,"refused_or_asked":1}},
+    "heard_by_language_model":3,"to_refuse":2,"refused_or_asked":1,"to_serve":2,"served_accuracy":0.5}},
     "failures":[{"id":"1","voice":"en-us","text":"tell jane","heard":"okay jane","heard_by":"language_model",
       "words":[["okay",0.2],["jane",1.0],"stray",[1,2],["x"]],"shapes_misfit":26.7,"ask_back":"","why":"x"}]})",
                                    "listen.json"));
@@ -194,6 +194,8 @@ TEST(SummarizeListen, WordConfidencesMisfitAndRefusals) {
   EXPECT_EQ(model["voices"][0]["heard_by_language_model"], 3);
   EXPECT_EQ(model["voices"][0]["to_refuse"], 2);
   EXPECT_EQ(model["voices"][0]["refused_or_asked"], 1);
+  EXPECT_EQ(model["voices"][0]["to_serve"], 2);
+  EXPECT_DOUBLE_EQ(model["voices"][0]["served_accuracy"].get<double>(), 0.5);
   ASSERT_EQ(model["failures"].size(), 1U);
   // Only [word, confidence] pairs are words.
   EXPECT_EQ(model["failures"][0]["words"], Json::parse(R"([["okay",0.2],["jane",1.0]])"));

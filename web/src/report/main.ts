@@ -212,6 +212,8 @@ function drawVoices(main: HTMLElement, model: RunModel): void {
     { title: 'voice', value: (v) => v.label },
     { title: 'commands', value: (v) => `${v.commands ?? '–'}`, numeric: true },
     { title: 'frames right', value: (v) => percent(v.frame_accuracy), numeric: true },
+    // Issue 16's everyday goal: the requests to be served, without the refusals that are right by asking.
+    { title: 'frames right of those to serve', value: (v) => (v.to_serve ? percent(v.served_accuracy) : '–'), numeric: true },
     { title: 'WER', value: (v) => percent(v.word_error_rate), numeric: true },
     { title: 'asked back', value: (v) => `${v.ask_backs ?? '–'}`, numeric: true },
     { title: 'acted on wrong frames', value: (v) => `${v.acted_on_wrong_frames ?? '–'}`, numeric: true },

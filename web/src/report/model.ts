@@ -18,6 +18,7 @@ export interface VoiceRow {
   word_error_rate: number | null; empty_results: number | null; ask_backs: number | null;
   acted_on_wrong_frames: number | null; real_time_factor: number | null;
   heard_by_language_model?: number | null; to_refuse?: number | null; refused_or_asked?: number | null;
+  to_serve?: number | null; served_accuracy?: number | null;
 }
 export interface GpsrTest { test: number | string; score: number | null; items: Record<string, number>; lost?: string[]; commands: unknown; order?: string | null; interleaved?: boolean | null; sim_time: number | null }
 export interface LostPoints { item: string; points: number; tests: number }
