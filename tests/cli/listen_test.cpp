@@ -233,10 +233,13 @@ TEST_F(ErrandListen, EvalListenReportsAccuracyAndRealTimeFactorPerVoice) {
 TEST_F(ErrandListen, EvalListenCountsTheRequestsToServeApartFromThoseToRefuse) {
   auto corpus = scratch("serve.jsonl");
   std::ofstream(corpus)
-      << R"({"id": "wrong", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "bedroom"}]})" << "\n"
-      << R"({"id": "right", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})" << "\n"
-      << R"({"id": "refuse", "text": "Go to the garage", "ok": false, "expected": []})" << "\n";
-  auto result = run_errand({"eval", "listen", "--corpus", corpus.string(), "--noise", "-50", "--json"});
+      << R"({"id": "wrong", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "bedroom"}]})"
+      << "\n"
+      << R"({"id": "right", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})"
+      << "\n"
+      << R"({"id": "refuse", "text": "Could you open the window?", "ok": false, "expected": []})"
+      << "\n";
+  auto result = run_errand({"eval", "listen", "--corpus", corpus.string(), "--json"});
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
   const auto all = nlohmann::json::parse(result.out)["all"];
   EXPECT_EQ(all["frames_right"], 2) << all;
@@ -245,10 +248,37 @@ TEST_F(ErrandListen, EvalListenCountsTheRequestsToServeApartFromThoseToRefuse) {
   EXPECT_EQ(all["served_right"], 1) << all;
   EXPECT_DOUBLE_EQ(all["served_accuracy"].get<double>(), 0.5);
 
-  auto text = run_errand({"eval", "listen", "--corpus", corpus.string(), "--noise", "-50"});
+  auto text = run_errand({"eval", "listen", "--corpus", corpus.string()});
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("served"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("66.7%    50.0%"), std::string::npos) << text.out;
+}
+
+// "Please repeat the command." serves nothing: a command asked again is not right, even when the
+// frames heard were (a verb threshold over any confidence asks about every command).
+TEST_F(ErrandListen, EvalListenCountsACommandAskedAgainAsNotServed) {
+  auto corpus = scratch("asked.jsonl");
+  std::ofstream(corpus)
+      << R"({"id": "go", "text": "Go to the kitchen", "expected": [{"task": "navigate", "to": "kitchen"}]})"
+      << "\n";
+  auto heard = [&](const std::vector<std::string>& more) {
+    std::vector<std::string> args{"eval", "listen", "--corpus", corpus.string(), "--json"};
+    args.insert(args.end(), more.begin(), more.end());
+    auto result = run_errand(args);
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    return nlohmann::json::parse(result.out);
+  };
+  auto acted = heard({});
+  ASSERT_EQ(acted["all"]["frames_right"], 1) << acted;
+  EXPECT_EQ(acted["all"]["asked_though_heard_right"], 0);
+  auto asked = heard({"--word-threshold", "1.01"});
+  EXPECT_EQ(asked["all"]["ask_backs"], 1) << asked;
+  EXPECT_EQ(asked["all"]["frames_right"], 0) << asked;
+  EXPECT_EQ(asked["all"]["acted_on_wrong_frames"], 0);
+  EXPECT_EQ(asked["all"]["asked_though_heard_right"], 1);
+  ASSERT_EQ(asked["failures"].size(), 1u);
+  EXPECT_EQ(asked["failures"][0]["ask_reason"], "unsure_word");
+  EXPECT_EQ(asked["failures"][0]["why"], "asked again (unsure_word) though its frames were heard right");
 }
 
 // `--failure-audio` keeps what a failing command was heard from, so that `errand listen` can

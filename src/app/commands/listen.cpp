@@ -86,6 +86,7 @@ struct ListenOptions {
   std::size_t nbest = errand::voice::RecognizerOptions{}.nbest;
   double name_threshold = errand::voice::ListenerOptions{}.name_confidence_threshold;
   double word_threshold = errand::voice::ListenerOptions{}.deciding_word_threshold;
+  double structure_word_threshold = errand::voice::ListenerOptions{}.structure_word_threshold;
   double min_agreement = errand::voice::ListenerOptions{}.min_agreement;
   bool act_on_misfit_shapes = false;
 };
@@ -107,6 +108,7 @@ std::unique_ptr<Listener> make_listener(const ListenOptions& options) {
   listener_options.act_on_misfit_shapes = options.act_on_misfit_shapes;
   listener_options.name_confidence_threshold = options.name_threshold;
   listener_options.deciding_word_threshold = options.word_threshold;
+  listener_options.structure_word_threshold = options.structure_word_threshold;
   listener_options.recognizer.nbest = options.nbest;
   listener_options.recognizer.clauses_with_model = options.clauses_with_model;
   listener_options.recognizer.shapes_misfit_limit = options.misfit_limit;
@@ -238,6 +240,14 @@ std::vector<std::string> spoken_words(const std::string& text) {
   return words;
 }
 
+// Whether the words of `phrase` were said, one after another: an operator asked "Did you say the
+// sponge?" answers yes when the sponge was said.
+bool said_in(const std::vector<std::string>& said, const std::string& phrase) {
+  const auto wanted = spoken_words(phrase);
+  if (wanted.empty()) return false;
+  return std::search(said.begin(), said.end(), wanted.begin(), wanted.end()) != said.end();
+}
+
 struct Tally {
   std::size_t commands = 0, frames_right = 0, empty = 0, ask_backs = 0, wrong_acted = 0, by_fallback = 0;
   // Requests to refuse (ok: false lines), how many were refused or asked about; commands whose
@@ -246,6 +256,9 @@ struct Tally {
   // Commands to be served (ok: true lines) and how many of those have the right frames: the
   // figure issue 16's everyday goal counts, without the refusals that are right by asking.
   std::size_t to_serve = 0, served_right = 0;
+  // Right after the robot confirmed a name it was unsure of; asked to repeat although the frames
+  // heard were right (not right: the command is not served until it is heard again).
+  std::size_t confirmed_right = 0, asked_though_heard_right = 0;
   // Commands the parser gets right from their text, and how many of those speech gets right.
   std::size_t text_right = 0, right_where_text_right = 0;
   std::size_t reference_words = 0, word_errors = 0;
@@ -254,25 +267,28 @@ struct Tally {
 
 Json tally_json(const Tally& t) {
   auto ratio = [](double a, double b) { return b == 0 ? 0.0 : a / b; };
-  return {{"commands", t.commands},
-          {"frames_right", t.frames_right},
-          {"frame_accuracy", ratio(static_cast<double>(t.frames_right), static_cast<double>(t.commands))},
-          {"word_error_rate", ratio(static_cast<double>(t.word_errors), static_cast<double>(t.reference_words))},
-          {"empty_results", t.empty},
-          {"ask_backs", t.ask_backs},
-          {"acted_on_wrong_frames", t.wrong_acted},
-          {"heard_by_language_model", t.by_fallback},
-          {"to_refuse", t.refusals},
-          {"refused_or_asked", t.refused_right},
-          {"to_serve", t.to_serve},
-          {"served_right", t.served_right},
-          {"served_accuracy", ratio(static_cast<double>(t.served_right), static_cast<double>(t.to_serve))},
-          {"acted_on_wrongly_ratio", ratio(static_cast<double>(t.wrong_acted), static_cast<double>(t.commands))},
-          {"rescored", t.rescored},
-          {"right_from_text", t.text_right},
-          {"right_where_text_right", t.right_where_text_right},
-          {"audio_seconds", t.audio_seconds},
-          {"real_time_factor", ratio(t.cpu_seconds, t.audio_seconds)}};
+  return {
+      {"commands", t.commands},
+      {"frames_right", t.frames_right},
+      {"frame_accuracy", ratio(static_cast<double>(t.frames_right), static_cast<double>(t.commands))},
+      {"word_error_rate", ratio(static_cast<double>(t.word_errors), static_cast<double>(t.reference_words))},
+      {"empty_results", t.empty},
+      {"ask_backs", t.ask_backs},
+      {"acted_on_wrong_frames", t.wrong_acted},
+      {"heard_by_language_model", t.by_fallback},
+      {"to_refuse", t.refusals},
+      {"refused_or_asked", t.refused_right},
+      {"to_serve", t.to_serve},
+      {"served_right", t.served_right},
+      {"served_accuracy", ratio(static_cast<double>(t.served_right), static_cast<double>(t.to_serve))},
+      {"right_after_confirming", t.confirmed_right},
+      {"asked_though_heard_right", t.asked_though_heard_right},
+      {"acted_on_wrongly_ratio", ratio(static_cast<double>(t.wrong_acted), static_cast<double>(t.commands))},
+      {"rescored", t.rescored},
+      {"right_from_text", t.text_right},
+      {"right_where_text_right", t.right_where_text_right},
+      {"audio_seconds", t.audio_seconds},
+      {"real_time_factor", ratio(t.cpu_seconds, t.audio_seconds)}};
 }
 
 // The audio a failing command was heard from, as folder/ID.VOICE.wav, so that `errand listen` can
@@ -358,12 +374,24 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       auto understanding = listener.listen(audio);
       auto got = errand::language::to_json(understanding.parse);
       std::string why;
+      const auto reference = spoken_words(command.text);
       const bool acted = understanding.parse.ok && !understanding.ask_back.needed();
+      const bool frames_match = command.ok && understanding.parse.ok &&
+                                errand::language::json_matches(command.expected, got["steps"], &why);
+      // "Did you say the sponge?" is answered truthfully: yes when the sponge was said, and the
+      // robot then acts on all its frames, right or not. "Please repeat the command." serves
+      // nothing, whatever frames were heard: the command is not served until it is heard again.
+      const bool confirms = understanding.parse.ok &&
+                            understanding.ask_back.reason == errand::voice::AskBack::Reason::unsure_name;
+      const bool confirmed = confirms && (frames_match || said_in(reference, understanding.ask_back.word));
+      const bool acts = acted || confirmed;
       // A request errand cannot serve is right when it is refused or asked about, never acted on.
-      bool right = command.ok ? understanding.parse.ok && errand::language::json_matches(command.expected, got["steps"], &why)
-                              : !acted;
-      if (!command.ok && acted) why = "acted on a request to refuse";
-      auto reference = spoken_words(command.text);
+      const bool right = command.ok ? frames_match && acts : !acts;
+      if (!command.ok && acts) why = "acted on a request to refuse";
+      const bool asked_though_heard_right = frames_match && !acts;
+      if (asked_though_heard_right)
+        why = "asked again (" + errand::voice::to_string(understanding.ask_back.reason) +
+              ") though its frames were heard right";
       std::vector<std::string> heard;
       for (const auto& w : understanding.hearing.words) heard.push_back(w.word);
       // What the parser makes of the same words as text: the most speech can reach.
@@ -377,11 +405,13 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       tally.frames_right += right ? 1 : 0;
       tally.empty += understanding.hearing.empty() ? 1 : 0;
       tally.ask_backs += understanding.ask_back.needed() ? 1 : 0;
-      tally.wrong_acted += !right && acted ? 1 : 0;
+      tally.wrong_acted += !right && acts ? 1 : 0;
       tally.refusals += command.ok ? 0 : 1;
       tally.refused_right += !command.ok && right ? 1 : 0;
       tally.to_serve += command.ok ? 1 : 0;
       tally.served_right += command.ok && right ? 1 : 0;
+      tally.confirmed_right += command.ok && right && confirmed ? 1 : 0;
+      tally.asked_though_heard_right += asked_though_heard_right ? 1 : 0;
       tally.rescored += understanding.hearing.chosen > 0 ? 1 : 0;
       tally.by_fallback += understanding.hearing.by == errand::voice::HeardBy::language_model ? 1 : 0;
       tally.reference_words += reference.size();
@@ -393,10 +423,17 @@ int evaluate(Listener& listener, const ListenOptions& options) {
         // Each heard word with its confidence, so a wrong action can be traced to the words that led to it.
         Json words = Json::array();
         for (const auto& w : understanding.hearing.words) words.push_back({w.word, std::round(w.confidence * 1000.0) / 1000.0});
-        failures.push_back({{"id", command.id}, {"voice", voice}, {"text", command.text}, {"heard", understanding.hearing.text},
-                            {"heard_by", heard_by(understanding.hearing.by)}, {"words", words},
+        failures.push_back({{"id", command.id},
+                            {"voice", voice},
+                            {"text", command.text},
+                            {"heard", understanding.hearing.text},
+                            {"heard_by", heard_by(understanding.hearing.by)},
+                            {"words", words},
                             {"shapes_misfit", understanding.hearing.shapes_misfit},
-                            {"ask_back", understanding.ask_back.question}, {"why", why.empty() ? understanding.parse.error : why}});
+                            {"ask_back", understanding.ask_back.question},
+                            {"ask_reason", errand::voice::to_string(understanding.ask_back.reason)},
+                            {"ask_word", understanding.ask_back.word},
+                            {"why", why.empty() ? understanding.parse.error : why}});
         if (!wav.empty()) failures.back()["wav"] = wav;
       }
     }
@@ -413,6 +450,8 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     all.refused_right += t.refused_right;
     all.to_serve += t.to_serve;
     all.served_right += t.served_right;
+    all.confirmed_right += t.confirmed_right;
+    all.asked_though_heard_right += t.asked_though_heard_right;
     all.rescored += t.rescored;
     all.text_right += t.text_right;
     all.right_where_text_right += t.right_where_text_right;
@@ -441,15 +480,17 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     if (options.json) std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   }
   if (!options.json) {
-    std::printf("%-18s %8s %8s %8s %7s %6s %6s %6s %7s %6s %6s %9s %10s\n", "voice", "commands", "frames", "served", "WER", "empty", "ask",
-                "wrong", "wrong%", "lm", "RTF", "refused", "text/spoken");
+    std::printf("%-18s %8s %8s %8s %7s %6s %6s %6s %7s %6s %6s %9s %10s\n", "voice", "commands", "frames",
+                "served", "WER", "empty", "ask", "wrong", "wrong%", "lm", "RTF", "refused", "text/spoken");
     auto row = [](const std::string& name, const Tally& t) {
       auto percent = [](std::size_t a, std::size_t b) { return b == 0 ? 0.0 : 100.0 * static_cast<double>(a) / static_cast<double>(b); };
-      std::printf("%-18s %8zu %7.1f%% %7.1f%% %6.1f%% %6zu %6zu %6zu %6.1f%% %6zu %6.3f %4zu/%-4zu %4zu/%-4zu\n", name.c_str(), t.commands,
-                  percent(t.frames_right, t.commands), percent(t.served_right, t.to_serve), percent(t.word_errors, t.reference_words), t.empty, t.ask_backs,
-                  t.wrong_acted, percent(t.wrong_acted, t.commands), t.by_fallback,
-                  t.audio_seconds == 0 ? 0.0 : t.cpu_seconds / t.audio_seconds, t.refused_right, t.refusals, t.text_right,
-                  t.right_where_text_right);
+      std::printf(
+          "%-18s %8zu %7.1f%% %7.1f%% %6.1f%% %6zu %6zu %6zu %6.1f%% %6zu %6.3f %4zu/%-4zu %4zu/%-4zu\n",
+          name.c_str(), t.commands, percent(t.frames_right, t.commands), percent(t.served_right, t.to_serve),
+          percent(t.word_errors, t.reference_words), t.empty, t.ask_backs, t.wrong_acted,
+          percent(t.wrong_acted, t.commands), t.by_fallback,
+          t.audio_seconds == 0 ? 0.0 : t.cpu_seconds / t.audio_seconds, t.refused_right, t.refusals,
+          t.text_right, t.right_where_text_right);
     };
     for (const auto& [voice, t] : by_voice) row(voice, t);
     if (by_voice.size() > 1) row("all", all);
@@ -513,7 +554,12 @@ void add_world_options(CLI::App* command, ListenOptions& options) {
   command->add_option("--name-threshold", options.name_threshold,
                       "Confirm a world name heard with a lower confidence before acting (default 0.35)");
   command->add_option("--word-threshold", options.word_threshold,
-                      "Ask for the command again when a verb or filler is heard with a lower confidence (default 0.6)");
+                      "Ask for the command again when a verb is heard with a lower confidence (default 0.6)");
+  command->add_option(
+      "--structure-word-threshold", options.structure_word_threshold,
+      "Ask for the command again when another word that shapes the command (a filler, condition, negation, "
+      "correction, order, quantity, question, preposition or connective) is heard with a lower confidence "
+      "(default 0.3)");
   command->add_option(
       "--mllr", options.mllr,
       "Speaker adaptation of the acoustic model: an MLLR transform (scripts/voice/adapt_voice.sh)");

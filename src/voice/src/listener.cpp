@@ -80,20 +80,26 @@ bool decides_the_command(language::WordKind kind) {
 // (decides_the_command). Phrases, not words: "left" is a filler on its own but part of the
 // gesture "raising their left arm", and "hand" a verb but part of "hand towel"; an unsure name is
 // confirmed instead.
-std::optional<std::string> unsure_deciding_word(const Hearing& hearing, const language::Lexicon& lexicon, double threshold) {
+bool says_what_is_done(language::WordKind kind) {
+  return kind == language::WordKind::verb || kind == language::WordKind::simple_task;
+}
+
+std::optional<std::string> unsure_deciding_word(const Hearing& hearing, const language::Lexicon& lexicon,
+                                                double verb_threshold, double structure_threshold) {
   std::vector<std::string> heard;
   for (const auto& w : hearing.words) heard.push_back(w.word);
   for (const auto& phrase : language::detail::heard_phrases(lexicon, heard)) {
     if (phrase.meanings == nullptr) continue;
     double least = 1.0;
     for (std::size_t i = phrase.begin; i < phrase.end; ++i) least = std::min(least, hearing.words[i].confidence);
-    if (least >= threshold) continue;
-    bool deciding = false, name = false;
+    if (least >= std::max(verb_threshold, structure_threshold)) continue;
+    bool unsure = false, name = false;
     for (const auto& meaning : *phrase.meanings) {
       name = name || language::is_world_name(meaning.kind);
-      deciding = deciding || decides_the_command(meaning.kind);
+      const double threshold = says_what_is_done(meaning.kind) ? verb_threshold : structure_threshold;
+      unsure = unsure || (decides_the_command(meaning.kind) && least < threshold);
     }
-    if (deciding && !name) return language::detail::words_of(heard, phrase);
+    if (unsure && !name) return language::detail::words_of(heard, phrase);
   }
   return std::nullopt;
 }
@@ -115,8 +121,9 @@ std::string to_string(AskBack::Reason reason) {
   return "none";
 }
 
-AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& parse, const language::LanguageFile& language,
-                        const language::Lexicon* lexicon, double word_threshold) {
+AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& parse,
+                        const language::LanguageFile& language, const language::Lexicon* lexicon,
+                        double word_threshold, double structure_word_threshold) {
   AskBack ask;
   auto repeat = [&](AskBack::Reason reason) {
     ask.reason = reason;
@@ -134,7 +141,7 @@ AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& par
   }
   // Also when nothing is to be done: a guessed "don't" would drop what was asked.
   if (parse.ok && lexicon != nullptr)
-    if (auto word = unsure_deciding_word(hearing, *lexicon, word_threshold)) {
+    if (auto word = unsure_deciding_word(hearing, *lexicon, word_threshold, structure_word_threshold)) {
       ask.word = *word;
       return repeat(AskBack::Reason::unsure_word);
     }
@@ -189,6 +196,7 @@ Listener::Listener(const language::Vocabulary& vocabulary, const language::Langu
       grammar_(make_speech_grammar(vocabulary, language, options.grammar)),
       threshold_(options.name_confidence_threshold),
       deciding_word_threshold_(options.deciding_word_threshold),
+      structure_word_threshold_(options.structure_word_threshold),
       meaning_margin_(options.meaning_margin),
       min_agreement_(options.min_agreement),
       act_on_misfit_shapes_(options.act_on_misfit_shapes) {
@@ -332,8 +340,9 @@ Understanding Listener::understand(Hearing hearing) const {
   understanding.parse = words.empty() ? language::ParseResult{} : language::parse_heard(parser_, words, threshold_);
   if (words.empty()) understanding.parse.error = "nothing was heard";
   understanding.hearing = std::move(hearing);
-  understanding.ask_back = decide_ask_back(understanding.hearing, understanding.parse, language_, &parser_.lexicon(),
-                                           deciding_word_threshold_);
+  understanding.ask_back =
+      decide_ask_back(understanding.hearing, understanding.parse, language_, &parser_.lexicon(),
+                      deciding_word_threshold_, structure_word_threshold_);
   return understanding;
 }
 

@@ -113,12 +113,14 @@ TEST_F(Listening, ARewordedCommandIsHeardByTheLanguageModelNotForcedIntoAShape) 
 }
 
 // Reworded commands the shapes cannot say end in the nearest shape, fitting only a little worse
-// than a generator command does (misfit 20-24): "take the person wearing a white coat from the
+// than a generator command does (misfit 18-24): "take the person wearing a white coat from the
 // entrance to the shelf, please" as the shape "... to the sofa", "guide the person who is standing
 // from the cabinet ..." as "... the person pointing to the left ...". Above 20 the language model
-// hears them; acting on the shape would take the person to the wrong place or guide someone else.
+// hears them, above 15 it checks the shapes' words; acting on the shape would take the person to
+// the wrong place or guide someone else. (The first fits by 18.1 when heard first in a process and
+// by more after other commands: pocketsphinx's dither goes on from one utterance to the next.)
 TEST_F(Listening, ARewordingForcedIntoANearShapeIsNotActedOnAsThatShape) {
-  const double limit = RecognizerOptions{}.shapes_misfit_limit;
+  const double limit = RecognizerOptions{}.shapes_doubt_from;
   struct Said {
     const char* text;
     const char* frames;
@@ -366,6 +368,16 @@ TEST_F(Listening, MeaningsTheHypothesesDisagreeOnAreAskedAgain) {
   auto split = incheon_->understand_best(heard_as({said("go to the kitchen", -80), said("go to the bedroom", -80.5),
                                                    said("go to the bathroom", -81), said("go to the bedroom please", -81)}));
   EXPECT_EQ(split.ask_back.reason, AskBack::Reason::unsure_meaning) << split.hearing.text;
+  // Half of them is a coin flip; four in five are taken (min_agreement 0.8).
+  auto half = incheon_->understand_best(
+      heard_as({said("go to the kitchen", -80), said("go to the bedroom", -80.5),
+                said("go to the kitchen please", -81), said("go to the living room", -81)}));
+  EXPECT_EQ(half.ask_back.reason, AskBack::Reason::unsure_meaning) << half.hearing.text;
+  auto most = incheon_->understand_best(
+      heard_as({said("go to the kitchen", -80), said("go to the bedroom", -80.5),
+                said("go to the kitchen please", -81), said("go to the kitchen now", -81),
+                said("please go to the kitchen", -81.5)}));
+  EXPECT_FALSE(most.ask_back.needed()) << most.ask_back.question;
 
   auto agreed = incheon_->understand_best(heard_as({said("go to the kitchen", -80), said("please go to the kitchen", -80.5),
                                                     said("go to the kitchen now", -81)}));
@@ -435,14 +447,20 @@ Understanding understood_with(const std::string& text, const std::string& unsure
 // there, and the command is asked again.
 TEST_F(Listening, AGuessedVerbOrFillerIsAskedAgainNotActedOn) {
   auto with = understood_with;
-  // Half the hypotheses hearing another word there is a coin flip ("okay" at 0.5, heard for "tell jane").
-  auto filler = with("okay what is on the counter", "okay", 0.5);
+  // Most hypotheses hearing another word there ("okay" at 0.2, heard for "tell jane").
+  auto filler = with("okay what is on the counter", "okay", 0.2);
   EXPECT_EQ(filler.ask_back.reason, AskBack::Reason::unsure_word) << filler.ask_back.question;
   EXPECT_EQ(filler.ask_back.word, "okay");
   EXPECT_EQ(filler.ask_back.question, "Please repeat the command.");
   auto verb = with("follow the person in the kitchen", "follow", 0.2);
   EXPECT_EQ(verb.ask_back.reason, AskBack::Reason::unsure_word) << verb.ask_back.question;
   EXPECT_EQ(verb.ask_back.word, "follow");
+  // A verb half the hypotheses hear otherwise is a coin flip on what is done; a filler or
+  // connective as unsure changes less, and is acted on.
+  EXPECT_EQ(with("follow the person in the kitchen", "follow", 0.45).ask_back.reason,
+            AskBack::Reason::unsure_word);
+  EXPECT_FALSE(with("okay go to the kitchen", "okay", 0.45).ask_back.needed());
+  EXPECT_FALSE(with("go to the kitchen and find jane", "and", 0.45).ask_back.needed());
 
   // Heard surely, the same words are acted on; so are words of no consequence heard unsurely.
   for (const auto& [word, confidence] : std::vector<std::pair<std::string, double>>{{"okay", 0.9}, {"the", 0.2}}) {
@@ -456,7 +474,7 @@ TEST_F(Listening, AGuessedVerbOrFillerIsAskedAgainNotActedOn) {
   EXPECT_EQ(gesture.ask_back.reason, AskBack::Reason::unsure_name) << gesture.ask_back.question;
   // Of two hypotheses that mean the same, the one without the guessed filler is taken.
   auto hearing = heard_as({said("okay go to the kitchen", -80), said("go to the kitchen", -81)});
-  hearing.alternatives.front().words.front().confidence = 0.5;
+  hearing.alternatives.front().words.front().confidence = 0.2;
   auto best = incheon_->understand_best(hearing);
   EXPECT_EQ(best.hearing.chosen, 1u) << best.hearing.text;
   EXPECT_FALSE(best.ask_back.needed()) << best.ask_back.question;
@@ -479,7 +497,7 @@ TEST_F(Listening, AGuessedWordThatShapesTheCommandIsAskedAgain) {
       {"take the apple from the dinner table", "from"},
       {"go to the kitchen and find jane", "and"}};
   for (const auto& [text, word] : shaped) {
-    auto unsure = with(text, word, 0.3);
+    auto unsure = with(text, word, 0.2);
     EXPECT_EQ(unsure.ask_back.reason, AskBack::Reason::unsure_word)
         << text << ": " << unsure.ask_back.question;
     EXPECT_EQ(unsure.ask_back.question, "Please repeat the command.") << text;

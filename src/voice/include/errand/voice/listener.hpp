@@ -63,10 +63,15 @@ struct ListenerOptions {
   RecognizerOptions recognizer;
   // World names heard with a lower posterior are confirmed before acting.
   double name_confidence_threshold = 0.35;
-  // A verb or filler heard with a lower confidence has the command asked again (unsure_word):
-  // one that half the hypotheses hear otherwise is a coin flip on what is done, or on words
-  // said there that the command would go without.
+  // A verb heard with a lower confidence has the command asked again (unsure_word): one that
+  // half the hypotheses hear otherwise is a coin flip on what is done.
   double deciding_word_threshold = 0.6;
+  // Any other word that shapes the command (a filler, condition, negation, correction, order,
+  // quantity, question, preposition or connective) heard with a lower confidence: asked again.
+  // Lower than for verbs: counted as the robot serves a command (asked again is not served),
+  // 0.6 asked again for one in three everyday requests heard right, and the extra commands acted
+  // on at 0.3 were verbs heard between 0.3 and 0.6 (docs/voice.md, fifth session).
+  double structure_word_threshold = 0.3;
   // Rewordings of commands for the n-gram model (JSON lines with a "text" field, e.g.
   // data/corpora/rewordings.jsonl); missing file: none.
   std::filesystem::path rewordings;
@@ -79,7 +84,9 @@ struct ListenerOptions {
   // when its path score per frame is at most this much lower (pocketsphinx's log units).
   double meaning_margin = 40.0;
   // The taken hypothesis's frames must be those of at least this share of the n-best hypotheses
-  // that make frames; else the robot asks for the command again.
+  // that make frames; else the robot asks for the command again. 0.6 served one in eight more
+  // everyday requests, but acted on as many more wrongly as it served in other voices (en-gb,
+  // en-us+f3), and on an unknown place or name taken for a known one (docs/voice.md, fifth session).
   double min_agreement = 0.8;
   // Act on the words of a spoken shape that fits the audio badly when the language model's
   // hypotheses make no command (else ask for the command again).
@@ -89,10 +96,12 @@ struct ListenerOptions {
 // The ask-back decision for a parse of heard words. The questions come from the language file
 // ("repeat" and "confirm" under questions, "{thing}" filled in), in English when it has none.
 // With a lexicon, a person's name is asked about without an article ("Did you say Robin?"), and
-// a verb or filler heard with a confidence below word_threshold has the command asked again.
+// a verb heard with a confidence below word_threshold, or another word that shapes the command
+// below structure_word_threshold, has the command asked again.
 [[nodiscard]] AskBack decide_ask_back(const Hearing& hearing, const language::ParseResult& parse,
                                       const language::LanguageFile& language,
-                                      const language::Lexicon* lexicon = nullptr, double word_threshold = 0.0);
+                                      const language::Lexicon* lexicon = nullptr, double word_threshold = 0.0,
+                                      double structure_word_threshold = 0.0);
 
 class Listener {
  public:
@@ -119,6 +128,7 @@ class Listener {
   std::unique_ptr<Recognizer> recognizer_;
   double threshold_;
   double deciding_word_threshold_;
+  double structure_word_threshold_;
   double meaning_margin_;
   double min_agreement_;
   bool act_on_misfit_shapes_;
