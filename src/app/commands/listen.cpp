@@ -36,6 +36,7 @@
 #include "errand/voice/capture.hpp"
 #include "errand/voice/listener.hpp"
 #include "errand/voice/synthesizer.hpp"
+#include "errand/voice/verdict.hpp"
 
 namespace {
 
@@ -240,14 +241,6 @@ std::vector<std::string> spoken_words(const std::string& text) {
   return words;
 }
 
-// Whether the words of `phrase` were said, one after another: an operator asked "Did you say the
-// sponge?" answers yes when the sponge was said.
-bool said_in(const std::vector<std::string>& said, const std::string& phrase) {
-  const auto wanted = spoken_words(phrase);
-  if (wanted.empty()) return false;
-  return std::search(said.begin(), said.end(), wanted.begin(), wanted.end()) != said.end();
-}
-
 struct Tally {
   std::size_t commands = 0, frames_right = 0, empty = 0, ask_backs = 0, wrong_acted = 0, by_fallback = 0;
   // Requests to refuse (ok: false lines), how many were refused or asked about; commands whose
@@ -375,20 +368,12 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       auto got = errand::language::to_json(understanding.parse);
       std::string why;
       const auto reference = spoken_words(command.text);
-      const bool acted = understanding.parse.ok && !understanding.ask_back.needed();
       const bool frames_match = command.ok && understanding.parse.ok &&
                                 errand::language::json_matches(command.expected, got["steps"], &why);
-      // "Did you say the sponge?" is answered truthfully: yes when the sponge was said, and the
-      // robot then acts on all its frames, right or not. "Please repeat the command." serves
-      // nothing, whatever frames were heard: the command is not served until it is heard again.
-      const bool confirms = understanding.parse.ok &&
-                            understanding.ask_back.reason == errand::voice::AskBack::Reason::unsure_name;
-      const bool confirmed = confirms && (frames_match || said_in(reference, understanding.ask_back.word));
-      const bool acts = acted || confirmed;
-      // A request errand cannot serve is right when it is refused or asked about, never acted on.
-      const bool right = command.ok ? frames_match && acts : !acts;
+      const auto verdict = errand::voice::judge_spoken(understanding, command.ok, frames_match, reference);
+      const bool acts = verdict.acts, right = verdict.right, confirmed = verdict.confirmed;
+      const bool asked_though_heard_right = verdict.asked_though_heard_right;
       if (!command.ok && acts) why = "acted on a request to refuse";
-      const bool asked_though_heard_right = frames_match && !acts;
       if (asked_though_heard_right)
         why = "asked again (" + errand::voice::to_string(understanding.ask_back.reason) +
               ") though its frames were heard right";
