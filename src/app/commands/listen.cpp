@@ -246,9 +246,6 @@ struct Tally {
   // Requests to refuse (ok: false lines), how many were refused or asked about; commands whose
   // words came from another hypothesis than the recogniser's best.
   std::size_t refusals = 0, refused_right = 0, rescored = 0;
-  // Commands to be served (ok: true lines) and how many of those have the right frames: the
-  // figure issue 16's everyday goal counts, without the refusals that are right by asking.
-  std::size_t to_serve = 0, served_right = 0;
   // Right after the robot confirmed a name it was unsure of; asked to repeat although the frames
   // heard were right (not right: the command is not served until it is heard again).
   std::size_t confirmed_right = 0, asked_though_heard_right = 0;
@@ -256,6 +253,10 @@ struct Tally {
   std::size_t text_right = 0, right_where_text_right = 0;
   std::size_t reference_words = 0, word_errors = 0;
   double audio_seconds = 0, cpu_seconds = 0;
+  // The commands to be served (ok: true lines) and how many of those are right: the figure issue
+  // 16's everyday goal counts, without the refusals that are right by asking.
+  [[nodiscard]] std::size_t to_serve() const { return commands - refusals; }
+  [[nodiscard]] std::size_t served_right() const { return frames_right - refused_right; }
 };
 
 Json tally_json(const Tally& t) {
@@ -271,9 +272,9 @@ Json tally_json(const Tally& t) {
       {"heard_by_language_model", t.by_fallback},
       {"to_refuse", t.refusals},
       {"refused_or_asked", t.refused_right},
-      {"to_serve", t.to_serve},
-      {"served_right", t.served_right},
-      {"served_accuracy", ratio(static_cast<double>(t.served_right), static_cast<double>(t.to_serve))},
+      {"to_serve", t.to_serve()},
+      {"served_right", t.served_right()},
+      {"served_accuracy", ratio(static_cast<double>(t.served_right()), static_cast<double>(t.to_serve()))},
       {"right_after_confirming", t.confirmed_right},
       {"asked_though_heard_right", t.asked_though_heard_right},
       {"acted_on_wrongly_ratio", ratio(static_cast<double>(t.wrong_acted), static_cast<double>(t.commands))},
@@ -287,11 +288,11 @@ Json tally_json(const Tally& t) {
 // The audio a failing command was heard from, as folder/ID.VOICE.wav, so that `errand listen` can
 // replay the failure with the recogniser's own flags and show its alternatives. Characters that
 // cannot be in a file name become '_'; an id met twice gets "-2", "-3", ... so no audio is lost.
-// Returns the file written, or "" when no folder was asked for.
+// `times_named` counts the names written by this evaluation. Returns the file written, or "" when
+// no folder was asked for.
 std::string keep_failure_audio(const std::string& folder, const std::string& id, const std::string& voice,
-                               const errand::voice::Audio& audio) {
+                               const errand::voice::Audio& audio, std::map<std::string, int>& times_named) {
   if (folder.empty()) return {};
-  static std::map<std::string, int> times_named;
   auto file_safe = [](std::string name) {
     for (auto& c : name)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '+') c = '_';
@@ -353,6 +354,7 @@ int evaluate(Listener& listener, const ListenOptions& options) {
   errand::voice::Synthesizer synthesizer;
   std::map<std::string, Tally> by_voice;
   Json failures = Json::array();
+  std::map<std::string, int> failure_audio_names;
   errand::Progress progress("eval listen", commands.size() * voices.size(), options.quiet);
   for (const auto& voice : voices) {
     auto& tally = by_voice[voice];
@@ -371,10 +373,9 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       const bool frames_match = command.ok && understanding.parse.ok &&
                                 errand::language::json_matches(command.expected, got["steps"], &why);
       const auto verdict = errand::voice::judge_spoken(understanding, command.ok, frames_match, reference);
-      const bool acts = verdict.acts, right = verdict.right, confirmed = verdict.confirmed;
-      const bool asked_though_heard_right = verdict.asked_though_heard_right;
-      if (!command.ok && acts) why = "acted on a request to refuse";
-      if (asked_though_heard_right)
+      const bool right = verdict.right;
+      if (!command.ok && verdict.acts) why = "acted on a request to refuse";
+      if (verdict.asked_though_heard_right)
         why = "asked again (" + errand::voice::to_string(understanding.ask_back.reason) +
               ") though its frames were heard right";
       std::vector<std::string> heard;
@@ -390,13 +391,11 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       tally.frames_right += right ? 1 : 0;
       tally.empty += understanding.hearing.empty() ? 1 : 0;
       tally.ask_backs += understanding.ask_back.needed() ? 1 : 0;
-      tally.wrong_acted += !right && acts ? 1 : 0;
+      tally.wrong_acted += !right && verdict.acts ? 1 : 0;
       tally.refusals += command.ok ? 0 : 1;
       tally.refused_right += !command.ok && right ? 1 : 0;
-      tally.to_serve += command.ok ? 1 : 0;
-      tally.served_right += command.ok && right ? 1 : 0;
-      tally.confirmed_right += command.ok && right && confirmed ? 1 : 0;
-      tally.asked_though_heard_right += asked_though_heard_right ? 1 : 0;
+      tally.confirmed_right += command.ok && right && verdict.confirmed ? 1 : 0;
+      tally.asked_though_heard_right += verdict.asked_though_heard_right ? 1 : 0;
       tally.rescored += understanding.hearing.chosen > 0 ? 1 : 0;
       tally.by_fallback += understanding.hearing.by == errand::voice::HeardBy::language_model ? 1 : 0;
       tally.reference_words += reference.size();
@@ -404,7 +403,8 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       tally.audio_seconds += understanding.hearing.audio_seconds;
       tally.cpu_seconds += understanding.hearing.cpu_seconds;
       if (!right) {
-        const auto wav = keep_failure_audio(options.failure_audio, command.id, voice, audio);
+        const auto wav =
+            keep_failure_audio(options.failure_audio, command.id, voice, audio, failure_audio_names);
         // Each heard word with its confidence, so a wrong action can be traced to the words that led to it.
         Json words = Json::array();
         for (const auto& w : understanding.hearing.words) words.push_back({w.word, std::round(w.confidence * 1000.0) / 1000.0});
@@ -433,8 +433,6 @@ int evaluate(Listener& listener, const ListenOptions& options) {
     all.by_fallback += t.by_fallback;
     all.refusals += t.refusals;
     all.refused_right += t.refused_right;
-    all.to_serve += t.to_serve;
-    all.served_right += t.served_right;
     all.confirmed_right += t.confirmed_right;
     all.asked_though_heard_right += t.asked_though_heard_right;
     all.rescored += t.rescored;
@@ -471,9 +469,9 @@ int evaluate(Listener& listener, const ListenOptions& options) {
       auto percent = [](std::size_t a, std::size_t b) { return b == 0 ? 0.0 : 100.0 * static_cast<double>(a) / static_cast<double>(b); };
       std::printf(
           "%-18s %8zu %7.1f%% %7.1f%% %6.1f%% %6zu %6zu %6zu %6.1f%% %6zu %6.3f %4zu/%-4zu %4zu/%-4zu\n",
-          name.c_str(), t.commands, percent(t.frames_right, t.commands), percent(t.served_right, t.to_serve),
-          percent(t.word_errors, t.reference_words), t.empty, t.ask_backs, t.wrong_acted,
-          percent(t.wrong_acted, t.commands), t.by_fallback,
+          name.c_str(), t.commands, percent(t.frames_right, t.commands),
+          percent(t.served_right(), t.to_serve()), percent(t.word_errors, t.reference_words), t.empty,
+          t.ask_backs, t.wrong_acted, percent(t.wrong_acted, t.commands), t.by_fallback,
           t.audio_seconds == 0 ? 0.0 : t.cpu_seconds / t.audio_seconds, t.refused_right, t.refusals,
           t.text_right, t.right_where_text_right);
     };

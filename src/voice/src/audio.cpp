@@ -33,30 +33,38 @@ double rms_dbfs(std::span<const std::int16_t> samples) {
   return std::max(silence_db, 20.0 * std::log10(rms));
 }
 
-Audio frame_sound(const Audio& audio, double margin_seconds, double* start_seconds) {
-  if (start_seconds != nullptr) *start_seconds = 0.0;
-  if (margin_seconds < 0 || audio.sample_rate <= 0) return audio;
+std::optional<SoundSpan> find_sound(const Audio& audio) {
+  if (audio.sample_rate <= 0) return std::nullopt;
   const auto frame = static_cast<std::size_t>(audio.sample_rate / 50);
-  if (frame == 0 || audio.samples.size() < frame) return audio;
+  if (frame == 0 || audio.samples.size() < frame) return std::nullopt;
   std::vector<double> levels;
   for (std::size_t at = 0; at + frame <= audio.samples.size(); at += frame)
     levels.push_back(rms_dbfs(std::span(audio.samples).subspan(at, frame)));
   auto sorted = levels;
   std::sort(sorted.begin(), sorted.end());
   const double floor = sorted[sorted.size() / 10], loudest = sorted.back();
-  if (loudest <= rms_dbfs({})) return audio;  // digital silence: nothing to frame
+  if (loudest <= rms_dbfs({})) return std::nullopt;  // digital silence: nothing to frame
   // Audio with no quiet part (a tone, or a word cut tight) is sound throughout.
   const double loud = std::max(std::min(floor + 6.0, loudest - 6.0), loudest - 50.0);
   const auto first = std::find_if(levels.begin(), levels.end(), [&](double level) { return level >= loud; });
   const auto last = std::find_if(levels.rbegin(), levels.rend(), [&](double level) { return level >= loud; });
-  if (first == levels.end()) return audio;
+  return SoundSpan{static_cast<std::size_t>(first - levels.begin()) * frame,
+                   static_cast<std::size_t>(levels.rend() - last) * frame};
+}
+
+Audio frame_within(const Audio& audio, const std::optional<SoundSpan>& sound, double margin_seconds, bool pad,
+                   double* start_seconds) {
+  if (start_seconds != nullptr) *start_seconds = 0.0;
+  if (margin_seconds < 0 || !sound) return audio;
   const auto margin = static_cast<std::ptrdiff_t>(std::llround(margin_seconds * audio.sample_rate));
-  // Sample positions, possibly beyond the audio on either side (that part is silence).
-  const auto begin =
-      static_cast<std::ptrdiff_t>(first - levels.begin()) * static_cast<std::ptrdiff_t>(frame) - margin;
-  const auto end =
-      static_cast<std::ptrdiff_t>(levels.rend() - last) * static_cast<std::ptrdiff_t>(frame) + margin;
   const auto size = static_cast<std::ptrdiff_t>(audio.samples.size());
+  // Sample positions, possibly beyond the audio on either side (that part is silence).
+  auto begin = static_cast<std::ptrdiff_t>(sound->begin) - margin;
+  auto end = static_cast<std::ptrdiff_t>(sound->end) + margin;
+  if (!pad) {
+    begin = std::max<std::ptrdiff_t>(begin, 0);
+    end = std::min(end, size);
+  }
   Audio framed;
   framed.sample_rate = audio.sample_rate;
   framed.samples.assign(static_cast<std::size_t>(end - begin), 0);
@@ -65,6 +73,11 @@ Audio frame_sound(const Audio& audio, double margin_seconds, double* start_secon
             framed.samples.begin() + (from - begin));
   if (start_seconds != nullptr) *start_seconds = static_cast<double>(begin) / audio.sample_rate;
   return framed;
+}
+
+Audio frame_sound(const Audio& audio, double margin_seconds, double* start_seconds) {
+  return frame_within(audio, margin_seconds < 0 ? std::nullopt : find_sound(audio), margin_seconds, true,
+                      start_seconds);
 }
 
 void append_audio(Audio& head, const Audio& tail) {

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <iterator>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -489,6 +490,19 @@ std::string Recognizer::stretched_word(const std::vector<HeardWord>& words) cons
   return {};
 }
 
+namespace {
+// Moves heard words' times by `by` seconds from one search's audio to another clock, never
+// outside [earliest, latest].
+void move_word_times(std::vector<HeardWord>& words, double by,
+                     double earliest = -std::numeric_limits<double>::infinity(),
+                     double latest = std::numeric_limits<double>::infinity()) {
+  for (auto& word : words) {
+    word.start = std::clamp(word.start + by, earliest, latest);
+    word.end = std::clamp(word.end + by, earliest, latest);
+  }
+}
+}  // namespace
+
 // The language model with its n-best list, each hypothesis with word posteriors from the model's
 // lattice. Words the spoken shapes heard (a shape that did not fit) stay as the last alternative.
 void Recognizer::hear_model(const SearchAudio& audio, int frame_rate, Hearing& hearing) {
@@ -499,14 +513,8 @@ void Recognizer::hear_model(const SearchAudio& audio, int frame_rate, Hearing& h
   if (best.empty()) return;
   auto alternatives = nbest_hypotheses(decoder_->ps, frame_rate, nbest_, frames);
   // On the grammars' clock, which the shapes' words are on.
-  auto to_grammars_clock = [&](std::vector<HeardWord>& words) {
-    for (auto& word : words) {
-      word.start += audio.model_start;
-      word.end += audio.model_start;
-    }
-  };
-  to_grammars_clock(best);
-  for (auto& alternative : alternatives) to_grammars_clock(alternative.words);
+  move_word_times(best, audio.model_start);
+  for (auto& alternative : alternatives) move_word_times(alternative.words, audio.model_start);
   // The search's own best path first. Its score is not on the n-best list's scale (the A* search
   // over the lattice scores language and acoustics its own way): it takes the list's best score.
   auto text = text_of(best);
@@ -545,24 +553,6 @@ void Recognizer::check_shapes_with_model(const SearchAudio& audio, int frame_rat
 }
 
 namespace {
-// frame_sound, but never padded: the grammars hear the audio cut to its sound, as tight as the
-// audio their misfit limits were measured on, however much of the room came with it.
-Audio cut_to_sound(const Audio& audio, double margin_seconds, double* start_seconds) {
-  Audio framed = frame_sound(audio, margin_seconds, start_seconds);
-  if (*start_seconds < 0) {
-    const auto added = static_cast<std::size_t>(std::llround(-*start_seconds * audio.sample_rate));
-    framed.samples.erase(
-        framed.samples.begin(),
-        framed.samples.begin() + static_cast<std::ptrdiff_t>(std::min(added, framed.samples.size())));
-    *start_seconds = 0.0;
-  }
-  // Silence added after the audio: the framed audio runs past the end of the given one.
-  const auto longest =
-      audio.samples.size() - static_cast<std::size_t>(std::llround(*start_seconds * audio.sample_rate));
-  if (framed.samples.size() > longest) framed.samples.resize(longest);
-  return framed;
-}
-
 // The audio as a search hears it: padded with silence, then the faint noise floor added.
 std::vector<std::int16_t> padded_and_floored(std::vector<std::int16_t> samples, double padding_seconds,
                                              double floor_db) {
@@ -582,18 +572,23 @@ Hearing Recognizer::recognize(const Audio& audio) {
   Hearing hearing;
   Audio resampled;
   if (audio.sample_rate != recognition_sample_rate) resampled = resample(audio, recognition_sample_rate);
-  const auto& spoken = audio.sample_rate == recognition_sample_rate ? audio.samples : resampled.samples;
+  const Audio& given = audio.sample_rate == recognition_sample_rate ? audio : resampled;
+  const auto& spoken = given.samples;
   hearing.audio_seconds = static_cast<double>(spoken.size()) / recognition_sample_rate;
   if (!may_hold_speech(spoken, speech_threshold_db_, speech_range_db_)) return hearing;
   SearchAudio heard;
+  // The sound found once: the grammars hear it cut, never padded, as tight as the audio their
+  // misfit limits were measured on, however much of the room came with it; the language model
+  // hears it framed alike however it was cut.
+  const auto sound = find_sound(given);
   double grammars_start = 0.0;
   heard.grammars = padded_and_floored(
-      cut_to_sound({recognition_sample_rate, spoken}, grammar_sound_margin_seconds_, &grammars_start).samples,
+      frame_within(given, sound, grammar_sound_margin_seconds_, false, &grammars_start).samples,
       padding_seconds_, noise_floor_db_);
   if (model_first_) {
     heard.model = padded_and_floored(
-        frame_sound({recognition_sample_rate, spoken}, sound_margin_seconds_, &heard.model_start).samples,
-        padding_seconds_, noise_floor_db_);
+        frame_within(given, sound, sound_margin_seconds_, true, &heard.model_start).samples, padding_seconds_,
+        noise_floor_db_);
     heard.model_start -= grammars_start;
   }
   const auto& samples = heard.grammars;
@@ -620,14 +615,9 @@ Hearing Recognizer::recognize(const Audio& audio) {
   // Word times in the audio given, not the padded one; a word heard in the silence added before
   // the audio begins with it.
   const double shift = grammars_start - (spoken.empty() ? 0.0 : std::max(0.0, padding_seconds_));
-  auto to_given_clock = [&](std::vector<HeardWord>& words) {
-    for (auto& word : words) {
-      word.start = std::clamp(word.start + shift, 0.0, hearing.audio_seconds);
-      word.end = std::clamp(word.end + shift, 0.0, hearing.audio_seconds);
-    }
-  };
-  to_given_clock(hearing.words);
-  for (auto& alternative : hearing.alternatives) to_given_clock(alternative.words);
+  move_word_times(hearing.words, shift, 0.0, hearing.audio_seconds);
+  for (auto& alternative : hearing.alternatives)
+    move_word_times(alternative.words, shift, 0.0, hearing.audio_seconds);
   return hearing;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -92,6 +93,20 @@ enum class NoiseColour { white, pink };
 // start_seconds, when given, is set to where the framed audio starts in the given one (negative
 // when silence was added before it), so that times heard in the one are times in the other.
 [[nodiscard]] Audio frame_sound(const Audio& audio, double margin_seconds, double* start_seconds = nullptr);
+
+// Where an audio's sound is, in samples: from its first loud 20 ms frame to the end of its last
+// (loud as frame_sound says); none for digital silence or audio shorter than a frame. Found once,
+// it frames the same audio several ways (frame_within).
+struct SoundSpan {
+  std::size_t begin = 0, end = 0;
+};
+[[nodiscard]] std::optional<SoundSpan> find_sound(const Audio& audio);
+
+// frame_sound with the sound already found. `pad` false never adds silence: the audio is only
+// cut, to margin_seconds around its sound where it has that much. Audio with no sound, or a
+// negative margin, is returned as it is.
+[[nodiscard]] Audio frame_within(const Audio& audio, const std::optional<SoundSpan>& sound,
+                                 double margin_seconds, bool pad, double* start_seconds = nullptr);
 
 // Appends `tail` to `head` (resampling tail to head's rate when they differ).
 void append_audio(Audio& head, const Audio& tail);
